@@ -1,0 +1,15 @@
+"""Steady sliding contacts: the circular Pe ≤ 1 solution and the Pe > 1 branch."""
+
+from .branch import ContactResult, contact_at_peclet, contact_at_velocity, zeta_limit
+from .lightning import Resolution
+from .unit import ContactSolverError, solve_unit
+
+__all__ = [
+    "ContactResult",
+    "ContactSolverError",
+    "Resolution",
+    "contact_at_peclet",
+    "contact_at_velocity",
+    "solve_unit",
+    "zeta_limit",
+]

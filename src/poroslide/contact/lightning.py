@@ -1,0 +1,199 @@
+"""Lightning + Vandermonde-with-Arnoldi harmonic solver on D(ζ).
+
+A harmonic function h, even in y, is written as the real part of
+
+    f(z) = Σ_k c_k q_k(z) + Σ_j [ c_j d_j/(z − p_j) + conj(c_j) d_j/(z − conj p_j) ],
+
+where the q_k are the polynomials of a Vandermonde-with-Arnoldi basis (real
+coefficients, because the sample points are symmetric under conjugation) and
+the poles p_j = i(1 + β_j) cluster exponentially toward the junction z = i from
+outside, β_j = L exp(−σ(√n − √j)) (tapered spacing). d_j = β_j scales each term
+to O(1) on the boundary. The real coefficients are found by least squares on
+boundary samples that cluster toward the junctions like the poles.
+
+Because h − h_exact is harmonic, the maximum principle bounds the error of h
+everywhere in D by its largest misfit on ∂D; `HarmonicFit.residual` is that
+misfit measured on a dense check set separate from the fitting samples.
+
+References
+----------
+P. D. Brubeck, Y. Nakatsukasa, L. N. Trefethen, "Vandermonde with Arnoldi",
+SIAM Rev. 63 (2021) 405–415, doi:10.1137/19M130100X.
+A. Gopal, L. N. Trefethen, "Solving Laplace problems with corner
+singularities via rational functions", SIAM J. Numer. Anal. 57 (2019)
+2074–2094, doi:10.1137/19M125947X.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+import scipy.linalg
+
+from .domain import front_arc, rear_arc
+
+#: Tapering constant σ and outer pole distance L of the lightning poles.
+SIGMA = 4.0
+POLE_SCALE = 1.0
+
+
+@dataclass(frozen=True)
+class Resolution:
+    """Basis size: polynomial degree and number of poles per junction."""
+
+    degree: int
+    poles: int
+
+    @classmethod
+    def for_rtol(cls, rtol: float) -> "Resolution":
+        """A resolution expected to reach boundary misfit ≲ 1e-2·rtol (measured,
+        see benchmarks/bench_contact.py); the misfit is checked after each fit."""
+        n = int(np.clip(np.ceil(3.2 * np.log10(1.0 / rtol)), 8, 48))
+        return cls(degree=n, poles=n)
+
+    def refined(self) -> "Resolution":
+        return Resolution(self.degree + 6, self.poles + 6)
+
+
+def pole_offsets(n: int, sigma: float = SIGMA, scale: float = POLE_SCALE) -> np.ndarray:
+    """β_j = L exp(−σ(√n − √j)), j = 1..n: distances of the poles from i."""
+    j = np.arange(1, n + 1)
+    return scale * np.exp(-sigma * (np.sqrt(n) - np.sqrt(j)))
+
+
+def _upper_boundary_samples(zeta: float, beta: np.ndarray, n_uniform: int) -> np.ndarray:
+    """Samples on the upper half of ∂D, clustered toward i like the poles."""
+    half = 0.5 * np.pi
+    cluster = np.concatenate([beta * f for f in (0.3, 1.0, 3.0)])
+    cluster = cluster[cluster < half]
+    phi = np.concatenate([np.linspace(0.0, half, n_uniform, endpoint=False), half - cluster])
+    t = np.concatenate([np.linspace(half, np.pi, n_uniform + 1)[1:], half + cluster])
+    return np.concatenate([front_arc(phi), rear_arc(t, zeta), [1j]])
+
+
+def _arnoldi(Z: np.ndarray, degree: int):
+    """Vandermonde-with-Arnoldi basis Q (len(Z) × degree+1) and Hessenberg H.
+
+    Z holds the upper half of a conjugation-symmetric point set; inner products
+    are Re Σ_Z p conj(q), which equal (half) those over the whole symmetric set
+    for polynomials with real coefficients, so H is real and every q_k has real
+    coefficients. Classical Gram–Schmidt with one reorthogonalisation (CGS2).
+    """
+    M = len(Z)
+    Q = np.empty((M, degree + 1), dtype=complex)
+    H = np.zeros((degree + 1, degree))
+    Q[:, 0] = 1.0
+    for k in range(degree):
+        q = Z * Q[:, k]
+        for _ in range(2):
+            c = (Q[:, : k + 1].conj().T @ q).real / M
+            H[: k + 1, k] += c
+            q = q - Q[:, : k + 1] @ c
+        H[k + 1, k] = np.sqrt(np.vdot(q, q).real / M)
+        Q[:, k + 1] = q / H[k + 1, k]
+    return Q, H
+
+
+def _arnoldi_eval(z: np.ndarray, H: np.ndarray) -> np.ndarray:
+    """The Arnoldi polynomials q_k at new points z (and their derivatives)."""
+    degree = H.shape[1]
+    Q = np.empty((len(z), degree + 1), dtype=complex)
+    Q[:, 0] = 1.0
+    for k in range(degree):
+        q = z * Q[:, k] - Q[:, : k + 1] @ H[: k + 1, k]
+        Q[:, k + 1] = q / H[k + 1, k]
+    return Q
+
+
+def _arnoldi_eval_derivative(z: np.ndarray, H: np.ndarray) -> np.ndarray:
+    degree = H.shape[1]
+    Q = np.empty((len(z), degree + 1), dtype=complex)
+    D = np.zeros_like(Q)
+    Q[:, 0] = 1.0
+    for k in range(degree):
+        Q[:, k + 1] = (z * Q[:, k] - Q[:, : k + 1] @ H[: k + 1, k]) / H[k + 1, k]
+        D[:, k + 1] = (Q[:, k] + z * D[:, k] - D[:, : k + 1] @ H[: k + 1, k]) / H[k + 1, k]
+    return D
+
+
+def _pole_terms(z: np.ndarray, poles: np.ndarray, beta: np.ndarray, power: int = 1):
+    """Complex basis terms of the pole pairs (two real unknowns per pair).
+
+    power = 1 gives the terms themselves, power = 2 their z-derivatives.
+    """
+    a = beta[None, :] / (z[:, None] - poles[None, :]) ** power
+    b = beta[None, :] / (z[:, None] - np.conj(poles)[None, :]) ** power
+    sign = -1.0 if power == 2 else 1.0
+    return sign * np.concatenate([a + b, 1j * (a - b)], axis=1)
+
+
+@dataclass(frozen=True, eq=False)
+class HarmonicFit:
+    """h = Re f on D(ζ), fitted to boundary data; immutable.
+
+    Attributes
+    ----------
+    zeta, resolution : the domain and basis size.
+    residual : max |h − data| on a dense boundary check set (error bound in D).
+
+    The real coefficients `coef` multiply complex basis terms in `analytic`;
+    the least-squares matrix is ill-conditioned, as usual for lightning bases,
+    but the fit is backward stable and `residual` measures what matters.
+    """
+
+    zeta: float
+    resolution: Resolution
+    H: np.ndarray
+    poles: np.ndarray
+    beta: np.ndarray
+    coef: np.ndarray
+    residual: float
+
+    def analytic(self, z) -> np.ndarray:
+        """f(z) (complex), whose real part is h."""
+        z = np.asarray(z, dtype=complex)
+        zr = z.ravel()
+        basis = np.concatenate([_arnoldi_eval(zr, self.H), _pole_terms(zr, self.poles, self.beta)], axis=1)
+        return (basis @ self.coef).reshape(z.shape)
+
+    def derivative(self, z) -> np.ndarray:
+        """f'(z); ∂h/∂x = Re f', ∂h/∂y = −Im f'."""
+        z = np.asarray(z, dtype=complex)
+        zr = z.ravel()
+        basis = np.concatenate(
+            [_arnoldi_eval_derivative(zr, self.H), _pole_terms(zr, self.poles, self.beta, power=2)], axis=1
+        )
+        return (basis @ self.coef).reshape(z.shape)
+
+    def __call__(self, z) -> np.ndarray:
+        return self.analytic(z).real
+
+
+def check_points(zeta: float) -> np.ndarray:
+    """Upper half of ∂D, graded toward the junction down to 1e-14, for residuals.
+
+    About three times denser than the fitting samples; the fits are even in y
+    by construction, so the upper half suffices.
+    """
+    half = 0.5 * np.pi
+    d = np.concatenate([np.logspace(-14, np.log10(half), 240), np.linspace(0, half, 361)[1:-1]])
+    return np.concatenate([front_arc(half - d), rear_arc(half + d, zeta), [1.0, -zeta + 0j]])
+
+
+def fit_harmonic(zeta: float, data, resolution: Resolution, *, n_uniform: int | None = None) -> HarmonicFit:
+    """Least-squares lightning fit of h = data(z) on ∂D(ζ).
+
+    `data` maps complex boundary points to real values and must be even in y.
+    """
+    beta = pole_offsets(resolution.poles)
+    poles = 1j * (1.0 + beta)
+    if n_uniform is None:
+        n_uniform = 4 * resolution.degree + 40
+    Z = _upper_boundary_samples(zeta, beta, n_uniform)
+    Q, H = _arnoldi(Z, resolution.degree)
+    A = np.concatenate([Q, _pole_terms(Z, poles, beta)], axis=1).real
+    coef, *_ = scipy.linalg.lstsq(A, data(Z), lapack_driver="gelsy", check_finite=False)
+    fit = HarmonicFit(zeta, resolution, H, poles, beta, coef.astype(complex), np.nan)
+    zc = check_points(zeta)
+    return replace(fit, residual=float(np.max(np.abs(fit(zc) - data(zc)))))

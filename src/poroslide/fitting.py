@@ -1,0 +1,301 @@
+"""Fits of indentation curves a(t) to the creep law (paper, Appendix A).
+
+Model, per load: a(t) = a0 √u((t − t0)/τ), u the inverse creep law
+(`indentation.depth_fraction`), with a0 = √(2Rδ∞). Residuals are taken in a,
+the measured quantity, with equal weights (homoscedastic noise).
+
+- `fit_load`: τ, a0 (equivalently δ∞) and optionally a loading-time offset t0
+  for one load; Ẽ = Fn e0/(π R δ∞²) and κ = a0²/(4τẼ) follow.
+- `fit_joint`: Ẽ and κ shared by all loads (the model says they are material
+  constants), R and e0 known, with optional per-load offsets.
+
+Standard errors are the usual linearized ones, s² (JᵀJ)⁻¹ with
+s² = RSS/(n − p); derived quantities use the delta method. The parameters are
+fitted in logarithms (well scaled) and the Jacobian is analytic:
+∂u/∂s = (1 − u²)/u².
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from . import _checks
+from .indentation import depth_fraction
+
+#: least_squares tolerances (relative changes of cost, step and gradient).
+FTOL = XTOL = GTOL = 1e-15
+#: minimum number of points per load (parameters + 2 degrees of freedom).
+MIN_POINTS = 5
+
+
+class FitError(RuntimeError):
+    """A fit did not converge or its result is not usable."""
+
+
+@dataclass(frozen=True)
+class LoadFit:
+    """Fit of one indentation curve; SI units; `*_se` are standard errors.
+
+    `success`, `status`, `message`, `nfev` follow scipy.optimize.least_squares;
+    `rms` is the root-mean-square residual in a [m], `dof` = n − p.
+    """
+
+    Fn: float
+    tau: float
+    tau_se: float
+    a0: float
+    a0_se: float
+    delta_inf: float
+    delta_inf_se: float
+    t0: float
+    t0_se: float
+    E_tilde: float
+    E_tilde_se: float
+    kappa: float
+    kappa_se: float
+    rms: float
+    dof: int
+    success: bool
+    status: int
+    message: str
+    nfev: int
+
+
+@dataclass(frozen=True)
+class JointFit:
+    """Ẽ and κ fitted jointly across loads; per-load τ, a0 and t0 derived."""
+
+    E_tilde: float
+    E_tilde_se: float
+    kappa: float
+    kappa_se: float
+    corr_E_kappa: float
+    Fn: np.ndarray
+    tau: np.ndarray
+    tau_se: np.ndarray
+    a0: np.ndarray
+    a0_se: np.ndarray
+    t0: np.ndarray
+    t0_se: np.ndarray
+    rms: float
+    rms_per_load: np.ndarray
+    dof: int
+    success: bool
+    status: int
+    message: str
+    nfev: int
+
+
+def _model(t, a0, tau, t0):
+    """a(t) and ∂a/∂(ln a0, ln τ, t0)."""
+    s = (t - t0) / tau
+    u = depth_fraction(s)
+    a = a0 * np.sqrt(u)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        dads = np.where(u > 0, 0.5 * a0 * (1 - u * u) / (u * u * np.sqrt(u)), 0.0)
+    # ∂a/∂ln a0 = a; ∂a/∂ln τ = dads · (−s); ∂a/∂t0 = dads · (−1/τ)
+    return a, np.stack([a, -dads * s, -dads / tau], axis=1)
+
+
+def _check_curve(t, a, name: str = "curve"):
+    t = _checks.real_array(f"{name} t", t, ndim=1)
+    a = _checks.real_array(f"{name} a", a, ndim=1)
+    _checks.same_shape(t=t, a=a)
+    if len(t) < MIN_POINTS:
+        raise ValueError(f"{name} needs at least {MIN_POINTS} points, got {len(t)}")
+    if not (np.isfinite(t).all() and (t > 0).all()):
+        raise ValueError(f"{name} t must be finite and > 0 (time since loading), got min {t.min()!r}")
+    if not (np.isfinite(a).all() and (a > 0).all()):
+        raise ValueError(f"{name} a must be finite and > 0, got min {a.min()!r}")
+    return t, a
+
+
+def _offset(p, k, tmin, fitted):
+    """t0 = min(t) − e^q (any offset before the first datum) and dt0/dq."""
+    if not fitted:
+        return 0.0, 0.0
+    e = float(np.exp(p[k]))
+    return tmin - e, -e
+
+
+def _least_squares(fun_jac, p0):
+    """Levenberg–Marquardt (MINPACK) on the unconstrained log/offset parameters."""
+    cache = {}
+
+    def get(p):
+        key = p.tobytes()
+        if key not in cache:
+            cache.clear()
+            cache[key] = fun_jac(p)
+        return cache[key]
+
+    return least_squares(lambda p: get(p)[0], np.asarray(p0, float), jac=lambda p: get(p)[1], method="lm",
+                         x_scale="jac", ftol=FTOL, xtol=XTOL, gtol=GTOL, max_nfev=4000)
+
+
+def _covariance(res, n_params):
+    J = res.jac
+    dof = len(res.fun) - n_params
+    s2 = float(res.fun @ res.fun) / dof if dof > 0 else np.nan
+    try:
+        cov = np.linalg.inv(J.T @ J) * s2
+    except np.linalg.LinAlgError:
+        cov = np.full((n_params, n_params), np.nan)
+    return cov, dof
+
+
+def _material(R, e0, Fn, a0, tau):
+    delta_inf = a0**2 / (2 * R)
+    E = Fn * e0 / (np.pi * R * delta_inf**2)
+    kappa = a0**2 / (4 * tau * E)
+    return delta_inf, E, kappa
+
+
+def fit_load(t, a, *, R, e0, Fn, fit_offset: bool = False, a0_guess=None, tau_guess=None) -> LoadFit:
+    """Fit τ, a0 (δ∞) and optionally t0 to one indentation curve a(t).
+
+    Parameters
+    ----------
+    t, a : array_like, shape (n,)
+        Times since loading [s] (> 0) and contact radii [m] (> 0), n ≥ 5.
+    R, e0, Fn : float
+        Sphere radius [m], film thickness [m], load [N], all > 0.
+    fit_offset : bool
+        Also fit a loading-time offset t0 (< min t).
+
+    Returns
+    -------
+    LoadFit
+        Raises `FitError` when least_squares reports failure.
+    """
+    t, a = _check_curve(t, a)
+    R, e0, Fn = (_checks.positive_scalar(k, v) for k, v in (("R", R), ("e0", e0), ("Fn", Fn)))
+    a0g = float(a0_guess) if a0_guess is not None else float(np.max(a)) * 1.02
+    taug = float(tau_guess) if tau_guess is not None else _tau_guess(t, a, a0g)
+    n_par = 3 if fit_offset else 2
+
+    tmin = float(t.min())
+
+    def fun_jac(p):
+        t0, dt0 = _offset(p, 2, tmin, fit_offset)
+        m, J = _model(t, np.exp(p[0]), np.exp(p[1]), t0)
+        J = J[:, :n_par].copy()
+        if fit_offset:
+            J[:, 2] *= dt0
+        return m - a, J
+
+    p0 = [np.log(a0g), np.log(taug)] + ([np.log(tmin)] if fit_offset else [])
+    res = _least_squares(fun_jac, p0)
+    if not res.success:
+        raise FitError(f"indentation fit at Fn={Fn!r} N did not converge: {res.message}")
+    cov, dof = _covariance(res, n_par)
+    a0, tau = float(np.exp(res.x[0])), float(np.exp(res.x[1]))
+    t0, dt0 = _offset(res.x, 2, tmin, fit_offset)
+    se_ln_a0, se_ln_tau = np.sqrt(np.diag(cov)[:2])
+    c = cov[0, 1]
+    delta_inf, E, kappa = _material(R, e0, Fn, a0, tau)
+    # delta method in logs: ln δ∞ = 2 ln a0 − ln 2R; ln Ẽ = −4 ln a0 + const;
+    # ln κ = 2 ln a0 − ln τ − ln Ẽ = 6 ln a0 − ln τ + const
+    var_ln_kappa = 36 * cov[0, 0] + cov[1, 1] - 12 * c
+    return LoadFit(
+        Fn=Fn, tau=tau, tau_se=tau * se_ln_tau, a0=a0, a0_se=a0 * se_ln_a0,
+        delta_inf=delta_inf, delta_inf_se=2 * delta_inf * se_ln_a0,
+        t0=t0, t0_se=float(abs(dt0) * np.sqrt(cov[2, 2])) if fit_offset else 0.0,
+        E_tilde=E, E_tilde_se=4 * E * se_ln_a0, kappa=kappa, kappa_se=kappa * float(np.sqrt(var_ln_kappa)),
+        rms=float(np.sqrt(np.mean(res.fun**2))), dof=dof, success=True, status=int(res.status),
+        message=str(res.message), nfev=int(res.nfev),
+    )
+
+
+def _tau_guess(t, a, a0):
+    """τ from the median point of the curve, inverting the creep law there."""
+    from .indentation import creep_time
+
+    u = np.clip((a / a0) ** 2, 1e-6, 1 - 1e-6)
+    k = len(t) // 2
+    s = float(creep_time(u[k]))
+    return float(t[k] / s) if s > 0 else float(np.median(t))
+
+
+def fit_joint(curves, *, R, e0, fit_offset: bool = False) -> JointFit:
+    """Fit Ẽ and κ shared across loads to several indentation curves.
+
+    Parameters
+    ----------
+    curves : sequence of (Fn, t, a)
+        Load [N], times [s] and radii [m] of each curve; distinct loads.
+    R, e0 : float
+        Sphere radius and film thickness [m].
+    fit_offset : bool
+        Fit one loading-time offset per curve.
+
+    Notes
+    -----
+    Starting values come from `fit_load` on each curve (geometric means of
+    its Ẽ and κ), so the joint fit starts close to its optimum.
+    """
+    R, e0 = _checks.positive_scalar("R", R), _checks.positive_scalar("e0", e0)
+    if len(curves) == 0:
+        raise ValueError("curves must hold at least one (Fn, t, a) curve, got none")
+    data = []
+    for k, (Fn, t, a) in enumerate(curves):
+        Fn = _checks.positive_scalar(f"curves[{k}] Fn", Fn)
+        t, a = _check_curve(t, a, f"curves[{k}]")
+        data.append((Fn, t, a))
+    loads = [d[0] for d in data]
+    if len(set(loads)) != len(loads):
+        raise ValueError(f"curves must have distinct loads Fn, got {loads!r}")
+    singles = [fit_load(t, a, R=R, e0=e0, Fn=Fn, fit_offset=fit_offset) for Fn, t, a in data]
+    E0 = np.exp(np.mean([np.log(f.E_tilde) for f in singles]))
+    k0 = np.exp(np.mean([np.log(f.kappa) for f in singles]))
+    m = len(data)
+    n_par = 2 + (m if fit_offset else 0)
+    Fn = np.array(loads)
+
+    def scales(p):
+        E, kappa = np.exp(p[0]), np.exp(p[1])
+        a0 = (4 * R * e0 * Fn / (np.pi * E)) ** 0.25
+        tau = a0**2 / (4 * kappa * E)
+        return a0, tau
+
+    def fun_jac(p):
+        a0, tau = scales(p)
+        r, rows = [], []
+        for k, (_, t, a) in enumerate(data):
+            t0, dt0 = _offset(p, 2 + k, float(t.min()), fit_offset)
+            mdl, J = _model(t, a0[k], tau[k], t0)
+            # ln a0 = −¼ ln Ẽ + c; ln τ = 2 ln a0 − ln κ − ln Ẽ = −3/2 ln Ẽ − ln κ + c
+            Jk = np.zeros((len(t), n_par))
+            Jk[:, 0] = -0.25 * J[:, 0] - 1.5 * J[:, 1]
+            Jk[:, 1] = -J[:, 1]
+            if fit_offset:
+                Jk[:, 2 + k] = J[:, 2] * dt0
+            r.append(mdl - a)
+            rows.append(Jk)
+        return np.concatenate(r), np.concatenate(rows)
+
+    q0 = [np.log(t.min() - f.t0) for f, (_, t, _) in zip(singles, data)] if fit_offset else []
+    res = _least_squares(fun_jac, np.concatenate([[np.log(E0), np.log(k0)], q0]))
+    if not res.success:
+        raise FitError(f"joint indentation fit did not converge: {res.message}")
+    cov, dof = _covariance(res, n_par)
+    E, kappa = float(np.exp(res.x[0])), float(np.exp(res.x[1]))
+    a0, tau = scales(res.x)
+    var_ln_a0 = cov[0, 0] / 16
+    var_ln_tau = 2.25 * cov[0, 0] + cov[1, 1] + 3 * cov[0, 1]
+    sizes = np.cumsum([0] + [len(t) for _, t, _ in data])
+    rms_k = np.array([np.sqrt(np.mean(res.fun[i:j] ** 2)) for i, j in zip(sizes[:-1], sizes[1:])])
+    offsets = [_offset(res.x, 2 + k, float(t.min()), fit_offset) for k, (_, t, _) in enumerate(data)]
+    t0 = np.array([o[0] for o in offsets])
+    t0_se = np.array([abs(o[1]) for o in offsets]) * (np.sqrt(np.diag(cov)[2:]) if fit_offset else 0.0)
+    return JointFit(
+        E_tilde=E, E_tilde_se=E * float(np.sqrt(cov[0, 0])), kappa=kappa, kappa_se=kappa * float(np.sqrt(cov[1, 1])),
+        corr_E_kappa=float(cov[0, 1] / np.sqrt(cov[0, 0] * cov[1, 1])),
+        Fn=Fn, tau=tau, tau_se=tau * np.sqrt(var_ln_tau), a0=a0, a0_se=a0 * np.sqrt(var_ln_a0),
+        t0=np.asarray(t0, float), t0_se=np.asarray(t0_se, float),
+        rms=float(np.sqrt(np.mean(res.fun**2))), rms_per_load=rms_k, dof=dof, success=True,
+        status=int(res.status), message=str(res.message), nfev=int(res.nfev),
+    )

@@ -1,0 +1,85 @@
+"""Friction for every Pe: the paper's Pe ≤ 1 estimate and this project's Pe > 1 extension.
+
+The extension (MODEL §4; not in the paper): dissipation per unit sliding
+distance W/Δ = (1/R) ∫∫ |p x| dA on the computed contact, G_poro = W/(Δ π a),
+and the energy balance with the paper's G_app for Pe > 1,
+
+    (e0/E*) (σf² + α(ζ) σn²) = G_poro,   σn = Fn/A,   Ft = σf A,   E* = Ẽ/3,
+
+where A is the contact area. In normalized form
+
+    (Ft/Fn)² = 2 J (1 + ζ)² ā³ / (3π) − α(ζ),   J = ∫∫ |p̄ x̄| dĀ,
+
+which is (√2/3)² Pe at Pe ≤ 1 (J = π Pe/12, ā = ζ = 1). α(ζ) is a closure the
+paper leaves open; it must vanish at ζ = 1. The default is α ≡ 0.
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+import numpy as np
+
+from . import _checks
+from .contact import ContactResult, contact_at_peclet
+
+Closure = Callable[[float], float]
+
+
+class FrictionClosureError(ValueError):
+    """The α(ζ) closure makes σf² negative: a configuration error."""
+
+
+def alpha_zero(zeta: float) -> float:
+    """α ≡ 0 (the default closure)."""
+    return 0.0
+
+
+def alpha_linear(alpha0: float) -> Closure:
+    """α(ζ) = α0 (1 − ζ), α0 ≥ 0: zero for the circular contact, growing with asymmetry."""
+    alpha0 = float(_checks.nonnegative("alpha0", alpha0, ndim=0))
+
+    def alpha(zeta: float) -> float:
+        return alpha0 * (1.0 - zeta)
+
+    alpha.__name__ = f"alpha_linear({alpha0:g})"
+    return alpha
+
+
+def shear_term(contact: ContactResult) -> float:
+    """2 J (1 + ζ)² ā³ / (3π): (Ft/Fn)² when α = 0."""
+    return 2.0 * contact.J * (1.0 + contact.zeta) ** 2 * contact.abar**3 / (3.0 * np.pi)
+
+
+def friction_ratio(contact: ContactResult, alpha: Closure = alpha_zero) -> float:
+    """Ft/Fn on a computed contact, with the closure α(ζ).
+
+    Raises
+    ------
+    FrictionClosureError
+        If α(ζ) < 0, α(1) ≠ 0, or α(ζ) exceeds the shear term (σf² < 0).
+    """
+    a = float(alpha(contact.zeta))
+    if not np.isfinite(a) or a < 0:
+        raise FrictionClosureError(f"alpha(zeta) must be finite and >= 0, got {a!r} at zeta={contact.zeta!r}")
+    if alpha(1.0) != 0.0:
+        raise FrictionClosureError(f"alpha(zeta) must vanish at zeta=1 (circular contact), got {alpha(1.0)!r}")
+    s = shear_term(contact)
+    if a > s:
+        raise FrictionClosureError(
+            f"alpha(zeta)={a:.6g} exceeds 2J(1+zeta)^2 abar^3/(3 pi)={s:.6g} at Pe={contact.pe:.6g}: "
+            "sigma_f^2 would be negative; choose a smaller closure"
+        )
+    return float(np.sqrt(s - a))
+
+
+def friction_ratio_at_peclet(pe, alpha: Closure = alpha_zero, *, rtol: float = 1e-10) -> float:
+    """Ft/Fn at Péclet number pe > 0 (solves the contact first)."""
+    return friction_ratio(contact_at_peclet(pe, rtol=rtol), alpha)
+
+
+def energy_release_poro(contact: ContactResult, Fn, R) -> float:
+    """G_poro = W/(Δ π a) = 2 Fn J/(π² R ā) [J/m²]; Fn [N], R [m]."""
+    Fn = _checks.positive_scalar("Fn", Fn)
+    R = _checks.positive_scalar("R", R)
+    return 2.0 * Fn * contact.J / (np.pi**2 * R * contact.abar)
