@@ -204,20 +204,29 @@ def _solve_on_branch(target: float, which: int, rtol: float) -> ContactResult:
         cache: dict[float, UnitSolution] = {}
 
         def F(w):
+            """ln(Pe(w)/target); +_BEYOND where no contact exists (ζ ≤ ζ∞)."""
             nonlocal nfev
             if w not in cache:
                 nfev += 1
-                cache[w] = solve_unit(1.0 - w * w, resolution)
+                try:
+                    cache[w] = solve_unit(1.0 - w * w, resolution)
+                except ContactSolverError:
+                    cache[w] = None
+            if cache[w] is None:
+                return _BEYOND
             return np.log(_branch_values(cache[w])[1 + which] / target)
 
         w0 = float(np.exp(_guide()[which](np.log(target - 1.0))))
-        lo, hi = _bracket(F, w0)
+        lo, hi = _bracket(F, w0, np.sqrt(1.0 - zeta_limit()))
         # xtol on w: ζ = 1 − w² to ≤ rtol/10 relative, and w itself (hence
         # Pe − 1 = 2w + O(w²)) to ≤ rtol/10 relative
         xtol = 0.1 * rtol * min(0.5 * (1.0 - hi * hi) / hi, lo)
         w = brentq(F, lo, hi, xtol=xtol, rtol=4 * np.finfo(float).eps)
-        sol = cache.get(w) or solve_unit(1.0 - w * w, resolution)
-        nfev += w not in cache
+        if cache.get(w) is None:  # the root sits at ζ∞ to within the misfit
+            nfev += 1
+            cache[w] = solve_unit(1.0 - lo * lo, resolution)
+            w = lo
+        sol = cache[w]
         result = _result_from(sol, target, which, F, w, nfev, lo, hi)
         if result.error <= rtol or resolution.degree >= MAX_RESOLUTION.degree:
             break
@@ -227,22 +236,19 @@ def _solve_on_branch(target: float, which: int, rtol: float) -> ContactResult:
     return result
 
 
-def _bracket(F, w0: float, grow: float = 1.02):
-    """Bracket the root near the guide's w0 (w < w∞; beyond ζ∞ counts as F > 0)."""
-    w_max = np.sqrt(1.0 - 0.3916)
-    def G(w):
-        try:
-            return F(w)
-        except ContactSolverError:
-            return np.inf
+#: Stand-in for ln(Pe/target) beyond ζ∞, where the branch does not exist.
+_BEYOND = 1e3
 
-    lo, hi = w0 / grow, min(w0 * grow, w_max)
+
+def _bracket(G, w0: float, w_max: float, grow: float = 1.02):
+    """Bracket the root of G near the guide's w0, with w0 < w_max = √(1 − ζ∞)."""
+    lo, hi = min(w0, w_max) / grow, min(w0 * grow, w_max)
     while G(lo) > 0:
         lo /= grow**4
     while G(hi) < 0:
+        if hi == w_max:
+            raise ContactSolverError("target beyond the reach of the branch (zeta_inf)")
         hi = min(hi * grow**4, w_max)
-        if hi == w_max and G(hi) < 0:
-            raise ContactSolverError("target beyond the reach of the branch")
     return lo, hi
 
 
@@ -253,18 +259,59 @@ def _with_status(result: ContactResult, success: bool, status: int) -> ContactRe
 
 
 def _result_from(sol, target, which, F, w, nfev, lo, hi) -> ContactResult:
-    abar, pe, vbar = _branch_values(sol)
-    da, dpe = _relative_errors(sol)
-    # slope d ln(target quantity)/dζ from the bracket, to carry the Pe error to ζ
+    """Result of a root find: the Pe (or v̄) error is carried to ζ through the branch's slope."""
+    _, dpe = _relative_errors(sol)
     zl, zh = 1 - lo * lo, 1 - hi * hi
-    slope = abs((F(lo) - F(hi)) / (zl - zh)) if zl != zh else np.inf
-    dzeta = dpe / slope / sol.zeta
-    om, where = off_axis_minimum(sol)
+    slope = abs((F(lo) - F(hi)) / (zl - zh)) if zl != zh else np.inf  # |d ln Pe/dζ|
+    return _assemble(sol, nfev, dzeta=dpe / slope / sol.zeta)
+
+
+def _assemble(sol, nfev: int, dzeta: float) -> ContactResult:
+    abar, pe, vbar = _branch_values(sol)
+    da, _ = _relative_errors(sol)
+    om, _ = off_axis_minimum(sol)
     status = 0 if om >= sol.V * (1 - 1e-9) else 4
     return ContactResult(
         pe=pe, vbar=vbar, abar=abar, zeta=sol.zeta, V=sol.V, success=status == 0, status=status,
         error=float(max(da, dzeta)), residual=sol.residual, nfev=nfev, unit=sol,
     )
+
+
+def contact_at_zeta(zeta, *, rtol: float = RTOL) -> ContactResult:
+    """The contact on the branch with asymmetry ζ ∈ (ζ∞, 1]: one unit solve, no root find.
+
+    `error` bounds the relative error of ā (ζ is exact); Pe follows from ζ.
+    Raises `ContactSolverError` for ζ ≤ ζ∞.
+    """
+    zeta = _checks.in_interval("zeta", zeta, 0.0, 1.0)
+    rtol = _check_rtol(rtol)
+    if zeta == 1.0:
+        return _disk_result(1.0)
+    resolution, nfev = Resolution.for_rtol(rtol), 0
+    while True:
+        sol = solve_unit(zeta, resolution)
+        nfev += 1
+        result = _assemble(sol, nfev, dzeta=0.0)
+        if result.error <= rtol or resolution.degree >= MAX_RESOLUTION.degree:
+            break
+        resolution = resolution.refined()
+    return result if result.error <= rtol else _with_status(result, False, 3)
+
+
+def branch(pe_max: float = 1e3, n: int = 200, *, rtol: float = RTOL) -> list[ContactResult]:
+    """`n` contacts along the branch from Pe = 1 to about `pe_max`, one unit solve each.
+
+    The points are parametrized by ζ, placed (through a coarse guide of the
+    branch) near Pe values evenly spaced in log Pe; each is an exact point of
+    the branch with its own error estimate, but its Pe is not exactly the
+    target. Use `contact_at_peclet` for given Pe values.
+    """
+    pe_max = _checks.positive_scalar("pe_max", pe_max)
+    if pe_max <= 1 or int(n) < 2:
+        raise ValueError(f"pe_max must be > 1 and n >= 2, got pe_max={pe_max!r}, n={n!r}")
+    targets = np.geomspace(1.0, pe_max, int(n))[1:]
+    w = np.exp(_guide()[0](np.log(targets - 1.0)))
+    return [_disk_result(1.0)] + [contact_at_zeta(1.0 - wi * wi, rtol=rtol) for wi in w]
 
 
 def contact_at_peclet(pe, *, rtol: float = RTOL) -> ContactResult:

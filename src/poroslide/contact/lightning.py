@@ -173,11 +173,13 @@ class HarmonicFit:
 def check_points(zeta: float) -> np.ndarray:
     """Upper half of ∂D, graded toward the junction down to 1e-14, for residuals.
 
-    About three times denser than the fitting samples; the fits are even in y
-    by construction, so the upper half suffices.
+    About five times denser than the fitting samples; the fits are even in y
+    by construction, so the upper half suffices. The misfit between samples can
+    exceed the sampled maximum slightly (measured: < 1%), hence the factor
+    `unit.RESIDUAL_SAFETY` in the error bounds.
     """
     half = 0.5 * np.pi
-    d = np.concatenate([np.logspace(-14, np.log10(half), 240), np.linspace(0, half, 361)[1:-1]])
+    d = np.concatenate([np.logspace(-14, np.log10(half), 300), np.linspace(0, half, 721)[1:-1]])
     return np.concatenate([front_arc(half - d), rear_arc(half + d, zeta), [1.0, -zeta + 0j]])
 
 

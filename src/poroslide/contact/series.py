@@ -57,8 +57,9 @@ def _data(z):
 def collocation_points(zeta: float, n_terms: int) -> np.ndarray:
     """Upper-half boundary points, equispaced in the paper's boundary parameter θ.
 
-    ``m = OVERSAMPLING·(N+1)/2 + 10`` points on each arc: φ ∈ [0, π/2] on the front
-    arc and t ∈ (π/2, π] on the rear arc; the junction z = i is included once.
+    With m = ⌊OVERSAMPLING·(N+1)/2⌋ + 10: m + 1 points φ ∈ [0, π/2] on the front
+    arc (ending at the junction z = i) and m points t ∈ (π/2, π] on the rear arc,
+    2m + 1 ≈ OVERSAMPLING·(N+1) + 21 in all (the lower half follows by symmetry).
     """
     m = OVERSAMPLING * (n_terms + 1) // 2 + 10
     half = 0.5 * np.pi
@@ -78,16 +79,12 @@ def monomial_moments(zeta: float, n_terms: int) -> np.ndarray:
     sum has no cancellation beyond rounding.
     """
     n = np.arange(n_terms + 1)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        right = np.where(n == 0, 0.5 * np.pi, 2.0 * np.sin(0.5 * np.pi * n) / np.where(n == 0, 1, n * (n + 2)))
-    p = 0.5 * (1.0 - zeta)
-    left = np.empty(n_terms + 1)
-    for k_n in n:
-        k = np.arange(k_n + 1)
-        m = k_n - 2 * k
-        re_I = np.where(m == 0, np.pi, -2.0 * np.sin(0.5 * np.pi * m) / np.where(m == 0, 1, m))
-        weights = (-1.0) ** k * binom.pmf(k, k_n, p)
-        left[k_n] = zeta / (k_n + 2) * float(np.sum(weights * re_I))
+    right = np.where(n == 0, 0.5 * np.pi, 2.0 * np.sin(0.5 * np.pi * n) / np.where(n == 0, 1, n * (n + 2)))
+    k = n[None, :]
+    m = n[:, None] - 2 * k
+    re_I = np.where(m == 0, np.pi, -2.0 * np.sin(0.5 * np.pi * m) / np.where(m == 0, 1, m))
+    weights = (-1.0) ** k * binom.pmf(k, n[:, None], 0.5 * (1.0 - zeta))  # 0 for k > n
+    left = zeta / (n + 2) * np.sum(weights * re_I, axis=1)
     return right + left
 
 
@@ -131,8 +128,8 @@ class SeriesSolution:
 
     @property
     def err_V(self) -> float:
-        """First-order bound V η / |P(x_min)| on the error of V."""
-        return self.V * self.residual / abs(self.P_min)
+        """First-order bound V η / |P(x_min)| on the error of V (0 at ζ = 1, V = 1 exactly)."""
+        return 0.0 if self.zeta == 1.0 else self.V * self.residual / abs(self.P_min)
 
     @property
     def err_IP(self) -> float:
@@ -200,12 +197,15 @@ def solve_unit_series(zeta, n_terms) -> SeriesSolution:
     solved by SVD-based least squares on the unscaled monomial matrix. V is the
     minimum of (1 − x²)/(−P) on the trailing axis found as in `solve_unit`;
     IP = −∫∫ x|s|² + Σ α_n m_n with the exact moments of `monomial_moments`.
-    At ζ = 1 the fit reproduces P = x(1 − |s|²) to rounding (α_1 = 1).
+    At ζ = 1 the fit reproduces P = x(1 − |s|²) to rounding (α_1 = 1); there the
+    minimiser of the ratio is the boundary point x = −1, where it is 0/0 and
+    rounding in P decides a sampled minimum, so its limit V = 1 is returned
+    (x_min = −1, P_min = 0), as in `unit.DiskSolution`.
 
     Examples
     --------
     >>> sol = solve_unit_series(1.0, 10)
-    >>> round(sol.alpha[1], 12), sol.residual < 1e-14
+    >>> float(round(sol.alpha[1], 12)), bool(sol.residual < 1e-14)
     (1.0, True)
     """
     zeta = _checks.in_interval("zeta", zeta, 0.0, 1.0)
@@ -219,7 +219,10 @@ def solve_unit_series(zeta, n_terms) -> SeriesSolution:
     def dPdx(x):
         return -3 * x * x + float(npoly.polyval(x, dalpha))
 
-    V, xm, pm = _axis_minimum(zeta, P, dPdx)
+    if zeta == 1.0:  # minimiser at the boundary point −1, where the ratio is 0/0
+        V, xm, pm = 1.0, -1.0, 0.0
+    else:
+        V, xm, pm = _axis_minimum(zeta, P, dPdx)
     IP = -domain.integral_x_r2(zeta) + float(monomial_moments(zeta, n_terms) @ alpha)
     return SeriesSolution(
         zeta, alpha, float(V), float(xm), float(pm), IP, domain.integral_network(zeta), residual, cond, m

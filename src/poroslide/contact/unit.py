@@ -26,6 +26,10 @@ from . import domain, quadrature
 from .lightning import HarmonicFit, Resolution, fit_harmonic
 
 
+#: Factor between the sampled boundary misfit and the bound used for errors.
+RESIDUAL_SAFETY = 2.0
+
+
 def _data(z):
     return z.real * np.abs(z) ** 2
 
@@ -68,7 +72,9 @@ class UnitSolution:
     IP, I0 : float
         ∫∫_D P dA and ∫∫_D (1 − |s|²) dA.
     err_V, err_IP : float
-        First-order error bounds from η: err_V = V η / |P(x_min)|, err_IP = η |D|.
+        First-order error bounds from η' = RESIDUAL_SAFETY·η (the sampled misfit
+        may miss the true maximum between samples): err_V = V η' / |P(x_min)|,
+        err_IP = η' |D|.
     """
 
     zeta: float
@@ -85,11 +91,11 @@ class UnitSolution:
 
     @property
     def err_V(self) -> float:
-        return self.V * self.residual / abs(self.P_min)
+        return self.V * RESIDUAL_SAFETY * self.residual / abs(self.P_min)
 
     @property
     def err_IP(self) -> float:
-        return self.residual * domain.area(self.zeta)
+        return RESIDUAL_SAFETY * self.residual * domain.area(self.zeta)
 
     def P(self, z):
         """P at complex points z (inside D; no check)."""

@@ -1,0 +1,105 @@
+"""Indentation fits: exact recovery on noise-free data, honest standard errors on noisy data."""
+
+import numpy as np
+import pytest
+
+from conftest import LOADS, PAPER
+from poroslide.fitting import MIN_POINTS, fit_joint, fit_load
+from poroslide.indentation import contact_radius, static_scales
+
+R, E0 = PAPER["R"], PAPER["e0"]
+
+
+def curve(Fn, n=60, t0=0.0, noise=0.0, rng=None, span=(1e-2, 1e2)):
+    sc = static_scales(Fn=Fn, **PAPER)
+    t = np.logspace(np.log10(span[0] * sc.tau), np.log10(span[1] * sc.tau), n)
+    a = contact_radius(t, sc, t0=t0)
+    if noise:
+        a = a + rng.normal(0.0, noise, a.shape)
+    return t, a, sc
+
+
+@pytest.mark.parametrize("Fn", LOADS)
+@pytest.mark.parametrize("offset", [False, True])
+def test_noise_free_recovery_per_load(Fn, offset):
+    t0 = -0.4 if offset else 0.0
+    t, a, sc = curve(Fn, t0=t0)
+    f = fit_load(t, a, R=R, e0=E0, Fn=Fn, fit_offset=offset)
+    assert f.success
+    assert f.tau == pytest.approx(float(sc.tau), rel=1e-8)
+    assert f.a0 == pytest.approx(float(sc.a0), rel=1e-8)
+    assert f.E_tilde == pytest.approx(PAPER["E_tilde"], rel=1e-8)
+    assert f.kappa == pytest.approx(PAPER["kappa"], rel=1e-8)
+    if offset:
+        assert f.t0 == pytest.approx(t0, rel=1e-8)
+
+
+@pytest.mark.parametrize("offset", [False, True])
+def test_noise_free_recovery_joint(offset):
+    t0 = [-0.2, 0.1, -0.5] if offset else [0.0] * 3
+    curves = [(Fn, *curve(Fn, t0=s)[:2]) for Fn, s in zip(LOADS, t0)]
+    j = fit_joint(curves, R=R, e0=E0, fit_offset=offset)
+    assert j.E_tilde == pytest.approx(PAPER["E_tilde"], rel=1e-8)
+    assert j.kappa == pytest.approx(PAPER["kappa"], rel=1e-8)
+    np.testing.assert_allclose(j.tau, static_scales(Fn=LOADS, **PAPER).tau, rtol=1e-8)
+    if offset:
+        np.testing.assert_allclose(j.t0, t0, rtol=1e-8)
+
+
+def test_standard_errors_are_calibrated():
+    """Over replicates, |estimate − truth| ≤ 1 SE about 68% of the time (binomial 3σ band)."""
+    rng = np.random.default_rng(7)
+    n_rep, hits_tau, hits_E, hits_Ej, hits_kj = 300, 0, 0, 0, 0
+    sc = static_scales(Fn=0.2, **PAPER)
+    for _ in range(n_rep):
+        t, a, _ = curve(0.2, n=40, noise=0.3e-6, rng=rng)
+        f = fit_load(t, a, R=R, e0=E0, Fn=0.2)
+        hits_tau += abs(f.tau - sc.tau) <= f.tau_se
+        hits_E += abs(f.E_tilde - PAPER["E_tilde"]) <= f.E_tilde_se
+    for _ in range(100):
+        curves = [(Fn, *curve(Fn, n=30, noise=0.3e-6, rng=rng)[:2]) for Fn in LOADS]
+        j = fit_joint(curves, R=R, e0=E0)
+        hits_Ej += abs(j.E_tilde - PAPER["E_tilde"]) <= j.E_tilde_se
+        hits_kj += abs(j.kappa - PAPER["kappa"]) <= j.kappa_se
+    band = lambda n: 3 * np.sqrt(0.68 * 0.32 / n)
+    assert abs(hits_tau / n_rep - 0.6827) < band(n_rep)
+    assert abs(hits_E / n_rep - 0.6827) < band(n_rep)
+    assert abs(hits_Ej / 100 - 0.6827) < band(100)
+    assert abs(hits_kj / 100 - 0.6827) < band(100)
+
+
+def test_residual_rms_matches_noise():
+    rng = np.random.default_rng(3)
+    t, a, _ = curve(0.6, n=200, noise=0.5e-6, rng=rng)
+    f = fit_load(t, a, R=R, e0=E0, Fn=0.6)
+    assert f.rms == pytest.approx(0.5e-6, rel=0.15)
+    assert f.dof == 198
+
+
+def test_joint_fit_reports_per_load_residuals():
+    curves = [(Fn, *curve(Fn)[:2]) for Fn in LOADS]
+    j = fit_joint(curves, R=R, e0=E0)
+    assert j.rms_per_load.shape == (3,) and (j.rms_per_load < 1e-15).all()
+    assert -1 <= j.corr_E_kappa <= 1
+
+
+def test_bad_curves_raise_with_a_named_field():
+    t, a, _ = curve(0.2)
+    with pytest.raises(ValueError, match=r"curve needs at least 5 points"):
+        fit_load(t[: MIN_POINTS - 1], a[: MIN_POINTS - 1], R=R, e0=E0, Fn=0.2)
+    with pytest.raises(ValueError, match=r"curve t must be finite and > 0"):
+        fit_load(np.r_[-1.0, t[1:]], a, R=R, e0=E0, Fn=0.2)
+    with pytest.raises(ValueError, match=r"curve a must not contain NaN"):
+        fit_load(t, np.r_[np.nan, a[1:]], R=R, e0=E0, Fn=0.2)
+    with pytest.raises(ValueError, match=r"same shape"):
+        fit_load(t, a[:-1], R=R, e0=E0, Fn=0.2)
+    with pytest.raises(ValueError, match=r"curve t must be 1-dimensional"):
+        fit_load(t.reshape(6, 10), a.reshape(6, 10), R=R, e0=E0, Fn=0.2)
+    with pytest.raises(ValueError, match=r"^Fn must be finite and > 0"):
+        fit_load(t, a, R=R, e0=E0, Fn=0.0)
+    with pytest.raises(ValueError, match=r"distinct loads"):
+        fit_joint([(0.2, t, a), (0.2, t, a)], R=R, e0=E0)
+    with pytest.raises(ValueError, match=r"at least one"):
+        fit_joint([], R=R, e0=E0)
+    with pytest.raises(ValueError, match=r"^curves\[1\] a must be finite and > 0"):
+        fit_joint([(0.2, t, a), (0.6, t, -a)], R=R, e0=E0)
