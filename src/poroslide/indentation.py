@@ -96,10 +96,12 @@ def creep_time(u):
 
 
 def _series(u):
-    """Σ_{k≥1} u^{2k+1}/(2k+1) by Horner in u²."""
+    """Σ_{k≥1} u^{2k+1}/(2k+1) by Horner in u², truncated where u^{2k} < 1e-17 (u ≤ 1/2)."""
     u2 = u * u
+    top = float(np.max(u2, initial=0.0))
+    n = _N_SERIES if top >= 0.25 else int(np.clip(np.ceil(-17 / np.log10(max(top, 1e-300))), 1, _N_SERIES))
     acc = np.zeros_like(u)
-    for k in range(_N_SERIES, 0, -1):
+    for k in range(n, 0, -1):
         acc = acc * u2 + 1.0 / (2 * k + 1)
     return acc * u2 * u
 
@@ -118,6 +120,8 @@ def _invert(s):
             with np.errstate(divide="ignore", invalid="ignore"):
                 step = np.where(x > 0, (_series(x) - sl) * (1 - x * x) / (x * x), 0.0)
             x = x - step
+            if np.all(np.abs(step) <= 1e-17 * x):
+                break
         u[lo] = x
         d[lo] = 1 - x
 
@@ -128,7 +132,10 @@ def _invert(s):
         x = np.maximum(x, np.arctanh(_U_SERIES))
         for _ in range(2 * _NEWTON_ITERATIONS):
             t = np.tanh(x)
-            x = x - (x - t - sm) / (t * t)
+            step = (x - t - sm) / (t * t)
+            x = x - step
+            if np.all(np.abs(step) <= 1e-17 * x):
+                break
         u[mid] = np.tanh(x)
         d[mid] = 2 / (1 + np.exp(2 * x))
 
@@ -138,9 +145,10 @@ def _invert(s):
         D = 2 * q / (1 + q)
         for _ in range(_NEWTON_ITERATIONS):
             e = q * np.exp(2 * D)
-            g = D - 2 * e / (1 + e)
-            dg = 1 - 4 * e / (1 + e) ** 2
-            D = D - g / dg
+            step = (D - 2 * e / (1 + e)) / (1 - 4 * e / (1 + e) ** 2)
+            D = D - step
+            if np.all(np.abs(step) <= 1e-17 * D):
+                break
         d[hi] = D
         u[hi] = 1 - D
     return u, d

@@ -102,7 +102,7 @@ def solve_poisson(mesh, f, intorder=6):
     N = basis.N
     I = np.setdiff1d(np.arange(N), D)
     u = np.zeros(N)
-    lu = spla.splu(A[I][:, I].tocsc(), permc_spec="MMD_AT_PLUS_A")
+    lu = spla.splu(A[I][:, I].tocsc(), permc_spec="COLAMD")
     u[I] = lu.solve(b[I])
     ones = asm(LinearForm(lambda v, w: v), basis)
     return basis, u, 2.0 * ones @ u

@@ -162,15 +162,35 @@ def _relative_errors(sol) -> tuple[float, float]:
 
 @lru_cache(maxsize=1)
 def _guide():
-    """Coarse table of the branch used only to bracket the root: (log Pe−1, log v̄−1) → w."""
-    zetas = np.array([1 - 1e-6, 1 - 1e-4, 0.99, 0.95, 0.9, 0.8, 0.7, 0.6, 0.5, 0.45, 0.42, 0.405, 0.398])
+    """Coarse table of the branch: (ln(Pe − 1), ln(v̄ − 1)) → w, for starting values and
+    slopes of the root find, and d ln ā/dw, for carrying its error to ā."""
+    w = np.array([1e-4, 1e-3, 1e-2, 0.03, 0.06, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6,
+                  0.63, 0.66, 0.69, 0.71, 0.73, 0.745, 0.76, 0.77, 0.775])
+    zetas = 1 - w * w
     rows = []
     for z in zetas:
         sol = solve_unit(float(z), Resolution(36, 36))
-        _, pe, vbar = _branch_values(sol)
-        rows.append((np.log(pe - 1), np.log(vbar - 1), np.log(np.sqrt(1 - z))))
+        abar, pe, vbar = _branch_values(sol)
+        rows.append((np.log(pe - 1), np.log(vbar - 1), np.log(np.sqrt(1 - z)), np.log(abar)))
     rows = np.array(rows)
-    return PchipInterpolator(rows[:, 0], rows[:, 2]), PchipInterpolator(rows[:, 1], rows[:, 2])
+    # ln ā against w, with ln ā = −2w²/(3π) + … at w = 0
+    lna = PchipInterpolator(np.r_[0.0, np.exp(rows[:, 2])], np.r_[0.0, rows[:, 3]])
+    return _Guide(rows[:, 0], rows[:, 2]), _Guide(rows[:, 1], rows[:, 2]), lna.derivative()
+
+
+class _Guide:
+    """ln w against ln(q − 1): PCHIP inside the table, the expansion q − 1 ∝ w below it."""
+
+    def __init__(self, x, y):
+        self._p = PchipInterpolator(x, y)
+        self._x0, self._y0 = x[0], y[0]
+
+    def __call__(self, x):
+        return self._p(x) if x >= self._x0 else self._y0 + (x - self._x0)
+
+    def slope(self, x):
+        """d ln w / d ln(q − 1)."""
+        return float(self._p.derivative()(x)) if x >= self._x0 else 1.0
 
 
 def zeta_limit() -> float:
@@ -196,12 +216,28 @@ def fit_only(zeta: float):
     return lambda x: -x**3 + fit(x + 0j)
 
 
+#: Secant iterations before falling back to a bracketing root find.
+MAX_SECANT = 8
+
+
 def _solve_on_branch(target: float, which: int, rtol: float) -> ContactResult:
-    """Root find w = √(1 − ζ) so that Pe (which=0) or v̄ (which=1) equals target."""
-    resolution = Resolution.for_rtol(rtol)
-    nfev = 0
+    """Root find w = √(1 − ζ) so that Pe (which=0) or v̄ (which=1) equals target.
+
+    A secant iteration starts at the guide's w0 with the guide's slope and
+    usually converges in 3–4 unit solves; if it leaves (0, w∞) or stalls, a
+    bracketing Brent search takes over. The error of ζ combines the root
+    find's last step with the solve's Pe error carried through the slope.
+    """
+    guide, w_max = _guide()[which], float(np.sqrt(1.0 - zeta_limit()))
+    x = np.log(target - 1.0)
+    w0 = min(float(np.exp(guide(x))), w_max * (1 - 1e-9))
+    slope0 = (target - 1.0) / target / (w0 * guide.slope(x))  # d ln(target)/dw
+    # w to ≤ rtol/10 relative (so Pe − 1 = 2w + … is met) and ζ = 1 − w² to ≤ rtol/10
+    # ... but not below the spacing of w that ζ = 1 − w² can represent (eps/2w)
+    xtol = max(0.1 * rtol * min(0.5 * (1.0 - w0 * w0) / w0, w0), 4 * np.finfo(float).eps / w0)
+    resolution, nfev = Resolution.for_rtol(rtol), 0
     while True:
-        cache: dict[float, UnitSolution] = {}
+        cache: dict[float, UnitSolution | None] = {}
 
         def F(w):
             """ln(Pe(w)/target); +_BEYOND where no contact exists (ζ ≤ ζ∞)."""
@@ -214,26 +250,45 @@ def _solve_on_branch(target: float, which: int, rtol: float) -> ContactResult:
                     cache[w] = None
             if cache[w] is None:
                 return _BEYOND
-            return np.log(_branch_values(cache[w])[1 + which] / target)
+            return float(np.log(_branch_values(cache[w])[1 + which] / target))
 
-        w0 = float(np.exp(_guide()[which](np.log(target - 1.0))))
-        lo, hi = _bracket(F, w0, np.sqrt(1.0 - zeta_limit()))
-        # xtol on w: ζ = 1 − w² to ≤ rtol/10 relative, and w itself (hence
-        # Pe − 1 = 2w + O(w²)) to ≤ rtol/10 relative
-        xtol = 0.1 * rtol * min(0.5 * (1.0 - hi * hi) / hi, lo)
-        w = brentq(F, lo, hi, xtol=xtol, rtol=4 * np.finfo(float).eps)
+        found = _secant(F, w0, slope0, xtol, w_max)
+        if found is None:
+            lo, hi = _bracket(F, w0, w_max)
+            w = brentq(F, lo, hi, xtol=xtol, rtol=4 * np.finfo(float).eps)
+            found = w, xtol, (F(hi) - F(lo)) / (hi - lo)
+        w, w_err, slope = found
         if cache.get(w) is None:  # the root sits at ζ∞ to within the misfit
-            nfev += 1
-            cache[w] = solve_unit(1.0 - lo * lo, resolution)
-            w = lo
-        sol = cache[w]
-        result = _result_from(sol, target, which, F, w, nfev, lo, hi)
+            raise ContactSolverError(f"no contact found for target {target!r}: the root lies at zeta_inf")
+        result = _result_from(cache[w], w, w_err, abs(slope), nfev)
         if result.error <= rtol or resolution.degree >= MAX_RESOLUTION.degree:
             break
         resolution = resolution.refined()
     if result.error > rtol:
         result = _with_status(result, False, 3)
     return result
+
+
+def _secant(F, w0, slope0, xtol, w_max):
+    """Secant iteration from w0 with initial slope; (w, error bound of w, slope) or None."""
+    w, f, s = w0, F(w0), slope0
+    measured = None  # the first secant slope: iterates still far apart, so free of noise
+    for _ in range(MAX_SECANT):
+        if not np.isfinite(s) or s <= 0 or f >= _BEYOND:
+            return None
+        w_new = w - f / s
+        if not 0.0 < w_new < w_max:
+            return None
+        if w_new == w:  # converged below the spacing of floats
+            return w, 0.0, measured or slope0
+        f_new = F(w_new)
+        step = abs(w_new - w)
+        if step <= xtol and f_new < _BEYOND:
+            return w_new, step, measured or slope0
+        s = (f_new - f) / (w_new - w)
+        measured = measured or s
+        w, f = w_new, f_new
+    return None
 
 
 #: Stand-in for ln(Pe/target) beyond ζ∞, where the branch does not exist.
@@ -258,17 +313,20 @@ def _with_status(result: ContactResult, success: bool, status: int) -> ContactRe
     return replace(result, success=success, status=status)
 
 
-def _result_from(sol, target, which, F, w, nfev, lo, hi) -> ContactResult:
-    """Result of a root find: the Pe (or v̄) error is carried to ζ through the branch's slope."""
+def _result_from(sol, w, w_err, slope, nfev) -> ContactResult:
+    """Result of a root find: the error of w (the root find's last step, plus the solve's Pe
+    error through the branch's slope d ln Pe/dw from the guide) is carried to ζ and ā."""
     _, dpe = _relative_errors(sol)
-    zl, zh = 1 - lo * lo, 1 - hi * hi
-    slope = abs((F(lo) - F(hi)) / (zl - zh)) if zl != zh else np.inf  # |d ln Pe/dζ|
-    return _assemble(sol, nfev, dzeta=dpe / slope / sol.zeta)
+    w_total = w_err + dpe / slope
+    dlna_dw = abs(float(_guide()[2](w)))
+    return _assemble(sol, nfev, dzeta=2 * w * w_total / sol.zeta, dabar=dlna_dw * w_total)
 
 
-def _assemble(sol, nfev: int, dzeta: float) -> ContactResult:
+def _assemble(sol, nfev: int, dzeta: float, dabar: float) -> ContactResult:
+    """The result at one unit solution; `dzeta`, `dabar` add root-find errors (relative)."""
     abar, pe, vbar = _branch_values(sol)
     da, _ = _relative_errors(sol)
+    da += dabar
     om, _ = off_axis_minimum(sol)
     status = 0 if om >= sol.V * (1 - 1e-9) else 4
     return ContactResult(
@@ -291,14 +349,14 @@ def contact_at_zeta(zeta, *, rtol: float = RTOL) -> ContactResult:
     while True:
         sol = solve_unit(zeta, resolution)
         nfev += 1
-        result = _assemble(sol, nfev, dzeta=0.0)
+        result = _assemble(sol, nfev, dzeta=0.0, dabar=0.0)
         if result.error <= rtol or resolution.degree >= MAX_RESOLUTION.degree:
             break
         resolution = resolution.refined()
     return result if result.error <= rtol else _with_status(result, False, 3)
 
 
-def branch(pe_max: float = 1e3, n: int = 200, *, rtol: float = RTOL) -> list[ContactResult]:
+def trace_branch(pe_max: float = 1e3, n: int = 200, *, rtol: float = RTOL) -> list[ContactResult]:
     """`n` contacts along the branch from Pe = 1 to about `pe_max`, one unit solve each.
 
     The points are parametrized by ζ, placed (through a coarse guide of the

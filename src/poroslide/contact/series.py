@@ -48,6 +48,10 @@ from .unit import _abs_moment, _axis_minimum
 MAX_TERMS = 400
 #: Collocation points per unknown on the upper half boundary (both arcs together).
 OVERSAMPLING = 4
+#: Factor between the sampled boundary misfit and the bound used for errors, the
+#: convention of `unit.UnitSolution` (for the series, the misfit on a 20 times
+#: denser set exceeds the sampled one by < 0.5%, measured for N ≤ 320, ζ ≥ 0.45).
+RESIDUAL_SAFETY = 2.0
 
 
 def _data(z):
@@ -103,7 +107,11 @@ class SeriesSolution:
     IP, I0 : float
         ∫∫_D P dA (exact for the series) and ∫∫_D (1 − |s|²) dA.
     residual : float
-        Max boundary misfit η on the dense check set; |P − P_exact| ≤ η in D.
+        Max boundary misfit η on the dense check set; |P − P_exact| ≤ η in D
+        (up to the sampling of the boundary).
+    err_V, err_IP : float
+        First-order error bounds from η' = RESIDUAL_SAFETY·η, as for
+        `UnitSolution`: err_V = V η' / |P(x_min)|, err_IP = η' |D|.
     cond : float
         2-norm condition number of the collocation matrix (ratio of its extreme
         singular values).
@@ -128,13 +136,13 @@ class SeriesSolution:
 
     @property
     def err_V(self) -> float:
-        """First-order bound V η / |P(x_min)| on the error of V (0 at ζ = 1, V = 1 exactly)."""
-        return 0.0 if self.zeta == 1.0 else self.V * self.residual / abs(self.P_min)
+        """First-order bound V η' / |P(x_min)| on the error of V (0 at ζ = 1, V = 1 exactly)."""
+        return 0.0 if self.zeta == 1.0 else self.V * RESIDUAL_SAFETY * self.residual / abs(self.P_min)
 
     @property
     def err_IP(self) -> float:
-        """η |D|, the maximum-principle bound on the error of IP."""
-        return self.residual * domain.area(self.zeta)
+        """η' |D|, the maximum-principle bound on the error of IP."""
+        return RESIDUAL_SAFETY * self.residual * domain.area(self.zeta)
 
     def analytic(self, z) -> np.ndarray:
         """f(z) = Σ α_n zⁿ (complex); h = Re f."""
