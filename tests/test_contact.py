@@ -269,3 +269,16 @@ def test_fields_reject_nan_points():
     r = poroslide.contact_at_peclet(2.0)
     with pytest.raises(ValueError, match=r"^x must not contain NaN"):
         r.pressure(np.nan, 0.0)
+
+
+@pytest.mark.parametrize("zeta", [0.95, 0.56, 0.4])
+def test_quadrature_rules_integrate_monomials_to_degree_50(zeta):
+    """Both rules against the closed-form moments ∫∫_D Re z^n dA of `series.monomial_moments`."""
+    from poroslide.contact.series import monomial_moments
+
+    exact = monomial_moments(zeta, 50)
+    z, dz = quadrature.boundary_rule(zeta)
+    zz, w = quadrature.area_rule_upper(zeta)
+    for n in range(51):
+        assert (np.sum(z**n * np.conj(z) * dz) / 2j).real == pytest.approx(exact[n], abs=1e-14)
+        assert 2 * np.sum(w * (zz**n).real) == pytest.approx(exact[n], abs=1e-14)

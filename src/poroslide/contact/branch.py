@@ -186,7 +186,8 @@ class _Guide:
         self._x0, self._y0 = x[0], y[0]
 
     def __call__(self, x):
-        return self._p(x) if x >= self._x0 else self._y0 + (x - self._x0)
+        x = np.asarray(x, dtype=float)
+        return np.where(x >= self._x0, self._p(np.maximum(x, self._x0)), self._y0 + (x - self._x0))[()]
 
     def slope(self, x):
         """d ln w / d ln(q − 1)."""

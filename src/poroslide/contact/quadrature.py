@@ -15,10 +15,12 @@ import numpy as np
 
 from .domain import front_arc, polar_radius, rear_arc
 
-#: Gauss points per panel, geometric ratio of neighbouring panels, smallest panel.
+#: Gauss points per panel, geometric ratio of neighbouring panels, smallest and
+#: longest panel (the cap keeps degree-50 polynomials integrated to rounding).
 NODES_PER_PANEL = 12
 GRADING = 0.2
 SMALLEST_PANEL = 1e-12
+LONGEST_PANEL = 0.2
 
 
 @lru_cache(maxsize=None)
@@ -27,11 +29,15 @@ def _gauss(n: int):
     return x, w
 
 
-def graded_panels(length: float, *, grading: float = GRADING, smallest: float = SMALLEST_PANEL):
-    """Panel edges on [0, length], shrinking geometrically toward `length`."""
+def graded_panels(length: float, *, grading: float = GRADING, smallest: float = SMALLEST_PANEL,
+                  longest: float = np.inf):
+    """Panel edges on [0, length], shrinking geometrically toward `length`; panels longer
+    than `longest` are split evenly."""
     n = max(1, int(np.ceil(np.log(smallest / length) / np.log(grading))))
-    inner = length * (1.0 - grading ** np.arange(0, n + 1))
-    return np.concatenate([inner, [length]])
+    edges = np.concatenate([length * (1.0 - grading ** np.arange(0, n + 1)), [length]])
+    edges = np.unique(edges)
+    pieces = [np.linspace(a, b, max(1, int(np.ceil((b - a) / longest))) + 1)[:-1] for a, b in zip(edges[:-1], edges[1:])]
+    return np.concatenate(pieces + [[length]])
 
 
 def panel_rule(edges, n: int = NODES_PER_PANEL):
@@ -45,8 +51,8 @@ def panel_rule(edges, n: int = NODES_PER_PANEL):
 
 
 def _graded_at_end(length, n):
-    """Rule on [0, length] graded toward `length`."""
-    return panel_rule(graded_panels(length), n)
+    """Rule on [0, length] graded toward `length`, panels at most LONGEST_PANEL long."""
+    return panel_rule(graded_panels(length, longest=LONGEST_PANEL), n)
 
 
 def _graded_at_ends(length, n):

@@ -1,0 +1,18 @@
+# poroslide: the end-to-end replication of Delavoipière et al. (Langmuir 2018).
+# Wiring only: configuration, its validation (workflow/rules/common.smk), one .smk per stage.
+
+configfile: "workflow/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/data.smk"
+include: "workflow/rules/fit.smk"
+include: "workflow/rules/peclet.smk"
+include: "workflow/rules/model.smk"
+include: "workflow/rules/benchmarks.smk"
+
+
+rule all:
+    input:
+        all_outputs(),
+    default_target: True

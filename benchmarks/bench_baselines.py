@@ -1,0 +1,54 @@
+"""The paper's methods as baselines: the plain harmonic series (unit problem, N terms)
+and the incremental Δζ/Δā march of Appendix B, against the lightning solver.
+
+Tables (column `table`):
+- `unit`: series at N terms vs lightning at resolution n, same ζ; errors of V
+  and IP against lightning at n = 56.
+- `velocity`: `paper_procedure(vbar, dzeta=d, dabar=d, n_terms=20)` and
+  `contact_at_velocity(vbar, rtol)`; errors of ā and ζ against rtol = 1e-13.
+"""
+
+from __future__ import annotations
+
+import pandas as pd
+
+from _common import best_time, parser, rel, write_csv
+from poroslide.contact import Resolution, contact_at_velocity, solve_unit
+from poroslide.contact.baseline import paper_procedure
+from poroslide.contact.series import solve_unit_series
+
+
+def main():
+    args = parser(__doc__, "results/benchmarks/baselines.csv").parse_args()
+    zetas = [0.7] if args.quick else [0.9, 0.7, 0.56, 0.45]
+    Ns = [10, 40] if args.quick else [5, 10, 20, 40, 80, 160, 320]
+    rows = []
+    for z in zetas:
+        ref = solve_unit(z, Resolution(56, 56))
+        for N in Ns:
+            sol = solve_unit_series(z, N)
+            rows.append(dict(table="unit", method="plain series", param=N, zeta=z,
+                             time_s=best_time(lambda: solve_unit_series(z, N), repeat=3),
+                             err_V=rel(sol.V, ref.V), err_IP=rel(sol.IP, ref.IP), residual=sol.residual))
+    vbars = [2.0] if args.quick else [2.0, 20.0]
+    steps = [4e-3, 1e-3] if args.quick else [4e-3, 2e-3, 1e-3, 5e-4, 2.5e-4]
+    for vb in vbars:
+        ref = contact_at_velocity(vb, rtol=1e-13)
+        for d in steps:
+            r = paper_procedure(vb, dzeta=d, dabar=d, n_terms=20)
+            rows.append(dict(table="velocity", method="paper procedure (N=20)", param=d, vbar=vb,
+                             time_s=best_time(lambda: paper_procedure(vb, dzeta=d, dabar=d, n_terms=20),
+                                              repeat=2, min_total=0.0),
+                             err_abar=rel(r.abar, ref.abar), err_zeta=rel(r.zeta, ref.zeta), n_solves=r.n_solves,
+                             success=r.success))
+        for rtol in [1e-3, 1e-6, 1e-10]:
+            r = contact_at_velocity(vb, rtol=rtol)
+            rows.append(dict(table="velocity", method="lightning", param=rtol, vbar=vb,
+                             time_s=best_time(lambda: contact_at_velocity(vb, rtol=rtol), repeat=3),
+                             err_abar=rel(r.abar, ref.abar), err_zeta=rel(r.zeta, ref.zeta), n_solves=r.nfev,
+                             success=r.success))
+    write_csv(pd.DataFrame(rows), args.out)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,97 @@
+"""The workflow's analysis steps on tables: fits, Péclet numbers, the model branch and fields.
+
+Each function takes and returns pandas tables or plain dicts in the units of
+the dataset schemas (`poroslide.io`), so the workflow scripts only read, call
+and write.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from .contact import ContactSolverError, contact_at_peclet, trace_branch
+from .fitting import fit_joint, fit_load
+from .friction import Closure, alpha_zero, friction_ratio
+
+
+def fit_indentation_table(df: pd.DataFrame, *, R: float, e0: float, fit_offset: bool = False):
+    """Per-load and joint fits of an indentation table (load_mN, t_s, a_um).
+
+    Returns
+    -------
+    per_load : DataFrame
+        load_mN, tau_s, tau_se_s, delta_inf_m, delta_inf_se_m, a0_m, a0_se_m, t0_s,
+        E_tilde_Pa, E_tilde_se_Pa, kappa_m4_per_N_s, kappa_se_m4_per_N_s, rms_a_m, dof.
+    material : dict
+        The joint fit: E_tilde_Pa, E_tilde_se_Pa, kappa_m4_per_N_s, kappa_se_m4_per_N_s,
+        corr_E_kappa, and diagnostics (rms_a_m, dof, nfev, status, message, per-load τ).
+    """
+    curves, rows = [], []
+    for load, g in df.groupby("load_mN", sort=True):
+        Fn = load * 1e-3
+        t, a = g["t_s"].to_numpy(), g["a_um"].to_numpy() * 1e-6
+        f = fit_load(t, a, R=R, e0=e0, Fn=Fn, fit_offset=fit_offset)
+        curves.append((Fn, t, a))
+        rows.append(dict(load_mN=load, tau_s=f.tau, tau_se_s=f.tau_se, delta_inf_m=f.delta_inf,
+                         delta_inf_se_m=f.delta_inf_se, a0_m=f.a0, a0_se_m=f.a0_se, t0_s=f.t0,
+                         E_tilde_Pa=f.E_tilde, E_tilde_se_Pa=f.E_tilde_se, kappa_m4_per_N_s=f.kappa,
+                         kappa_se_m4_per_N_s=f.kappa_se, rms_a_m=f.rms, dof=f.dof))
+    j = fit_joint(curves, R=R, e0=e0, fit_offset=fit_offset)
+    material = dict(
+        E_tilde_Pa=j.E_tilde, E_tilde_se_Pa=j.E_tilde_se, kappa_m4_per_N_s=j.kappa, kappa_se_m4_per_N_s=j.kappa_se,
+        corr_E_kappa=j.corr_E_kappa, rms_a_m=j.rms, dof=j.dof, nfev=j.nfev, status=j.status, message=j.message,
+        success=j.success, fit_offset=fit_offset,
+        per_load=[dict(load_mN=float(F * 1e3), tau_s=float(t), tau_se_s=float(ts), a0_m=float(a), t0_s=float(t0),
+                       rms_a_m=float(r))
+                  for F, t, ts, a, t0, r in zip(j.Fn, j.tau, j.tau_se, j.a0, j.t0, j.rms_per_load)],
+    )
+    return pd.DataFrame(rows), material
+
+
+def peclet_table(friction: pd.DataFrame, per_load: pd.DataFrame) -> pd.DataFrame:
+    """Every friction datum with Pe = τ v/a (fitted τ of its load, measured a), a/a0, ζ = b/a, Ft/Fn.
+
+    Raises ValueError naming the load when a friction load has no indentation fit.
+    """
+    fits = per_load.set_index("load_mN")
+    missing = sorted(set(friction["load_mN"]) - set(fits.index))
+    if missing:
+        raise ValueError(f"friction load_mN={missing[0]:g} has no indentation fit; fitted loads: {sorted(fits.index)}")
+    f = fits.loc[friction["load_mN"]]
+    out = friction.copy()
+    out["tau_s"] = f["tau_s"].to_numpy()
+    out["a0_um"] = f["a0_m"].to_numpy() * 1e6
+    out["Pe"] = out["tau_s"] * out["v_mm_s"] * 1e-3 / (out["a_um"] * 1e-6)
+    out["a_over_a0"] = out["a_um"] / out["a0_um"]
+    out["zeta"] = out["b_um"] / out["a_um"]
+    out["Ft_over_Fn"] = out["Ft_mN"] / out["load_mN"]
+    return out
+
+
+def branch_table(*, pe_max: float, n: int, alpha: Closure = alpha_zero, rtol: float = 1e-10) -> pd.DataFrame:
+    """The computed branch from Pe = 1 to pe_max, with the friction prediction, plus a Pe < 1 segment."""
+    below = [contact_at_peclet(p, rtol=rtol) for p in np.geomspace(1e-2, 1.0, 21)[:-1]]
+    points = below + trace_branch(pe_max, n, rtol=rtol)
+    return pd.DataFrame([dict(pe=c.pe, abar=c.abar, zeta=c.zeta, vbar=c.vbar, V=c.V, lift=c.lift, J=c.J,
+                              Ft_over_Fn=friction_ratio(c, alpha), error=c.error, residual=c.residual,
+                              success=c.success, status=c.status) for c in points])
+
+
+def field_tables(pe: float, *, n_grid: int = 201, rtol: float = 1e-10):
+    """Maps of σ̄ and p̄ on an n_grid² square [-1.05, 1.05]², the contact line, and profiles along y = 0.
+
+    Returns (grid, line, profile) DataFrames: grid (x, y, sigma, p), line (x, y),
+    profile (x, sigma, p, network).
+    """
+    c = contact_at_peclet(pe, rtol=rtol)
+    if not c.success:
+        raise ContactSolverError(f"contact at Pe={pe!r} did not reach rtol: {c.message}")
+    s = np.linspace(-1.05, 1.05, n_grid)
+    X, Y = np.meshgrid(s, s)
+    grid = pd.DataFrame(dict(x=X.ravel(), y=Y.ravel(), sigma=c.stress(X, Y).ravel(), p=c.pressure(X, Y).ravel()))
+    lx, ly = c.contact_line(721)
+    x = np.linspace(-1.05, 1.05, 841)
+    profile = pd.DataFrame(dict(x=x, sigma=c.stress(x, 0.0), p=c.pressure(x, 0.0), network=c.network_stress(x, 0.0)))
+    meta = dict(pe=c.pe, abar=c.abar, zeta=c.zeta, vbar=c.vbar, error=c.error, success=c.success)
+    return grid, pd.DataFrame(dict(x=lx, y=ly)), profile, meta

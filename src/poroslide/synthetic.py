@@ -1,0 +1,92 @@
+"""Synthetic datasets drawn from the model with seeded noise (MODEL §1–4).
+
+- Indentation: a(t) = a0 √u(t/τ) at each load, plus Gaussian noise on a.
+- Friction: at each load and velocity, the steady contact at v̄ = v/v_c
+  (`contact_at_velocity`), a = ā a0 and b = ζ a with Gaussian measurement noise,
+  and Ft = Fn · Ft/Fn(contact, α) with log-normal relative noise. Above Pe = 1
+  the friction law is this project's extension of the paper (MODEL §4).
+
+Each dataset draws from its own stream, ``numpy.random.default_rng([seed, k])``,
+so the same seed and configuration give the same numbers, and changing one
+dataset's settings leaves the other's draws unchanged.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import numpy as np
+import pandas as pd
+
+from . import _checks
+from .contact import contact_at_velocity
+from .friction import Closure, alpha_zero, friction_ratio
+from .indentation import contact_radius, static_scales
+
+
+@dataclass(frozen=True)
+class Material:
+    """Sphere radius R [m], film thickness e0 [m], Ẽ [Pa], κ [m⁴ N⁻¹ s⁻¹]."""
+
+    R: float
+    e0: float
+    E_tilde: float
+    kappa: float
+
+    def __post_init__(self):
+        for k, v in asdict(self).items():
+            _checks.positive_scalar(k, v)
+
+    def scales(self, Fn):
+        return static_scales(self.R, self.e0, self.E_tilde, self.kappa, Fn)
+
+
+def indentation_dataset(material: Material, loads_N, times_s, *, noise_a_m: float, seed: int,
+                        loading_offset_s: float = 0.0) -> pd.DataFrame:
+    """Rows (load_mN, t_s, a_um): a(t) at every load and time, plus N(0, noise²) on a."""
+    loads = _checks.positive("loads_N", loads_N, ndim=1)
+    t = _checks.positive("times_s", times_s, ndim=1)
+    noise = float(_checks.nonnegative("noise_a_m", noise_a_m, ndim=0))
+    rng = np.random.default_rng([int(seed), 1])
+    frames = []
+    for Fn in loads:
+        a = contact_radius(t, material.scales(Fn), t0=loading_offset_s)
+        a = a + noise * rng.standard_normal(a.shape)
+        frames.append(pd.DataFrame({"load_mN": Fn * 1e3, "t_s": t, "a_um": a * 1e6}))
+    return pd.concat(frames, ignore_index=True)
+
+
+def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_rel: float, noise_ab_m: float,
+                     seed: int, alpha: Closure = alpha_zero, rtol: float = 1e-10) -> pd.DataFrame:
+    """Rows (load_mN, v_mm_s, Ft_mN, a_um, b_um) from the steady contact at each load and velocity."""
+    loads = _checks.positive("loads_N", loads_N, ndim=1)
+    v = _checks.positive("velocities_m_s", velocities_m_s, ndim=1)
+    sig_F = float(_checks.nonnegative("noise_Ft_rel", noise_Ft_rel, ndim=0))
+    sig_ab = float(_checks.nonnegative("noise_ab_m", noise_ab_m, ndim=0))
+    rng = np.random.default_rng([int(seed), 2])
+    rows = []
+    for Fn in loads:
+        sc = material.scales(Fn)
+        for vi in v:
+            c = contact_at_velocity(float(vi / sc.v_c), rtol=rtol)
+            if not c.success:
+                raise RuntimeError(f"contact solve failed at Fn={Fn} N, v={vi} m/s: {c.message}")
+            a, b = c.abar * float(sc.a0), c.zeta * c.abar * float(sc.a0)
+            Ft = Fn * friction_ratio(c, alpha)
+            na, nb, nF = rng.standard_normal(3)
+            rows.append({"load_mN": Fn * 1e3, "v_mm_s": vi * 1e3, "Ft_mN": Ft * np.exp(sig_F * nF) * 1e3,
+                         "a_um": (a + sig_ab * na) * 1e6, "b_um": (b + sig_ab * nb) * 1e6})
+    return pd.DataFrame(rows)
+
+
+def truth(material: Material, loads_N) -> dict:
+    """The true parameters, SI units, for the report and the replicate study."""
+    loads = _checks.positive("loads_N", loads_N, ndim=1)
+    sc = material.scales(loads)
+    return {
+        "E_tilde_Pa": material.E_tilde, "kappa_m4_per_N_s": material.kappa, "R_m": material.R, "e0_m": material.e0,
+        "loads": [
+            {"load_mN": float(F * 1e3), "tau_s": float(t), "a0_m": float(a), "delta_inf_m": float(d), "v_c_m_s": float(vc)}
+            for F, t, a, d, vc in zip(loads, sc.tau, sc.a0, sc.delta_inf, sc.v_c)
+        ],
+    }

@@ -1,0 +1,42 @@
+# poroslide workflow configuration: the paper's experiment (SI units unless the key says otherwise).
+# Validated against workflow/schemas/config.schema.yaml before any job runs.
+
+synthetic: true            # false: analyse your own CSVs given under `inputs`
+seed: 20180720             # one seed for all synthetic draws (same config -> byte-identical data)
+
+inputs:                    # real-data mode only (synthetic: false); schemas in data_synthetic/README.md
+  indentation: null
+  friction: null
+
+material:                  # R and e0 are always needed; E_tilde and kappa are the synthetic truth
+  R_m: 25.9e-3             # sphere radius
+  e0_m: 3.1e-6             # swollen film thickness
+  E_tilde_Pa: 43.0e+6      # oedometric modulus
+  kappa_m4_per_N_s: 5.5e-18  # permeability / viscosity
+
+loads_mN: [50, 200, 600]   # friction and indentation loads
+cavitation_loads_mN: [700, 1000]   # extra loads for the cavitation scenes
+velocities_mm_s: [0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0]
+
+indentation:
+  t_min_s: 0.1             # first image after loading (t << tau, tau ~ 10-40 s)
+  t_max_s: 3000.0          # last image (t >> tau)
+  n_times: 60              # log-spaced
+  noise_a_um: 0.5          # Gaussian noise on the contact radius
+  loading_offset_s: 0.0    # true offset between the clock and the loading instant
+  fit_offset: false        # also fit a loading-time offset per load
+
+friction:
+  noise_Ft_rel: 0.03       # log-normal relative noise on Ft
+  noise_ab_um: 1.0         # Gaussian noise on the measured radii a and b
+  alpha0: 0.0              # closure alpha(zeta) = alpha0 (1 - zeta); 0 is the default alpha = 0
+
+model:
+  pe_max: 1000.0           # the computed branch spans Pe from 1 to pe_max
+  n_branch: 200
+  field_pe: [1.0, 30.0]    # Pe of the stress maps and profiles (paper Fig. 7, S3, S4)
+  field_grid: 201          # points per side of the field maps
+  rtol: 1.0e-10
+
+benchmarks:
+  quick: false             # true: fewer cases (smoke test)

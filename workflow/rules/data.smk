@@ -1,0 +1,22 @@
+# Synthetic datasets from the model with seeded noise (synthetic mode only).
+
+
+rule generate_synthetic:
+    output:
+        indentation="data_synthetic/indentation.csv",
+        friction="data_synthetic/friction.csv",
+        truth="data_synthetic/truth.json",
+    params:
+        seed=config["seed"],
+        material=config["material"],
+        loads_mN=config["loads_mN"],
+        velocities_mm_s=config["velocities_mm_s"],
+        indentation=config["indentation"],
+        friction=config["friction"],
+        rtol=config["model"]["rtol"],
+    log:
+        "logs/data/generate_synthetic.log",
+    benchmark:
+        "results/benchmarks/rules/generate_synthetic.tsv"
+    script:
+        "../scripts/generate_synthetic.py"

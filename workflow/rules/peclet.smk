@@ -1,0 +1,15 @@
+# Peclet number of every friction datum from the fitted tau and the measured radius.
+
+
+rule compute_peclet:
+    input:
+        friction=DATA["friction"],
+        per_load=rules.fit_indentation.output.per_load,
+    output:
+        peclet="results/peclet.csv",
+    log:
+        "logs/peclet/compute_peclet.log",
+    benchmark:
+        "results/benchmarks/rules/compute_peclet.tsv"
+    script:
+        "../scripts/compute_peclet.py"

@@ -1,0 +1,78 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: poroslide workflow configuration
+type: object
+additionalProperties: false
+required: [synthetic, seed, material, loads_mN, velocities_mm_s, indentation, friction, model, benchmarks]
+definitions:
+  positive: {type: number, exclusiveMinimum: 0}
+  nonnegative: {type: number, minimum: 0}
+properties:
+  synthetic: {type: boolean}
+  seed: {type: integer, minimum: 0}
+  inputs:
+    type: object
+    additionalProperties: false
+    properties:
+      indentation: {type: [string, "null"]}
+      friction: {type: [string, "null"]}
+  material:
+    type: object
+    additionalProperties: false
+    required: [R_m, e0_m]
+    properties:
+      R_m: {$ref: "#/definitions/positive"}
+      e0_m: {$ref: "#/definitions/positive"}
+      E_tilde_Pa: {$ref: "#/definitions/positive"}
+      kappa_m4_per_N_s: {$ref: "#/definitions/positive"}
+  loads_mN:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {$ref: "#/definitions/positive"}
+  cavitation_loads_mN:
+    type: array
+    uniqueItems: true
+    items: {$ref: "#/definitions/positive"}
+  velocities_mm_s:
+    type: array
+    minItems: 2
+    uniqueItems: true
+    items: {$ref: "#/definitions/positive"}
+  indentation:
+    type: object
+    additionalProperties: false
+    required: [t_min_s, t_max_s, n_times, noise_a_um, loading_offset_s, fit_offset]
+    properties:
+      t_min_s: {$ref: "#/definitions/positive"}
+      t_max_s: {$ref: "#/definitions/positive"}
+      n_times: {type: integer, minimum: 5}
+      noise_a_um: {$ref: "#/definitions/nonnegative"}
+      loading_offset_s: {type: number}
+      fit_offset: {type: boolean}
+  friction:
+    type: object
+    additionalProperties: false
+    required: [noise_Ft_rel, noise_ab_um, alpha0]
+    properties:
+      noise_Ft_rel: {$ref: "#/definitions/nonnegative"}
+      noise_ab_um: {$ref: "#/definitions/nonnegative"}
+      alpha0: {$ref: "#/definitions/nonnegative"}
+  model:
+    type: object
+    additionalProperties: false
+    required: [pe_max, n_branch, field_pe, field_grid, rtol]
+    properties:
+      pe_max: {type: number, exclusiveMinimum: 1}
+      n_branch: {type: integer, minimum: 2}
+      field_pe:
+        type: array
+        minItems: 1
+        items: {$ref: "#/definitions/positive"}
+      field_grid: {type: integer, minimum: 11}
+      rtol: {type: number, minimum: 1.0e-13, maximum: 1.0e-2}
+  benchmarks:
+    type: object
+    additionalProperties: false
+    required: [quick]
+    properties:
+      quick: {type: boolean}

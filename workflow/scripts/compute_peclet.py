@@ -1,0 +1,12 @@
+"""Rule compute_peclet: Pe, a/a0, zeta and Ft/Fn of every friction datum."""
+import sys
+
+import pandas as pd
+
+from poroslide import io
+from poroslide.analysis import peclet_table
+
+sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+table = peclet_table(io.read_friction(snakemake.input.friction), pd.read_csv(snakemake.input.per_load))
+io.write_csv(table, snakemake.output.peclet)
+print(table.to_string())

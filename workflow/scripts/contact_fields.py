@@ -1,0 +1,14 @@
+"""Rule contact_fields: stress and pressure maps, contact line and profiles at one Pe."""
+import sys
+
+from poroslide import io
+from poroslide.analysis import field_tables
+
+sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+grid, line, profile, meta = field_tables(float(snakemake.wildcards.pe), n_grid=snakemake.params.n_grid,
+                                         rtol=snakemake.params.rtol)
+io.write_csv(grid, snakemake.output.grid)
+io.write_csv(line, snakemake.output.line)
+io.write_csv(profile, snakemake.output.profile)
+io.write_json(meta, snakemake.output.meta)
+print(meta)
