@@ -39,4 +39,5 @@ model:
   rtol: 1.0e-10
 
 benchmarks:
+  enabled: true            # false: skip the speed-against-error tables
   quick: false             # true: fewer cases (smoke test)

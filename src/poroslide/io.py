@@ -62,7 +62,7 @@ def _require_positive(df, path, column, strict=True):
     if bad.any():
         i = int(np.flatnonzero(bad)[0])
         rule = "> 0" if strict else ">= 0"
-        raise DataError(f"{path}: line {i + 2}, column {column}: {v[i]!r} must be {rule}")
+        raise DataError(f"{path}: line {i + 2}, column {column}: {float(v[i])!r} must be {rule}")
 
 
 def read_indentation(path) -> pd.DataFrame:

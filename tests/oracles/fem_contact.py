@@ -85,12 +85,12 @@ from skfem.helpers import dot, grad
 
 __all__ = [
     "I0", "derived", "physical_mesh", "solve_poisson", "PointEval", "Mollified",
-    "Setup", "make_setup", "FEMSolution", "solve_unit_fem", "richardson",
+    "Setup", "make_setup", "auto_levels", "FEMSolution", "solve_unit_fem", "richardson",
     "Extrapolated", "extrapolated", "ContactFEM", "contact_at_peclet_fem",
-    "offaxis_scan", "manufactured", "solve_manufactured",
+    "offaxis_scan", "dist_to_boundary", "manufactured", "solve_manufactured", "observed_orders",
 ]
 
-DEFAULT_LEVELS = (4, 5, 6, 7)
+DEFAULT_MAX_NDOFS = 180_000
 DEFAULT_EXPONENTS = (4, 4, 5, 6, 7)
 
 _NSECT = 4                      # sectors of the reference half-polygon
@@ -334,9 +334,9 @@ class Mollified:
         sel = np.nonzero((hi[0] > xa - pad) & (lo[0] < xb + pad)
                          & (lo[1] < pad))[0]
         qb = CellBasis(m, _ELEM, intorder=intorder, elements=sel)
-        X = qb.global_coordinates().value.reshape(2, -1)
+        X = np.asarray(qb.global_coordinates()).reshape(2, -1)
         self.X = X
-        self.g = qb.interpolate(u).value.reshape(-1) + s(X)
+        self.g = np.asarray(qb.interpolate(u)).reshape(-1) + s(X)
         self.dx = qb.dx.reshape(-1)
         self.rho, self.kpow, self.s = rho, kpow, s
 
@@ -416,9 +416,9 @@ def make_setup(zeta: float, x_t: Optional[float] = None) -> Setup:
         x_t, _, _ = _ratio_grid_min(ev, zeta, -zeta + 1e-9, 0.0, 1601)
         for _ in range(3):
             d = dist_to_boundary(x_t, zeta)
-            if d > 0.12:
+            if d > 0.12 or d < 2e-3:
                 break
-            tgt = (x_t, 0.5 * d, 2.0 * d)
+            tgt = (x_t, 2.0 * d, 3.0 * d)
             basis, u, _ = solve_poisson(physical_mesh(zeta, 3, target=tgt),
                                         _f_contact)
             ev = PointEval(basis, u)
@@ -563,19 +563,49 @@ class Extrapolated(NamedTuple):
     raw: tuple
 
 
-def extrapolated(zeta: float, levels: Sequence[int] = DEFAULT_LEVELS,
+def auto_levels(setup: Setup, max_ndofs: int = DEFAULT_MAX_NDOFS,
+                nlevels: int = 4) -> tuple:
+    """``nlevels`` consecutive levels, the finest with ndofs ≤ ``max_ndofs``.
+
+    ndofs ≈ 2 n0 4^L on the half domain, n0 = elements of the (graded)
+    coarse mesh.
+    """
+    n0 = _graded_reference_mesh(setup.zeta, 0, setup.target).t.shape[1]
+    Lmax = int(np.floor(np.log(1.03 * max_ndofs / (2.0 * n0)) / np.log(4.0)))
+    Lmax = max(Lmax, nlevels)
+    return tuple(range(Lmax - nlevels + 1, Lmax + 1))
+
+
+def extrapolated(zeta: float, levels: Optional[Sequence[int]] = None,
                  exponents: Sequence[int] = DEFAULT_EXPONENTS,
-                 setup: Optional[Setup] = None) -> Extrapolated:
+                 setup: Optional[Setup] = None,
+                 max_ndofs: int = DEFAULT_MAX_NDOFS) -> Extrapolated:
     """Solve on several uniform levels and Richardson-extrapolate.
 
-    IP, V, ā, Pe and v̄ are each extrapolated from their per-level values
-    with exponents (4, 4, 5, …); the error estimate is described in
-    :func:`richardson`.  ``ndofs`` is that of the finest level (half domain)
-    and ``seconds`` the total CPU time.
+    Parameters
+    ----------
+    zeta : float
+    levels : sequence of int, optional
+        Consecutive refinement levels; default :func:`auto_levels` (four
+        levels, the finest with at most ``max_ndofs`` unknowns).
+    exponents : sequence of int
+        Richardson exponents, default (4, 4, 5, 6, 7).
+    setup : Setup, optional
+        Default :func:`make_setup`.
+
+    Returns
+    -------
+    Extrapolated
+        IP, V, ā, Pe and v̄ are each extrapolated from their per-level values;
+        the error estimates are described in :func:`richardson`.  ``ndofs``
+        is that of the finest level (half domain) and ``seconds`` the total
+        CPU time.
     """
     t0 = time.process_time()
     if setup is None:
         setup = make_setup(zeta)
+    if levels is None:
+        levels = auto_levels(setup, max_ndofs)
     sols = [solve_unit_fem(zeta, L, setup) for L in levels]
     IPs = np.array([s.IP for s in sols])
     Vs = np.array([s.V for s in sols])
@@ -615,20 +645,29 @@ _ZETA_SCAN = (0.9999, 0.999, 0.995, 0.99, 0.97, 0.94, 0.9, 0.85, 0.8, 0.75,
               0.7, 0.65, 0.6, 0.55, 0.5, 0.47, 0.45, 0.43, 0.41, 0.40)
 
 
+def _rough_pe(zeta, level=4):
+    """Cheap probed Pe on a uniform mesh (bracketing only)."""
+    basis, u, IP = solve_poisson(physical_mesh(zeta, level), _f_contact)
+    _, V, _ = _ratio_grid_min(PointEval(basis, u), zeta, -zeta + 1e-9, 0.0,
+                              1601)
+    return derived(zeta, IP, V)[1]
+
+
 def _pe_at(zeta, level, setup=None):
     s = solve_unit_fem(zeta, level, setup)
     a, pe, _ = derived(zeta, s.IP, s.V)
     return pe, a, s
 
 
-def contact_at_peclet_fem(pe: float, levels: Sequence[int] = DEFAULT_LEVELS,
+def contact_at_peclet_fem(pe: float, levels: Optional[Sequence[int]] = None,
                           exponents: Sequence[int] = DEFAULT_EXPONENTS,
                           bracket: Optional[Tuple[float, float]] = None,
+                          max_ndofs: int = DEFAULT_MAX_NDOFS,
                           ) -> ContactFEM:
     """ζ(Pe) and ā(Pe) by refine-then-root-find plus Richardson.
 
-    1. Bracket and ``brentq`` on the coarsest level (setup recomputed for
-       every ζ, so this is only a starting value).
+    1. Bracket (scan of ζ) and ``brentq`` on a cheap probed Pe from a
+       uniform level-4 mesh: only a starting value.
     2. Fix the setup (window, ρ, grading) at that ζ.  On each level solve
        Pe_L(ζ_L) = pe by secant iterations started from the previous level's
        root and slope (two or three solves per level; the slope barely
@@ -638,16 +677,17 @@ def contact_at_peclet_fem(pe: float, levels: Sequence[int] = DEFAULT_LEVELS,
        as IP and V) with the error estimate of :func:`richardson`.
     """
     t0 = time.process_time()
-    L0 = levels[0]
-    f0 = lambda z: _pe_at(z, L0)[0] - pe
+
+    def f0(z):
+        try:
+            return _rough_pe(z) - pe
+        except ValueError:          # no P < 0 on the axis: beyond ζ∞
+            return 1e12
+
     if bracket is None:
         prev = None
         for z in _ZETA_SCAN:
-            try:
-                v = f0(z)
-            except ValueError:
-                v = np.inf
-            if v > 0:
+            if f0(z) > 0:
                 if prev is None:
                     raise ValueError(f"Pe = {pe} needs ζ > {z}")
                 bracket = (z, prev)
@@ -655,8 +695,11 @@ def contact_at_peclet_fem(pe: float, levels: Sequence[int] = DEFAULT_LEVELS,
             prev = z
         else:
             raise ValueError(f"Pe = {pe} beyond ζ = {_ZETA_SCAN[-1]}")
-    z0 = brentq(f0, *bracket, xtol=1e-10)
+    z0 = brentq(f0, *bracket, xtol=1e-7)
     setup = make_setup(z0)
+    if levels is None:
+        levels = auto_levels(setup, max_ndofs)
+    L0 = levels[0]
     # slope dPe/dζ on the coarsest level with the fixed setup
     dz = 1e-5
     slope = (_pe_at(z0 + dz, L0, setup)[0] - _pe_at(z0 - dz, L0, setup)[0]) \

@@ -12,6 +12,8 @@ rule run_benchmark:
     params:
         quick="--quick" if config["benchmarks"]["quick"] else "",
     threads: 2
+    conda:
+        "../envs/poroslide.yaml"
     log:
         "logs/benchmarks/{name}.log",
     benchmark:

@@ -9,6 +9,8 @@ from poroslide.io import DataError, read_friction, read_indentation
 
 # small solves: threaded BLAS only adds contention (see README, Tests and benchmarks)
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+# jobs import this checkout's poroslide, installed or not (e.g. under --use-conda)
+os.environ.update(PYTHONPATH=str(Path(workflow.basedir) / "src"))
 
 try:
     validate(config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
@@ -40,5 +42,6 @@ def all_outputs():
         "results/model/branch.csv",
     ]
     out += expand("results/model/fields_pe{pe}/{table}.csv", pe=FIELD_PE, table=["grid", "line", "profile"])
-    out += expand("results/benchmarks/{name}.csv", name=BENCHMARKS)
+    if config["benchmarks"]["enabled"]:
+        out += expand("results/benchmarks/{name}.csv", name=BENCHMARKS)
     return out

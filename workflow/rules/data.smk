@@ -14,6 +14,8 @@ rule generate_synthetic:
         indentation=config["indentation"],
         friction=config["friction"],
         rtol=config["model"]["rtol"],
+    conda:
+        "../envs/poroslide.yaml"
     log:
         "logs/data/generate_synthetic.log",
     benchmark:

@@ -11,6 +11,8 @@ rule fit_indentation:
         R_m=config["material"]["R_m"],
         e0_m=config["material"]["e0_m"],
         fit_offset=config["indentation"]["fit_offset"],
+    conda:
+        "../envs/poroslide.yaml"
     log:
         "logs/fit/fit_indentation.log",
     benchmark:

@@ -9,6 +9,8 @@ rule solve_branch:
         n=config["model"]["n_branch"],
         alpha0=config["friction"]["alpha0"],
         rtol=config["model"]["rtol"],
+    conda:
+        "../envs/poroslide.yaml"
     log:
         "logs/model/solve_branch.log",
     benchmark:
@@ -28,6 +30,8 @@ rule contact_fields:
     params:
         n_grid=config["model"]["field_grid"],
         rtol=config["model"]["rtol"],
+    conda:
+        "../envs/poroslide.yaml"
     log:
         "logs/model/contact_fields_pe{pe}.log",
     benchmark:

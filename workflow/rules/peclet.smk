@@ -7,6 +7,8 @@ rule compute_peclet:
         per_load=rules.fit_indentation.output.per_load,
     output:
         peclet="results/peclet.csv",
+    conda:
+        "../envs/poroslide.yaml"
     log:
         "logs/peclet/compute_peclet.log",
     benchmark:

@@ -73,6 +73,7 @@ properties:
   benchmarks:
     type: object
     additionalProperties: false
-    required: [quick]
+    required: [enabled, quick]
     properties:
+      enabled: {type: boolean}
       quick: {type: boolean}

@@ -1,0 +1,152 @@
+"""Bad input stops with one line naming the field, file and row: configuration and CSV datasets."""
+
+import copy
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from poroslide import io
+from poroslide.config import ConfigError, validate
+
+ROOT = Path(__file__).resolve().parents[1]
+SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+DEFAULT = yaml.safe_load((ROOT / "workflow" / "config.yaml").read_text())
+
+
+def with_change(path, value):
+    cfg = copy.deepcopy(DEFAULT)
+    *keys, last = path.split(".")
+    d = cfg
+    for k in keys:
+        d = d[k]
+    if value is DELETE:
+        del d[last]
+    else:
+        d[last] = value
+    return cfg
+
+
+DELETE = object()
+
+
+def test_default_config_is_valid():
+    assert validate(copy.deepcopy(DEFAULT), SCHEMA)["synthetic"] is True
+
+
+CONFIG_CASES = [
+    ("material.R_m", -1.0, r"^config: material\.R_m must be > 0, got -1\.0$"),
+    ("material.R_m", 0.0, r"^config: material\.R_m must be > 0, got 0\.0$"),
+    ("material.e0_m", 0, r"^config: material\.e0_m must be > 0"),
+    ("material.E_tilde_Pa", -43e6, r"^config: material\.E_tilde_Pa must be > 0"),
+    ("material.kappa_m4_per_N_s", 0.0, r"^config: material\.kappa_m4_per_N_s must be > 0"),
+    ("material.E_tilde_Pa", DELETE, r"^config: material\.E_tilde_Pa is required when synthetic is true"),
+    ("loads_mN", [], r"^config: loads_mN must have at least 1 item"),
+    ("loads_mN", [50, 200, 50], r"^config: loads_mN must not contain duplicates"),
+    ("loads_mN", [50, -200], r"^config: loads_mN\.1 must be > 0"),
+    ("velocities_mm_s", [0.01, 0.001, 0.1], r"^config: velocities_mm_s must be strictly increasing"),
+    ("velocities_mm_s", [0.0, 0.1], r"^config: velocities_mm_s\.0 must be > 0"),
+    ("velocities_mm_s", [-1e-3, 0.1], r"^config: velocities_mm_s\.0 must be > 0"),
+    ("indentation.noise_a_um", -0.1, r"^config: indentation\.noise_a_um must be >= 0"),
+    ("friction.noise_Ft_rel", -0.01, r"^config: friction\.noise_Ft_rel must be >= 0"),
+    ("friction.noise_ab_um", "lots", r"^config: friction\.noise_ab_um must be of type number"),
+    ("indentation.t_min_s", 5000.0, r"^config: indentation\.t_min_s must be < indentation\.t_max_s"),
+    ("indentation.n_times", 3, r"^config: indentation\.n_times must be >= 5"),
+    ("model.pe_max", 1.0, r"^config: model\.pe_max must be > 1"),
+    ("model.rtol", 1e-20, r"^config: model\.rtol must be >= 1e-13"),
+    ("seed", -3, r"^config: seed must be >= 0"),
+    ("colour", "blue", r"^config: unknown key\(s\) 'colour' in \(top level\)"),
+    ("material.nu", 0.45, r"^config: unknown key\(s\) 'nu' in material"),
+    ("synthetic", "yes", r"^config: synthetic must be of type boolean"),
+]
+
+
+@pytest.mark.parametrize("path, value, message", CONFIG_CASES, ids=[c[0] + "=" + repr(c[1]) for c in CONFIG_CASES])
+def test_bad_config_value(path, value, message):
+    with pytest.raises(ConfigError, match=message) as exc:
+        validate(with_change(path, value), SCHEMA)
+    assert "\n" not in str(exc.value)
+
+
+def test_real_data_mode_needs_existing_inputs(tmp_path):
+    cfg = with_change("synthetic", False)
+    with pytest.raises(ConfigError, match=r"^config: inputs\.indentation must name a CSV file"):
+        validate(cfg, SCHEMA)
+    cfg["inputs"] = {"indentation": str(tmp_path / "nope.csv"), "friction": str(tmp_path / "f.csv")}
+    with pytest.raises(ConfigError, match=r"^config: inputs\.indentation: file not found"):
+        validate(cfg, SCHEMA)
+
+
+# ---- CSV files ---------------------------------------------------------------------------
+
+GOOD_INDENTATION = "load_mN,t_s,a_um\n" + "".join(f"{L},{t},{50 + t}\n" for L in (50, 200) for t in range(1, 7))
+GOOD_FRICTION = "load_mN,v_mm_s,Ft_mN,a_um,b_um\n50,0.001,8.0,104.0,104.0\n200,0.01,100.0,146.0,140.0\n"
+
+
+def write(tmp_path, name, text):
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+def test_good_files_read_back(tmp_path):
+    df = io.read_indentation(write(tmp_path, "i.csv", GOOD_INDENTATION))
+    assert list(df.columns) == ["load_mN", "t_s", "a_um"] and len(df) == 12
+    fr = io.read_friction(write(tmp_path, "f.csv", GOOD_FRICTION))
+    assert fr["Ft_mN"].tolist() == [8.0, 100.0]
+
+
+CSV_CASES = [
+    ("indentation", GOOD_INDENTATION.replace("a_um", "radius"), r"i\.csv: missing column\(s\) a_um; required: load_mN, t_s, a_um"),
+    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,abc"), r"i\.csv: line 4, column a_um: 'abc' is not a finite number"),
+    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,"), r"i\.csv: line 4, column a_um: '' is not a finite number"),
+    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,nan"), r"i\.csv: line 4, column a_um: 'nan' is not a finite number"),
+    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,inf"), r"i\.csv: line 4, column a_um: 'inf' is not a finite number"),
+    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,-3,53"), r"i\.csv: line 4, column t_s: -3\.0 must be > 0"),
+    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,-53"), r"i\.csv: line 4, column a_um: -53\.0 must be > 0"),
+    ("indentation", GOOD_INDENTATION + "600,1,80\n600,2,81\n", r"i\.csv: load_mN=600 has 2 point\(s\); at least 5 are needed"),
+    ("indentation", "load_mN,t_s,a_um\n", r"i\.csv: no data rows"),
+    ("friction", GOOD_FRICTION.replace("Ft_mN,", ""), r"f\.csv: missing column\(s\) Ft_mN"),
+    ("friction", GOOD_FRICTION.replace("0.001", "0"), r"f\.csv: line 2, column v_mm_s: 0\.0 must be > 0"),
+    ("friction", GOOD_FRICTION.replace("140.0", "x"), r"f\.csv: line 3, column b_um: 'x' is not a finite number"),
+]
+
+
+@pytest.mark.parametrize("kind, text, message", CSV_CASES, ids=[f"{c[0]}-{i}" for i, c in enumerate(CSV_CASES)])
+def test_bad_csv(tmp_path, kind, text, message):
+    name = "i.csv" if kind == "indentation" else "f.csv"
+    reader = io.read_indentation if kind == "indentation" else io.read_friction
+    with pytest.raises(io.DataError, match=message) as exc:
+        reader(write(tmp_path, name, text))
+    assert "\n" not in str(exc.value)
+
+
+def test_missing_file(tmp_path):
+    with pytest.raises(io.DataError, match=r"file not found"):
+        io.read_friction(tmp_path / "absent.csv")
+
+
+def test_atomic_write_leaves_no_partial_file(tmp_path):
+    target = tmp_path / "out.csv"
+    io.write_csv(pd.DataFrame({"a": [1.0]}), target)
+    before = target.read_bytes()
+
+    class Boom(pd.DataFrame):
+        def to_csv(self, *a, **k):
+            a[0].write("partial")
+            raise RuntimeError("disk full")
+
+    with pytest.raises(RuntimeError):
+        io.write_csv(Boom({"a": [2.0]}), target)
+    assert target.read_bytes() == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out.csv"]
+
+
+def test_conda_env_pins_match_environment_txt():
+    pins = [l.strip() for l in (ROOT / "environment.txt").read_text().splitlines()
+            if l.strip() and not l.startswith(("#", "-e"))]
+    env = yaml.safe_load((ROOT / "workflow" / "envs" / "poroslide.yaml").read_text())
+    pip = next(d for d in env["dependencies"] if isinstance(d, dict))["pip"]
+    assert sorted(pip) == sorted(pins)

@@ -1,0 +1,86 @@
+"""Synthetic datasets and the analysis steps the workflow calls."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import poroslide
+from conftest import PAPER
+from poroslide import analysis, io, synthetic
+from poroslide.friction import friction_ratio
+
+MAT = synthetic.Material(PAPER["R"], PAPER["e0"], PAPER["E_tilde"], PAPER["kappa"])
+LOADS = np.array([0.05, 0.2, 0.6])
+TIMES = np.geomspace(0.1, 3000, 40)
+V = np.array([1e-6, 1e-5, 1e-4, 1e-3])
+
+
+def friction(seed=1, noise=0.0):
+    return synthetic.friction_dataset(MAT, LOADS, V, noise_Ft_rel=noise, noise_ab_m=noise * 1e-5, seed=seed)
+
+
+def test_same_seed_same_bytes(tmp_path):
+    for k in range(2):
+        io.write_csv(synthetic.indentation_dataset(MAT, LOADS, TIMES, noise_a_m=5e-7, seed=11), tmp_path / f"i{k}.csv")
+        io.write_csv(friction(seed=11, noise=0.03), tmp_path / f"f{k}.csv")
+    assert (tmp_path / "i0.csv").read_bytes() == (tmp_path / "i1.csv").read_bytes()
+    assert (tmp_path / "f0.csv").read_bytes() == (tmp_path / "f1.csv").read_bytes()
+    other = synthetic.indentation_dataset(MAT, LOADS, TIMES, noise_a_m=5e-7, seed=12)
+    assert not np.array_equal(other["a_um"], pd.read_csv(tmp_path / "i0.csv")["a_um"])
+
+
+def test_streams_are_independent():
+    """Changing the friction noise leaves the indentation draws unchanged (separate streams)."""
+    a = synthetic.indentation_dataset(MAT, LOADS, TIMES, noise_a_m=5e-7, seed=3)
+    friction(seed=3, noise=0.5)
+    b = synthetic.indentation_dataset(MAT, LOADS, TIMES, noise_a_m=5e-7, seed=3)
+    pd.testing.assert_frame_equal(a, b)
+
+
+def test_noise_free_friction_follows_the_model():
+    df = friction(noise=0.0)
+    sc = MAT.scales(0.2)
+    row = df[(df.load_mN == 200) & np.isclose(df.v_mm_s, 1.0)].iloc[0]
+    c = poroslide.contact_at_velocity(1e-3 / float(sc.v_c))
+    assert row.a_um == pytest.approx(c.abar * float(sc.a0) * 1e6, rel=1e-12)
+    assert row.b_um / row.a_um == pytest.approx(c.zeta, rel=1e-12)
+    assert row.Ft_mN / row.load_mN == pytest.approx(friction_ratio(c), rel=1e-12)
+
+
+def test_noise_free_pipeline_recovers_truth_and_peclet():
+    ind = synthetic.indentation_dataset(MAT, LOADS, TIMES, noise_a_m=0.0, seed=0)
+    per_load, material = analysis.fit_indentation_table(ind, R=MAT.R, e0=MAT.e0)
+    assert material["E_tilde_Pa"] == pytest.approx(MAT.E_tilde, rel=1e-8)
+    assert material["kappa_m4_per_N_s"] == pytest.approx(MAT.kappa, rel=1e-8)
+    truth = synthetic.truth(MAT, LOADS)
+    np.testing.assert_allclose(per_load["tau_s"], [l["tau_s"] for l in truth["loads"]], rtol=1e-8)
+    pe = analysis.peclet_table(friction(), per_load)
+    sc = MAT.scales(pe["load_mN"].to_numpy() * 1e-3)
+    np.testing.assert_allclose(pe["Pe"], sc.tau * pe["v_mm_s"] * 1e-3 / (pe["a_um"] * 1e-6), rtol=1e-8)
+    below = pe["v_mm_s"] * 1e-3 < sc.v_c
+    np.testing.assert_allclose(pe.loc[below, "a_over_a0"], 1.0, rtol=1e-8)
+    np.testing.assert_allclose(pe.loc[below, "Pe"], (pe["v_mm_s"] * 1e-3 / sc.v_c)[below], rtol=1e-8)
+
+
+def test_peclet_table_names_a_load_without_fit():
+    per_load = pd.DataFrame({"load_mN": [50.0], "tau_s": [10.0], "a0_m": [1e-4]})
+    with pytest.raises(ValueError, match=r"friction load_mN=200 has no indentation fit"):
+        analysis.peclet_table(friction().query("load_mN == 200"), per_load)
+
+
+def test_branch_table_spans_pe_and_is_continuous():
+    b = analysis.branch_table(pe_max=100.0, n=20)
+    assert b["pe"].min() < 1 < 100 * 0.9 < b["pe"].max() and b["success"].all()
+    assert (np.diff(b["pe"]) > 0).all() and (np.diff(b["abar"]) <= 0).all()
+    at1 = b[b.pe == 1.0].Ft_over_Fn.iloc[0]
+    assert at1 == pytest.approx(np.sqrt(2) / 3, rel=1e-14)
+
+
+def test_field_tables_shapes_and_contact_line():
+    grid, line, profile, meta = analysis.field_tables(30.0, n_grid=41)
+    assert len(grid) == 41 * 41 and meta["success"]
+    assert (grid["sigma"] > -1e-9).all()
+    outside = (grid.x**2 + grid.y**2) > 1.05 * meta["abar"] ** 2
+    assert (grid.loc[outside, "sigma"] == 0).all()
+    np.testing.assert_allclose(profile["sigma"], profile["p"] + profile["network"], atol=1e-14)
+    assert np.hypot(line.x, line.y).max() == pytest.approx(meta["abar"], rel=1e-12)
