@@ -408,7 +408,9 @@ def make_setup(zeta: float, x_t: Optional[float] = None) -> Setup:
     A coarse solve (level 4, plus a locally graded re-solve when the
     minimiser is close to the boundary) gives x_t.  Then ρ = 0.45 d_t and the
     window is x_t ± 0.3 d_t, so that every averaging disk stays inside D.
-    The coarse mesh is graded to element size ≤ 8ρ near the window.
+    If ρ < 0.03 (minimiser close to ∂D: ζ ≳ 0.99 or ζ ≲ 0.47) the coarse mesh
+    is graded to element size ≤ 8ρ near the window (otherwise uniform level-7
+    meshes already have h ≈ ρ/10).
     """
     if x_t is None:
         basis, u, _ = solve_poisson(physical_mesh(zeta, 4), _f_contact)
@@ -428,7 +430,7 @@ def make_setup(zeta: float, x_t: Optional[float] = None) -> Setup:
     if d_t < 2e-3:
         return Setup(zeta, x_t, d_t, 0.0, -zeta, 0.0, None, False)
     rho = 0.45 * d_t
-    target = (x_t, 8 * rho, 1.5 * (0.3 * d_t + rho)) if 8 * rho < 0.6 else None
+    target = (x_t, 8 * rho, 1.5 * (0.3 * d_t + rho)) if rho < 0.03 else None
     return Setup(zeta, x_t, d_t, rho, x_t - 0.3 * d_t, x_t + 0.3 * d_t,
                  target, True)
 
@@ -714,7 +716,7 @@ def contact_at_peclet_fem(pe: float, levels: Optional[Sequence[int]] = None,
             if len(its) >= 2 and its[-1][0] != its[-2][0]:
                 slope = (its[-1][1] - its[-2][1]) / (its[-1][0] - its[-2][0])
             step = -(p - pe) / slope
-            if abs(step) < 1e-12:
+            if abs(step) < 1e-10:      # remaining error ~ step × 1e-3
                 break
             zc = zc + step
         else:

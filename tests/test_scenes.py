@@ -1,0 +1,87 @@
+"""Contact images rendered from the model and their measurement (MODEL §5)."""
+
+import numpy as np
+import pytest
+
+import poroslide
+from conftest import PAPER
+from poroslide.indentation import static_scales
+from poroslide.scenes import Camera, fringe_intensity, measure, render
+
+R = PAPER["R"]
+
+
+def scene(Fn, v, seed=0, cav=None, camera=Camera()):
+    sc = static_scales(Fn=Fn, **PAPER)
+    c = poroslide.contact_at_velocity(v / float(sc.v_c))
+    return c, render(c, a0=float(sc.a0), R=R, p0=float(sc.p0), cavitation_pressure=cav, seed=seed, camera=camera)
+
+
+@pytest.mark.parametrize("Fn", [0.05, 0.2, 0.6])
+@pytest.mark.parametrize("v", [1e-6, 2e-5, 1e-4, 1e-3])
+def test_measurement_recovers_a_and_b_within_one_pixel(Fn, v):
+    for seed in range(3):
+        c, s = scene(Fn, v, seed)
+        m = measure(s.image, s.camera.pixel, R)
+        px = s.camera.pixel
+        assert abs(m.a - s.a) < px, (m.a - s.a) / px
+        assert abs(m.b - s.b) < px, (m.b - s.b) / px
+        assert m.crescent == (c.zeta < 0.999)
+
+
+def test_image_format_and_determinism():
+    _, s1 = scene(0.2, 1e-4, seed=5)
+    _, s2 = scene(0.2, 1e-4, seed=5)
+    _, s3 = scene(0.2, 1e-4, seed=6)
+    assert s1.image.shape == (600, 600) and s1.image.dtype == np.uint16
+    assert 0 <= s1.image.min() and s1.image.max() <= 4095
+    assert np.array_equal(s1.image, s2.image) and not np.array_equal(s1.image, s3.image)
+
+
+def test_contact_is_dark_and_rings_fade_outward():
+    c, s = scene(0.6, 1e-6)
+    img = s.image.astype(float)
+    mid = 299
+    assert img[mid - 20:mid + 20, mid - 20:mid + 20].mean() < 0.02 * 4095
+    profile = img[mid, mid + 98:].astype(float)  # outward from the contact edge (a ≈ 97 px)
+    k = np.arange(1, len(profile) - 1)
+    smooth = np.convolve(profile, np.ones(5) / 5, mode="same")
+    maxima = k[(smooth[k] > smooth[k - 1]) & (smooth[k] >= smooth[k + 1]) & (smooth[k] > 1.2 * np.median(profile))]
+    assert len(maxima) >= 3  # several bright rings of equal thickness
+    far = img[:10].mean()
+    assert abs(far - Camera().background * Camera().contrast * 4095) < 0.02 * 4095  # rings faded far out
+
+
+def test_fringe_law_zero_at_contact_and_first_bright_ring_near_quarter_wave():
+    h = np.linspace(0, 400e-9, 4001)
+    I = fringe_intensity(h)
+    assert I[0] == 0.0
+    first_max = h[np.argmax(I[: 2000])]
+    assert first_max == pytest.approx(550e-9 / (4 * 1.333), rel=0.05)
+
+
+def test_lost_contact_crescent_is_grey_at_the_trailing_edge():
+    c, s = scene(0.6, 1e-3)
+    img = s.image.astype(float)
+    px = s.camera.pixel
+    # on the axis, between the rear contact edge (b) and the circle (a): the crescent, image rows above the centre
+    row = int(round(299.5 - 0.5 * (s.a + s.b) / px))
+    grey = img[row - 1:row + 2, 298:302].mean()
+    assert 0.1 * 4095 < grey < 0.9 * 4095
+    assert img[300 + int(0.5 * s.a / px), 299] < 0.05 * 4095  # the leading half is in contact
+
+
+def test_cavity_appears_only_below_the_threshold():
+    _, s = scene(1.0, 5e-5, cav=6.0e6)  # paper Fig. 3: Fn = 1 N, v = 0.05 mm/s
+    assert s.cavity
+    for Fn, v in [(0.6, 1e-6), (0.6, 1e-3), (0.2, 2e-5)]:
+        assert not scene(Fn, v, cav=6.0e6)[1].cavity
+    assert not scene(1.0, 5e-5, cav=None)[1].cavity
+
+
+def test_measure_rejects_an_image_without_contact():
+    flat = np.full((600, 600), 1500, dtype=np.uint16)
+    with pytest.raises(ValueError, match="no dark contact region"):
+        measure(flat, 2e-6, R)
+    with pytest.raises(ValueError, match=r"^pixel must be finite and > 0"):
+        measure(scene(0.2, 1e-6)[1].image, -1.0, R)
