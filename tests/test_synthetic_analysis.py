@@ -15,8 +15,8 @@ TIMES = np.geomspace(0.1, 3000, 40)
 V = np.array([1e-6, 1e-5, 1e-4, 1e-3])
 
 
-def friction(seed=1, noise=0.0):
-    return synthetic.friction_dataset(MAT, LOADS, V, noise_Ft_rel=noise, noise_ab_m=noise * 1e-5, seed=seed)
+def friction(seed=1, noise=0.0, radii="noise"):
+    return synthetic.friction_dataset(MAT, LOADS, V, noise_Ft_rel=noise, noise_ab_m=noise * 1e-5, seed=seed, radii=radii)
 
 
 def test_same_seed_same_bytes(tmp_path):
@@ -84,3 +84,12 @@ def test_field_tables_shapes_and_contact_line():
     assert (grid.loc[outside, "sigma"] == 0).all()
     np.testing.assert_allclose(profile["sigma"], profile["p"] + profile["network"], atol=1e-14)
     assert np.hypot(line.x, line.y).max() == pytest.approx(meta["abar"], rel=1e-12)
+
+
+def test_radii_measured_on_scenes_are_within_a_pixel_of_the_model():
+    exact = friction(radii="noise")
+    measured = friction(radii="scenes", noise=0.03)
+    px = 2.0  # µm, the default camera
+    assert (abs(measured["a_um"] - exact["a_um"]) < px).all()
+    assert (abs(measured["b_um"] - exact["b_um"]) < px).all()
+    assert not np.array_equal(measured["a_um"], exact["a_um"])

@@ -28,7 +28,8 @@ indentation:
 
 friction:
   noise_Ft_rel: 0.03       # log-normal relative noise on Ft
-  noise_ab_um: 1.0         # Gaussian noise on the measured radii a and b
+  radii: scenes            # a, b measured on rendered contact images (scenes) or model + noise (noise)
+  noise_ab_um: 1.0         # Gaussian noise on a and b when radii: noise
   alpha0: 0.0              # closure alpha(zeta) = alpha0 (1 - zeta); 0 is the default alpha = 0
 
 model:
@@ -37,6 +38,11 @@ model:
   field_pe: [1.0, 30.0]    # Pe of the stress maps and profiles (paper Fig. 7, S3, S4)
   field_grid: 201          # points per side of the field maps
   rtol: 1.0e-10
+
+scenes:
+  pixel_um: 2.0            # 600 x 600 px, 12 bit (paper's camera); field of view 1.2 mm
+  cavitation_MPa: 6.0      # cavity where p < -cavitation_MPa (chosen so that 1 N cavitates at 0.05 mm/s, 600 mN never)
+  crescent_gap_nm: 60.0    # water gap in the lost-contact crescent
 
 benchmarks:
   enabled: true            # false: skip the speed-against-error tables

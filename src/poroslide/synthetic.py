@@ -2,9 +2,12 @@
 
 - Indentation: a(t) = a0 √u(t/τ) at each load, plus Gaussian noise on a.
 - Friction: at each load and velocity, the steady contact at v̄ = v/v_c
-  (`contact_at_velocity`), a = ā a0 and b = ζ a with Gaussian measurement noise,
-  and Ft = Fn · Ft/Fn(contact, α) with log-normal relative noise. Above Pe = 1
-  the friction law is this project's extension of the paper (MODEL §4).
+  (`contact_at_velocity`) and Ft = Fn · Ft/Fn(contact, α) with log-normal
+  relative noise. The radii a and b are measured, as in the experiment, on a
+  contact image rendered from the contact (`scenes.render`, camera noise
+  included; `radii="scenes"`), or, faster, drawn as a = ā a0 and b = ζ a plus
+  Gaussian noise (`radii="noise"`). Above Pe = 1 the friction law is this
+  project's extension of the paper (MODEL §4).
 
 Each dataset draws from its own stream, ``numpy.random.default_rng([seed, k])``,
 so the same seed and configuration give the same numbers, and changing one
@@ -22,6 +25,7 @@ from . import _checks
 from .contact import contact_at_velocity
 from .friction import Closure, alpha_zero, friction_ratio
 from .indentation import contact_radius, static_scales
+from .scenes import Camera, measure, render
 
 
 @dataclass(frozen=True)
@@ -56,9 +60,16 @@ def indentation_dataset(material: Material, loads_N, times_s, *, noise_a_m: floa
     return pd.concat(frames, ignore_index=True)
 
 
-def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_rel: float, noise_ab_m: float,
-                     seed: int, alpha: Closure = alpha_zero, rtol: float = 1e-10) -> pd.DataFrame:
-    """Rows (load_mN, v_mm_s, Ft_mN, a_um, b_um) from the steady contact at each load and velocity."""
+def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_rel: float, noise_ab_m: float = 0.0,
+                     seed: int, alpha: Closure = alpha_zero, rtol: float = 1e-10, radii: str = "scenes",
+                     camera: Camera = Camera()) -> pd.DataFrame:
+    """Rows (load_mN, v_mm_s, Ft_mN, a_um, b_um) from the steady contact at each load and velocity.
+
+    `radii`: "scenes" (measured on rendered images; `noise_ab_m` unused) or
+    "noise" (model radii plus N(0, noise_ab_m²)).
+    """
+    if radii not in ("scenes", "noise"):
+        raise ValueError(f"radii must be 'scenes' or 'noise', got {radii!r}")
     loads = _checks.positive("loads_N", loads_N, ndim=1)
     v = _checks.positive("velocities_m_s", velocities_m_s, ndim=1)
     sig_F = float(_checks.nonnegative("noise_Ft_rel", noise_Ft_rel, ndim=0))
@@ -74,8 +85,15 @@ def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_re
             a, b = c.abar * float(sc.a0), c.zeta * c.abar * float(sc.a0)
             Ft = Fn * friction_ratio(c, alpha)
             na, nb, nF = rng.standard_normal(3)
+            if radii == "scenes":
+                image_seed = int(rng.integers(2**63))
+                scene = render(c, a0=float(sc.a0), R=material.R, p0=float(sc.p0), camera=camera, seed=image_seed)
+                m = measure(scene.image, camera.pixel, material.R)
+                a_m, b_m = m.a, m.b
+            else:
+                a_m, b_m = a + sig_ab * na, b + sig_ab * nb
             rows.append({"load_mN": Fn * 1e3, "v_mm_s": vi * 1e3, "Ft_mN": Ft * np.exp(sig_F * nF) * 1e3,
-                         "a_um": (a + sig_ab * na) * 1e6, "b_um": (b + sig_ab * nb) * 1e6})
+                         "a_um": a_m * 1e6, "b_um": b_m * 1e6})
     return pd.DataFrame(rows)
 
 

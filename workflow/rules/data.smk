@@ -13,6 +13,7 @@ rule generate_synthetic:
         velocities_mm_s=config["velocities_mm_s"],
         indentation=config["indentation"],
         friction=config["friction"],
+        scenes=config["scenes"],
         rtol=config["model"]["rtol"],
     conda:
         "../envs/poroslide.yaml"

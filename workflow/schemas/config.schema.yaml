@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: poroslide workflow configuration
 type: object
 additionalProperties: false
-required: [synthetic, seed, material, loads_mN, velocities_mm_s, indentation, friction, model, benchmarks]
+required: [synthetic, seed, material, loads_mN, velocities_mm_s, indentation, friction, scenes, model, benchmarks]
 definitions:
   positive: {type: number, exclusiveMinimum: 0}
   nonnegative: {type: number, minimum: 0}
@@ -52,9 +52,10 @@ properties:
   friction:
     type: object
     additionalProperties: false
-    required: [noise_Ft_rel, noise_ab_um, alpha0]
+    required: [noise_Ft_rel, radii, noise_ab_um, alpha0]
     properties:
       noise_Ft_rel: {$ref: "#/definitions/nonnegative"}
+      radii: {enum: [scenes, noise]}
       noise_ab_um: {$ref: "#/definitions/nonnegative"}
       alpha0: {$ref: "#/definitions/nonnegative"}
   model:
@@ -70,6 +71,14 @@ properties:
         items: {$ref: "#/definitions/positive"}
       field_grid: {type: integer, minimum: 11}
       rtol: {type: number, minimum: 1.0e-13, maximum: 1.0e-2}
+  scenes:
+    type: object
+    additionalProperties: false
+    required: [pixel_um, cavitation_MPa, crescent_gap_nm]
+    properties:
+      pixel_um: {$ref: "#/definitions/positive"}
+      cavitation_MPa: {$ref: "#/definitions/positive"}
+      crescent_gap_nm: {$ref: "#/definitions/positive"}
   benchmarks:
     type: object
     additionalProperties: false
