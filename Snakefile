@@ -9,7 +9,9 @@ include: "workflow/rules/data.smk"
 include: "workflow/rules/fit.smk"
 include: "workflow/rules/peclet.smk"
 include: "workflow/rules/model.smk"
+include: "workflow/rules/scenes.smk"
 include: "workflow/rules/benchmarks.smk"
+include: "workflow/rules/notebooks.smk"
 
 
 rule all:

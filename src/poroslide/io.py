@@ -86,10 +86,23 @@ def read_friction(path) -> pd.DataFrame:
     return df
 
 
-def _atomic(path, write) -> None:
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def atomic_path(path, suffix=".tmp"):
+    """A temporary file beside `path` with the usual permissions (mkstemp makes 0600)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=suffix)
+    os.fchmod(fd, 0o666 & ~_umask())
+    return fd, tmp
+
+
+def _atomic(path, write) -> None:
+    fd, tmp = atomic_path(path)
     try:
         with os.fdopen(fd, "w", newline="") as f:
             write(f)
@@ -107,3 +120,15 @@ def write_csv(df: pd.DataFrame, path, float_format: str = "%.10g") -> None:
 def write_json(obj, path) -> None:
     """Write JSON atomically, keys sorted, so that equal content gives equal bytes."""
     _atomic(path, lambda f: f.write(json.dumps(obj, indent=2, sort_keys=True) + "\n"))
+
+
+def write_npz(path, **arrays) -> None:
+    """Write arrays to an .npz atomically (uncompressed, deterministic bytes)."""
+    fd, tmp = atomic_path(path, suffix=".npz")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            np.savez(f, **arrays)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise

@@ -31,6 +31,36 @@ else:
         sys.exit(f"input error: {DATA['friction']}: load_mN={_missing[0]:g} has no indentation curve in {DATA['indentation']}")
 
 FIELD_PE = [f"{pe:g}" for pe in config["model"]["field_pe"]]
+
+# notebook name -> {papermill parameter: input path}; outputs png/pdf are added by papermill_args
+FIT = {"per_load_csv": "results/fit/per_load.csv", "material_json": "results/fit/material.json"}
+
+
+def _fields(pe, prefix=""):
+    d = f"results/model/fields_pe{pe:g}"
+    return {f"{prefix}{t}_{ext}": f"{d}/{t}.{ext}" for t, ext in
+            (("grid", "csv"), ("line", "csv"), ("profile", "csv"), ("meta", "json"))}
+
+
+NOTEBOOKS = {
+    "fig01_setup": {},
+    "fig02_friction_velocity": {"friction_csv": DATA["friction"]},
+    "fig03_cavitation": {"scene_npz": "results/scenes/F1000_v0.05.npz"},
+    "fig04_contact_images": {"scene_low_npz": "results/scenes/F600_v0.001.npz",
+                             "scene_high_npz": "results/scenes/F600_v1.npz"},
+    "fig05_contact_shape": {"friction_csv": DATA["friction"], **FIT, "scene_npz": "results/scenes/F600_v0.1.npz"},
+    "fig06_peclet_collapse": {"peclet_csv": "results/peclet.csv", "branch_csv": "results/model/branch.csv"},
+    "fig07_contact_simulations": {**_fields(1.0, "pe1_"), **_fields(30.0, "pe30_")},
+    "figS1_indentation": {"indentation_csv": DATA["indentation"], **FIT},
+    "figS2_branch": {"branch_csv": "results/model/branch.csv"},
+    "figS3_stress_map": _fields(30.0),
+    "figS4_profiles": _fields(30.0),
+}
+
+
+def papermill_args(name, output):
+    params = dict(NOTEBOOKS[name], png=output.png, pdf=output.pdf)
+    return " ".join(f"-p {k} {v}" for k, v in params.items())
 BENCHMARKS = ["creep", "contact", "baselines", "fem"]
 
 
@@ -42,6 +72,7 @@ def all_outputs():
         "results/model/branch.csv",
     ]
     out += expand("results/model/fields_pe{pe}/{table}.csv", pe=FIELD_PE, table=["grid", "line", "profile"])
+    out += expand("results/notebooks/{name}.html", name=NOTEBOOKS)
     if config["benchmarks"]["enabled"]:
         out += expand("results/benchmarks/{name}.csv", name=BENCHMARKS)
     return out

@@ -1,0 +1,67 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Figure 2: friction force against sliding velocity
+#
+# Paper's caption: *Friction force $F_t$ as a function of sliding velocity $v$ for various applied
+# loads. Red: $F_n$ = 50 mN, blue: 200 mN, black: 600 mN. The colour arrows indicate the location
+# of the critical velocity $v_c$ at which the friction force is maximum. The dotted lines are guides
+# for the eye.* Here the data are the workflow's friction dataset; the guides are power laws fitted
+# below and above each load's friction peak, with their exponents (paper: 0.25 ± 0.05 and
+# −0.6 ± 0.05).
+
+# %% tags=["parameters"]
+friction_csv = "data_synthetic/friction.csv"
+png = "results/figures/fig02_friction_velocity.png"
+pdf = "results/figures/fig02_friction_velocity.pdf"
+
+# %%
+import numpy as np
+import pandas as pd
+
+from poroslide import figures
+
+plt = figures.style()
+df = pd.read_csv(friction_csv)
+
+# %%
+fig, ax = plt.subplots(figsize=(5.0, 3.8))
+rows = []
+for load, g in df.groupby("load_mN"):
+    g = g.sort_values("v_mm_s")
+    colour = figures.load_colour(load)
+    ax.loglog(g.v_mm_s, g.Ft_mN, "o", color=colour, mfc=colour, ms=5, label=f"$F_n$ = {load:g} mN")
+    k_peak = int(np.argmax(g.Ft_mN.to_numpy()))
+    v_peak, F_peak = g.v_mm_s.iloc[k_peak], g.Ft_mN.iloc[k_peak]
+    below, above = g.iloc[: k_peak + 1], g.iloc[k_peak:]
+    row = dict(load_mN=load, v_peak_mm_s=v_peak)
+    for name, part in (("below", below), ("above", above)):
+        if len(part) >= 2:
+            k, c = figures.power_law(part.v_mm_s, part.Ft_mN)
+            v = np.geomspace(part.v_mm_s.min(), part.v_mm_s.max(), 20)
+            ax.loglog(v, c * v**k, ":", color=colour, lw=1)
+            row[f"exponent_{name}"] = k
+    rows.append(row)
+    ax.annotate("", xy=(v_peak, F_peak * 1.25), xytext=(v_peak, F_peak * 2.0),
+                arrowprops=dict(arrowstyle="-|>", color=colour, lw=1.5))
+ax.set_xlabel("$v$ (mm s$^{-1}$)")
+ax.set_ylabel("$F_t$ (mN)")
+ax.legend(loc="lower center", frameon=False)
+fig.tight_layout()
+figures.save(fig, png, pdf)
+exponents = pd.DataFrame(rows)
+exponents
+
+# %% [markdown]
+# The table gives, per load, the velocity of the friction peak (the arrows) and the fitted
+# exponents of the guides. The synthetic data follow this project's model, whose law below
+# $v_c$ is $F_t \propto \sqrt{\mathrm{Pe}} \propto v^{1/2}$ (paper's Eq. for $F_t$); the paper's
+# measurements give 0.25 and −0.6. The report compares both.

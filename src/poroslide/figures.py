@@ -1,0 +1,60 @@
+"""Shared look and deterministic output of the figures (used by the notebooks).
+
+matplotlib is imported inside the functions, so the library itself does not
+depend on it.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from .io import atomic_path
+
+#: Colours of the paper's captions (Figs. 2, 5, 6); Fig. S1 uses its own.
+LOAD_COLOURS = {50.0: "red", 200.0: "blue", 600.0: "black"}
+INDENTATION_COLOURS = {50.0: "red", 200.0: "green", 600.0: "blue"}
+
+
+def style():
+    """Agg backend, the project's rc settings; call before making figures."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    plt.rcParams.update({
+        "figure.dpi": 100, "savefig.dpi": 200, "font.size": 10, "axes.labelsize": 10,
+        "legend.fontsize": 8, "axes.spines.top": True, "svg.hashsalt": "poroslide",
+        "pdf.fonttype": 42, "image.interpolation": "nearest",
+    })
+    return plt
+
+
+def save(fig, png, pdf=None) -> None:
+    """Save `fig` as PNG (and PDF) atomically and deterministically (no dates, no software tags)."""
+    targets = [(png, "png", {"Software": None})]
+    if pdf is not None:
+        targets.append((pdf, "pdf", {"Creator": None, "Producer": None, "CreationDate": None}))
+    for path, fmt, meta in targets:
+        fd, tmp = atomic_path(path, suffix=f".{fmt}")
+        os.close(fd)
+        try:
+            fig.savefig(tmp, format=fmt, metadata=meta, bbox_inches="tight")
+            os.replace(tmp, path)
+        finally:
+            Path(tmp).unlink(missing_ok=True)
+
+
+def load_colour(load_mN: float, palette=LOAD_COLOURS) -> str:
+    """Colour of a load; loads outside the paper's get grey."""
+    return palette.get(float(load_mN), "0.5")
+
+
+def power_law(x, y):
+    """Least-squares fit of log y = log c + k log x; returns (k, c)."""
+    import numpy as np
+
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    k, logc = np.polyfit(np.log(x), np.log(y), 1)
+    return float(k), float(np.exp(logc))
