@@ -10,6 +10,7 @@ include: "workflow/rules/fit.smk"
 include: "workflow/rules/peclet.smk"
 include: "workflow/rules/model.smk"
 include: "workflow/rules/scenes.smk"
+include: "workflow/rules/replicates.smk"
 include: "workflow/rules/benchmarks.smk"
 include: "workflow/rules/notebooks.smk"
 

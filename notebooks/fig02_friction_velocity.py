@@ -48,10 +48,13 @@ for load, g in df.groupby("load_mN"):
             k, c = figures.power_law(part.v_mm_s, part.Ft_mN)
             v = np.geomspace(part.v_mm_s.min(), part.v_mm_s.max(), 20)
             ax.loglog(v, c * v**k, ":", color=colour, lw=1)
+            vm = np.sqrt(v[0] * v[-1])
+            ax.text(vm, c * vm**k * 0.72, f"{k:+.2f}", color=colour, fontsize=7, ha="center", va="top")
             row[f"exponent_{name}"] = k
     rows.append(row)
     ax.annotate("", xy=(v_peak, F_peak * 1.25), xytext=(v_peak, F_peak * 2.0),
                 arrowprops=dict(arrowstyle="-|>", color=colour, lw=1.5))
+ax.set_ylim(0.5 * df.Ft_mN.min(), 3.0 * df.Ft_mN.max())
 ax.set_xlabel("$v$ (mm s$^{-1}$)")
 ax.set_ylabel("$F_t$ (mN)")
 ax.legend(loc="lower center", frameon=False)

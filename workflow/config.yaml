@@ -39,6 +39,10 @@ model:
   field_grid: 201          # points per side of the field maps
   rtol: 1.0e-10
 
+replicates:               # calibration study of the fits (report): fresh data per seed
+  n: 200
+  noise_a_um: [0.5, 2.0]   # noise levels on the contact radius
+
 scenes:
   pixel_um: 2.0            # 600 x 600 px, 12 bit (paper's camera); field of view 1.2 mm
   cavitation_MPa: 6.0      # cavity where p < -cavitation_MPa (chosen so that 1 N cavitates at 0.05 mm/s, 600 mN never)

@@ -95,3 +95,54 @@ def field_tables(pe: float, *, n_grid: int = 201, rtol: float = 1e-10):
     profile = pd.DataFrame(dict(x=x, sigma=c.stress(x, 0.0), p=c.pressure(x, 0.0), network=c.network_stress(x, 0.0)))
     meta = dict(pe=c.pe, abar=c.abar, zeta=c.zeta, vbar=c.vbar, error=c.error, success=c.success)
     return grid, pd.DataFrame(dict(x=lx, y=ly)), profile, meta
+
+
+def replicate_fits(material, loads_N, times_s, *, seed: int, noise_a_m: float, fit_offset: bool = False) -> list[dict]:
+    """One replicate of the generate-and-fit chain: a fresh indentation dataset, per-load and joint fits.
+
+    Returns rows (one per fitted quantity: tau per load, E_tilde and kappa per load and joint) with
+    estimate, standard error and truth, for the calibration study of the report.
+    """
+    from .synthetic import indentation_dataset
+
+    df = indentation_dataset(material, loads_N, times_s, noise_a_m=noise_a_m, seed=seed)
+    per_load, joint = fit_indentation_table(df, R=material.R, e0=material.e0, fit_offset=fit_offset)
+    sc = material.scales(per_load["load_mN"].to_numpy() * 1e-3)
+    rows = []
+    for k, r in per_load.iterrows():
+        load = float(r.load_mN)
+        rows += [
+            dict(quantity="tau_s", load_mN=load, estimate=r.tau_s, se=r.tau_se_s, truth=float(sc.tau[k])),
+            dict(quantity="E_tilde_Pa", load_mN=load, estimate=r.E_tilde_Pa, se=r.E_tilde_se_Pa, truth=material.E_tilde),
+            dict(quantity="kappa_m4_per_N_s", load_mN=load, estimate=r.kappa_m4_per_N_s, se=r.kappa_se_m4_per_N_s,
+                 truth=material.kappa),
+        ]
+    rows += [
+        dict(quantity="E_tilde_Pa", load_mN=np.nan, estimate=joint["E_tilde_Pa"], se=joint["E_tilde_se_Pa"],
+             truth=material.E_tilde),
+        dict(quantity="kappa_m4_per_N_s", load_mN=np.nan, estimate=joint["kappa_m4_per_N_s"],
+             se=joint["kappa_se_m4_per_N_s"], truth=material.kappa),
+    ]
+    return [dict(r, seed=seed, noise_a_um=noise_a_m * 1e6) for r in rows]
+
+
+def coverage_table(replicates: pd.DataFrame) -> pd.DataFrame:
+    """Bias, spread and interval coverage (68%, 95%) with binomial standard errors, per quantity,
+    load (NaN: joint fit) and noise level, from the rows of `replicate_fits`."""
+    out = []
+    keys = ["quantity", "load_mN", "noise_a_um"]
+    for key, g in replicates.groupby(keys, dropna=False):
+        z = (g.estimate - g.truth) / g.se
+        n = len(g)
+        row = dict(zip(keys, key), n=n, truth=float(g.truth.iloc[0]),
+                   bias_rel=float(np.mean(g.estimate / g.truth - 1)),
+                   bias_rel_se=float(np.std(g.estimate / g.truth, ddof=1) / np.sqrt(n)),
+                   spread_rel=float(np.std(g.estimate / g.truth, ddof=1)),
+                   mean_se_rel=float(np.mean(g.se / g.truth)), z_mean=float(z.mean()), z_std=float(z.std(ddof=1)))
+        for nominal, width in ((0.6827, 1.0), (0.9545, 2.0)):
+            cov = float(np.mean(np.abs(z) <= width))
+            tag = f"{round(nominal * 100)}"
+            row[f"coverage_{tag}"] = cov
+            row[f"coverage_{tag}_se"] = float(np.sqrt(nominal * (1 - nominal) / n))
+        out.append(row)
+    return pd.DataFrame(out)

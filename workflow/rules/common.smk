@@ -62,6 +62,7 @@ def papermill_args(name, output):
     params = dict(NOTEBOOKS[name], png=output.png, pdf=output.pdf)
     return " ".join(f"-p {k} {v}" for k, v in params.items())
 BENCHMARKS = ["creep", "contact", "baselines", "fem"]
+REPLICATE_SEEDS = range(config["replicates"]["n"])
 
 
 def all_outputs():
@@ -73,6 +74,8 @@ def all_outputs():
     ]
     out += expand("results/model/fields_pe{pe}/{table}.csv", pe=FIELD_PE, table=["grid", "line", "profile"])
     out += expand("results/notebooks/{name}.html", name=NOTEBOOKS)
+    if SYNTHETIC:  # the calibration study needs the truth
+        out.append("results/replicates/coverage.csv")
     if config["benchmarks"]["enabled"]:
         out += expand("results/benchmarks/{name}.csv", name=BENCHMARKS)
     return out

@@ -71,6 +71,17 @@ properties:
         items: {$ref: "#/definitions/positive"}
       field_grid: {type: integer, minimum: 11}
       rtol: {type: number, minimum: 1.0e-13, maximum: 1.0e-2}
+  replicates:
+    type: object
+    additionalProperties: false
+    required: [n, noise_a_um]
+    properties:
+      n: {type: integer, minimum: 2}
+      noise_a_um:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {$ref: "#/definitions/positive"}
   scenes:
     type: object
     additionalProperties: false

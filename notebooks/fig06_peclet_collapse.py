@@ -1,0 +1,99 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Figure 6: contact radius and friction force against the Péclet number
+#
+# Paper's caption: *Normalized contact radius $a/a_0$ (top) and friction force $F_t/F_n$ (bottom)
+# as a function of Péclet number Pe ($a_0$ and $F_n$ are respectively the equilibrium contact
+# radius and the normal force). Inset: changes in the asymmetry parameter $\zeta$ as a function of
+# Pe. The black line in the top figure corresponds to the prediction of the poroelastic model. In
+# the bottom figure, the black line corresponds to a power law with exponent 0.5 as predicted by
+# Eq. (friction:force). Red: $F_n$ = 50 mN, blue: $F_n$ = 200 mN, black: $F_n$ = 600 mN.*
+#
+# Here the points are the workflow's Péclet table (friction data with Pe = τv/a, τ from the
+# indentation fit of each load); the black line on top is the model's branch ā(Pe) (inset: ζ(Pe)).
+# At the bottom, the black line is the paper's law $F_t/F_n = (\sqrt2/3)\sqrt{\mathrm{Pe}}$ for
+# Pe ≤ 1, and the dashed line is this project's extension of the friction model above Pe = 1
+# (branch column `Ft_over_Fn`; not in the paper).
+
+# %% tags=["parameters"]
+peclet_csv = "results/peclet.csv"
+branch_csv = "results/model/branch.csv"
+png = "results/figures/fig06_peclet_collapse.png"
+pdf = "results/figures/fig06_peclet_collapse.pdf"
+
+# %%
+import numpy as np
+import pandas as pd
+
+from poroslide import figures
+
+plt = figures.style()
+df = pd.read_csv(peclet_csv)
+branch = pd.read_csv(branch_csv)
+branch = branch[branch.success.astype(bool)].sort_values("pe")
+
+# %%
+fig, (top, bottom) = plt.subplots(2, 1, figsize=(5.0, 7.0), sharex=True)
+for load, g in df.groupby("load_mN"):
+    g = g.sort_values("Pe")
+    colour = figures.load_colour(load)
+    top.semilogx(g.Pe, g.a_over_a0, "o", color=colour, ms=5, label=f"$F_n$ = {load:g} mN")
+    bottom.loglog(g.Pe, g.Ft_over_Fn, "o", color=colour, ms=5, label=f"$F_n$ = {load:g} mN")
+top.semilogx(branch.pe, branch.abar, "k-", lw=1.2, label="poroelastic model")
+top.set_ylabel("$a/a_0$")
+top.set_ylim(0.3, 1.1)
+top.legend(loc="lower left", frameon=False)
+
+inset = top.inset_axes([0.56, 0.52, 0.4, 0.42])
+for load, g in df.groupby("load_mN"):
+    inset.semilogx(g.Pe, g.zeta, "o", color=figures.load_colour(load), ms=3)
+inset.semilogx(branch.pe, branch.zeta, "k-", lw=1)
+inset.set_xlabel("Pe", fontsize=8, labelpad=1)
+inset.set_ylabel(r"$\zeta$", fontsize=8, labelpad=1)
+inset.set_ylim(0.3, 1.1)
+inset.tick_params(labelsize=7)
+
+pe_min, pe_max = df.Pe.min() / 1.5, df.Pe.max() * 1.5
+pe_law = np.geomspace(pe_min, 1.0, 50)
+bottom.loglog(pe_law, np.sqrt(2) / 3 * np.sqrt(pe_law), "k-", lw=1.2,
+              label=r"$F_t/F_n = (\sqrt{2}/3)\,\mathrm{Pe}^{1/2}$ (paper, Pe ≤ 1)")
+above = branch[(branch.pe >= 1.0) & (branch.pe <= pe_max)]
+bottom.loglog(above.pe, above.Ft_over_Fn, "k--", lw=1.2,
+              label=r"model, Pe > 1 (this project's extension, $\alpha \equiv 0$)")
+bottom.set_xlim(pe_min, pe_max)
+bottom.set_xlabel("Pe")
+bottom.set_ylabel("$F_t/F_n$")
+bottom.legend(loc="lower center", frameon=False)
+fig.tight_layout()
+figures.save(fig, png, pdf)
+
+# %%
+rows = []
+below = df[df.Pe < 1.0]
+for load, g in list(below.groupby("load_mN")) + [("all", below)]:
+    k, c = figures.power_law(g.Pe, g.Ft_over_Fn)
+    rows.append(dict(load_mN=load, n_points=len(g), exponent=k, prefactor=c))
+fits = pd.DataFrame(rows)
+peak = df.loc[df.groupby("load_mN").Ft_over_Fn.idxmax(), ["load_mN", "Pe", "Ft_over_Fn"]]
+model_peak = branch.loc[branch.Ft_over_Fn.idxmax(), ["pe", "Ft_over_Fn"]]
+fits
+
+# %%
+peak.rename(columns={"Pe": "Pe_at_peak", "Ft_over_Fn": "peak_Ft_over_Fn"}), model_peak
+
+# %%
+at50 = branch.iloc[(branch.pe - 50).abs().argmin()]
+high = df[df.Pe > 1]
+print(f"model at Pe = {at50.pe:.1f}: a/a0 = {at50.abar:.3f}, zeta = {at50.zeta:.3f} (paper: zeta = 0.56)")
+print(f"data, Pe > 1: smallest zeta = {high.zeta.min():.3f} (paper: about 0.7)")
+print(f"power law below Pe = 1, all loads: exponent {fits.exponent.iloc[-1]:.3f}, "
+      f"prefactor {fits.prefactor.iloc[-1]:.3f} (paper's law: 0.5 and sqrt(2)/3 = {np.sqrt(2) / 3:.3f})")

@@ -1,0 +1,14 @@
+"""Rule collect_replicates: all replicate rows and the coverage table."""
+import sys
+
+import pandas as pd
+
+from poroslide import io
+from poroslide.analysis import coverage_table
+
+sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+rows = pd.concat([pd.read_csv(f) for f in snakemake.input.rows], ignore_index=True)
+io.write_csv(rows, snakemake.output.replicates, float_format="%.12g")
+table = coverage_table(rows)
+io.write_csv(table, snakemake.output.coverage)
+print(table.to_string())
