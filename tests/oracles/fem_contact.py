@@ -56,11 +56,24 @@ minimiser with ``scipy.optimize.minimize_scalar``.  The plain probed
 
 *Convergence.*  The curvature jump at (0, ±1) produces r² log r singular
 terms; on uniformly refined meshes IP and V behave like
-h⁴(A log h + B) + C h⁵ + D h⁶ …  (measured orders 3.88, 3.94, 3.96, 3.98 for
-IP at ζ = 0.7, levels 2…7).  Richardson extrapolation therefore uses the
-exponent sequence (4, 4, 5, 6) (the repeated 4 removes the log term exactly).
-A-priori corner grading was tried and only made the mesh bigger for the same
-accuracy, so uniform refinement is used by default.
+h⁴(A log h + B) + C h⁵ + D h⁶ …  Measured orders at ζ = 0.7: IP 3.88, 3.94,
+3.96, 3.98 (levels 2…7), V 3.86, 3.92 (levels 4…7); the manufactured
+solution gives 3.85 → 3.99; the mesh area error is 3.92 → 4.00.  After one
+p = 4 step the observed order is ≈ 4 again and after the second ≈ 5, so the
+Richardson exponents are (4, 4, 5, 6, …) (the repeated 4 removes the
+h⁴ log h term exactly).  A-priori corner grading (``corner_passes``) was
+tried and only made the mesh bigger for the same accuracy, so the meshes are
+uniform except for the optional grading near the minimiser (see
+:func:`make_setup`).
+
+*Accuracy (measured).*  With the default (four levels, finest ≲ 180k
+unknowns on the half domain, ≈ 4–6 s CPU per ζ) the estimates of
+:func:`extrapolated` are ≈ 1e-11 relative for IP (1e-8 relative at
+ζ = 0.999, where IP ≈ 1.3e-3), 1e-9 … 2e-8 relative for V, 1e-10 for ā and
+2e-9 … 2e-8 relative for Pe (0.56 ≤ ζ ≤ 0.999).  Against a five-level run up to
+526k unknowns the actual errors were 10–30 times smaller than the estimates.
+:func:`contact_at_peclet_fem` gives ζ and ā to ≈ 1e-9 … 5e-9 and 1e-10 …
+1e-9 (estimates) in 8–17 s CPU for 1.1 ≤ Pe ≤ 1000.
 
 *Error estimate.*  The difference between the last two entries of the highest
 tableau column that has two entries.  This is (at least) the error of the
@@ -84,10 +97,11 @@ from skfem import (Basis, BilinearForm, CellBasis, ElementTriP2, LinearForm,
 from skfem.helpers import dot, grad
 
 __all__ = [
-    "I0", "derived", "physical_mesh", "solve_poisson", "PointEval", "Mollified",
-    "Setup", "make_setup", "auto_levels", "FEMSolution", "solve_unit_fem", "richardson",
-    "Extrapolated", "extrapolated", "ContactFEM", "contact_at_peclet_fem",
-    "offaxis_scan", "dist_to_boundary", "manufactured", "solve_manufactured", "observed_orders",
+    "I0", "derived", "physical_mesh", "solve_poisson", "PointEval",
+    "Mollified", "Setup", "make_setup", "auto_levels", "FEMSolution",
+    "solve_unit_fem", "richardson", "observed_orders", "Extrapolated",
+    "extrapolated", "ContactFEM", "contact_at_peclet_fem", "offaxis_scan",
+    "dist_to_boundary", "manufactured", "solve_manufactured",
 ]
 
 DEFAULT_MAX_NDOFS = 180_000
@@ -267,7 +281,7 @@ class PointEval:
         return phi, dx, dy
 
     def locate(self, q, k: int = 12):
-        """Return (element, reference coordinates, min barycentric) per point."""
+        """Return (element, reference coords, min barycentric) per point."""
         q = np.asarray(q, float).reshape(2, -1).copy()
         q[1] = np.abs(q[1])
         n = q.shape[1]
@@ -426,6 +440,7 @@ def make_setup(zeta: float, x_t: Optional[float] = None) -> Setup:
             ev = PointEval(basis, u)
             lo, hi = max(-zeta + 1e-9, x_t - 1.5 * d), min(0.0, x_t + 2 * d)
             x_t, _, _ = _ratio_grid_min(ev, zeta, lo, hi, 1601)
+    x_t = float(x_t)
     d_t = dist_to_boundary(x_t, zeta)
     if d_t < 2e-3:
         return Setup(zeta, x_t, d_t, 0.0, -zeta, 0.0, None, False)
@@ -509,7 +524,8 @@ def solve_unit_fem(zeta: float, level: int, setup: Optional[Setup] = None
         xi, Vi = _probe_min(ev, zeta, -zeta + 1e-7, 0.0)
         xm, V = xi, Vi
     h = float(_diam(mesh.p, mesh.t).max())
-    return FEMSolution(zeta, level, IP, V, xm, Vi, xi, basis.N, h, ev, setup,
+    return FEMSolution(zeta, level, IP, V, xm, Vi, xi, int(basis.N), h, ev,
+                       setup,
                        time.process_time() - t0, basis, u)
 
 
@@ -617,13 +633,13 @@ def extrapolated(zeta: float, levels: Optional[Sequence[int]] = None,
                        ("pe", der[:, 1]), ("vbar", der[:, 2]),
                        ("x_min", [s.x_min for s in sols])):
         out[name] = richardson(vals, exponents)[:2]
-    raw = tuple((s.level, s.ndofs, s.IP, s.V, s.x_min, s.V_interp)
+    raw = tuple((s.level, int(s.ndofs), s.IP, s.V, s.x_min, s.V_interp)
                 for s in sols)
     return Extrapolated(
         zeta, out["IP"][0], out["V"][0], out["abar"][0], out["pe"][0],
         out["vbar"][0], out["IP"][1], out["V"][1], out["abar"][1],
         out["pe"][1], out["vbar"][1], out["x_min"][0], out["x_min"][1],
-        sols[-1].ndofs, time.process_time() - t0, tuple(levels), raw)
+        int(sols[-1].ndofs), time.process_time() - t0, tuple(levels), raw)
 
 
 # --------------------------------------------------------------------------
@@ -724,7 +740,8 @@ def contact_at_peclet_fem(pe: float, levels: Optional[Sequence[int]] = None,
         zr, _, ar = its[-1]
         if len(its) >= 2 and its[-1][0] != its[-2][0]:
             ar += (its[-1][2] - its[-2][2]) / (its[-1][0] - its[-2][0]) * step
-        per.append((L, zr + step, ar, s.ndofs, s.IP, s.V, len(its)))
+        per.append((L, float(zr + step), float(ar), int(s.ndofs), s.IP, s.V,
+                    len(its)))
         z = zr + step
     zs = [q[1] for q in per]
     As = [q[2] for q in per]

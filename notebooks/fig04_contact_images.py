@@ -1,0 +1,84 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Figure 4: contact images under steady sliding
+#
+# Paper's caption: *Contact images under steady state sliding ($F_n$ = 600 mN). top:
+# $v = 10^{-3}$ mm s$^{-1}$; bottom: $v$ = 1 mm s$^{-1}$. The coated glass substrate is moving from
+# bottom to top with respect to the fixed glass lens. As indicated by the white arrow, a loss of
+# contact at the trailing edge is evidenced for $v$ = 1 mm s$^{-1}$. Rings are fringes of equal
+# thickness in white light.*
+#
+# The two images are the workflow's contact scenes, rendered from the model by `poroslide.scenes`
+# (600 × 600 px, 12 bit; here cropped identically around the contact and shown on the same grey
+# scale, 0–4095, with the same scale bar). The white arrow points at the lost-contact crescent:
+# the grey band between the computed rear contact line and the circle of the front radius $a$,
+# at the top of the image (the trailing edge). The table gives the true $a$, $b$, $\zeta = b/a$ of
+# each scene and those measured back on the image by `poroslide.scenes.measure`.
+
+# %% tags=["parameters"]
+scene_low_npz = "results/scenes/F600_v0.001.npz"
+scene_high_npz = "results/scenes/F600_v1.npz"
+png = "results/figures/fig04_contact_images.png"
+pdf = "results/figures/fig04_contact_images.pdf"
+
+# %%
+import numpy as np
+import pandas as pd
+from mpl_toolkits.axes_grid1.anchored_artists import AnchoredSizeBar
+
+from poroslide import figures
+
+plt = figures.style()
+scenes = [np.load(scene_low_npz), np.load(scene_high_npz)]
+HALF = 150               # half-width of the crop [px]
+BAR_UM = 100.0           # scale bar [µm]
+
+# %%
+fig, axes = plt.subplots(2, 1, figsize=(3.4, 6.9))
+for ax, z in zip(axes, scenes):
+    image, pixel = z["image"], float(z["pixel_m"])
+    c = image.shape[0] // 2
+    ax.imshow(image[c - HALF:c + HALF, c - HALF:c + HALF], cmap="gray", vmin=0, vmax=4095)
+    ax.set_axis_off()
+    ax.add_artist(AnchoredSizeBar(ax.transData, BAR_UM * 1e-6 / pixel, f"{BAR_UM:g} µm", "lower right",
+                                  pad=0.5, color="white", frameon=False, size_vertical=3,
+                                  fontproperties={"size": 8}))
+    ax.annotate("", xy=(22, 70), xytext=(22, 230),
+                arrowprops=dict(arrowstyle="-|>", color="white", lw=1.8, mutation_scale=15))
+    ax.text(38, 150, "substrate motion", color="white", rotation=90, ha="center", va="center", fontsize=8)
+    ax.set_title(f"$F_n$ = {float(z['load_mN']):g} mN, $v$ = {float(z['v_mm_s']):g} mm s$^{{-1}}$", fontsize=10)
+    if float(z["zeta"]) < 1:
+        # middle of the crescent on the sliding axis, between the rear contact line and the circle of radius a
+        r_mid = HALF - 0.5 * (float(z["a_m"]) + float(z["b_m"])) / pixel
+        ax.annotate("", xy=(HALF + 4, r_mid), xytext=(HALF + 75, r_mid - 75),
+                    arrowprops=dict(arrowstyle="-|>", color="white", lw=2.2, mutation_scale=16, shrinkB=1))
+fig.tight_layout()
+figures.save(fig, png, pdf)
+
+# %%
+table = pd.DataFrame([{
+    "v_mm_s": float(z["v_mm_s"]), "Pe": float(z["pe"]),
+    "a_true_um": float(z["a_m"]) * 1e6, "a_measured_um": float(z["a_measured_m"]) * 1e6,
+    "b_true_um": float(z["b_m"]) * 1e6, "b_measured_um": float(z["b_measured_m"]) * 1e6,
+    "zeta_true": float(z["b_m"]) / float(z["a_m"]),
+    "zeta_measured": float(z["b_measured_m"]) / float(z["a_measured_m"]),
+} for z in scenes])
+table.round(3)
+
+# %% [markdown]
+# Differences from the paper. The paper's images are RICM photographs; these are renderings of this
+# project's model. Both show a reduction of the contact size at 1 mm s$^{-1}$ and a loss of contact
+# at the trailing edge, with a circular leading edge. The model's contact at 1 mm s$^{-1}$
+# (Pe ≈ 450, table) is much smaller and more asymmetric than the paper's: here
+# $a/a_0 \approx 0.46$ and $\zeta \approx 0.47$, whereas the paper measures $\zeta$ no lower than
+# about 0.7 and rising again at the highest velocities, and notes that the model overestimates the
+# size reduction and cannot capture the return to a circular contact (incompressible layer).

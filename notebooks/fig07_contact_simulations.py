@@ -1,0 +1,126 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Figure 7: poroelastic contact calculations at Pe = 1 and Pe = 30
+#
+# Paper's caption: *Poroelastic contact calculations for Pe ≥ 1. Top: normalized contact pressure
+# distributions for Pe = 1 and Pe = 30. The white lines delimit the calculated contact area. The
+# spherical probe is moving from left to right. Bottom: normalized pore pressure profiles taken
+# along the sliding direction in the contact mid-plane for Pe = 1 (red) and Pe = 30 (blue).*
+#
+# Here the maps are the workflow's model fields: the normalized contact stress
+# $\bar\sigma = \sigma/(2F_n/\pi a_0^2)$ on a grid in $\bar x = x/a_0$, $\bar y = y/a_0$ (one colour
+# scale for both), the computed contact line in white, and the normalized pore pressure
+# $\bar p$ along $\bar y = 0$. The probe moves toward $+\bar x$ (left to right).
+
+# %% tags=["parameters"]
+pe1_grid_csv = "results/model/fields_pe1/grid.csv"
+pe1_line_csv = "results/model/fields_pe1/line.csv"
+pe1_profile_csv = "results/model/fields_pe1/profile.csv"
+pe1_meta_json = "results/model/fields_pe1/meta.json"
+pe30_grid_csv = "results/model/fields_pe30/grid.csv"
+pe30_line_csv = "results/model/fields_pe30/line.csv"
+pe30_profile_csv = "results/model/fields_pe30/profile.csv"
+pe30_meta_json = "results/model/fields_pe30/meta.json"
+png = "results/figures/fig07_contact_simulations.png"
+pdf = "results/figures/fig07_contact_simulations.pdf"
+
+# %%
+import json
+
+import numpy as np
+import pandas as pd
+
+from poroslide import figures
+
+plt = figures.style()
+
+
+def load_fields(grid_csv, line_csv, profile_csv, meta_json):
+    grid = pd.read_csv(grid_csv)
+    with open(meta_json) as f:
+        meta = json.load(f)
+    return dict(sigma=grid.pivot(index="y", columns="x", values="sigma"),
+                p=grid.pivot(index="y", columns="x", values="p"),
+                line=pd.read_csv(line_csv), profile=pd.read_csv(profile_csv), meta=meta)
+
+
+cases = {
+    "Pe = 1": load_fields(pe1_grid_csv, pe1_line_csv, pe1_profile_csv, pe1_meta_json),
+    "Pe = 30": load_fields(pe30_grid_csv, pe30_line_csv, pe30_profile_csv, pe30_meta_json),
+}
+colours = {"Pe = 1": "red", "Pe = 30": "blue"}
+
+# %%
+fig = plt.figure(figsize=(7.0, 6.4))
+grid_spec = fig.add_gridspec(2, 3, width_ratios=[1, 1, 0.05], height_ratios=[1.15, 1], hspace=0.3, wspace=0.12)
+vmax = max(float(c["sigma"].to_numpy().max()) for c in cases.values())
+for k, (name, c) in enumerate(cases.items()):
+    ax = fig.add_subplot(grid_spec[0, k])
+    s = c["sigma"]
+    x, y = s.columns.to_numpy(), s.index.to_numpy()
+    image = ax.pcolormesh(x, y, s.to_numpy(), cmap="viridis", vmin=0, vmax=vmax, shading="nearest",
+                          rasterized=True)
+    line = c["line"]
+    ax.plot(np.r_[line.x, line.x.iloc[0]], np.r_[line.y, line.y.iloc[0]], "w-", lw=1.5)
+    ax.set_aspect("equal")
+    ax.set_xlim(x.min(), x.max())
+    ax.set_ylim(y.min(), y.max())
+    ax.set_xlabel(r"$\bar x$")
+    if k == 0:
+        ax.set_ylabel(r"$\bar y$")
+    else:
+        ax.tick_params(labelleft=False)
+    ax.set_title(f"{name}: $\\bar a$ = {c['meta']['abar']:.2f}, $\\zeta$ = {c['meta']['zeta']:.2f}", fontsize=9)
+    ax.annotate("", xy=(0.95, -0.88), xytext=(0.35, -0.88),
+                arrowprops=dict(arrowstyle="-|>", color="white", lw=1.5))
+    ax.text(0.65, -0.8, "probe", color="white", ha="center", va="bottom", fontsize=8)
+colourbar = fig.colorbar(image, cax=fig.add_subplot(grid_spec[0, 2]))
+colourbar.set_label(r"$\bar\sigma$")
+
+ax = fig.add_subplot(grid_spec[1, :2])
+for name, c in cases.items():
+    prof = c["profile"]
+    ax.plot(prof.x, prof.p, "-", color=colours[name], lw=1.5, label=name)
+ax.axhline(0, color="0.5", lw=0.8)
+ax.set_xlim(-1.05, 1.05)
+ax.set_xlabel(r"$\bar x$ ($\bar y$ = 0)")
+ax.set_ylabel(r"$\bar p$")
+ax.legend(loc="upper left", frameon=False)
+ax.annotate("", xy=(0.98, 0.55), xytext=(0.83, 0.55), xycoords="axes fraction",
+            arrowprops=dict(arrowstyle="-|>", color="k", lw=1.2))
+ax.text(0.905, 0.58, "probe", transform=ax.transAxes, ha="center", va="bottom", fontsize=8)
+figures.save(fig, png, pdf)
+
+# %%
+rows = []
+for name, c in cases.items():
+    p = c["p"].to_numpy()
+    x, y = c["p"].columns.to_numpy(), c["p"].index.to_numpy()
+    lift = np.trapezoid(np.trapezoid(p, x, axis=1), y)
+    total = np.trapezoid(np.trapezoid(c["sigma"].to_numpy(), x, axis=1), y)
+    prof = c["profile"]
+    rows.append(dict(case=name, abar=c["meta"]["abar"], zeta=c["meta"]["zeta"], p_max=prof.p.max(),
+                     p_min=prof.p.min(), x_at_p_max=prof.x[prof.p.idxmax()],
+                     lift_over_load=lift / (np.pi / 2), load_integral_over_pi_2=total / (np.pi / 2)))
+summary = pd.DataFrame(rows)
+summary
+
+# %% [markdown]
+# **Comparison with the paper.** As the paper describes, the contact at Pe = 1 is the circle
+# $\bar a = 1$ with an antisymmetric pore pressure ($\bar p = \mathrm{Pe}\,\bar x(1-\bar r^2)$,
+# extremes ±0.385, zero net lift), and at Pe = 30 it is asymmetric and smaller
+# ($\bar a$ = 0.70, ζ = 0.60: circular front, elliptical rear). Its pore pressure is strongly
+# skewed toward the leading edge (maximum 3.1 at $\bar x$ ≈ 0.38, a small suction of −0.40 at the
+# rear), so the pore pressure carries about 78 % of the load (table above, `lift_over_load`). The
+# stress integrals reproduce the imposed load to 1e-4 (`load_integral_over_pi_2`). The paper
+# prints no values for this figure, so the comparison is qualitative. The maps share one colour
+# scale (0 to max σ̄ at Pe = 30), so the Pe = 1 map, whose maximum is 1.19, looks faint.

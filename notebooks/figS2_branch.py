@@ -1,0 +1,71 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Figure S2: computed contact radius and asymmetry against the Péclet number
+#
+# Paper's caption: *Calculated relative changes in contact radius $a/a_0$ (red) and in asymmetry
+# parameter ζ (blue) as a function of Pe number. $a_0$ is the equilibrium contact radius achieved
+# for Pe ≤ 1.*
+#
+# Here the curves are the workflow's model branch: for Pe > 1 the asymmetric steady contact (circular
+# front of radius $\bar a$, elliptical rear of semi-axis $\zeta\bar a$) solved at each Pe; for Pe ≤ 1
+# the circular contact $\bar a = \zeta = 1$, drawn as the plateau that precedes it (left of the
+# dotted line). The open square is the paper's check value ζ = 0.56 at Pe = 50.
+
+# %% tags=["parameters"]
+branch_csv = "results/model/branch.csv"
+png = "results/figures/figS2_branch.png"
+pdf = "results/figures/figS2_branch.pdf"
+
+# %%
+import numpy as np
+import pandas as pd
+
+from poroslide import figures
+
+plt = figures.style()
+branch = pd.read_csv(branch_csv).sort_values("pe")
+failed = branch[~branch.success.astype(bool)]
+branch = branch[branch.success.astype(bool)]
+print(f"{len(branch)} solved points, {len(failed)} failed; largest error {branch.error.max():.1e}")
+
+# %%
+fig, ax = plt.subplots(figsize=(5.0, 3.8))
+ax.semilogx(branch.pe, branch.abar, "-", color="red", lw=1.5, label=r"$a/a_0$")
+ax.semilogx(branch.pe, branch.zeta, "-", color="blue", lw=1.5, label=r"$\zeta$")
+ax.semilogx([50], [0.56], "s", mfc="none", mec="blue", ms=7, label=r"paper: $\zeta$ = 0.56 at Pe = 50")
+ax.axvline(1.0, color="0.5", lw=0.8, ls=":")
+ax.set_xlim(0.1, branch.pe.max())
+ax.set_ylim(0.35, 1.05)
+ax.set_xlabel("Pe")
+ax.set_ylabel(r"$a/a_0$, $\zeta$")
+ax.legend(loc="lower left", frameon=False)
+fig.tight_layout()
+figures.save(fig, png, pdf)
+
+# %%
+targets = [1, 2, 5, 10, 30, 50, 100, 300, 1000]
+rows = [branch.iloc[(np.log(branch.pe) - np.log(t)).abs().argmin()] for t in targets]
+pd.DataFrame(rows)[["pe", "abar", "zeta", "vbar", "error"]].round(4).reset_index(drop=True)
+
+# %%
+log_pe = np.log(branch.pe)
+zeta50, abar50 = (float(np.interp(np.log(50), log_pe, branch[c])) for c in ("zeta", "abar"))
+print(f"Pe = 50: zeta = {zeta50:.3f} (paper 0.56), a/a0 = {abar50:.3f}")
+
+# %% [markdown]
+# **Comparison with the paper.** Both curves start from 1 at Pe = 1 and decrease monotonically, ζ
+# faster than $a/a_0$ at first, as in the paper's figure. The paper's one quoted value is matched:
+# ζ = 0.563 at Pe = 50 (paper: 0.56), where $a/a_0$ = 0.650. Going further than the paper quotes, the
+# branch gives $a/a_0$ = 0.82, 0.58, 0.40 and ζ = 0.70, 0.53, 0.45 at Pe = 10, 100, 1000; ζ levels off
+# toward its limit while $a/a_0$ keeps falling, and the curves cross near Pe ≈ 330. The foundation
+# model has no incompressible limit, so it cannot reproduce the paper's bound
+# $a/a_0$ ≈ 0.50–0.60 or the rise of the measured ζ at high velocity.

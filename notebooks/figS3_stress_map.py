@@ -1,0 +1,76 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Figure S3: computed contact stress at Pe = 30
+#
+# Paper's caption: *Calculated normalized contact stress distribution for Pe = 30. The white line
+# represents the contact line where $\bar p = 0$.*
+#
+# Here the map is the workflow's model field $\bar\sigma = \sigma/(2F_n/\pi a_0^2)$ on a grid in
+# $\bar x = x/a_0$, $\bar y = y/a_0$, with the computed contact line (circular front of radius
+# $\bar a$, elliptical rear of semi-axis $\zeta\bar a$) in white. The probe moves toward $+\bar x$.
+
+# %% tags=["parameters"]
+grid_csv = "results/model/fields_pe30/grid.csv"
+line_csv = "results/model/fields_pe30/line.csv"
+profile_csv = "results/model/fields_pe30/profile.csv"
+meta_json = "results/model/fields_pe30/meta.json"
+png = "results/figures/figS3_stress_map.png"
+pdf = "results/figures/figS3_stress_map.pdf"
+
+# %%
+import json
+
+import numpy as np
+import pandas as pd
+
+from poroslide import figures
+
+plt = figures.style()
+grid = pd.read_csv(grid_csv)
+sigma = grid.pivot(index="y", columns="x", values="sigma")
+line = pd.read_csv(line_csv)
+with open(meta_json) as f:
+    meta = json.load(f)
+
+# %%
+fig, ax = plt.subplots(figsize=(4.8, 3.9))
+x, y = sigma.columns.to_numpy(), sigma.index.to_numpy()
+image = ax.pcolormesh(x, y, sigma.to_numpy(), cmap="viridis", vmin=0, shading="nearest", rasterized=True)
+ax.plot(np.r_[line.x, line.x.iloc[0]], np.r_[line.y, line.y.iloc[0]], "w-", lw=1.5)
+ax.annotate("", xy=(0.95, -0.88), xytext=(0.35, -0.88), arrowprops=dict(arrowstyle="-|>", color="white", lw=1.5))
+ax.text(0.65, -0.8, "probe", color="white", ha="center", va="bottom", fontsize=8)
+ax.set_aspect("equal")
+ax.set_xlim(x.min(), x.max())
+ax.set_ylim(y.min(), y.max())
+ax.set_xlabel(r"$\bar x$")
+ax.set_ylabel(r"$\bar y$")
+ax.set_title(f"Pe = {meta['pe']:.0f}: $\\bar a$ = {meta['abar']:.3f}, $\\zeta$ = {meta['zeta']:.3f}", fontsize=9)
+fig.colorbar(image, ax=ax, label=r"$\bar\sigma$")
+fig.tight_layout()
+figures.save(fig, png, pdf)
+
+# %%
+k = int(np.argmax(grid.sigma.to_numpy()))
+print(f"max sigma = {grid.sigma.iloc[k]:.3f} at x = {grid.x.iloc[k]:.3f}, y = {grid.y.iloc[k]:.3f}; "
+      f"contact line spans x in [{line.x.min():.3f}, {line.x.max():.3f}], y in [{line.y.min():.3f}, {line.y.max():.3f}]")
+print(f"rear semi-axis zeta*abar = {meta['zeta'] * meta['abar']:.3f}; front radius abar = {meta['abar']:.3f}; "
+      f"solver error {meta['error']:.1e}")
+
+# %% [markdown]
+# **Comparison with the paper.** The map has the paper's features: a smaller, asymmetric contact
+# ($\bar a$ = 0.703, rear semi-axis $\zeta\bar a$ = 0.420) and stress piled up toward the leading
+# edge, with a maximum of 3.49 at $\bar x$ ≈ 0.37. The white line is where $\bar p = 0$, imposed as
+# the pore-pressure boundary condition. $\bar\sigma$ goes to zero continuously on the circular front,
+# but on the elliptical rear it jumps to the network stress $\bar a^2 - \bar r^2$ (0.32 on the axis).
+# The dark band just inside the rear edge (near $\bar x$ ≈ −0.31) is where σ̄ touches zero, which is
+# this project's condition that fixes ζ (MODEL §3). The paper prints no values for this figure,
+# so the comparison is qualitative.

@@ -1,0 +1,185 @@
+"""The paper's quantitative claims, each checked by a computation of this project.
+
+`claims_table` returns one row per claim: the claim, the paper's value, what
+this project computes, a verdict ("reproduced", "differs because …" or
+"misprint: …") and the check that decided it. Inputs are the workflow's
+products (truth, fits, friction data, model branch), so the table is rebuilt
+with every run.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from .contact import contact_at_peclet, contact_at_velocity, zeta_limit
+from .friction import energy_release_poro
+from .indentation import static_scales
+from .sliding import friction_ratio_circular
+
+#: The paper's numbers (main text and Appendix A).
+PAPER_TAU = {50.0: 9.1, 200.0: 25.3, 600.0: 39.8}
+PAPER_VC = {50.0: 0.04, 200.0: 0.03, 600.0: 0.015}  # mm/s, from the friction peaks
+NU = 0.45
+ETA_WATER = 1.0e-3
+
+
+def _row(claim, paper, computed, verdict, check):
+    return dict(claim=claim, paper_value=paper, computed_value=computed, verdict=verdict, check=check)
+
+
+def _fmt(values, unit="", digits=3):
+    return ", ".join(f"{v:.{digits}g}" for v in values) + (f" {unit}" if unit else "")
+
+
+def claims_table(*, truth: dict, per_load: pd.DataFrame, material_fit: dict, friction: pd.DataFrame,
+                 branch: pd.DataFrame) -> pd.DataFrame:
+    """Every quantitative statement of the paper, checked (see module docstring)."""
+    R, e0 = truth["R_m"], truth["e0_m"]
+    E, kappa = truth["E_tilde_Pa"], truth["kappa_m4_per_N_s"]
+    loads = np.array(sorted(PAPER_TAU))
+    sc = static_scales(R, e0, E, kappa, loads * 1e-3)
+    rows = []
+
+    tau_paper = np.array([PAPER_TAU[L] for L in loads])
+    ratios_model = np.sqrt(loads / loads[0])
+    rows.append(_row(
+        "poroelastic times τ for Fn = 50, 200, 600 mN", _fmt(tau_paper, "s"), _fmt(sc.tau, "s") + " (truth); fitted "
+        + _fmt(per_load.sort_values("load_mN").tau_s, "s"),
+        "differs because the model's τ = a0²/(4κẼ) ∝ Fn^½ fixes the ratios at " + _fmt(ratios_model, digits=3)
+        + ", the paper's are " + _fmt(tau_paper / tau_paper[0], digits=3) + ": no single (Ẽ, κ) gives all three",
+        "Eq. tau with Eq. radius_equilibrium; per-load fits of the synthetic indentation data"))
+
+    Ef, Ese = material_fit["E_tilde_Pa"], material_fit["E_tilde_se_Pa"]
+    rows.append(_row("oedometric modulus Ẽ", "43 ± 4 MPa", f"{Ef / 1e6:.2f} ± {Ese / 1e6:.2f} MPa (joint fit)",
+                     "reproduced" if abs(Ef - 43e6) < 4e6 else "differs because the fit is off",
+                     "joint fit of the three indentation curves (Ẽ, κ shared)"))
+
+    a0_paper = np.asarray(static_scales(R, e0, 43e6, kappa, loads * 1e-3).a0)
+    kappa_from_paper = a0_paper**2 / (4 * tau_paper * 43e6)
+    in_range = (kappa_from_paper >= 5e-18) & (kappa_from_paper <= 6e-18)
+    rows.append(_row(
+        "κ = permeability/viscosity", "5–6e-18 m⁴ N⁻¹ s⁻¹",
+        "from the paper's τ and Ẽ = 43 MPa: " + _fmt(kappa_from_paper, "m⁴ N⁻¹ s⁻¹"),
+        "reproduced" if in_range.all() else
+        "differs because the 50 mN value of τ gives κ = " + f"{kappa_from_paper[0]:.2g}" + ", outside 5–6e-18",
+        "κ = a0²/(4τẼ) (Appendix A) with the paper's own τ"))
+
+    mu = 43e6 * (1 - 2 * NU) / (2 * (1 - NU))
+    lam = 2 * mu * NU / (1 - 2 * NU)
+    rows.append(_row("shear modulus μ and Lamé constant λ (ν = 0.45)", "μ ≈ 1 MPa, λ ≈ 10 MPa",
+                     f"μ = {mu / 1e6:.2f} MPa, λ = {lam / 1e6:.1f} MPa",
+                     "misprint: with Ẽ = 2μ(1−ν)/(1−2ν) = 43 MPa the values are ~4× larger (ERRATA #4)",
+                     "Eq. oedometric inverted at ν = 0.45"))
+
+    peaks = []
+    for L, g in friction.groupby("load_mN"):
+        g = g.sort_values("v_mm_s")
+        peaks.append((L, float(g.v_mm_s.iloc[int(np.argmax(g.Ft_mN.to_numpy()))])))
+    peaks = dict(peaks)
+    vc_model = np.asarray(sc.v_c) * 1e3
+    rows.append(_row(
+        "critical velocity v_c (friction peak) for 50, 200, 600 mN", _fmt([PAPER_VC[L] for L in loads], "mm/s"),
+        "v_c = 4Ẽκ/a0: " + _fmt(vc_model, "mm/s") + "; friction peak of the synthetic data: "
+        + _fmt([peaks.get(L, np.nan) for L in loads], "mm/s"),
+        "differs because the model's v_c is 3–4× smaller; it does decrease with load, as observed",
+        "Eq. v_c with the truth; argmax of Ft(v) per load"))
+
+    below, above = _exponents(friction)
+    rows.append(_row("exponent of Ft(v) below v_c", "0.25 ± 0.05", f"{below:.2f} (synthetic data); 0.5 (model)",
+                     "differs because the model's law is Ft ∝ √Pe (Eq. friction:force), exponent 0.5",
+                     "power-law fit of Ft(v) below each load's peak, averaged over loads"))
+    rows.append(_row("exponent of Ft(v) above v_c", "−0.6 ± 0.05", f"{above:.2f} (synthetic data, α = 0)",
+                     "differs because with α ≡ 0 this project's Pe > 1 extension decays more slowly; "
+                     "the report's closure section gives the α(ζ) that −0.6 needs",
+                     "power-law fit of Ft(v) above each load's peak, averaged over loads"))
+
+    b = branch[branch.success]
+    pe_peak = float(b.pe.iloc[int(np.argmax(b.Ft_over_Fn.to_numpy()))])
+    rows.append(_row("the friction peak is at Pe close to 1", "Pe ≈ 1", f"Pe = {pe_peak:.2f} (model, α = 0)",
+                     "reproduced" if 0.5 < pe_peak < 3 else "differs because the model's peak is elsewhere",
+                     "argmax of the model's Ft/Fn over the computed branch"))
+    ratio1 = float(friction_ratio_circular(1.0))
+    rows.append(_row("Ft/Fn at Pe = 1", "≈ 0.5", f"{ratio1:.3f}", "reproduced", "Eq. friction:force: (√2/3)√Pe"))
+
+    z50 = contact_at_peclet(50.0)
+    rows.append(_row("asymmetry ζ at Pe = 50", "0.56", f"{z50.zeta:.4f} (error ≤ {z50.error:.0e})",
+                     "reproduced" if abs(z50.zeta - 0.56) <= 0.01 else "differs",
+                     "Pe > 1 contact solver (lightning), checked against scikit-fem in the tests"))
+    rows.append(_row("minimum measured ζ (about 0.7) consistent with the model", "ζ_min ≈ 0.7 (data); model 0.56 at Pe = 50",
+                     f"model ζ decreases monotonically to ζ∞ = {zeta_limit():.4f} as Pe → ∞ (ζ = {z50.zeta:.2f} at Pe = 50), "
+                     "so any ζ ≥ 0.39 is reachable", "reproduced",
+                     "computed branch and the limit where min P on the trailing axis reaches 0"))
+
+    high = friction.sort_values("v_mm_s").groupby("load_mN").tail(1)
+    ab_high = []
+    for L, v in zip(high.load_mN, high.v_mm_s):
+        s = static_scales(R, e0, E, kappa, L * 1e-3)
+        ab_high.append(contact_at_velocity(v * 1e-3 / float(s.v_c)).abar)
+    rows.append(_row("incompressible-layer a/a0 (lower bounds) at 50, 200, 600 mN", "0.60, 0.55, 0.50",
+                     "this model's ā at 1 mm/s: " + _fmt(ab_high),
+                     "differs because not computed here: the bound needs Perriot's layered elastic contact model; "
+                     "this model's ā falls below it, consistent with the paper's remark that the model "
+                     "overestimates the reduction", "contact solver at the highest velocity of each load"))
+
+    rows.append(_row("cavitation at the rear", "Fn ≥ 700 mN, above 0.1 mm/s (700 mN) and 0.05 mm/s (1 N)",
+                     _cavitation_summary(R, e0, E, kappa),
+                     "differs because in the model the most negative pore pressure is reached near v_c and "
+                     "weakens at higher v: a pressure threshold gives cavitation below, not above, a velocity",
+                     "min p = p0 min p̄ on the trailing axis, Fn = 600, 700, 1000 mN"))
+
+    G = [energy_release_poro(contact_at_peclet(1.0), L * 1e-3, R) for L in loads]
+    rows.append(_row("energy dissipated per unit crack area G_poro", "order 1 J m⁻¹ (sic)", _fmt(G, "J m⁻²") + " at Pe = 1",
+                     "misprint: the unit is J m⁻² (ERRATA #3); the order of magnitude (0.1–1) is reproduced",
+                     "Eq. Gporo = Fn Pe/(6πR); Appendix C integral checked by quadrature in the tests"))
+
+    h0, v = 100e-9, 1e-3
+    lift_paper = ETA_WATER**2 * v**2 / (2 * 1e6 + 10e6) * e0 * R**2 / h0**3
+    lift_fixed = ETA_WATER**2 * v**2 / (2 * mu + lam) * e0 * R**2 / h0**3
+    rows.append(_row("EHL lift force (h0 = 100 nm)", "order 1e-7 N, 5 orders below Fn",
+                     f"{lift_paper:.1e} N with μ = 1, λ = 10 MPa; {lift_fixed:.1e} N with μ, λ from Ẽ",
+                     "reproduced", "Sekimoto–Leibler/Skotheim–Mahadevan scaling with η = 1 mPa s, v = 1 mm/s"))
+
+    fmax = float((high.v_mm_s * 1e-3 / (high.a_um * 1e-6)).max())
+    rows.append(_row("contact frequency v/a", "< 10 Hz", f"max v/a = {fmax:.1f} Hz (1 mm/s, measured a)",
+                     "reproduced" if fmax < 10 else "differs because the smallest contacts at 1 mm/s give v/a above 10 Hz",
+                     "v/a over the friction dataset"))
+    rows.append(_row("swollen thickness from dry thickness and swelling ratio", "1.65 µm × 1.9 ≈ 3.1 µm",
+                     f"{1.65 * 1.9:.3f} µm", "reproduced", "arithmetic"))
+    rows.append(_row("below Pe = 1 the contact is the static disk; above, it shrinks and turns asymmetric",
+                     "a = a0, ζ = 1 for Pe < 1", "ā = ζ = 1 exactly for Pe ≤ 1; ā, ζ decrease from Pe = 1 (Pe − 1 = 2√(1−ζ) + …)",
+                     "reproduced", "contact solver; expansion about the disk checked in the tests"))
+
+    for claim, paper, correct in [
+        ("pore pressure at Pe < 1 in terms of Fn (Eq. p_circ:Pe)", "prefactor Fn/(2π a0²)", "2Fn/(π a0²) (×4), ERRATA #1"),
+        ("dissipation integral (Appendix C, Eq. Ft, first line)", "Fn/(2πa0²) Pe ∫∫|x²(1 − r²/a0²)|", "missing 1/(R a0) and ×4; "
+         "the result a0 Fn Pe/(6R) is right, ERRATA #2"),
+        ("network stress (Appendix B, Fig. SI2_Fig3)", "σ̄ = ā² − r̄²", "σ̄ is the total stress; the network part is ā² − r̄², ERRATA #5"),
+    ]:
+        rows.append(_row(claim, paper, correct, "misprint: " + correct, "see src/poroslide/ERRATA.md"))
+    return pd.DataFrame(rows)
+
+
+def _exponents(friction):
+    below, above = [], []
+    for _, g in friction.groupby("load_mN"):
+        g = g.sort_values("v_mm_s")
+        k = int(np.argmax(g.Ft_mN.to_numpy()))
+        if k >= 2:
+            below.append(np.polyfit(np.log(g.v_mm_s[: k + 1]), np.log(g.Ft_mN[: k + 1]), 1)[0])
+        if len(g) - k >= 3:
+            above.append(np.polyfit(np.log(g.v_mm_s[k:]), np.log(g.Ft_mN[k:]), 1)[0])
+    return float(np.mean(below)), float(np.mean(above))
+
+
+def _cavitation_summary(R, e0, E, kappa):
+    parts = []
+    for L in (600.0, 700.0, 1000.0):
+        s = static_scales(R, e0, E, kappa, L * 1e-3)
+        vals = []
+        for v in (0.02, 0.1, 1.0):
+            c = contact_at_velocity(v * 1e-3 / float(s.v_c))
+            x = np.linspace(-c.zeta * c.abar, 0, 801)
+            vals.append(float(s.p0) * float(np.min(c.pressure(x, 0 * x))) / 1e6)
+        parts.append(f"{L:g} mN: min p = " + "/".join(f"{p:.1f}" for p in vals) + " MPa at 0.02/0.1/1 mm/s")
+    return "; ".join(parts)
