@@ -96,7 +96,7 @@ ax.annotate("", xy=(X0 + 0.12, 1.6), xytext=(X0 + 0.12, 1.9), arrowprops=ray, zo
 
 # (i) polarizer in the illumination arm
 box(ax, 2.55, Y_BS - 0.55, 0.12, 1.1, "#7d7da8", z=4)
-ax.text(2.61, Y_BS + 0.72, r"$\bf(i)$", ha="center", va="bottom", fontsize=8.5)
+ax.text(2.61, Y_BS + 0.72, r"$\bf(i)$ polarizer", ha="center", va="bottom", fontsize=8.5)
 # (h) semi-reflecting plate at 45 degrees
 ax.add_patch(patches.Rectangle((X0 - 0.85, Y_BS - 0.05), 1.7, 0.1, angle=45, rotation_point="center",
                                fc=GLASS, ec="0.2", lw=1, zorder=4))
@@ -106,9 +106,7 @@ box(ax, X0 - 0.75, 6.25, 1.5, 0.12, "#a6d99b", z=4)
 label(ax, "j", "quarter-wave plate", (X0 + 0.75, 6.31), (6.7, 6.05))
 # (i) analyzer, crossed with the polarizer
 box(ax, X0 - 0.75, 3.35, 1.5, 0.12, "#7d7da8", z=4)
-label(ax, "i", "crossed polarizers", (X0 + 0.75, 3.41), (6.7, 3.6))
-ax.annotate("", xy=(2.72, Y_BS + 0.62), xytext=(6.65, 3.72),
-            arrowprops=dict(arrowstyle="-", color="0.6", lw=0.5, ls=(0, (2, 2)), connectionstyle="arc3,rad=0.25"))
+label(ax, "i", "analyzer, crossed with\n      the polarizer (i)", (X0 + 0.75, 3.41), (6.7, 3.55))
 # (f) zoom lens: a tube with two lenses
 box(ax, X0 - 0.45, 1.95, 0.9, 1.15, "#dedede", z=2)
 for y in (2.25, 2.8):
@@ -134,8 +132,10 @@ box(ax, 1.2, 7.6, 7.6, 0.5, GLASS, z=3)
 box(ax, 1.2, 8.1, 7.6, 0.1, GEL, ec="none", z=3)
 label(ax, "a", "coated glass\n      substrate", (8.8, 7.95), (9.1, 7.95))
 # water droplet around the contact (its lower half is hidden by the substrate)
-ax.add_patch(patches.Ellipse((X0, Y_CONTACT), 4.0, 1.9, fc=WATER, ec="#4a90c0", lw=0.8, alpha=0.8, zorder=2.5))
-label(ax, "", "water droplet", (3.25, 8.75), (0.9, 9.35), ha="center")
+t = np.linspace(0, np.pi, 80)
+drop = np.column_stack([X0 + 2.0 * np.cos(t), Y_CONTACT + 0.95 * np.sin(t)])
+ax.add_patch(patches.Polygon(drop, closed=True, fc=WATER, ec="#4a90c0", lw=0.8, alpha=0.8, zorder=3.5))
+label(ax, "", "water droplet", (3.35, 8.5), (1.5, 8.75), ha="center")
 
 # --- probe, loading and force measurement
 # (c) spherical glass probe: a spherical cap touching the coating at the contact point
@@ -145,7 +145,7 @@ half = np.sqrt(Rcap**2 - (Rcap - hcap) ** 2)
 t = np.linspace(-np.arcsin(half / Rcap), np.arcsin(half / Rcap), 60)
 cap = np.column_stack([X0 + Rcap * np.sin(t), yc - Rcap * np.cos(t)])
 ax.add_patch(patches.Polygon(cap, closed=True, fc=GLASS, ec="0.2", lw=1, zorder=4))
-label(ax, "c", "spherical glass probe", (X0 - 1.0, Y_CONTACT + 0.5), (0.9, 10.05), ha="center")
+label(ax, "c", "spherical glass probe", (X0 - 0.9, Y_CONTACT + 0.7), (1.5, 9.7), ha="center")
 # probe holder
 Y_H = Y_CONTACT + hcap
 box(ax, X0 - 1.0, Y_H, 2.0, 0.5, METAL, z=4)
@@ -168,9 +168,6 @@ label(ax, "d", "linear coil actuator\n      (closed loop)", (X0 + 0.9, 11.1), (6
 ax.annotate("", xy=(X0 - 0.35, Y_H + 0.6), xytext=(X0 - 0.35, 10.45),
             arrowprops=dict(arrowstyle="-|>", color="#c0392b", lw=2, mutation_scale=14), zorder=6)
 ax.text(X0 - 0.5, 10.0, "$F_n$", color="#c0392b", ha="right", va="center", fontsize=11)
-ax.annotate("", xy=(6.6, Y_H + 1.05), xytext=(X0 + 1.05, Y_H + 1.05),
-            arrowprops=dict(arrowstyle="-|>", color="0.1", lw=1.0, mutation_scale=9), zorder=6)
-ax.text(5.9, Y_H + 1.15, "$F_t$", ha="center", va="bottom", fontsize=9)
 
 fig.tight_layout()
 figures.save(fig, png, pdf)

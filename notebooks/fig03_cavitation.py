@@ -40,7 +40,7 @@ z = np.load(scene_npz)
 image = z["image"]
 pixel = float(z["pixel_m"])
 load_mN, v_mm_s = float(z["load_mN"]), float(z["v_mm_s"])
-CAVITATION_MPA = 6.0     # the workflow's default threshold (config scenes.cavitation_MPa)
+CAVITATION_MPA = float(z["cavitation_MPa"])  # the threshold the scene was rendered with (config scenes.cavitation_MPa)
 HALF = 160               # half-width of the crop [px]
 BAR_UM = 100.0           # scale bar [µm]
 

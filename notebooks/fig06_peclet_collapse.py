@@ -91,7 +91,9 @@ rows = []
 below = df[df.Pe < 1.0]
 for load, g in list(below.groupby("load_mN")) + [("all", below)]:
     k, c = figures.power_law(g.Pe, g.Ft_over_Fn)
-    k_se = np.sqrt(np.polyfit(np.log(g.Pe), np.log(g.Ft_over_Fn), 1, cov=True)[1][0, 0]) if len(g) > 3 else np.nan
+    k_se = np.nan
+    if len(g) > 3:  # standard error of the slope (needs more points than parameters + 1)
+        k_se = np.sqrt(np.polyfit(np.log(g.Pe), np.log(g.Ft_over_Fn), 1, cov=True)[1][0, 0])
     rows.append(dict(load_mN=load, n_points=len(g), exponent=k, exponent_se=k_se, prefactor=c))
 fits = pd.DataFrame(rows)
 peak = df.loc[df.groupby("load_mN").Ft_over_Fn.idxmax(), ["load_mN", "Pe", "Ft_over_Fn"]]
@@ -108,8 +110,9 @@ print(f"model at Pe = {at50.pe:.1f}: a/a0 = {at50.abar:.3f}, zeta = {at50.zeta:.
 print(f"data, Pe > 1: smallest zeta = {high.zeta.min():.3f} (paper: about 0.7)")
 tail = branch[(branch.pe > 10) & (branch.pe < 500)]
 print(f"model Ft/Fn exponent for 10 < Pe < 500: {figures.power_law(tail.pe, tail.Ft_over_Fn)[0]:.2f}")
-print(f"power law below Pe = 1, all loads: exponent {fits.exponent.iloc[-1]:.3f} ± {fits.exponent_se.iloc[-1]:.3f}, "
-      f"prefactor {fits.prefactor.iloc[-1]:.3f} (paper's law: 0.5 and sqrt(2)/3 = {np.sqrt(2) / 3:.3f})")
+pooled = fits.iloc[-1]
+print(f"power law below Pe = 1, all loads: exponent {pooled.exponent:.3f} ± {pooled.exponent_se:.3f}, "
+      f"prefactor {pooled.prefactor:.3f} (paper's law: 0.5 and sqrt(2)/3 = {np.sqrt(2) / 3:.3f})")
 
 # %% [markdown]
 # **Comparison with the paper.** Both panels collapse onto single curves, as in the paper. The

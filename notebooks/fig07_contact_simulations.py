@@ -61,7 +61,8 @@ colours = {"Pe = 1": "red", "Pe = 30": "blue"}
 
 # %%
 fig = plt.figure(figsize=(7.0, 6.4))
-grid_spec = fig.add_gridspec(2, 3, width_ratios=[1, 1, 0.05], height_ratios=[1.15, 1], hspace=0.3, wspace=0.12)
+grid_spec = fig.add_gridspec(2, 3, width_ratios=[1, 1, 0.05], height_ratios=[1.15, 1],
+                             hspace=0.3, wspace=0.12)
 vmax = max(float(c["sigma"].to_numpy().max()) for c in cases.values())
 for k, (name, c) in enumerate(cases.items()):
     ax = fig.add_subplot(grid_spec[0, k])
@@ -79,7 +80,8 @@ for k, (name, c) in enumerate(cases.items()):
         ax.set_ylabel(r"$\bar y$")
     else:
         ax.tick_params(labelleft=False)
-    ax.set_title(f"{name}: $\\bar a$ = {c['meta']['abar']:.2f}, $\\zeta$ = {c['meta']['zeta']:.2f}", fontsize=9)
+    meta = c["meta"]
+    ax.set_title(f"{name}: $\\bar a$ = {meta['abar']:.2f}, $\\zeta$ = {meta['zeta']:.2f}", fontsize=9)
     ax.annotate("", xy=(0.95, -0.88), xytext=(0.35, -0.88),
                 arrowprops=dict(arrowstyle="-|>", color="white", lw=1.5))
     ax.text(0.65, -0.8, "probe", color="white", ha="center", va="bottom", fontsize=8)

@@ -46,14 +46,16 @@ fig, ax = plt.subplots(figsize=(4.8, 3.9))
 x, y = sigma.columns.to_numpy(), sigma.index.to_numpy()
 image = ax.pcolormesh(x, y, sigma.to_numpy(), cmap="viridis", vmin=0, shading="nearest", rasterized=True)
 ax.plot(np.r_[line.x, line.x.iloc[0]], np.r_[line.y, line.y.iloc[0]], "w-", lw=1.5)
-ax.annotate("", xy=(0.95, -0.88), xytext=(0.35, -0.88), arrowprops=dict(arrowstyle="-|>", color="white", lw=1.5))
+ax.annotate("", xy=(0.95, -0.88), xytext=(0.35, -0.88),
+            arrowprops=dict(arrowstyle="-|>", color="white", lw=1.5))
 ax.text(0.65, -0.8, "probe", color="white", ha="center", va="bottom", fontsize=8)
 ax.set_aspect("equal")
 ax.set_xlim(x.min(), x.max())
 ax.set_ylim(y.min(), y.max())
 ax.set_xlabel(r"$\bar x$")
 ax.set_ylabel(r"$\bar y$")
-ax.set_title(f"Pe = {meta['pe']:.0f}: $\\bar a$ = {meta['abar']:.3f}, $\\zeta$ = {meta['zeta']:.3f}", fontsize=9)
+ax.set_title(f"Pe = {meta['pe']:.0f}: $\\bar a$ = {meta['abar']:.3f}, $\\zeta$ = {meta['zeta']:.3f}",
+             fontsize=9)
 fig.colorbar(image, ax=ax, label=r"$\bar\sigma$")
 fig.tight_layout()
 figures.save(fig, png, pdf)
@@ -61,8 +63,10 @@ figures.save(fig, png, pdf)
 # %%
 k = int(np.argmax(grid.sigma.to_numpy()))
 print(f"max sigma = {grid.sigma.iloc[k]:.3f} at x = {grid.x.iloc[k]:.3f}, y = {grid.y.iloc[k]:.3f}; "
-      f"contact line spans x in [{line.x.min():.3f}, {line.x.max():.3f}], y in [{line.y.min():.3f}, {line.y.max():.3f}]")
-print(f"rear semi-axis zeta*abar = {meta['zeta'] * meta['abar']:.3f}; front radius abar = {meta['abar']:.3f}; "
+      f"contact line spans x in [{line.x.min():.3f}, {line.x.max():.3f}], "
+      f"y in [{line.y.min():.3f}, {line.y.max():.3f}]")
+print(f"rear semi-axis zeta*abar = {meta['zeta'] * meta['abar']:.3f}; "
+      f"front radius abar = {meta['abar']:.3f}; "
       f"solver error {meta['error']:.1e}")
 
 # %% [markdown]

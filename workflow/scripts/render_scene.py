@@ -22,6 +22,7 @@ scene = render(contact, a0=float(sc.a0), R=material.R, p0=float(sc.p0), camera=c
 meas = measure(scene.image, camera.pixel, material.R)
 io.write_npz(snakemake.output.scene, image=scene.image, pixel_m=camera.pixel, a_m=scene.a, b_m=scene.b,
              a_measured_m=meas.a, b_measured_m=meas.b, cavity=scene.cavity, pe=contact.pe, zeta=contact.zeta,
-             abar=contact.abar, load_mN=float(w.load), v_mm_s=float(w.v), a0_m=float(sc.a0))
+             abar=contact.abar, load_mN=float(w.load), v_mm_s=float(w.v), a0_m=float(sc.a0),
+             cavitation_MPa=float(p.scenes["cavitation_MPa"]), p0_Pa=float(sc.p0))
 print(dict(pe=contact.pe, zeta=contact.zeta, cavity=scene.cavity, a=scene.a, a_measured=meas.a, b=scene.b,
            b_measured=meas.b))
