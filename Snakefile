@@ -13,6 +13,7 @@ include: "workflow/rules/scenes.smk"
 include: "workflow/rules/replicates.smk"
 include: "workflow/rules/benchmarks.smk"
 include: "workflow/rules/notebooks.smk"
+include: "workflow/rules/report.smk"
 
 
 rule all:

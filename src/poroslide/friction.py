@@ -83,3 +83,20 @@ def energy_release_poro(contact: ContactResult, Fn, R) -> float:
     Fn = _checks.positive_scalar("Fn", Fn)
     R = _checks.positive_scalar("R", R)
     return 2.0 * Fn * contact.J / (np.pi**2 * R * contact.abar)
+
+
+def alpha_for_exponent(pe, vbar, ratio_alpha0, exponent: float):
+    """The closure α(ζ) that would make Ft ∝ v^exponent above the friction peak.
+
+    Given the branch computed with α = 0 (arrays Pe, v̄ and Ft/Fn there), the
+    target above the peak is Ft/Fn = (Ft/Fn)_peak (v̄/v̄_peak)^exponent at fixed
+    load (v ∝ v̄), and the energy balance of MODEL §4 gives
+    α = (Ft/Fn)²_{α=0} − (Ft/Fn)²_target. Returns (mask of the points used, α).
+    """
+    import numpy as np
+
+    pe, vbar, f0 = (np.asarray(a, float) for a in (pe, vbar, ratio_alpha0))
+    k = int(np.argmax(f0))
+    above = np.arange(len(pe)) >= k
+    target = f0[k] * (vbar / vbar[k]) ** exponent
+    return above, np.where(above, f0**2 - target**2, np.nan)

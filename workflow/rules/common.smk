@@ -65,7 +65,20 @@ BENCHMARKS = ["creep", "contact", "baselines", "fem"]
 REPLICATE_SEEDS = range(config["replicates"]["n"])
 
 
-def all_outputs():
+REPORT_INPUTS = {
+    "truth_json": "data_synthetic/truth.json",
+    "friction_csv": DATA["friction"],
+    "per_load_csv": "results/fit/per_load.csv",
+    "material_json": "results/fit/material.json",
+    "peclet_csv": "results/peclet.csv",
+    "branch_csv": "results/model/branch.csv",
+    "replicates_coverage_csv": "results/replicates/coverage.csv",
+    "hard_cases_csv": "results/report/hard_cases.csv",
+    **{f"bench_{b}_csv": f"results/benchmarks/{b}.csv" for b in BENCHMARKS},
+}
+
+
+def all_outputs(report=True):
     out = [
         "results/fit/per_load.csv",
         "results/fit/material.json",
@@ -74,8 +87,10 @@ def all_outputs():
     ]
     out += expand("results/model/fields_pe{pe}/{table}.csv", pe=FIELD_PE, table=["grid", "line", "profile"])
     out += expand("results/notebooks/{name}.html", name=NOTEBOOKS)
-    if SYNTHETIC:  # the calibration study needs the truth
+    if SYNTHETIC:  # the calibration study and the report need the truth
         out.append("results/replicates/coverage.csv")
+        if report and config["benchmarks"]["enabled"]:
+            out.append("results/report/report.html")
     if config["benchmarks"]["enabled"]:
         out += expand("results/benchmarks/{name}.csv", name=BENCHMARKS)
     return out

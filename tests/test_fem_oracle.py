@@ -1,0 +1,36 @@
+"""The lightning Pe > 1 solver against the independent scikit-fem P2 oracle (refinement + extrapolation).
+
+The oracle (tests/oracles/fem_contact.py) shares no code with poroslide. The required accuracy is
+1e-9 relative in ā and ζ; the comparison passes when the two agree within the oracle's own
+(conservative) error estimate plus 1e-9 relative.
+"""
+
+import numpy as np
+import pytest
+
+import poroslide
+from poroslide.contact import solve_unit
+from oracles.fem_contact import contact_at_peclet_fem, extrapolated
+
+pytestmark = pytest.mark.slow
+
+
+@pytest.mark.parametrize("pe", [1.1, 2.0, 10.0, 50.0, 1000.0])
+def test_abar_and_zeta_agree_with_fem(pe):
+    fem = contact_at_peclet_fem(pe)
+    r = poroslide.contact_at_peclet(pe, rtol=1e-10)
+    assert r.success
+    d_zeta, d_abar = abs(r.zeta - fem.zeta) / fem.zeta, abs(r.abar - fem.abar) / fem.abar
+    print(f"Pe={pe}: |Δζ|/ζ = {d_zeta:.1e} (FEM est {fem.err_zeta / fem.zeta:.1e}), "
+          f"|Δā|/ā = {d_abar:.1e} (FEM est {fem.err_abar / fem.abar:.1e})")
+    assert d_zeta <= fem.err_zeta / fem.zeta + 1e-9
+    assert d_abar <= fem.err_abar / fem.abar + 1e-9
+
+
+@pytest.mark.parametrize("zeta", [0.999, 0.8, 0.56])
+def test_unit_integrals_agree_with_fem(zeta):
+    fem = extrapolated(zeta)
+    sol = solve_unit(zeta)
+    assert abs(sol.IP - fem.IP) <= fem.err_IP + 1e-12 * abs(fem.IP) + sol.err_IP
+    assert abs(sol.V - fem.V) <= fem.err_V + 1e-9 * fem.V + sol.err_V
+    assert abs(sol.x_min - fem.x_min) <= max(fem.err_x_min, 1e-6)
