@@ -119,7 +119,7 @@ coverage
 # %%
 fig, axs = plt.subplots(1, 2, figsize=(9, 3.6), sharey=False)
 for ax, (nominal, col) in zip(axs, [(0.6827, "coverage_68"), (0.9545, "coverage_95")]):
-    labels = [f"{p.split('_')[0]} {l} σ={n:g}" for p, l, n in zip(coverage.parameter, coverage.load, coverage.noise_a_um)]
+    labels = [f"{p.split('_')[0]} {l}, σa = {n:g} µm" for p, l, n in zip(coverage.parameter, coverage.load, coverage.noise_a_um)]
     y = np.arange(len(coverage))
     ax.errorbar(coverage[col], y, xerr=coverage[col + "_se"], fmt="o", ms=3, color="k")
     ax.axvline(nominal, color="r", lw=1)
@@ -235,22 +235,32 @@ pd.read_csv(hard_cases_csv)
 # %%
 b = branch[branch.success & (branch.pe >= 1)].reset_index(drop=True)
 mask, alpha = alpha_for_exponent(b.pe, b.vbar, b.Ft_over_Fn, -0.6)
-k0 = np.polyfit(1 - b.zeta[mask], alpha[mask], 1)
-closure = pd.DataFrame(dict(pe=b.pe[mask], zeta=b.zeta[mask], alpha=alpha[mask]))
-fig, ax = plt.subplots(figsize=(5, 3.6))
-ax.plot(closure.zeta, closure.alpha, "k-", label="α(ζ) for Ft ∝ v$^{-0.6}$")
-ax.plot(closure.zeta, np.polyval(k0, 1 - closure.zeta), "r--", label=f"linear fit α ≈ {k0[0]:.3f}(1−ζ) {k0[1]:+.3f}")
+closure = pd.DataFrame(dict(pe=b.pe[mask], zeta=b.zeta[mask], alpha=alpha[mask],
+                            share=alpha[mask] / b.Ft_over_Fn[mask] ** 2))  # α / (2J(1+ζ)²ā³/3π)
+fig, ax = plt.subplots(figsize=(5.2, 3.6))
+ax.plot(closure.zeta, closure.alpha, "k-", label="α(ζ) giving Ft ∝ v$^{-0.6}$")
+ax2 = ax.twinx()
+ax2.plot(closure.zeta, closure.share, "b--", label="α / shear term (share of G_poro)")
+ax2.set_ylabel("α / (2J(1+ζ)²ā³/3π)", color="b")
 ax.axvline(1.0, color="0.6", lw=0.8)
-ax.set_xlabel("ζ"); ax.set_ylabel("α"); ax.invert_xaxis(); ax.legend()
+ax.set_xlabel("ζ"); ax.set_ylabel("α"); ax.invert_xaxis()
+h1, l1 = ax.get_legend_handles_labels(); h2, l2 = ax2.get_legend_handles_labels()
+ax.legend(h1 + h2, l1 + l2, fontsize=7, loc="lower center")
 fig.tight_layout()
 figures.save(fig, closure_png)
-zeta_peak = float(b.zeta[mask].iloc[0])
-print(f"peak of the α = 0 model at Pe = {b.pe[mask].iloc[0]:.2f} (ζ = {zeta_peak:.3f}); "
-      f"α needed grows from 0 there to {np.nanmax(alpha):.3f} at ζ = {closure.zeta.iloc[-1]:.3f}")
+k_max = int(np.nanargmax(closure.alpha.to_numpy()))
+monotone_share = bool((np.diff(closure.share.to_numpy()) >= -1e-12).all())
+print(f"α = 0 at the model's friction peak, Pe = {closure.pe.iloc[0]:.2f} (ζ = {closure.zeta.iloc[0]:.3f}); "
+      f"α peaks at {closure.alpha.iloc[k_max]:.3f} at ζ = {closure.zeta.iloc[k_max]:.3f} (Pe = {closure.pe.iloc[k_max]:.1f}) "
+      f"and falls to {closure.alpha.iloc[-1]:.3f} at ζ = {closure.zeta.iloc[-1]:.3f}; its share of the shear term "
+      f"rises {'monotonically' if monotone_share else 'non-monotonically'} from 0 to {closure.share.iloc[-1]:.2f}")
 
 # %% [markdown]
-# The α needed is zero at the model's friction peak (ζ slightly below 1, Pe ≈ 1.7) and grows
-# monotonically as the contact becomes asymmetric, as the paper expects of α(ζ) (zero at ζ = 1,
-# growing with asymmetry); it stays below the shear term everywhere, so σf² > 0 holds. A linear
-# closure α0(1 − ζ) captures its trend (the fitted slope above); it can be set in the workflow's
-# config (`friction.alpha0`).
+# Reading the numbers above: the α(ζ) that reproduces the paper's −0.6 vanishes at the model's
+# friction peak (ζ just below 1, not exactly at ζ = 1, because the α = 0 model peaks slightly above
+# Pe = 1) and first grows as the contact becomes asymmetric, as the paper expects. It is not
+# monotone, though: at high Pe the whole poroelastic dissipation falls, so the α needed falls too,
+# while its *share* of the energy balance keeps rising toward 1. A constant-slope closure
+# α0(1 − ζ) therefore cannot give a single exponent over the whole branch; with the config key
+# `friction.alpha0` the workflow can explore such closures (σf² < 0 is refused as a
+# configuration error).
