@@ -27,6 +27,7 @@ SMALL = {
 PRODUCTS = ["data_synthetic/indentation.csv", "data_synthetic/friction.csv", "data_synthetic/truth.json",
             "results/fit/per_load.csv", "results/fit/material.json", "results/peclet.csv",
             "results/model/branch.csv", "results/model/fields_pe30/grid.csv", "results/model/fields_pe1/profile.csv"]
+NOTEBOOKS = sorted(p.stem for p in (ROOT / "notebooks").glob("fig*.py"))
 
 pytestmark = pytest.mark.slow
 
@@ -67,6 +68,25 @@ def test_builds_every_product_with_logs_and_benchmarks(built):
     rules = {p.stem for p in (built / "results/benchmarks/rules").glob("*.tsv")}
     assert {"generate_synthetic", "fit_indentation", "compute_peclet", "solve_branch"} <= rules
     assert (built / "logs/fit/fit_indentation.log").exists()
+
+
+def test_every_figure_notebook_runs_on_the_small_inputs(built):
+    assert len(NOTEBOOKS) == 11
+    for name in NOTEBOOKS:
+        for f in (f"results/figures/{name}.png", f"results/figures/{name}.pdf",
+                  f"results/notebooks/{name}.ipynb", f"results/notebooks/{name}.html"):
+            assert (built / f).stat().st_size > 0, f
+        nb = json.loads((built / f"results/notebooks/{name}.ipynb").read_text())
+        errors = [o for c in nb["cells"] if c["cell_type"] == "code" for o in c.get("outputs", [])
+                  if o.get("output_type") == "error"]
+        assert not errors, name
+
+
+def test_figures_are_deterministic(built):
+    before = {n: (built / f"results/figures/{n}.png").read_bytes() for n in ("fig02_friction_velocity", "figS2_branch")}
+    run(built, "-j2", "--forcerun", "render_fig02_friction_velocity", "render_figS2_branch")
+    for n, b in before.items():
+        assert (built / f"results/figures/{n}.png").read_bytes() == b, n
 
 
 def test_second_run_has_nothing_to_do(built):

@@ -1,31 +1,29 @@
 # Figure notebooks (jupytext sources in notebooks/) executed with papermill, rendered to HTML.
+# One rule per notebook (render_<name>), so that each figure carries its own report caption.
 
+for _nb in NOTEBOOKS:
 
-rule render_notebook:
-    input:
-        notebook="notebooks/{name}.py",
-        data=lambda wc: list(NOTEBOOKS[wc.name].values()),
-    output:
-        ipynb="results/notebooks/{name}.ipynb",
-        html="results/notebooks/{name}.html",
-        png=report(
-            "results/figures/{name}.png",
-            caption="../report/{name}.rst",
-            category="Figures",
-        ),
-        pdf="results/figures/{name}.pdf",
-    wildcard_constraints:
-        name="|".join(NOTEBOOKS),
-    params:
-        args=lambda wc, output: papermill_args(wc.name, output),
-    conda:
-        "../envs/poroslide.yaml"
-    log:
-        "logs/notebooks/{name}.log",
-    benchmark:
-        "results/benchmarks/rules/render_notebook_{name}.tsv"
-    shell:
-        "(jupytext --to ipynb --output {output.ipynb}.source.ipynb {input.notebook}"
-        " && papermill {output.ipynb}.source.ipynb {output.ipynb} -k python3 {params.args}"
-        " && jupyter nbconvert --to html --output-dir results/notebooks {output.ipynb}"
-        " && rm {output.ipynb}.source.ipynb) > {log} 2>&1"
+    rule:
+        name:
+            f"render_{_nb}"
+        input:
+            notebook=f"notebooks/{_nb}.py",
+            data=list(NOTEBOOKS[_nb].values()),
+        output:
+            ipynb=f"results/notebooks/{_nb}.ipynb",
+            html=f"results/notebooks/{_nb}.html",
+            png=report(f"results/figures/{_nb}.png", caption=f"../report/{_nb}.rst", category="Figures"),
+            pdf=f"results/figures/{_nb}.pdf",
+        params:
+            args=lambda wc, output, nb=_nb: papermill_args(nb, output),
+        conda:
+            "../envs/poroslide.yaml"
+        log:
+            f"logs/notebooks/{_nb}.log",
+        benchmark:
+            f"results/benchmarks/rules/render_{_nb}.tsv"
+        shell:
+            "(jupytext --to ipynb --output {output.ipynb}.source.ipynb {input.notebook}"
+            " && papermill {output.ipynb}.source.ipynb {output.ipynb} -k python3 {params.args}"
+            " && jupyter nbconvert --to html --output-dir results/notebooks {output.ipynb}"
+            " && rm {output.ipynb}.source.ipynb) > {log} 2>&1"
