@@ -23,6 +23,7 @@ SMALL = {
                     "loading_offset_s": 0.0, "fit_offset": False},
     "model": {"pe_max": 100.0, "n_branch": 8, "field_pe": [1.0, 30.0], "field_grid": 21, "rtol": 1.0e-10},
     "benchmarks": {"enabled": False, "quick": True},
+    "replicates": {"n": 3, "noise_a_um": [0.5]},
 }
 PRODUCTS = ["data_synthetic/indentation.csv", "data_synthetic/friction.csv", "data_synthetic/truth.json",
             "results/fit/per_load.csv", "results/fit/material.json", "results/peclet.csv",
@@ -34,7 +35,7 @@ pytestmark = pytest.mark.slow
 
 def scratch(tmp: Path, config: dict | None = None) -> Path:
     """A copy of the workflow's files (not its outputs) with a config override file."""
-    for name in ("Snakefile", "workflow", "src", "benchmarks"):
+    for name in ("Snakefile", "workflow", "src", "benchmarks", "notebooks"):
         src = ROOT / name
         (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp / name)
     (tmp / "data_synthetic").mkdir()
@@ -123,7 +124,7 @@ def test_kill_9_then_restart_completes_with_the_same_outputs(built, tmp_path):
     p.wait()
     assert not (cwd / "results/peclet.csv").exists()  # killed before the end
     run(cwd, "--unlock")
-    run(cwd, "-j2", "--rerun-incomplete")
+    run(cwd, "-j2", "--rerun-incomplete", *PRODUCTS)
     assert digest(cwd) == digest(built)
 
 
@@ -142,6 +143,8 @@ def test_real_data_mode_runs_without_truth(built, tmp_path):
     cwd = scratch(tmp_path, cfg)
     run(cwd, "-j2")
     assert not (cwd / "data_synthetic/truth.json").exists()
+    assert not (cwd / "results/replicates").exists() and not (cwd / "results/report").exists()
+    assert (cwd / "results/figures/fig05_contact_shape.png").exists()
     assert (cwd / "results/fit/per_load.csv").read_bytes() == (built / "results/fit/per_load.csv").read_bytes()
     assert (cwd / "results/peclet.csv").read_bytes() == (built / "results/peclet.csv").read_bytes()
 

@@ -1,7 +1,7 @@
-"""Rule render_scene: one contact image at a load [mN] and velocity [mm/s], with its truth."""
+"""Rule render_scene: one contact image at a load [mN] and velocity [mm/s] (fitted material), with its truth."""
+import json
 import sys
-
-import numpy as np
+from pathlib import Path
 
 import poroslide
 from poroslide import io
@@ -10,8 +10,8 @@ from poroslide.synthetic import Material
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 p, w = snakemake.params, snakemake.wildcards
-m = p.material
-material = Material(m["R_m"], m["e0_m"], m["E_tilde_Pa"], m["kappa_m4_per_N_s"])
+fit = json.loads(Path(snakemake.input.material).read_text())
+material = Material(p.R_m, p.e0_m, fit["E_tilde_Pa"], fit["kappa_m4_per_N_s"])
 Fn, v = float(w.load) * 1e-3, float(w.v) * 1e-3
 sc = material.scales(Fn)
 contact = poroslide.contact_at_velocity(v / float(sc.v_c), rtol=p.rtol)
