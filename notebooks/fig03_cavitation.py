@@ -30,7 +30,6 @@ pdf = "results/figures/fig03_cavitation.pdf"
 
 # %%
 import numpy as np
-from mpl_toolkits.axes_grid1.anchored_artists import AnchoredSizeBar
 
 import poroslide
 from poroslide import figures
@@ -45,23 +44,11 @@ HALF = 160               # half-width of the crop [px]
 BAR_UM = 100.0           # scale bar [µm]
 
 # %%
-n = image.shape[0]
-c = n // 2
-crop = image[c - HALF:c + HALF, c - HALF:c + HALF]
+fig, ax = plt.subplots(figsize=(4.2, 4.2))
+crop = figures.show_scene(ax, image, pixel, half=HALF, bar_um=BAR_UM)
 # the cavity: the saturated spot inside the contact (brighter than any Newton ring)
 cav = np.argwhere(crop > 3600)
 cav_row, cav_col = cav.mean(axis=0) if len(cav) else (np.nan, np.nan)
-
-fig, ax = plt.subplots(figsize=(4.2, 4.2))
-ax.imshow(crop, cmap="gray", vmin=0, vmax=4095)
-ax.set_axis_off()
-ax.add_artist(AnchoredSizeBar(ax.transData, BAR_UM * 1e-6 / pixel, f"{BAR_UM:g} µm", "lower right",
-                              pad=0.6, color="white", frameon=False, size_vertical=3,
-                              fontproperties={"size": 9}))
-# substrate motion: bottom to top
-ax.annotate("", xy=(28, 70), xytext=(28, 250),
-            arrowprops=dict(arrowstyle="-|>", color="white", lw=2, mutation_scale=18))
-ax.text(44, 160, "substrate motion", color="white", rotation=90, ha="center", va="center", fontsize=9)
 if len(cav):
     ax.annotate("cavity", xy=(cav_col + 6, cav_row - 4), xytext=(cav_col + 95, cav_row - 85),
                 color="white", fontsize=9, ha="center",

@@ -33,7 +33,6 @@ pdf = "results/figures/fig04_contact_images.pdf"
 # %%
 import numpy as np
 import pandas as pd
-from mpl_toolkits.axes_grid1.anchored_artists import AnchoredSizeBar
 
 from poroslide import figures
 
@@ -46,15 +45,8 @@ BAR_UM = 100.0           # scale bar [µm]
 fig, axes = plt.subplots(2, 1, figsize=(3.4, 6.9))
 for ax, z in zip(axes, scenes):
     image, pixel = z["image"], float(z["pixel_m"])
-    c = image.shape[0] // 2
-    ax.imshow(image[c - HALF:c + HALF, c - HALF:c + HALF], cmap="gray", vmin=0, vmax=4095)
-    ax.set_axis_off()
-    ax.add_artist(AnchoredSizeBar(ax.transData, BAR_UM * 1e-6 / pixel, f"{BAR_UM:g} µm", "lower right",
-                                  pad=0.5, color="white", frameon=False, size_vertical=3,
-                                  fontproperties={"size": 8}))
-    ax.annotate("", xy=(22, 70), xytext=(22, 230),
-                arrowprops=dict(arrowstyle="-|>", color="white", lw=1.8, mutation_scale=15))
-    ax.text(38, 150, "substrate motion", color="white", rotation=90, ha="center", va="center", fontsize=8)
+    figures.show_scene(ax, image, pixel, half=HALF, bar_um=BAR_UM, fontsize=8, arrow=((22, 70), (22, 230)),
+                       arrow_lw=1.8)
     ax.set_title(f"$F_n$ = {float(z['load_mN']):g} mN, $v$ = {float(z['v_mm_s']):g} mm s$^{{-1}}$", fontsize=10)
     if float(z["zeta"]) < 1:
         # middle of the crescent on the sliding axis, between the rear contact line and the circle of radius a

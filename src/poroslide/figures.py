@@ -58,3 +58,24 @@ def power_law(x, y):
     x, y = np.asarray(x, float), np.asarray(y, float)
     k, logc = np.polyfit(np.log(x), np.log(y), 1)
     return float(k), float(np.exp(logc))
+
+
+def show_scene(ax, image, pixel: float, *, half: int, bar_um: float = 100.0, fontsize: float = 9,
+               arrow=((28, 70), (28, 250)), arrow_lw: float = 2.0):
+    """Show a contact image cropped to ±`half` px around its centre, with a scale bar and the
+    "substrate motion" arrow (bottom to top, as in the paper's Figs. 3 and 4). Returns the crop."""
+    from mpl_toolkits.axes_grid1.anchored_artists import AnchoredSizeBar
+
+    c = image.shape[0] // 2
+    crop = image[c - half:c + half, c - half:c + half]
+    ax.imshow(crop, cmap="gray", vmin=0, vmax=4095)
+    ax.set_axis_off()
+    ax.add_artist(AnchoredSizeBar(ax.transData, bar_um * 1e-6 / pixel, f"{bar_um:g} µm", "lower right",
+                                  pad=0.6, color="white", frameon=False, size_vertical=3,
+                                  fontproperties={"size": fontsize}))
+    (x, y1), (_, y0) = arrow
+    ax.annotate("", xy=(x, y1), xytext=(x, y0),
+                arrowprops=dict(arrowstyle="-|>", color="white", lw=arrow_lw, mutation_scale=8 * arrow_lw + 2))
+    ax.text(x + 16, 0.5 * (y0 + y1), "substrate motion", color="white", rotation=90, ha="center", va="center",
+            fontsize=fontsize)
+    return crop
