@@ -44,6 +44,8 @@ HALF = 160               # half-width of the crop [px]
 BAR_UM = 100.0           # scale bar [µm]
 
 # %%
+n = image.shape[0]
+c = n // 2
 fig, ax = plt.subplots(figsize=(4.2, 4.2))
 crop = figures.show_scene(ax, image, pixel, half=HALF, bar_um=BAR_UM)
 # the cavity: the saturated spot inside the contact (brighter than any Newton ring)
