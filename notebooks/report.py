@@ -30,6 +30,7 @@ bench_creep_csv = "results/benchmarks/creep.csv"
 bench_contact_csv = "results/benchmarks/contact.csv"
 bench_baselines_csv = "results/benchmarks/baselines.csv"
 bench_fem_csv = "results/benchmarks/fem.csv"
+bench_fits_csv = "results/benchmarks/fits.csv"
 rule_benchmarks_dir = "results/benchmarks/rules"
 claims_out_csv = "results/report/claims.csv"
 coverage_out_csv = "results/report/coverage.csv"
@@ -201,6 +202,13 @@ print("time per Pe point at rtol = 1e-10 (s):")
 print(pe_rows[np.isclose(pe_rows.param, 1e-10)][["pe", "time_s", "nfev", "err_abar", "err_zeta", "est_error"]].to_string(index=False))
 br = contact[contact.table == "branch"].iloc[0]
 print(f"whole branch, {int(br.param)} points for Pe in [1, {br.pe:.0f}]: {br.time_s:.1f} s")
+
+# %% [markdown]
+# The fits on noise-free curves: time against recovery error (analytic Jacobian against scipy's
+# finite-difference one; the joint fit includes the per-load fits that give its starting values).
+
+# %%
+pd.read_csv(bench_fits_csv).drop(columns=["machine", "blas_threads"])
 
 # %% [markdown]
 # Per-rule wall times of this workflow run (Snakemake `benchmark:` files).

@@ -61,7 +61,7 @@ NOTEBOOKS = {
 def papermill_args(name, output):
     params = dict(NOTEBOOKS[name], png=output.png, pdf=output.pdf)
     return " ".join(f"-p {k} {v}" for k, v in params.items())
-BENCHMARKS = ["creep", "contact", "baselines", "fem"]
+BENCHMARKS = ["creep", "fits", "contact", "baselines", "fem"]
 REPLICATE_SEEDS = range(config["replicates"]["n"])
 
 
