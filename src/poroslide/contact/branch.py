@@ -16,7 +16,7 @@ IP, ā, Pe and, through the slope of the branch, to ζ.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 
 import numpy as np
@@ -25,7 +25,7 @@ from scipy.optimize import brentq
 
 from .. import _checks
 from . import domain
-from .lightning import Resolution
+from .lightning import Resolution, fit_harmonic
 from .unit import ContactSolverError, DiskSolution, UnitSolution, off_axis_minimum, solve_unit
 
 #: Below this Pe − 1 (or v̄ − 1) the expansion about the disk is used.
@@ -194,27 +194,16 @@ class _Guide:
         return float(self._p.derivative()(x)) if x >= self._x0 else 1.0
 
 
-def zeta_limit() -> float:
-    """ζ∞: the asymmetry at which min P on the trailing axis reaches 0 (Pe → ∞)."""
-    return _zeta_limit()
-
-
 @lru_cache(maxsize=1)
-def _zeta_limit() -> float:
-    def min_P(z):
-        sol = fit_only(z)
-        x = np.linspace(-z, 0, 4001)[1:-1]
-        return float(np.min(sol(x)))
+def zeta_limit() -> float:
+    """ζ∞: the asymmetry at which min P on the trailing axis reaches 0 (Pe → ∞); ≈ 0.39163."""
+
+    def min_P(zeta):
+        fit = fit_harmonic(zeta, lambda z: z.real * np.abs(z) ** 2, Resolution(40, 40))
+        x = np.linspace(-zeta, 0, 4001)[1:-1]
+        return float(np.min(-x**3 + fit(x + 0j)))
 
     return brentq(min_P, 0.385, 0.398, xtol=1e-12)
-
-
-def fit_only(zeta: float):
-    """P on the trailing axis as a function of x (for ζ∞ only)."""
-    from .lightning import fit_harmonic
-
-    fit = fit_harmonic(zeta, lambda z: z.real * np.abs(z) ** 2, Resolution(40, 40))
-    return lambda x: -x**3 + fit(x + 0j)
 
 
 #: Secant iterations before falling back to a bracketing root find.
@@ -309,8 +298,6 @@ def _bracket(G, w0: float, w_max: float, grow: float = 1.02):
 
 
 def _with_status(result: ContactResult, success: bool, status: int) -> ContactResult:
-    from dataclasses import replace
-
     return replace(result, success=success, status=status)
 
 
