@@ -34,6 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _checks
+from .contact.domain import contains
 
 #: White-light band: centre and width [m]; refractive index of the water gap.
 LAMBDA0 = 550e-9
@@ -100,7 +101,7 @@ def render(contact, *, a0: float, R: float, p0: float, camera: Camera = Camera()
     x, y = camera.grid()
     a = contact.abar * a0
     xs, ys = x / a0, y / a0                      # normalized coordinates
-    inside = _in_contact_line(xs / contact.abar, ys / contact.abar, contact.zeta)  # σ̄ ≥ 0 there by construction
+    inside = contains((xs + 1j * ys) / contact.abar, contact.zeta)  # σ̄ ≥ 0 there by construction
     r2 = x * x + y * y
     gap = np.maximum((r2 - a * a) / (2 * R), 0.0)
     crescent = ~inside & (r2 < a * a)
@@ -125,11 +126,6 @@ def _min_pressure(contact) -> float:
     """min p̄ over the contact, on the trailing axis (where the minimum of P lies)."""
     x = np.linspace(-contact.zeta * contact.abar, 0, 401)
     return float(np.min(contact.pressure(x, 0 * x)))
-
-
-def _in_contact_line(sx, sy, zeta):
-    sxx = np.where(sx < 0, sx / zeta, sx)
-    return sxx * sxx + sy * sy <= 1.0
 
 
 @dataclass(frozen=True)
