@@ -58,6 +58,15 @@ NOTEBOOKS = {
 }
 
 
+# jupytext source -> executed notebook -> HTML beside it; used by the figure and report rules
+NOTEBOOK_SHELL = (
+    "(jupytext --to ipynb --output {output.ipynb}.source.ipynb {input.notebook}"
+    " && papermill {output.ipynb}.source.ipynb {output.ipynb} -k python3 {params.args}"
+    " && jupyter nbconvert --to html --output-dir \"$(dirname {output.ipynb})\" {output.ipynb}"
+    " && rm {output.ipynb}.source.ipynb) > {log} 2>&1"
+)
+
+
 def papermill_args(name, output):
     params = dict(NOTEBOOKS[name], png=output.png, pdf=output.pdf)
     return " ".join(f"-p {k} {v}" for k, v in params.items())

@@ -23,7 +23,4 @@ for _nb in NOTEBOOKS:
         benchmark:
             f"results/benchmarks/rules/render_{_nb}.tsv"
         shell:
-            "(jupytext --to ipynb --output {output.ipynb}.source.ipynb {input.notebook}"
-            " && papermill {output.ipynb}.source.ipynb {output.ipynb} -k python3 {params.args}"
-            " && jupyter nbconvert --to html --output-dir results/notebooks {output.ipynb}"
-            " && rm {output.ipynb}.source.ipynb) > {log} 2>&1"
+            NOTEBOOK_SHELL

@@ -45,7 +45,4 @@ rule render_report:
     benchmark:
         "results/benchmarks/report_render.tsv"
     shell:
-        "(jupytext --to ipynb --output {output.ipynb}.source.ipynb {input.notebook}"
-        " && papermill {output.ipynb}.source.ipynb {output.ipynb} -k python3 {params.args}"
-        " && jupyter nbconvert --to html --output-dir results/report {output.ipynb}"
-        " && rm {output.ipynb}.source.ipynb) > {log} 2>&1"
+        NOTEBOOK_SHELL
