@@ -5,12 +5,12 @@ from __future__ import annotations
 import argparse
 import os
 import platform
-import tempfile
 import time
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
+
+from poroslide.pipeline import io
 
 
 def best_time(fn, *, repeat: int = 5, min_total: float = 0.05) -> float:
@@ -35,15 +35,10 @@ def best_time(fn, *, repeat: int = 5, min_total: float = 0.05) -> float:
 
 
 def write_csv(df: pd.DataFrame, path: str | os.PathLike) -> None:
-    """Write `df` to `path` atomically (temporary file in the same folder, then rename)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    """Write `df` with the machine and BLAS threading it was measured on, atomically."""
     df = df.assign(machine=f"{platform.machine()} {os.cpu_count()} cpus",
                    blas_threads=os.environ.get("OPENBLAS_NUM_THREADS", "default"))
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
-    with os.fdopen(fd, "w") as f:
-        df.to_csv(f, index=False, float_format="%.6g")
-    os.replace(tmp, path)
+    io.write_csv(df, path, float_format="%.6g")
 
 
 def parser(description: str, default_out: str) -> argparse.ArgumentParser:

@@ -37,7 +37,7 @@ pdf = "results/figures/fig01_setup.pdf"
 import numpy as np
 from matplotlib import patches
 
-from poroslide import figures
+from poroslide.pipeline import figures
 
 plt = figures.style()
 

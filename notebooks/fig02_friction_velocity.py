@@ -27,7 +27,7 @@ pdf = "results/figures/fig02_friction_velocity.pdf"
 import numpy as np
 import pandas as pd
 
-from poroslide import figures
+from poroslide.pipeline import figures
 
 plt = figures.style()
 df = pd.read_csv(friction_csv)

@@ -32,7 +32,7 @@ pdf = "results/figures/fig03_cavitation.pdf"
 import numpy as np
 
 import poroslide
-from poroslide import figures
+from poroslide.pipeline import figures
 
 plt = figures.style()
 z = np.load(scene_npz)

@@ -34,7 +34,7 @@ pdf = "results/figures/fig04_contact_images.pdf"
 import numpy as np
 import pandas as pd
 
-from poroslide import figures
+from poroslide.pipeline import figures
 
 plt = figures.style()
 scenes = [np.load(scene_low_npz), np.load(scene_high_npz)]

@@ -38,7 +38,8 @@ pdf = "results/figures/fig05_contact_shape.pdf"
 import numpy as np
 import pandas as pd
 
-from poroslide import figures, scenes
+from poroslide import scenes
+from poroslide.pipeline import figures
 
 plt = figures.style()
 R = 25.9e-3  # sphere radius [m]

@@ -35,7 +35,7 @@ import numpy as np
 import pandas as pd
 from matplotlib import ticker
 
-from poroslide import figures
+from poroslide.pipeline import figures
 
 plt = figures.style()
 df = pd.read_csv(peclet_csv)

@@ -34,7 +34,8 @@ import numpy as np
 import pandas as pd
 from matplotlib import ticker
 
-from poroslide import figures, indentation
+from poroslide import indentation
+from poroslide.pipeline import figures
 
 R_m = 25.9e-3  # sphere radius (paper)
 plt = figures.style()

@@ -29,7 +29,7 @@ pdf = "results/figures/figS2_branch.pdf"
 import numpy as np
 import pandas as pd
 
-from poroslide import figures
+from poroslide.pipeline import figures
 
 plt = figures.style()
 branch = pd.read_csv(branch_csv).sort_values("pe")

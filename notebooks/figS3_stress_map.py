@@ -32,7 +32,7 @@ import json
 import numpy as np
 import pandas as pd
 
-from poroslide import figures
+from poroslide.pipeline import figures
 
 plt = figures.style()
 grid = pd.read_csv(grid_csv)

@@ -35,7 +35,7 @@ import json
 import numpy as np
 import pandas as pd
 
-from poroslide import figures
+from poroslide.pipeline import figures
 
 plt = figures.style()
 profile = pd.read_csv(profile_csv)

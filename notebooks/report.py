@@ -45,8 +45,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from poroslide import figures, io
-from poroslide.claims import claims_table
+from poroslide.pipeline import figures, io
+from poroslide.pipeline.claims import claims_table
 from poroslide.friction import alpha_for_exponent
 
 plt = figures.style()

@@ -1,6 +1,6 @@
 """The lightning Pe > 1 solver against the independent scikit-fem P2 oracle (refinement + extrapolation).
 
-The oracle (tests/oracles/fem_contact.py) shares no code with poroslide. The required accuracy is
+The oracle (poroslide_oracle.fem_contact) shares no code with poroslide. The required accuracy is
 1e-9 relative in ā and ζ; the comparison passes when the two agree within the oracle's own
 (conservative) error estimate plus 1e-9 relative.
 """
@@ -10,7 +10,7 @@ import pytest
 
 import poroslide
 from poroslide.contact import solve_unit
-from oracles.fem_contact import contact_at_peclet_fem, extrapolated
+from poroslide_oracle.fem_contact import contact_at_peclet_fem, extrapolated
 
 pytestmark = pytest.mark.slow
 

@@ -1,17 +1,14 @@
-"""Self-checks of the independent FEM oracle ``tests/oracles/fem_contact.py``.
+"""Self-checks of the independent FEM oracle ``poroslide_oracle.fem_contact``.
 
 These test the oracle itself (exact solution at ζ = 1, measured convergence
 orders, a manufactured solution on a ζ < 1 domain, and that the Richardson
 error estimate really bounds the error), not the package under test.
 """
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from oracles import fem_contact as fc  # noqa: E402
+from poroslide_oracle import fem_contact as fc
 
 
 # ---------------------------------------------------------------- ζ = 1

@@ -3,9 +3,11 @@
 import numpy as np
 import pytest
 
-from conftest import LOADS, PAPER
+from poroslide import paper
 from poroslide.fitting import MIN_POINTS, fit_joint, fit_load
 from poroslide.indentation import contact_radius, static_scales
+
+PAPER, LOADS = paper.MATERIAL, np.array(paper.LOADS)
 
 R, E0 = PAPER["R"], PAPER["e0"]
 

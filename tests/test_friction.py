@@ -4,9 +4,11 @@ import numpy as np
 import pytest
 
 import poroslide
-from conftest import PAPER
+from poroslide import paper
 from poroslide import friction, sliding
 from poroslide.indentation import static_scales
+
+PAPER = paper.MATERIAL
 
 
 @pytest.mark.parametrize("pe", [0.01, 0.4, 1.0])

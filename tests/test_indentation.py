@@ -7,8 +7,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
-from conftest import LOADS, PAPER
+from poroslide import paper
 from poroslide.indentation import contact_radius, creep_time, depth_deficit, depth_fraction, static_scales
+
+PAPER, LOADS = paper.MATERIAL, np.array(paper.LOADS)
 
 
 def exact_u_and_deficit(s: float):

@@ -1,6 +1,7 @@
 """Bad input stops with one line naming the field, file and row: configuration and CSV datasets."""
 
 import copy
+import os
 from pathlib import Path
 
 import numpy as np
@@ -8,8 +9,8 @@ import pandas as pd
 import pytest
 import yaml
 
-from poroslide import io
-from poroslide.config import ConfigError, validate
+from poroslide.pipeline import io
+from poroslide.pipeline.config import ConfigError, validate
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
@@ -135,13 +136,34 @@ def test_atomic_write_leaves_no_partial_file(tmp_path):
 
     class Boom(pd.DataFrame):
         def to_csv(self, *a, **k):
-            a[0].write("partial")
+            Path(a[0]).write_text("partial")
             raise RuntimeError("disk full")
 
     with pytest.raises(RuntimeError):
         io.write_csv(Boom({"a": [2.0]}), target)
     assert target.read_bytes() == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out.csv"]
+
+
+def test_every_writer_goes_through_atomic_path_with_normal_permissions(tmp_path):
+    """CSV, JSON, NPZ and figure files: no temporary file left, permissions from the umask."""
+    import numpy as np
+
+    from poroslide.pipeline import figures
+
+    io.write_csv({"a": np.arange(3.0)}, tmp_path / "t.csv")
+    io.write_json({"x": 1}, tmp_path / "t.json")
+    io.write_npz(tmp_path / "t.npz", x=np.arange(4))
+    plt = figures.style()
+    fig, ax = plt.subplots()
+    ax.plot([0, 1])
+    figures.save(fig, tmp_path / "f.png", tmp_path / "f.pdf")
+    plt.close(fig)
+    names = sorted(p.name for p in tmp_path.iterdir())
+    assert names == ["f.pdf", "f.png", "t.csv", "t.json", "t.npz"]
+    mask = os.umask(0)
+    os.umask(mask)
+    assert {p.stat().st_mode & 0o777 for p in tmp_path.iterdir()} == {0o666 & ~mask}
 
 
 def test_conda_env_pins_match_environment_txt():

@@ -4,9 +4,11 @@ import numpy as np
 import pytest
 
 import poroslide
-from conftest import PAPER
+from poroslide import paper
 from poroslide.indentation import static_scales
 from poroslide.scenes import Camera, fringe_intensity, measure, render
+
+PAPER = paper.MATERIAL
 
 R = PAPER["R"]
 

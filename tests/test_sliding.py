@@ -4,9 +4,11 @@ import numpy as np
 import pytest
 from scipy.integrate import dblquad
 
-from conftest import PAPER
+from poroslide import paper
 from poroslide import sliding
 from poroslide.indentation import static_scales
+
+PAPER = paper.MATERIAL
 
 
 def polar(f, n=64):
@@ -85,7 +87,8 @@ def test_friction_stress_force_and_value_at_pe_1():
 
 def test_peclet_and_critical_velocity():
     sc = static_scales(Fn=0.05, **PAPER)
-    vc = sliding.critical_velocity(PAPER["E_tilde"], PAPER["kappa"], sc.a0)
+    vc = sc.v_c  # static_scales is the one place v_c is computed
+    assert float(vc) == pytest.approx(4 * PAPER["E_tilde"] * PAPER["kappa"] / float(sc.a0), rel=1e-15)
     assert float(sliding.peclet(vc, sc.a0, sc.tau)) == pytest.approx(1.0, rel=1e-15)
     # MODEL §2: Pe = v̄ a0/a
     assert float(sliding.peclet(3 * vc, 0.5 * sc.a0, sc.tau)) == pytest.approx(6.0, rel=1e-15)

@@ -5,35 +5,41 @@ import pandas as pd
 import pytest
 
 import poroslide
-from conftest import PAPER
-from poroslide import analysis, io, synthetic
+from poroslide import paper, synthetic
+from poroslide.material import Material
+from poroslide.pipeline import analysis, io
 from poroslide.friction import friction_ratio
 
-MAT = synthetic.Material(PAPER["R"], PAPER["e0"], PAPER["E_tilde"], PAPER["kappa"])
+MAT = Material(paper.R, paper.E0, paper.E_TILDE, paper.KAPPA)
 LOADS = np.array([0.05, 0.2, 0.6])
 TIMES = np.geomspace(0.1, 3000, 40)
 V = np.array([1e-6, 1e-5, 1e-4, 1e-3])
 
 
 def friction(seed=1, noise=0.0, radii="noise"):
-    return synthetic.friction_dataset(MAT, LOADS, V, noise_Ft_rel=noise, noise_ab_m=noise * 1e-5, seed=seed, radii=radii)
+    return pd.DataFrame(synthetic.friction_dataset(MAT, LOADS, V, noise_Ft_rel=noise, noise_ab_m=noise * 1e-5,
+                                                   seed=seed, radii=radii))
+
+
+def indentation(**kw):
+    return pd.DataFrame(synthetic.indentation_dataset(MAT, LOADS, TIMES, **kw))
 
 
 def test_same_seed_same_bytes(tmp_path):
     for k in range(2):
-        io.write_csv(synthetic.indentation_dataset(MAT, LOADS, TIMES, noise_a_m=5e-7, seed=11), tmp_path / f"i{k}.csv")
+        io.write_csv(indentation(noise_a_m=5e-7, seed=11), tmp_path / f"i{k}.csv")
         io.write_csv(friction(seed=11, noise=0.03), tmp_path / f"f{k}.csv")
     assert (tmp_path / "i0.csv").read_bytes() == (tmp_path / "i1.csv").read_bytes()
     assert (tmp_path / "f0.csv").read_bytes() == (tmp_path / "f1.csv").read_bytes()
-    other = synthetic.indentation_dataset(MAT, LOADS, TIMES, noise_a_m=5e-7, seed=12)
+    other = indentation(noise_a_m=5e-7, seed=12)
     assert not np.array_equal(other["a_um"], pd.read_csv(tmp_path / "i0.csv")["a_um"])
 
 
 def test_streams_are_independent():
     """Changing the friction noise leaves the indentation draws unchanged (separate streams)."""
-    a = synthetic.indentation_dataset(MAT, LOADS, TIMES, noise_a_m=5e-7, seed=3)
+    a = indentation(noise_a_m=5e-7, seed=3)
     friction(seed=3, noise=0.5)
-    b = synthetic.indentation_dataset(MAT, LOADS, TIMES, noise_a_m=5e-7, seed=3)
+    b = indentation(noise_a_m=5e-7, seed=3)
     pd.testing.assert_frame_equal(a, b)
 
 
@@ -48,7 +54,7 @@ def test_noise_free_friction_follows_the_model():
 
 
 def test_noise_free_pipeline_recovers_truth_and_peclet():
-    ind = synthetic.indentation_dataset(MAT, LOADS, TIMES, noise_a_m=0.0, seed=0)
+    ind = indentation(noise_a_m=0.0, seed=0)
     per_load, material = analysis.fit_indentation_table(ind, R=MAT.R, e0=MAT.e0)
     assert material["E_tilde_Pa"] == pytest.approx(MAT.E_tilde, rel=1e-8)
     assert material["kappa_m4_per_N_s"] == pytest.approx(MAT.kappa, rel=1e-8)

@@ -23,7 +23,7 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from . import _checks
-from .indentation import depth_fraction
+from .indentation import depth_fraction, material_constants, static_scales
 
 #: least_squares tolerances (relative changes of cost, step and gradient).
 FTOL = XTOL = GTOL = 1e-15
@@ -148,10 +148,8 @@ def _covariance(res, n_params):
 
 
 def _material(R, e0, Fn, a0, tau):
-    delta_inf = a0**2 / (2 * R)
-    E = Fn * e0 / (np.pi * R * delta_inf**2)
-    kappa = a0**2 / (4 * tau * E)
-    return delta_inf, E, kappa
+    E, kappa = material_constants(R, e0, Fn, a0, tau)
+    return a0**2 / (2 * R), float(E), float(kappa)
 
 
 def fit_load(t, a, *, R, e0, Fn, fit_offset: bool = False, a0_guess=None, tau_guess=None) -> LoadFit:
@@ -257,9 +255,8 @@ def fit_joint(curves, *, R, e0, fit_offset: bool = False) -> JointFit:
 
     def scales(p):
         E, kappa = np.exp(p[0]), np.exp(p[1])
-        a0 = (4 * R * e0 * Fn / (np.pi * E)) ** 0.25
-        tau = a0**2 / (4 * kappa * E)
-        return a0, tau
+        sc = static_scales(R, e0, E, kappa, Fn)
+        return sc.a0, sc.tau
 
     def fun_jac(p):
         a0, tau = scales(p)

@@ -83,6 +83,28 @@ def static_scales(R, e0, E_tilde, kappa, Fn) -> StaticScales:
     return StaticScales(delta_inf, a0, tau, v_c, p0)
 
 
+def material_constants(R, e0, Fn, a0, tau):
+    """The inverse of `static_scales`: Ẽ [Pa] and κ [m⁴ N⁻¹ s⁻¹] from a0 [m] and τ [s] at load Fn [N].
+
+    δ∞ = a0²/(2R), Ẽ = Fn e0/(π R δ∞²), κ = a0²/(4 τ Ẽ) (the same relations, solved the other way).
+
+    Examples
+    --------
+    >>> s = static_scales(25.9e-3, 3.1e-6, 43e6, 5.5e-18, 0.2)
+    >>> E, kappa = material_constants(25.9e-3, 3.1e-6, 0.2, s.a0, s.tau)
+    >>> round(float(E) / 1e6, 6), round(float(kappa) * 1e18, 6)
+    (43.0, 5.5)
+    """
+    R = _checks.positive("R", R)
+    e0 = _checks.positive("e0", e0)
+    Fn = _checks.positive("Fn", Fn)
+    a0 = _checks.positive("a0", a0)
+    tau = _checks.positive("tau", tau)
+    delta_inf = a0**2 / (2 * R)
+    E = Fn * e0 / (np.pi * R * delta_inf**2)
+    return E, a0**2 / (4 * tau * E)
+
+
 def creep_time(u):
     """s = t/τ = artanh(u) − u for 0 ≤ u < 1, accurate to a few ulp (series for u ≤ 1/2)."""
     u = _checks.real_array("u", u)

@@ -22,11 +22,6 @@ def peclet(v, a, tau):
     return _checks.positive("tau", tau) * _checks.positive("v", v) / _checks.positive("a", a)
 
 
-def critical_velocity(E_tilde, kappa, a0):
-    """v_c = 4 Ẽ κ / a0 [m/s]: Pe = 1 on the circular contact."""
-    return 4 * _checks.positive("E_tilde", E_tilde) * _checks.positive("kappa", kappa) / _checks.positive("a0", a0)
-
-
 def _pe_circular(pe):
     pe = _checks.positive("pe", pe)
     if (pe > 1).any():

@@ -16,53 +16,40 @@ dataset's settings leaves the other's draws unchanged.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
-
 import numpy as np
-import pandas as pd
 
 from . import _checks
 from .contact import contact_at_velocity
 from .friction import Closure, alpha_zero, friction_ratio
-from .indentation import contact_radius, static_scales
+from .indentation import contact_radius
+from .material import Material
 from .scenes import Camera, measure, render
 
-
-@dataclass(frozen=True)
-class Material:
-    """Sphere radius R [m], film thickness e0 [m], Ẽ [Pa], κ [m⁴ N⁻¹ s⁻¹]."""
-
-    R: float
-    e0: float
-    E_tilde: float
-    kappa: float
-
-    def __post_init__(self):
-        for k, v in asdict(self).items():
-            _checks.positive_scalar(k, v)
-
-    def scales(self, Fn):
-        return static_scales(self.R, self.e0, self.E_tilde, self.kappa, Fn)
+#: A dataset: column name → 1-D array, every column the same length (a table
+#: without pandas; ``pandas.DataFrame(columns)`` turns it into one).
+Columns = dict
 
 
 def indentation_dataset(material: Material, loads_N, times_s, *, noise_a_m: float, seed: int,
-                        loading_offset_s: float = 0.0) -> pd.DataFrame:
+                        loading_offset_s: float = 0.0) -> Columns:
     """Rows (load_mN, t_s, a_um): a(t) at every load and time, plus N(0, noise²) on a."""
     loads = _checks.positive("loads_N", loads_N, ndim=1)
     t = _checks.positive("times_s", times_s, ndim=1)
     noise = float(_checks.nonnegative("noise_a_m", noise_a_m, ndim=0))
     rng = np.random.default_rng([int(seed), 1])
-    frames = []
+    load, time, radius = [], [], []
     for Fn in loads:
         a = contact_radius(t, material.scales(Fn), t0=loading_offset_s)
         a = a + noise * rng.standard_normal(a.shape)
-        frames.append(pd.DataFrame({"load_mN": Fn * 1e3, "t_s": t, "a_um": a * 1e6}))
-    return pd.concat(frames, ignore_index=True)
+        load.append(np.full(t.shape, Fn * 1e3))
+        time.append(t)
+        radius.append(a * 1e6)
+    return {"load_mN": np.concatenate(load), "t_s": np.concatenate(time), "a_um": np.concatenate(radius)}
 
 
 def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_rel: float, noise_ab_m: float = 0.0,
                      seed: int, alpha: Closure = alpha_zero, rtol: float = 1e-10, radii: str = "scenes",
-                     camera: Camera = Camera()) -> pd.DataFrame:
+                     camera: Camera = Camera()) -> Columns:
     """Rows (load_mN, v_mm_s, Ft_mN, a_um, b_um) from the steady contact at each load and velocity.
 
     `radii`: "scenes" (measured on rendered images; `noise_ab_m` unused) or
@@ -94,7 +81,7 @@ def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_re
                 a_m, b_m = a + sig_ab * na, b + sig_ab * nb
             rows.append({"load_mN": Fn * 1e3, "v_mm_s": vi * 1e3, "Ft_mN": Ft * np.exp(sig_F * nF) * 1e3,
                          "a_um": a_m * 1e6, "b_um": b_m * 1e6})
-    return pd.DataFrame(rows)
+    return {k: np.array([r[k] for r in rows], dtype=float) for k in ("load_mN", "v_mm_s", "Ft_mN", "a_um", "b_um")}
 
 
 def truth(material: Material, loads_N) -> dict:

@@ -4,8 +4,8 @@ import os
 import sys
 from pathlib import Path
 
-from poroslide.config import ConfigError, validate
-from poroslide.io import DataError, read_friction, read_indentation
+from poroslide.pipeline.config import ConfigError, validate
+from poroslide.pipeline.io import DataError, read_friction, read_indentation
 
 # small solves: threaded BLAS only adds contention (see README, Tests and benchmarks)
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")

@@ -3,8 +3,8 @@ import sys
 
 import pandas as pd
 
-from poroslide import io
-from poroslide.analysis import coverage_table
+from poroslide.pipeline import io
+from poroslide.pipeline.analysis import coverage_table
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 rows = pd.concat([pd.read_csv(f) for f in snakemake.input.rows], ignore_index=True)

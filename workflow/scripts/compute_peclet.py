@@ -3,8 +3,8 @@ import sys
 
 import pandas as pd
 
-from poroslide import io
-from poroslide.analysis import peclet_table
+from poroslide.pipeline import io
+from poroslide.pipeline.analysis import peclet_table
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 table = peclet_table(io.read_friction(snakemake.input.friction), pd.read_csv(snakemake.input.per_load))

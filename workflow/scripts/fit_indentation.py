@@ -1,8 +1,8 @@
 """Rule fit_indentation: per-load and joint fits of the indentation curves."""
 import sys
 
-from poroslide import io
-from poroslide.analysis import fit_indentation_table
+from poroslide.pipeline import io
+from poroslide.pipeline.analysis import fit_indentation_table
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 p = snakemake.params

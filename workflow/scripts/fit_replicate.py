@@ -4,14 +4,14 @@ import sys
 import numpy as np
 import pandas as pd
 
-from poroslide import io
-from poroslide.analysis import replicate_fits
-from poroslide.synthetic import Material
+from poroslide.pipeline import io
+from poroslide.pipeline.analysis import replicate_fits
+from poroslide.material import Material
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 p = snakemake.params
 m = p.material
-material = Material(m["R_m"], m["e0_m"], m["E_tilde_Pa"], m["kappa_m4_per_N_s"])
+material = Material.from_config(m)
 ind = p.indentation
 times = np.geomspace(ind["t_min_s"], ind["t_max_s"], ind["n_times"])
 seed = int(snakemake.wildcards.seed)

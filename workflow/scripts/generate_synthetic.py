@@ -3,14 +3,16 @@ import sys
 
 import numpy as np
 
-from poroslide import io, synthetic
+from poroslide import synthetic
+from poroslide.material import Material
+from poroslide.pipeline import io
 from poroslide.friction import alpha_linear
 from poroslide.scenes import Camera
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 p = snakemake.params
 m = p.material
-material = synthetic.Material(m["R_m"], m["e0_m"], m["E_tilde_Pa"], m["kappa_m4_per_N_s"])
+material = Material.from_config(m)
 loads = np.asarray(p.loads_mN, float) * 1e-3
 ind = p.indentation
 times = np.geomspace(ind["t_min_s"], ind["t_max_s"], ind["n_times"])

@@ -4,9 +4,9 @@ import sys
 from pathlib import Path
 
 import poroslide
-from poroslide import io
+from poroslide.pipeline import io
 from poroslide.scenes import Camera, measure, render
-from poroslide.synthetic import Material
+from poroslide.material import Material
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 p, w = snakemake.params, snakemake.wildcards

@@ -1,8 +1,8 @@
 """Rule report_tables: the hard-cases table of the report."""
 import sys
 
-from poroslide import io
-from poroslide.hardcases import hard_cases
+from poroslide.pipeline import io
+from poroslide.pipeline.hardcases import hard_cases
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 m = snakemake.params.material

@@ -1,8 +1,8 @@
 """Rule solve_branch: the computed contact branch and friction prediction over Pe."""
 import sys
 
-from poroslide import io
-from poroslide.analysis import branch_table
+from poroslide.pipeline import io
+from poroslide.pipeline.analysis import branch_table
 from poroslide.friction import alpha_linear
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")

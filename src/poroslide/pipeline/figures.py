@@ -6,9 +6,6 @@ depend on it.
 
 from __future__ import annotations
 
-import os
-from pathlib import Path
-
 from .io import atomic_path
 
 #: Colours of the paper's captions (Figs. 2, 5, 6); Fig. S1 uses its own.
@@ -37,13 +34,8 @@ def save(fig, png, pdf=None) -> None:
     if pdf is not None:
         targets.append((pdf, "pdf", {"Creator": None, "Producer": None, "CreationDate": None}))
     for path, fmt, meta in targets:
-        fd, tmp = atomic_path(path, suffix=f".{fmt}")
-        os.close(fd)
-        try:
+        with atomic_path(path, suffix=f".{fmt}") as tmp:
             fig.savefig(tmp, format=fmt, metadata=meta, bbox_inches="tight")
-            os.replace(tmp, path)
-        finally:
-            Path(tmp).unlink(missing_ok=True)
 
 
 def load_colour(load_mN: float, palette=LOAD_COLOURS) -> str:

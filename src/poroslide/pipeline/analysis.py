@@ -1,7 +1,7 @@
 """The workflow's analysis steps on tables: fits, Péclet numbers, the model branch and fields.
 
 Each function takes and returns pandas tables or plain dicts in the units of
-the dataset schemas (`poroslide.io`), so the workflow scripts only read, call
+the dataset schemas (`poroslide.pipeline.io`), so the workflow scripts only read, call
 and write.
 """
 
@@ -10,9 +10,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .contact import ContactSolverError, contact_at_peclet, trace_branch
-from .fitting import fit_joint, fit_load
-from .friction import Closure, alpha_zero, friction_ratio
+from ..contact import ContactSolverError, contact_at_peclet, trace_branch
+from ..fitting import fit_joint, fit_load
+from ..friction import Closure, alpha_zero, friction_ratio
 
 
 def fit_indentation_table(df: pd.DataFrame, *, R: float, e0: float, fit_offset: bool = False):
@@ -103,9 +103,9 @@ def replicate_fits(material, loads_N, times_s, *, seed: int, noise_a_m: float, f
     Returns rows (one per fitted quantity: tau per load, E_tilde and kappa per load and joint) with
     estimate, standard error and truth, for the calibration study of the report.
     """
-    from .synthetic import indentation_dataset
+    from ..synthetic import indentation_dataset
 
-    df = indentation_dataset(material, loads_N, times_s, noise_a_m=noise_a_m, seed=seed)
+    df = pd.DataFrame(indentation_dataset(material, loads_N, times_s, noise_a_m=noise_a_m, seed=seed))
     per_load, joint = fit_indentation_table(df, R=material.R, e0=material.e0, fit_offset=fit_offset)
     sc = material.scales(per_load["load_mN"].to_numpy() * 1e-3)
     rows = []

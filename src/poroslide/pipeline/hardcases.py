@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .contact import ContactSolverError, contact_at_peclet, contact_at_zeta, zeta_limit
-from .fitting import fit_load
-from .indentation import contact_radius, depth_deficit, depth_fraction, static_scales
+from ..contact import ContactSolverError, contact_at_peclet, contact_at_zeta, zeta_limit
+from ..fitting import fit_load
+from ..indentation import contact_radius, depth_deficit, depth_fraction, static_scales
 
 
 def _contact_rows():

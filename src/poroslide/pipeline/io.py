@@ -17,6 +17,7 @@ from __future__ import annotations
 import json
 import os
 import tempfile
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -92,43 +93,42 @@ def _umask() -> int:
     return mask
 
 
-def atomic_path(path, suffix=".tmp"):
-    """A temporary file beside `path` with the usual permissions (mkstemp makes 0600)."""
+@contextmanager
+def atomic_path(path, suffix: str | None = None):
+    """The one way outputs are written: yields a temporary path beside `path`, renamed onto
+    `path` when the block succeeds and removed when it fails.
+
+    The temporary file is hidden (``.<name>.<random><suffix>``), in the same folder (so the
+    rename is atomic) and gets the usual permissions (mkstemp alone makes 0600).
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=suffix)
-    os.fchmod(fd, 0o666 & ~_umask())
-    return fd, tmp
-
-
-def _atomic(path, write) -> None:
-    fd, tmp = atomic_path(path)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=suffix or path.suffix or ".tmp")
+    os.close(fd)
+    tmp = Path(tmp)
     try:
-        with os.fdopen(fd, "w", newline="") as f:
-            write(f)
+        os.chmod(tmp, 0o666 & ~_umask())
+        yield tmp
         os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    finally:
+        tmp.unlink(missing_ok=True)
 
 
-def write_csv(df: pd.DataFrame, path, float_format: str = "%.10g") -> None:
-    """Write a CSV atomically: a temporary file in the same folder, then rename."""
-    _atomic(path, lambda f: df.to_csv(f, index=False, float_format=float_format, lineterminator="\n"))
+def write_csv(df, path, float_format: str = "%.10g") -> None:
+    """Write a table (a DataFrame, or columns as a dict of arrays) atomically."""
+    df = df if isinstance(df, pd.DataFrame) else pd.DataFrame(df)
+    with atomic_path(path) as tmp:
+        df.to_csv(tmp, index=False, float_format=float_format, lineterminator="\n")
 
 
 def write_json(obj, path) -> None:
     """Write JSON atomically, keys sorted, so that equal content gives equal bytes."""
-    _atomic(path, lambda f: f.write(json.dumps(obj, indent=2, sort_keys=True) + "\n"))
+    with atomic_path(path) as tmp:
+        tmp.write_text(json.dumps(obj, indent=2, sort_keys=True) + "\n", encoding="utf-8")
 
 
 def write_npz(path, **arrays) -> None:
     """Write arrays to an .npz atomically (uncompressed, deterministic bytes)."""
-    fd, tmp = atomic_path(path, suffix=".npz")
-    try:
-        with os.fdopen(fd, "wb") as f:
+    with atomic_path(path, suffix=".npz") as tmp:
+        with open(tmp, "wb") as f:
             np.savez(f, **arrays)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise

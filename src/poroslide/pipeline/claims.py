@@ -12,10 +12,10 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .contact import contact_at_peclet, contact_at_velocity, zeta_limit
-from .friction import energy_release_poro
-from .indentation import static_scales
-from .sliding import friction_ratio_circular
+from ..contact import contact_at_peclet, contact_at_velocity, zeta_limit
+from ..friction import energy_release_poro
+from ..indentation import material_constants, static_scales
+from ..sliding import friction_ratio_circular
 
 #: The paper's numbers (main text and Appendix A).
 PAPER_TAU = {50.0: 9.1, 200.0: 25.3, 600.0: 39.8}
@@ -56,7 +56,7 @@ def claims_table(*, truth: dict, per_load: pd.DataFrame, material_fit: dict, fri
                      "joint fit of the three indentation curves (Ẽ, κ shared)"))
 
     a0_paper = np.asarray(static_scales(R, e0, 43e6, kappa, loads * 1e-3).a0)
-    kappa_from_paper = a0_paper**2 / (4 * tau_paper * 43e6)
+    kappa_from_paper = material_constants(R, e0, loads * 1e-3, a0_paper, tau_paper)[1]
     in_range = (kappa_from_paper >= 5e-18) & (kappa_from_paper <= 6e-18)
     rows.append(_row(
         "κ = permeability/viscosity", "5–6e-18 m⁴ N⁻¹ s⁻¹",
