@@ -13,6 +13,7 @@ import pandas as pd
 from ..contact import ContactSolverError, contact_at_peclet, trace_branch
 from ..fitting import fit_joint, fit_load
 from ..friction import Closure, alpha_zero, friction_ratio
+from ..sliding import peclet
 
 
 def fit_indentation_table(df: pd.DataFrame, *, R: float, e0: float, fit_offset: bool = False):
@@ -62,7 +63,7 @@ def peclet_table(friction: pd.DataFrame, per_load: pd.DataFrame) -> pd.DataFrame
     out = friction.copy()
     out["tau_s"] = f["tau_s"].to_numpy()
     out["a0_um"] = f["a0_m"].to_numpy() * 1e6
-    out["Pe"] = out["tau_s"] * out["v_mm_s"] * 1e-3 / (out["a_um"] * 1e-6)
+    out["Pe"] = peclet(out["v_mm_s"].to_numpy() * 1e-3, out["a_um"].to_numpy() * 1e-6, out["tau_s"].to_numpy())
     out["a_over_a0"] = out["a_um"] / out["a0_um"]
     out["zeta"] = out["b_um"] / out["a_um"]
     out["Ft_over_Fn"] = out["Ft_mN"] / out["load_mN"]
