@@ -18,6 +18,8 @@ PARTITION=debug
 die() { echo "slurm.sh: $2" >&2; exit "$1"; }
 
 node_idle() { [ "$(sinfo -h -N -o %t 2>/dev/null | head -1)" = idle ]; }
+# a controller answering with a node that takes jobs (idle, or busy with some)
+node_up() { sinfo -h -N -o %t 2>/dev/null | grep -qE '^(idle|mix|alloc|comp)'; }
 
 install() {
   command -v slurmctld >/dev/null && command -v slurmd >/dev/null && command -v sbatch >/dev/null \
@@ -73,7 +75,7 @@ launch() {
 }
 
 start() {
-  if node_idle; then echo "SLURM already running (partition $(sinfo -h -o %P | head -1))"; return 0; fi
+  if node_up; then echo "SLURM already running (partition $(sinfo -h -o %P | head -1))"; return 0; fi
   [ "$(id -u)" = 0 ] || die 3 "starting SLURM needs root (munged, slurmctld, slurmd)"
   mkdir -p "$DIR"
   install

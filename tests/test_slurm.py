@@ -60,18 +60,19 @@ def files(cwd):
             for f in sorted(root.rglob("*")) if f.is_file()}
 
 
-def node_idle():
+def slurm_up():
+    """A SLURM controller answers with a node that takes jobs (idle, or busy with other jobs)."""
     try:
         p = subprocess.run(["sinfo", "-h", "-N", "-o", "%t"], capture_output=True, text=True, timeout=30)
     except FileNotFoundError:
         return False
-    return p.returncode == 0 and "idle" in p.stdout.split()
+    return p.returncode == 0 and bool({"idle", "mix", "alloc", "comp"} & set(p.stdout.split()))
 
 
 @pytest.fixture(scope="module")
 def slurm():
     """A running SLURM: the one already here, or a single-node one started (and stopped) by .ci/slurm.sh."""
-    if node_idle():
+    if slurm_up():
         yield
         return
     p = subprocess.run(["bash", str(ROOT / ".ci" / "slurm.sh"), "start"], capture_output=True, text=True,
