@@ -141,6 +141,7 @@ def test_a_partition_that_does_not_exist_stops_the_run_before_any_submission(slu
     assert not SUBMITTED.search(p.stderr) and not (cwd / "results").exists()
 
 
+@pytest.mark.slow
 def test_without_slurm_the_profile_stops_with_one_line_before_any_job(tmp_path):
     """Where sbatch/squeue are not on PATH (no SLURM here, or hidden from PATH here)."""
     (tmp_path / "wf").mkdir()
