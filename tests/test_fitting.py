@@ -105,3 +105,73 @@ def test_bad_curves_raise_with_a_named_field():
         fit_joint([], R=R, e0=E0)
     with pytest.raises(ValueError, match=r"^curves\[1\] a must be finite and > 0"):
         fit_joint([(0.2, t, a), (0.6, t, -a)], R=R, e0=E0)
+
+
+# ---- health: success, status, message (the failure rule of poroslide.errors) -----------------
+
+import warnings  # noqa: E402
+
+from poroslide.errors import DegradedResultWarning  # noqa: E402
+from poroslide.fitting import STATUS, FitError  # noqa: E402
+
+
+def test_converged_fit_reports_status_0_and_its_counts():
+    t, a, _ = curve(0.2)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        f = fit_load(t, a, R=R, e0=E0, Fn=0.2)
+        j = fit_joint([(Fn, *curve(Fn)[:2]) for Fn in LOADS], R=R, e0=E0)
+    for r in (f, j):
+        assert r.success and r.status == 0 and r.message.startswith("converged")
+        assert r.nfev >= r.nit >= 1
+
+
+def test_flat_curve_is_not_a_successful_fit():
+    """No creep in the data: τ below the first image, so the fit reports failure with the reason."""
+    rng = np.random.default_rng(1)
+    t = np.geomspace(0.1, 3000, 60)
+    f = fit_load(t, 100e-6 + rng.normal(0, 0.5e-6, 60), R=R, e0=E0, Fn=0.05)
+    assert not f.success and f.status == 2
+    assert "lies outside the sampled times [0.1, 3e+03] s" in f.message and "\n" not in f.message
+
+
+def test_curve_that_has_not_levelled_off_is_not_a_successful_fit():
+    """Data only at t ≪ τ: a0 and τ trade off (a ∝ a0 (t/τ)^(1/6)): not identified or τ out of range."""
+    t, a, _ = curve(0.2, span=(1e-4, 1e-2))
+    rng = np.random.default_rng(5)
+    f = fit_load(t, a + rng.normal(0, 0.5e-6, a.shape), R=R, e0=E0, Fn=0.2)
+    assert not f.success and f.status in (2, 3), f.message
+
+
+def test_indentation_deeper_than_the_film_fails_with_a_unit_hint():
+    t, a, _ = curve(0.2)
+    f = fit_load(t, a, R=R, e0=E0 * 1e-3, Fn=0.2)
+    assert not f.success and f.status == 4 and "check the units of R, e0 and a" in f.message
+
+
+def test_loads_that_disagree_with_one_material_fail_the_joint_fit():
+    """One curve labelled with a load 1000× too small (a unit mistake)."""
+    curves = [(Fn, *curve(Fn)[:2]) for Fn in LOADS]
+    curves[1] = (curves[1][0] * 1e-3, *curves[1][1:])
+    j = fit_joint(curves, R=R, e0=E0)
+    assert not j.success and j.status == 5
+    assert j.message.startswith(f"the loads do not share one material: at Fn = {float(curves[1][0])!r} N")
+
+
+def test_poorly_resolved_tau_warns_with_the_callers_line():
+    """τ near the last sampled time: usable (success) but degraded, warned at the caller."""
+    t, a, _ = curve(0.2, span=(1e-2, 2.0))
+    with pytest.warns(DegradedResultWarning, match=r"within a factor 3 of the sampled times' end") as rec:
+        f = fit_load(t, a, R=R, e0=E0, Fn=0.2)
+    assert f.success
+    assert rec[0].filename == __file__
+
+
+def test_fit_that_cannot_start_raises_fit_error():
+    t, a, _ = curve(0.2)
+    with pytest.raises(FitError, match=r"^indentation fit could not start"):
+        fit_load(t, a * 1e306, R=R, e0=E0, Fn=0.2)
+
+
+def test_every_status_has_a_message():
+    assert sorted(STATUS) == [0, 1, 2, 3, 4, 5]

@@ -13,22 +13,70 @@ Standard errors are the usual linearized ones, s² (JᵀJ)⁻¹ with
 s² = RSS/(n − p); derived quantities use the delta method. The parameters are
 fitted in logarithms (well scaled) and the Jacobian is analytic:
 ∂u/∂s = (1 − u²)/u².
+
+Health (the failure rule of `poroslide.errors`): bad input raises `ValueError`;
+a fit that cannot be computed at all (non-finite residuals, improper input to the
+optimizer) raises `FitError`; a fit that ran but is not usable returns
+``success=False`` with a `status` from `STATUS` and its `message`:
+
+- the optimizer stopped without converging (status 1);
+- τ lies outside the sampled times [min t, max t] (status 2): a flat a(t) is
+  fitted by any τ below the first image, so τ, and Ẽ with it, are not measured;
+- the parameters are not identified (status 3): a standard error that is not
+  finite or ``> MAX_REL_SE`` relative, or ``|corr| > MAX_CORR`` between the
+  fitted log-parameters;
+- δ∞ = a0²/(2R) ≥ e0 (status 4): deeper than the film, so R, e0 or a are wrong
+  (a unit mistake) or the thin-film model does not apply;
+- (joint fit) the loads do not share one material (status 5): a curve's rms
+  residual under the joint Ẽ, κ exceeds ``MAX_JOINT_RMS_RATIO`` times that of its
+  own fit (a0 ∝ Fn^¼ is violated: a load in another unit, a mislabelled curve).
+
+A usable fit whose τ lies within a factor ``TAU_MARGIN`` of an end of the
+sampled times, or whose relative standard error of τ exceeds
+``DEGRADED_REL_SE``, is returned with ``success=True`` and a
+`~poroslide.errors.DegradedResultWarning`.
 """
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import least_squares
 
 from . import _checks
+from .errors import DegradedResultWarning
 from .indentation import depth_fraction, material_constants, static_scales
 
 #: least_squares tolerances (relative changes of cost, step and gradient).
 FTOL = XTOL = GTOL = 1e-15
 #: minimum number of points per load (parameters + 2 degrees of freedom).
 MIN_POINTS = 5
+#: a relative standard error above this (or not finite) means "not identified".
+MAX_REL_SE = 1.0
+#: |correlation| of two fitted log-parameters above this means "not identified".
+MAX_CORR = 0.999
+#: a usable fit with relative SE of τ above this is degraded (warning).
+DEGRADED_REL_SE = 0.25
+#: a usable fit with τ within this factor of the first or last sampled time is degraded.
+TAU_MARGIN = 3.0
+#: joint fit: a curve's rms under the shared material above this × its own fit's rms fails.
+MAX_JOINT_RMS_RATIO = 3.0
+
+#: status code -> message template (``success`` is True for status 0 only).
+STATUS = {
+    0: "converged: τ inside the sampled times, parameters identified ({optimizer})",
+    1: "the optimizer stopped without converging after {nfev} evaluations ({optimizer})",
+    2: "{where}τ = {tau:.3g} s lies outside the sampled times [{tmin:.3g}, {tmax:.3g}] s: the curve does not "
+       "resolve the creep (flat a(t)?), so τ and Ẽ are not measured",
+    3: "parameters not identified: {what}",
+    4: "{where}δ∞ = a0²/(2R) = {delta:.3g} m is not below the film thickness e0 = {e0:.3g} m: check the units "
+       "of R, e0 and a",
+    5: "the loads do not share one material: at Fn = {Fn!r} N the rms residual under the joint Ẽ, κ is "
+       "{ratio:.3g} × that of the load's own fit (a0 ∝ Fn^(1/4) violated: a load in another unit or a "
+       "mislabelled curve?)",
+}
 
 
 class FitError(RuntimeError):
@@ -39,8 +87,10 @@ class FitError(RuntimeError):
 class LoadFit:
     """Fit of one indentation curve; SI units; `*_se` are standard errors.
 
-    `success`, `status`, `message`, `nfev` follow scipy.optimize.least_squares;
-    `rms` is the root-mean-square residual in a [m], `dof` = n − p.
+    `success` is True when `status` is 0; `status` and `message` come from `STATUS`
+    (see the module docstring); `nfev` and `nit` count residual and Jacobian evaluations
+    (one Jacobian per Levenberg–Marquardt iteration); `rms` is the root-mean-square
+    residual in a [m], `dof` = n − p.
     """
 
     Fn: float
@@ -62,11 +112,14 @@ class LoadFit:
     status: int
     message: str
     nfev: int
+    nit: int
 
 
 @dataclass(frozen=True)
 class JointFit:
-    """Ẽ and κ fitted jointly across loads; per-load τ, a0 and t0 derived."""
+    """Ẽ and κ fitted jointly across loads; per-load τ, a0 and t0 derived.
+
+    `success`, `status`, `message`, `nfev`, `nit` as in `LoadFit`."""
 
     E_tilde: float
     E_tilde_se: float
@@ -87,6 +140,7 @@ class JointFit:
     status: int
     message: str
     nfev: int
+    nit: int
 
 
 def _model(t, a0, tau, t0):
@@ -132,8 +186,55 @@ def _least_squares(fun_jac, p0):
             cache[key] = fun_jac(p)
         return cache[key]
 
-    return least_squares(lambda p: get(p)[0], np.asarray(p0, float), jac=lambda p: get(p)[1], method="lm",
-                         x_scale="jac", ftol=FTOL, xtol=XTOL, gtol=GTOL, max_nfev=4000)
+    try:
+        res = least_squares(lambda p: get(p)[0], np.asarray(p0, float), jac=lambda p: get(p)[1], method="lm",
+                            x_scale="jac", ftol=FTOL, xtol=XTOL, gtol=GTOL, max_nfev=4000)
+    except ValueError as exc:  # residuals not finite at the start: nothing to fit
+        raise FitError(f"indentation fit could not start: {exc}") from None
+    if res.status < 0 or not np.isfinite(res.x).all():
+        raise FitError(f"indentation fit could not be computed: {res.message}")
+    return res
+
+
+def _identification(cov, names):
+    """(3, details) when the log-parameters `names` (first entries of cov) are not identified, else (0, {})."""
+    se = np.sqrt(np.abs(np.diag(cov)))
+    for k, name in enumerate(names):
+        if not np.isfinite(cov[k, k]) or se[k] > MAX_REL_SE:
+            return 3, dict(what=f"relative standard error of {name} is {se[k]:.3g} (> {MAX_REL_SE:g})")
+    for i in range(len(names)):
+        for j in range(i + 1, len(names)):
+            r = cov[i, j] / (se[i] * se[j])
+            if abs(r) > MAX_CORR:
+                return 3, dict(what=f"correlation of {names[i]} and {names[j]} is {r:.6f} (|r| > {MAX_CORR:g})")
+    return 0, {}
+
+
+def _health(res, checks):
+    """(status, message): the optimizer's verdict, then the first of `checks` ((status, details)
+    pairs, in order) whose status is not 0."""
+    if not res.success:
+        return 1, STATUS[1].format(optimizer=str(res.message), nfev=int(res.nfev))
+    for code, details in checks:
+        if code:
+            return code, STATUS[code].format(**details)
+    return 0, STATUS[0].format(optimizer=str(res.message))
+
+
+def _tau_checks(tau, t, where=""):
+    tmin, tmax = float(t.min()), float(t.max())
+    return (2 if not tmin <= tau <= tmax else 0), dict(where=where, tau=tau, tmin=tmin, tmax=tmax)
+
+
+def _degraded(tau, tau_rel_se, t, where, stacklevel):
+    tmin, tmax = float(t.min()), float(t.max())
+    if tau < TAU_MARGIN * tmin or tau * TAU_MARGIN > tmax:
+        warnings.warn(f"{where}τ = {tau:.3g} s is within a factor {TAU_MARGIN:g} of the sampled times' end "
+                      f"[{tmin:.3g}, {tmax:.3g}] s: τ (or a0) rests on the few points there", DegradedResultWarning,
+                      stacklevel=stacklevel + 1)
+    elif tau_rel_se > DEGRADED_REL_SE:
+        warnings.warn(f"{where}τ has a relative standard error of {tau_rel_se:.3g} (> {DEGRADED_REL_SE:g})",
+                      DegradedResultWarning, stacklevel=stacklevel + 1)
 
 
 def _covariance(res, n_params):
@@ -167,7 +268,9 @@ def fit_load(t, a, *, R, e0, Fn, fit_offset: bool = False, a0_guess=None, tau_gu
     Returns
     -------
     LoadFit
-        Raises `FitError` when least_squares reports failure.
+        With ``success=False`` and the reason in `status`/`message` when the fit ran
+        but is not usable (module docstring); `FitError` when it cannot be computed;
+        a `DegradedResultWarning` when it is usable but weak.
     """
     t, a = _check_curve(t, a)
     R, e0, Fn = (_checks.positive_scalar(k, v) for k, v in (("R", R), ("e0", e0), ("Fn", Fn)))
@@ -187,8 +290,6 @@ def fit_load(t, a, *, R, e0, Fn, fit_offset: bool = False, a0_guess=None, tau_gu
 
     p0 = [np.log(a0g), np.log(taug)] + ([np.log(tmin)] if fit_offset else [])
     res = _least_squares(fun_jac, p0)
-    if not res.success:
-        raise FitError(f"indentation fit at Fn={Fn!r} N did not converge: {res.message}")
     cov, dof = _covariance(res, n_par)
     a0, tau = float(np.exp(res.x[0])), float(np.exp(res.x[1]))
     t0, dt0 = _offset(res.x, 2, tmin, fit_offset)
@@ -198,13 +299,20 @@ def fit_load(t, a, *, R, e0, Fn, fit_offset: bool = False, a0_guess=None, tau_gu
     # delta method in logs: ln δ∞ = 2 ln a0 − ln 2R; ln Ẽ = −4 ln a0 + const;
     # ln κ = 2 ln a0 − ln τ − ln Ẽ = 6 ln a0 − ln τ + const
     var_ln_kappa = 36 * cov[0, 0] + cov[1, 1] - 12 * c
+    status, message = _health(res, [
+        ((4 if delta_inf >= e0 else 0), dict(where="", delta=delta_inf, e0=e0)),
+        _tau_checks(tau, t),
+        _identification(cov[:2, :2], ["a0", "τ"]),
+    ])
+    if status == 0:
+        _degraded(tau, float(se_ln_tau), t, "", stacklevel=2)
     return LoadFit(
         Fn=Fn, tau=tau, tau_se=tau * se_ln_tau, a0=a0, a0_se=a0 * se_ln_a0,
         delta_inf=delta_inf, delta_inf_se=2 * delta_inf * se_ln_a0,
         t0=t0, t0_se=float(abs(dt0) * np.sqrt(cov[2, 2])) if fit_offset else 0.0,
         E_tilde=E, E_tilde_se=4 * E * se_ln_a0, kappa=kappa, kappa_se=kappa * float(np.sqrt(var_ln_kappa)),
-        rms=float(np.sqrt(np.mean(res.fun**2))), dof=dof, success=True, status=int(res.status),
-        message=str(res.message), nfev=int(res.nfev),
+        rms=float(np.sqrt(np.mean(res.fun**2))), dof=dof, success=status == 0, status=status,
+        message=message, nfev=int(res.nfev), nit=int(res.njev or 0),
     )
 
 
@@ -246,7 +354,9 @@ def fit_joint(curves, *, R, e0, fit_offset: bool = False) -> JointFit:
     loads = [d[0] for d in data]
     if len(set(loads)) != len(loads):
         raise ValueError(f"curves must have distinct loads Fn, got {loads!r}")
-    singles = [fit_load(t, a, R=R, e0=e0, Fn=Fn, fit_offset=fit_offset) for Fn, t, a in data]
+    with warnings.catch_warnings():  # the single fits are only starting values here
+        warnings.simplefilter("ignore", DegradedResultWarning)
+        singles = [fit_load(t, a, R=R, e0=e0, Fn=Fn, fit_offset=fit_offset) for Fn, t, a in data]
     E0 = np.exp(np.mean([np.log(f.E_tilde) for f in singles]))
     k0 = np.exp(np.mean([np.log(f.kappa) for f in singles]))
     m = len(data)
@@ -276,8 +386,6 @@ def fit_joint(curves, *, R, e0, fit_offset: bool = False) -> JointFit:
 
     q0 = [np.log(t.min() - f.t0) for f, (_, t, _) in zip(singles, data)] if fit_offset else []
     res = _least_squares(fun_jac, np.concatenate([[np.log(E0), np.log(k0)], q0]))
-    if not res.success:
-        raise FitError(f"joint indentation fit did not converge: {res.message}")
     cov, dof = _covariance(res, n_par)
     E, kappa = float(np.exp(res.x[0])), float(np.exp(res.x[1]))
     a0, tau = scales(res.x)
@@ -288,11 +396,26 @@ def fit_joint(curves, *, R, e0, fit_offset: bool = False) -> JointFit:
     offsets = [_offset(res.x, 2 + k, float(t.min()), fit_offset) for k, (_, t, _) in enumerate(data)]
     t0 = np.array([o[0] for o in offsets])
     t0_se = np.array([abs(o[1]) for o in offsets]) * (np.sqrt(np.diag(cov)[2:]) if fit_offset else 0.0)
+    delta = a0**2 / (2 * R)
+    where = [f"at Fn = {float(F)!r} N: " for F in Fn]
+    checks = [((4 if delta[k] >= e0 else 0), dict(where=where[k], delta=float(delta[k]), e0=e0)) for k in range(m)]
+    checks += [_tau_checks(float(tau[k]), t, where[k]) for k, (_, t, _) in enumerate(data)]
+    checks.append(_identification(cov[:2, :2], ["Ẽ", "κ"]))
+    amax = max(float(np.max(a)) for _, _, a in data)
+    ratios = rms_k / np.maximum([f.rms for f in singles], 1e-9 * amax)
+    worst = int(np.argmax(ratios))
+    checks.append(((5 if ratios[worst] > MAX_JOINT_RMS_RATIO and m > 1 else 0),
+                   dict(Fn=float(Fn[worst]), ratio=float(ratios[worst]))))
+    status, message = _health(res, checks)
+    if status == 0:
+        rel = np.broadcast_to(np.sqrt(var_ln_tau), (m,))
+        for k, (_, t, _) in enumerate(data):
+            _degraded(float(tau[k]), float(rel[k]), t, where[k], stacklevel=2)
     return JointFit(
         E_tilde=E, E_tilde_se=E * float(np.sqrt(cov[0, 0])), kappa=kappa, kappa_se=kappa * float(np.sqrt(cov[1, 1])),
         corr_E_kappa=float(cov[0, 1] / np.sqrt(cov[0, 0] * cov[1, 1])),
         Fn=Fn, tau=tau, tau_se=tau * np.sqrt(var_ln_tau), a0=a0, a0_se=a0 * np.sqrt(var_ln_a0),
         t0=np.asarray(t0, float), t0_se=np.asarray(t0_se, float),
-        rms=float(np.sqrt(np.mean(res.fun**2))), rms_per_load=rms_k, dof=dof, success=True,
-        status=int(res.status), message=str(res.message), nfev=int(res.nfev),
+        rms=float(np.sqrt(np.mean(res.fun**2))), rms_per_load=rms_k, dof=dof, success=status == 0,
+        status=status, message=message, nfev=int(res.nfev), nit=int(res.njev or 0),
     )
