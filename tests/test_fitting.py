@@ -168,9 +168,10 @@ def test_poorly_resolved_tau_warns_with_the_callers_line():
 
 
 def test_fit_that_cannot_start_raises_fit_error():
-    t, a, _ = curve(0.2)
+    """Radii so large that the starting a0 overflows: nothing can be computed."""
+    t, _, _ = curve(0.2)
     with pytest.raises(FitError, match=r"^indentation fit could not start"):
-        fit_load(t, a * 1e306, R=R, e0=E0, Fn=0.2)
+        fit_load(t, np.linspace(1.0e308, 1.78e308, t.size), R=R, e0=E0, Fn=0.2)
 
 
 def test_every_status_has_a_message():

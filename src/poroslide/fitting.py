@@ -240,9 +240,11 @@ def _degraded(tau, tau_rel_se, t, where, stacklevel):
 def _covariance(res, n_params):
     J = res.jac
     dof = len(res.fun) - n_params
-    s2 = float(res.fun @ res.fun) / dof if dof > 0 else np.nan
+    with np.errstate(over="ignore", invalid="ignore"):
+        s2 = float(res.fun @ res.fun) / dof if dof > 0 else np.nan
     try:
-        cov = np.linalg.inv(J.T @ J) * s2
+        with np.errstate(over="ignore", invalid="ignore"):
+            cov = np.linalg.inv(J.T @ J) * s2
     except np.linalg.LinAlgError:
         cov = np.full((n_params, n_params), np.nan)
     return cov, dof
