@@ -100,17 +100,17 @@ def test_good_files_read_back(tmp_path):
 
 
 CSV_CASES = [
-    ("indentation", GOOD_INDENTATION.replace("a_um", "radius"), r"i\.csv: missing column\(s\) a_um; required: load_mN, t_s, a_um"),
+    ("indentation", GOOD_INDENTATION.replace("a_um", "radius"), r"i\.csv: missing column\(s\) a_um; found 'load_mN', 't_s', 'radius'; required: load_mN, t_s, a_um"),
     ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,abc"), r"i\.csv: line 4, column a_um: 'abc' is not a finite number"),
     ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,"), r"i\.csv: line 4, column a_um: '' is not a finite number"),
     ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,nan"), r"i\.csv: line 4, column a_um: 'nan' is not a finite number"),
     ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,inf"), r"i\.csv: line 4, column a_um: 'inf' is not a finite number"),
-    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,-3,53"), r"i\.csv: line 4, column t_s: -3\.0 must be > 0"),
-    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,-53"), r"i\.csv: line 4, column a_um: -53\.0 must be > 0"),
+    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,-3,53"), r"i\.csv: line 4, column t_s: -3 must be > 0"),
+    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,-53"), r"i\.csv: line 4, column a_um: -53 must be > 0"),
     ("indentation", GOOD_INDENTATION + "600,1,80\n600,2,81\n", r"i\.csv: load_mN=600 has 2 point\(s\); at least 5 are needed"),
     ("indentation", "load_mN,t_s,a_um\n", r"i\.csv: no data rows"),
     ("friction", GOOD_FRICTION.replace("Ft_mN,", ""), r"f\.csv: missing column\(s\) Ft_mN"),
-    ("friction", GOOD_FRICTION.replace("0.001", "0"), r"f\.csv: line 2, column v_mm_s: 0\.0 must be > 0"),
+    ("friction", GOOD_FRICTION.replace("0.001", "0"), r"f\.csv: line 2, column v_mm_s: 0 must be > 0"),
     ("friction", GOOD_FRICTION.replace("140.0", "x"), r"f\.csv: line 3, column b_um: 'x' is not a finite number"),
 ]
 

@@ -1,5 +1,5 @@
 # Speed-against-error tables (benchmarks/*.py). Two threads: with -j2 each runs alone,
-# so its timings are not disturbed by other jobs.
+# so its timings are not disturbed by other jobs. Run as an argument list, no shell.
 
 
 rule run_benchmark:
@@ -10,7 +10,7 @@ rule run_benchmark:
     wildcard_constraints:
         name="|".join(BENCHMARKS),
     params:
-        quick="--quick" if config["benchmarks"]["quick"] else "",
+        quick=config["benchmarks"]["quick"],
     threads: 2
     conda:
         "../envs/poroslide.yaml"
@@ -18,5 +18,5 @@ rule run_benchmark:
         "logs/benchmarks/{name}.log",
     benchmark:
         "results/benchmarks/rules/run_benchmark_{name}.tsv"
-    shell:
-        "OPENBLAS_NUM_THREADS=1 python {input.script} --out {output.table} {params.quick} > {log} 2>&1"
+    script:
+        "../scripts/run_benchmark.py"

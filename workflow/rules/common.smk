@@ -2,10 +2,11 @@
 # job runs, and the paths every stage shares.
 import os
 import sys
+import warnings
 from pathlib import Path
 
 from poroslide.pipeline.config import ConfigError, validate
-from poroslide.pipeline.io import DataError, read_friction, read_indentation
+from poroslide.pipeline.io import DataError, DataWarning, partial_files, read_fit, read_inputs
 
 # small solves: threaded BLAS only adds contention (see README, Tests and benchmarks)
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
@@ -13,22 +14,43 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.update(PYTHONPATH=str(Path(workflow.basedir) / "src"))
 
 try:
-    validate(config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
+    # the user's own settings (--configfile files, --config), without workflow/config.yaml's defaults
+    validate(config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml",
+             user=workflow.config_settings.overwrite_config)
 except ConfigError as err:
     sys.exit(str(err))
 
 SYNTHETIC = config["synthetic"]
 if SYNTHETIC:
     DATA = {k: f"data_synthetic/{k}.csv" for k in ("indentation", "friction")}
+    _loads = None
 else:
     DATA = {k: config["inputs"][k] for k in ("indentation", "friction")}
+    with warnings.catch_warnings(record=True) as _caught:
+        warnings.simplefilter("always", DataWarning)
+        try:
+            _loads = read_inputs(DATA["indentation"], DATA["friction"], R=config["material"]["R_m"],
+                                 e0=config["material"]["e0_m"])[0]["load_mN"]
+        except DataError as err:
+            sys.exit(f"input error: {err}")
+    if workflow.is_main_process:
+        for _w in _caught:
+            print(f"input warning: {_w.message}", file=sys.stderr)
+
+# the fit's outputs are read by later rules: a damaged one (truncated, edited) stops the run here
+# with the file to delete, instead of being served as up to date
+if all(Path(f).exists() for f in ("results/fit/per_load.csv", "results/fit/material.json")):
     try:
-        _loads = set(read_indentation(DATA["indentation"])["load_mN"])
-        _missing = sorted(set(read_friction(DATA["friction"])["load_mN"]) - _loads)
+        read_fit("results/fit/per_load.csv", "results/fit/material.json")
     except DataError as err:
-        sys.exit(f"input error: {err}")
-    if _missing:
-        sys.exit(f"input error: {DATA['friction']}: load_mN={_missing[0]:g} has no indentation curve in {DATA['indentation']}")
+        sys.exit(f"output error: {err}")
+
+
+onstart:
+    # temporary files of jobs killed before their atomic rename (kill -9): never outputs, removed
+    for _f in partial_files("results", "data_synthetic"):
+        _f.unlink(missing_ok=True)
+
 
 FIELD_PE = [f"{pe:g}" for pe in config["model"]["field_pe"]]
 

@@ -5,6 +5,7 @@ rule compute_peclet:
     input:
         friction=DATA["friction"],
         per_load=rules.fit_indentation.output.per_load,
+        material=rules.fit_indentation.output.material,
     output:
         peclet="results/peclet.csv",
     conda:

@@ -1,12 +1,11 @@
 """Rule compute_peclet: Pe, a/a0, zeta and Ft/Fn of every friction datum."""
 import sys
 
-import pandas as pd
-
 from poroslide.pipeline import io
 from poroslide.pipeline.analysis import peclet_table
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
-table = peclet_table(io.read_friction(snakemake.input.friction), pd.read_csv(snakemake.input.per_load))
+per_load, _ = io.read_fit(snakemake.input.per_load, snakemake.input.material)
+table = peclet_table(io.read_friction(snakemake.input.friction), per_load)
 io.write_csv(table, snakemake.output.peclet)
 print(table.to_string())

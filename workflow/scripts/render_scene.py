@@ -1,7 +1,5 @@
 """Rule render_scene: one contact image at a load [mN] and velocity [mm/s] (fitted material), with its truth."""
-import json
 import sys
-from pathlib import Path
 
 import poroslide
 from poroslide.pipeline import io
@@ -10,7 +8,7 @@ from poroslide.material import Material
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 p, w = snakemake.params, snakemake.wildcards
-fit = json.loads(Path(snakemake.input.material).read_text())
+fit = io.read_result_json(snakemake.input.material, keys=io.FIT_MATERIAL_KEYS, rule="fit_indentation")
 material = Material(p.R_m, p.e0_m, fit["E_tilde_Pa"], fit["kappa_m4_per_N_s"])
 Fn, v = float(w.load) * 1e-3, float(w.v) * 1e-3
 sc = material.scales(Fn)

@@ -23,7 +23,8 @@ def fit_indentation_table(df: pd.DataFrame, *, R: float, e0: float, fit_offset: 
     -------
     per_load : DataFrame
         load_mN, tau_s, tau_se_s, delta_inf_m, delta_inf_se_m, a0_m, a0_se_m, t0_s,
-        E_tilde_Pa, E_tilde_se_Pa, kappa_m4_per_N_s, kappa_se_m4_per_N_s, rms_a_m, dof.
+        E_tilde_Pa, E_tilde_se_Pa, kappa_m4_per_N_s, kappa_se_m4_per_N_s, rms_a_m, dof,
+        success, status, message (the fit's health, `poroslide.fitting.STATUS`).
     material : dict
         The joint fit: E_tilde_Pa, E_tilde_se_Pa, kappa_m4_per_N_s, kappa_se_m4_per_N_s,
         corr_E_kappa, and diagnostics (rms_a_m, dof, nfev, status, message, per-load τ).
@@ -37,7 +38,8 @@ def fit_indentation_table(df: pd.DataFrame, *, R: float, e0: float, fit_offset: 
         rows.append(dict(load_mN=load, tau_s=f.tau, tau_se_s=f.tau_se, delta_inf_m=f.delta_inf,
                          delta_inf_se_m=f.delta_inf_se, a0_m=f.a0, a0_se_m=f.a0_se, t0_s=f.t0,
                          E_tilde_Pa=f.E_tilde, E_tilde_se_Pa=f.E_tilde_se, kappa_m4_per_N_s=f.kappa,
-                         kappa_se_m4_per_N_s=f.kappa_se, rms_a_m=f.rms, dof=f.dof))
+                         kappa_se_m4_per_N_s=f.kappa_se, rms_a_m=f.rms, dof=f.dof, success=f.success,
+                         status=f.status, message=f.message))
     j = fit_joint(curves, R=R, e0=e0, fit_offset=fit_offset)
     material = dict(
         E_tilde_Pa=j.E_tilde, E_tilde_se_Pa=j.E_tilde_se, kappa_m4_per_N_s=j.kappa, kappa_se_m4_per_N_s=j.kappa_se,

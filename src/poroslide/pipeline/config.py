@@ -2,9 +2,22 @@
 
 The structure (keys, types, ranges) is checked against the JSON schema in
 ``workflow/schemas/config.schema.yaml``; what a schema cannot say (sorted
-velocities, inputs present in real-data mode) is checked here. Either way the
-result is one `ConfigError` whose one-line message names the field
-(``material.R_m``) and says what is allowed.
+velocities, inputs present in real-data mode, plausible magnitudes) is checked
+here. Either way the result is one `ConfigError` whose one-line message names
+the field (``material.R_m``) and says what is allowed.
+
+Types are strict: ``integer`` means a YAML integer (``200``, not ``200.0``), and a
+number that YAML read as text (``5e-6``: YAML needs a dot, ``5.0e-6``) is named
+as such.
+
+Real-data mode (``synthetic: false``) is decided from what *the user* wrote, not
+from the merged configuration: Snakemake merges ``--configfile`` over the default
+``workflow/config.yaml``, so the paper's material is always present there. The
+workflow passes the user's own settings (`user`: the merged ``--configfile`` files
+and ``--config`` values) and `validate` requires ``material.R_m`` and
+``material.e0_m`` among them; ``inputs`` given while ``synthetic`` is true is an
+error (a real-data config that forgot ``synthetic: false`` would otherwise analyse
+synthetic data).
 """
 
 from __future__ import annotations
@@ -16,6 +29,37 @@ import numpy as np
 
 class ConfigError(ValueError):
     """The workflow configuration is invalid."""
+
+
+#: field -> (lowest, highest plausible value, unit, what a value outside likely means).
+PLAUSIBLE = {
+    ("material", "R_m"): (1e-4, 10.0, "m", "R_m is the sphere radius in metres (25 mm is 25.0e-3)"),
+    ("material", "e0_m"): (1e-8, 1e-3, "m", "e0_m is the film thickness in metres (3 µm is 3.0e-6)"),
+    ("material", "E_tilde_Pa"): (1e3, 1e10, "Pa", "E_tilde_Pa is in Pa (40 MPa is 40.0e+6)"),
+    ("material", "kappa_m4_per_N_s"): (1e-24, 1e-10, "m^4/(N s)", "kappa is permeability/viscosity in m^4/(N s)"),
+}
+#: The contact radius a0 of the synthetic material must be below this fraction of R (a ≪ R).
+MAX_A0_OVER_R = 0.1
+
+
+def _yaml_number(text: str) -> str:
+    """How to write `text` (a number YAML read as a string, e.g. '5e-6') so YAML reads a float
+    ('5.0e-6'); '' when `text` is not a finite number."""
+    try:
+        if not np.isfinite(float(text)):
+            return ""
+    except ValueError:
+        return ""
+    mantissa, _, exponent = text.strip().lower().partition("e")
+    if "." not in mantissa:
+        mantissa += ".0"
+    if exponent and exponent[0] not in "+-":
+        exponent = "+" + exponent
+    return mantissa + (f"e{exponent}" if exponent else "")
+
+
+def _integer(checker, instance):
+    return isinstance(instance, int) and not isinstance(instance, bool)
 
 
 def _field(path) -> str:
@@ -38,23 +82,38 @@ def _schema_message(err) -> str:
     if v == "minItems":
         return f"config: {where} must have at least {err.validator_value} item(s), got {err.instance!r}"
     if v == "type":
-        return f"config: {where} must be of type {err.validator_value}, got {err.instance!r}"
+        want = err.validator_value
+        if want == "integer" and isinstance(err.instance, float) and err.instance.is_integer():
+            return f"config: {where} must be an integer: write {int(err.instance)}, not {err.instance!r}"
+        if want in ("number", "integer") and isinstance(err.instance, str):
+            hint = _yaml_number(err.instance)
+            if hint:
+                return (f"config: {where} must be a number, got the text {err.instance!r} (YAML reads a number "
+                        f"as text unless its mantissa has a dot and its exponent a sign: write {hint})")
+        return f"config: {where} must be of type {want}, got {err.instance!r}"
     return f"config: {where}: {err.message}"
 
 
-def validate(config: dict, schema_path) -> dict:
+def validate(config: dict, schema_path, user: dict | None = None) -> dict:
     """Check `config` against the schema and the rules below; return it unchanged.
 
+    `user` holds the settings the user wrote (``--configfile`` files and ``--config``
+    merged, without the workflow's defaults); None means `config` is all the user's.
+
     Rules beyond the schema: t_min_s < t_max_s; Ẽ and κ given in synthetic mode;
-    velocities strictly increasing; real-data mode
-    (``synthetic: false``) needs ``inputs.indentation`` and ``inputs.friction``
-    naming existing files.
+    velocities strictly increasing; magnitudes within `PLAUSIBLE` (the message names the
+    likely unit mistake); loads not all below 1 mN (loads in N); in synthetic mode the
+    material's δ∞ < e0 and a0 ≪ R at every load; ``inputs`` only with ``synthetic: false``;
+    real-data mode (``synthetic: false``) needs ``material.R_m`` and ``material.e0_m`` from
+    the user and ``inputs.indentation``, ``inputs.friction`` naming existing files.
     """
     import jsonschema
     import yaml
 
     schema = yaml.safe_load(Path(schema_path).read_text())
-    validator = jsonschema.Draft202012Validator(schema)
+    base = jsonschema.Draft202012Validator
+    strict = jsonschema.validators.extend(base, type_checker=base.TYPE_CHECKER.redefine("integer", _integer))
+    validator = strict(schema)
     errors = sorted(validator.iter_errors(config), key=lambda e: (len(e.absolute_path), list(map(str, e.absolute_path))))
     if errors:
         raise ConfigError(_schema_message(errors[0]))
@@ -68,12 +127,54 @@ def validate(config: dict, schema_path) -> dict:
     v = np.asarray(config["velocities_mm_s"], dtype=float)
     if (np.diff(v) <= 0).any():
         raise ConfigError(f"config: velocities_mm_s must be strictly increasing, got {config['velocities_mm_s']!r}")
-    if not config["synthetic"]:
-        inputs = config.get("inputs") or {}
-        for key in ("indentation", "friction"):
-            p = inputs.get(key)
-            if not p:
-                raise ConfigError(f"config: inputs.{key} must name a CSV file when synthetic is false")
-            if not Path(p).is_file():
-                raise ConfigError(f"config: inputs.{key}: file not found: {p}")
+    _check_magnitudes(config)
+    inputs = config.get("inputs") or {}
+    given = [k for k in ("indentation", "friction") if inputs.get(k)]
+    if config["synthetic"] and given:
+        raise ConfigError(f"config: inputs.{given[0]} is given but synthetic is true: add synthetic: false to analyse "
+                          f"your files (or remove inputs to run on synthetic data)")
+    if config["synthetic"]:
+        _check_synthetic_material(config)
+        return config
+    user = config if user is None else user
+    mine = user.get("material") if isinstance(user.get("material"), dict) else {}
+    for key in ("R_m", "e0_m"):
+        if key not in mine:
+            raise ConfigError(f"config: material.{key} must be given in your config file when synthetic is false (the "
+                              f"default, {config['material'][key]!r} m, is the paper's set-up, not yours)")
+    for key in ("indentation", "friction"):
+        p = inputs.get(key)
+        if not p:
+            raise ConfigError(f"config: inputs.{key} must name a CSV file when synthetic is false")
+        if not Path(p).exists():
+            raise ConfigError(f"config: inputs.{key}: file not found: {p}")
+        if not Path(p).is_file():
+            raise ConfigError(f"config: inputs.{key}: is a directory, not a CSV file: {p}")
     return config
+
+
+def _check_magnitudes(config):
+    for (section, key), (lo, hi, unit, why) in PLAUSIBLE.items():
+        x = config.get(section, {}).get(key)
+        if x is not None and not lo <= x <= hi:
+            raise ConfigError(f"config: {section}.{key} = {x!r} {unit} is outside the plausible range [{lo:g}, {hi:g}] "
+                              f"{unit}: {why}")
+    loads = config["loads_mN"]
+    if max(loads) < 1.0:
+        raise ConfigError(f"config: loads_mN are all below 1 mN (got {loads!r}): in N? loads_mN is in mN (0.05 N is 50)")
+
+
+def _check_synthetic_material(config):
+    """The synthetic truth must satisfy the model's own assumptions at every load: δ∞ < e0, a0 ≪ R."""
+    from ..material import Material
+
+    m = Material.from_config(config["material"])
+    loads = np.asarray(config["loads_mN"] + config.get("cavitation_loads_mN", []), float)
+    sc = m.scales(loads * 1e-3)
+    k = int(np.argmax(loads))
+    if sc.delta_inf[k] >= m.e0:
+        raise ConfigError(f"config: material: at {loads[k]:g} mN the depth δ∞ = {float(sc.delta_inf[k]):.3g} m is not "
+                          f"below e0_m = {m.e0!r} m (film thinner than the indentation); check the units of the material")
+    if sc.a0[k] > MAX_A0_OVER_R * m.R:
+        raise ConfigError(f"config: material: at {loads[k]:g} mN the contact radius a0 = {float(sc.a0[k]):.3g} m is not "
+                          f"small against R_m = {m.R!r} m (a0/R > {MAX_A0_OVER_R:g}); check the units of the material")

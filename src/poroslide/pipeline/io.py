@@ -1,4 +1,4 @@
-"""Datasets on disk: the CSV schemas, their validation, and atomic writes.
+"""Datasets on disk: the CSV schemas, their validation, checked reads of rule outputs, atomic writes.
 
 Schemas (units in the column names, one row per measurement):
 
@@ -8,13 +8,29 @@ Schemas (units in the column names, one row per measurement):
   contact radii across (a) and along (b) the sliding direction.
 
 Every reader check raises `DataError` (a ValueError) with a one-line message
-naming the file, the line (the header is line 1) and the column, before
-anything is computed from the file.
+naming the file, the line of the file (the header is line 1; blank lines,
+``#`` comment lines and multi-line quoted cells are counted as they are in the
+file) and the column, before anything is computed from the file. The checks, in
+order: the file (exists, is a file, not empty, UTF-8 text), the header (the
+columns found are quoted, and a file separated by another delimiter is named),
+the cells (one finite number each), the values (> 0, within `LIMITS`, whose
+messages name the likely unit mistake), duplicated rows, and the physics of the
+set-up (`read_inputs`: ζ = b/a ≤ 1, Ft < Fn, a ≪ R, a²/(2R) < e0, friction loads
+that have an indentation curve). Values that are legal but unusual issue a
+`DataWarning` instead.
+
+Rule outputs that other rules read (the fit's ``per_load.csv`` and
+``material.json``, the replicate rows) are read back through `read_result_csv`
+and `read_result_json`, which check their schema and finiteness; a truncated or
+damaged output stops the run with a `DataError` that names the file and the
+rule to rerun (``--forcerun``), instead of being served as valid.
 """
 
 from __future__ import annotations
 
+import csv
 import json
+import math
 import os
 import tempfile
 from contextlib import contextmanager
@@ -23,68 +39,306 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ..errors import PoroslideWarning
+
 INDENTATION_COLUMNS = ("load_mN", "t_s", "a_um")
 FRICTION_COLUMNS = ("load_mN", "v_mm_s", "Ft_mN", "a_um", "b_um")
 #: Fewest indentation points per load (the fit has up to 3 parameters).
 MIN_POINTS_PER_LOAD = 5
+#: column -> (error below, error above, likely mistake below, likely mistake above, warn below, warn above).
+#: Values outside [error below, error above] raise `DataError`; outside the warning range, `DataWarning`.
+LIMITS = {
+    "a_um": (1.0, 1e5, "in metres or mm? a_um is the contact radius in µm (150 µm is 150, not 1.5e-4)",
+             "in nm? a_um is in µm (larger than 10 cm here)", 10.0, 1e4),
+    "b_um": (1.0, 1e5, "in metres or mm? b_um is in µm", "in nm? b_um is in µm (larger than 10 cm here)", 10.0, 1e4),
+    "t_s": (0.0, 1e6, "", "in ms? t_s is the time since loading in seconds (longer than 11 days here)", 0.0, 1e5),
+    "load_mN": (0.0, 1e6, "", "in µN? load_mN is in mN (more than 1 kN here)", 1.0, 1e5),
+    "v_mm_s": (0.0, 1e4, "", "in µm/s? v_mm_s is in mm/s (faster than 10 m/s here)", 0.0, 1e3),
+    "Ft_mN": (0.0, 1e6, "", "in µN? Ft_mN is in mN (more than 1 kN here)", 0.0, 1e5),
+}
+#: Smallest load [mN] of a dataset whose loads all lie below it: such a dataset has its loads in N.
+LOADS_IN_NEWTON_BELOW_MN = 1.0
+#: ζ = b/a may exceed 1 by this much (measurement noise on a and b) before it is an error.
+ZETA_TOLERANCE = 0.1
+#: a/R above this: the contact is not small against the sphere (the model needs a ≪ R).
+MAX_A_OVER_R = 0.1
 
 
 class DataError(ValueError):
-    """A dataset file does not follow its schema."""
+    """A dataset file (or a rule output read back) does not follow its schema."""
 
 
-def _read(path, columns) -> pd.DataFrame:
+class DataWarning(PoroslideWarning):
+    """A dataset value is legal but unusual (check it; the run goes on)."""
+
+
+def fmt(x) -> str:
+    """A number exactly as Python reads it back (shortest repr), without a trailing '.0'."""
+    r = repr(float(x))
+    return r[:-2] if r.endswith(".0") else r
+
+
+def _warn(message):
+    import warnings
+
+    warnings.warn(message, DataWarning, stacklevel=3)
+
+
+def _lines(path: Path, text: str):
+    """The file's records (csv module) and the line number where each starts, skipping blank
+    lines and lines whose first non-blank character is '#'."""
+    physical = []
+
+    def content():
+        for n, line in enumerate(text.splitlines(keepends=True), start=1):
+            if line.strip() and not line.lstrip().startswith("#"):
+                physical.append(n)
+                yield line
+
+    reader = csv.reader(content(), skipinitialspace=True, strict=True)
+    records = []
+    while True:
+        consumed = len(physical)
+        try:
+            rec = next(reader)
+        except StopIteration:
+            break
+        except csv.Error as exc:
+            raise DataError(f"{path}: line {physical[-1] if physical else 1}: not a readable CSV line ({exc})") from None
+        records.append((physical[consumed], [c.strip() for c in rec]))
+    return records
+
+
+def _delimiter_hint(header) -> str:
+    if len(header) == 1:
+        for d, name in ((";", "semicolons"), ("\t", "tabs"), ("|", "'|'"), (" ", "spaces")):
+            if d in header[0].strip():
+                return f" (the header is one column: the file looks separated by {name}; it must be comma-separated)"
+    return ""
+
+
+def _read(path, columns) -> tuple[pd.DataFrame, np.ndarray]:
+    """The `columns` of a CSV file as floats, and the file line of each row."""
     path = Path(path)
-    if not path.is_file():
+    if not path.exists():
         raise DataError(f"{path}: file not found")
+    if path.is_dir():
+        raise DataError(f"{path}: is a directory, not a CSV file")
+    if path.stat().st_size == 0:
+        raise DataError(f"{path}: file is empty (0 bytes); expected a header line {','.join(columns)} and data rows")
     try:
-        df = pd.read_csv(path, dtype=str, keep_default_na=False, skipinitialspace=True, comment="#")
-    except (pd.errors.ParserError, UnicodeDecodeError) as exc:
-        raise DataError(f"{path}: not a readable CSV file ({str(exc).splitlines()[0]})") from None
-    missing = [c for c in columns if c not in df.columns]
+        text = path.read_bytes().decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise DataError(f"{path}: not a readable CSV file (not UTF-8 text: {exc.reason} at byte {exc.start})") from None
+    records = _lines(path, text)
+    if not records:
+        raise DataError(f"{path}: no header line; expected {','.join(columns)}")
+    (_, header), rows = records[0], records[1:]
+    missing = [c for c in columns if c not in header]
     if missing:
-        raise DataError(f"{path}: missing column(s) {', '.join(missing)}; required: {', '.join(columns)}")
-    if len(df) == 0:
+        found = ", ".join(repr(h) for h in header)
+        raise DataError(f"{path}: missing column(s) {', '.join(missing)}; found {found}{_delimiter_hint(header)}; "
+                        f"required: {', '.join(columns)}")
+    if not rows:
         raise DataError(f"{path}: no data rows")
-    out = {}
-    for c in columns:
-        values = pd.to_numeric(df[c].str.strip(), errors="coerce")
-        bad = values.isna() | ~np.isfinite(values.to_numpy(dtype=float, na_value=np.nan))
-        if bad.any():
-            i = int(np.flatnonzero(bad.to_numpy())[0])
-            raise DataError(f"{path}: line {i + 2}, column {c}: {df[c].iloc[i]!r} is not a finite number")
-        out[c] = values.to_numpy(dtype=float)
-    return pd.DataFrame(out)
+    index = [header.index(c) for c in columns]
+    lines = np.array([n for n, _ in rows])
+    values = np.empty((len(rows), len(columns)))
+    for i, (n, rec) in enumerate(rows):
+        if len(rec) != len(header):
+            raise DataError(f"{path}: line {n}: {len(rec)} field(s), the header (line {records[0][0]}) has {len(header)}")
+        for j, (k, c) in enumerate(zip(index, columns)):
+            try:
+                x = float(rec[k])
+            except ValueError:
+                x = math.nan
+            if not math.isfinite(x):
+                raise DataError(f"{path}: line {n}, column {c}: {rec[k]!r} is not a finite number")
+            values[i, j] = x
+    return pd.DataFrame(values, columns=list(columns)), lines
 
 
-def _require_positive(df, path, column, strict=True):
-    v = df[column].to_numpy()
-    bad = v <= 0 if strict else v < 0
-    if bad.any():
-        i = int(np.flatnonzero(bad)[0])
-        rule = "> 0" if strict else ">= 0"
-        raise DataError(f"{path}: line {i + 2}, column {column}: {float(v[i])!r} must be {rule}")
+def _check_values(df, lines, path):
+    """Each column > 0 and within `LIMITS` (errors name the likely unit mistake), then warnings."""
+    for c in df.columns:
+        v = df[c].to_numpy()
+        if (v <= 0).any():
+            i = int(np.flatnonzero(v <= 0)[0])
+            raise DataError(f"{path}: line {lines[i]}, column {c}: {fmt(v[i])} must be > 0")
+        lo, hi, why_lo, why_hi, warn_lo, warn_hi = LIMITS[c]
+        for bad, why in ((v < lo, why_lo), (v > hi, why_hi)):
+            if bad.any():
+                i = int(np.flatnonzero(bad)[0])
+                raise DataError(f"{path}: line {lines[i]}, column {c}: {fmt(v[i])} is outside [{fmt(lo)}, {fmt(hi)}]: {why}")
+        for bad, side in ((v < warn_lo, "below"), (v > warn_hi, "above")):
+            if bad.any():
+                i = int(np.flatnonzero(bad)[0])
+                _warn(f"{path}: line {lines[i]}, column {c}: {fmt(v[i])} is unusual ({side} "
+                      f"{fmt(warn_lo if side == 'below' else warn_hi)}); check its unit")
+    loads = df["load_mN"].to_numpy()
+    if loads.max() < LOADS_IN_NEWTON_BELOW_MN:
+        i = int(np.argmax(loads))
+        raise DataError(f"{path}: line {lines[i]}, column load_mN: every load is below {fmt(LOADS_IN_NEWTON_BELOW_MN)} "
+                        f"mN (largest {fmt(loads[i])}): in N? load_mN is in mN (0.05 N is 50)")
+
+
+def _check_duplicates(df, lines, path, key):
+    """Identical rows are one measurement counted twice: an error; rows sharing `key` only warn."""
+    dup = df.duplicated(keep=False).to_numpy()
+    if dup.any():
+        first = int(np.flatnonzero(dup)[0])
+        same = np.flatnonzero((df.to_numpy() == df.to_numpy()[first]).all(axis=1))
+        row = ", ".join(f"{c}={fmt(df[c].iloc[first])}" for c in df.columns)
+        raise DataError(f"{path}: lines {lines[same[0]]} and {lines[same[1]]} are the same row ({row}); a duplicated "
+                        f"row would be fitted as an independent measurement: remove it")
+    shared = df.duplicated(subset=list(key), keep=False).to_numpy()
+    if shared.any():
+        i = np.flatnonzero(shared)[:2]
+        _warn(f"{path}: lines {lines[i[0]]} and {lines[i[1]]} share {', '.join(f'{c}={fmt(df[c].iloc[i[0]])}' for c in key)} "
+              f"with different values; repeated measurements are fitted as independent data")
 
 
 def read_indentation(path) -> pd.DataFrame:
     """Read and validate an indentation CSV (see module docstring)."""
-    df = _read(path, INDENTATION_COLUMNS)
-    for c in INDENTATION_COLUMNS:
-        _require_positive(df, path, c)
+    df, lines = _read(path, INDENTATION_COLUMNS)
+    _check_values(df, lines, path)
+    _check_duplicates(df, lines, path, ("load_mN", "t_s"))
     counts = df.groupby("load_mN").size()
     few = counts[counts < MIN_POINTS_PER_LOAD]
     if len(few):
         load = few.index[0]
-        raise DataError(f"{path}: load_mN={load:g} has {few.iloc[0]} point(s); at least {MIN_POINTS_PER_LOAD} are needed")
+        raise DataError(f"{path}: load_mN={fmt(load)} has {few.iloc[0]} point(s); at least {MIN_POINTS_PER_LOAD} are needed")
     return df
 
 
 def read_friction(path) -> pd.DataFrame:
-    """Read and validate a friction CSV (see module docstring)."""
-    df = _read(path, FRICTION_COLUMNS)
-    for c in FRICTION_COLUMNS:
-        _require_positive(df, path, c)
+    """Read and validate a friction CSV (see module docstring): also ζ = b/a ≤ 1 (up to
+    `ZETA_TOLERANCE`) and Ft < Fn on every row."""
+    df, lines = _read(path, FRICTION_COLUMNS)
+    _check_values(df, lines, path)
+    _check_duplicates(df, lines, path, ("load_mN", "v_mm_s"))
+    zeta = (df["b_um"] / df["a_um"]).to_numpy()
+    if (zeta > 1 + ZETA_TOLERANCE).any():
+        i = int(np.flatnonzero(zeta > 1 + ZETA_TOLERANCE)[0])
+        raise DataError(f"{path}: line {lines[i]}, columns b_um, a_um: ζ = b/a = {zeta[i]:.4g} > 1: the contact radius "
+                        f"along the sliding (b) cannot exceed the one across it (a) beyond noise; columns swapped?")
+    mu = (df["Ft_mN"] / df["load_mN"]).to_numpy()
+    if (mu >= 1).any():
+        i = int(np.flatnonzero(mu >= 1)[0])
+        raise DataError(f"{path}: line {lines[i]}, column Ft_mN: {fmt(df['Ft_mN'].iloc[i])} is not below the load "
+                        f"load_mN = {fmt(df['load_mN'].iloc[i])} (Ft/Fn = {mu[i]:.3g}): are both in mN?")
     return df
+
+
+def read_inputs(indentation_path, friction_path, *, R: float, e0: float):
+    """Both datasets of a real-data run, validated on their own and against the set-up.
+
+    Beyond the readers: every friction load has an indentation curve (loads compared
+    exactly), the contact is small against the sphere (a/R ≤ `MAX_A_OVER_R`), and the
+    depth a²/(2R) of the largest radius of each indentation curve is below the film
+    thickness e0 (δ∞ < e0), with R and e0 [m] from the config. Returns (indentation, friction).
+    """
+    ind, fr = read_indentation(indentation_path), read_friction(friction_path)
+    missing = sorted(set(fr["load_mN"]) - set(ind["load_mN"]))
+    if missing:
+        have = ", ".join(fmt(x) for x in sorted(set(ind["load_mN"])))
+        raise DataError(f"{friction_path}: load_mN={fmt(missing[0])} has no indentation curve in {indentation_path} "
+                        f"(its loads: {have})")
+    for path, df in ((indentation_path, ind), (friction_path, fr)):
+        a = df["a_um"].max() * 1e-6
+        if a / R > MAX_A_OVER_R:
+            raise DataError(f"{path}: column a_um: {fmt(a * 1e6)} µm is not small against the sphere radius "
+                            f"material.R_m = {fmt(R)} m (a/R = {a / R:.3g} > {MAX_A_OVER_R:g}); R_m is in metres, "
+                            f"a_um in µm")
+    depth = ind.groupby("load_mN")["a_um"].max() ** 2 * 1e-12 / (2 * R)
+    deep = depth[depth >= e0]
+    if len(deep):
+        load = deep.index[0]
+        raise DataError(f"{indentation_path}: load_mN={fmt(load)}: the depth a²/(2R) = {deep.iloc[0] * 1e6:.3g} µm of its "
+                        f"largest a_um is not below the film thickness material.e0_m = {fmt(e0)} m: check the units of "
+                        f"material.R_m, material.e0_m (metres) and a_um (µm)")
+    return ind, fr
+
+
+# ---- rule outputs read back by other rules ---------------------------------------------------
+
+def _rebuild(path, rule) -> str:
+    return f"delete it or run snakemake with --forcerun {rule} to rebuild it"
+
+
+def read_result_json(path, *, keys, rule) -> dict:
+    """A JSON rule output with the numeric `keys` (finite); `DataError` naming the rule otherwise."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+        obj = json.loads(text)
+    except FileNotFoundError:
+        raise DataError(f"{path}: file not found (output of rule {rule})") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise DataError(f"{path}: damaged output of rule {rule} (not valid JSON: {str(exc).splitlines()[0]}); "
+                        f"{_rebuild(path, rule)}") from None
+    if not isinstance(obj, dict):
+        raise DataError(f"{path}: damaged output of rule {rule} (not a JSON object); {_rebuild(path, rule)}")
+    for k in keys:
+        v = obj.get(k)
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise DataError(f"{path}: damaged output of rule {rule} ({k} is {v!r}, not a finite number); "
+                            f"{_rebuild(path, rule)}")
+    return obj
+
+
+def read_result_csv(path, *, columns, rule) -> pd.DataFrame:
+    """A CSV rule output with the numeric `columns` (finite) and at least one row."""
+    path = Path(path)
+    if not path.is_file():
+        raise DataError(f"{path}: file not found (output of rule {rule})")
+    try:
+        df = pd.read_csv(path)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
+        raise DataError(f"{path}: damaged output of rule {rule} ({str(exc).splitlines()[0] or type(exc).__name__}); "
+                        f"{_rebuild(path, rule)}") from None
+    missing = [c for c in columns if c not in df.columns]
+    if missing or len(df) == 0:
+        what = f"missing column(s) {', '.join(missing)}" if missing else "no rows"
+        raise DataError(f"{path}: damaged output of rule {rule} ({what}); {_rebuild(path, rule)}")
+    for c in columns:
+        v = pd.to_numeric(df[c], errors="coerce").to_numpy(dtype=float)
+        if not np.isfinite(v).all():
+            i = int(np.flatnonzero(~np.isfinite(v))[0])
+            raise DataError(f"{path}: damaged output of rule {rule} (line {i + 2}, column {c}: {df[c].iloc[i]!r} is "
+                            f"not a finite number); {_rebuild(path, rule)}")
+    return df
+
+
+#: What the fit writes and the rules after it read.
+FIT_MATERIAL_KEYS = ("E_tilde_Pa", "E_tilde_se_Pa", "kappa_m4_per_N_s", "kappa_se_m4_per_N_s")
+FIT_PER_LOAD_COLUMNS = ("load_mN", "tau_s", "tau_se_s", "a0_m", "delta_inf_m", "E_tilde_Pa", "kappa_m4_per_N_s")
+REPLICATE_COLUMNS = ("estimate", "se", "truth", "seed", "noise_a_um")
+
+
+def read_fit(per_load_path, material_path, loads_mN=None):
+    """The fit's two outputs, checked and consistent with each other (same loads; those of the
+    data when `loads_mN` is given): (per_load DataFrame, material dict)."""
+    rule = "fit_indentation"
+    per_load = read_result_csv(per_load_path, columns=FIT_PER_LOAD_COLUMNS, rule=rule)
+    material = read_result_json(material_path, keys=FIT_MATERIAL_KEYS, rule=rule)
+    fitted = sorted(per_load["load_mN"])
+    joint = sorted(float(r["load_mN"]) for r in material.get("per_load", []) if isinstance(r, dict) and "load_mN" in r)
+    expected = sorted(set(loads_mN)) if loads_mN is not None else joint
+    for path, got in ((per_load_path, fitted), (material_path, joint)):
+        if len(got) != len(expected) or not np.allclose(got, expected, rtol=1e-12, atol=0):
+            raise DataError(f"{path}: damaged or stale output of rule {rule} (loads {', '.join(map(fmt, got))}, expected "
+                            f"{', '.join(map(fmt, expected))}); {_rebuild(path, rule)}")
+    return per_load, material
+
+
+def partial_files(*roots):
+    """Temporary files that `atomic_path` left behind (a job killed with kill -9) under `roots`."""
+    return sorted(f for r in roots if Path(r).is_dir() for f in Path(r).rglob(f".*{PARTIAL}*") if f.is_file())
+
+
+#: Marker in the names of `atomic_path`'s temporary files (see `partial_files`).
+PARTIAL = ".partial-"
 
 
 def _umask() -> int:
@@ -98,12 +352,14 @@ def atomic_path(path, suffix: str | None = None):
     """The one way outputs are written: yields a temporary path beside `path`, renamed onto
     `path` when the block succeeds and removed when it fails.
 
-    The temporary file is hidden (``.<name>.<random><suffix>``), in the same folder (so the
-    rename is atomic) and gets the usual permissions (mkstemp alone makes 0600).
+    The temporary file is hidden (``.<name>.partial-<random><suffix>``), in the same folder (so
+    the rename is atomic) and gets the usual permissions (mkstemp alone makes 0600). A job
+    killed before the rename leaves it behind; the workflow removes such files when it starts
+    (`partial_files`).
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=suffix or path.suffix or ".tmp")
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}{PARTIAL}", suffix=suffix or path.suffix or ".tmp")
     os.close(fd)
     tmp = Path(tmp)
     try:
