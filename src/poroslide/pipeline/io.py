@@ -305,8 +305,10 @@ def read_result_csv(path, *, columns, rule) -> pd.DataFrame:
         v = pd.to_numeric(df[c], errors="coerce").to_numpy(dtype=float)
         if not np.isfinite(v).all():
             i = int(np.flatnonzero(~np.isfinite(v))[0])
-            raise DataError(f"{path}: damaged output of rule {rule} (line {i + 2}, column {c}: {df[c].iloc[i]!r} is "
-                            f"not a finite number); {_rebuild(path, rule)}")
+            cell = df[c].iloc[i]
+            shown = "empty cell" if pd.isna(cell) else f"{str(cell)!r}"
+            raise DataError(f"{path}: damaged output of rule {rule} (line {i + 2}, column {c}: {shown}, not a finite "
+                            f"number); {_rebuild(path, rule)}")
     return df
 
 

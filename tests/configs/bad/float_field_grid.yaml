@@ -1,0 +1,2 @@
+model:
+  field_grid: 201.0

@@ -1,0 +1,3 @@
+# R written in mm in a metres field.
+material:
+  R_m: 25.9

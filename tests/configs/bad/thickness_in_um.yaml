@@ -1,0 +1,2 @@
+material:
+  e0_m: 3.1
