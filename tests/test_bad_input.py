@@ -289,8 +289,8 @@ def fit_outputs(tmp_path):
 
 OUTPUT_CASES = [
     ("material-truncated", lambda p, m: (p, m[: len(m) // 2]),
-     r"material\.json: damaged output of rule fit_indentation \(not valid JSON: .*\); delete it or run snakemake "
-     r"with --forcerun fit_indentation to rebuild it$"),
+     r"material\.json: damaged output of rule fit_indentation \(not valid JSON: .*\); delete it and run snakemake "
+     r"again to rebuild it \(rule fit_indentation\)$"),
     ("material-empty", lambda p, m: (p, ""), r"material\.json: damaged output of rule fit_indentation \(not valid JSON"),
     ("material-nan", lambda p, m: (p, m.replace("43000000.0", "NaN")),
      r"material\.json: damaged output of rule fit_indentation \(E_tilde_Pa is nan, not a finite number\)"),
@@ -322,7 +322,7 @@ def test_intact_fit_output_reads_back(tmp_path):
 def test_damaged_replicate_rows_name_their_rule(tmp_path):
     p = write(tmp_path, "seed3.csv", "quantity,load_mN,estimate,se,truth,seed\ntau_s,50,9,0.1,9.1,3\n")
     raises_one_line(tmp_path, io.DataError, r"seed3\.csv: damaged output of rule fit_replicate \(missing column\(s\) "
-                    r"noise_a_um\); delete it or run snakemake with --forcerun fit_replicate", io.read_result_csv, p,
+                    r"noise_a_um\); delete it and run snakemake again to rebuild it \(rule fit_replicate\)$", io.read_result_csv, p,
                     columns=io.REPLICATE_COLUMNS, rule="fit_replicate")
 
 
@@ -338,3 +338,113 @@ def test_partial_files_of_killed_jobs_are_found(tmp_path):
     left.write_text("half")
     (tmp_path / "sub" / "fig.pdf").write_text("a real output")
     assert io.partial_files(tmp_path) == [left]
+
+
+# ---- end to end: snakemake in a scratch copy (slow) --------------------------------------------
+
+def snakemake_in(tmp_path, configfile, *args, inputs=None):
+    """Run snakemake in a scratch copy with test_workflow's small settings and `configfile` over them;
+    `inputs` maps names under the scratch directory to file contents."""
+    from test_workflow import scratch
+
+    cwd = tmp_path / "wf"
+    cwd.mkdir(exist_ok=True)
+    if not (cwd / "Snakefile").exists():
+        from test_workflow import SMALL
+        scratch(cwd, SMALL)
+    (cwd / "mine.yaml").write_text(Path(configfile).read_text())
+    for name, text in (inputs or {}).items():
+        (cwd / name).parent.mkdir(parents=True, exist_ok=True)
+        (cwd / name).write_text(text)
+    import os
+    import subprocess
+    import sys
+
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
+    return cwd, subprocess.run([sys.executable, "-m", "snakemake", "-j2", *args, "--configfile", "small.yaml", "mine.yaml"],
+                               cwd=cwd, env=env, capture_output=True, text=True, timeout=900)
+
+
+def written(cwd):
+    """Files the workflow wrote (results, logs, synthetic data)."""
+    return sorted(str(p.relative_to(cwd)) for d in ("results", "logs", "data_synthetic") if (cwd / d).exists()
+                  for p in (cwd / d).rglob("*") if p.is_file())
+
+
+REAL_INPUTS = {"inputs/indentation.csv": IND, "inputs/friction.csv": FRI}
+
+WORKFLOW_CASES = [
+    ("real_data_without_material.yaml", REAL_INPUTS, r"config: material\.R_m must be given in your config file"),
+    ("forgot_synthetic_false.yaml", REAL_INPUTS, r"config: inputs\.indentation is given but synthetic is true"),
+    ("number_read_as_text.yaml", {}, r"config: material\.e0_m must be a number, got the text '5e-6' .*write 5\.0e-6"),
+    ("float_for_integer.yaml", {}, r"config: replicates\.n must be an integer: write 200, not 200\.0"),
+    ("../real_data.yaml", {"inputs/indentation.csv": "", "inputs/friction.csv": FRI},
+     r"input error: inputs/indentation\.csv: file is empty \(0 bytes\)"),
+    ("../real_data.yaml", {"inputs/indentation.csv": IND, "inputs/friction.csv": FRI.replace("\n50,0.01,", "\n50.000000001,0.01,")},
+     r"input error: inputs/friction\.csv: load_mN=50\.000000001 has no indentation curve"),
+]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("configfile, inputs, pattern", WORKFLOW_CASES,
+                         ids=[f"{c[0]}-{i}" for i, c in enumerate(WORKFLOW_CASES)])
+def test_workflow_stops_before_any_job(tmp_path, configfile, inputs, pattern):
+    cwd, p = snakemake_in(tmp_path, CONFIGS / "bad" / configfile, inputs=inputs)
+    assert p.returncode != 0
+    lines_ = [l for l in p.stderr.splitlines() if re.search(pattern, l)]
+    assert len(lines_) == 1, p.stderr[-2000:]
+    assert written(cwd) == []
+
+
+def flat(text):
+    """The indentation curves with a(t) held at each load's last value (no creep), tiny jitter."""
+    ls = lines(text)
+    rows = [l.rstrip("\n").split(",") for l in ls[1:]]
+    last = {r[0]: r[2] for r in rows}
+    return ls[0] + "".join(f"{r[0]},{r[1]},{float(last[r[0]]) + 0.01 * (k % 3 - 1):.6f}\n" for k, r in enumerate(rows))
+
+
+@pytest.mark.slow
+def test_flat_indentation_curve_stops_the_fit_with_its_reason(tmp_path):
+    cwd, p = snakemake_in(tmp_path, CONFIGS / "real_data.yaml", "results/fit/per_load.csv",
+                          inputs={"inputs/indentation.csv": flat(IND), "inputs/friction.csv": FRI})
+    assert p.returncode != 0
+    msg = [l for l in p.stderr.splitlines() if "indentation fit failed" in l]
+    assert msg and re.search(r"inputs/indentation\.csv: indentation fit failed at load_mN=50: τ = .* s lies outside "
+                             r"the sampled times", msg[0]), p.stderr[-2000:]
+    assert not (cwd / "results" / "fit").exists() or not any((cwd / "results" / "fit").iterdir())
+
+
+@pytest.mark.slow
+def test_paths_a_shell_would_mangle_and_damaged_outputs(tmp_path):
+    """Input names with spaces, quotes, $(...), backticks, ;, &, ( and non-ASCII run through the fit and
+    the Péclet table (the notebook rules still use a shell string: not covered here); a temporary file
+    left by a killed job is removed at the start; a truncated fit output stops the next run with the
+    file to delete, and deleting it rebuilds it."""
+    cfg = yaml.safe_load((CONFIGS / "weird_paths.yaml").read_text())
+    inputs = {cfg["inputs"]["indentation"]: IND, cfg["inputs"]["friction"]: FRI}
+    cwd = tmp_path / "wf"
+    left = cwd / "results" / "fit" / f".material.json{io.PARTIAL}dead00.json"
+    left.parent.mkdir(parents=True)
+    left.write_text("half")
+    cwd, p = snakemake_in(tmp_path, CONFIGS / "weird_paths.yaml", "results/peclet.csv", inputs=inputs)
+    assert p.returncode == 0, p.stderr[-3000:]
+    assert not list(cwd.rglob("QA_INJECTED*"))
+    assert not left.exists()
+    assert len(io.read_result_csv(cwd / "results/peclet.csv", columns=("Pe",), rule="compute_peclet")) == 8
+
+    material = cwd / "results/fit/material.json"
+    good = material.read_bytes()
+    stat = material.stat()
+    material.write_bytes(good[: len(good) // 2])
+    import os
+    os.utime(material, ns=(stat.st_atime_ns, stat.st_mtime_ns))  # its old mtime: snakemake sees nothing to do
+    cwd, p = snakemake_in(tmp_path, CONFIGS / "weird_paths.yaml", "results/peclet.csv")
+    assert p.returncode != 0
+    assert re.search(r"output error: results/fit/material\.json: damaged output of rule fit_indentation \(not valid "
+                     r"JSON: .*\); delete it and run snakemake again to rebuild it \(rule fit_indentation\)", p.stderr), \
+        p.stderr[-2000:]
+    material.unlink()  # as the message says
+    cwd, p = snakemake_in(tmp_path, CONFIGS / "weird_paths.yaml", "results/fit/material.json", "results/peclet.csv")
+    assert p.returncode == 0, p.stderr[-3000:]
+    assert material.read_bytes() == good

@@ -38,7 +38,7 @@ else:
             print(f"input warning: {_w.message}", file=sys.stderr)
 
 # the fit's outputs are read by later rules: a damaged one (truncated, edited) stops the run here
-# with the file to delete, instead of being served as up to date
+# with the file to delete, instead of being served as up to date (its mtime may still look fine)
 if all(Path(f).exists() for f in ("results/fit/per_load.csv", "results/fit/material.json")):
     try:
         read_fit("results/fit/per_load.csv", "results/fit/material.json")

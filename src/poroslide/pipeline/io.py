@@ -22,8 +22,8 @@ that have an indentation curve). Values that are legal but unusual issue a
 Rule outputs that other rules read (the fit's ``per_load.csv`` and
 ``material.json``, the replicate rows) are read back through `read_result_csv`
 and `read_result_json`, which check their schema and finiteness; a truncated or
-damaged output stops the run with a `DataError` that names the file and the
-rule to rerun (``--forcerun``), instead of being served as valid.
+damaged output stops the run with a `DataError` that names the file to delete
+and the rule that rebuilds it, instead of being served as valid.
 """
 
 from __future__ import annotations
@@ -263,7 +263,7 @@ def read_inputs(indentation_path, friction_path, *, R: float, e0: float):
 # ---- rule outputs read back by other rules ---------------------------------------------------
 
 def _rebuild(path, rule) -> str:
-    return f"delete it or run snakemake with --forcerun {rule} to rebuild it"
+    return f"delete it and run snakemake again to rebuild it (rule {rule})"
 
 
 def read_result_json(path, *, keys, rule) -> dict:
