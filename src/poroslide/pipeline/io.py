@@ -62,6 +62,8 @@ LOADS_IN_NEWTON_BELOW_MN = 1.0
 ZETA_TOLERANCE = 0.1
 #: a/R above this: the contact is not small against the sphere (the model needs a ≪ R).
 MAX_A_OVER_R = 0.1
+#: a sliding contact radius above this × the indentation plateau at its load is unusual (a warning).
+MAX_SLIDING_A_OVER_A0 = 1.2
 
 
 class DataError(ValueError):
@@ -203,6 +205,7 @@ def read_indentation(path) -> pd.DataFrame:
     df, lines = _read(path, INDENTATION_COLUMNS)
     _check_values(df, lines, path)
     _check_duplicates(df, lines, path, ("load_mN", "t_s"))
+    df.attrs["lines"] = tuple(int(n) for n in lines)
     counts = df.groupby("load_mN").size()
     few = counts[counts < MIN_POINTS_PER_LOAD]
     if len(few):
@@ -217,6 +220,7 @@ def read_friction(path) -> pd.DataFrame:
     df, lines = _read(path, FRICTION_COLUMNS)
     _check_values(df, lines, path)
     _check_duplicates(df, lines, path, ("load_mN", "v_mm_s"))
+    df.attrs["lines"] = tuple(int(n) for n in lines)
     zeta = (df["b_um"] / df["a_um"]).to_numpy()
     if (zeta > 1 + ZETA_TOLERANCE).any():
         i = int(np.flatnonzero(zeta > 1 + ZETA_TOLERANCE)[0])
@@ -250,7 +254,13 @@ def read_inputs(indentation_path, friction_path, *, R: float, e0: float):
             raise DataError(f"{path}: column a_um: {fmt(a * 1e6)} µm is not small against the sphere radius "
                             f"material.R_m = {fmt(R)} m (a/R = {a / R:.3g} > {MAX_A_OVER_R:g}); R_m is in metres, "
                             f"a_um in µm")
-    depth = ind.groupby("load_mN")["a_um"].max() ** 2 * 1e-12 / (2 * R)
+    plateau = ind.groupby("load_mN")["a_um"].max()
+    ratio = (fr["a_um"] / plateau.loc[fr["load_mN"]].to_numpy()).to_numpy()
+    if (ratio > MAX_SLIDING_A_OVER_A0).any():
+        i = int(np.argmax(ratio))
+        _warn(f"{friction_path}: line {fr.attrs['lines'][i]}, column a_um: {fmt(fr['a_um'].iloc[i])} is {ratio[i]:.3g} × the largest indentation "
+              f"radius at load_mN={fmt(fr['load_mN'].iloc[i])} (sliding shrinks the contact): are both files in µm?")
+    depth = plateau**2 * 1e-12 / (2 * R)
     deep = depth[depth >= e0]
     if len(deep):
         load = deep.index[0]
