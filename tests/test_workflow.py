@@ -137,9 +137,16 @@ def test_bad_config_stops_before_any_output(tmp_path):
     assert not (cwd / "results").exists() and not any((cwd / "data_synthetic").iterdir())
 
 
+def own_material(built):
+    """Real-data mode needs R and e0 from the user's config: those the synthetic data were drawn with."""
+    truth = json.loads((built / "data_synthetic/truth.json").read_text())
+    return {"R_m": truth["R_m"], "e0_m": truth["e0_m"]}
+
+
 def test_real_data_mode_runs_without_truth(built, tmp_path):
-    cfg = dict(SMALL, synthetic=False, inputs={"indentation": str(built / "data_synthetic/indentation.csv"),
-                                               "friction": str(built / "data_synthetic/friction.csv")})
+    cfg = dict(SMALL, synthetic=False, material=own_material(built),
+               inputs={"indentation": str(built / "data_synthetic/indentation.csv"),
+                       "friction": str(built / "data_synthetic/friction.csv")})
     cwd = scratch(tmp_path, cfg)
     run(cwd, "-j2")
     assert not (cwd / "data_synthetic/truth.json").exists()
@@ -154,8 +161,8 @@ def test_real_data_mode_rejects_a_malformed_csv_before_running(built, tmp_path):
     text = (built / "data_synthetic/friction.csv").read_text().splitlines()
     text[3] = text[3].replace(text[3].split(",")[2], "oops", 1)
     bad.write_text("\n".join(text) + "\n")
-    cfg = dict(SMALL, synthetic=False, inputs={"indentation": str(built / "data_synthetic/indentation.csv"),
-                                               "friction": str(bad)})
+    cfg = dict(SMALL, synthetic=False, material=own_material(built),
+               inputs={"indentation": str(built / "data_synthetic/indentation.csv"), "friction": str(bad)})
     (tmp_path / "wf").mkdir()
     cwd = scratch(tmp_path / "wf", cfg)
     p = run(cwd, "-j2", check=False)
