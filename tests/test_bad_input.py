@@ -302,7 +302,7 @@ OUTPUT_CASES = [
     ("material-nan", lambda p, m: (p, m.replace("43000000.0", "NaN")),
      r"material\.json: damaged output of rule fit_indentation \(E_tilde_Pa is nan, not a finite number\)"),
     ("material-not-an-object", lambda p, m: (p, "[1, 2]"), r"material\.json: damaged output .*\(not a JSON object\)"),
-    ("per-load-empty", lambda p, m: ("", m), r"per_load\.csv: damaged output of rule fit_indentation"),
+    ("per-load-empty", lambda p, m: ("", m), r"per_load\.csv: damaged output of rule fit_indentation \(empty, 0 bytes\)"),
     ("per-load-lost-a-row", lambda p, m: ("".join(lines(p)[:2]), m),
      r"per_load\.csv: damaged or stale output of rule fit_indentation \(loads 50, expected 50, 600\); delete it"),
     ("per-load-cut-mid-line", lambda p, m: (p[:-25], m),

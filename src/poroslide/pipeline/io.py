@@ -302,6 +302,8 @@ def read_result_csv(path, *, columns, rule) -> pd.DataFrame:
     path = Path(path)
     if not path.is_file():
         raise DataError(f"{path}: file not found (output of rule {rule})")
+    if path.stat().st_size == 0:
+        raise DataError(f"{path}: damaged output of rule {rule} (empty, 0 bytes); {_rebuild(path, rule)}")
     try:
         df = pd.read_csv(path)
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
