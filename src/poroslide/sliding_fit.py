@@ -1,0 +1,504 @@
+"""Permeability from sliding: v_c, a0, Ẽ and κ fitted to steady sliding data (MODEL §6).
+
+Model, per load Fn, at sliding velocity v: the contact radii across and along
+the sliding direction are
+
+    a = a0 ā(v̄),   b = a0 ā(v̄) ζ(v̄),   v̄ = v/v_c,   v_c = 4Ẽκ/a0,
+
+with ā and ζ the geometry of the steady branch (MODEL §2–3; no friction law
+involved), evaluated through the Chebyshev interpolant of `branch_interp`
+(error ≤ 1e-9). Residuals are taken in a and b, the measured quantities, with
+one common variance. Friction is optional (`friction=`):
+
+- ``"none"`` (default): geometry only;
+- ``"circular"``: also ln Ft = ln(Fn (√2/3) √v̄) (paper, Pe ≤ 1) at the
+  points with v ≤ v_c; the selection is iterated to a fixed point;
+- ``"extension"``: also ln Ft = ln(Fn √(S(v̄) − α(ζ))) at every point: this
+  project's friction extension above Pe = 1 (MODEL §4), not the paper's.
+
+Each residual group (geometry, friction) has its own variance, estimated from
+its residuals (feasible weighted least squares, iterated). Standard errors are
+the linearized ones, (JᵀWJ)⁻¹ with W = 1/s²_group; derived quantities use the
+delta method in logarithms. Per load, Ẽ = 4 R e0 Fn/(π a0⁴) and
+κ = v_c a0/(4Ẽ); `fit_sliding_joint` fits ln Ẽ and ln κ shared by all loads.
+
+Below v_c the contact is the static disk: a point at v ≤ v_c carries no
+information on v_c through its shape. When no point lies above the fitted v_c
+and friction is not used, the data cannot identify v_c: `IdentificationError`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from . import _checks
+from .branch_interp import VBAR_MAX, branch
+from .errors import DegradedResultWarning
+from .fitting import FitError
+from .friction import Closure, FrictionClosureError, alpha_zero
+from .indentation import material_constants
+
+#: least_squares tolerances (relative changes of cost, step and gradient).
+FTOL = XTOL = GTOL = 1e-14
+MAX_NFEV = 2000
+#: Friction modes: name → label.
+FRICTION = {
+    "none": "geometry only (a, b)",
+    "circular": "geometry + paper's Pe <= 1 friction Ft/Fn = (sqrt2/3) sqrt(Pe), points at v <= v_c",
+    "extension": "geometry + this project's friction extension above Pe = 1 (MODEL 4), not the paper's",
+}
+#: Fewest points per load.
+MIN_POINTS = 3
+#: Outer iterations (group variances, friction point selection).
+MAX_OUTER = 12
+#: Points of the starting grid in ln v_c.
+N_GRID = 240
+_LN_F0 = float(np.log(np.sqrt(2.0) / 3.0))
+
+_STATUS = {
+    0: "maximum number of function evaluations reached before convergence",
+    1: "converged: gradient norm below gtol",
+    2: "converged: relative reduction of the cost below ftol",
+    3: "converged: relative step below xtol",
+    4: "converged: cost reduction and step below ftol and xtol",
+    5: "the friction point selection (v <= v_c) or the group variances did not settle",
+}
+
+
+class IdentificationError(FitError):
+    """The data cannot identify v_c (e.g. every point at v ≤ v_c and friction not used)."""
+
+
+@dataclass(frozen=True)
+class SlidingFit:
+    """Fit of one load's sliding data; SI units; `*_se` are standard errors.
+
+    `n_above`: points at v > v_c (those whose shape carries v_c); `n_friction`:
+    friction points used; `rms_ab` [m] and `rms_lnFt` are the residual RMS of
+    the two groups; `vbar_max` the largest v/v_c of the data.
+    """
+
+    Fn: float
+    v_c: float
+    v_c_se: float
+    a0: float
+    a0_se: float
+    a0_fixed: bool
+    corr_vc_a0: float
+    tau: float
+    E_tilde: float
+    E_tilde_se: float
+    kappa: float
+    kappa_se: float
+    friction: str
+    n_points: int
+    n_above: int
+    n_friction: int
+    vbar_max: float
+    rms_ab: float
+    rms_lnFt: float
+    dof: int
+    success: bool
+    status: int
+    nfev: int
+    nit: int
+
+    @property
+    def message(self) -> str:
+        return _STATUS[self.status]
+
+
+@dataclass(frozen=True)
+class SlidingJointFit:
+    """Ẽ and κ shared by all loads, fitted to their sliding data; per-load a0, v_c derived."""
+
+    E_tilde: float
+    E_tilde_se: float
+    kappa: float
+    kappa_se: float
+    corr_E_kappa: float
+    Fn: np.ndarray
+    a0: np.ndarray
+    a0_se: np.ndarray
+    v_c: np.ndarray
+    v_c_se: np.ndarray
+    n_above: np.ndarray
+    friction: str
+    vbar_max: float
+    rms_ab: float
+    rms_lnFt: float
+    dof: int
+    success: bool
+    status: int
+    nfev: int
+    nit: int
+
+    @property
+    def message(self) -> str:
+        return _STATUS[self.status]
+
+
+@dataclass(frozen=True)
+class _Load:
+    Fn: float
+    v: np.ndarray
+    a: np.ndarray
+    b: np.ndarray
+    lnFt: np.ndarray | None
+
+
+def _check_load(name, Fn, v, a, b, Ft, friction) -> _Load:
+    Fn = _checks.positive_scalar(f"{name} Fn", Fn)
+    v = _checks.positive(f"{name} v", v, ndim=1)
+    a = _checks.positive(f"{name} a", a, ndim=1)
+    b = _checks.positive(f"{name} b", b, ndim=1)
+    _checks.same_shape(v=v, a=a, b=b)
+    if len(v) < MIN_POINTS:
+        raise ValueError(f"{name} needs at least {MIN_POINTS} points, got {len(v)}")
+    if friction != "none":
+        if Ft is None:
+            raise ValueError(f"{name} Ft is required with friction={friction!r}")
+        Ft = _checks.positive(f"{name} Ft", Ft, ndim=1)
+        _checks.same_shape(v=v, Ft=Ft)
+        return _Load(Fn, v, a, b, np.log(Ft))
+    return _Load(Fn, v, a, b, None)
+
+
+def _check_mode(friction, alpha):
+    if friction not in FRICTION:
+        raise ValueError(f"friction must be one of {', '.join(map(repr, FRICTION))}, got {friction!r}")
+    if not callable(alpha):
+        raise TypeError(f"alpha must be a callable alpha(zeta), got {alpha!r}")
+
+
+def _alpha(alpha, zeta):
+    """α(ζ) and dα/dζ (central difference) elementwise."""
+    h = 1e-7
+    f = np.vectorize(lambda z: float(alpha(float(z))), otypes=[float])
+    return f(zeta), (f(np.minimum(zeta + h, 1.0)) - f(zeta - h)) / (np.minimum(zeta + h, 1.0) - (zeta - h))
+
+
+def _groups(load: _Load, ln_vc, ln_a0, friction, alpha, select):
+    """Residuals and d/d(ln v_c, ln a0) of the geometry group and the friction group."""
+    vbar = load.v / np.exp(ln_vc)
+    br = branch()(vbar)
+    a0 = np.exp(ln_a0)
+    A, B = a0 * br.abar, a0 * br.abar * br.zeta
+    r_geo = np.concatenate([A - load.a, B - load.b])
+    J_geo = np.stack([np.concatenate([-a0 * br.dabar_du, -a0 * (br.dabar_du * br.zeta + br.abar * br.dzeta_du)]),
+                      np.concatenate([A, B])], axis=1)
+    if friction == "none":
+        return r_geo, J_geo, np.zeros(0), np.zeros((0, 2)), br
+    lnF0 = np.log(load.Fn)
+    if friction == "circular":
+        k = select
+        r_F = lnF0 + _LN_F0 + 0.5 * np.log(vbar[k]) - load.lnFt[k]
+        J_F = np.stack([np.full(k.sum(), -0.5), np.zeros(k.sum())], axis=1)
+    else:
+        al, dal = _alpha(alpha, br.zeta)
+        q = br.shear - al
+        if (q <= 0).any():
+            i = int(np.flatnonzero(q <= 0)[0])
+            raise FrictionClosureError(f"alpha(zeta)={al[i]:.6g} exceeds the shear term {br.shear[i]:.6g} at "
+                                       f"v/v_c={vbar[i]:.6g}: sigma_f^2 would be negative; choose a smaller closure")
+        r_F = lnF0 + 0.5 * np.log(q) - load.lnFt
+        J_F = np.stack([-0.5 * (br.dshear_du - dal * br.dzeta_du) / q, np.zeros(len(q))], axis=1)
+    return r_geo, J_geo, r_F, J_F, br
+
+
+def _lm(fun_jac, p0):
+    cache, count = {}, {"jac": 0}
+
+    def get(p):
+        key = p.tobytes()
+        if key not in cache:
+            cache.clear()
+            cache[key] = fun_jac(p)
+        return cache[key]
+
+    def jac(p):
+        count["jac"] += 1
+        return get(p)[1]
+
+    res = least_squares(lambda p: get(p)[0], np.asarray(p0, float), jac=jac, method="lm", x_scale="jac",
+                        ftol=FTOL, xtol=XTOL, gtol=GTOL, max_nfev=MAX_NFEV)
+    return res, count["jac"]
+
+
+class _Problem:
+    """Loads, a map from the parameters p to per-load (ln v_c, ln a0) and its derivative,
+    and the weighted least-squares solve with group variances and friction selection."""
+
+    def __init__(self, loads, mapping, friction, alpha):
+        self.loads, self.mapping, self.friction, self.alpha = loads, mapping, friction, alpha
+
+    def select(self, p):
+        lv = [self.mapping(p, k)[0] for k in range(len(self.loads))]
+        return [ld.v <= np.exp(l) for ld, l in zip(self.loads, lv)]
+
+    def evaluate(self, p, select):
+        """Concatenated (r_geo, J_geo, r_F, J_F) in the parameters p."""
+        out = [[], [], [], []]
+        for k, ld in enumerate(self.loads):
+            lv, la, dlv, dla = self.mapping(p, k)
+            r_g, J_g, r_F, J_F, _ = _groups(ld, lv, la, self.friction, self.alpha, select[k] if select else None)
+            out[0].append(r_g)
+            out[1].append(np.outer(J_g[:, 0], dlv) + np.outer(J_g[:, 1], dla))
+            out[2].append(r_F)
+            out[3].append(np.outer(J_F[:, 0], dlv) + np.outer(J_F[:, 1], dla))
+        return [np.concatenate(x) for x in out]
+
+    def solve(self, p0):
+        p, n_par = np.asarray(p0, float), len(p0)
+        nfev = nit = 0
+        sel = self.select(p) if self.friction == "circular" else None
+        s_g = max(float(np.median(np.concatenate([ld.a for ld in self.loads]))) * 1e-2, 1e-300)
+        s_F = 0.05
+        settled = False
+        for _ in range(MAX_OUTER):
+            def fun_jac(q):
+                r_g, J_g, r_F, J_F = self.evaluate(q, sel)
+                return np.concatenate([r_g / s_g, r_F / s_F]), np.concatenate([J_g / s_g, J_F / s_F])
+
+            res, nj = _lm(fun_jac, p)
+            p, nfev, nit = res.x, nfev + int(res.nfev), nit + nj
+            r_g, J_g, r_F, J_F = self.evaluate(p, sel)
+            n_g, n_F = len(r_g), len(r_F)
+            n = n_g + n_F
+            dof = n - n_par
+            # group variances: RSS over the group's share of the degrees of freedom
+            new_g = np.sqrt(float(r_g @ r_g) / max(n_g - n_par * n_g / n, 1e-12)) if dof > 0 else s_g
+            new_F = np.sqrt(float(r_F @ r_F) / max(n_F - n_par * n_F / n, 1e-12)) if n_F and dof > 0 else s_F
+            new_g, new_F = max(new_g, 1e-300), max(new_F, 1e-300)
+            new_sel = self.select(p) if self.friction == "circular" else None
+            same_sel = sel is None or all(np.array_equal(x, y) for x, y in zip(sel, new_sel))
+            stable = abs(new_g / s_g - 1) < 1e-3 and (n_F == 0 or abs(new_F / s_F - 1) < 1e-3)
+            s_g, s_F, sel = new_g, new_F, new_sel
+            if same_sel and (stable or n_F == 0):
+                settled = True
+                if n_F == 0:  # one group: its variance scales out, one more solve is not needed
+                    break
+                if stable:
+                    break
+        r_g, J_g, r_F, J_F = self.evaluate(p, sel)
+        J = np.concatenate([J_g / s_g, J_F / s_F])
+        dof = len(r_g) + len(r_F) - n_par
+        try:
+            cov = np.linalg.inv(J.T @ J) if dof > 0 else np.full((n_par, n_par), np.nan)
+        except np.linalg.LinAlgError:
+            cov = np.full((n_par, n_par), np.nan)
+        status = int(res.status) if settled else 5
+        if status < 0:
+            status = 0
+        return dict(p=p, cov=cov, dof=dof, status=status, success=1 <= status <= 4, nfev=nfev, nit=nit,
+                    rms_ab=float(np.sqrt(np.mean(r_g**2))), rms_lnFt=float(np.sqrt(np.mean(r_F**2))) if len(r_F) else
+                    float("nan"), n_friction=len(r_F))
+
+
+def _grid_start(load: _Load, a0, friction):
+    """ln v_c (and ln a0) minimizing the geometry residual on a grid in ln v_c, a0 profiled.
+
+    Raises IdentificationError when the minimum sits where every point is at v ≤ v_c
+    (the residual is flat there) and friction is not used."""
+    vmax, vmin = float(load.v.max()), float(load.v.min())
+    lv = np.linspace(np.log(vmin / VBAR_MAX), np.log(vmax) + 0.5, N_GRID)
+    br = branch()(load.v[None, :] / np.exp(lv)[:, None])
+    A, B = br.abar, br.abar * br.zeta
+    if a0 is None:
+        a0s = (np.sum(load.a * A + load.b * B, axis=1) / np.sum(A * A + B * B, axis=1))
+    else:
+        a0s = np.full(len(lv), a0)
+    rss = np.sum((a0s[:, None] * A - load.a) ** 2 + (a0s[:, None] * B - load.b) ** 2, axis=1)
+    k = int(np.argmin(rss))
+    flat = np.exp(lv[k]) >= vmax or np.ptp(rss) <= 1e-14 * rss.max()
+    if flat:
+        if friction == "none":
+            raise IdentificationError(
+                f"Fn={load.Fn!r} N: the contact shape does not identify v_c: the best fit puts every point at "
+                f"v <= v_c (max v = {vmax:.6g} m/s), where the contact is the static disk; add faster velocities "
+                "or use friction='circular'")
+        # friction carries v_c: Ft/Fn = (√2/3) √(v/v_c) at v ≤ v_c
+        lnvc = float(np.mean(np.log(load.v) + 2 * (np.log(load.Fn) + _LN_F0 - load.lnFt)))
+        a0g = float(np.median(load.a)) if a0 is None else a0
+        return lnvc, float(np.log(a0g))
+    return float(lv[k]), float(np.log(a0s[k]))
+
+
+def _warn_degraded(vbar_max, n_above, rel_se, friction, where, stacklevel=3):
+    import warnings
+
+    if vbar_max > VBAR_MAX:
+        warnings.warn(f"{where}: v/v_c reaches {vbar_max:.3g} > {VBAR_MAX:g}: the branch is extrapolated there",
+                      DegradedResultWarning, stacklevel=stacklevel)
+    if friction == "none" and np.min(n_above) == 1:
+        warnings.warn(f"{where}: v_c rests on a single point above v_c", DegradedResultWarning, stacklevel=stacklevel)
+    if not rel_se <= 0.5:
+        warnings.warn(f"{where}: v_c is barely identified (relative standard error {rel_se:.3g})",
+                      DegradedResultWarning, stacklevel=stacklevel)
+
+
+def fit_sliding(v, a, b, *, R, e0, Fn, Ft=None, a0=None, friction: str = "none",
+                alpha: Closure = alpha_zero) -> SlidingFit:
+    """Fit v_c (and a0, unless given) to one load's steady sliding data.
+
+    Parameters
+    ----------
+    v, a, b : array_like, shape (n,)
+        Sliding velocities [m/s], contact radii across (a) and along (b) the
+        sliding direction [m]; all > 0, n ≥ 3.
+    R, e0, Fn : float
+        Sphere radius [m], film thickness [m], load [N], all > 0.
+    Ft : array_like, shape (n,), optional
+        Friction forces [N]; required unless ``friction="none"``.
+    a0 : float, optional
+        Static contact radius [m] (e.g. from indentation); fitted when None.
+    friction : {"none", "circular", "extension"}
+        Which friction law, if any, enters the fit (module docstring). The
+        "extension" is this project's, not the paper's.
+    alpha : callable
+        Closure α(ζ) of the friction extension (only with "extension").
+
+    Returns
+    -------
+    SlidingFit
+        ``success`` False (with ``status``/``message``) when least squares did
+        not converge. A `DegradedResultWarning` when the data reach beyond the
+        interpolant (v/v_c > 1e5), v_c rests on one point, or its relative SE
+        exceeds 0.5.
+
+    Raises
+    ------
+    IdentificationError
+        When the data cannot identify v_c (every point at v ≤ v_c, friction not used).
+    """
+    _check_mode(friction, alpha)
+    R, e0 = _checks.positive_scalar("R", R), _checks.positive_scalar("e0", e0)
+    load = _check_load("data", Fn, v, a, b, Ft, friction)
+    a0_fixed = a0 is not None
+    if a0_fixed:
+        a0 = _checks.positive_scalar("a0", a0)
+    lnvc0, lna00 = _grid_start(load, a0, friction)
+
+    def mapping(p, k):
+        if a0_fixed:
+            return p[0], np.log(a0), np.array([1.0]), np.array([0.0])
+        return p[0], p[1], np.array([1.0, 0.0]), np.array([0.0, 1.0])
+
+    prob = _Problem([load], mapping, friction, alpha)
+    out = prob.solve([lnvc0] if a0_fixed else [lnvc0, lna00])
+    p, cov = out["p"], out["cov"]
+    v_c = float(np.exp(p[0]))
+    a0_hat = float(a0 if a0_fixed else np.exp(p[1]))
+    n_above = int(np.sum(load.v > v_c))
+    if n_above == 0 and friction == "none":
+        raise IdentificationError(f"Fn={load.Fn!r} N: no point lies above the fitted v_c = {v_c:.6g} m/s; the contact "
+                                  "shape does not identify v_c (use friction='circular' or faster velocities)")
+    V_vv = cov[0, 0]
+    V_aa = 0.0 if a0_fixed else cov[1, 1]
+    V_va = 0.0 if a0_fixed else cov[0, 1]
+    E, kappa = material_constants(R, e0, load.Fn, a0_hat, a0_hat / v_c)
+    se_lnk = float(np.sqrt(V_vv + 25 * V_aa + 10 * V_va))
+    vbar_max = float(load.v.max() / v_c)
+    _warn_degraded(vbar_max, n_above, float(np.sqrt(V_vv)), friction, f"fit_sliding at Fn={load.Fn!r} N")
+    return SlidingFit(
+        Fn=load.Fn, v_c=v_c, v_c_se=v_c * float(np.sqrt(V_vv)), a0=a0_hat, a0_se=a0_hat * float(np.sqrt(V_aa)),
+        a0_fixed=a0_fixed, corr_vc_a0=float(V_va / np.sqrt(V_vv * V_aa)) if V_aa > 0 else 0.0,
+        tau=a0_hat / v_c, E_tilde=float(E), E_tilde_se=float(E) * 4 * float(np.sqrt(V_aa)), kappa=float(kappa),
+        kappa_se=float(kappa) * se_lnk, friction=friction, n_points=len(load.v), n_above=n_above,
+        n_friction=out["n_friction"], vbar_max=vbar_max, rms_ab=out["rms_ab"], rms_lnFt=out["rms_lnFt"],
+        dof=out["dof"], success=out["success"], status=out["status"], nfev=out["nfev"], nit=out["nit"],
+    )
+
+
+def fit_sliding_joint(data, *, R, e0, friction: str = "none", alpha: Closure = alpha_zero) -> SlidingJointFit:
+    """Fit Ẽ and κ shared by all loads to their sliding data.
+
+    Parameters
+    ----------
+    data : sequence of (Fn, v, a, b) or (Fn, v, a, b, Ft)
+        Per load: load [N], velocities [m/s], radii a and b [m], friction [N]
+        (needed unless ``friction="none"``); distinct loads.
+    R, e0 : float
+        Sphere radius and film thickness [m].
+    friction, alpha
+        As in `fit_sliding`.
+
+    Notes
+    -----
+    a0_k = (4 R e0 Fn_k/(π Ẽ))^¼ and v_c,k = 4Ẽκ/a0_k. The start is the
+    geometric mean of the per-load fits that identify v_c (at least one must).
+    """
+    _check_mode(friction, alpha)
+    R, e0 = _checks.positive_scalar("R", R), _checks.positive_scalar("e0", e0)
+    if len(data) == 0:
+        raise ValueError("data must hold at least one load, got none")
+    loads = []
+    for k, row in enumerate(data):
+        if len(row) not in (4, 5):
+            raise ValueError(f"data[{k}] must be (Fn, v, a, b) or (Fn, v, a, b, Ft), got {len(row)} items")
+        Fn, v, a, b, *rest = row
+        loads.append(_check_load(f"data[{k}]", Fn, v, a, b, rest[0] if rest else None, friction))
+    Fns = np.array([ld.Fn for ld in loads])
+    if len(set(Fns)) != len(Fns):
+        raise ValueError(f"data must have distinct loads Fn, got {Fns.tolist()!r}")
+    starts = []
+    for ld in loads:
+        try:
+            lv, la = _grid_start(ld, None, friction)
+        except IdentificationError:
+            continue
+        E, kappa = material_constants(R, e0, ld.Fn, np.exp(la), np.exp(la - lv))
+        starts.append((np.log(E), np.log(kappa)))
+    if not starts:
+        raise IdentificationError("no load's data identify v_c: every point is at v <= v_c for the best fit")
+    p0 = np.mean(starts, axis=0)
+    c_a0 = 0.25 * np.log(4 * R * e0 * Fns / np.pi)
+
+    def mapping(p, k):
+        la = c_a0[k] - 0.25 * p[0]
+        return np.log(4.0) + p[0] + p[1] - la, la, np.array([1.25, 1.0]), np.array([-0.25, 0.0])
+
+    out = _Problem(loads, mapping, friction, alpha).solve(p0)
+    p, cov = out["p"], out["cov"]
+    E, kappa = float(np.exp(p[0])), float(np.exp(p[1]))
+    lv = np.array([mapping(p, k)[0] for k in range(len(loads))])
+    a0 = np.exp(c_a0 - 0.25 * p[0])
+    v_c = np.exp(lv)
+    n_above = np.array([int(np.sum(ld.v > vc)) for ld, vc in zip(loads, v_c)])
+    if n_above.sum() == 0 and friction == "none":
+        raise IdentificationError("no point of any load lies above its fitted v_c: the contact shape does not "
+                                  "identify kappa (use friction='circular' or faster velocities)")
+    se_lnvc = np.sqrt(25 / 16 * cov[0, 0] + cov[1, 1] + 2.5 * cov[0, 1])
+    vbar_max = float(max(ld.v.max() / vc for ld, vc in zip(loads, v_c)))
+    _warn_degraded(vbar_max, np.array([n_above.sum()]), float(np.sqrt(cov[1, 1])), friction, "fit_sliding_joint")
+    return SlidingJointFit(
+        E_tilde=E, E_tilde_se=E * float(np.sqrt(cov[0, 0])), kappa=kappa, kappa_se=kappa * float(np.sqrt(cov[1, 1])),
+        corr_E_kappa=float(cov[0, 1] / np.sqrt(cov[0, 0] * cov[1, 1])), Fn=Fns, a0=a0,
+        a0_se=a0 * np.sqrt(cov[0, 0] / 16), v_c=v_c, v_c_se=v_c * se_lnvc, n_above=n_above, friction=friction,
+        vbar_max=vbar_max, rms_ab=out["rms_ab"], rms_lnFt=out["rms_lnFt"], dof=out["dof"], success=out["success"],
+        status=out["status"], nfev=out["nfev"], nit=out["nit"],
+    )
+
+
+def kappa_consistency(kappa_1, se_1, kappa_2, se_2):
+    """Ratio κ1/κ2 and the z-score of ln κ1 − ln κ2 (independent estimates, SEs combined
+    in quadrature): |z| ≫ 2 says the two methods disagree beyond their errors."""
+    k1, k2 = _checks.positive("kappa_1", kappa_1), _checks.positive("kappa_2", kappa_2)
+    s1, s2 = _checks.nonnegative("se_1", se_1), _checks.nonnegative("se_2", se_2)
+    ratio = k1 / k2
+    se = np.hypot(s1 / k1, s2 / k2)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        z = np.log(ratio) / se
+    return ratio, z, se
+
+
+def kappa_from_peak(v_peak, a0, tau):
+    """κ implied by reading a friction peak as v_c: v_c = 4Ẽκ/a0 with Ẽ from τ = a0²/(4κẼ)
+    gives κ_slide/κ_indent = v_peak τ/a0 (= Pe at the peak with a = a0).
+
+    Returns the ratio v_peak τ/a0 (elementwise); multiply by the indentation κ."""
+    v = _checks.positive("v_peak", v_peak)
+    return v * _checks.positive("tau", tau) / _checks.positive("a0", a0)
