@@ -256,3 +256,50 @@ def test_joint_bad_input(clean):
         fit_sliding_joint([d[:3]], R=MATERIAL.R, e0=MATERIAL.e0)
     with pytest.raises(ValueError, match="at least one load"):
         fit_sliding_joint([], R=MATERIAL.R, e0=MATERIAL.e0)
+
+
+# ---- the workflow's tables (poroslide.pipeline.sliding) -------------------------------
+
+def test_sliding_table_and_comparison(clean):
+    pd = pytest.importorskip("pandas")
+    from poroslide.pipeline.sliding import SLIDING_COLUMNS, comparison_table, fit_sliding_table
+
+    df = pd.DataFrame(clean)
+    slow = df[(df.load_mN == 50) & (df.v_mm_s * 1e-3 <= float(MATERIAL.scales(0.05).v_c))]  # 50 mN: all below v_c
+    df = pd.concat([df[df.load_mN != 50], slow])
+    t = fit_sliding_table(df, R=MATERIAL.R, e0=MATERIAL.e0)
+    assert list(t.columns) == SLIDING_COLUMNS and len(t) == 6
+    bad = t[(t.fit == "load") & (t.load_mN == 50)].iloc[0]
+    assert not bad.success and bad.status == -1 and "does not identify v_c" in bad.message
+    good = t[(t.fit == "load") & (t.load_mN == 200)].iloc[0]
+    assert good.kappa_m4_per_N_s == pytest.approx(MATERIAL.kappa, rel=1e-6)
+    joint = t[t.fit == "joint"]  # the 50 mN disk still pins a0, hence Ẽ
+    assert joint.success.all() and joint.kappa_m4_per_N_s.iloc[0] == pytest.approx(MATERIAL.kappa, rel=1e-6)
+    sc = MATERIAL.scales(LOADS)
+    per_load = pd.DataFrame(dict(load_mN=LOADS * 1e3, kappa_m4_per_N_s=2 * MATERIAL.kappa,
+                                 kappa_se_m4_per_N_s=0.1 * MATERIAL.kappa, E_tilde_Pa=MATERIAL.E_tilde,
+                                 E_tilde_se_Pa=1e6, a0_m=sc.a0, a0_se_m=1e-7))
+    material = dict(kappa_m4_per_N_s=MATERIAL.kappa, kappa_se_m4_per_N_s=0.1 * MATERIAL.kappa,
+                    E_tilde_Pa=MATERIAL.E_tilde, E_tilde_se_Pa=1e6)
+    c = comparison_table(t, per_load, material)
+    k_load = c[(c.fit == "load") & (c.quantity == "kappa_m4_per_N_s")]
+    assert len(k_load) == 2 and np.allclose(k_load.ratio, 0.5, rtol=1e-6)
+    assert np.allclose(k_load.z, np.log(0.5) / 0.05, rtol=1e-4)  # relative SE 0.1κ/2κ; sliding SE ≈ 0 here
+    k_joint = c[(c.fit == "joint") & (c.quantity == "kappa_m4_per_N_s")].iloc[0]
+    assert abs(k_joint.ratio - 1) < 1e-6 and abs(k_joint.z) < 1e-4
+
+
+def test_paper_table_reads_the_peaks_as_vc():
+    pytest.importorskip("pandas")
+    from poroslide.pipeline.sliding import paper_table
+
+    t = paper_table()
+    assert len(t) == 2 * len(paper.LOADS)
+    for _, r in t.iterrows():
+        assert r.ratio == pytest.approx(r.v_peak_m_s * r.tau_s / (r.a0_m * r.vbar_peak), rel=1e-12)
+        assert r.kappa_indentation_m4_per_N_s == pytest.approx(r.a0_m**2 / (4 * r.tau_s * r.E_tilde_Pa), rel=1e-12)
+    model = t[t.vbar_peak != 1.0].vbar_peak
+    assert model.nunique() == 1 and 1.5 < model.iloc[0] < 2.0
+    # the model's friction peak (α = 0) is where Ft/Fn = √S is largest on the branch
+    v = np.geomspace(1.0, 10.0, 2001)
+    assert v[np.argmax(branch()(v).shear)] == pytest.approx(model.iloc[0], rel=2e-3)

@@ -43,6 +43,10 @@ replicates:               # calibration study of the fits (report): fresh data p
   n: 200
   noise_a_um: [0.5, 2.0]   # noise levels on the contact radius
 
+sliding:                  # permeability from sliding (issue 15): v_c per load, Ẽ and κ from the contact shape
+  friction: none           # none (a, b only) | circular (+ paper's Ft/Fn at v <= v_c) | extension (+ this project's Pe > 1 friction)
+  noise_ab_um: [0.5, 2.0]  # noise levels on a and b of the calibration replicates (replicates.n each)
+
 scenes:
   pixel_um: 2.0            # 600 x 600 px, 12 bit (paper's camera); field of view 1.2 mm
   cavitation_MPa: 6.0      # cavity where p < -cavitation_MPa (chosen so that 1 N cavitates at 0.05 mm/s, 600 mN never)

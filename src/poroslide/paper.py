@@ -25,7 +25,7 @@ KAPPA = 5.5e-18
 #: Poroelastic times from the indentation fits at 50, 200, 600 mN [s] (Appendix A).
 TAU = (9.1, 25.3, 39.8)
 #: Velocities of the friction peaks at 50, 200, 600 mN [m/s] (Fig. 2).
-V_PEAK = (0.015e-3, 0.03e-3, 0.04e-3)
+V_PEAK = (0.04e-3, 0.03e-3, 0.015e-3)
 #: Sliding velocity range [m/s] (Fig. 2).
 VELOCITY_RANGE = (1e-6, 1e-3)
 #: Asymmetry of the computed contact at Pe = 50 (Appendix B).

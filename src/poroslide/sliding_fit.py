@@ -502,3 +502,19 @@ def kappa_from_peak(v_peak, a0, tau):
     Returns the ratio v_peak τ/a0 (elementwise); multiply by the indentation κ."""
     v = _checks.positive("v_peak", v_peak)
     return v * _checks.positive("tau", tau) / _checks.positive("a0", a0)
+
+
+def friction_peak_vbar(alpha: Closure = alpha_zero) -> float:
+    """v̄ = v/v_c at the maximum of Ft/Fn on the branch under this project's friction extension
+    with closure α (≈ 1.71 for α ≡ 0), from the interpolant; the paper reads its peaks as Pe ≈ 1."""
+    from scipy.optimize import minimize_scalar
+
+    def minus_f(u):
+        br = branch()(np.exp(u))
+        return -float(br.shear - alpha(float(br.zeta)))
+
+    grid = np.linspace(0.0, np.log(VBAR_MAX), 400)
+    k = int(np.argmin([minus_f(u) for u in grid]))
+    lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, len(grid) - 1)]
+    res = minimize_scalar(minus_f, bounds=(lo, hi), method="bounded", options={"xatol": 1e-12})
+    return float(np.exp(res.x))

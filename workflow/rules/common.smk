@@ -31,6 +31,8 @@ else:
         sys.exit(f"input error: {DATA['friction']}: load_mN={_missing[0]:g} has no indentation curve in {DATA['indentation']}")
 
 FIELD_PE = [f"{pe:g}" for pe in config["model"]["field_pe"]]
+# permeability from sliding (issue 15); the section is optional
+SLIDING = {"friction": "none", "noise_ab_um": [0.5, 2.0], **config.get("sliding", {})}
 
 # notebook name -> {papermill parameter: input path}; outputs png/pdf are added by papermill_args
 FIT = {"per_load_csv": "results/fit/per_load.csv", "material_json": "results/fit/material.json"}
@@ -93,13 +95,18 @@ def all_outputs(report=True):
         "results/fit/material.json",
         "results/peclet.csv",
         "results/model/branch.csv",
+        "results/fit/sliding.csv",
+        "results/fit/sliding_vs_indentation.csv",
+        "results/fit/sliding_paper.csv",
     ]
     out += expand("results/model/fields_pe{pe}/{table}.csv", pe=FIELD_PE, table=["grid", "line", "profile"])
     out += expand("results/notebooks/{name}.html", name=NOTEBOOKS)
     if SYNTHETIC:  # the calibration study and the report need the truth
         out.append("results/replicates/coverage.csv")
+        out.append("results/sliding/coverage.csv")
         if report and config["benchmarks"]["enabled"]:
             out.append("results/report/report.html")
     if config["benchmarks"]["enabled"]:
         out += expand("results/benchmarks/{name}.csv", name=BENCHMARKS)
+        out.append("results/benchmarks/sliding_fit.csv")
     return out

@@ -19,3 +19,28 @@ rule fit_indentation:
         "results/benchmarks/rules/fit_indentation.tsv"
     script:
         "../scripts/fit_indentation.py"
+
+
+# Permeability from sliding (issue 15): v_c, a0 per load and Ẽ, κ jointly from the steady contact shape
+# (a, b) of the friction data, and their comparison with the indentation fit.
+rule fit_sliding:
+    input:
+        friction=DATA["friction"],
+        per_load="results/fit/per_load.csv",
+        material="results/fit/material.json",
+    output:
+        sliding="results/fit/sliding.csv",
+        comparison="results/fit/sliding_vs_indentation.csv",
+    params:
+        R_m=config["material"]["R_m"],
+        e0_m=config["material"]["e0_m"],
+        mode=SLIDING["friction"],
+        alpha0=config["friction"]["alpha0"],
+    conda:
+        "../envs/poroslide.yaml"
+    log:
+        "logs/fit/fit_sliding.log",
+    benchmark:
+        "results/benchmarks/rules/fit_sliding.tsv"
+    script:
+        "../scripts/fit_sliding.py"

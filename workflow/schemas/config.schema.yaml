@@ -82,6 +82,16 @@ properties:
         minItems: 1
         uniqueItems: true
         items: {$ref: "#/definitions/positive"}
+  sliding:
+    type: object
+    additionalProperties: false
+    properties:
+      friction: {enum: [none, circular, extension]}
+      noise_ab_um:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {$ref: "#/definitions/positive"}
   scenes:
     type: object
     additionalProperties: false

@@ -1,0 +1,59 @@
+# Permeability from sliding (issue 15): the paper's friction peaks read as v_c, and the calibration
+# of the sliding fit (coverage of v_c and κ over replicate noisy copies of one clean dataset).
+
+
+rule sliding_paper:
+    output:
+        table="results/fit/sliding_paper.csv",
+    conda:
+        "../envs/poroslide.yaml"
+    log:
+        "logs/fit/sliding_paper.log",
+    benchmark:
+        "results/benchmarks/rules/sliding_paper.tsv"
+    script:
+        "../scripts/fit_sliding_paper.py"
+
+
+rule sliding_replicates:
+    output:
+        replicates="results/sliding/replicates.csv",
+        coverage="results/sliding/coverage.csv",
+    params:
+        material=config["material"],
+        loads_mN=config["loads_mN"],
+        velocities_mm_s=config["velocities_mm_s"],
+        n=config["replicates"]["n"],
+        noise_ab_um=SLIDING["noise_ab_um"],
+        noise_Ft_rel=config["friction"]["noise_Ft_rel"],
+        mode=SLIDING["friction"],
+        alpha0=config["friction"]["alpha0"],
+        rtol=config["model"]["rtol"],
+    conda:
+        "../envs/poroslide.yaml"
+    log:
+        "logs/sliding/replicates.log",
+    benchmark:
+        "results/benchmarks/rules/sliding_replicates.tsv"
+    script:
+        "../scripts/fit_sliding_replicates.py"
+
+
+# Interpolant error against the solver and time per fit (benchmarks/bench_sliding_fit.py); kept out of
+# BENCHMARKS (benchmarks.smk) so that the report's inputs do not change.
+rule bench_sliding_fit:
+    input:
+        script="benchmarks/bench_sliding_fit.py",
+    output:
+        table="results/benchmarks/sliding_fit.csv",
+    params:
+        quick="--quick" if config["benchmarks"]["quick"] else "",
+    threads: 2
+    conda:
+        "../envs/poroslide.yaml"
+    log:
+        "logs/benchmarks/sliding_fit.log",
+    benchmark:
+        "results/benchmarks/rules/bench_sliding_fit.tsv"
+    shell:
+        "OPENBLAS_NUM_THREADS=1 python {input.script} --out {output.table} {params.quick} > {log} 2>&1"
