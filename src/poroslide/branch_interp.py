@@ -76,23 +76,25 @@ class BranchInterpolant:
     coef_lns: np.ndarray
     meta: dict
 
+    def __post_init__(self):
+        # columns: w, ln ā, ln S and their derivatives d/du, as coefficients of T_0 … T_n
+        scale = 2.0 / self.u_max
+        cols = [self.coef_w, self.coef_lna, self.coef_lns]
+        cols += [np.r_[cheb.chebder(c) * scale, 0.0] for c in cols]
+        object.__setattr__(self, "_C", np.stack(cols, axis=1))
+
     def __call__(self, vbar) -> BranchValues:
         """The branch at v̄ (array_like, > 0): values and derivatives d/d ln v̄."""
         vbar = np.asarray(vbar, dtype=float)
         u = np.log(vbar)
         on = u > 0
-        x_end = 2.0 * np.clip(u, 0.0, self.u_max) / self.u_max - 1.0
+        x = 2.0 * np.clip(u, 0.0, self.u_max) / self.u_max - 1.0
         beyond = np.maximum(u - self.u_max, 0.0)
-        scale = 2.0 / self.u_max
-
-        def series(coef):
-            d = cheb.chebder(coef) * scale
-            f0, d0 = cheb.chebval(x_end, coef), cheb.chebval(x_end, d)
-            return f0 + d0 * beyond, d0
-
-        w, dw = series(self.coef_w)
-        lna, dlna = series(self.coef_lna)
-        lns, dlns = series(self.coef_lns)
+        # T_k(x) = cos(k arccos x): one matrix product evaluates all six series
+        T = np.cos(np.arccos(np.clip(x, -1.0, 1.0))[..., None] * np.arange(self._C.shape[0]))
+        F = T @ self._C
+        w, lna, lns = (F[..., i] + F[..., i + 3] * beyond for i in range(3))
+        dw, dlna, dlns = F[..., 3], F[..., 4], F[..., 5]
         abar = np.where(on, np.exp(lna), 1.0)
         zeta = np.where(on, 1.0 - w * w, 1.0)
         shear = np.where(on, np.exp(lns), 2.0 * vbar / 9.0)
