@@ -26,8 +26,11 @@ install() {
     && command -v munged >/dev/null && return 0
   command -v apt-get >/dev/null || die 3 "SLURM is not installed and there is no apt-get to install it"
   echo "== apt-get install slurm-wlm munge"
-  { apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends \
-      slurm-wlm munge; } >"$DIR/apt.log" 2>&1 || { tail -5 "$DIR/apt.log" >&2; die 3 "apt-get install slurm-wlm munge failed (log: $DIR/apt.log)"; }
+  if ! { apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q \
+           --no-install-recommends slurm-wlm munge; } >"$DIR/apt.log" 2>&1; then
+    tail -5 "$DIR/apt.log" >&2
+    die 3 "apt-get install slurm-wlm munge failed (log: $DIR/apt.log)"
+  fi
 }
 
 write_conf() {
@@ -93,7 +96,11 @@ start() {
   launch slurmctld /usr/sbin/slurmctld -D -i
   launch slurmd /usr/sbin/slurmd -D
   for _ in $(seq 120); do node_idle && break; sleep 0.5; done
-  node_idle || { tail -5 "$DIR/slurmctld.log" "$DIR/slurmd.log" >&2 || true; stop; die 1 "the node did not become idle within 60 s"; }
+  if ! node_idle; then
+    tail -5 "$DIR/slurmctld.log" "$DIR/slurmd.log" >&2 || true
+    stop
+    die 1 "the node did not become idle within 60 s"
+  fi
   echo "SLURM running: partition $PARTITION, node $(sinfo -h -N -o '%N %c CPUs %m MB %t')"
 }
 

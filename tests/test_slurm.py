@@ -108,16 +108,17 @@ def test_every_job_goes_through_sbatch_and_completes(cluster, local):
     assert Counter(finished.values()) == Counter(rule for _, rule in FINISHED.findall(local[1]))
     states = Counter()
     for job, slurm_id in submitted.items():
-        p = subprocess.run(["scontrol", "show", "job", "--oneliner", slurm_id], capture_output=True, text=True,
-                           timeout=30)
+        p = subprocess.run(["scontrol", "show", "job", "--oneliner", slurm_id],
+                           capture_output=True, text=True, timeout=30)
         assert p.returncode == 0, f"SLURM job {slurm_id}: {p.stderr}"
         fields = dict(f.split("=", 1) for f in p.stdout.split() if "=" in f)
         assert fields["JobState"] == "COMPLETED" and fields["ExitCode"] == "0:0", p.stdout
         assert fields["BatchFlag"] == "1", p.stdout  # a batch job: submitted with sbatch
         assert fields["Comment"].startswith(f"rule_{finished[job]}"), p.stdout
         states[fields["JobState"]] += 1
-    print(f"\n{len(submitted)} SLURM jobs (ids {min(submitted.values(), key=int)}-{max(submitted.values(), key=int)}): "
-          f"{dict(states)}; rules {dict(Counter(finished.values()))}")
+    ids = sorted(submitted.values(), key=int)
+    print(f"\n{len(ids)} SLURM jobs (ids {ids[0]}-{ids[-1]}): {dict(states)}; "
+          f"rules {dict(Counter(finished.values()))}")
     # SLURM's own job logs are deleted once a job succeeds (README "On a cluster")
     assert not list((cwd / ".snakemake" / "slurm_logs").rglob("*.log"))
 

@@ -34,7 +34,8 @@ def _slurm(*args):
     p = subprocess.run(list(args), capture_output=True, text=True, timeout=60)
     if p.returncode != 0:
         msg = (p.stderr.strip() or p.stdout.strip()).splitlines()
-        sys.exit(f"SLURM error: `{' '.join(args)}` failed: {msg[-1] if msg else f'exit status {p.returncode}'}")
+        why = msg[-1] if msg else f"exit status {p.returncode}"
+        sys.exit(f"SLURM error: `{' '.join(args)}` failed: {why}")
     return p.stdout
 
 
@@ -51,13 +52,14 @@ def check_slurm():
                      f"partitions here: {', '.join(sorted(names)) or 'none'}")
     if not _asked_partitions() and not any(n.endswith("*") for n in names):
         sys.exit("SLURM error: no slurm_partition set and this cluster has no default partition; set "
-                 f"slurm_partition under default-resources in the profile (partitions here: {', '.join(names)})")
+                 "slurm_partition under default-resources in the profile "
+                 f"(partitions here: {', '.join(names)})")
     # without accounting only squeue sees jobs; the plugin still polls with sacct when asked to, or
     # when MinJobAge (how long squeue keeps finished jobs) < 3 x its first poll delay: a silent hang
     status = getattr(workflow.executor_settings, "status_command", None)
     first_poll = getattr(workflow.executor_settings, "init_seconds_before_status_checks", None) or 40
-    conf = dict(line.split("=", 1) for line in _slurm("scontrol", "show", "config").splitlines() if "=" in line)
-    conf = {k.strip(): v.strip() for k, v in conf.items()}
+    lines = _slurm("scontrol", "show", "config").splitlines()
+    conf = {k.strip(): v.strip() for k, v in (line.split("=", 1) for line in lines if "=" in line)}
     min_age = conf.get("MinJobAge", "").split(" ")[0]
     min_age = int(min_age) if min_age.isdigit() else 300
     if conf.get("AccountingStorageType") == "accounting_storage/none" and shutil.which("sacct"):
