@@ -40,6 +40,8 @@ write_conf() {
   local node
   node="$(slurmd -C | head -1)"   # NodeName=<host> CPUs=... RealMemory=... (this machine)
   mkdir -p /etc/slurm "$DIR/state" "$DIR/spool"
+  # MinJobAge: finished jobs stay visible to squeue/scontrol for an hour (the tests read their states;
+  # the profile's squeue polling needs >= 120 s)
   cat >"$CONF.tmp" <<EOF
 $MARK
 ClusterName=poroslide
@@ -57,7 +59,7 @@ JobAcctGatherType=jobacct_gather/none
 JobCompType=jobcomp/none
 MpiDefault=none
 ReturnToService=2
-MinJobAge=300
+MinJobAge=3600
 StateSaveLocation=$DIR/state
 SlurmdSpoolDir=$DIR/spool
 SlurmctldPidFile=$DIR/slurmctld.pid
