@@ -72,7 +72,7 @@ def test_builds_every_product_with_logs_and_benchmarks(built):
 
 
 def test_every_figure_notebook_runs_on_the_small_inputs(built):
-    assert len(NOTEBOOKS) == 11
+    assert len(NOTEBOOKS) == 12
     for name in NOTEBOOKS:
         for f in (f"results/figures/{name}.png", f"results/figures/{name}.pdf",
                   f"results/notebooks/{name}.ipynb", f"results/notebooks/{name}.html"):

@@ -79,6 +79,7 @@ NOTEBOOKS = {
     "figS2_branch": {"branch_csv": "results/model/branch.csv"},
     "figS3_stress_map": _fields(30.0),
     "figS4_profiles": _fields(30.0),
+    "figK_sliding_kappa": {"friction_csv": DATA["friction"], **FIT, "sliding_csv": "results/fit/sliding.csv", "comparison_csv": "results/fit/sliding_vs_indentation.csv"},
 }
 
 

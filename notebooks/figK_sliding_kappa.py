@@ -1,0 +1,86 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Figure K: permeability from sliding against permeability from indentation
+#
+# Not a figure of the paper (issue 15). Left: κ per load from the indentation creep (Appendix A)
+# and from the steady sliding contact shape, a/a0 = ā(v/v_c) and b/a = ζ(v/v_c) with
+# v_c = 4Ẽκ/a0, with ±1 SE bars; the bands are the joint fits (Ẽ and κ shared by the loads).
+# Right: the collapse of a/a0 and ζ = b/a against v/v_c with each load's sliding v_c and a0,
+# on the model's branch.
+
+# %% tags=["parameters"]
+friction_csv = "data_synthetic/friction.csv"
+per_load_csv = "results/fit/per_load.csv"
+material_json = "results/fit/material.json"
+sliding_csv = "results/fit/sliding.csv"
+comparison_csv = "results/fit/sliding_vs_indentation.csv"
+png = "results/figures/figK_sliding_kappa.png"
+pdf = "results/figures/figK_sliding_kappa.pdf"
+
+# %%
+import json
+
+import numpy as np
+import pandas as pd
+
+from poroslide.branch_interp import branch
+from poroslide.pipeline import figures
+
+plt = figures.style()
+friction = pd.read_csv(friction_csv)
+indent = pd.read_csv(per_load_csv).set_index("load_mN")
+with open(material_json) as f:
+    material = json.load(f)
+sliding = pd.read_csv(sliding_csv)
+per_load = sliding[(sliding.fit == "load") & sliding.success.astype(bool)].set_index("load_mN")
+joint = sliding[(sliding.fit == "joint") & sliding.success.astype(bool)]
+comparison = pd.read_csv(comparison_csv)
+
+# %%
+fig, (ax, bx) = plt.subplots(1, 2, figsize=(9.0, 3.6))
+loads = sorted(indent.index)
+x = np.arange(len(loads))
+ax.errorbar(x - 0.08, indent.loc[loads, "kappa_m4_per_N_s"], indent.loc[loads, "kappa_se_m4_per_N_s"], fmt="o",
+            color="k", mfc="white", capsize=3, label="indentation (per load)")
+got = [load for load in loads if load in per_load.index]
+ax.errorbar(x[[loads.index(load) for load in got]] + 0.08, per_load.loc[got, "kappa_m4_per_N_s"],
+            per_load.loc[got, "kappa_se_m4_per_N_s"], fmt="s", color="tab:blue", capsize=3, label="sliding (per load)")
+for value, se, colour, label in [(material["kappa_m4_per_N_s"], material["kappa_se_m4_per_N_s"], "0.4",
+                                  "indentation, joint"),
+                                 *([(joint.kappa_m4_per_N_s.iloc[0], joint.kappa_se_m4_per_N_s.iloc[0], "tab:blue",
+                                     "sliding, joint")] if len(joint) else [])]:
+    ax.axhspan(value - se, value + se, color=colour, alpha=0.2, lw=0, label=f"{label} ±1 SE")
+ax.set_xticks(x, [f"{load:g}" for load in loads])
+ax.set_xlabel("$F_n$ (mN)")
+ax.set_ylabel(r"$\kappa$ (m$^4$ N$^{-1}$ s$^{-1}$)")
+ax.legend(frameon=False, fontsize=7)
+
+vbar = np.geomspace(0.05, 2e3, 400)
+model = branch()(vbar)
+bx.semilogx(vbar, model.abar, "k-", lw=1, label=r"model $\bar a$")
+bx.semilogx(vbar, model.zeta, "k--", lw=1, label=r"model $\zeta$")
+for load, g in friction.groupby("load_mN"):
+    if load not in per_load.index:
+        continue
+    f = per_load.loc[load]
+    v = g.v_mm_s * 1e-3 / f.v_c_m_s
+    colour = figures.load_colour(load)
+    bx.semilogx(v, g.a_um * 1e-6 / f.a0_m, "o", color=colour, ms=4, label=f"$a/a_0$, {load:g} mN")
+    bx.semilogx(v, g.b_um / g.a_um, "^", color=colour, mfc="white", ms=4)
+bx.set_xlabel(r"$v/v_c$ (sliding fit)")
+bx.set_ylabel(r"$a/a_0$ (filled), $\zeta = b/a$ (open)")
+bx.legend(frameon=False, fontsize=7)
+fig.tight_layout()
+figures.save(fig, png, pdf)
+
+# %%
+comparison.round(4)
