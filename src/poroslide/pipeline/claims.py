@@ -157,6 +157,7 @@ def claims_table(*, truth: dict, per_load: pd.DataFrame, material_fit: dict, fri
         ("network stress (Appendix B, Fig. SI2_Fig3)", "σ̄ = ā² − r̄²", "σ̄ is the total stress; the network part is ā² − r̄², ERRATA #5"),
     ]:
         rows.append(_row(claim, paper, correct, "misprint: " + correct, "see src/poroslide/ERRATA.md"))
+    rows.append(_sliding_kappa_claim())
     return pd.DataFrame(rows)
 
 
@@ -183,3 +184,20 @@ def _cavitation_summary(R, e0, E, kappa):
             vals.append(float(s.p0) * float(np.min(c.pressure(x, 0 * x))) / 1e6)
         parts.append(f"{L:g} mN: min p = " + "/".join(f"{p:.1f}" for p in vals) + " MPa at 0.02/0.1/1 mm/s")
     return "; ".join(parts)
+
+
+def _sliding_kappa_claim():
+    """The paper's friction peaks read as v_c = 4Ẽκ/a0 give a second κ (issue 15); its ratio to the κ of
+    the indentation τ is v_peak τ/a0 (`pipeline.sliding.paper_table`, results/fit/sliding_paper.csv)."""
+    from .sliding import paper_table
+
+    t = paper_table()
+    at_pe1, model = t[t.vbar_peak == 1.0], t[t.vbar_peak != 1.0]
+    return _row("the friction peak marks v_c = 4Ẽκ/a0 (Pe ≈ 1), so κ from the peaks equals κ from indentation",
+                "v_c ≈ " + _fmt(at_pe1.v_peak_m_s * 1e3, "mm/s") + " and τ = " + _fmt(at_pe1.tau_s, "s")
+                + " at " + _fmt(at_pe1.load_mN, "mN"),
+                "κ_peak/κ_indentation = v_peak τ/a0 = " + _fmt(at_pe1.ratio) + f" (peak read as v_c); "
+                + _fmt(model.ratio) + f" (peak of the friction extension, α = 0, at v/v_c = {model.vbar_peak.iloc[0]:.2f})",
+                "differs because the observed peaks sit 2–5× above the v_c that the indentation τ implies: "
+                "the two routes to κ disagree by that factor",
+                "κ = v_c a0/(4Ẽ) against a0²/(4τẼ) with the paper's R, e0, Ẽ; results/fit/sliding_paper.csv")
