@@ -37,6 +37,10 @@ coverage_out_csv = "results/report/coverage.csv"
 work_precision_png = "results/report/work_precision.png"
 coverage_png = "results/report/coverage.png"
 closure_png = "results/report/closure.png"
+sliding_csv = "results/fit/sliding.csv"
+sliding_comparison_csv = "results/fit/sliding_vs_indentation.csv"
+sliding_coverage_csv = "results/sliding/coverage.csv"
+sliding_paper_csv = "results/fit/sliding_paper.csv"
 
 # %%
 import json
@@ -272,3 +276,43 @@ print(f"α = 0 at the model's friction peak, Pe = {closure.pe.iloc[0]:.2f} (ζ =
 # α0(1 − ζ) therefore cannot give a single exponent over the whole branch; with the config key
 # `friction.alpha0` the workflow can explore such closures (σf² < 0 is refused as a
 # configuration error).
+
+# %% [markdown]
+# ## 7. Permeability from sliding (issue 15)
+# The steady contact shape gives a second κ, independent of the indentation creep:
+# a/a0 = ā(v/v_c) and b/a = ζ(v/v_c) are pure geometry of the branch, so fitting v_c and a0 per
+# load (`poroslide.sliding_fit`, on a Chebyshev interpolant of the branch) gives
+# Ẽ = 4Re0Fn/(πa0⁴) and κ = v_c a0/(4Ẽ); the joint fit shares Ẽ and κ across loads. The table
+# compares the two routes (ratio sliding/indentation, z-score of the difference of the logarithms),
+# then the coverage of the sliding fit over replicate noisy copies of one clean dataset at two noise
+# levels on a and b, then the paper's own friction peaks read as v_c (ratio = v_peak τ/a0).
+
+# %%
+sliding_comparison = pd.read_csv(sliding_comparison_csv)
+sliding_comparison
+
+# %%
+cov_s = pd.read_csv(sliding_coverage_csv)
+cov_s[["quantity", "load_mN", "noise_ab_um", "n", "bias_rel", "spread_rel", "mean_se_rel", "coverage_68",
+       "coverage_68_se", "coverage_95", "coverage_95_se"]].round(4)
+
+# %%
+pd.read_csv(sliding_paper_csv)[["load_mN", "reading", "v_peak_m_s", "tau_s", "a0_m", "vbar_peak",
+                                "kappa_indentation_m4_per_N_s", "kappa_sliding_m4_per_N_s", "ratio"]]
+
+# %%
+joint_k = sliding_comparison[(sliding_comparison.fit == "joint") & (sliding_comparison.quantity == "kappa_m4_per_N_s")]
+if len(joint_k):
+    r = joint_k.iloc[0]
+    print(f"joint κ: sliding {r.sliding:.4g} ± {r.sliding_se:.2g}, indentation {r.indentation:.4g} ± "
+          f"{r.indentation_se:.2g} (truth {truth['kappa_m4_per_N_s']:.4g}); ratio {r.ratio:.4f}, z = {r.z:.2f}")
+
+# %% [markdown]
+# Reading the numbers above: with radii drawn as model + Gaussian noise (the replicates) the sliding
+# fit is unbiased and its ±1 SE, ±2 SE intervals cover at the nominal rates. The default run measures
+# a and b on rendered contact images instead, and the rear edge b then carries a systematic error of
+# a fraction of a pixel that the standard errors (from the scatter of the residuals) do not include:
+# the sliding κ comes out low by a few per cent and the z-score against indentation can exceed 2
+# although both datasets come from one material. The consistency test flags measurement bias in b as
+# well as a disagreement of the model. The paper's peaks, read as v_c, give a κ several times the
+# indentation κ: that is the paper's own inconsistency, not a measurement effect.

@@ -108,6 +108,10 @@ REPORT_INPUTS = {
     "branch_csv": "results/model/branch.csv",
     "replicates_coverage_csv": "results/replicates/coverage.csv",
     "hard_cases_csv": "results/report/hard_cases.csv",
+    "sliding_csv": "results/fit/sliding.csv",
+    "sliding_comparison_csv": "results/fit/sliding_vs_indentation.csv",
+    "sliding_coverage_csv": "results/sliding/coverage.csv",
+    "sliding_paper_csv": "results/fit/sliding_paper.csv",
     **{f"bench_{b}_csv": f"results/benchmarks/{b}.csv" for b in BENCHMARKS},
 }
 
