@@ -16,8 +16,10 @@ the coefficients fall below 1e-13 by degree 48 for w and ln ā.
 
 Accuracy (stated and tested in tests/test_sliding_fit.py against
 `contact_at_velocity` and `contact_at_zeta` off the nodes): |Δζ| and |Δā|/ā
-≤ ERROR_BOUND = 1e-9 on [1, 1e5], of which the solver's own error at the nodes
-(≤ 1e-10; rtol 1e-12 asked) is most; S only to 1e-7 (its quadrature of |P x| is noisier).
+≤ ERROR_BOUND = 1e-10 on [1, 1e5], a bound that covers the solver's own error
+at the nodes (estimated ≤ 2e-11 for the shipped data, rtol 1e-12 asked) and at
+the test points; measured: ≤ 1e-12 (benchmarks/bench_sliding_fit.py). S only to
+1e-7 (its quadrature of |P x| is noisier).
 
 For v̄ ≤ 1 the contact is the disk: ā = ζ = 1, S = 2v̄/9 (exact). Above 1e5 the
 series are continued linearly in u (`extrapolated` is True there): callers flag
@@ -47,7 +49,7 @@ DEGREE = 48
 NODE_RTOL = 1e-12
 NODE_ACCEPT = 1e-10
 #: Stated bound on |Δζ| and |Δā|/ā of the interpolant on [1, VBAR_MAX] (tested).
-ERROR_BOUND = 1e-9
+ERROR_BOUND = 1e-10
 #: Stated bound on |ΔS|/S (tested).
 SHEAR_ERROR_BOUND = 1e-7
 DATA_FILE = "branch_chebyshev.json"

@@ -7,7 +7,7 @@ the sliding direction are
 
 with ā and ζ the geometry of the steady branch (MODEL §2–3; no friction law
 involved), evaluated through the Chebyshev interpolant of `branch_interp`
-(error ≤ 1e-9). Residuals are taken in a and b, the measured quantities, with
+(error ≤ 1e-10). Residuals are taken in a and b, the measured quantities, with
 one common variance. Friction is optional (`friction=`):
 
 - ``"none"`` (default): geometry only;
