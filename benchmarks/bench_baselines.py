@@ -39,7 +39,7 @@ def main():
             rows.append(dict(table="velocity", method="paper procedure (N=20)", param=d, vbar=vb,
                              time_s=best_time(lambda: paper_procedure(vb, dzeta=d, dabar=d, n_terms=20),
                                               repeat=2, min_total=0.0),
-                             err_abar=rel(r.abar, ref.abar), err_zeta=rel(r.zeta, ref.zeta), n_solves=r.n_solves,
+                             err_abar=rel(r.abar, ref.abar), err_zeta=rel(r.zeta, ref.zeta), n_solves=r.nfev,
                              success=r.success))
         for rtol in [1e-3, 1e-6, 1e-10]:
             r = contact_at_velocity(vb, rtol=rtol)

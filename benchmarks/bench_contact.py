@@ -1,52 +1,201 @@
-"""The Pe > 1 lightning solver: work against precision.
+"""The Pe > 1 lightning solver: work against precision, speed as users call it, the friction peak.
 
-Three tables in one CSV (column `table`):
+Tables in one CSV (column `table`):
 - `unit`: one unit-domain solve at resolution n (degree = poles = n) for
   several ζ; error of V and IP against n = 56, and the boundary misfit.
-- `peclet`: `contact_at_peclet(pe, rtol)`; error of ā and ζ against rtol = 1e-13
-  and the estimated error the result reports; time per Pe point.
-- `branch`: `trace_branch(1e3, 200)`, the whole branch, total time.
+- `peclet`: `contact_at_peclet(pe, rtol)`; true error (max over ā, ζ, Pe, v̄, V)
+  against rtol = 1e-13, the estimated error the result reports, median time per
+  Pe point, unit solves.
+- `friction`: J, lift and Ft/Fn at the default rtol against rtol = 1e-13 with
+  a finer J rule, beside their error estimates.
+- `speed`: per Pe point, median time in a default environment (no threading
+  variable) and with OPENBLAS_NUM_THREADS=1, measured in child processes of this
+  run, with unit solves; `first_call` is the first call after import.
+- `branch`: `trace_branch(1e3, 200)`, the whole branch, median time (both envs).
+- `peak`: the friction peak Pe*, ζ*, (Ft/Fn)* (α ≡ 0) from a polynomial fit of
+  the shear term against ζ near its maximum, with the spread over fits.
 """
 
 from __future__ import annotations
 
+import json
+import os
+import subprocess
+import sys
 import time
 
+import numpy as np
 import pandas as pd
 
 from _common import best_time, parser, rel, write_csv
-from poroslide.contact import Resolution, contact_at_peclet, solve_unit, trace_branch
+
+SPEED_PES = [1.1, 2.0, 10.0, 50.0, 1000.0]
+WP_PES = [1.1, 10.0, 1e3, 1e6, 1e9]
+FIELDS = ("pe", "vbar", "abar", "zeta", "V")
 
 
-def main():
-    args = parser(__doc__, "results/benchmarks/contact.csv").parse_args()
-    zetas = [0.9, 0.56] if args.quick else [0.95, 0.9, 0.7, 0.56, 0.45, 0.42]
-    ns = [8, 16, 24, 32] if args.quick else [8, 12, 16, 20, 24, 28, 32, 36, 40, 44, 48]
+def median_time(fn, repeat: int = 7) -> float:
+    ts = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn()
+        ts.append(time.perf_counter() - t)
+    return float(np.median(ts))
+
+
+def probe(quick: bool) -> dict:
+    """Run in a child process: first-call cost, then medians per point (this process's env)."""
+    t0 = time.perf_counter()
+    from poroslide.contact import contact_at_peclet, trace_branch
+
+    t_import = time.perf_counter() - t0
+    t = time.perf_counter()
+    contact_at_peclet(50.0)
+    first = time.perf_counter() - t
+    later = median_time(lambda: contact_at_peclet(50.0), 5)
+    points = {}
+    for pe in SPEED_PES:
+        r = contact_at_peclet(pe)
+        points[str(pe)] = dict(ms=1e3 * median_time(lambda: contact_at_peclet(pe), 3 if quick else 9),
+                               nfev=r.nfev, nit=r.nit)
+    n = 40 if quick else 200
+    branch = median_time(lambda: trace_branch(1e3, n), 1 if quick else 3)
+    return dict(import_s=t_import, first_s=first, later_s=later, points=points, branch_s=branch, branch_n=n)
+
+
+def run_probe(env_threads: str | None, quick: bool) -> dict:
+    env = dict(os.environ)
+    env.pop("OPENBLAS_NUM_THREADS", None)
+    if env_threads is not None:
+        env["OPENBLAS_NUM_THREADS"] = env_threads
+    cmd = [sys.executable, __file__, "--probe"] + (["--quick"] if quick else [])
+    out = subprocess.run(cmd, env=env, capture_output=True, text=True, check=True)
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def speed_rows(quick: bool) -> list[dict]:
+    # alternate the two environments, twice, and keep the median of each
+    runs = {"default": [], "1": []}
+    for _ in range(1 if quick else 2):
+        runs["default"].append(run_probe(None, quick))
+        runs["1"].append(run_probe("1", quick))
+    rows = []
+    med = lambda env, f: float(np.median([f(r) for r in runs[env]]))
+    for pe in SPEED_PES:
+        k = str(pe)
+        rows.append(dict(table="speed", method="lightning", param=1e-10, pe=pe,
+                         ms_default=med("default", lambda r: r["points"][k]["ms"]),
+                         ms_single=med("1", lambda r: r["points"][k]["ms"]),
+                         nfev=runs["1"][0]["points"][k]["nfev"], nit=runs["1"][0]["points"][k]["nit"]))
+    rows.append(dict(table="speed", method="first_call", param=1e-10, pe=50.0,
+                     ms_default=1e3 * med("default", lambda r: r["first_s"]),
+                     ms_single=1e3 * med("1", lambda r: r["first_s"]),
+                     later_ms_default=1e3 * med("default", lambda r: r["later_s"]),
+                     later_ms_single=1e3 * med("1", lambda r: r["later_s"]),
+                     import_ms_single=1e3 * med("1", lambda r: r["import_s"])))
+    n = runs["1"][0]["branch_n"]
+    rows.append(dict(table="branch", method="lightning", param=n, pe=1e3,
+                     time_s=med("1", lambda r: r["branch_s"]),
+                     ms_default=1e3 * med("default", lambda r: r["branch_s"]),
+                     ms_single=1e3 * med("1", lambda r: r["branch_s"])))
+    return rows
+
+
+def unit_rows(quick: bool) -> list[dict]:
+    from poroslide.contact import Resolution, solve_unit
+    from poroslide.contact.branch import _branch_values
+
+    zetas = [0.9, 0.56] if quick else [0.95, 0.9, 0.7, 0.56, 0.45, 0.42]
+    ns = [8, 16, 24, 32] if quick else [8, 12, 16, 20, 24, 28, 32, 36, 40, 44, 48]
     rows = []
     for z in zetas:
         ref = solve_unit(z, Resolution(56, 56))
         for n in ns:
             sol = solve_unit(z, Resolution(n, n))
             t = best_time(lambda: solve_unit(z, Resolution(n, n)), repeat=3)
-            rows.append(dict(table="unit", method="lightning", param=n, zeta=z, pe=ref.V / ((ref.I0 + ref.V * ref.IP) / (0.5 * 3.141592653589793)) ** -0.5,
+            rows.append(dict(table="unit", method="lightning", param=n, zeta=z, pe=_branch_values(ref)[1],
                              time_s=t, err_V=rel(sol.V, ref.V), err_IP=rel(sol.IP, ref.IP), residual=sol.residual))
-    pes = [2.0, 50.0] if args.quick else [1.1, 2.0, 10.0, 50.0, 1000.0, 1e4]
-    rtols = [1e-6, 1e-10] if args.quick else [1e-4, 1e-6, 1e-8, 1e-10, 1e-12]
+    return rows
+
+
+def peclet_rows(quick: bool) -> list[dict]:
+    from poroslide.contact import contact_at_peclet
+
+    pes = [10.0, 1e6] if quick else WP_PES
+    rtols = [1e-6, 1e-10] if quick else [1e-4, 1e-6, 1e-8, 1e-10, 1e-12]
+    rows = []
     for pe in pes:
         ref = contact_at_peclet(pe, rtol=1e-13)
         for rtol in rtols:
             r = contact_at_peclet(pe, rtol=rtol)
-            t = best_time(lambda: contact_at_peclet(pe, rtol=rtol), repeat=3, min_total=0.2)
+            t = median_time(lambda: contact_at_peclet(pe, rtol=rtol), 3 if quick else 7)
+            true = max(rel(getattr(r, f), getattr(ref, f)) for f in FIELDS)
             rows.append(dict(table="peclet", method="lightning", param=rtol, zeta=r.zeta, pe=pe, time_s=t,
-                             err_abar=rel(r.abar, ref.abar), err_zeta=rel(r.zeta, ref.zeta), est_error=r.error,
-                             residual=r.residual, nfev=r.nfev, success=r.success))
-    n_branch = 40 if args.quick else 200
-    t = time.perf_counter()
-    pts = trace_branch(1e3, n_branch)
-    t = time.perf_counter() - t
-    rows.append(dict(table="branch", method="lightning", param=n_branch, pe=pts[-1].pe, time_s=t,
-                     est_error=max(p.error for p in pts), success=all(p.success for p in pts)))
+                             err_true=true, err_abar=rel(r.abar, ref.abar), err_zeta=rel(r.zeta, ref.zeta),
+                             est_error=r.error, ref_est_error=ref.error, residual=r.residual, nfev=r.nfev,
+                             nit=r.nit, success=r.success, status=r.status))
+    return rows
+
+
+def friction_rows(quick: bool) -> list[dict]:
+    from poroslide.contact import contact_at_peclet
+    from poroslide.contact.unit import _abs_moment
+    from poroslide.friction import friction_ratio, friction_ratio_error
+
+    rows = []
+    for pe in ([30.0] if quick else [1.1, 2.0, 10.0, 30.0, 1e3, 1e4]):
+        r, ref = contact_at_peclet(pe), contact_at_peclet(pe, rtol=1e-13)
+        J_ref = ref.vbar * ref.abar**6 * _abs_moment(ref.unit, n=24, n_samples=60)
+        f_ref = np.sqrt(2 * J_ref * (1 + ref.zeta) ** 2 * ref.abar**3 / (3 * np.pi))
+        rows.append(dict(table="friction", method="lightning", param=1e-10, pe=pe,
+                         err_J=rel(r.J, J_ref), est_J=r.J_error, err_lift=rel(r.lift, ref.lift), est_lift=r.lift_error,
+                         err_FtFn=rel(friction_ratio(r), f_ref), est_FtFn=friction_ratio_error(r)))
+    return rows
+
+
+def peak_rows(quick: bool) -> list[dict]:
+    """Maximise the shear term S(ζ) = (Ft/Fn)² (α ≡ 0) along the branch."""
+    from poroslide.contact import contact_at_zeta
+    from poroslide.friction import shear_term
+
+    S = lambda z: shear_term(contact_at_zeta(float(z), rtol=1e-13))
+    # coarse: the maximum lies near ζ = 0.9504 (Pe ≈ 1.732)
+    zs = np.linspace(0.93, 0.97, 9)
+    z0 = zs[int(np.argmax([S(z) for z in zs]))]
+    est = []
+    for half, deg, m in ([(2e-3, 6, 13)] if quick else [(4e-3, 8, 17), (2e-3, 6, 13), (1e-3, 6, 13), (2e-3, 8, 21)]):
+        z = np.linspace(z0 - half, z0 + half, m)
+        p = np.polynomial.Chebyshev.fit(z, [S(v) for v in z], deg)
+        roots = p.deriv().roots()
+        roots = roots[np.isreal(roots)].real
+        roots = roots[(roots > z[0]) & (roots < z[-1])]
+        zstar = float(roots[np.argmin(abs(roots - z0))])
+        z0 = zstar
+        est.append(zstar)
+    zstar = est[-1]
+    c = contact_at_zeta(zstar, rtol=1e-13)
+    pes = [contact_at_zeta(z, rtol=1e-13).pe for z in est]
+    return [dict(table="peak", method="lightning", param=len(est), zeta=zstar, pe=c.pe,
+                 pe_spread=float(np.ptp(pes)), zeta_spread=float(np.ptp(est)),
+                 FtFn=float(np.sqrt(shear_term(c))), pe_minus_sqrt3=c.pe - np.sqrt(3.0))]
+
+
+def main():
+    p = parser(__doc__, "results/benchmarks/contact.csv")
+    p.add_argument("--probe", action="store_true", help=argparse_hidden())
+    args = p.parse_args()
+    if args.probe:
+        print(json.dumps(probe(args.quick)))
+        return
+    rows = speed_rows(args.quick)  # first: the children must not compete with this process
+    rows += unit_rows(args.quick) + peclet_rows(args.quick) + friction_rows(args.quick) + peak_rows(args.quick)
     write_csv(pd.DataFrame(rows), args.out)
+
+
+def argparse_hidden():
+    import argparse
+
+    return argparse.SUPPRESS
 
 
 if __name__ == "__main__":

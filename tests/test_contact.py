@@ -113,7 +113,7 @@ def test_disk_limit_is_the_closed_form():
 
 def test_no_contact_below_zeta_inf():
     zi = zeta_limit()
-    assert 0.39 < zi < 0.393
+    assert 0.3915 < zi < 0.3916
     with pytest.raises(ContactSolverError, match="zeta_inf"):
         solve_unit(zi - 0.01)
 
@@ -130,7 +130,8 @@ def test_contact_satisfies_its_defining_conditions(pe):
     r = poroslide.contact_at_peclet(pe)
     assert r.success and r.error <= 1e-10
     assert r.pe == pytest.approx(pe, rel=1e-10)
-    assert abs(r.force_balance()) < 1e-13
+    # V = Pe ā² at the target differs from the unit solve's V by its miss of the target (≤ rtol)
+    assert abs(r.force_balance()) <= 1e-10
     assert r.vbar == pytest.approx(r.pe * r.abar, rel=1e-14)
     # σ̄ ≥ 0 in the contact and just touches 0 at the interior point (x_min ā, 0)
     th = np.linspace(-np.pi, np.pi, 181)
@@ -163,6 +164,7 @@ def test_continuity_at_pe_1_from_above():
         r = poroslide.contact_at_peclet(pe)
         w = np.sqrt(1 - r.zeta)
         rep = np.finfo(float).eps / w**2  # relative rounding of 1 − ζ and 1 − ā in double
+        rep += r.errors["zeta"] / (2 * w**2)  # w = √(1 − ζ) from the ζ the result vouches for
         assert r.status == 0
         assert (r.pe - 1) / w == pytest.approx(2.0, rel=5 * w + rep)  # Pe − 1 = 2w + O(w²)
         assert (1 - r.abar) / w**2 == pytest.approx(2 / (3 * np.pi), rel=10 * w + 10 * rep)
@@ -224,10 +226,11 @@ def test_lift_and_J_integrals():
     # lift = ∫∫ p̄ = π/2 − ∫∫ (ā² − r̄²) by force balance
     network = r.abar**4 * domain.integral_network(r.zeta)
     assert r.lift == pytest.approx(np.pi / 2 - network, rel=1e-12)
-    assert r.lift > 0
+    assert r.lift > 0 and r.lift_error < 1e-10
     # J: self-convergence of the split rule, and an independent midpoint rule (error ~h²)
-    J_fine = r.vbar * r.abar**6 * _abs_moment(r.unit, n_samples=200, n=20, smallest=1e-12)
-    assert r.J == pytest.approx(J_fine, rel=5e-8)  # J is good to ~2e-8 (kink where P = 0 meets ∂D)
+    J_fine = r.vbar * r.abar**6 * _abs_moment(r.unit, n=24, n_samples=60)
+    assert abs(r.J - J_fine) <= r.J_error * r.J and r.J_error <= 1e-10
+    assert r.J == pytest.approx(J_fine, rel=1e-12)
     n_th, n_r = 1200, 600
     th = (np.arange(n_th) + 0.5) / n_th * np.pi
     rho = domain.polar_radius(th, r.zeta)
@@ -248,9 +251,15 @@ def test_result_is_immutable_and_fields_vanish_outside():
 
 # ---- input checks --------------------------------------------------------------------------
 
-@pytest.mark.parametrize("pe", [0.0, -1.0, np.nan, np.inf, "fast", [2.0, 3.0], 1j])
+@pytest.mark.parametrize("pe", [0.0, -1.0, np.nan, np.inf, 2e12, 1e308])
 def test_contact_at_peclet_rejects_bad_pe(pe):
     with pytest.raises(ValueError, match=r"^pe must"):
+        poroslide.contact_at_peclet(pe)
+
+
+@pytest.mark.parametrize("pe", ["fast", "50", [2.0, 3.0], 1j, None, True, np.array([2.0])])
+def test_contact_at_peclet_rejects_non_real_pe(pe):
+    with pytest.raises(TypeError, match=r"^pe must be a real number"):
         poroslide.contact_at_peclet(pe)
 
 
@@ -258,6 +267,11 @@ def test_contact_at_peclet_rejects_bad_pe(pe):
 def test_rtol_out_of_range(rtol):
     with pytest.raises(ValueError, match=r"^rtol must"):
         poroslide.contact_at_peclet(2.0, rtol=rtol)
+
+
+def test_rtol_must_be_a_number():
+    with pytest.raises(TypeError, match=r"^rtol must be a real number"):
+        poroslide.contact_at_peclet(2.0, rtol="1e-8")
 
 
 def test_contact_at_velocity_rejects_bad_vbar():

@@ -97,7 +97,7 @@ def test_paper_procedure_converges_to_the_branch_with_the_step(vbar):
     assert _error(fine, ref) < _error(coarse, ref)
     assert _error(coarse, ref) <= 2 * 2e-3
     assert _error(fine, ref) <= 2 * 5e-4
-    assert fine.n_solves > 3 * coarse.n_solves  # cost ∝ 1/Δ
+    assert fine.nfev > 3 * coarse.nfev  # cost ∝ 1/Δ
     assert fine.vbar == pytest.approx(vbar, rel=1e-14)
     assert fine.pe == pytest.approx(vbar / fine.abar, rel=1e-14)
 
@@ -129,14 +129,14 @@ def test_paper_branch_continues_along_the_branch_at_the_cost_of_its_last_point()
         assert r.vbar == pytest.approx(v, rel=1e-14)
         assert _error(r, poroslide.contact_at_velocity(v)) <= 2 * 2e-3
     direct = paper_procedure(20.0, dzeta=2e-3, dabar=2e-3)
-    assert sum(r.n_solves for r in results) <= 1.2 * direct.n_solves
+    assert sum(r.nfev for r in results) <= 1.2 * direct.nfev
     with pytest.raises(ValueError, match="vbars must be strictly increasing"):
         paper_branch([5.0, 2.0])
 
 
 def test_paper_procedure_reports_an_exhausted_budget():
     r = paper_procedure(20.0, max_solves=50)
-    assert not r.success and r.status == 2 and r.n_solves == 50 and "max_solves" in r.message
+    assert not r.success and r.status == 2 and r.nfev == 50 and "max_solves" in r.message
 
 
 # ---- input checks -----------------------------------------------------------------------

@@ -73,6 +73,24 @@ def friction_ratio(contact: ContactResult, alpha: Closure = alpha_zero) -> float
     return float(np.sqrt(s - a))
 
 
+def friction_ratio_error(contact: ContactResult, alpha: Closure = alpha_zero) -> float:
+    """Relative error bound of `friction_ratio(contact, alpha)`.
+
+    From the contact's bounds on J (`ContactResult.J_error`), ā and ζ: the shear term
+    s = 2J(1+ζ)²ā³/(3π) has relative error e_J + 2ζ e_ζ/(1+ζ) + 3 e_ā; α(ζ) moves by
+    |α'(ζ)| ζ e_ζ (central difference); Ft/Fn = √(s − α) has half the relative error
+    of s − α.
+    """
+    e = contact.errors
+    e_z, e_a = e.get("zeta", 0.0), e.get("abar", 0.0)
+    s = shear_term(contact)
+    zeta = contact.zeta
+    h = 1e-6 * min(zeta, 1.0 - zeta) if zeta < 1.0 else 0.0
+    dalpha = abs(float(alpha(zeta + h)) - float(alpha(zeta - h))) / (2 * h) if h > 0 else 0.0
+    ds = s * (contact.J_error + 2 * zeta * e_z / (1 + zeta) + 3 * e_a) + dalpha * zeta * e_z
+    return float(0.5 * ds / (s - float(alpha(zeta))))
+
+
 def friction_ratio_at_peclet(pe, alpha: Closure = alpha_zero, *, rtol: float = 1e-10) -> float:
     """Ft/Fn at Péclet number pe > 0 (solves the contact first)."""
     return friction_ratio(contact_at_peclet(pe, rtol=rtol), alpha)

@@ -67,7 +67,7 @@ class BaselineResult:
         a/a0 and b/a at the final state.
     nit : int
         Sweeps (a run of ζ steps followed by a run of ā steps).
-    n_solves : int
+    nfev : int
         Series solves, one per step plus the initial one.
     success : bool
     status : int
@@ -82,7 +82,7 @@ class BaselineResult:
     abar: float
     zeta: float
     nit: int
-    n_solves: int
+    nfev: int
     success: bool
     status: int
     unit: SeriesSolution = field(repr=False)
@@ -100,18 +100,18 @@ def _march(target_V, dzeta, dabar, n_terms, max_solves, start=(0, 1.0)):
     """Appendix B's loop from ā = 1 − k Δā, ζ (start = (k, ζ)); target_V(ā) is V = v̄ā
     (or Pe ā²). Returns a BaselineResult and the final (k, ζ)."""
     k, zeta = start  # ā = 1 − k Δā (counted, so that ā carries no rounding drift)
-    n_solves, nit, status = 0, 0, 0
+    nfev, nit, status = 0, 0, 0
 
     def abar(k):
         return 1.0 - k * dabar
 
     def solve(z):
-        nonlocal n_solves
-        if n_solves >= max_solves:
+        nonlocal nfev
+        if nfev >= max_solves:
             raise _Stop(2)
         if not 0.0 < z <= 1.0:
             raise _Stop(3)
-        n_solves += 1
+        nfev += 1
         return solve_unit_series(z, n_terms)
 
     def contact_violated(sol, a):  # σ̄ < 0 somewhere inside ⇔ V > V(ζ)
@@ -144,7 +144,7 @@ def _march(target_V, dzeta, dabar, n_terms, max_solves, start=(0, 1.0)):
         status = 1
     a = abar(k)
     V = target_V(a)
-    return BaselineResult(V / a, V / a**2, a, zeta, nit, n_solves, status == 0, status, sol), (k, zeta)
+    return BaselineResult(V / a, V / a**2, a, zeta, nit, nfev, status == 0, status, sol), (k, zeta)
 
 
 def _check_steps(dzeta, dabar, n_terms, max_solves):
@@ -227,7 +227,7 @@ def paper_branch(
     the final (ā, ζ) of the previous velocity, which lies above the next branch
     point in both ā and b = ζā, so the march applies unchanged. Arguments as in
     `paper_procedure`; `vbars` must be strictly increasing, each > 1, and
-    `max_solves` caps each march. `n_solves` counts the solves of each march.
+    `max_solves` caps each march. `nfev` counts the solves of each march.
     """
     vbars = _checks.real_array("vbars", vbars, ndim=1)
     for v in vbars:

@@ -1,47 +1,67 @@
 """The steady sliding contact for every Pe > 0: circular for Pe ≤ 1, the
-asymmetric free-boundary solution of MODEL §3 for Pe > 1.
+asymmetric free-boundary solution of MODEL §3 for 1 < Pe ≤ `PE_MAX`.
 
-The unknown ζ is found by a one-dimensional root find of Pe(ζ) (or v̄(ζ)) on
-the unit-domain solutions of `unit.solve_unit`. The variable of the root find
-is w = √(1 − ζ), in which the branch is regular at Pe = 1: an expansion of the
-contact condition about the disk gives V = 1 + 2w + O(w²) and
-ā = 1 − 2w²/(3π) + O(w³), so Pe − 1 = 2w + O(w²) (checked in the tests).
-Below Pe − 1 = `PE_ASYMPTOTIC` that expansion is used directly: there
-1 − ζ < 3e-13 and its truncation error is below 1e-18.
+The unknown ζ is found by a one-dimensional root find of ln Pe (or ln v̄) in
+q = ln(w/(w∞ − w)), w = √(1 − ζ) (`guide`): every real q is a point of the
+branch, so the iteration can neither leave it nor underflow. The root find is
+Newton's method from the shipped branch guide (start and slope good to ~1e-8),
+usually two unit solves; a bisection in q, bounded in steps, takes over if
+Newton does not settle. Below Pe − 1 = `PE_ASYMPTOTIC` the expansion about the
+disk, V = 1 + 2w + O(w²), ā = 1 − 2w²/(3π) + O(w³), is used directly (checked
+against the solver in the tests).
 
-Error estimates (`ContactResult.error`) are first-order bounds built from the
-boundary misfit η of the lightning fit (maximum principle), propagated to V,
-IP, ā, Pe and, through the slope of the branch, to ζ.
+Error estimates (`ContactResult.errors`) are first-order bounds: the boundary
+misfit η of the lightning fit bounds the error of P everywhere (maximum
+principle) and so of V, IP, J; the root find's distance to the target,
+|F|/slope with F = ln(Pe/target) measured at the returned point, is carried to
+every field through the slopes of the branch, computed (not extrapolated) in
+the guide. They bound the distance of each returned field to the exact branch
+point at the target.
+
+The library limits BLAS threads to one around its solves (`_threads`): the
+dense problems are small, and threaded BLAS only adds overhead. This makes the
+contact package depend on numpy, scipy and threadpoolctl.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from functools import lru_cache
+from types import MappingProxyType
 
 import numpy as np
-from scipy.interpolate import PchipInterpolator
-from scipy.optimize import brentq
 
 from .. import _checks
-from . import domain
-from .lightning import Resolution, fit_harmonic
+from . import domain, guide as _guide_mod
+from ._args import check_integer, check_real
+from ._threads import single_threaded
+from .lightning import Resolution
 from .unit import ContactSolverError, DiskSolution, UnitSolution, off_axis_minimum, solve_unit
 
 #: Below this Pe − 1 (or v̄ − 1) the expansion about the disk is used.
 PE_ASYMPTOTIC = 1e-6
-#: Default relative tolerance on ā and ζ.
+#: Largest Pe (and v̄) accepted. The branch goes on (ζ → ζ∞, Pe ~ 2e5 (0.01/(ζ − ζ∞))³),
+#: but there min P ~ Pe^(−2/3) approaches the misfit of the solver: at 1e12 the error
+#: bound is ~1e-6; beyond it the guide ends.
+PE_MAX = 1e12
+#: Default relative tolerance.
 RTOL = 1e-10
 #: Finest resolution tried before giving up.
 MAX_RESOLUTION = Resolution(48, 48)
+#: Newton steps per resolution, then bisection steps, before giving up.
+MAX_NEWTON, MAX_BISECT = 8, 80
+#: Safety factor on the slopes of the branch in the error bounds.
+SLOPE_SAFETY = 1.1
 
 _STATUS = {
-    0: "converged: estimated relative error of abar and zeta within rtol",
+    0: "converged: estimated relative error of every field within rtol",
     1: "circular contact (Pe <= 1): closed form",
     2: "asymptotic expansion about the disk (Pe - 1 below PE_ASYMPTOTIC)",
     3: "estimated error exceeds rtol at the finest resolution (zeta too close to zeta_inf)",
     4: "minimiser of the contact condition is not on the symmetry axis",
+    5: "root find did not reach rtol (iteration limit); the estimate says how far it is",
 }
+
+FIELDS = ("pe", "vbar", "abar", "zeta", "V")
 
 
 @dataclass(frozen=True, eq=False)
@@ -58,11 +78,16 @@ class ContactResult:
     status : int
     message : str
     error : float
-        Estimated relative error bound of ā and ζ (0 for closed forms).
+        max of `errors`: a bound on the relative error of every returned field.
+    errors : mapping
+        Relative error bound of each of pe, vbar, abar, zeta, V against the exact
+        branch point at the requested Pe (or v̄, or ζ).
     residual : float
         Boundary misfit η of the pressure solve (|P error| ≤ η in D).
     nfev : int
         Unit-domain solves used.
+    nit : int
+        Root-find iterations (0 for closed forms and `contact_at_zeta`).
     unit : DiskSolution or UnitSolution
         The unit-domain solution: p̄(x̄, ȳ) = v̄ ā³ P(x̄/ā, ȳ/ā).
     """
@@ -78,6 +103,11 @@ class ContactResult:
     residual: float
     nfev: int
     unit: DiskSolution | UnitSolution = field(repr=False)
+    nit: int = 0
+    errors: MappingProxyType = field(default_factory=lambda: MappingProxyType({}), repr=False)
+    #: d ln(·)/dq and the error of q, for carrying errors to J and the lift
+    _dq: float = field(default=0.0, repr=False)
+    _q: float = field(default=-np.inf, repr=False)
 
     @property
     def message(self) -> str:
@@ -91,11 +121,13 @@ class ContactResult:
         s = (x + 1j * y) / self.abar
         return s, domain.contains(s, self.zeta)
 
+    @single_threaded
     def pressure(self, x, y):
         """Normalized pore pressure p̄ at (x̄, ȳ); 0 outside the contact."""
         s, inside = self._scaled(x, y)
         return np.where(inside, self.vbar * self.abar**3 * self.unit.P(np.where(inside, s, 0)), 0.0)
 
+    @single_threaded
     def stress(self, x, y):
         """Normalized contact stress σ̄ = ā² − r̄² + p̄ at (x̄, ȳ); 0 outside."""
         s, inside = self._scaled(x, y)
@@ -109,6 +141,7 @@ class ContactResult:
 
     def contact_line(self, n: int = 400):
         """(x̄, ȳ) of the closed contact line, counterclockwise from (ā, 0)."""
+        n = check_integer("n", n, minimum=2)
         t = np.linspace(-np.pi, np.pi, n)
         r = domain.polar_radius(t, self.zeta) * self.abar
         return r * np.cos(t), r * np.sin(t)
@@ -125,9 +158,39 @@ class ContactResult:
         return self.vbar * self.abar**5 * self.unit.IP
 
     @property
+    def lift_error(self) -> float:
+        """Relative error bound of `lift` (0 for the disk, where lift = 0 exactly)."""
+        u = self.unit
+        if isinstance(u, DiskSolution) or self.lift == 0.0:
+            return 0.0
+        a4 = self.abar**4
+        da = _unit_errors(u)[1]
+        # lift = π/2 − ā⁴ I0(ζ): its dependence on q through ā and ζ
+        w2 = 1.0 - self.zeta
+        dI0 = np.pi * (3.0 - 3.0 * self.zeta**2) / 8.0
+        g = _guide_mod.load()
+        dlift_dq = a4 * (4 * domain.integral_network(self.zeta) * abs(g.dlna(self._q))
+                         + dI0 * 2 * w2 * float(_guide_mod.dlnw_dq(self._q)))
+        absolute = a4 * (self.V * u.err_IP + abs(u.IP) * u.err_V) + 4 * abs(self.lift) * da + dlift_dq * self._dq
+        return float(absolute / abs(self.lift))
+
+    @property
+    @single_threaded
     def J(self) -> float:
         """∫∫ |p̄ x̄| dĀ = v̄ ā⁶ ∫∫_D |P x| (MODEL §4); π Pe/12 for Pe ≤ 1."""
         return self.vbar * self.abar**6 * self.unit.J
+
+    @property
+    @single_threaded
+    def J_error(self) -> float:
+        """Relative error bound of `J`: quadrature and misfit (`unit.abs_moment_error`), the
+        errors of V and ā (J = V ā⁵ J_unit), and the root find's through d ln J/dq."""
+        u = self.unit
+        if isinstance(u, DiskSolution):
+            return self.errors.get("pe", 0.0)
+        eV, da, _, _ = _unit_errors(u)
+        root = abs(_guide_mod.load().dlnJ(self._q)) * self._dq if self._dq else 0.0
+        return float(u.err_J / u.J + eV + 5 * da + root)
 
     def force_balance(self) -> float:
         """∫∫ σ̄ dĀ − π/2: zero up to rounding when the result is consistent."""
@@ -135,15 +198,36 @@ class ContactResult:
         return self.abar**4 * (u.I0 + self.V * u.IP) - 0.5 * np.pi
 
 
+def _errors(**kw) -> MappingProxyType:
+    return MappingProxyType({k: float(kw.get(k, 0.0)) for k in FIELDS})
+
+
 def _disk_result(pe: float) -> ContactResult:
-    return ContactResult(pe, pe, 1.0, 1.0, pe, True, 1, 0.0, 0.0, 0, DiskSolution())
+    return ContactResult(pe, pe, 1.0, 1.0, pe, True, 1, 0.0, 0.0, 0, DiskSolution(), errors=_errors())
+
+
+def _expansion_coefficients() -> tuple[float, float]:
+    """c_pe, c_v of Pe − 1 = 2w + c_pe w², v̄ − 1 = 2w + c_v w² (fitted in `guide`)."""
+    g = _guide_mod.load()
+    return g.c_pe, g.c_v
+
+
+def _asymptotic_at_w(w: float, value: float | None = None, which: int = 0) -> ContactResult:
+    """The expansion about the disk at w = √(1 − ζ) (error O(w³) in every field)."""
+    eps = w * w
+    abar = 1.0 - 2.0 * eps / (3.0 * np.pi)
+    c_pe, c_v = _expansion_coefficients()
+    pe = 1.0 + 2.0 * w + c_pe * eps
+    vbar = 1.0 + 2.0 * w + c_v * eps
+    if value is not None:  # keep the requested value exactly
+        pe, vbar = (value, value * abar) if which == 0 else (value / abar, value)
+    err = max(10.0 * w**3, np.finfo(float).eps)
+    return ContactResult(pe, vbar, abar, 1.0 - eps, pe * abar**2, True, 2, err, 0.0, 0, DiskSolution(),
+                         errors=_errors(pe=err, vbar=err, abar=err, zeta=err, V=err))
 
 
 def _asymptotic_result(pe: float) -> ContactResult:
-    w = 0.5 * (pe - 1.0)
-    eps = w * w
-    abar = 1.0 - 2.0 * eps / (3.0 * np.pi)
-    return ContactResult(pe, pe * abar, abar, 1.0 - eps, pe * abar**2, True, 2, 0.0, 0.0, 0, DiskSolution())
+    return _asymptotic_at_w(0.5 * (pe - 1.0), pe, 0)
 
 
 def _branch_values(sol) -> tuple[float, float, float]:
@@ -154,228 +238,282 @@ def _branch_values(sol) -> tuple[float, float, float]:
 
 def _relative_errors(sol) -> tuple[float, float]:
     """First-order relative error bounds of ā and of Pe from those of V and IP."""
-    S = sol.I0 + sol.V * sol.IP
-    da = (abs(sol.IP) * sol.err_V + sol.V * sol.err_IP) / (4 * S)
-    dpe = sol.err_V / sol.V + 2 * da
+    eV, da, dpe, _ = _unit_errors(sol)
     return da, dpe
 
 
-@lru_cache(maxsize=1)
-def _guide():
-    """Coarse table of the branch: (ln(Pe − 1), ln(v̄ − 1)) → w, for starting values and
-    slopes of the root find, and d ln ā/dw, for carrying its error to ā."""
-    w = np.array([1e-4, 1e-3, 1e-2, 0.03, 0.06, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6,
-                  0.63, 0.66, 0.69, 0.71, 0.73, 0.745, 0.76, 0.77, 0.775])
-    zetas = 1 - w * w
-    rows = []
-    for z in zetas:
-        sol = solve_unit(float(z), Resolution(36, 36))
-        abar, pe, vbar = _branch_values(sol)
-        rows.append((np.log(pe - 1), np.log(vbar - 1), np.log(np.sqrt(1 - z)), np.log(abar)))
-    rows = np.array(rows)
-    # ln ā against w, with ln ā = −2w²/(3π) + … at w = 0
-    lna = PchipInterpolator(np.r_[0.0, np.exp(rows[:, 2])], np.r_[0.0, rows[:, 3]])
-    return _Guide(rows[:, 0], rows[:, 2]), _Guide(rows[:, 1], rows[:, 2]), lna.derivative()
+def _unit_errors(sol) -> tuple[float, float, float, float]:
+    """Relative error bounds of V, ā, Pe, v̄ at the unit solution's own ζ."""
+    S = sol.I0 + sol.V * sol.IP
+    eV = sol.err_V / sol.V
+    da = (abs(sol.IP) * sol.err_V + sol.V * sol.err_IP) / (4 * S)
+    return eV, da, eV + 2 * da, eV + da
 
 
-class _Guide:
-    """ln w against ln(q − 1): PCHIP inside the table, the expansion q − 1 ∝ w below it."""
+def _assemble(sol, q: float, dq: float, nfev: int, nit: int, rtol: float, converged: bool = True,
+              target: float | None = None, which: int = 0) -> ContactResult:
+    """The result at one unit solution at q.
 
-    def __init__(self, x, y):
-        self._p = PchipInterpolator(x, y)
-        self._x0, self._y0 = x[0], y[0]
+    Without `target` (contact_at_zeta, trace_branch): the fields of the solve and their
+    errors against the exact point at this ζ. With the `target` Pe (which=0) or v̄
+    (which=1) of a root find: that field is the target itself, V and the other follow
+    from ā by V = Pe ā², v̄ = Pe ā (as for the exact point), and the errors are against
+    the exact point at the target, where dq bounds |q − q*| (the solve's own value
+    missed the target by `miss`, included in dq).
+    """
+    abar, pe, vbar = _branch_values(sol)
+    V = sol.V
+    if target is not None:
+        pe, vbar = (target, target * abar) if which == 0 else (target / abar, target)
+        V = vbar * abar
+    eV, da, dpe, dv = _unit_errors(sol)
+    g = _guide_mod.load()
+    s_a = g.dlna(q)
+    s_z = 2 * (1.0 - sol.zeta) * float(_guide_mod.dlnw_dq(q)) / sol.zeta
+    k = SLOPE_SAFETY * dq
+    if target is None:
+        errs = _errors(pe=dpe, vbar=dv, abar=da, zeta=0.0, V=eV)
+    else:
+        e_a = da + abs(s_a) * k
+        rnd = 2 * np.finfo(float).eps
+        e_pe, e_v = (rnd, e_a + rnd) if which == 0 else (e_a + rnd, rnd)
+        errs = _errors(pe=e_pe, vbar=e_v, abar=e_a, zeta=s_z * k, V=(2 if which == 0 else 1) * e_a + rnd)
+    error = max(errs.values())
+    om, _ = off_axis_minimum(sol)
+    if om < sol.V * (1 - 1e-9):
+        status = 4
+    elif error > rtol:
+        status = 3 if converged else 5
+    else:
+        status = 0
+    return ContactResult(pe=pe, vbar=vbar, abar=abar, zeta=sol.zeta, V=V, success=status == 0,
+                         status=status, error=float(error), residual=sol.residual, nfev=nfev, unit=sol,
+                         nit=nit, errors=errs, _dq=float(k), _q=float(q))
 
-    def __call__(self, x):
-        x = np.asarray(x, dtype=float)
-        return np.where(x >= self._x0, self._p(np.maximum(x, self._x0)), self._y0 + (x - self._x0))[()]
 
-    def slope(self, x):
-        """d ln w / d ln(q − 1)."""
-        return float(self._p.derivative()(x)) if x >= self._x0 else 1.0
+class _Branch:
+    """Unit solves along the branch at one resolution, indexed by q (with a cache)."""
 
+    def __init__(self, resolution: Resolution, which: int, target: float):
+        self.resolution, self.which, self.target = resolution, which, target
+        g = _guide_mod.load()
+        self.w_inf = g.w_inf
+        self.cache: dict[float, object] = {}
+        self.nfev = 0
 
-@lru_cache(maxsize=1)
-def zeta_limit() -> float:
-    """ζ∞: the asymmetry at which min P on the trailing axis reaches 0 (Pe → ∞); ≈ 0.39163."""
+    def solve(self, q: float):
+        if q not in self.cache:
+            w = float(_guide_mod.q_to_w(q, self.w_inf))
+            self.nfev += 1
+            try:
+                self.cache[q] = solve_unit(1.0 - w * w, self.resolution)
+            except ContactSolverError as exc:
+                self.cache[q] = exc
+        return self.cache[q]
 
-    def min_P(zeta):
-        fit = fit_harmonic(zeta, lambda z: z.real * np.abs(z) ** 2, Resolution(40, 40))
-        x = np.linspace(-zeta, 0, 4001)[1:-1]
-        return float(np.min(-x**3 + fit(x + 0j)))
-
-    return brentq(min_P, 0.385, 0.398, xtol=1e-12)
-
-
-#: Secant iterations before falling back to a bracketing root find.
-MAX_SECANT = 8
+    def F(self, q: float) -> tuple[float, float]:
+        """(ln(value(q)/target), its error bound from the solve)."""
+        sol = self.solve(q)
+        if isinstance(sol, Exception):
+            raise sol
+        _, pe, vbar = _branch_values(sol)
+        _, _, dpe, dv = _unit_errors(sol)
+        value, err = (pe, dpe) if self.which == 0 else (vbar, dv)
+        return float(np.log(value / self.target)), err
 
 
 def _solve_on_branch(target: float, which: int, rtol: float) -> ContactResult:
-    """Root find w = √(1 − ζ) so that Pe (which=0) or v̄ (which=1) equals target.
-
-    A secant iteration starts at the guide's w0 with the guide's slope and
-    usually converges in 3–4 unit solves; if it leaves (0, w∞) or stalls, a
-    bracketing Brent search takes over. The error of ζ combines the root
-    find's last step with the solve's Pe error carried through the slope.
-    """
-    guide, w_max = _guide()[which], float(np.sqrt(1.0 - zeta_limit()))
-    x = np.log(target - 1.0)
-    w0 = min(float(np.exp(guide(x))), w_max * (1 - 1e-9))
-    slope0 = (target - 1.0) / target / (w0 * guide.slope(x))  # d ln(target)/dw
-    # w to ≤ rtol/10 relative (so Pe − 1 = 2w + … is met) and ζ = 1 − w² to ≤ rtol/10
-    # ... but not below the spacing of w that ζ = 1 − w² can represent (eps/2w)
-    xtol = max(0.1 * rtol * min(0.5 * (1.0 - w0 * w0) / w0, w0), 4 * np.finfo(float).eps / w0)
-    resolution, nfev = Resolution.for_rtol(rtol), 0
+    """Root find q so that Pe (which=0) or v̄ (which=1) equals target; see the module notes."""
+    g = _guide_mod.load()
+    q = g.start(target, which)
+    resolution = Resolution.for_rtol(rtol)
+    nfev = nit = 0
     while True:
-        cache: dict[float, UnitSolution | None] = {}
-
-        def F(w):
-            """ln(Pe(w)/target); +_BEYOND where no contact exists (ζ ≤ ζ∞)."""
-            nonlocal nfev
-            if w not in cache:
-                nfev += 1
-                try:
-                    cache[w] = solve_unit(1.0 - w * w, resolution)
-                except ContactSolverError:
-                    cache[w] = None
-            if cache[w] is None:
-                return _BEYOND
-            return float(np.log(_branch_values(cache[w])[1 + which] / target))
-
-        found = _secant(F, w0, slope0, xtol, w_max)
-        if found is None:
-            lo, hi = _bracket(F, w0, w_max)
-            w = brentq(F, lo, hi, xtol=xtol, rtol=4 * np.finfo(float).eps)
-            found = w, xtol, (F(hi) - F(lo)) / (hi - lo)
-        w, w_err, slope = found
-        if cache.get(w) is None:  # the root sits at ζ∞ to within the misfit
-            raise ContactSolverError(f"no contact found for target {target!r}: the root lies at zeta_inf")
-        result = _result_from(cache[w], w, w_err, abs(slope), nfev)
+        br = _Branch(resolution, which, target)
+        q, dq, converged, its = _newton(br, q, g, rtol)
+        nfev, nit = nfev + br.nfev, nit + its
+        result = _assemble(br.solve(q), q, dq, nfev, nit, rtol, converged, target=target, which=which)
         if result.error <= rtol or resolution.degree >= MAX_RESOLUTION.degree:
-            break
+            return result
         resolution = resolution.refined()
-    if result.error > rtol:
-        result = _with_status(result, False, 3)
-    return result
 
 
-def _secant(F, w0, slope0, xtol, w_max):
-    """Secant iteration from w0 with initial slope; (w, error bound of w, slope) or None."""
-    w, f, s = w0, F(w0), slope0
-    measured = None  # the first secant slope: iterates still far apart, so free of noise
-    for _ in range(MAX_SECANT):
-        if not np.isfinite(s) or s <= 0 or f >= _BEYOND:
-            return None
-        w_new = w - f / s
-        if not 0.0 < w_new < w_max:
-            return None
-        if w_new == w:  # converged below the spacing of floats
-            return w, 0.0, measured or slope0
-        f_new = F(w_new)
-        step = abs(w_new - w)
-        if step <= xtol and f_new < _BEYOND:
-            return w_new, step, measured or slope0
-        s = (f_new - f) / (w_new - w)
-        measured = measured or s
-        w, f = w_new, f_new
-    return None
+def _q_tolerance(g, q: float, rtol: float) -> float:
+    """|Δq| that moves ā and ζ by at most rtol/10 (relative), from the branch's slopes."""
+    w2 = float(_guide_mod.q_to_w(q, g.w_inf)) ** 2
+    sens = max(abs(g.dlna(q)), 2 * w2 * float(_guide_mod.dlnw_dq(q)) / (1 - w2), 1e-300)
+    return 0.1 * rtol / (SLOPE_SAFETY * sens)
 
 
-#: Stand-in for ln(Pe/target) beyond ζ∞, where the branch does not exist.
-_BEYOND = 1e3
+def _newton(br: _Branch, q: float, g, rtol: float):
+    """Newton in q from the guide; bisection if it does not settle. Returns (q, dq, converged, nit)."""
+    tol = _q_tolerance(g, q, rtol)
+    nit = 0
+    best = None
+    for nit in range(1, MAX_NEWTON + 1):
+        try:
+            F, eF = br.F(q)
+        except ContactSolverError:
+            break
+        s = g.slope(q, br.which)
+        dq = (abs(F) + eF) / s
+        if best is None or dq < best[1]:
+            best = (q, dq)
+        if abs(F) / s <= tol or abs(F) <= eF:
+            return q, dq, True, nit
+        q = q - F / s
+    # bisection in q: F is increasing in q on the branch
+    lo, hi = _bisect_bracket(br, best[0] if best else q)
+    for k in range(MAX_BISECT):
+        mid = 0.5 * (lo + hi)
+        try:
+            F, eF = br.F(mid)
+        except ContactSolverError:
+            hi = mid
+            continue
+        s = g.slope(mid, br.which)
+        dq = (abs(F) + eF) / s
+        if best is None or dq < best[1]:
+            best = (mid, dq)
+        if abs(F) / s <= tol or abs(F) <= eF:
+            return mid, dq, True, nit + k + 1
+        if hi - lo <= 4 * np.finfo(float).eps * max(1.0, abs(mid)):
+            break
+        lo, hi = (mid, hi) if F < 0 else (lo, mid)
+    if best is None:
+        raise ContactSolverError(f"no unit solution found near the target {br.target!r}")
+    q, dq = best
+    return q, dq, False, nit + k + 1
 
 
-def _bracket(G, w0: float, w_max: float, grow: float = 1.02):
-    """Bracket the root of G near the guide's w0, with w0 < w_max = √(1 − ζ∞)."""
-    lo, hi = min(w0, w_max) / grow, min(w0 * grow, w_max)
-    while G(lo) > 0:
-        lo /= grow**4
-    while G(hi) < 0:
-        if hi == w_max:
-            raise ContactSolverError("target beyond the reach of the branch (zeta_inf)")
-        hi = min(hi * grow**4, w_max)
+def _bisect_bracket(br: _Branch, q: float, step: float = 0.5, max_steps: int = 60):
+    """[lo, hi] in q with F(lo) < 0 < F(hi) (a solve that fails counts as F > 0)."""
+    def F(qq):
+        try:
+            return br.F(qq)[0]
+        except ContactSolverError:
+            return np.inf
+
+    lo, hi = q - step, q + step
+    for _ in range(max_steps):
+        if F(lo) < 0:
+            break
+        lo -= step
+        step *= 2
+    else:
+        raise ContactSolverError(f"could not bracket the target {br.target!r} on the branch")
+    step = 0.5
+    for _ in range(max_steps):
+        if F(hi) > 0:
+            break
+        hi += step
+        step *= 2
+    else:
+        raise ContactSolverError(f"could not bracket the target {br.target!r} on the branch")
     return lo, hi
 
 
-def _with_status(result: ContactResult, success: bool, status: int) -> ContactResult:
-    return replace(result, success=success, status=status)
+def zeta_limit() -> float:
+    """ζ∞ = 0.391530144779 (12 digits): where min P on the trailing axis reaches 0 at the rear
+    apex (∂P/∂x = 0 there) and Pe → ∞. Solved from that condition at development time
+    (`guide.zeta_inf_by_condition`; converged to 1e-15 between resolutions 40, 48, 56) and
+    shipped with the package."""
+    return _guide_mod.load().zeta_inf
 
 
-def _result_from(sol, w, w_err, slope, nfev) -> ContactResult:
-    """Result of a root find: the error of w (the root find's last step, plus the solve's Pe
-    error through the branch's slope d ln Pe/dw from the guide) is carried to ζ and ā."""
-    _, dpe = _relative_errors(sol)
-    w_total = w_err + dpe / slope
-    dlna_dw = abs(float(_guide()[2](w)))
-    return _assemble(sol, nfev, dzeta=2 * w * w_total / sol.zeta, dabar=dlna_dw * w_total)
-
-
-def _assemble(sol, nfev: int, dzeta: float, dabar: float) -> ContactResult:
-    """The result at one unit solution; `dzeta`, `dabar` add root-find errors (relative)."""
-    abar, pe, vbar = _branch_values(sol)
-    da, _ = _relative_errors(sol)
-    da += dabar
-    om, _ = off_axis_minimum(sol)
-    status = 0 if om >= sol.V * (1 - 1e-9) else 4
-    return ContactResult(
-        pe=pe, vbar=vbar, abar=abar, zeta=sol.zeta, V=sol.V, success=status == 0, status=status,
-        error=float(max(da, dzeta)), residual=sol.residual, nfev=nfev, unit=sol,
-    )
-
-
+@single_threaded
 def contact_at_zeta(zeta, *, rtol: float = RTOL) -> ContactResult:
     """The contact on the branch with asymmetry ζ ∈ (ζ∞, 1]: one unit solve, no root find.
 
-    `error` bounds the relative error of ā (ζ is exact); Pe follows from ζ.
-    Raises `ContactSolverError` for ζ ≤ ζ∞.
+    `errors` bound the relative error of every field (ζ is exact). For 1 − ζ below
+    (PE_ASYMPTOTIC/2)², the expansion about the disk is used (status 2). Raises
+    `ContactSolverError` for ζ ≤ ζ∞.
     """
-    zeta = _checks.in_interval("zeta", zeta, 0.0, 1.0)
+    zeta = check_real("zeta", zeta)
+    if not 0.0 < zeta <= 1.0:
+        raise ValueError(f"zeta must be in (0, 1], got {zeta!r}")
     rtol = _check_rtol(rtol)
     if zeta == 1.0:
         return _disk_result(1.0)
+    w = float(np.sqrt(1.0 - zeta))
+    if w < 0.5 * PE_ASYMPTOTIC:
+        return _asymptotic_at_w(w)
+    g = _guide_mod.load()
+    if zeta <= g.zeta_inf:
+        raise ContactSolverError(f"zeta={zeta!r} is at or below zeta_inf={g.zeta_inf!r}: no sliding contact exists")
+    q = float(np.log(w / (g.w_inf - w)))
     resolution, nfev = Resolution.for_rtol(rtol), 0
     while True:
         sol = solve_unit(zeta, resolution)
         nfev += 1
-        result = _assemble(sol, nfev, dzeta=0.0, dabar=0.0)
+        result = _assemble(sol, q, 0.0, nfev, 0, rtol)
         if result.error <= rtol or resolution.degree >= MAX_RESOLUTION.degree:
-            break
+            return result
         resolution = resolution.refined()
-    return result if result.error <= rtol else _with_status(result, False, 3)
 
 
+@single_threaded
 def trace_branch(pe_max: float = 1e3, n: int = 200, *, rtol: float = RTOL) -> list[ContactResult]:
-    """`n` contacts along the branch from Pe = 1 to about `pe_max`, one unit solve each.
+    """`n` contacts along the branch from Pe = 1 to `pe_max` (≤ PE_MAX), one unit solve each.
 
-    The points are parametrized by ζ, placed (through a coarse guide of the
-    branch) near Pe values evenly spaced in log Pe; each is an exact point of
-    the branch with its own error estimate, but its Pe is not exactly the
-    target. Use `contact_at_peclet` for given Pe values.
+    The points are parametrized by q (so by ζ), placed by the shipped guide at Pe
+    values evenly spaced in log Pe: each is an exact point of the branch with its
+    own error estimate, and its Pe is within ~1e-8 of the target (use
+    `contact_at_peclet` for exact Pe values). The branch is monotone in q, so the
+    points are monotone in Pe, ζ and ā.
     """
-    pe_max = _checks.positive_scalar("pe_max", pe_max)
-    if pe_max <= 1 or int(n) < 2:
-        raise ValueError(f"pe_max must be > 1 and n >= 2, got pe_max={pe_max!r}, n={n!r}")
-    targets = np.geomspace(1.0, pe_max, int(n))[1:]
-    w = np.exp(_guide()[0](np.log(targets - 1.0)))
-    return [_disk_result(1.0)] + [contact_at_zeta(1.0 - wi * wi, rtol=rtol) for wi in w]
+    pe_max = _check_pe("pe_max", pe_max)
+    n = check_integer("n", n, minimum=2)
+    if pe_max <= 1:
+        raise ValueError(f"pe_max must be > 1, got {pe_max!r}")
+    g = _guide_mod.load()
+    targets = np.geomspace(1.0, pe_max, n)[1:]
+    out = [_disk_result(1.0)]
+    for t in targets:
+        if t - 1.0 < PE_ASYMPTOTIC:
+            out.append(_asymptotic_result(float(t)))
+            continue
+        q = g.start(float(t), 0)
+        w = float(_guide_mod.q_to_w(q, g.w_inf))
+        resolution, nfev = Resolution.for_rtol(rtol), 0
+        while True:
+            sol = solve_unit(1.0 - w * w, resolution)
+            nfev += 1
+            r = _assemble(sol, q, 0.0, nfev, 0, rtol)
+            if r.error <= rtol or resolution.degree >= MAX_RESOLUTION.degree:
+                break
+            resolution = resolution.refined()
+        out.append(r)
+    return out
 
 
+@single_threaded
 def contact_at_peclet(pe, *, rtol: float = RTOL) -> ContactResult:
     """The steady sliding contact at Péclet number `pe` = τv/a.
 
     Parameters
     ----------
     pe : float
-        Péclet number, > 0.
+        Péclet number, a real number in (0, PE_MAX].
     rtol : float
-        Target relative error of ā and ζ, in [1e-13, 1e-2].
+        Target relative error of every field, in [1e-13, 1e-2].
 
     Returns
     -------
     ContactResult
-        Circular (ζ = 1, ā = 1) for pe ≤ 1. `success` is False, with a
-        message, when the estimated error exceeds `rtol` at the finest
-        resolution (pe so large that ζ is within ~1e-6 of ζ∞).
+        Circular (ζ = 1, ā = 1) for pe ≤ 1. `success` is False, with a status
+        and message, when the estimated error exceeds `rtol` at the finest
+        resolution (ζ so close to ζ∞ that min P is of the order of the misfit:
+        about Pe > 1e7 at rtol 1e-10, Pe > 1e9 at rtol 1e-8).
+
+    Raises
+    ------
+    TypeError
+        If pe or rtol is not a real number (bool, str, None, complex, arrays).
+    ValueError
+        If pe is not finite, ≤ 0, or > PE_MAX, or rtol is out of range.
+    ContactSolverError
+        If no unit solution can be found near the target (not expected in range).
 
     Examples
     --------
@@ -383,7 +521,7 @@ def contact_at_peclet(pe, *, rtol: float = RTOL) -> ContactResult:
     >>> round(r.zeta, 2), r.success
     (0.56, True)
     """
-    pe = _checks.positive_scalar("pe", pe)
+    pe = _check_pe("pe", pe)
     rtol = _check_rtol(rtol)
     if pe <= 1.0:
         return _disk_result(pe)
@@ -392,25 +530,36 @@ def contact_at_peclet(pe, *, rtol: float = RTOL) -> ContactResult:
     return _solve_on_branch(pe, 0, rtol)
 
 
+@single_threaded
 def contact_at_velocity(vbar, *, rtol: float = RTOL) -> ContactResult:
-    """The steady sliding contact at normalized velocity v̄ = v/v_c (> 0).
+    """The steady sliding contact at normalized velocity v̄ = v/v_c, in (0, PE_MAX].
 
     Same result and conventions as `contact_at_peclet`; for v̄ ≤ 1 the
     contact is circular and Pe = v̄.
     """
-    vbar = _checks.positive_scalar("vbar", vbar)
+    vbar = _check_pe("vbar", vbar)
     rtol = _check_rtol(rtol)
     if vbar <= 1.0:
         return _disk_result(vbar)
     if vbar - 1.0 < PE_ASYMPTOTIC:
-        # v̄ = Pe ā and ā − 1 = O((Pe − 1)²): to this order Pe = v̄
-        r = _asymptotic_result(vbar)
-        return _with_status(r, True, 2)
+        return _asymptotic_at_w(0.5 * (vbar - 1.0), vbar, 1)
     return _solve_on_branch(vbar, 1, rtol)
 
 
+def _check_pe(name: str, value) -> float:
+    x = check_real(name, value)
+    if not (np.isfinite(x) and x > 0):
+        raise ValueError(f"{name} must be finite and > 0, got {x!r}")
+    if x > PE_MAX:
+        raise ValueError(
+            f"{name} must be <= PE_MAX = {PE_MAX:g}, got {x!r}: the branch goes on (zeta -> zeta_inf) "
+            "but there min P is of the order of the solver's misfit"
+        )
+    return x
+
+
 def _check_rtol(rtol) -> float:
-    rtol = _checks.positive_scalar("rtol", rtol)
+    rtol = check_real("rtol", rtol)
     if not 1e-13 <= rtol <= 1e-2:
         raise ValueError(f"rtol must be in [1e-13, 1e-2], got {rtol!r}")
     return rtol

@@ -122,10 +122,43 @@ def _pole_terms(z: np.ndarray, poles: np.ndarray, beta: np.ndarray, power: int =
 
     power = 1 gives the terms themselves, power = 2 their z-derivatives.
     """
-    a = beta[None, :] / (z[:, None] - poles[None, :]) ** power
-    b = beta[None, :] / (z[:, None] - np.conj(poles)[None, :]) ** power
+    # 1/(z − p) by division, and its square by a product: `** power` on complex arrays
+    # calls the general complex power, about 20 times slower.
+    ra = 1.0 / (z[:, None] - poles[None, :])
+    rb = 1.0 / (z[:, None] - np.conj(poles)[None, :])
+    if power == 2:
+        ra, rb = ra * ra, rb * rb
+    a, b = beta[None, :] * ra, beta[None, :] * rb
     sign = -1.0 if power == 2 else 1.0
     return sign * np.concatenate([a + b, 1j * (a - b)], axis=1)
+
+
+def _evaluate(z, H, coef, poles, beta, *, derivative: bool) -> np.ndarray:
+    """f(z), or f'(z), of real coefficients `coef` on the basis of `HarmonicFit`.
+
+    Sums term by term, without forming the basis matrix (memory O(degree · len(z))):
+    the Arnoldi recurrence for the polynomial part, and each pole pair as
+    β (γ/(z − p) + γ̄/(z − p̄)) with γ = c₁ + i c₂ (the two real unknowns of the pair).
+    """
+    degree = H.shape[1]
+    Q = np.empty((degree + 1, len(z)), dtype=complex)
+    Q[0] = 1.0
+    D = np.zeros_like(Q) if derivative else None
+    for k in range(degree):
+        Q[k + 1] = (z * Q[k] - H[: k + 1, k] @ Q[: k + 1]) / H[k + 1, k]
+        if derivative:
+            D[k + 1] = (Q[k] + z * D[k] - H[: k + 1, k] @ D[: k + 1]) / H[k + 1, k]
+    c = coef[: degree + 1]
+    f = c @ (D if derivative else Q)
+    n = len(poles)
+    gamma = coef[degree + 1 : degree + 1 + n] + 1j * coef[degree + 1 + n :]
+    for p, b, g in zip(poles, beta, gamma):
+        ra, rb = 1.0 / (z - p), 1.0 / (z - np.conj(p))
+        if derivative:
+            f -= b * (g * ra * ra + np.conj(g) * rb * rb)
+        else:
+            f += b * (g * ra + np.conj(g) * rb)
+    return f
 
 
 @dataclass(frozen=True, eq=False)
@@ -153,18 +186,12 @@ class HarmonicFit:
     def analytic(self, z) -> np.ndarray:
         """f(z) (complex), whose real part is h."""
         z = np.asarray(z, dtype=complex)
-        zr = z.ravel()
-        basis = np.concatenate([_arnoldi_eval(zr, self.H), _pole_terms(zr, self.poles, self.beta)], axis=1)
-        return (basis @ self.coef).reshape(z.shape)
+        return _evaluate(z.ravel(), self.H, self.coef.real, self.poles, self.beta, derivative=False).reshape(z.shape)
 
     def derivative(self, z) -> np.ndarray:
         """f'(z); ∂h/∂x = Re f', ∂h/∂y = −Im f'."""
         z = np.asarray(z, dtype=complex)
-        zr = z.ravel()
-        basis = np.concatenate(
-            [_arnoldi_eval_derivative(zr, self.H), _pole_terms(zr, self.poles, self.beta, power=2)], axis=1
-        )
-        return (basis @ self.coef).reshape(z.shape)
+        return _evaluate(z.ravel(), self.H, self.coef.real, self.poles, self.beta, derivative=True).reshape(z.shape)
 
     def __call__(self, z) -> np.ndarray:
         return self.analytic(z).real

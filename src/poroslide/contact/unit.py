@@ -51,6 +51,7 @@ class DiskSolution:
     IP: float = 0.0
     I0: float = 0.5 * np.pi
     J: float = np.pi / 12.0
+    err_J: float = 0.0
 
     def P(self, z):
         z = np.asarray(z, dtype=complex)
@@ -111,8 +112,13 @@ class UnitSolution:
 
     @cached_property
     def J(self) -> float:
-        """∫∫_D |P x| dA, with each ray split at the zeros of P."""
+        """∫∫_D |P x| dA, with each ray split at the zeros of P (`_abs_moment`)."""
         return _abs_moment(self)
+
+    @cached_property
+    def err_J(self) -> float:
+        """Absolute error bound of `J` (`abs_moment_error`)."""
+        return abs_moment_error(self, self.J)
 
 
 def _ratio_on_axis(sol_P, x):
@@ -121,10 +127,20 @@ def _ratio_on_axis(sol_P, x):
         return np.where(P < 0, (1 - x * x) / -P, np.inf)
 
 
-def _axis_minimum(zeta, P, dPdx):
-    """Minimise (1 − x²)/(−P) over y = 0, −ζ < x < 0; returns (V, x_min, P_min)."""
+#: Zoom rounds and points per round of the axis minimisation (each round shrinks the
+#: bracket 16-fold; the last parabola leaves |Δx| ~ 1e-9, |ΔV|/V ~ 1e-17).
+AXIS_ZOOM_ROUNDS, AXIS_ZOOM_POINTS = 4, 33
+
+
+def _axis_minimum(zeta, P, dPdx=None):
+    """Minimise (1 − x²)/(−P) over y = 0, −ζ < x < 0; returns (V, x_min, P_min).
+
+    A scan (graded toward the apex x = −ζ, where the minimiser moves as ζ → ζ∞) is
+    followed by vectorised zoom rounds around the smallest sample and a parabola
+    through the last three; `dPdx` is accepted for compatibility and unused.
+    """
     d = np.concatenate([np.logspace(-13, np.log10(zeta), 160), np.linspace(0, zeta, 161)[1:-1]])
-    x = np.sort(-zeta + d)
+    x = np.unique(-zeta + d)
     x = x[(x > -zeta) & (x < 0)]
     R = _ratio_on_axis(P, x)
     k = int(np.argmin(R))
@@ -133,17 +149,26 @@ def _axis_minimum(zeta, P, dPdx):
             f"P ≥ 0 on the whole trailing axis for zeta={zeta!r}: no sliding contact exists "
             "(zeta is at or below the limit zeta_inf of the branch)"
         )
-
-    def dR(xx):  # derivative of N/(−P), numerator of the quotient rule
-        p = P(np.array([xx + 0j]))[0]
-        return -2 * xx * (-p) + (1 - xx * xx) * dPdx(xx)
-
-    lo, hi = x[max(k - 1, 0)], x[min(k + 1, len(x) - 1)]
-    if k == 0 or k == len(x) - 1 or dR(lo) * dR(hi) > 0:
-        xm = x[k]
-    else:
-        xm = brentq(dR, lo, hi, xtol=1e-15, rtol=4 * np.finfo(float).eps)
-    pm = P(np.array([xm + 0j]))[0]
+    lo, hi, x_best = x[max(k - 1, 0)], x[min(k + 1, len(x) - 1)], x[k]
+    for _ in range(AXIS_ZOOM_ROUNDS):
+        xs = np.linspace(lo, hi, AXIS_ZOOM_POINTS)
+        Rs = _ratio_on_axis(P, xs)
+        j = int(np.argmin(Rs))
+        if not np.isfinite(Rs[j]):
+            break
+        x_best = xs[j]
+        lo, hi = xs[max(j - 1, 0)], xs[min(j + 1, len(xs) - 1)]
+    xm = float(x_best)
+    # parabola through (lo, xm, hi) when xm is interior
+    if lo < xm < hi:
+        r3 = _ratio_on_axis(P, np.array([lo, xm, hi]))
+        den = (r3[0] - 2 * r3[1] + r3[2])
+        if np.isfinite(r3).all() and den > 0:
+            h = 0.5 * (hi - lo)
+            cand = xm + 0.5 * h * (r3[0] - r3[2]) / den
+            if lo < cand < hi and _ratio_on_axis(P, np.array([cand]))[0] <= r3[1]:
+                xm = float(cand)
+    pm = float(P(np.array([xm + 0j]))[0])
     return (1 - xm * xm) / -pm, xm, pm
 
 
@@ -189,40 +214,113 @@ def off_axis_minimum(sol, n: int = 60) -> tuple[float, complex]:
     return float(R[k]), complex(z[k])
 
 
-def _abs_moment(sol, n_samples: int = 48, n_bisect: int = 52, n: int = 10, smallest: float = 1e-8) -> float:
-    """∫∫_D |P x| dA by polar Gauss rules split at the sign change of P on each ray.
+def nodal_angle(sol) -> float | None:
+    """Polar angle θ_c ∈ (0, π) where the nodal line of P (P = 0 inside) meets ∂D, upper half.
 
-    θ ∈ [0, π] (upper half, doubled) uses panels graded toward the junction;
-    along each ray [0, ρ(θ)] is split at the zero of P, located by bisection
-    from a sign change of samples (P changes sign at most once per ray on this
-    branch; more than one change raises, so the rule is never silently wrong).
+    On ∂D P = 0, so ∇P is normal there; the nodal line ends where the radial
+    derivative of P on the boundary changes sign (negative on the front, where
+    P > 0 inside; positive at the rear apex, where P < 0). None if no sign change.
+    """
+    def g(th):
+        th = np.atleast_1d(np.asarray(th, dtype=float))
+        e = np.exp(1j * th)
+        gx, gy = sol.grad_P(domain.polar_radius(th, sol.zeta) * e)
+        return gx * e.real + gy * e.imag
+
+    half = 0.5 * np.pi
+    d = np.logspace(-15, np.log10(half) - 1e-9, 90)
+    th = np.unique(np.concatenate([half - d[::-1], [half], half + d]))
+    th = th[(th > 0) & (th < np.pi)]
+    gs = g(th)
+    k = np.nonzero((gs[:-1] < 0) & (gs[1:] >= 0))[0]
+    if len(k) == 0:
+        return None
+    k = int(k[-1])
+    return float(brentq(lambda t: float(g(t)[0]), th[k], th[k + 1], xtol=1e-15, rtol=4 * np.finfo(float).eps))
+
+
+def _first_zero(sol, a, b, n_samples, n_iter=60):
+    """On segments z = a + u (b − a), u ∈ (0, 1], with P < 0 just after a: the first
+    zero of P (u = 1 if P < 0 up to b). Vectorised safeguarded Newton–bisection."""
+    u = np.linspace(0, 1, n_samples + 1)[1:]
+    d = b - a
+    sign = np.sign(sol.P(a[:, None] + u[None, :] * d[:, None]))
+    pos = sign >= 0
+    has = pos.any(axis=1)
+    k = np.argmax(pos, axis=1)
+    lo = np.where(k > 0, u[np.maximum(k - 1, 0)], 0.0)
+    hi = np.where(has, u[k], 1.0)
+    x = np.where(has, 0.5 * (lo + hi), 1.0)
+    idx = np.nonzero(has)[0]
+    if len(idx) == 0:
+        return x
+    lo, hi, ai, di = lo[idx], hi[idx], a[idx], d[idx]
+    ui = 0.5 * (lo + hi)
+    for _ in range(n_iter):
+        z = ai + ui * di
+        f = sol.P(z)
+        gx, gy = sol.grad_P(z)
+        df = gx * di.real + gy * di.imag
+        neg = f < 0
+        lo, hi = np.where(neg, ui, lo), np.where(neg, hi, ui)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = ui - f / df
+        ok = np.isfinite(step) & (step >= lo) & (step <= hi)
+        new = np.where(ok, step, 0.5 * (lo + hi))
+        done = np.all((np.abs(new - ui) <= 1e-15) | (hi - lo <= 1e-15))
+        ui = new
+        if done:
+            break
+    x[idx] = ui
+    return x
+
+
+#: Gauss points per panel of the |P x| rule, and of the coarser rule for its error estimate.
+J_NODES, J_NODES_CHECK = 14, 12
+
+
+def _abs_moment(sol, n: int = J_NODES, n_samples: int = 16) -> float:
+    """∫∫_D |P x| dA = ∫∫_D |x| P dA + 2 ∫∫_{D−} x P dA, D− = {P < 0} (in x < 0).
+
+    The first integral is a polar Gauss rule split at θ = π/2, where |x| has its
+    kink, graded toward the junctions in θ and toward the boundary in r. D− lies between
+    the rear boundary and the nodal line of P, which meets ∂D at polar angle θ_c
+    (`nodal_angle`, height y_c): it is integrated in horizontal slices
+    0 ≤ y ≤ y_c (Gauss panels graded toward y_c), each slice from the boundary to
+    the first zero of P (Newton), so no kink of |P| lies inside a panel.
     """
     zeta = sol.zeta
-    g, w = quadrature.panel_rule(quadrature.graded_panels(0.5 * np.pi, grading=0.15, smallest=smallest), n)
-    th, wt = np.concatenate([g, np.pi - g]), np.concatenate([w, w])
+    half = 0.5 * np.pi
+    g, wt = quadrature.panel_rule(quadrature.graded_panels(half, grading=0.15, smallest=1e-9), n)
+    th, wt = np.concatenate([g, np.pi - g]), np.concatenate([wt, wt])
     rho = domain.polar_radius(th, zeta)
-    e = np.exp(1j * th)
-    ray = lambda u: sol.P(rho[:, None] * u * e[:, None])
-    s = np.linspace(0, 1, n_samples + 1)[1:-1]
-    sign = np.sign(ray(s[None, :]))
-    changes = sign[:, :-1] * sign[:, 1:] < 0
-    if (changes.sum(axis=1) > 1).any():
-        raise ContactSolverError(f"P changes sign more than once along a ray for zeta={zeta!r}")
-    has = changes.any(axis=1)
-    k = np.argmax(changes, axis=1)
-    lo, hi = s[k], s[np.minimum(k + 1, len(s) - 1)]
-    slo = np.sign(ray(lo[:, None]))[:, 0]
-    for _ in range(n_bisect):
-        mid = 0.5 * (lo + hi)
-        same = np.sign(ray(mid[:, None]))[:, 0] == slo
-        lo, hi = np.where(same, mid, lo), np.where(same, hi, mid)
-    cut = np.where(has, 0.5 * (lo + hi), 1.0)
-    # two segments per ray, [0, cut] and [cut, 1], each a composite Gauss rule
-    # graded toward its right end (the boundary is where P is least smooth).
-    g, w = quadrature.panel_rule(quadrature.graded_panels(1.0, grading=0.15, smallest=1e-4), n)
-    u = np.concatenate([cut[:, None] * g, cut[:, None] + (1 - cut[:, None]) * g], axis=1)
-    wu = np.concatenate([cut[:, None] * w, (1 - cut[:, None]) * w], axis=1)
-    r = rho[:, None] * u
-    z = r * e[:, None]
-    integrand = np.abs(sol.P(z) * z.real) * r * rho[:, None] * wu
-    return float(2.0 * np.sum(wt * integrand.sum(axis=1)))
+    g, wr = quadrature.panel_rule(quadrature.graded_panels(1.0, grading=0.15, smallest=1e-5), n)
+    r = rho[:, None] * g[None, :]
+    zz = r * np.exp(1j * th)[:, None]
+    w = wt[:, None] * rho[:, None] * wr[None, :] * r
+    whole = 2.0 * float(np.sum(w * np.abs(zz.real) * sol.P(zz)))
+    tc = nodal_angle(sol)
+    if tc is None or tc <= half:
+        # ζ so close to 1 that θ_c is within the scan's 1e-10 of π/2: D− is the rear half
+        # up to the junction (the slices find the nodal line next to x = 0)
+        yc = 1.0
+    else:
+        yc = float(domain.polar_radius(tc, zeta) * np.sin(tc))
+    g, wy = quadrature.panel_rule(quadrature.graded_panels(yc, grading=0.15, smallest=1e-9 * yc), n)
+    xb = -zeta * np.sqrt(np.maximum(1.0 - g * g, 0.0))
+    a = xb + 1j * g
+    b = 0.0 + 1j * g
+    cut = _first_zero(sol, a, b, n_samples)
+    gx, wx = quadrature.panel_rule(np.linspace(0.0, 1.0, 3), n)
+    width = (cut * (b - a).real)[:, None]
+    x = xb[:, None] + width * gx[None, :]
+    zs = x + 1j * g[:, None]
+    neg = 2.0 * float(np.sum(wy[:, None] * width * wx[None, :] * x * sol.P(zs)))
+    return whole + 2.0 * neg
+
+
+def abs_moment_error(sol, J: float) -> float:
+    """Bound on |J − ∫∫|P_exact x|| (absolute): the misfit η' times ∫∫_D |x| dA = (2/3)(1 + ζ²)
+    (maximum principle), plus the difference to a coarser rule (quadrature)."""
+    quad = abs(J - _abs_moment(sol, n=J_NODES_CHECK))
+    return RESIDUAL_SAFETY * sol.residual * (2.0 / 3.0) * (1.0 + sol.zeta**2) + quad
