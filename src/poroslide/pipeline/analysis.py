@@ -12,7 +12,7 @@ import pandas as pd
 
 from ..contact import ContactSolverError, contact_at_peclet, trace_branch
 from ..fitting import fit_joint, fit_load
-from ..friction import Closure, alpha_zero, friction_ratio
+from ..friction import Closure, alpha_zero, friction_ratio, friction_ratio_error
 from ..sliding import peclet
 
 
@@ -77,8 +77,9 @@ def branch_table(*, pe_max: float, n: int, alpha: Closure = alpha_zero, rtol: fl
     below = [contact_at_peclet(p, rtol=rtol) for p in np.geomspace(1e-2, 1.0, 21)[:-1]]
     points = below + trace_branch(pe_max, n, rtol=rtol)
     return pd.DataFrame([dict(pe=c.pe, abar=c.abar, zeta=c.zeta, vbar=c.vbar, V=c.V, lift=c.lift, J=c.J,
-                              Ft_over_Fn=friction_ratio(c, alpha), error=c.error, residual=c.residual,
-                              success=c.success, status=c.status) for c in points])
+                              Ft_over_Fn=friction_ratio(c, alpha), error=c.error, J_error=c.J_error,
+                              lift_error=c.lift_error, Ft_over_Fn_error=friction_ratio_error(c, alpha),
+                              residual=c.residual, success=c.success, status=c.status) for c in points])
 
 
 def field_tables(pe: float, *, n_grid: int = 201, rtol: float = 1e-10):

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..contact import ContactSolverError, contact_at_peclet, contact_at_zeta, zeta_limit
+from ..contact import ContactSolverError, contact_at_peclet, contact_at_zeta, trace_branch, zeta_limit
 from ..fitting import fit_load
 from ..indentation import contact_radius, depth_deficit, depth_fraction, static_scales
 
@@ -18,16 +18,22 @@ def _contact_rows():
         ("Pe = 1e3", lambda: contact_at_peclet(1e3)),
         ("Pe = 1e4", lambda: contact_at_peclet(1e4)),
         ("Pe = 1e6", lambda: contact_at_peclet(1e6)),
-        ("Pe = 1e12 (ζ within 1e-7 of ζ∞)", lambda: contact_at_peclet(1e12)),
+        ("Pe = 1e9, rtol = 1e-8", lambda: contact_at_peclet(1e9, rtol=1e-8)),
+        ("Pe = 1e12 = PE_MAX (ζ − ζ∞ ≈ 6e-5)", lambda: contact_at_peclet(1e12)),
+        ("Pe = 2e12 (above PE_MAX)", lambda: contact_at_peclet(2e12)),
+        ("Pe = 10**81.5", lambda: contact_at_peclet(10**81.5)),
+        ("trace_branch(1e12, 8): last point", lambda: trace_branch(1e12, 8, rtol=1e-6)[-1]),
+        ("ζ = 1 − 2⁻⁵³", lambda: contact_at_zeta(1 - 2**-53)),
         ("ζ = ζ∞ + 1e-3", lambda: contact_at_zeta(zeta_limit() + 1e-3)),
         ("ζ = ζ∞ − 0.01", lambda: contact_at_zeta(zeta_limit() - 0.01)),
         ("Pe = 0", lambda: contact_at_peclet(0.0)),
+        ("Pe = '50' (a string)", lambda: contact_at_peclet("50")),
     ]:
         try:
             r = call()
             rows.append(dict(case=label, value=f"ζ = {r.zeta:.12g}, ā = {r.abar:.12g}, Pe = {r.pe:.6g}",
                              estimated_error=r.error, success=r.success, outcome=r.message))
-        except (ContactSolverError, ValueError) as exc:
+        except (ContactSolverError, ValueError, TypeError) as exc:
             rows.append(dict(case=label, value="", estimated_error=np.nan, success=False,
                              outcome=f"{type(exc).__name__}: {exc}"))
     return rows
