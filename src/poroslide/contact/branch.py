@@ -26,11 +26,13 @@ contact package depend on numpy, scipy and threadpoolctl.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+import warnings
 from types import MappingProxyType
 
 import numpy as np
 
 from .. import _checks
+from ..errors import DegradedResultWarning
 from . import domain, guide as _guide_mod
 from ._args import check_integer, check_real
 from ._threads import single_threaded
@@ -108,6 +110,7 @@ class ContactResult:
     #: d ln(·)/dq and the error of q, for carrying errors to J and the lift
     _dq: float = field(default=0.0, repr=False)
     _q: float = field(default=-np.inf, repr=False)
+    _which: int = field(default=0, repr=False)
 
     @property
     def message(self) -> str:
@@ -159,19 +162,15 @@ class ContactResult:
 
     @property
     def lift_error(self) -> float:
-        """Relative error bound of `lift` (0 for the disk, where lift = 0 exactly)."""
-        u = self.unit
-        if isinstance(u, DiskSolution) or self.lift == 0.0:
+        """Relative error bound of `lift` against the exact point: the exact lift is
+        π/2 − ā⁴ I0(ζ) (force balance), so |lift − lift*| ≤ |force_balance()| +
+        ā⁴ (4 I0 e_ā + |I0'(ζ)| ζ e_ζ). Relative to a lift that vanishes at Pe = 1."""
+        if isinstance(self.unit, DiskSolution) or self.lift == 0.0:
             return 0.0
-        a4 = self.abar**4
-        da = _unit_errors(u)[1]
-        # lift = π/2 − ā⁴ I0(ζ): its dependence on q through ā and ζ
-        w2 = 1.0 - self.zeta
+        e_a, e_z = self.errors.get("abar", 0.0), self.errors.get("zeta", 0.0)
         dI0 = np.pi * (3.0 - 3.0 * self.zeta**2) / 8.0
-        g = _guide_mod.load()
-        dlift_dq = a4 * (4 * domain.integral_network(self.zeta) * abs(g.dlna(self._q))
-                         + dI0 * 2 * w2 * float(_guide_mod.dlnw_dq(self._q)))
-        absolute = a4 * (self.V * u.err_IP + abs(u.IP) * u.err_V) + 4 * abs(self.lift) * da + dlift_dq * self._dq
+        absolute = abs(self.force_balance()) + self.abar**4 * (
+            4 * domain.integral_network(self.zeta) * e_a + dI0 * self.zeta * e_z)
         return float(absolute / abs(self.lift))
 
     @property
@@ -183,14 +182,22 @@ class ContactResult:
     @property
     @single_threaded
     def J_error(self) -> float:
-        """Relative error bound of `J`: quadrature and misfit (`unit.abs_moment_error`), the
-        errors of V and ā (J = V ā⁵ J_unit), and the root find's through d ln J/dq."""
+        """Relative error bound of `J` = v̄ ā⁶ J_unit(ζ) against the exact point: the errors
+        of v̄ and ā, J_unit's quadrature and misfit (`unit.abs_moment_error`), and the root
+        find's |q − q*| through d ln J_unit/dq (from the guide's computed slopes)."""
         u = self.unit
         if isinstance(u, DiskSolution):
             return self.errors.get("pe", 0.0)
         eV, da, _, _ = _unit_errors(u)
-        root = abs(_guide_mod.load().dlnJ(self._q)) * self._dq if self._dq else 0.0
-        return float(u.err_J / u.J + eV + 5 * da + root)
+        if not self._dq:  # the exact point at this ζ: J = V ā⁵ J_unit
+            return float(u.err_J / u.J + eV + 5 * da)
+        # at the target (Pe, or v̄): J = Pe ā⁷ J_unit (or v̄ ā⁶ J_unit); along the branch
+        # d ln J_unit/dq = d ln J/dq − d ln V/dq − 5 d ln ā/dq
+        g = _guide_mod.load()
+        s_a = g.dlna(self._q)
+        dlnJu = g.dlnJ(self._q) - (g.slope(self._q, 0) + 2 * s_a) - 5 * s_a
+        p = 7 if self._which == 0 else 6
+        return float(u.err_J / u.J + p * da + abs(p * s_a + dlnJu) * self._dq)
 
     def force_balance(self) -> float:
         """∫∫ σ̄ dĀ − π/2: zero up to rounding when the result is consistent."""
@@ -288,7 +295,8 @@ def _assemble(sol, q: float, dq: float, nfev: int, nit: int, rtol: float, conver
         status = 0
     return ContactResult(pe=pe, vbar=vbar, abar=abar, zeta=sol.zeta, V=V, success=status == 0,
                          status=status, error=float(error), residual=sol.residual, nfev=nfev, unit=sol,
-                         nit=nit, errors=errs, _dq=float(k), _q=float(q))
+                         nit=nit, errors=errs, _dq=float(k) if target is not None else 0.0, _q=float(q),
+                         _which=which)
 
 
 class _Branch:
@@ -333,15 +341,39 @@ def _solve_on_branch(target: float, which: int, rtol: float) -> ContactResult:
         q, dq, converged, its = _newton(br, q, g, rtol)
         nfev, nit = nfev + br.nfev, nit + its
         result = _assemble(br.solve(q), q, dq, nfev, nit, rtol, converged, target=target, which=which)
-        if result.error <= rtol or resolution.degree >= MAX_RESOLUTION.degree:
+        if max(result.error, _J_error_without_quadrature(result)) <= rtol:
+            return result
+        if resolution.degree >= MAX_RESOLUTION.degree:
+            if result.error <= rtol:  # the fields meet rtol, J does not: degraded, not failed
+                warnings.warn(f"contact at {'Pe' if which == 0 else 'vbar'}={target!r}: the error bound of J "
+                              f"({_J_error_without_quadrature(result):.1e}) exceeds rtol={rtol:g}",
+                              DegradedResultWarning, stacklevel=4)
             return result
         resolution = resolution.refined()
 
 
+def _J_error_without_quadrature(r: ContactResult) -> float:
+    """`ContactResult.J_error` without its quadrature term (which needs J itself): what the
+    solve and the root find contribute, so that J meets rtol with the other fields."""
+    eV, da, _, _ = _unit_errors(r.unit)
+    g = _guide_mod.load()
+    s_a = g.dlna(r._q)
+    dlnJu = g.dlnJ(r._q) - (g.slope(r._q, 0) + 2 * s_a) - 5 * s_a
+    p = 7 if r._which == 0 else 6
+    return float(p * da + abs(p * s_a + dlnJu) * r._dq)
+
+
+def _with_status(result: ContactResult, success: bool, status: int) -> ContactResult:
+    return replace(result, success=success, status=status)
+
+
 def _q_tolerance(g, q: float, rtol: float) -> float:
-    """|Δq| that moves ā and ζ by at most rtol/10 (relative), from the branch's slopes."""
+    """|Δq| that moves ā, ζ and J (at the target) by at most rtol/10 (relative), from the
+    branch's slopes."""
     w2 = float(_guide_mod.q_to_w(q, g.w_inf)) ** 2
-    sens = max(abs(g.dlna(q)), 2 * w2 * float(_guide_mod.dlnw_dq(q)) / (1 - w2), 1e-300)
+    s_a = g.dlna(q)
+    s_J = g.dlnJ(q) - g.slope(q, 0)  # d ln J/dq at fixed Pe (J = Pe ā⁷ J_unit)
+    sens = max(abs(s_a), 2 * w2 * float(_guide_mod.dlnw_dq(q)) / (1 - w2), abs(s_J), 1e-300)
     return 0.1 * rtol / (SLOPE_SAFETY * sens)
 
 

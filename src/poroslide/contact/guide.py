@@ -10,8 +10,9 @@ nor underflow.
 solver supports (Pe − 1 from below 1e-6 to above `branch.PE_MAX`):
 x = ln(Pe − 1), y = ln(v̄ − 1), ln ā and ln J, with dx/dq, dy/dq, d ln ā/dq from
 4th-order central differences of fine unit solves (not extrapolated). The guide
-interpolates q(x) and q(y) by cubic Hermite splines (start values of the root
-finds, good to ~1e-8 in q) and the slopes linearly (error propagation).
+interpolates q(x), q(y) and x(q), y(q) by cubic Hermite splines (start values and
+slopes of the root finds, good to ~1e-8 in q and ~1e-6 in slope) and d ln ā/dq
+linearly (error propagation).
 
 ζ∞ is the root of its defining condition (MODEL §6): ∂P/∂x = 0 at the rear apex
 x = −ζ (there P = 0; for ζ > ζ∞ P < 0 just inside the apex, so min P on the
@@ -95,7 +96,8 @@ class Guide:
     @cached_property
     def _splines(self):
         return (CubicHermiteSpline(self.x, self.q, 1.0 / self.dx_dq),
-                CubicHermiteSpline(self.y, self.q, 1.0 / self.dy_dq), CubicSpline(self.q, self.lnJ))
+                CubicHermiteSpline(self.y, self.q, 1.0 / self.dy_dq), CubicSpline(self.q, self.lnJ),
+                CubicHermiteSpline(self.q, self.x, self.dx_dq), CubicHermiteSpline(self.q, self.y, self.dy_dq))
 
     def start(self, value: float, which: int) -> float:
         """q where Pe (which=0) or v̄ (which=1) equals `value` (> 1), from the table."""
@@ -109,11 +111,14 @@ class Guide:
         return float(self._splines[which](t))
 
     def slope(self, q: float, which: int) -> float:
-        """d ln(Pe) / dq (which=0) or d ln(v̄) / dq (which=1) at q."""
-        d = self.dx_dq if which == 0 else self.dy_dq
-        t = np.interp(q, self.q, self.x if which == 0 else self.y)
-        value = 1.0 + np.exp(t)
-        return float(np.interp(q, self.q, d) * (value - 1.0) / value)
+        """d ln(Pe) / dq (which=0) or d ln(v̄) / dq (which=1) at q: the derivative of the cubic
+        Hermite interpolant of ln(value − 1) through the computed values and slopes."""
+        sp = self._splines[3 + which]
+        qq = float(np.clip(q, self.q[0], self.q[-1]))
+        t = float(sp(qq))
+        d = float(sp(qq, 1)) if q >= self.q[0] else 1.0
+        value = 1.0 + np.exp(t + (q - qq if q < self.q[0] else 0.0))
+        return float(d * (value - 1.0) / value)
 
     def dlna(self, q: float) -> float:
         """d ln ā / dq at q (interpolated between computed nodes; the expansion below them)."""

@@ -49,7 +49,7 @@ class Resolution:
     def for_rtol(cls, rtol: float) -> "Resolution":
         """A resolution expected to reach boundary misfit ≲ 1e-2·rtol (measured,
         see benchmarks/bench_contact.py); the misfit is checked after each fit."""
-        n = int(np.clip(np.ceil(3.2 * np.log10(1.0 / rtol)), 8, 48))
+        n = int(np.clip(np.ceil(3.5 * np.log10(1.0 / rtol)), 8, 48))
         return cls(degree=n, poles=n)
 
     def refined(self) -> "Resolution":
