@@ -200,7 +200,7 @@ def test_hard_case_pe_1e4_reports_its_error():
 
 
 def test_near_zeta_inf_the_solver_says_it_cannot_reach_rtol():
-    """At Pe = 1e12 (ζ within ~1e-7 of ζ∞) min P is of the order of the misfit: success is False."""
+    """At Pe = 1e12 = PE_MAX (ζ − ζ∞ ≈ 6e-5, min P ≈ −1e-8) rtol = 1e-10 is out of reach: success is False."""
     r = poroslide.contact_at_peclet(1e12)
     assert not r.success and r.status == 3 and r.error > 1e-10
     assert "zeta_inf" in r.message

@@ -1,10 +1,15 @@
-"""Steady sliding contacts: the circular Pe ≤ 1 solution and the Pe > 1 branch."""
+"""Steady sliding contacts: the circular Pe ≤ 1 solution and the Pe > 1 branch.
 
-from .branch import ContactResult, contact_at_peclet, contact_at_velocity, contact_at_zeta, trace_branch, zeta_limit
+Depends on numpy, scipy and threadpoolctl (one BLAS thread around the solves, see `_threads`);
+the branch guide and ζ∞ ship as package data (`guide`, `branch_guide.json`).
+"""
+
+from .branch import PE_MAX, ContactResult, contact_at_peclet, contact_at_velocity, contact_at_zeta, trace_branch, zeta_limit
 from .lightning import Resolution
 from .unit import ContactSolverError, solve_unit
 
 __all__ = [
+    "PE_MAX",
     "ContactResult",
     "ContactSolverError",
     "trace_branch",

@@ -23,6 +23,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from . import domain, quadrature
+from ._threads import single_threaded
 from .lightning import HarmonicFit, Resolution, fit_harmonic
 
 
@@ -172,6 +173,7 @@ def _axis_minimum(zeta, P, dPdx=None):
     return (1 - xm * xm) / -pm, xm, pm
 
 
+@single_threaded
 def solve_unit(zeta: float, resolution: Resolution | None = None) -> DiskSolution | UnitSolution:
     """Solve the unit problem on D(ζ), 0 < ζ ≤ 1.
 
