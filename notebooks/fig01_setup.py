@@ -30,8 +30,11 @@
 # by the analyzer, which is what lets the weak reflections of the immersed contact be seen.
 
 # %% tags=["parameters"]
+R_m = 0.02  # sphere radius [m] (the workflow passes the config's)
+e0_m = 3e-6  # film thickness [m] (the workflow passes the config's)
 png = "results/figures/fig01_setup.png"
 pdf = "results/figures/fig01_setup.pdf"
+axes_json = "results/figures/fig01_setup.axes.json"
 
 # %%
 import numpy as np
@@ -171,9 +174,11 @@ ax.text(X0 - 0.5, 10.0, "$F_n$", color="#c0392b", ha="right", va="center", fonts
 
 fig.tight_layout()
 figures.save(fig, png, pdf)
+figures.write_extent(fig, axes_json)
+print(f"Not to scale: in this run the film is {e0_m * 1e6:g} µm thick and the probe's radius is {R_m * 1e3:g} mm.")
 
 # %% [markdown]
-# The schematic is not to scale (the film is 3.1 µm thick and the probe's radius is 25.9 mm). The
-# paper's figure is a drawing of its apparatus that the LaTeX source does not include, so where
+# The schematic is not to scale (the printed line above gives this run's film thickness and probe
+# radius). The paper's figure is a drawing of its apparatus that the LaTeX source does not include, so where
 # the camera sits (here below the substrate) and the order of the optical elements are this
 # project's plausible choices for reflection microscopy of the contact, not the paper's.

@@ -14,14 +14,18 @@
 # Paper's caption: *Friction force $F_t$ as a function of sliding velocity $v$ for various applied
 # loads. Red: $F_n$ = 50 mN, blue: 200 mN, black: 600 mN. The colour arrows indicate the location
 # of the critical velocity $v_c$ at which the friction force is maximum. The dotted lines are guides
-# for the eye.* Here the data are the workflow's friction dataset; the guides are power laws fitted
-# below and above each load's friction peak, with their exponents (paper: 0.25 ± 0.05 and
+# for the eye.* Here the points are the run's friction dataset, one colour per load of the data
+# (the paper's colours when the loads are the paper's); the arrows mark each load's friction peak
+# and the dotted guides are the power laws fitted below and above it by the workflow
+# (`power_laws_csv`, rule `figure_tables`), labelled with their exponents (paper: 0.25 ± 0.05 and
 # −0.6 ± 0.05).
 
 # %% tags=["parameters"]
 friction_csv = "data_synthetic/friction.csv"
+power_laws_csv = "results/tables/friction_power_laws.csv"
 png = "results/figures/fig02_friction_velocity.png"
 pdf = "results/figures/fig02_friction_velocity.pdf"
+axes_json = "results/figures/fig02_friction_velocity.axes.json"
 
 # %%
 import numpy as np
@@ -31,40 +35,38 @@ from poroslide.pipeline import figures
 
 plt = figures.style()
 df = pd.read_csv(friction_csv)
+laws = pd.read_csv(power_laws_csv).set_index("load_mN")
+palette = figures.load_palette(df.load_mN)
 
 # %%
 fig, ax = plt.subplots(figsize=(5.0, 3.8))
-rows = []
 for load, g in df.groupby("load_mN"):
-    g = g.sort_values("v_mm_s")
-    colour = figures.load_colour(load)
+    colour, law = figures.load_colour(load, palette), laws.loc[load]
     ax.loglog(g.v_mm_s, g.Ft_mN, "o", color=colour, mfc=colour, ms=5, label=f"$F_n$ = {load:g} mN")
-    k_peak = int(np.argmax(g.Ft_mN.to_numpy()))
-    v_peak, F_peak = g.v_mm_s.iloc[k_peak], g.Ft_mN.iloc[k_peak]
-    below, above = g.iloc[: k_peak + 1], g.iloc[k_peak:]
-    row = dict(load_mN=load, v_peak_mm_s=v_peak)
-    for name, part in (("below", below), ("above", above)):
-        if len(part) >= 2:
-            k, c = figures.power_law(part.v_mm_s, part.Ft_mN)
-            v = np.geomspace(part.v_mm_s.min(), part.v_mm_s.max(), 20)
+    for side in ("below", "above"):
+        k, c = law[f"exponent_{side}"], law[f"prefactor_{side}"]
+        if np.isfinite(k):
+            v = np.geomspace(law[f"v_min_{side}_mm_s"], law[f"v_max_{side}_mm_s"], 20)
             ax.loglog(v, c * v**k, ":", color=colour, lw=1)
             vm = np.sqrt(v[0] * v[-1])
             ax.text(vm, c * vm**k * 0.72, f"{k:+.2f}", color=colour, fontsize=7, ha="center", va="top")
-            row[f"exponent_{name}"] = k
-    rows.append(row)
-    ax.annotate("", xy=(v_peak, F_peak * 1.25), xytext=(v_peak, F_peak * 2.0),
-                arrowprops=dict(arrowstyle="-|>", color=colour, lw=1.5))
-ax.set_ylim(0.5 * df.Ft_mN.min(), 3.0 * df.Ft_mN.max())
+    if law.peak_inside:  # an arrow only where the data show a peak
+        ax.annotate("", xy=(law.v_peak_mm_s, law.Ft_peak_mN * 1.25), xytext=(law.v_peak_mm_s, law.Ft_peak_mN * 2.0),
+                    arrowprops=dict(arrowstyle="-|>", color=colour, lw=1.5))
+ax.set_xlim(figures.limits(df.v_mm_s, log=True))
+ax.set_ylim(figures.limits(df.Ft_mN, log=True, include=[0.5 * df.Ft_mN.min(), 3.0 * df.Ft_mN.max()]))
 ax.set_xlabel("$v$ (mm s$^{-1}$)")
 ax.set_ylabel("$F_t$ (mN)")
 ax.legend(loc="lower center", frameon=False)
 fig.tight_layout()
 figures.save(fig, png, pdf)
-exponents = pd.DataFrame(rows)
-exponents
+figures.write_extent(fig, axes_json)
+laws[["v_peak_mm_s", "peak_inside", "Ft_peak_mN", "exponent_below", "n_below", "exponent_above", "n_above"]]
 
 # %% [markdown]
 # The table gives, per load, the velocity of the friction peak (the arrows) and the fitted
-# exponents of the guides. The synthetic data follow this project's model, whose law below
-# $v_c$ is $F_t \propto \sqrt{\mathrm{Pe}} \propto v^{1/2}$ (paper's Eq. for $F_t$); the paper's
-# measurements give 0.25 and −0.6. The report compares both.
+# exponents of the guides, with the number of points of each fit (a guide needs at least two).
+# Where every velocity is below $v_c$ there is no peak inside the data (`peak_inside` false): the
+# largest $F_t$ is then at the fastest velocity, no arrow is drawn and only the rising guide is. Data drawn from this project's
+# model follow $F_t \propto \sqrt{\mathrm{Pe}} \propto v^{1/2}$ below $v_c$ (paper's Eq. for
+# $F_t$), whereas the paper's measurements give 0.25 and −0.6; the report compares both.

@@ -17,18 +17,21 @@
 # contact at the trailing edge is evidenced for $v$ = 1 mm s$^{-1}$. Rings are fringes of equal
 # thickness in white light.*
 #
-# The two images are the workflow's contact scenes, rendered from the model by `poroslide.scenes`
-# (600 × 600 px, 12 bit; here cropped identically around the contact and shown on the same grey
-# scale, 0–4095, with the same scale bar). The white arrow points at the lost-contact crescent:
+# The two images are the workflow's contact scenes, rendered from the model with the fitted material
+# by `poroslide.scenes` (600 × 600 px, 12 bit; here cropped identically around the contact and shown
+# on the same grey scale, 0–4095, with the same scale bar). Their load and velocities (titles) are
+# chosen by the rule `choose_scenes`: the largest load of the data at its slowest and fastest
+# velocity, unless the config's `scenes.figures` fixes them. The white arrow points at the lost-contact crescent:
 # the grey band between the computed rear contact line and the circle of the front radius $a$,
 # at the top of the image (the trailing edge). The table gives the true $a$, $b$, $\zeta = b/a$ of
 # each scene and those measured back on the image by `poroslide.scenes.measure`.
 
 # %% tags=["parameters"]
-scene_low_npz = "results/scenes/F600_v0.001.npz"
-scene_high_npz = "results/scenes/F600_v1.npz"
+scene_low_npz = "results/scenes/contact_low.npz"
+scene_high_npz = "results/scenes/contact_high.npz"
 png = "results/figures/fig04_contact_images.png"
 pdf = "results/figures/fig04_contact_images.pdf"
+axes_json = "results/figures/fig04_contact_images.axes.json"
 
 # %%
 import numpy as np
@@ -38,23 +41,25 @@ from poroslide.pipeline import figures
 
 plt = figures.style()
 scenes = [np.load(scene_low_npz), np.load(scene_high_npz)]
-HALF = 150               # half-width of the crop [px]
-BAR_UM = 100.0           # scale bar [µm]
+pixel = float(scenes[0]["pixel_m"])
+half = int(min(scenes[0]["image"].shape[0] // 2, np.ceil(1.5 * float(scenes[0]["a0_m"]) / pixel)))  # crop: 1.5 a0
+bar_um = figures.scale_bar_um(2 * half * pixel)
 
 # %%
 fig, axes = plt.subplots(2, 1, figsize=(3.4, 6.9))
 for ax, z in zip(axes, scenes):
     image, pixel = z["image"], float(z["pixel_m"])
-    figures.show_scene(ax, image, pixel, half=HALF, bar_um=BAR_UM, fontsize=8, arrow=((22, 70), (22, 230)),
-                       arrow_lw=1.8)
+    figures.show_scene(ax, image, pixel, half=half, bar_um=bar_um, fontsize=8, arrow_lw=1.8,
+                       arrow=((0.07 * 2 * half, 0.23 * 2 * half), (0.07 * 2 * half, 0.77 * 2 * half)))
     ax.set_title(f"$F_n$ = {float(z['load_mN']):g} mN, $v$ = {float(z['v_mm_s']):g} mm s$^{{-1}}$", fontsize=10)
     if float(z["zeta"]) < 1:
         # middle of the crescent on the sliding axis, between the rear contact line and the circle of radius a
-        r_mid = HALF - 0.5 * (float(z["a_m"]) + float(z["b_m"])) / pixel
-        ax.annotate("", xy=(HALF + 4, r_mid), xytext=(HALF + 75, r_mid - 75),
+        r_mid = half - 0.5 * (float(z["a_m"]) + float(z["b_m"])) / pixel
+        ax.annotate("", xy=(half + 4, r_mid), xytext=(half + 0.5 * half, r_mid - 0.5 * half),
                     arrowprops=dict(arrowstyle="-|>", color="white", lw=2.2, mutation_scale=16, shrinkB=1))
 fig.tight_layout()
 figures.save(fig, png, pdf)
+figures.write_extent(fig, axes_json)
 
 # %%
 table = pd.DataFrame([{
@@ -68,9 +73,9 @@ table.round(3)
 
 # %% [markdown]
 # Differences from the paper. The paper's images are RICM photographs; these are renderings of this
-# project's model. Both show a reduction of the contact size at 1 mm s$^{-1}$ and a loss of contact
-# at the trailing edge, with a circular leading edge. The model's contact at 1 mm s$^{-1}$
-# (Pe ≈ 450, table) is much smaller and more asymmetric than the paper's: here
-# $a/a_0 \approx 0.46$ and $\zeta \approx 0.47$, whereas the paper measures $\zeta$ no lower than
-# about 0.7 and rising again at the highest velocities, and notes that the model overestimates the
-# size reduction and cannot capture the return to a circular contact (incompressible layer).
+# project's model. Where the fast scene is above $v_c$ (Pe > 1 in the table), both show a smaller
+# contact and a loss of contact at the trailing edge, with a circular leading edge; below $v_c$ the
+# contact stays the static disk and no crescent is drawn. Far above $v_c$ the model's contact is
+# smaller and more asymmetric than the paper's: the paper measures $\zeta$ no lower than about 0.7
+# and rising again at the highest velocities, and notes that the model overestimates the size
+# reduction and cannot capture the return to a circular contact (incompressible layer).

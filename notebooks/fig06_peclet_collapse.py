@@ -19,113 +19,92 @@
 # Eq. (friction:force). Red: $F_n$ = 50 mN, blue: $F_n$ = 200 mN, black: $F_n$ = 600 mN.*
 #
 # Here the points are the workflow's Péclet table (friction data with Pe = τv/a, τ from the
-# indentation fit of each load); the black line on top is the model's branch ā(Pe) (inset: ζ(Pe)).
-# At the bottom, the black line is the paper's law $F_t/F_n = (\sqrt2/3)\sqrt{\mathrm{Pe}}$ for
-# Pe ≤ 1, and the dashed line is this project's extension of the friction model above Pe = 1
-# (branch column `Ft_over_Fn`; not in the paper).
+# indentation fit of each load), one colour per load of the data; the black line on top is the
+# model's branch ā(Pe) (inset: ζ(Pe)) over the Pe range of the data. At the bottom, the black line
+# is the paper's law $F_t/F_n = (\sqrt2/3)\sqrt{\mathrm{Pe}}$ for Pe ≤ 1, and the dashed line is
+# this project's extension of the friction model above Pe = 1 (branch column `Ft_over_Fn`, with
+# the closure of the config's `friction.alpha0`; not in the paper), drawn where the data reach Pe > 1.
 
 # %% tags=["parameters"]
 peclet_csv = "results/peclet.csv"
 branch_csv = "results/model/branch.csv"
+power_law_csv = "results/tables/peclet_power_law.csv"
+alpha0 = 0.0  # slope of the branch closure alpha, config friction.alpha0
 png = "results/figures/fig06_peclet_collapse.png"
 pdf = "results/figures/fig06_peclet_collapse.pdf"
+axes_json = "results/figures/fig06_peclet_collapse.axes.json"
 
 # %%
 import numpy as np
 import pandas as pd
 from matplotlib import ticker
 
+from poroslide import paper
 from poroslide.pipeline import figures
 
 plt = figures.style()
 df = pd.read_csv(peclet_csv)
 branch = pd.read_csv(branch_csv)
 branch = branch[branch.success.astype(bool)].sort_values("pe")
-pe_min, pe_max = df.Pe.min() / 1.5, df.Pe.max() * 1.5
-shown = branch[(branch.pe >= pe_min) & (branch.pe <= pe_max)]
-# the friction closure used by the branch: alpha = 2 J (1+zeta)^2 abar^3 / (3 pi) - (Ft/Fn)^2 (MODEL §4)
-alpha = 2 * branch.J * (1 + branch.zeta) ** 2 * branch.abar**3 / (3 * np.pi) - branch.Ft_over_Fn**2
-alpha_label = r", $\alpha \equiv 0$" if np.abs(alpha).max() < 1e-9 else r", $\alpha(\zeta) \neq 0$"
+fits = pd.read_csv(power_law_csv)
+palette = figures.load_palette(df.load_mN)
+pe_lim = figures.limits(df.Pe, log=True, pad=0.1)
+shown = branch[(branch.pe >= pe_lim[0]) & (branch.pe <= pe_lim[1])]
 
 # %%
 fig, (top, bottom) = plt.subplots(2, 1, figsize=(5.0, 7.0), sharex=True)
-for load, g in df.groupby("load_mN"):
-    g = g.sort_values("Pe")
-    colour = figures.load_colour(load)
-    top.semilogx(g.Pe, g.a_over_a0, "o", color=colour, ms=5, label=f"$F_n$ = {load:g} mN")
-    bottom.loglog(g.Pe, g.Ft_over_Fn, "o", color=colour, ms=5)
-top.semilogx(shown.pe, shown.abar, "k-", lw=1.2, label="poroelastic model")
-top.set_ylabel("$a/a_0$")
-top.set_ylim(0.3, 1.1)
-top.legend(loc="upper right", frameon=False)
-
 inset = top.inset_axes([0.11, 0.14, 0.38, 0.38])
 for load, g in df.groupby("load_mN"):
-    inset.semilogx(g.Pe, g.zeta, "o", color=figures.load_colour(load), ms=3)
+    colour = figures.load_colour(load, palette)
+    top.semilogx(g.Pe, g.a_over_a0, "o", color=colour, ms=5, label=f"$F_n$ = {load:g} mN")
+    bottom.loglog(g.Pe, g.Ft_over_Fn, "o", color=colour, ms=5)
+    inset.semilogx(g.Pe, g.zeta, "o", color=colour, ms=3)
+top.semilogx(shown.pe, shown.abar, "k-", lw=1.2, label="poroelastic model")
+top.set_ylabel("$a/a_0$")
+top.set_ylim(min(df.a_over_a0.min(), 0.9) - 0.08, max(1.1, 1.05 * df.a_over_a0.max()))  # room for the inset below 1
+top.legend(loc="upper right", frameon=False)
 inset.semilogx(shown.pe, shown.zeta, "k-", lw=1)
-inset.set_xlim(pe_min, pe_max)
+inset.set_xlim(pe_lim)
+inset.set_ylim(figures.limits(df.zeta, include=[1.0], min_span=0.3))
 inset.set_xlabel("Pe", fontsize=8, labelpad=1)
 inset.set_ylabel(r"$\zeta$", fontsize=8, labelpad=1)
-inset.set_ylim(0.35, 1.1)
 inset.tick_params(labelsize=7)
-
-pe_law = np.geomspace(pe_min, 1.0, 50)
+pe_law = np.geomspace(pe_lim[0], min(1.0, pe_lim[1]), 50)
 bottom.loglog(pe_law, np.sqrt(2) / 3 * np.sqrt(pe_law), "k-", lw=1.2,
               label=r"$F_t/F_n = (\sqrt{2}/3)\,\mathrm{Pe}^{1/2}$ (paper, Pe ≤ 1)")
-above = branch[(branch.pe >= 1.0) & (branch.pe <= pe_max)]
-bottom.loglog(above.pe, above.Ft_over_Fn, "k--", lw=1.2,
-              label="model, Pe > 1 (this project's extension" + alpha_label + ")")
-bottom.set_xlim(pe_min, pe_max)
-bottom.set_ylim(0.08, 1.0)
-bottom.set_yticks([0.1, 0.2, 0.3, 0.5, 1.0])
+above = shown[shown.pe >= 1.0]
+if len(above):
+    alpha_label = r"$\alpha \equiv 0$" if alpha0 == 0 else rf"$\alpha = {alpha0:g}(1-\zeta)$"
+    bottom.loglog(above.pe, above.Ft_over_Fn, "k--", lw=1.2, label=f"model, Pe > 1 (this project's extension, {alpha_label})")
+bottom.set_xlim(pe_lim)
+bottom.set_ylim(figures.limits(df.Ft_over_Fn, log=True, include=[1.6 * df.Ft_over_Fn.max()]))
+bottom.yaxis.set_major_locator(ticker.LogLocator(subs=(1.0, 2.0, 5.0)))  # 1, 2, 5 per decade, labelled
 bottom.yaxis.set_major_formatter(ticker.FormatStrFormatter("%g"))
 bottom.yaxis.set_minor_formatter(ticker.NullFormatter())
 bottom.set_xlabel("Pe")
 bottom.set_ylabel("$F_t/F_n$")
-bottom.legend(loc="upper right", frameon=False)
+bottom.legend(loc="upper left", frameon=False, fontsize=7)
 fig.tight_layout()
 figures.save(fig, png, pdf)
-
-# %%
-rows = []
-below = df[df.Pe < 1.0]
-for load, g in list(below.groupby("load_mN")) + [("all", below)]:
-    k, c = figures.power_law(g.Pe, g.Ft_over_Fn)
-    k_se = np.nan
-    if len(g) > 3:  # standard error of the slope (needs more points than parameters + 1)
-        k_se = np.sqrt(np.polyfit(np.log(g.Pe), np.log(g.Ft_over_Fn), 1, cov=True)[1][0, 0])
-    rows.append(dict(load_mN=load, n_points=len(g), exponent=k, exponent_se=k_se, prefactor=c))
-fits = pd.DataFrame(rows)
-peak = df.loc[df.groupby("load_mN").Ft_over_Fn.idxmax(), ["load_mN", "Pe", "Ft_over_Fn"]]
-model_peak = branch.loc[branch.Ft_over_Fn.idxmax(), ["pe", "Ft_over_Fn"]]
+figures.write_extent(fig, axes_json)
 fits
 
 # %%
-peak.rename(columns={"Pe": "Pe_at_peak", "Ft_over_Fn": "peak_Ft_over_Fn"}), model_peak
-
-# %%
 at50 = branch.iloc[(branch.pe - 50).abs().argmin()]
-high = df[df.Pe > 1]
-print(f"model at Pe = {at50.pe:.1f}: a/a0 = {at50.abar:.3f}, zeta = {at50.zeta:.3f} (paper: zeta = 0.56)")
-print(f"data, Pe > 1: smallest zeta = {high.zeta.min():.3f} (paper: about 0.7)")
-tail = branch[(branch.pe > 10) & (branch.pe < 500)]
-print(f"model Ft/Fn exponent for 10 < Pe < 500: {figures.power_law(tail.pe, tail.Ft_over_Fn)[0]:.2f}")
-pooled = fits.iloc[-1]
-print(f"power law below Pe = 1, all loads: exponent {pooled.exponent:.3f} ± {pooled.exponent_se:.3f}, "
-      f"prefactor {pooled.prefactor:.3f} (paper's law: 0.5 and sqrt(2)/3 = {np.sqrt(2) / 3:.3f})")
+print(f"model at Pe = {at50.pe:.1f}: a/a0 = {at50.abar:.3f}, zeta = {at50.zeta:.3f} (paper: zeta = {paper.ZETA_AT_PE50})")
+print(f"data: Pe from {df.Pe.min():.3g} to {df.Pe.max():.3g}; smallest zeta = {df.zeta.min():.3f}")
+pooled = fits[fits.load_mN == "all"].iloc[0]
+print(f"power law below Pe = 1, all loads: exponent {pooled.exponent:.3f} ± {pooled.exponent_se:.3f}, prefactor "
+      f"{pooled.prefactor:.3f} over {pooled.n_points:.0f} points (paper's law: {paper.FRICTION_PE_EXPONENT} and "
+      f"sqrt(2)/3 = {np.sqrt(2) / 3:.3f})")
 
 # %% [markdown]
-# **Comparison with the paper.** Both panels collapse onto single curves, as in the paper. The
-# fitted exponent of $F_t/F_n$ below Pe = 1 (table above, all loads pooled: 8 points over
-# 0.11 < Pe < 0.8) is 0.46 ± 0.02 (per load 0.43–0.46) with prefactor 0.45, against the paper's
-# law 0.5 and $\sqrt2/3 = 0.47$. The synthetic data are drawn from that law (with 3 % log-normal
-# noise), so the shortfall is noise over a 0.7-decade span, not a different law; the paper's
-# own data give 0.25 in velocity (Fig. 2) and only "reasonably" fit 0.5 in Pe. The friction peak sits at
-# Pe ≈ 1.6–2.3 with $F_t/F_n$ ≈ 0.51–0.54 (model: 0.53 at Pe = 1.74; paper: ≈ 0.5 near Pe = 1).
-# Above Pe = 1 the dashed line and the data come from this project's friction extension
-# (α ≡ 0), which falls as Pe$^{-0.32}$ for 10 < Pe < 500; the paper proposes no law there and
-# measures $F_t \propto v^{-0.6}$. In the top panel the synthetic data follow the model by
-# construction, whereas the paper finds the model "slightly overestimates" the reduction of $a$.
-# In the inset the model gives ζ = 0.56 at Pe = 50, matching the paper's value, but the
-# synthetic ζ keeps falling to 0.47 at Pe ≈ 450, while the paper measures a minimum of about 0.7
-# and a rise at the highest velocities, which the foundation model cannot produce.
+# **Comparison with the paper.** The table gives the fits of $F_t/F_n = c\,\mathrm{Pe}^k$ below Pe = 1
+# per load and pooled, and each load's friction peak. Both panels collapse onto single curves, as
+# in the paper. Data drawn from this project's model follow the paper's law $k$ = 0.5,
+# $c = \sqrt2/3$ below Pe = 1 up to their noise; the paper's own data give 0.25 in velocity (Fig. 2)
+# and only "reasonably" fit 0.5 in Pe. Above Pe = 1 the dashed line and such data come from this
+# project's friction extension; the paper proposes no law there and measures $F_t \propto v^{-0.6}$.
+# The model gives the paper's ζ at Pe = 50 (printed above), but its ζ keeps falling with Pe, while
+# the paper measures a minimum of about 0.7 and a rise at the highest velocities, which the
+# foundation model cannot produce.

@@ -32,6 +32,7 @@ pe30_profile_csv = "results/model/fields_pe30/profile.csv"
 pe30_meta_json = "results/model/fields_pe30/meta.json"
 png = "results/figures/fig07_contact_simulations.png"
 pdf = "results/figures/fig07_contact_simulations.pdf"
+axes_json = "results/figures/fig07_contact_simulations.axes.json"
 
 # %%
 import json
@@ -101,6 +102,7 @@ ax.annotate("", xy=(0.98, 0.55), xytext=(0.83, 0.55), xycoords="axes fraction",
             arrowprops=dict(arrowstyle="-|>", color="k", lw=1.2))
 ax.text(0.905, 0.58, "probe", transform=ax.transAxes, ha="center", va="bottom", fontsize=8)
 figures.save(fig, png, pdf)
+figures.write_extent(fig, axes_json)
 
 # %%
 rows = []

@@ -25,6 +25,7 @@ sliding_csv = "results/fit/sliding.csv"
 comparison_csv = "results/fit/sliding_vs_indentation.csv"
 png = "results/figures/figK_sliding_kappa.png"
 pdf = "results/figures/figK_sliding_kappa.pdf"
+axes_json = "results/figures/figK_sliding_kappa.axes.json"
 
 # %%
 import json
@@ -44,6 +45,7 @@ sliding = pd.read_csv(sliding_csv)
 per_load = sliding[(sliding.fit == "load") & sliding.success.astype(bool)].set_index("load_mN")
 joint = sliding[(sliding.fit == "joint") & sliding.success.astype(bool)]
 comparison = pd.read_csv(comparison_csv)
+palette = figures.load_palette(friction.load_mN)
 
 # %%
 fig, (ax, bx) = plt.subplots(1, 2, figsize=(9.0, 3.6))
@@ -73,7 +75,7 @@ for load, g in friction.groupby("load_mN"):
         continue
     f = per_load.loc[load]
     v = g.v_mm_s * 1e-3 / f.v_c_m_s
-    colour = figures.load_colour(load)
+    colour = figures.load_colour(load, palette)
     bx.semilogx(v, g.a_um * 1e-6 / f.a0_m, "o", color=colour, ms=4, label=f"$a/a_0$, {load:g} mN")
     bx.semilogx(v, g.b_um / g.a_um, "^", color=colour, mfc="white", ms=4)
 bx.set_xlabel(r"$v/v_c$ (sliding fit)")
@@ -81,6 +83,7 @@ bx.set_ylabel(r"$a/a_0$ (filled), $\zeta = b/a$ (open)")
 bx.legend(frameon=False, fontsize=7)
 fig.tight_layout()
 figures.save(fig, png, pdf)
+figures.write_extent(fig, axes_json)
 
 # %%
 comparison.round(4)

@@ -15,17 +15,21 @@
 # versus time for three applied normal loads. Red: $F_n$ = 50 mN; green: $F_n$ = 200 mN; blue:
 # $F_n$ = 600 mN. Black solid lines correspond to fits of the experimental data to Eq. (SI1.1).*
 #
-# Here the points are the workflow's indentation dataset, converted to depth with
-# $\delta = a^2/2R$ (R = 25.9 mm) and normalized by each load's fitted $\delta_\infty$; the black
-# lines are the fitted creep law $t/\tau = \operatorname{artanh}(\delta/\delta_\infty) - \delta/\delta_\infty$
-# with the per-load τ and loading offset $t_0$.
+# Here the points are the run's indentation dataset, converted to depth with $\delta = a^2/2R$
+# (R: the config's `material.R_m`, a papermill parameter) and normalized by each load's fitted
+# $\delta_\infty$, one colour per load of the data (the paper's colours when the loads are the
+# paper's); the black lines are the fitted creep law
+# $t/\tau = \operatorname{artanh}(\delta/\delta_\infty) - \delta/\delta_\infty$ with the per-load τ and
+# loading offset $t_0$.
 
 # %% tags=["parameters"]
 indentation_csv = "data_synthetic/indentation.csv"
 per_load_csv = "results/fit/per_load.csv"
 material_json = "results/fit/material.json"
+R_m = 0.02  # sphere radius [m] (the workflow passes the config's material.R_m)
 png = "results/figures/figS1_indentation.png"
 pdf = "results/figures/figS1_indentation.pdf"
+axes_json = "results/figures/figS1_indentation.axes.json"
 
 # %%
 import json
@@ -34,63 +38,62 @@ import numpy as np
 import pandas as pd
 from matplotlib import ticker
 
-from poroslide import indentation
+from poroslide import indentation, paper
 from poroslide.pipeline import figures
 
-R_m = 25.9e-3  # sphere radius (paper)
 plt = figures.style()
 data = pd.read_csv(indentation_csv)
 fits = pd.read_csv(per_load_csv).set_index("load_mN")
 with open(material_json) as f:
     material = json.load(f)
+palette = figures.load_palette(data.load_mN, caption=figures.INDENTATION_CAPTION_COLOURS)
+data["u"] = (data.a_um * 1e-6) ** 2 / (2 * R_m) / data.load_mN.map(fits.delta_inf_m)  # δ/δ∞
 
 # %%
 fig, ax = plt.subplots(figsize=(5.0, 3.8))
 for load, g in data.groupby("load_mN"):
-    g = g.sort_values("t_s")
-    fit = fits.loc[load]
-    colour = figures.load_colour(load, figures.INDENTATION_COLOURS)
-    delta = (g.a_um * 1e-6) ** 2 / (2 * R_m)
-    ax.loglog(g.t_s, delta / fit.delta_inf_m, "o", color=colour, ms=4, label=f"$F_n$ = {load:g} mN")
+    g, fit = g.sort_values("t_s"), fits.loc[load]
+    ax.loglog(g.t_s, g.u, "o", color=figures.load_colour(load, palette), ms=4, label=f"$F_n$ = {load:g} mN")
     t = np.geomspace(g.t_s.min(), g.t_s.max(), 300)
     t = t[t > fit.t0_s]
     ax.loglog(t, indentation.depth_fraction((t - fit.t0_s) / fit.tau_s), "k-", lw=1, zorder=3)
 ax.plot([], [], "k-", lw=1, label="fit, Eq. (SI1.1)")
+ax.set_xlim(figures.limits(data.t_s, log=True))
+y_lim = figures.limits(data.u, log=True, include=[1.0])
+ax.set_ylim(y_lim)
+ax.set_yticks([t for t in (0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0) if y_lim[0] <= t <= y_lim[1]])
 ax.set_xlabel("$t$ (s)")
 ax.set_ylabel(r"$\delta/\delta_\infty$")
-ax.set_yticks([0.2, 0.3, 0.5, 0.7, 1.0])
 ax.yaxis.set_major_formatter(ticker.FormatStrFormatter("%g"))
 ax.yaxis.set_minor_formatter(ticker.NullFormatter())
 ax.legend(loc="lower right", frameon=False)
 fig.tight_layout()
 figures.save(fig, png, pdf)
+figures.write_extent(fig, axes_json)
 
 # %%
-paper_tau_s = {50.0: 9.1, 200.0: 25.3, 600.0: 39.8}
-joint = {float(row["load_mN"]): row for row in material["per_load"]}
-table = pd.DataFrame([
-    dict(load_mN=load, tau_s=fit.tau_s, tau_se_s=fit.tau_se_s,
-         tau_joint_s=joint[float(load)]["tau_s"], tau_joint_se_s=joint[float(load)]["tau_se_s"],
-         paper_tau_s=paper_tau_s.get(float(load), np.nan), t0_s=fit.t0_s,
-         delta_inf_um=fit.delta_inf_m * 1e6, rms_a_um=fit.rms_a_m * 1e6)
-    for load, fit in fits.iterrows()
-])
-table.round({"tau_s": 2, "tau_se_s": 2, "tau_joint_s": 2, "tau_joint_se_s": 2,
-             "delta_inf_um": 4, "rms_a_um": 2})
+paper_tau_s = dict(zip((round(1e3 * F, 9) for F in paper.LOADS), paper.TAU))
+joint = pd.DataFrame(material["per_load"]).set_index("load_mN")
+table = fits[["tau_s", "tau_se_s", "t0_s", "delta_inf_m", "rms_a_m"]].join(
+    joint[["tau_s", "tau_se_s"]].add_suffix("_joint"))
+table["paper_tau_s"] = [paper_tau_s.get(round(L, 9), np.nan) for L in table.index]
+table
 
 # %%
 print(f"joint fit: E_tilde = {material['E_tilde_Pa'] / 1e6:.2f} ± {material['E_tilde_se_Pa'] / 1e6:.2f} MPa, "
       f"kappa = {material['kappa_m4_per_N_s']:.3e} ± {material['kappa_se_m4_per_N_s']:.1e} m^4 N^-1 s^-1 "
-      "(paper: 43 ± 4 MPa, 5-6e-18)")
+      f"(paper: {paper.E_TILDE / 1e6:g} ± {paper.E_TILDE_SE / 1e6:g} MPa, {paper.KAPPA_RANGE[0]:.0e} to "
+      f"{paper.KAPPA_RANGE[1]:.0e})")
+taus = fits.tau_s.to_numpy()
+print("tau ratios to the smallest load: " + ", ".join(f"{r:.2f}" for r in taus / taus[0])
+      + "; one material predicts (Fn/Fn_min)^(1/2) = "
+      + ", ".join(f"{r:.2f}" for r in np.sqrt(fits.index.to_numpy() / fits.index[0])))
 
 # %% [markdown]
 # **Comparison with the paper.** The curves have the paper's shape: $\delta/\delta_\infty \propto t^{1/3}$
 # at $t \ll \tau$ (creep law, $u \approx (3t/\tau)^{1/3}$) and a plateau at 1 for $t \gtrsim 10\,\tau$,
-# with later saturation at larger loads. The fitted τ are 11.50 ± 0.12, 23.13 ± 0.22 and
-# 39.90 ± 0.24 s for 50, 200 and 600 mN (table above; the joint fit gives 11.52, 23.05, 39.92 s),
-# against the paper's 9.1, 25.3 and 39.8 s. The synthetic data are drawn from a single material
-# (Ẽ = 43 MPa, κ = 5.5e-18 m⁴ N⁻¹ s⁻¹, workflow config), for which τ = a0²/(4κẼ) ∝ $F_n^{1/2}$,
-# so τ(200)/τ(50) = 2 and τ(600)/τ(50) = 3.46. The paper's values give 2.78 and 4.37, so its
-# 50 mN τ is about 20 % below what one material predicts; its 200 and 600 mN values lie within
-# 10 % of ours. The joint fit recovers Ẽ = 43.05 ± 0.06 MPa and κ = (5.49 ± 0.02)e-18 (paper:
-# 43 ± 4 MPa and 5–6e-18).
+# with later saturation at larger loads. The table gives the fitted τ per load (separately and in
+# the joint fit) beside the paper's τ where the load is one of the paper's. For one material
+# τ = a0²/(4κẼ) ∝ $F_n^{1/2}$ (printed above against the fitted ratios); the paper's three τ do not
+# follow that law (its smallest-load τ is about 20 % below it), which the report's claims table
+# discusses. The joint fit's Ẽ and κ are printed above beside the paper's.

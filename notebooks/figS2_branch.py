@@ -24,11 +24,13 @@
 branch_csv = "results/model/branch.csv"
 png = "results/figures/figS2_branch.png"
 pdf = "results/figures/figS2_branch.pdf"
+axes_json = "results/figures/figS2_branch.axes.json"
 
 # %%
 import numpy as np
 import pandas as pd
 
+from poroslide import paper
 from poroslide.pipeline import figures
 
 plt = figures.style()
@@ -41,15 +43,17 @@ print(f"{len(branch)} solved points, {len(failed)} failed; largest error {branch
 fig, ax = plt.subplots(figsize=(5.0, 3.8))
 ax.semilogx(branch.pe, branch.abar, "-", color="red", lw=1.5, label=r"$a/a_0$")
 ax.semilogx(branch.pe, branch.zeta, "-", color="blue", lw=1.5, label=r"$\zeta$")
-ax.semilogx([50], [0.56], "s", mfc="none", mec="blue", ms=7, label=r"paper: $\zeta$ = 0.56 at Pe = 50")
+ax.semilogx([50], [paper.ZETA_AT_PE50], "s", mfc="none", mec="blue", ms=7,
+            label=rf"paper: $\zeta$ = {paper.ZETA_AT_PE50:g} at Pe = 50")
 ax.axvline(1.0, color="0.5", lw=0.8, ls=":")
 ax.set_xlim(0.1, branch.pe.max())
-ax.set_ylim(0.35, 1.05)
+ax.set_ylim(figures.limits(branch.abar, branch.zeta, include=[paper.ZETA_AT_PE50, 1.0]))
 ax.set_xlabel("Pe")
 ax.set_ylabel(r"$a/a_0$, $\zeta$")
 ax.legend(loc="lower left", frameon=False)
 fig.tight_layout()
 figures.save(fig, png, pdf)
+figures.write_extent(fig, axes_json)
 
 # %%
 targets = [1, 2, 5, 10, 30, 50, 100, 300, 1000]
@@ -59,7 +63,7 @@ pd.DataFrame(rows)[["pe", "abar", "zeta", "vbar", "error"]].round(4).reset_index
 # %%
 log_pe = np.log(branch.pe)
 zeta50, abar50 = (float(np.interp(np.log(50), log_pe, branch[c])) for c in ("zeta", "abar"))
-print(f"Pe = 50: zeta = {zeta50:.3f} (paper 0.56), a/a0 = {abar50:.3f}")
+print(f"Pe = 50: zeta = {zeta50:.3f} (paper {paper.ZETA_AT_PE50:g}), a/a0 = {abar50:.3f}")
 
 # %% [markdown]
 # **Comparison with the paper.** Both curves start from 1 at Pe = 1 and decrease monotonically, ζ

@@ -25,6 +25,7 @@ profile_csv = "results/model/fields_pe30/profile.csv"
 meta_json = "results/model/fields_pe30/meta.json"
 png = "results/figures/figS3_stress_map.png"
 pdf = "results/figures/figS3_stress_map.pdf"
+axes_json = "results/figures/figS3_stress_map.axes.json"
 
 # %%
 import json
@@ -59,6 +60,7 @@ ax.set_title(f"Pe = {meta['pe']:.0f}: $\\bar a$ = {meta['abar']:.3f}, $\\zeta$ =
 fig.colorbar(image, ax=ax, label=r"$\bar\sigma$")
 fig.tight_layout()
 figures.save(fig, png, pdf)
+figures.write_extent(fig, axes_json)
 
 # %%
 k = int(np.argmax(grid.sigma.to_numpy()))

@@ -28,6 +28,7 @@ profile_csv = "results/model/fields_pe30/profile.csv"
 meta_json = "results/model/fields_pe30/meta.json"
 png = "results/figures/figS4_profiles.png"
 pdf = "results/figures/figS4_profiles.pdf"
+axes_json = "results/figures/figS4_profiles.axes.json"
 
 # %%
 import json
@@ -60,6 +61,7 @@ ax.set_title(f"Pe = {meta['pe']:.0f}", fontsize=9)
 ax.legend(loc="upper left", frameon=False)
 fig.tight_layout()
 figures.save(fig, png, pdf)
+figures.write_extent(fig, axes_json)
 
 # %%
 inside = profile[profile.network > 0]

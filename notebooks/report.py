@@ -19,21 +19,21 @@
 
 # %% tags=["parameters"]
 truth_json = "data_synthetic/truth.json"
-friction_csv = "data_synthetic/friction.csv"
-per_load_csv = "results/fit/per_load.csv"
 material_json = "results/fit/material.json"
-peclet_csv = "results/peclet.csv"
-branch_csv = "results/model/branch.csv"
-replicates_coverage_csv = "results/replicates/coverage.csv"
+recovered_csv = "results/report/recovered.csv"
+peclet_check_csv = "results/report/peclet_check.csv"
+coverage_csv = "results/report/coverage.csv"
+claims_csv = "results/report/claims.csv"
+speed_ratios_csv = "results/report/speed_ratios.csv"
 hard_cases_csv = "results/report/hard_cases.csv"
+closure_csv = "results/report/closure.csv"
+closure_json = "results/report/closure.json"
+rule_times_csv = "results/report/rule_times.csv"
 bench_creep_csv = "results/benchmarks/creep.csv"
 bench_contact_csv = "results/benchmarks/contact.csv"
 bench_baselines_csv = "results/benchmarks/baselines.csv"
 bench_fem_csv = "results/benchmarks/fem.csv"
 bench_fits_csv = "results/benchmarks/fits.csv"
-rule_benchmarks_dir = "results/benchmarks/rules"
-claims_out_csv = "results/report/claims.csv"
-coverage_out_csv = "results/report/coverage.csv"
 work_precision_png = "results/report/work_precision.png"
 coverage_png = "results/report/coverage.png"
 closure_png = "results/report/closure.png"
@@ -49,55 +49,30 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from poroslide.pipeline import figures, io
-from poroslide.pipeline.claims import claims_table
-from poroslide.friction import alpha_for_exponent
+from poroslide import paper
+from poroslide.pipeline import figures
 
 plt = figures.style()
 pd.set_option("display.max_colwidth", 200)
 truth = json.loads(Path(truth_json).read_text())
-fit = json.loads(Path(material_json).read_text())
-per_load = pd.read_csv(per_load_csv).sort_values("load_mN")
-friction = pd.read_csv(friction_csv)
-peclet = pd.read_csv(peclet_csv)
-branch = pd.read_csv(branch_csv)
+print(f"set-up of this run: R = {truth['R_m'] * 1e3:g} mm, e0 = {truth['e0_m'] * 1e6:g} µm, "
+      f"Ẽ = {truth['E_tilde_Pa'] / 1e6:g} MPa, κ = {truth['kappa_m4_per_N_s']:.3g} m⁴/N s, loads "
+      + ", ".join(f"{row['load_mN']:g}" for row in truth["loads"]) + " mN")
 
 # %% [markdown]
-# ## 1. Recovered against true parameters (default run)
-# Standard errors are the linearized least-squares ones (`poroslide.fitting`); z = (estimate − truth)/SE.
+# ## 1. Recovered against true parameters
+# Standard errors are the linearized least-squares ones (`poroslide.fitting`); z = (estimate − truth)/SE
+# (table `recovered.csv`, rule `report_tables`).
 
 # %%
-true_by_load = {row["load_mN"]: row for row in truth["loads"]}
-rows = []
-for _, r in per_load.iterrows():
-    t = true_by_load[r.load_mN]
-    vc = 4 * r.E_tilde_Pa * r.kappa_m4_per_N_s / r.a0_m
-    vc_se = vc * np.sqrt((r.E_tilde_se_Pa / r.E_tilde_Pa) ** 2 + (r.kappa_se_m4_per_N_s / r.kappa_m4_per_N_s) ** 2)
-    for name, est, se, tru in [
-        ("τ [s]", r.tau_s, r.tau_se_s, t["tau_s"]),
-        ("δ∞ [m]", r.delta_inf_m, r.delta_inf_se_m, t["delta_inf_m"]),
-        ("a0 [m]", r.a0_m, r.a0_se_m, t["a0_m"]),
-        ("Ẽ [Pa] (this load)", r.E_tilde_Pa, r.E_tilde_se_Pa, truth["E_tilde_Pa"]),
-        ("κ [m⁴/N s] (this load)", r.kappa_m4_per_N_s, r.kappa_se_m4_per_N_s, truth["kappa_m4_per_N_s"]),
-        ("v_c [m/s] (≈ SE, Ẽ–κ correlation ignored)", vc, vc_se, t["v_c_m_s"]),
-    ]:
-        rows.append(dict(load_mN=r.load_mN, quantity=name, truth=tru, estimate=est, se=se))
-for name, key, sekey, tru in [("Ẽ [Pa] (joint)", "E_tilde_Pa", "E_tilde_se_Pa", truth["E_tilde_Pa"]),
-                              ("κ [m⁴/N s] (joint)", "kappa_m4_per_N_s", "kappa_se_m4_per_N_s", truth["kappa_m4_per_N_s"])]:
-    rows.append(dict(load_mN=np.nan, quantity=name, truth=tru, estimate=fit[key], se=fit[sekey]))
-recovered = pd.DataFrame(rows)
-recovered["rel_error"] = recovered.estimate / recovered.truth - 1
-recovered["z"] = (recovered.estimate - recovered.truth) / recovered.se
+recovered = pd.read_csv(recovered_csv)
 recovered.style.format({"truth": "{:.5g}", "estimate": "{:.5g}", "se": "{:.2g}", "rel_error": "{:+.2e}", "z": "{:+.2f}"})
 
 # %% [markdown]
 # Péclet numbers: Pe from the fitted τ (as the paper does) against Pe from the true τ, both with the measured a.
 
 # %%
-tau_true = peclet.load_mN.map({k: v["tau_s"] for k, v in true_by_load.items()})
-pe_true = tau_true * peclet.v_mm_s * 1e-3 / (peclet.a_um * 1e-6)
-pe_cmp = pd.DataFrame(dict(load_mN=peclet.load_mN, v_mm_s=peclet.v_mm_s, Pe_fitted=peclet.Pe, Pe_true=pe_true,
-                           rel_diff=peclet.Pe / pe_true - 1))
+pe_cmp = pd.read_csv(peclet_check_csv)
 print(f"max |Pe_fitted/Pe_true − 1| = {pe_cmp.rel_diff.abs().max():.2e} over {len(pe_cmp)} friction data")
 pe_cmp.groupby("load_mN").rel_diff.agg(["mean", "std", "min", "max"])
 
@@ -105,47 +80,35 @@ pe_cmp.groupby("load_mN").rel_diff.agg(["mean", "std", "min", "max"])
 # ## 2. Calibration over replicates
 # Each replicate draws a fresh indentation dataset (new seed) and repeats the fits; the table gives
 # bias, spread, and the observed coverage of the ±1 SE (nominal 68.3%) and ±2 SE (95.4%) intervals
-# with their binomial standard error. Load "joint" is the joint fit.
+# with their binomial standard error, and whether each is off by more than 3 SE. Load "joint" is
+# the joint fit.
 
 # %%
-cov = pd.read_csv(replicates_coverage_csv)
-cov["load"] = cov.load_mN.map(lambda x: "joint" if np.isnan(x) else f"{x:g} mN")
-cols = ["quantity", "load", "noise_a_um", "n", "bias_rel", "bias_rel_se", "spread_rel", "mean_se_rel",
-        "coverage_68", "coverage_68_se", "coverage_95", "coverage_95_se"]
-coverage = cov[cols].rename(columns={"quantity": "parameter"})
-coverage.insert(coverage.columns.get_loc("coverage_68"), "nominal_68", 0.6827)
-coverage.insert(coverage.columns.get_loc("coverage_95"), "nominal_95", 0.9545)
-io.write_csv(coverage, coverage_out_csv)
-flag = lambda c, n, s: abs(c - n) > 3 * s
-coverage["68 off by > 3σ"] = flag(coverage.coverage_68, 0.6827, coverage.coverage_68_se)
-coverage["95 off by > 3σ"] = flag(coverage.coverage_95, 0.9545, coverage.coverage_95_se)
-coverage
-
-# %%
+coverage = pd.read_csv(coverage_csv)
 fig, axs = plt.subplots(1, 2, figsize=(9, 3.6), sharey=False)
-for ax, (nominal, col) in zip(axs, [(0.6827, "coverage_68"), (0.9545, "coverage_95")]):
+for ax, tag in zip(axs, ("68", "95")):
+    nominal = coverage[f"nominal_{tag}"].iloc[0]
     labels = [f"{p.split('_')[0]} {l}, σa = {n:g} µm" for p, l, n in zip(coverage.parameter, coverage.load, coverage.noise_a_um)]
     y = np.arange(len(coverage))
-    ax.errorbar(coverage[col], y, xerr=coverage[col + "_se"], fmt="o", ms=3, color="k")
+    ax.errorbar(coverage[f"coverage_{tag}"], y, xerr=coverage[f"coverage_{tag}_se"], fmt="o", ms=3, color="k")
     ax.axvline(nominal, color="r", lw=1)
     ax.set_yticks(y, labels, fontsize=6)
     ax.set_xlabel(f"observed coverage (nominal {nominal:.3f})")
 fig.tight_layout()
 figures.save(fig, coverage_png)
-n_bad = int(coverage["68 off by > 3σ"].sum() + coverage["95 off by > 3σ"].sum())
+n_bad = int(coverage.off_68.sum() + coverage.off_95.sum())
 print(f"{n_bad} of {2 * len(coverage)} coverages differ from nominal by more than 3 binomial SE")
+coverage
 
 # %% [markdown]
 # ## 3. The paper's claims
 # One row per quantitative statement; the verdict is "reproduced", "differs because …" or
-# "misprint: …", with the check that decided it. Misprints are also listed in
-# `src/poroslide/ERRATA.md`.
+# "misprint: …", with the check that decided it (`poroslide.pipeline.claims`, the paper's numbers
+# from `poroslide.paper`). Misprints are also listed in `src/poroslide/ERRATA.md`.
 
 # %%
-claims = claims_table(truth=truth, per_load=per_load, material_fit=fit, friction=friction, branch=branch)
-io.write_csv(claims, claims_out_csv)
-counts = claims.verdict.str.extract(r"^(reproduced|differs|misprint)")[0].value_counts()
-print(counts.to_string())
+claims = pd.read_csv(claims_csv)
+print(claims.verdict.str.extract(r"^(reproduced|differs|misprint)")[0].value_counts().to_string())
 claims
 
 # %% [markdown]
@@ -157,17 +120,18 @@ contact = pd.read_csv(bench_contact_csv)
 base = pd.read_csv(bench_baselines_csv)
 creep = pd.read_csv(bench_creep_csv)
 fem = pd.read_csv(bench_fem_csv)
+unit = contact[contact.table == "unit"]
+zeta0 = float(unit.zeta.iloc[int(np.argmin(np.abs(unit.zeta - paper.ZETA_AT_PE50)))])  # the benchmarked ζ nearest the paper's
 fig, axs = plt.subplots(1, 3, figsize=(13, 4))
 ax = axs[0]
-zeta0 = 0.56
-u = contact[(contact.table == "unit") & np.isclose(contact.zeta, zeta0)]
+u = unit[np.isclose(unit.zeta, zeta0)]
 ax.loglog(u.time_s, u.err_V.clip(lower=1e-16), "o-", label="lightning (n = 8…48)")
 s = base[(base.table == "unit") & np.isclose(base.zeta, zeta0)]
 ax.loglog(s.time_s, s.err_V, "s-", label="plain series (N = 5…320)")
 for method, g in fem[np.isclose(fem.zeta, zeta0)].groupby("method"):
     ax.loglog(g.time_s, g.err_V, "^-", label=method)
 ax.set_xlabel("time per unit solve (s)"); ax.set_ylabel("relative error of V")
-ax.set_title(f"unit problem, ζ = {zeta0}"); ax.legend(fontsize=7)
+ax.set_title(f"unit problem, ζ = {zeta0:g}"); ax.legend(fontsize=7)
 ax = axs[1]
 for vb, g in base[base.table == "velocity"].groupby("vbar"):
     for method, h in g.groupby("method"):
@@ -184,18 +148,7 @@ fig.tight_layout()
 figures.save(fig, work_precision_png)
 
 # %%
-v = base[base.table == "velocity"]
-ratios = []
-for vb, g in v.groupby("vbar"):
-    paper = g[g.method.str.startswith("paper")]
-    light = g[g.method == "lightning"].sort_values("time_s")
-    for _, p in paper.iterrows():
-        ok = light[light.err_abar <= p.err_abar]
-        if len(ok):
-            ratios.append(dict(vbar=vb, paper_step=p.param, paper_err_abar=p.err_abar, paper_time_s=p.time_s,
-                               lightning_time_s=ok.time_s.min(), lightning_err_abar=ok.iloc[0].err_abar,
-                               speed_ratio=p.time_s / ok.time_s.min()))
-ratios = pd.DataFrame(ratios)
+ratios = pd.read_csv(speed_ratios_csv)
 print(f"at equal (or better) accuracy the lightning solver is {ratios.speed_ratio.min():.0f}–"
       f"{ratios.speed_ratio.max():.0f} times faster than the paper's procedure")
 ratios
@@ -215,20 +168,10 @@ print(f"whole branch, {int(br.param)} points for Pe in [1, {br.pe:.0f}]: {br.tim
 pd.read_csv(bench_fits_csv).drop(columns=["machine", "blas_threads"])
 
 # %% [markdown]
-# Per-rule wall times of this workflow run (Snakemake `benchmark:` files).
+# Per-rule wall times of this workflow run (Snakemake `benchmark:` files; rule `rule_times`).
 
 # %%
-bench_rows = []
-for f in sorted(Path(rule_benchmarks_dir).rglob("*.tsv")):
-    b = pd.read_csv(f, sep="\t")
-    bench_rows.append(dict(rule=str(f.relative_to(rule_benchmarks_dir).with_suffix("")), wall_s=float(b.s.iloc[0]),
-                           max_rss_MB=float(b.max_rss.iloc[0]) if "max_rss" in b else np.nan))
-rule_times = pd.DataFrame(bench_rows)
-rep = rule_times.rule.str.startswith("replicates/")
-summary = pd.concat([rule_times[~rep], pd.DataFrame([dict(rule=f"replicates/* ({rep.sum()} jobs, total)",
-                                                          wall_s=rule_times[rep].wall_s.sum(),
-                                                          max_rss_MB=rule_times[rep].max_rss_MB.max())])])
-summary.sort_values("wall_s", ascending=False)
+pd.read_csv(rule_times_csv)
 
 # %% [markdown]
 # ## 5. Hard cases
@@ -240,17 +183,16 @@ pd.read_csv(hard_cases_csv)
 
 # %% [markdown]
 # ## 6. The friction closure α(ζ)
-# With α ≡ 0 the extension decays above the peak more slowly than the paper's v^−0.6. The α(ζ) that
-# would give exactly −0.6 follows from the energy balance, (Ft/Fn)² = 2J(1+ζ)²ā³/(3π) − α(ζ),
-# with the target Ft/Fn = (Ft/Fn)_peak (v̄/v̄_peak)^−0.6 at fixed load (v ∝ v̄).
+# With α ≡ 0 the extension decays above the peak more slowly than the paper's measured exponent.
+# The α(ζ) that would give exactly that exponent follows from the energy balance,
+# (Ft/Fn)² = 2J(1+ζ)²ā³/(3π) − α(ζ), with the target Ft/Fn = (Ft/Fn)_peak (v̄/v̄_peak)^k at fixed
+# load (v ∝ v̄), k = `poroslide.paper.FT_EXPONENT_HIGH` (tables `closure.csv`, `closure.json`).
 
 # %%
-b = branch[branch.success & (branch.pe >= 1)].reset_index(drop=True)
-mask, alpha = alpha_for_exponent(b.pe, b.vbar, b.Ft_over_Fn, -0.6)
-closure = pd.DataFrame(dict(pe=b.pe[mask], zeta=b.zeta[mask], alpha=alpha[mask],
-                            share=alpha[mask] / b.Ft_over_Fn[mask] ** 2))  # α / (2J(1+ζ)²ā³/3π)
+closure = pd.read_csv(closure_csv)
+c = json.loads(Path(closure_json).read_text())
 fig, ax = plt.subplots(figsize=(5.2, 3.6))
-ax.plot(closure.zeta, closure.alpha, "k-", label="α(ζ) giving Ft ∝ v$^{-0.6}$")
+ax.plot(closure.zeta, closure.alpha, "k-", label=f"α(ζ) giving Ft ∝ v$^{{{paper.FT_EXPONENT_HIGH:g}}}$")
 ax2 = ax.twinx()
 ax2.plot(closure.zeta, closure.share, "b--", label="α / shear term (share of G_poro)")
 ax2.set_ylabel("α / (2J(1+ζ)²ā³/3π)", color="b")
@@ -260,12 +202,10 @@ h1, l1 = ax.get_legend_handles_labels(); h2, l2 = ax2.get_legend_handles_labels(
 ax.legend(h1 + h2, l1 + l2, fontsize=7, loc="lower center")
 fig.tight_layout()
 figures.save(fig, closure_png)
-k_max = int(np.nanargmax(closure.alpha.to_numpy()))
-monotone_share = bool((np.diff(closure.share.to_numpy()) >= -1e-12).all())
-print(f"α = 0 at the model's friction peak, Pe = {closure.pe.iloc[0]:.2f} (ζ = {closure.zeta.iloc[0]:.3f}); "
-      f"α peaks at {closure.alpha.iloc[k_max]:.3f} at ζ = {closure.zeta.iloc[k_max]:.3f} (Pe = {closure.pe.iloc[k_max]:.1f}) "
-      f"and falls to {closure.alpha.iloc[-1]:.3f} at ζ = {closure.zeta.iloc[-1]:.3f}; its share of the shear term "
-      f"rises {'monotonically' if monotone_share else 'non-monotonically'} from 0 to {closure.share.iloc[-1]:.2f}")
+print(f"α = 0 at the model's friction peak, Pe = {c['pe_start']:.2f} (ζ = {c['zeta_start']:.3f}); "
+      f"α peaks at {c['alpha_max']:.3f} at ζ = {c['zeta_at_alpha_max']:.3f} (Pe = {c['pe_at_alpha_max']:.1f}) "
+      f"and falls to {c['alpha_end']:.3f} at ζ = {c['zeta_end']:.3f}; its share of the shear term "
+      f"rises {'monotonically' if c['share_monotone'] else 'non-monotonically'} from 0 to {c['share_end']:.2f}")
 
 # %% [markdown]
 # Reading the numbers above: the α(ζ) that reproduces the paper's −0.6 vanishes at the model's

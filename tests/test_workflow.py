@@ -16,15 +16,7 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
-SMALL = {
-    "loads_mN": [50, 600],
-    "velocities_mm_s": [0.001, 0.01, 0.1, 1.0],
-    "indentation": {"t_min_s": 0.1, "t_max_s": 3000.0, "n_times": 12, "noise_a_um": 0.5,
-                    "loading_offset_s": 0.0, "fit_offset": False},
-    "model": {"pe_max": 100.0, "n_branch": 8, "field_pe": [1.0, 30.0], "field_grid": 21, "rtol": 1.0e-10},
-    "benchmarks": {"enabled": False, "quick": True},
-    "replicates": {"n": 3, "noise_a_um": [0.5]},
-}
+SMALL = yaml.safe_load((ROOT / "tests" / "configs" / "small.yaml").read_text())  # the small build
 PRODUCTS = ["data_synthetic/indentation.csv", "data_synthetic/friction.csv", "data_synthetic/truth.json",
             "results/fit/per_load.csv", "results/fit/material.json", "results/peclet.csv",
             "results/model/branch.csv", "results/model/fields_pe30/grid.csv", "results/model/fields_pe1/profile.csv"]

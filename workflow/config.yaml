@@ -15,7 +15,7 @@ material:                  # R and e0 are always needed; E_tilde and kappa are t
   kappa_m4_per_N_s: 5.5e-18  # permeability / viscosity
 
 loads_mN: [50, 200, 600]   # friction and indentation loads
-cavitation_loads_mN: [700, 1000]   # extra loads for the cavitation scenes
+cavitation_loads_mN: [700, 1000]   # loads for the cavitation scene of Fig. 3 (its largest; empty: the largest data load)
 velocities_mm_s: [0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0]
 
 indentation:
@@ -51,6 +51,11 @@ scenes:
   pixel_um: 2.0            # 600 x 600 px, 12 bit (paper's camera); field of view 1.2 mm
   cavitation_MPa: 6.0      # cavity where p < -cavitation_MPa (chosen so that 1 N cavitates at 0.05 mm/s, 600 mN never)
   crescent_gap_nm: 60.0    # water gap in the lost-contact crescent
+  figures:                 # the scenes of Figs. 3, 4 and the inset of 5; null: chosen from the data and fits
+    cavitation: {load_mN: null, v_mm_s: null}    # fastest data velocity below -cavitation_MPa (else lowest p)
+    contact_low: {load_mN: null, v_mm_s: null}   # largest data load, its slowest velocity
+    contact_high: {load_mN: null, v_mm_s: null}  # largest data load, its fastest velocity
+    shape_inset: {load_mN: null, v_mm_s: null, v_over_vc: 20.0}  # largest data load, velocity nearest v_over_vc v_c
 
 benchmarks:
   enabled: true            # false: skip the speed-against-error tables

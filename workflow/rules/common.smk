@@ -6,7 +6,9 @@ import warnings
 from pathlib import Path
 
 from poroslide.pipeline.config import ConfigError, validate
+from poroslide.pipeline.figures import INDENTATION_CAPTION_COLOURS, describe_palette, load_palette
 from poroslide.pipeline.io import DataError, DataWarning, partial_files, read_fit, read_inputs
+from poroslide.pipeline.scene_choice import ROLES as SCENE_ROLES
 
 # small solves: threaded BLAS only adds contention (see README, Tests and benchmarks)
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
@@ -24,13 +26,16 @@ SYNTHETIC = config["synthetic"]
 if SYNTHETIC:
     DATA = {k: f"data_synthetic/{k}.csv" for k in ("indentation", "friction")}
     _loads = None
+    LOADS = {k: sorted(config["loads_mN"]) for k in DATA}
 else:
     DATA = {k: config["inputs"][k] for k in ("indentation", "friction")}
     with warnings.catch_warnings(record=True) as _caught:
         warnings.simplefilter("always", DataWarning)
         try:
-            _loads = read_inputs(DATA["indentation"], DATA["friction"], R=config["material"]["R_m"],
-                                 e0=config["material"]["e0_m"])[0]["load_mN"]
+            _inputs = read_inputs(DATA["indentation"], DATA["friction"], R=config["material"]["R_m"],
+                                  e0=config["material"]["e0_m"])
+            _loads = _inputs[0]["load_mN"]
+            LOADS = {k: sorted(set(d["load_mN"])) for k, d in zip(("indentation", "friction"), _inputs)}
         except DataError as err:
             sys.exit(f"input error: {err}")
     if workflow.is_main_process:
@@ -66,14 +71,20 @@ def _fields(pe, prefix=""):
             (("grid", "csv"), ("line", "csv"), ("profile", "csv"), ("meta", "json"))}
 
 
+SCENES = {role: f"results/scenes/{role}.npz" for role in SCENE_ROLES}
+TABLES = {"friction_power_laws_csv": "results/tables/friction_power_laws.csv",
+          "peclet_power_law_csv": "results/tables/peclet_power_law.csv"}
+
 NOTEBOOKS = {
     "fig01_setup": {},
-    "fig02_friction_velocity": {"friction_csv": DATA["friction"]},
-    "fig03_cavitation": {"scene_npz": "results/scenes/F1000_v0.05.npz"},
-    "fig04_contact_images": {"scene_low_npz": "results/scenes/F600_v0.001.npz",
-                             "scene_high_npz": "results/scenes/F600_v1.npz"},
-    "fig05_contact_shape": {"friction_csv": DATA["friction"], **FIT, "scene_npz": "results/scenes/F600_v0.1.npz"},
-    "fig06_peclet_collapse": {"peclet_csv": "results/peclet.csv", "branch_csv": "results/model/branch.csv"},
+    "fig02_friction_velocity": {"friction_csv": DATA["friction"],
+                                "power_laws_csv": TABLES["friction_power_laws_csv"]},
+    "fig03_cavitation": {"scene_npz": SCENES["cavitation"]},
+    "fig04_contact_images": {"scene_low_npz": SCENES["contact_low"], "scene_high_npz": SCENES["contact_high"]},
+    "fig05_contact_shape": {"friction_csv": DATA["friction"], "per_load_csv": FIT["per_load_csv"],
+                            "power_laws_csv": TABLES["friction_power_laws_csv"], "scene_npz": SCENES["shape_inset"]},
+    "fig06_peclet_collapse": {"peclet_csv": "results/peclet.csv", "branch_csv": "results/model/branch.csv",
+                              "power_law_csv": TABLES["peclet_power_law_csv"]},
     "fig07_contact_simulations": {**_fields(1.0, "pe1_"), **_fields(30.0, "pe30_")},
     "figS1_indentation": {"indentation_csv": DATA["indentation"], **FIT},
     "figS2_branch": {"branch_csv": "results/model/branch.csv"},
@@ -81,6 +92,18 @@ NOTEBOOKS = {
     "figS4_profiles": _fields(30.0),
     "figK_sliding_kappa": {"friction_csv": DATA["friction"], **FIT, "sliding_csv": "results/fit/sliding.csv", "comparison_csv": "results/fit/sliding_vs_indentation.csv"},
 }
+
+# notebook name -> {papermill parameter: set-up value from the config} (not files: no rule input)
+_material = {"R_m": config["material"]["R_m"], "e0_m": config["material"]["e0_m"]}
+NOTEBOOK_VALUES = {
+    "fig01_setup": _material,
+    "fig06_peclet_collapse": {"alpha0": config["friction"]["alpha0"]},
+    "figS1_indentation": {"R_m": config["material"]["R_m"]},
+}
+
+# the colours of the loads in words, for the report captions (the notebooks draw the same palette)
+LEGEND = {"friction": describe_palette(load_palette(LOADS["friction"])),
+          "indentation": describe_palette(load_palette(LOADS["indentation"], caption=INDENTATION_CAPTION_COLOURS))}
 
 
 # jupytext source -> executed notebook -> HTML beside it; used by the figure and report rules
@@ -93,25 +116,24 @@ NOTEBOOK_SHELL = (
 
 
 def papermill_args(name, output):
-    params = dict(NOTEBOOKS[name], png=output.png, pdf=output.pdf)
+    params = dict(NOTEBOOKS[name], **NOTEBOOK_VALUES.get(name, {}), png=output.png, pdf=output.pdf, axes_json=output.axes)
     return " ".join(f"-p {k} {v}" for k, v in params.items())
 BENCHMARKS = ["creep", "fits", "contact", "baselines", "fem"]
 REPLICATE_SEEDS = range(config["replicates"]["n"])
 
 
+REPORT_TABLES = ["hard_cases", "claims", "coverage", "recovered", "peclet_check", "speed_ratios", "closure"]
+
 REPORT_INPUTS = {
     "truth_json": "data_synthetic/truth.json",
-    "friction_csv": DATA["friction"],
-    "per_load_csv": "results/fit/per_load.csv",
     "material_json": "results/fit/material.json",
-    "peclet_csv": "results/peclet.csv",
-    "branch_csv": "results/model/branch.csv",
-    "replicates_coverage_csv": "results/replicates/coverage.csv",
-    "hard_cases_csv": "results/report/hard_cases.csv",
     "sliding_csv": "results/fit/sliding.csv",
     "sliding_comparison_csv": "results/fit/sliding_vs_indentation.csv",
     "sliding_coverage_csv": "results/sliding/coverage.csv",
     "sliding_paper_csv": "results/fit/sliding_paper.csv",
+    **{f"{t}_csv": f"results/report/{t}.csv" for t in REPORT_TABLES},
+    "closure_json": "results/report/closure.json",
+    "rule_times_csv": "results/report/rule_times.csv",
     **{f"bench_{b}_csv": f"results/benchmarks/{b}.csv" for b in BENCHMARKS},
 }
 
@@ -128,6 +150,7 @@ def all_outputs(report=True):
     ]
     out += expand("results/model/fields_pe{pe}/{table}.csv", pe=FIELD_PE, table=["grid", "line", "profile"])
     out += expand("results/notebooks/{name}.html", name=NOTEBOOKS)
+    out += list(TABLES.values())
     if SYNTHETIC:  # the calibration study and the report need the truth
         out.append("results/replicates/coverage.csv")
         out.append("results/sliding/coverage.csv")

@@ -1,5 +1,7 @@
 # Figure notebooks (jupytext sources in notebooks/) executed with papermill, rendered to HTML.
-# One rule per notebook (render_<name>), so that each figure carries its own report caption.
+# One rule per notebook (render_<name>), so that each figure carries its own report caption; the captions
+# (workflow/report/*.rst) are Jinja templates that read the run's config and these params.
+# Each notebook also writes <name>.axes.json: its axes' limits and the range of the data drawn in them.
 
 for _nb in NOTEBOOKS:
 
@@ -14,8 +16,10 @@ for _nb in NOTEBOOKS:
             html=f"results/notebooks/{_nb}.html",
             png=report(f"results/figures/{_nb}.png", caption=f"../report/{_nb}.rst", category="Figures"),
             pdf=f"results/figures/{_nb}.pdf",
+            axes=f"results/figures/{_nb}.axes.json",
         params:
             args=lambda wc, output, nb=_nb: papermill_args(nb, output),
+            legend=LEGEND["indentation" if _nb == "figS1_indentation" else "friction"],  # for the caption
         conda:
             "../envs/poroslide.yaml"
         log:

@@ -1,12 +1,41 @@
-# The report: recovered against true parameters, calibration, the paper's claims, speed
-# against error, hard cases, the friction closure (synthetic mode only: it needs the truth).
+# The tables of the figures (both modes) and of the report: recovered against true parameters,
+# calibration, the paper's claims, speed against error, hard cases, the friction closure, rule
+# times (the report needs the truth: synthetic mode only). The notebooks only load and plot them.
+
+
+rule figure_tables:
+    input:
+        friction=DATA["friction"],
+        peclet=rules.compute_peclet.output.peclet,
+    output:
+        friction_power_laws=TABLES["friction_power_laws_csv"],
+        peclet_power_law=TABLES["peclet_power_law_csv"],
+    conda:
+        "../envs/poroslide.yaml"
+    log:
+        "logs/report/figure_tables.log",
+    benchmark:
+        "results/benchmarks/rules/figure_tables.tsv"
+    script:
+        "../scripts/figure_tables.py"
 
 
 rule report_tables:
+    input:
+        truth="data_synthetic/truth.json",
+        friction=DATA["friction"],
+        per_load=rules.fit_indentation.output.per_load,
+        material=rules.fit_indentation.output.material,
+        peclet=rules.compute_peclet.output.peclet,
+        branch=rules.solve_branch.output.branch,
+        coverage=rules.collect_replicates.output.coverage,
+        baselines="results/benchmarks/baselines.csv",
     output:
-        hard_cases="results/report/hard_cases.csv",
+        **{t: f"results/report/{t}.csv" for t in REPORT_TABLES},
+        closure_json="results/report/closure.json",
     params:
         material=config["material"],
+        loads_mN=config["loads_mN"],
     conda:
         "../envs/poroslide.yaml"
     log:
@@ -17,16 +46,28 @@ rule report_tables:
         "../scripts/report_tables.py"
 
 
+rule rule_times:
+    input:
+        upstream=[f for f in all_outputs(report=False) if not f.startswith("results/report/")],
+    output:
+        table="results/report/rule_times.csv",
+    params:
+        directory="results/benchmarks/rules",
+    conda:
+        "../envs/poroslide.yaml"
+    log:
+        "logs/report/rule_times.log",
+    script:
+        "../scripts/rule_times.py"
+
+
 rule render_report:
     input:
         notebook="notebooks/report.py",
         data=list(REPORT_INPUTS.values()),
-        upstream=[f for f in all_outputs(report=False) if not f.startswith("results/report/")],
     output:
         ipynb="results/report/report.ipynb",
         html="results/report/report.html",
-        claims="results/report/claims.csv",
-        coverage="results/report/coverage.csv",
         work_precision=report("results/report/work_precision.png", caption="../report/work_precision.rst",
                               category="Report"),
         coverage_png=report("results/report/coverage.png", caption="../report/coverage.rst", category="Report"),
@@ -34,9 +75,8 @@ rule render_report:
     params:
         args=lambda wc, output: " ".join(
             f"-p {k} {v}"
-            for k, v in dict(REPORT_INPUTS, claims_out_csv=output.claims, coverage_out_csv=output.coverage,
-                             work_precision_png=output.work_precision, coverage_png=output.coverage_png,
-                             closure_png=output.closure_png, rule_benchmarks_dir="results/benchmarks/rules").items()
+            for k, v in dict(REPORT_INPUTS, work_precision_png=output.work_precision, coverage_png=output.coverage_png,
+                             closure_png=output.closure_png).items()
         ),
     conda:
         "../envs/poroslide.yaml"

@@ -1,15 +1,39 @@
 # Contact images rendered from the model for the figures (paper Figs. 3, 4 and the inset of 5),
-# with the fitted material (so that real-data runs, which have no truth, render them too).
+# with the fitted material (so that real-data runs, which have no truth, render them too), at
+# loads and velocities chosen from the data unless the config's scenes.figures fixes them.
+
+
+rule choose_scenes:
+    input:
+        friction=DATA["friction"],
+        material=rules.fit_indentation.output.material,
+    output:
+        choice="results/scenes/choice.json",
+    params:
+        R_m=config["material"]["R_m"],
+        e0_m=config["material"]["e0_m"],
+        figures=config["scenes"].get("figures", {}),
+        cavitation_loads_mN=config.get("cavitation_loads_mN", []),
+        cavitation_MPa=config["scenes"]["cavitation_MPa"],
+        rtol=config["model"]["rtol"],
+    conda:
+        "../envs/poroslide.yaml"
+    log:
+        "logs/scenes/choose_scenes.log",
+    benchmark:
+        "results/benchmarks/rules/choose_scenes.tsv"
+    script:
+        "../scripts/choose_scenes.py"
 
 
 rule render_scene:
     input:
         material=rules.fit_indentation.output.material,
+        choice=rules.choose_scenes.output.choice,
     output:
-        scene="results/scenes/F{load}_v{v}.npz",
+        scene="results/scenes/{role}.npz",
     wildcard_constraints:
-        load=r"[0-9.]+",
-        v=r"[0-9.e-]+",
+        role="|".join(SCENE_ROLES),
     params:
         R_m=config["material"]["R_m"],
         e0_m=config["material"]["e0_m"],
@@ -19,8 +43,8 @@ rule render_scene:
     conda:
         "../envs/poroslide.yaml"
     log:
-        "logs/scenes/render_scene_F{load}_v{v}.log",
+        "logs/scenes/render_scene_{role}.log",
     benchmark:
-        "results/benchmarks/rules/render_scene_F{load}_v{v}.tsv"
+        "results/benchmarks/rules/render_scene_{role}.tsv"
     script:
         "../scripts/render_scene.py"

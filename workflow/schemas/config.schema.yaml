@@ -6,6 +6,14 @@ required: [synthetic, seed, material, loads_mN, velocities_mm_s, indentation, fr
 definitions:
   positive: {type: number, exclusiveMinimum: 0}
   nonnegative: {type: number, minimum: 0}
+  positive_or_null:
+    oneOf: [{type: "null"}, {type: number, exclusiveMinimum: 0}]
+  scene:
+    type: object
+    additionalProperties: false
+    properties:
+      load_mN: {$ref: "#/definitions/positive_or_null"}
+      v_mm_s: {$ref: "#/definitions/positive_or_null"}
 properties:
   synthetic: {type: boolean}
   seed: {type: integer, minimum: 0}
@@ -100,6 +108,20 @@ properties:
       pixel_um: {$ref: "#/definitions/positive"}
       cavitation_MPa: {$ref: "#/definitions/positive"}
       crescent_gap_nm: {$ref: "#/definitions/positive"}
+      figures:
+        type: object
+        additionalProperties: false
+        properties:
+          cavitation: {$ref: "#/definitions/scene"}
+          contact_low: {$ref: "#/definitions/scene"}
+          contact_high: {$ref: "#/definitions/scene"}
+          shape_inset:
+            type: object
+            additionalProperties: false
+            properties:
+              load_mN: {$ref: "#/definitions/positive_or_null"}
+              v_mm_s: {$ref: "#/definitions/positive_or_null"}
+              v_over_vc: {$ref: "#/definitions/positive"}
   benchmarks:
     type: object
     additionalProperties: false

@@ -1,26 +1,32 @@
-"""Rule render_scene: one contact image at a load [mN] and velocity [mm/s] (fitted material), with its truth."""
+"""Rule render_scene: the contact image of one figure scene (load, velocity from choose_scenes; fitted material)."""
+import json
 import sys
+from pathlib import Path
 
 import poroslide
-from poroslide.pipeline import io
-from poroslide.scenes import Camera, measure, render
 from poroslide.material import Material
+from poroslide.pipeline import io
+from poroslide.pipeline.scene_choice import trailing_min_pressure
+from poroslide.scenes import Camera, measure, render
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
-p, w = snakemake.params, snakemake.wildcards
+p = snakemake.params
 fit = io.read_result_json(snakemake.input.material, keys=io.FIT_MATERIAL_KEYS, rule="fit_indentation")
-material = Material(p.R_m, p.e0_m, fit["E_tilde_Pa"], fit["kappa_m4_per_N_s"])
-Fn, v = float(w.load) * 1e-3, float(w.v) * 1e-3
-sc = material.scales(Fn)
-contact = poroslide.contact_at_velocity(v / float(sc.v_c), rtol=p.rtol)
+choice = json.loads(Path(snakemake.input.choice).read_text())[snakemake.wildcards.role]
+material = Material.from_config(dict(R_m=p.R_m, e0_m=p.e0_m, **fit))
+load_mN, v_mm_s = choice["load_mN"], choice["v_mm_s"]
+sc = material.scales(load_mN * 1e-3)
+contact = poroslide.contact_at_velocity(v_mm_s * 1e-3 / float(sc.v_c), rtol=p.rtol)
 camera = Camera(pixel=p.scenes["pixel_um"] * 1e-6)
 scene = render(contact, a0=float(sc.a0), R=material.R, p0=float(sc.p0), camera=camera,
                crescent_gap=p.scenes["crescent_gap_nm"] * 1e-9, cavitation_pressure=p.scenes["cavitation_MPa"] * 1e6,
                seed=p.seed)
 meas = measure(scene.image, camera.pixel, material.R)
+min_p = trailing_min_pressure(material, load_mN, v_mm_s, rtol=p.rtol)
 io.write_npz(snakemake.output.scene, image=scene.image, pixel_m=camera.pixel, a_m=scene.a, b_m=scene.b,
-             a_measured_m=meas.a, b_measured_m=meas.b, cavity=scene.cavity, pe=contact.pe, zeta=contact.zeta,
-             abar=contact.abar, load_mN=float(w.load), v_mm_s=float(w.v), a0_m=float(sc.a0),
-             cavitation_MPa=float(p.scenes["cavitation_MPa"]), p0_Pa=float(sc.p0))
-print(dict(pe=contact.pe, zeta=contact.zeta, cavity=scene.cavity, a=scene.a, a_measured=meas.a, b=scene.b,
-           b_measured=meas.b))
+             a_measured_m=meas.a, b_measured_m=meas.b, crescent_measured=meas.crescent, cavity=scene.cavity,
+             pe=contact.pe, zeta=contact.zeta, abar=contact.abar, load_mN=load_mN, v_mm_s=v_mm_s,
+             a0_m=float(sc.a0), v_c_mm_s=float(sc.v_c) * 1e3, cavitation_MPa=float(p.scenes["cavitation_MPa"]),
+             p0_Pa=float(sc.p0), min_pressure_Pa=min_p, chosen=choice["chosen"])
+print(dict(choice, pe=contact.pe, zeta=contact.zeta, cavity=scene.cavity, a=scene.a, a_measured=meas.a, b=scene.b,
+           b_measured=meas.b, min_pressure_MPa=min_p / 1e6))

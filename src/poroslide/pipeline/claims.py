@@ -12,20 +12,29 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from .. import paper
 from ..contact import contact_at_peclet, contact_at_velocity, zeta_limit
 from ..friction import energy_release_poro
 from ..indentation import material_constants, static_scales
+from ..material import Material
 from ..sliding import friction_ratio_circular
+from .report import friction_power_laws
+from .scene_choice import trailing_min_pressure
 
-#: The paper's numbers (main text and Appendix A).
-PAPER_TAU = {50.0: 9.1, 200.0: 25.3, 600.0: 39.8}
-PAPER_VC = {50.0: 0.04, 200.0: 0.03, 600.0: 0.015}  # mm/s, from the friction peaks
+#: The paper's loads [mN]; its τ [s] and friction-peak velocities [mm/s] at those loads (`poroslide.paper`).
+PAPER_LOADS_MN = tuple(1e3 * F for F in paper.LOADS)
+PAPER_TAU = dict(zip(PAPER_LOADS_MN, paper.TAU))
+PAPER_VC = dict(zip(PAPER_LOADS_MN, (1e3 * v for v in paper.V_PEAK)))
+#: Loads [mN] and velocities [mm/s] of the cavitation check: the paper's largest load and its cavitation loads.
+CAVITATION_LOADS_MN = (PAPER_LOADS_MN[-1], *(1e3 * F for F in paper.CAVITATION_LOADS))
+CAVITATION_V_MM_S = (0.02, 0.1, 1.0)
+#: Poisson ratio the paper uses for μ and λ; viscosity of water [Pa s].
 NU = 0.45
 ETA_WATER = 1.0e-3
 
 
-def _row(claim, paper, computed, verdict, check):
-    return dict(claim=claim, paper_value=paper, computed_value=computed, verdict=verdict, check=check)
+def _row(claim, paper_value, computed, verdict, check):
+    return dict(claim=claim, paper_value=paper_value, computed_value=computed, verdict=verdict, check=check)
 
 
 def _fmt(values, unit="", digits=3):
@@ -37,59 +46,61 @@ def claims_table(*, truth: dict, per_load: pd.DataFrame, material_fit: dict, fri
     """Every quantitative statement of the paper, checked (see module docstring)."""
     R, e0 = truth["R_m"], truth["e0_m"]
     E, kappa = truth["E_tilde_Pa"], truth["kappa_m4_per_N_s"]
-    loads = np.array(sorted(PAPER_TAU))
+    loads = np.array(PAPER_LOADS_MN)
     sc = static_scales(R, e0, E, kappa, loads * 1e-3)
+    load_names = ", ".join(f"{L:g}" for L in loads) + " mN"
     rows = []
 
     tau_paper = np.array([PAPER_TAU[L] for L in loads])
     ratios_model = np.sqrt(loads / loads[0])
     rows.append(_row(
-        "poroelastic times τ for Fn = 50, 200, 600 mN", _fmt(tau_paper, "s"), _fmt(sc.tau, "s") + " (truth); fitted "
+        "poroelastic times τ for Fn = " + load_names, _fmt(tau_paper, "s"), _fmt(sc.tau, "s") + " (truth); fitted "
         + _fmt(per_load.sort_values("load_mN").tau_s, "s"),
         "differs because the model's τ = a0²/(4κẼ) ∝ Fn^½ fixes the ratios at " + _fmt(ratios_model, digits=3)
         + ", the paper's are " + _fmt(tau_paper / tau_paper[0], digits=3) + ": no single (Ẽ, κ) gives all three",
         "Eq. tau with Eq. radius_equilibrium; per-load fits of the synthetic indentation data"))
 
     Ef, Ese = material_fit["E_tilde_Pa"], material_fit["E_tilde_se_Pa"]
-    rows.append(_row("oedometric modulus Ẽ", "43 ± 4 MPa", f"{Ef / 1e6:.2f} ± {Ese / 1e6:.2f} MPa (joint fit)",
-                     "reproduced" if abs(Ef - 43e6) < 4e6 else "differs because the fit is off",
+    rows.append(_row("oedometric modulus Ẽ", f"{paper.E_TILDE / 1e6:g} ± {paper.E_TILDE_SE / 1e6:g} MPa",
+                     f"{Ef / 1e6:.2f} ± {Ese / 1e6:.2f} MPa (joint fit)",
+                     "reproduced" if abs(Ef - paper.E_TILDE) < paper.E_TILDE_SE else "differs because the fit is off",
                      "joint fit of the three indentation curves (Ẽ, κ shared)"))
 
-    a0_paper = np.asarray(static_scales(R, e0, 43e6, kappa, loads * 1e-3).a0)
+    a0_paper = np.asarray(static_scales(R, e0, paper.E_TILDE, kappa, loads * 1e-3).a0)
     kappa_from_paper = material_constants(R, e0, loads * 1e-3, a0_paper, tau_paper)[1]
-    in_range = (kappa_from_paper >= 5e-18) & (kappa_from_paper <= 6e-18)
+    k_lo, k_hi = paper.KAPPA_RANGE
+    in_range = (kappa_from_paper >= k_lo) & (kappa_from_paper <= k_hi)
+    k_range = f"{k_lo:.0e}–{k_hi:.0e}"
     rows.append(_row(
-        "κ = permeability/viscosity", "5–6e-18 m⁴ N⁻¹ s⁻¹",
-        "from the paper's τ and Ẽ = 43 MPa: " + _fmt(kappa_from_paper, "m⁴ N⁻¹ s⁻¹"),
+        "κ = permeability/viscosity", k_range + " m⁴ N⁻¹ s⁻¹",
+        f"from the paper's τ and Ẽ = {paper.E_TILDE / 1e6:g} MPa: " + _fmt(kappa_from_paper, "m⁴ N⁻¹ s⁻¹"),
         "reproduced" if in_range.all() else
-        "differs because the 50 mN value of τ gives κ = " + f"{kappa_from_paper[0]:.2g}" + ", outside 5–6e-18",
+        f"differs because the {loads[0]:g} mN value of τ gives κ = {kappa_from_paper[0]:.2g}, outside {k_range}",
         "κ = a0²/(4τẼ) (Appendix A) with the paper's own τ"))
 
-    mu = 43e6 * (1 - 2 * NU) / (2 * (1 - NU))
+    mu = paper.E_TILDE * (1 - 2 * NU) / (2 * (1 - NU))
     lam = 2 * mu * NU / (1 - 2 * NU)
     rows.append(_row("shear modulus μ and Lamé constant λ (ν = 0.45)", "μ ≈ 1 MPa, λ ≈ 10 MPa",
                      f"μ = {mu / 1e6:.2f} MPa, λ = {lam / 1e6:.1f} MPa",
-                     "misprint: with Ẽ = 2μ(1−ν)/(1−2ν) = 43 MPa the values are ~4× larger (ERRATA #4)",
+                     f"misprint: with Ẽ = 2μ(1−ν)/(1−2ν) = {paper.E_TILDE / 1e6:g} MPa the values are ~4× larger "
+                     "(ERRATA #4)",
                      "Eq. oedometric inverted at ν = 0.45"))
 
-    peaks = []
-    for L, g in friction.groupby("load_mN"):
-        g = g.sort_values("v_mm_s")
-        peaks.append((L, float(g.v_mm_s.iloc[int(np.argmax(g.Ft_mN.to_numpy()))])))
-    peaks = dict(peaks)
+    laws = friction_power_laws(friction)
+    peaks = dict(zip(laws.load_mN, laws.v_peak_mm_s))
     vc_model = np.asarray(sc.v_c) * 1e3
     rows.append(_row(
-        "critical velocity v_c (friction peak) for 50, 200, 600 mN", _fmt([PAPER_VC[L] for L in loads], "mm/s"),
+        "critical velocity v_c (friction peak) for " + load_names, _fmt([PAPER_VC[L] for L in loads], "mm/s"),
         "v_c = 4Ẽκ/a0: " + _fmt(vc_model, "mm/s") + "; friction peak of the synthetic data: "
         + _fmt([peaks.get(L, np.nan) for L in loads], "mm/s"),
         "differs because the model's v_c is 3–4× smaller; it does decrease with load, as observed",
         "Eq. v_c with the truth; argmax of Ft(v) per load"))
 
-    below, above = _exponents(friction)
-    rows.append(_row("exponent of Ft(v) below v_c", "0.25 ± 0.05", f"{below:.2f} (synthetic data); 0.5 (model)",
+    below, above = _exponents(laws)
+    rows.append(_row("exponent of Ft(v) below v_c", f"{paper.FT_EXPONENT_LOW:g} ± 0.05", f"{below:.2f} (synthetic data); 0.5 (model)",
                      "differs because the model's law is Ft ∝ √Pe (Eq. friction:force), exponent 0.5",
                      "power-law fit of Ft(v) below each load's peak, averaged over loads"))
-    rows.append(_row("exponent of Ft(v) above v_c", "−0.6 ± 0.05", f"{above:.2f} (synthetic data, α = 0)",
+    rows.append(_row("exponent of Ft(v) above v_c", f"{paper.FT_EXPONENT_HIGH:g} ± 0.05".replace("-", "−"), f"{above:.2f} (synthetic data, α = 0)",
                      "differs because with α ≡ 0 this project's Pe > 1 extension decays more slowly; "
                      "the report's closure section gives the α(ζ) that −0.6 needs",
                      "power-law fit of Ft(v) above each load's peak, averaged over loads"))
@@ -103,10 +114,10 @@ def claims_table(*, truth: dict, per_load: pd.DataFrame, material_fit: dict, fri
     rows.append(_row("Ft/Fn at Pe = 1", "≈ 0.5", f"{ratio1:.3f}", "reproduced", "Eq. friction:force: (√2/3)√Pe"))
 
     z50 = contact_at_peclet(50.0)
-    rows.append(_row("asymmetry ζ at Pe = 50", "0.56", f"{z50.zeta:.4f} (error ≤ {z50.error:.0e})",
-                     "reproduced" if abs(z50.zeta - 0.56) <= 0.01 else "differs",
+    rows.append(_row("asymmetry ζ at Pe = 50", f"{paper.ZETA_AT_PE50:g}", f"{z50.zeta:.4f} (error ≤ {z50.error:.0e})",
+                     "reproduced" if abs(z50.zeta - paper.ZETA_AT_PE50) <= 0.01 else "differs",
                      "Pe > 1 contact solver (lightning), checked against scikit-fem in the tests"))
-    rows.append(_row("minimum measured ζ (about 0.7) consistent with the model", "ζ_min ≈ 0.7 (data); model 0.56 at Pe = 50",
+    rows.append(_row("minimum measured ζ (about 0.7) consistent with the model", f"ζ_min ≈ 0.7 (data); model {paper.ZETA_AT_PE50:g} at Pe = 50",
                      f"model ζ decreases monotonically to ζ∞ = {zeta_limit():.4f} as Pe → ∞ (ζ = {z50.zeta:.2f} at Pe = 50), "
                      "so any ζ ≥ 0.39 is reachable", "reproduced",
                      "computed branch and the limit where min P on the trailing axis reaches 0"))
@@ -116,7 +127,7 @@ def claims_table(*, truth: dict, per_load: pd.DataFrame, material_fit: dict, fri
     for L, v in zip(high.load_mN, high.v_mm_s):
         s = static_scales(R, e0, E, kappa, L * 1e-3)
         ab_high.append(contact_at_velocity(v * 1e-3 / float(s.v_c)).abar)
-    rows.append(_row("incompressible-layer a/a0 (lower bounds) at 50, 200, 600 mN", "0.60, 0.55, 0.50",
+    rows.append(_row("incompressible-layer a/a0 (lower bounds) at " + load_names, _fmt(paper.A_OVER_A0_INCOMPRESSIBLE),
                      "this model's ā at 1 mm/s: " + _fmt(ab_high),
                      "differs because not computed here: the bound needs Perriot's layered elastic contact model; "
                      "this model's ā falls below it, consistent with the paper's remark that the model "
@@ -126,7 +137,8 @@ def claims_table(*, truth: dict, per_load: pd.DataFrame, material_fit: dict, fri
                      _cavitation_summary(R, e0, E, kappa),
                      "differs because in the model the most negative pore pressure is reached near v_c and "
                      "weakens at higher v: a pressure threshold gives cavitation below, not above, a velocity",
-                     "min p = p0 min p̄ on the trailing axis, Fn = 600, 700, 1000 mN"))
+                     "min p = p0 min p̄ on the trailing axis, Fn = " + ", ".join(f"{L:g}" for L in CAVITATION_LOADS_MN)
+                     + " mN"))
 
     G = [energy_release_poro(contact_at_peclet(1.0), L * 1e-3, R) for L in loads]
     rows.append(_row("energy dissipated per unit crack area G_poro", "order 1 J m⁻¹ (sic)", _fmt(G, "J m⁻²") + " at Pe = 1",
@@ -150,39 +162,31 @@ def claims_table(*, truth: dict, per_load: pd.DataFrame, material_fit: dict, fri
                      "a = a0, ζ = 1 for Pe < 1", "ā = ζ = 1 exactly for Pe ≤ 1; ā, ζ decrease from Pe = 1 (Pe − 1 = 2√(1−ζ) + …)",
                      "reproduced", "contact solver; expansion about the disk checked in the tests"))
 
-    for claim, paper, correct in [
+    for claim, paper_text, correct in [
         ("pore pressure at Pe < 1 in terms of Fn (Eq. p_circ:Pe)", "prefactor Fn/(2π a0²)", "2Fn/(π a0²) (×4), ERRATA #1"),
         ("dissipation integral (Appendix C, Eq. Ft, first line)", "Fn/(2πa0²) Pe ∫∫|x²(1 − r²/a0²)|", "missing 1/(R a0) and ×4; "
          "the result a0 Fn Pe/(6R) is right, ERRATA #2"),
         ("network stress (Appendix B, Fig. SI2_Fig3)", "σ̄ = ā² − r̄²", "σ̄ is the total stress; the network part is ā² − r̄², ERRATA #5"),
     ]:
-        rows.append(_row(claim, paper, correct, "misprint: " + correct, "see src/poroslide/ERRATA.md"))
+        rows.append(_row(claim, paper_text, correct, "misprint: " + correct, "see src/poroslide/ERRATA.md"))
     rows.append(_sliding_kappa_claim())
     return pd.DataFrame(rows)
 
 
-def _exponents(friction):
-    below, above = [], []
-    for _, g in friction.groupby("load_mN"):
-        g = g.sort_values("v_mm_s")
-        k = int(np.argmax(g.Ft_mN.to_numpy()))
-        if k >= 2:
-            below.append(np.polyfit(np.log(g.v_mm_s[: k + 1]), np.log(g.Ft_mN[: k + 1]), 1)[0])
-        if len(g) - k >= 3:
-            above.append(np.polyfit(np.log(g.v_mm_s[k:]), np.log(g.Ft_mN[k:]), 1)[0])
+def _exponents(laws, min_points: int = 3):
+    """Mean over loads of the fitted exponents below and above the peak, from fits on ≥ `min_points` points."""
+    below = laws.exponent_below[laws.n_below >= min_points]
+    above = laws.exponent_above[laws.n_above >= min_points]
     return float(np.mean(below)), float(np.mean(above))
 
 
 def _cavitation_summary(R, e0, E, kappa):
+    material = Material(R, e0, E, kappa)
     parts = []
-    for L in (600.0, 700.0, 1000.0):
-        s = static_scales(R, e0, E, kappa, L * 1e-3)
-        vals = []
-        for v in (0.02, 0.1, 1.0):
-            c = contact_at_velocity(v * 1e-3 / float(s.v_c))
-            x = np.linspace(-c.zeta * c.abar, 0, 801)
-            vals.append(float(s.p0) * float(np.min(c.pressure(x, 0 * x))) / 1e6)
-        parts.append(f"{L:g} mN: min p = " + "/".join(f"{p:.1f}" for p in vals) + " MPa at 0.02/0.1/1 mm/s")
+    for L in CAVITATION_LOADS_MN:
+        vals = [trailing_min_pressure(material, L, v) / 1e6 for v in CAVITATION_V_MM_S]
+        parts.append(f"{L:g} mN: min p = " + "/".join(f"{p:.1f}" for p in vals) + " MPa at "
+                     + "/".join(f"{v:g}" for v in CAVITATION_V_MM_S) + " mm/s")
     return "; ".join(parts)
 
 

@@ -1,16 +1,28 @@
-"""Shared look and deterministic output of the figures (used by the notebooks).
+"""Shared look, colours, axes and deterministic output of the figures (used by the notebooks).
 
-matplotlib is imported inside the functions, so the library itself does not
-depend on it.
+Colours and axes follow the data: `load_palette` gives each load of a run its colour (the paper's
+caption colours only when the loads are the paper's, `poroslide.paper.LOADS`), `limits` gives axes
+that contain the data, and `write_extent` records, per axes, its limits and the range of the data
+points drawn in it (the workflow test checks that no point falls outside).
+
+matplotlib is imported inside the functions, so the library itself does not depend on it.
 """
 
 from __future__ import annotations
 
+import json
+
+import numpy as np
+
+from .. import paper
 from .io import atomic_path
 
-#: Colours of the paper's captions (Figs. 2, 5, 6); Fig. S1 uses its own.
-LOAD_COLOURS = {50.0: "red", 200.0: "blue", 600.0: "black"}
-INDENTATION_COLOURS = {50.0: "red", 200.0: "green", 600.0: "blue"}
+#: The paper's caption colours, in the order of its loads (ascending): Figs. 2, 5, 6 and Fig. S1.
+CAPTION_COLOURS = ("red", "blue", "black")
+INDENTATION_CAPTION_COLOURS = ("red", "green", "blue")
+#: Colours for any other set of loads, in ascending load order (named, so that captions can say them).
+OTHER_COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown", "tab:pink",
+                 "tab:olive", "tab:cyan")
 
 
 def style():
@@ -38,18 +50,118 @@ def save(fig, png, pdf=None) -> None:
             fig.savefig(tmp, format=fmt, metadata=meta, bbox_inches="tight")
 
 
-def load_colour(load_mN: float, palette=LOAD_COLOURS) -> str:
-    """Colour of a load; loads outside the paper's get grey."""
-    return palette.get(float(load_mN), "0.5")
+def _mN(loads_mN):
+    return tuple(sorted({round(float(x), 9) for x in np.atleast_1d(loads_mN)}))
 
 
-def power_law(x, y):
-    """Least-squares fit of log y = log c + k log x; returns (k, c)."""
-    import numpy as np
+def load_palette(loads_mN, caption=CAPTION_COLOURS) -> dict:
+    """Colour of each load [mN], keys sorted ascending (float load → colour name).
 
-    x, y = np.asarray(x, float), np.asarray(y, float)
-    k, logc = np.polyfit(np.log(x), np.log(y), 1)
-    return float(k), float(np.exp(logc))
+    Where the loads are exactly the paper's (`poroslide.paper.LOADS`), the paper's caption colours
+    `caption`; otherwise `OTHER_COLOURS` in ascending load order (up to 9 loads), or evenly spaced
+    colours of viridis beyond that. The same loads always give the same colours.
+    """
+    loads = _mN(loads_mN)
+    if loads == _mN(np.asarray(paper.LOADS) * 1e3):
+        return dict(zip(loads, caption))
+    if len(loads) <= len(OTHER_COLOURS):
+        return dict(zip(loads, OTHER_COLOURS))
+    from matplotlib import colormaps, colors
+
+    cmap = colormaps["viridis"]
+    return {L: colors.to_hex(cmap(x)) for L, x in zip(loads, np.linspace(0.0, 0.9, len(loads)))}
+
+
+def load_colour(load_mN: float, palette: dict) -> str:
+    """The colour of one load in a palette of `load_palette`."""
+    return palette[round(float(load_mN), 9)]
+
+def describe_palette(palette: dict, unit: str = "mN") -> str:
+    """The palette in words for a caption: "20 mN (blue), 80 mN (orange) and 300 mN (green)"."""
+    parts = [f"{load:g} {unit} ({colour.removeprefix('tab:')})" for load, colour in palette.items()]
+    return parts[0] if len(parts) == 1 else ", ".join(parts[:-1]) + " and " + parts[-1]
+
+
+def limits(*values, log: bool = False, pad: float = 0.06, include=(), min_span: float = 0.0) -> tuple[float, float]:
+    """Axis limits that contain every finite value of `values` (and of `include`), with a margin:
+    a fraction `pad` of the span on a linear axis, of the span in decades on a log axis. A span
+    below `min_span` (in data units; decades on a log axis) is widened to it about its middle, so
+    that noise on a constant is not blown up to fill the axis."""
+    v = np.concatenate([np.ravel(np.asarray(x, float)) for x in (*values, include)])
+    v = v[np.isfinite(v) & ((v > 0) if log else True)]
+    if v.size == 0:
+        raise ValueError("limits: no finite value to contain" + (" (log axis: none > 0)" if log else ""))
+    lo, hi = (np.log10(v.min()), np.log10(v.max())) if log else (v.min(), v.max())
+    if hi - lo < min_span:
+        lo, hi = 0.5 * (lo + hi) - 0.5 * min_span, 0.5 * (lo + hi) + 0.5 * min_span
+    margin = pad * (hi - lo) if hi > lo else (0.1 if log else 0.05 * max(abs(hi), 1e-300))
+    lo, hi = lo - margin, hi + margin
+    return (float(10**lo), float(10**hi)) if log else (float(lo), float(hi))
+
+
+def scale_bar_um(width_m: float, fraction: float = 0.3) -> float:
+    """A round scale-bar length [µm] (1, 2 or 5 × 10^k) of at most `fraction` of a field `width_m` wide."""
+    target = fraction * width_m * 1e6
+    k = np.floor(np.log10(target))
+    return float(max(m * 10**k for m in (1, 2, 5) if m * 10**k <= target))
+
+def _points(ax):
+    """x, y of the data points (markers of lines, scatter offsets) drawn in data coordinates, and
+    the set of their edge colours (hex)."""
+    from matplotlib.colors import to_hex
+
+    xs, ys, colours = [], [], set()
+    for line in ax.lines:
+        if line.get_marker() in (None, "None", "", " ") or line.get_transform() != ax.transData:
+            continue
+        xy = np.asarray(line.get_xydata(), float).reshape(-1, 2)
+        xs.append(xy[:, 0])
+        ys.append(xy[:, 1])
+        if len(xy):
+            colours.add(to_hex(line.get_markeredgecolor()))
+    for coll in ax.collections:
+        if not hasattr(coll, "get_offsets") or coll.get_offset_transform() != ax.transData:
+            continue
+        xy = np.asarray(coll.get_offsets(), float).reshape(-1, 2)
+        xs.append(xy[:, 0])
+        ys.append(xy[:, 1])
+    x = np.concatenate(xs) if xs else np.empty(0)
+    y = np.concatenate(ys) if ys else np.empty(0)
+    keep = np.isfinite(x) & np.isfinite(y)
+    return x[keep], y[keep], sorted(colours)
+
+
+def extent(fig) -> list[dict]:
+    """Per axes of `fig` (insets included; axes without data points left out): its limits, scales,
+    the number, range and colours of the data points drawn in it, and how many fall outside the limits."""
+    out = []
+    stack = list(fig.axes)
+    seen = set()
+    while stack:
+        ax = stack.pop(0)
+        if id(ax) in seen:
+            continue
+        seen.add(id(ax))
+        stack += list(getattr(ax, "child_axes", []))
+        x, y, colours = _points(ax)
+        if x.size == 0:
+            continue
+        (x0, x1), (y0, y1) = sorted(ax.get_xlim()), sorted(ax.get_ylim())
+        tol = lambda a, b: 1e-9 * max(abs(a), abs(b))  # noqa: E731
+        outside = ((x < x0 - tol(x0, x1)) | (x > x1 + tol(x0, x1)) | (y < y0 - tol(y0, y1)) | (y > y1 + tol(y0, y1)))
+        out.append(dict(label=ax.get_label() or ax.get_title() or f"axes {len(out)}", xscale=ax.get_xscale(),
+                        yscale=ax.get_yscale(), xlim=[float(x0), float(x1)], ylim=[float(y0), float(y1)],
+                        n_points=int(x.size), x_range=[float(x.min()), float(x.max())],
+                        y_range=[float(y.min()), float(y.max())], n_outside=int(outside.sum()), colours=colours))
+    return out
+
+
+def write_extent(fig, path) -> list[dict]:
+    """Write `extent(fig)` as JSON beside the figure (atomically); returns it."""
+    ext = extent(fig)
+    with atomic_path(path) as tmp:
+        tmp.write_text(json.dumps(ext, indent=2, sort_keys=True) + "\n", encoding="utf-8")
+    return ext
 
 
 def show_scene(ax, image, pixel: float, *, half: int, bar_um: float = 100.0, fontsize: float = 9,

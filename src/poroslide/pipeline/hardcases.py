@@ -7,6 +7,7 @@ import pandas as pd
 
 from ..contact import ContactSolverError, contact_at_peclet, contact_at_zeta, trace_branch, zeta_limit
 from ..fitting import fit_load
+from .. import paper
 from ..indentation import contact_radius, depth_deficit, depth_fraction, static_scales
 
 
@@ -39,9 +40,9 @@ def _contact_rows():
     return rows
 
 
-def _fit_rows(R, e0, E, kappa):
+def _fit_rows(R, e0, E, kappa, Fn):
     rows = []
-    sc = static_scales(R, e0, E, kappa, 0.2)
+    sc = static_scales(R, e0, E, kappa, Fn)
     t = np.geomspace(0.01 * float(sc.tau), 100 * float(sc.tau), 60)
     a = contact_radius(t, sc)
     rng = np.random.default_rng(0)
@@ -52,7 +53,7 @@ def _fit_rows(R, e0, E, kappa):
         ("fit, 4 points", t[:4], a[:4]),
     ]:
         try:
-            f = fit_load(tt, aa, R=R, e0=e0, Fn=0.2)
+            f = fit_load(tt, aa, R=R, e0=e0, Fn=Fn)
             rows.append(dict(case=label, value=f"τ/τ_true − 1 = {f.tau / float(sc.tau) - 1:.2e}, "
                                                f"Ẽ/Ẽ_true − 1 = {f.E_tilde / E - 1:.2e}",
                              estimated_error=f.tau_se / f.tau, success=f.success, outcome=f.message))
@@ -78,6 +79,11 @@ def _creep_rows():
     return rows
 
 
-def hard_cases(*, R=25.9e-3, e0=3.1e-6, E_tilde=43e6, kappa=5.5e-18) -> pd.DataFrame:
-    """One row per hard case: case, value, estimated_error, success, outcome (message or exception)."""
-    return pd.DataFrame(_contact_rows() + _fit_rows(R, e0, E_tilde, kappa) + _creep_rows())
+def hard_cases(*, R=paper.R, e0=paper.E0, E_tilde=paper.E_TILDE, kappa=paper.KAPPA,
+               Fn=paper.LOADS[1]) -> pd.DataFrame:
+    """One row per hard case: case, value, estimated_error, success, outcome (message or exception).
+
+    The fit cases use the material R, e0, Ẽ, κ at load Fn [N] (the paper's by default; the workflow
+    passes its config's material and middle load).
+    """
+    return pd.DataFrame(_contact_rows() + _fit_rows(R, e0, E_tilde, kappa, Fn) + _creep_rows())
