@@ -1,0 +1,213 @@
+"""Figures follow the data: colours over the data's loads, axes that contain the data, scenes chosen
+from the data; end to end, a real-data run on another set-up (tests/configs/other_setup.yaml)."""
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+import pytest  # noqa: E402
+import yaml  # noqa: E402
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from poroslide import paper  # noqa: E402
+from poroslide.material import Material  # noqa: E402
+from poroslide.pipeline import figures  # noqa: E402
+from poroslide.pipeline.scene_choice import choose_scenes, trailing_min_pressure  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIGS = ROOT / "tests" / "configs"
+loads = st.lists(st.floats(0.1, 5000.0, allow_nan=False), min_size=1, max_size=15, unique=True)
+
+
+def test_paper_loads_get_the_captions_colours():
+    mN = [1e3 * F for F in paper.LOADS]
+    assert list(figures.load_palette(mN).values()) == list(figures.CAPTION_COLOURS)
+    assert list(figures.load_palette(mN[::-1], caption=figures.INDENTATION_CAPTION_COLOURS).values()) == \
+        list(figures.INDENTATION_CAPTION_COLOURS)
+    # a subset or superset of the paper's loads is another set-up: no caption colours
+    assert "black" not in figures.load_palette(mN[:2]).values()
+    assert "black" not in figures.load_palette(mN + [1000.0]).values()
+
+
+@given(loads)
+@settings(max_examples=60, deadline=None)
+def test_palette_covers_any_loads_deterministically_with_distinct_colours(values):
+    palette = figures.load_palette(values)
+    assert list(palette) == sorted({round(v, 9) for v in values})
+    assert len(set(palette.values())) == len(palette)  # no two loads share a colour, none is grey
+    assert figures.load_palette(values[::-1]) == palette
+    for v in values:
+        assert figures.load_colour(v, palette) == palette[round(v, 9)]
+    text = figures.describe_palette(palette)
+    assert all(f"{L:g} mN" in text for L in palette)
+
+
+@given(st.lists(st.floats(-1e6, 1e6, allow_nan=False), min_size=1, max_size=50))
+def test_linear_limits_contain_the_data(values):
+    lo, hi = figures.limits(values)
+    assert lo < hi and lo <= min(values) and max(values) <= hi
+
+
+@given(st.lists(st.floats(1e-12, 1e12), min_size=1, max_size=50), st.floats(0.0, 3.0))
+def test_log_limits_contain_the_data_and_keep_a_minimum_span(values, span):
+    lo, hi = figures.limits(values, log=True, min_span=span)
+    assert 0 < lo <= min(values) and max(values) <= hi
+    assert np.log10(hi / lo) >= span * (1 - 1e-9)
+
+
+def test_limits_refuse_data_without_a_finite_value():
+    with pytest.raises(ValueError, match="no finite value"):
+        figures.limits([np.nan, -1.0], log=True)
+
+
+def test_extent_counts_points_outside_and_ignores_curves_and_annotations():
+    fig, ax = plt.subplots()
+    ax.plot([1, 2, 3], [1, 2, 3], "o", color="tab:blue")
+    ax.plot([0, 10], [0, 10], "-")                       # a curve: not data points
+    ax.annotate("", xy=(50, 50), xytext=(60, 60))       # not data either
+    ins = ax.inset_axes([0.1, 0.1, 0.3, 0.3])
+    ins.plot([5.0], [5.0], "s", color="red")
+    ax.set_xlim(0.5, 2.5)
+    ins.set_xlim(0, 10), ins.set_ylim(0, 10)
+    ext = figures.extent(fig)
+    plt.close(fig)
+    main, inset = ext
+    assert main["n_points"] == 3 and main["n_outside"] == 1 and main["colours"] == ["#1f77b4"]
+    assert inset["n_points"] == 1 and inset["n_outside"] == 0 and inset["colours"] == ["#ff0000"]
+
+
+@given(st.floats(1e-5, 1e-1))
+def test_scale_bar_is_round_and_fits(width):
+    bar = figures.scale_bar_um(width)
+    mantissa = bar / 10 ** np.floor(np.log10(bar))
+    assert min(abs(mantissa - m) for m in (1, 2, 5)) < 1e-9
+    assert bar <= 0.3 * width * 1e6 < 2.5 * bar + 1e-9
+
+
+def test_scenes_are_chosen_from_the_data_unless_the_config_fixes_them():
+    m = Material(**paper.MATERIAL)
+    v = [0.001, 0.01, 0.05, 0.1, 1.0]
+    friction = pd.DataFrame([dict(load_mN=L, v_mm_s=x) for L in (30.0, 450.0) for x in v])
+    c = choose_scenes(friction, m, settings={}, cavitation_loads_mN=[1000.0], cavitation_Pa=6e6)
+    assert (c["contact_low"]["load_mN"], c["contact_low"]["v_mm_s"]) == (450.0, 0.001)
+    assert (c["contact_high"]["load_mN"], c["contact_high"]["v_mm_s"]) == (450.0, 1.0)
+    p = {x: trailing_min_pressure(m, 1000.0, x) for x in v}
+    assert c["cavitation"]["load_mN"] == 1000.0
+    assert c["cavitation"]["v_mm_s"] == max(x for x in v if p[x] < -6e6)
+    vc = float(m.scales(0.45).v_c) * 1e3
+    assert c["shape_inset"]["v_mm_s"] == min(v, key=lambda x: abs(np.log(x / (20 * vc))))
+    fixed = choose_scenes(friction, m, settings={"contact_high": {"load_mN": 30.0, "v_mm_s": 0.1},
+                                                 "cavitation": {"v_mm_s": 0.05}},
+                          cavitation_loads_mN=[], cavitation_Pa=1e9)
+    assert (fixed["contact_high"]["load_mN"], fixed["contact_high"]["v_mm_s"]) == (30.0, 0.1)
+    assert fixed["cavitation"] == dict(load_mN=450.0, v_mm_s=0.05,
+                                       chosen="load: largest data load; velocity: config")
+    nothing = choose_scenes(friction, m, settings={}, cavitation_loads_mN=[], cavitation_Pa=1e9)
+    assert "none is below" in nothing["cavitation"]["chosen"]
+
+
+# --- end to end: real-data mode on another set-up -----------------------------------------
+
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+NOTEBOOKS = sorted(p.stem for p in (ROOT / "notebooks").glob("fig*.py"))
+
+
+def _snakemake(cwd, *args):
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
+    p = subprocess.run(SNAKEMAKE + list(args), cwd=cwd, env=env, capture_output=True, text=True, timeout=1800)
+    assert p.returncode == 0, f"snakemake {' '.join(args)} failed:\n{p.stdout[-3000:]}\n{p.stderr[-3000:]}"
+
+
+@pytest.fixture(scope="module")
+def other_run(tmp_path_factory):
+    """Make the other set-up's dataset with the synthetic generator, then analyse it as real data."""
+    cwd = tmp_path_factory.mktemp("other")
+    for name in ("Snakefile", "workflow", "src", "benchmarks", "notebooks", "tests"):
+        (shutil.copytree if (ROOT / name).is_dir() else shutil.copy)(ROOT / name, cwd / name)
+    (cwd / "data_synthetic").mkdir()
+    generate = ["tests/configs/other_setup.yaml"]
+    _snakemake(cwd, "-j2", "data_synthetic/indentation.csv", "data_synthetic/friction.csv", "--configfile", *generate)
+    (cwd / "other_data").mkdir()
+    for f in ("indentation.csv", "friction.csv", "truth.json"):
+        shutil.move(cwd / "data_synthetic" / f, cwd / "other_data" / f)
+    configs = ["tests/configs/other_setup.yaml", "tests/configs/real_data.yaml"]
+    _snakemake(cwd, "-j2", "--configfile", *configs)
+    _snakemake(cwd, "--report", "report.html", "--configfile", *configs)
+    config = yaml.safe_load((CONFIGS / "other_setup.yaml").read_text())
+    config.update(yaml.safe_load((CONFIGS / "real_data.yaml").read_text()))
+    return cwd, config
+
+
+def _parameters(cwd, name):
+    return json.loads((cwd / f"results/notebooks/{name}.ipynb").read_text())["metadata"]["papermill"]["parameters"]
+
+
+@pytest.mark.slow
+def test_other_setup_is_what_the_issue_asks_for(other_run):
+    cwd, config = other_run
+    assert not config["synthetic"]
+    m = config["material"]
+    assert (m["R_m"], m["e0_m"], m["E_tilde_Pa"]) != (paper.R, paper.E0, paper.E_TILDE)
+    assert m["E_tilde_Pa"] < paper.E_TILDE and not set(config["loads_mN"]) & {1e3 * F for F in paper.LOADS}
+    assert pd.read_csv(cwd / "results/peclet.csv").Pe.max() < 1.0
+    fit = json.loads((cwd / "results/fit/material.json").read_text())
+    assert abs(fit["E_tilde_Pa"] / m["E_tilde_Pa"] - 1) < 2e-3
+    assert not (cwd / "data_synthetic/truth.json").exists()
+
+
+@pytest.mark.slow
+def test_executed_notebooks_record_the_configs_set_up(other_run):
+    cwd, config = other_run
+    m, inputs = config["material"], config["inputs"]
+    assert _parameters(cwd, "fig01_setup")["R_m"] == m["R_m"] and _parameters(cwd, "fig01_setup")["e0_m"] == m["e0_m"]
+    assert _parameters(cwd, "figS1_indentation")["R_m"] == m["R_m"]
+    assert _parameters(cwd, "figS1_indentation")["indentation_csv"] == inputs["indentation"]
+    assert _parameters(cwd, "fig06_peclet_collapse")["alpha0"] == config["friction"]["alpha0"]
+    for name in ("fig02_friction_velocity", "fig05_contact_shape"):
+        assert _parameters(cwd, name)["friction_csv"] == inputs["friction"]
+
+
+@pytest.mark.slow
+def test_every_figure_has_all_its_data_inside_its_axes(other_run):
+    cwd, config = other_run
+    friction = pd.read_csv(cwd / config["inputs"]["friction"])
+    indentation = pd.read_csv(cwd / config["inputs"]["indentation"])
+    for name in NOTEBOOKS:
+        assert (cwd / f"results/figures/{name}.png").stat().st_size > 0, name
+        for ax in json.loads((cwd / f"results/figures/{name}.axes.json").read_text()):
+            assert ax["n_outside"] == 0, (name, ax)
+    fig02 = json.loads((cwd / "results/figures/fig02_friction_velocity.axes.json").read_text())
+    assert fig02[0]["n_points"] == len(friction)
+    palette = figures.load_palette(friction.load_mN)
+    from matplotlib.colors import to_hex
+
+    assert fig02[0]["colours"] == sorted(to_hex(c) for c in palette.values())
+    s1 = json.loads((cwd / "results/figures/figS1_indentation.axes.json").read_text())[0]
+    assert s1["n_points"] == len(indentation)
+    assert 0.97 < s1["y_range"][1] < 1.05  # δ/δ∞ levels off at 1: the figure used the config's R
+
+
+@pytest.mark.slow
+def test_scenes_and_captions_follow_the_run(other_run):
+    cwd, config = other_run
+    friction = pd.read_csv(cwd / config["inputs"]["friction"])
+    top = friction.load_mN.max()
+    for role, v in (("contact_low", friction[friction.load_mN == top].v_mm_s.min()),
+                    ("contact_high", friction[friction.load_mN == top].v_mm_s.max())):
+        z = np.load(cwd / f"results/scenes/{role}.npz")
+        assert (float(z["load_mN"]), float(z["v_mm_s"])) == (top, v)
+    assert float(np.load(cwd / "results/scenes/cavitation.npz")["load_mN"]) == max(config["cavitation_loads_mN"])
+    report = (cwd / "report.html").read_text()
+    legend = figures.describe_palette(figures.load_palette(friction.load_mN))
+    assert legend in report and "(red)" not in report and "43 MPa" not in report
+    assert f"= {config['material']['R_m'] * 1000} mm" in report
