@@ -107,14 +107,10 @@ figures.write_extent(fig, axes_json)
 # %%
 rows = []
 for name, c in cases.items():
-    p = c["p"].to_numpy()
-    x, y = c["p"].columns.to_numpy(), c["p"].index.to_numpy()
-    lift = np.trapezoid(np.trapezoid(p, x, axis=1), y)
-    total = np.trapezoid(np.trapezoid(c["sigma"].to_numpy(), x, axis=1), y)
-    prof = c["profile"]
-    rows.append(dict(case=name, abar=c["meta"]["abar"], zeta=c["meta"]["zeta"], p_max=prof.p.max(),
-                     p_min=prof.p.min(), x_at_p_max=prof.x[prof.p.idxmax()],
-                     lift_over_load=lift / (np.pi / 2), load_integral_over_pi_2=total / (np.pi / 2)))
+    prof, meta = c["profile"], c["meta"]
+    rows.append(dict(case=name, abar=meta["abar"], zeta=meta["zeta"], p_max=prof.p.max(), p_min=prof.p.min(),
+                     x_at_p_max=prof.x[prof.p.idxmax()], lift_over_load=meta.get("lift_over_load"),
+                     force_balance=meta.get("force_balance")))
 summary = pd.DataFrame(rows)
 summary
 
@@ -124,7 +120,8 @@ summary
 # extremes ±0.385, zero net lift), and at Pe = 30 it is asymmetric and smaller
 # ($\bar a$ = 0.70, ζ = 0.60: circular front, elliptical rear). Its pore pressure is strongly
 # skewed toward the leading edge (maximum 3.1 at $\bar x$ ≈ 0.38, a small suction of −0.40 at the
-# rear), so the pore pressure carries about 78 % of the load (table above, `lift_over_load`). The
-# stress integrals reproduce the imposed load to 1e-4 (`load_integral_over_pi_2`). The paper
+# rear), so the pore pressure carries about 78 % of the load (table above, `lift_over_load`, from the
+# rule `contact_fields`). The stress integral reproduces the imposed load to rounding
+# (`force_balance` = ∫∫σ̄ dĀ − π/2). The paper
 # prints no values for this figure, so the comparison is qualitative. The maps share one colour
 # scale (0 to max σ̄ at Pe = 30), so the Pe = 1 map, whose maximum is 1.19, looks faint.

@@ -97,7 +97,8 @@ def field_tables(pe: float, *, n_grid: int = 201, rtol: float = 1e-10):
     lx, ly = c.contact_line(721)
     x = np.linspace(-1.05, 1.05, 841)
     profile = pd.DataFrame(dict(x=x, sigma=c.stress(x, 0.0), p=c.pressure(x, 0.0), network=c.network_stress(x, 0.0)))
-    meta = dict(pe=c.pe, abar=c.abar, zeta=c.zeta, vbar=c.vbar, error=c.error, success=c.success)
+    meta = dict(pe=c.pe, abar=c.abar, zeta=c.zeta, vbar=c.vbar, error=c.error, success=c.success,
+                lift_over_load=c.lift / (0.5 * np.pi), force_balance=c.force_balance())
     return grid, pd.DataFrame(dict(x=lx, y=ly)), profile, meta
 
 
