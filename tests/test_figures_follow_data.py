@@ -140,11 +140,11 @@ def other_run(tmp_path_factory):
     (cwd / "other_data").mkdir()
     for f in ("indentation.csv", "friction.csv", "truth.json"):
         shutil.move(cwd / "data_synthetic" / f, cwd / "other_data" / f)
-    configs = ["tests/configs/other_setup.yaml", "tests/configs/real_data.yaml"]
+    configs = ["tests/configs/other_setup.yaml", "tests/configs/other_setup_real.yaml"]
     _snakemake(cwd, "-j2", "--configfile", *configs)
     _snakemake(cwd, "--report", "report.html", "--configfile", *configs)
     config = yaml.safe_load((CONFIGS / "other_setup.yaml").read_text())
-    config.update(yaml.safe_load((CONFIGS / "real_data.yaml").read_text()))
+    config.update(yaml.safe_load((CONFIGS / "other_setup_real.yaml").read_text()))
     return cwd, config
 
 
