@@ -209,5 +209,8 @@ def test_scenes_and_captions_follow_the_run(other_run):
     assert float(np.load(cwd / "results/scenes/cavitation.npz")["load_mN"]) == max(config["cavitation_loads_mN"])
     report = (cwd / "report.html").read_text()
     legend = figures.describe_palette(figures.load_palette(friction.load_mN))
-    assert legend in report and "(red)" not in report and "43 MPa" not in report
+    assert legend in report  # the captions name this run's loads and colours, not the paper's
+    paper_loads = [f"{1e3 * F:g}" for F in paper.LOADS]
+    assert not any(f"{L} (red)" in report or f"{L} mN (black)" in report for L in paper_loads)
+    assert f"{paper.E_TILDE / 1e6:g} MPa" not in report
     assert f"= {config['material']['R_m'] * 1000} mm" in report
