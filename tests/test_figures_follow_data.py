@@ -34,9 +34,9 @@ def test_paper_loads_get_the_captions_colours():
     assert list(figures.load_palette(mN).values()) == list(figures.CAPTION_COLOURS)
     assert list(figures.load_palette(mN[::-1], caption=figures.INDENTATION_CAPTION_COLOURS).values()) == \
         list(figures.INDENTATION_CAPTION_COLOURS)
-    # a subset or superset of the paper's loads is another set-up: no caption colours
-    assert "black" not in figures.load_palette(mN[:2]).values()
-    assert "black" not in figures.load_palette(mN + [1000.0]).values()
+    # some of the paper's loads keep their colours; any other load makes it another set-up
+    assert figures.load_palette([mN[0], mN[2]]) == {mN[0]: "red", mN[2]: "black"}
+    assert not set(figures.load_palette(mN + [1000.0]).values()) & set(figures.CAPTION_COLOURS)
 
 
 @given(loads)

@@ -57,13 +57,14 @@ def _mN(loads_mN):
 def load_palette(loads_mN, caption=CAPTION_COLOURS) -> dict:
     """Colour of each load [mN], keys sorted ascending (float load → colour name).
 
-    Where the loads are exactly the paper's (`poroslide.paper.LOADS`), the paper's caption colours
-    `caption`; otherwise `OTHER_COLOURS` in ascending load order (up to 9 loads), or evenly spaced
-    colours of viridis beyond that. The same loads always give the same colours.
+    Where every load is one of the paper's (`poroslide.paper.LOADS`), each gets its colour in the
+    paper's caption, `caption`; otherwise `OTHER_COLOURS` in ascending load order (up to 9 loads),
+    or evenly spaced colours of viridis beyond that. The same loads always give the same colours.
     """
     loads = _mN(loads_mN)
-    if loads == _mN(np.asarray(paper.LOADS) * 1e3):
-        return dict(zip(loads, caption))
+    caption_of = dict(zip(_mN(np.asarray(paper.LOADS) * 1e3), caption))
+    if set(loads) <= set(caption_of):
+        return {L: caption_of[L] for L in loads}
     if len(loads) <= len(OTHER_COLOURS):
         return dict(zip(loads, OTHER_COLOURS))
     from matplotlib import colormaps, colors
