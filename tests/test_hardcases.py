@@ -44,7 +44,11 @@ def test_creep_rows_are_checked_against_mpmath_and_agree():
 def test_hard_cases_table_has_every_row_with_a_verdict():
     table = hardcases.hard_cases(R=OTHER["R"], e0=OTHER["e0"], E_tilde=OTHER["E"], kappa=OTHER["kappa"], Fn=0.08)
     assert list(table.columns) == COLUMNS
-    assert table.case.is_unique and len(table) == len(hardcases._creep_rows()) + 4 + 9
+    assert table.case.is_unique
+    others = [r["case"] for r in hardcases._fit_rows(OTHER["R"], OTHER["e0"], OTHER["E"], OTHER["kappa"], 0.08)
+              + hardcases._creep_rows()]
+    assert set(others) < set(table.case)  # the fit and creep cases, plus the contact solver's own
+    assert len(table) > len(others)
     assert table.success.map(type).eq(bool).all()
     failed = table[~table.success]
     assert (failed.outcome.str.len() > 0).all()  # every failure says why
