@@ -107,7 +107,10 @@ def test_sweep_from_one_to_pe_max_is_bounded_monotone_and_honest():
         ok = [r for r in rs if r.success]
         for f, sign in (("zeta", -1), ("abar", -1), ("pe", 1)):
             v = np.array([getattr(r, f) for r in ok])
-            assert (sign * np.diff(v) > 0).all(), f
+            # monotone; equal only where the change is below double precision (ζ = 1 − O(1e-17) near Pe = 1)
+            d = sign * np.diff(v)
+            assert (d >= 0).all(), f
+            assert (d[d == 0] == 0).all() and (np.abs(1 - v[1:][d == 0]) < 1e-15).all(), f
 
 
 @pytest.mark.parametrize("value", [1e13, 1e100, 1e308, 10**81.5, 2e12])
