@@ -38,7 +38,7 @@ def test_papermill_lists_the_parameters(path, tmp_path):
 def test_workflow_passes_exactly_the_notebook_parameters():
     sys.path.insert(0, str(ROOT / "src"))
     text = (ROOT / "workflow" / "rules" / "common.smk").read_text()
-    block = text[text.index("NOTEBOOKS = {"):text.index("def papermill_args")]
+    block = text[text.index("NOTEBOOKS = {"):text.index("def notebook_parameters")]
     for path in SOURCES:
         if path.stem == "report":
             continue

@@ -56,7 +56,7 @@ FIELD_PE = [f"{pe:g}" for pe in config["model"]["field_pe"]]
 # permeability from sliding (issue 15); the section is optional
 SLIDING = {"friction": "none", "noise_ab_um": [0.5, 2.0], **config.get("sliding", {})}
 
-# notebook name -> {papermill parameter: input path}; outputs png/pdf are added by papermill_args
+# notebook name -> {papermill parameter: input path}; outputs png/pdf are added by notebook_parameters
 FIT = {"per_load_csv": "results/fit/per_load.csv", "material_json": "results/fit/material.json"}
 
 
@@ -83,18 +83,12 @@ NOTEBOOKS = {
 }
 
 
-# jupytext source -> executed notebook -> HTML beside it; used by the figure and report rules
-NOTEBOOK_SHELL = (
-    "(jupytext --to ipynb --output {output.ipynb}.source.ipynb {input.notebook}"
-    " && papermill {output.ipynb}.source.ipynb {output.ipynb} -k python3 {params.args}"
-    " && jupyter nbconvert --to html --output-dir \"$(dirname {output.ipynb})\" {output.ipynb}"
-    " && rm {output.ipynb}.source.ipynb) > {log} 2>&1"
-)
+def notebook_parameters(name, output):
+    """The papermill parameters of a figure notebook: its inputs and the figure files it writes
+    (a dict, run by workflow/scripts/run_notebook.py: no shell ever sees these values)."""
+    return dict(NOTEBOOKS[name], png=output.png, pdf=output.pdf)
 
 
-def papermill_args(name, output):
-    params = dict(NOTEBOOKS[name], png=output.png, pdf=output.pdf)
-    return " ".join(f"-p {k} {v}" for k, v in params.items())
 BENCHMARKS = ["creep", "fits", "contact", "baselines", "fem"]
 REPLICATE_SEEDS = range(config["replicates"]["n"])
 

@@ -1,4 +1,5 @@
-# Figure notebooks (jupytext sources in notebooks/) executed with papermill, rendered to HTML.
+# Figure notebooks (jupytext sources in notebooks/) executed with papermill, rendered to HTML, in
+# one Python process per notebook (scripts/run_notebook.py; parameters as a dict, no shell).
 # One rule per notebook (render_<name>), so that each figure carries its own report caption.
 
 for _nb in NOTEBOOKS:
@@ -15,12 +16,12 @@ for _nb in NOTEBOOKS:
             png=report(f"results/figures/{_nb}.png", caption=f"../report/{_nb}.rst", category="Figures"),
             pdf=f"results/figures/{_nb}.pdf",
         params:
-            args=lambda wc, output, nb=_nb: papermill_args(nb, output),
+            parameters=lambda wc, output, nb=_nb: notebook_parameters(nb, output),
         conda:
             "../envs/poroslide.yaml"
         log:
             f"logs/notebooks/{_nb}.log",
         benchmark:
             f"results/benchmarks/rules/render_{_nb}.tsv"
-        shell:
-            NOTEBOOK_SHELL
+        script:
+            "../scripts/run_notebook.py"

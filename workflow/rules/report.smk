@@ -32,17 +32,15 @@ rule render_report:
         coverage_png=report("results/report/coverage.png", caption="../report/coverage.rst", category="Report"),
         closure_png=report("results/report/closure.png", caption="../report/closure.rst", category="Report"),
     params:
-        args=lambda wc, output: " ".join(
-            f"-p {k} {v}"
-            for k, v in dict(REPORT_INPUTS, claims_out_csv=output.claims, coverage_out_csv=output.coverage,
-                             work_precision_png=output.work_precision, coverage_png=output.coverage_png,
-                             closure_png=output.closure_png, rule_benchmarks_dir="results/benchmarks/rules").items()
-        ),
+        parameters=lambda wc, output: dict(
+            REPORT_INPUTS, claims_out_csv=output.claims, coverage_out_csv=output.coverage,
+            work_precision_png=output.work_precision, coverage_png=output.coverage_png,
+            closure_png=output.closure_png, rule_benchmarks_dir="results/benchmarks/rules"),
     conda:
         "../envs/poroslide.yaml"
     log:
         "logs/report/render_report.log",
     benchmark:
         "results/benchmarks/report_render.tsv"
-    shell:
-        NOTEBOOK_SHELL
+    script:
+        "../scripts/run_notebook.py"

@@ -6,6 +6,8 @@ depend on it.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from .io import atomic_path
 
 #: Colours of the paper's captions (Figs. 2, 5, 6); Fig. S1 uses its own.
@@ -14,7 +16,8 @@ INDENTATION_COLOURS = {50.0: "red", 200.0: "green", 600.0: "blue"}
 
 
 def style():
-    """Agg backend, the project's rc settings; call before making figures."""
+    """Agg backend (deterministic files; figures appear in notebooks through `save`), the
+    project's rc settings; call before making figures."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -28,14 +31,40 @@ def style():
     return plt
 
 
-def save(fig, png, pdf=None) -> None:
-    """Save `fig` as PNG (and PDF) atomically and deterministically (no dates, no software tags)."""
+def save(fig, png, pdf=None, *, show: bool = True) -> None:
+    """Save `fig` as PNG (and PDF) atomically and deterministically (no dates, no software tags).
+
+    In a notebook (an IPython kernel), `show` then displays the saved PNG itself, embedded in
+    the cell's output, at the figure's size on screen (``figure.dpi``): the reader sees exactly
+    the file ``png``.
+    """
     targets = [(png, "png", {"Software": None})]
     if pdf is not None:
         targets.append((pdf, "pdf", {"Creator": None, "Producer": None, "CreationDate": None}))
     for path, fmt, meta in targets:
         with atomic_path(path, suffix=f".{fmt}") as tmp:
             fig.savefig(tmp, format=fmt, metadata=meta, bbox_inches="tight")
+    if show:
+        _display_png(png, fig)
+
+
+def _display_png(png, fig) -> None:
+    """Display the PNG file in the running IPython kernel, if there is one."""
+    try:
+        from IPython import get_ipython
+    except ImportError:
+        return
+    if get_ipython() is None:
+        return
+    import struct
+
+    import matplotlib
+    from IPython.display import Image, display
+
+    data = Path(png).read_bytes()
+    width_px = struct.unpack(">I", data[16:20])[0]  # PNG IHDR: width, big-endian, at byte 16
+    scale = fig.dpi / matplotlib.rcParams["savefig.dpi"] if matplotlib.rcParams["savefig.dpi"] != "figure" else 1
+    display(Image(data=data, format="png", width=round(width_px * scale)))
 
 
 def load_colour(load_mN: float, palette=LOAD_COLOURS) -> str:
