@@ -78,6 +78,7 @@ def run_notebook(source, ipynb, html, parameters: dict, *, log=None, kernel: str
             try:
                 nb = papermill.execute_notebook(nb, None, parameters=dict(parameters), kernel_name=kernel,
                                                 progress_bar=False, log_output=log is not None,
+                                                shutdown_kernel="immediate",  # all outputs are in
                                                 cwd=None if cwd is None else str(cwd))
             except PapermillExecutionError as exc:
                 logger.error("%s", exc)  # the failing cell's traceback

@@ -1,0 +1,50 @@
+"""Tables for people (poroslide.pipeline.tables): digits, units, no index, no nan, text wrapped."""
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from htmlcheck import problems, soup
+from poroslide.pipeline.tables import for_people, number
+
+
+@pytest.mark.parametrize("x,digits,signed,text", [
+    (50.0, 3, False, "50.0"), (0.012345, 3, False, "0.0123"), (43.147e6, 3, False, "4.31 × 10⁷"),
+    (5.5e-18, 2, False, "5.5 × 10⁻¹⁸"), (-0.41, 2, True, "−0.41"), (0.41, 2, True, "+0.41"),
+    (9.996, 3, False, "10.0"), (99999.6, 3, False, "1.00 × 10⁵"), (0.0, 3, False, "0"),
+    (math.nan, 3, False, "—"), (math.inf, 3, False, "—"), (1234.5, 2, False, "1200"),
+])
+def test_number(x, digits, signed, text):
+    assert number(x, digits, signed) == text
+
+
+def test_number_round_trips_to_the_digits_asked():
+    rng = np.random.default_rng(1)
+    for x in 10.0 ** rng.uniform(-20, 20, 200) * rng.choice([-1, 1], 200):
+        s = number(x, 4).replace("−", "-").replace(" × 10", "e").translate(str.maketrans("⁻⁰¹²³⁴⁵⁶⁷⁸⁹", "-0123456789"))
+        assert float(s) == pytest.approx(x, rel=5e-4)
+
+
+def test_table_for_people():
+    long = "differs because " + "the model's exponent is not the paper's " * 8 + "END"
+    df = pd.DataFrame({"load_mN": [50.0, np.nan], "E_tilde_Pa": [43.1e6, 43.2e6], "z": [0.5, -1.26],
+                       "verdict": ["reproduced", long], "ok": [True, False], "dropped": [1, 2]})
+    html = for_people(df, {"load_mN": "load (mN)", "E_tilde_Pa": "Ẽ (Pa)", "z": "z", "verdict": "verdict",
+                           "ok": "within 3σ"},
+                      digits={"load_mN": "int", "z": 2}, signed={"z"}, missing={"load_mN": "joint"}).to_html()
+    doc = soup(html)
+    assert [th.get_text() for th in doc.select("thead th")] == ["load (mN)", "Ẽ (Pa)", "z", "verdict", "within 3σ"]
+    rows = [[td.get_text() for td in tr.find_all("td")] for tr in doc.select("tbody tr")]
+    assert rows[0] == ["50", "4.31 × 10⁷", "+0.50", "reproduced", "yes"]
+    assert rows[1][:3] == ["joint", "4.32 × 10⁷", "−1.3"]
+    assert rows[1][3] == long  # whole, not cut
+    assert problems(html) == []
+    css = doc.style.get_text()
+    assert "text-align: left" in css and "white-space: normal" in css
+
+
+def test_unknown_column_is_named():
+    with pytest.raises(KeyError, match="no column.s. kappa; the table has a"):
+        for_people(pd.DataFrame({"a": [1.0]}), {"kappa": "κ"})
