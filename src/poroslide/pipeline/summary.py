@@ -1,0 +1,122 @@
+"""The report's first screen: its verdicts in a few sentences and one table, from the tables
+the rule `report_tables` writes (recovered, coverage, claims, speed ratios, hard cases).
+
+Text is Markdown in Unicode (no math to typeset); numbers come from the tables only.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from .tables import for_people, number
+
+#: Parameters of the overview table: label in `recovered.quantity` (prefix), header, unit scale, unit.
+OVERVIEW = [("Ẽ [Pa]", "Ẽ", 1e-6, "MPa"), ("κ [m⁴/N s]", "κ", 1e18, "10⁻¹⁸ m⁴ N⁻¹ s⁻¹"), ("τ [s]", "τ", 1.0, "s")]
+
+
+def recovered_overview(recovered: pd.DataFrame) -> pd.DataFrame:
+    """One row per load (and "joint"): true and fitted Ẽ, κ, τ, their relative error (%) and z."""
+    rows = {}
+    for _, r in recovered.iterrows():
+        load = "joint" if pd.isna(r.load_mN) else f"{r.load_mN:g} mN"
+        for prefix, name, scale, _ in OVERVIEW:
+            if str(r.quantity).startswith(prefix):
+                row = rows.setdefault(load, {"load": load})
+                row.update({f"{name}_true": r.truth * scale, f"{name}_fit": r.estimate * scale,
+                            f"{name}_err": 100 * r.rel_error, f"{name}_z": r.z})
+    return pd.DataFrame(list(rows.values()))
+
+
+def overview_table(recovered: pd.DataFrame):
+    """`recovered_overview` for a reader (Styler): headers with units, τ blank for the joint fit."""
+    table = recovered_overview(recovered)
+    columns, digits = {"load": "load"}, {}
+    for _, name, _, unit in OVERVIEW:
+        columns.update({f"{name}_true": f"{name} true ({unit})", f"{name}_fit": f"{name} fitted ({unit})",
+                        f"{name}_err": f"{name} error (%)", f"{name}_z": f"z({name})"})
+        digits.update({f"{name}_true": 4, f"{name}_fit": 4, f"{name}_err": 2, f"{name}_z": 2})
+    return for_people(table, columns, digits=digits, signed=[c for c in columns if c.endswith(("_err", "_z"))])
+
+
+def calibration(coverage: pd.DataFrame) -> str:
+    """Calibration verdict: observed coverage of the ±1 SE and ±2 SE intervals against nominal."""
+    n = coverage.n.astype(int)
+    flagged = int(coverage.off_68.astype(bool).sum() + coverage.off_95.astype(bool).sum())
+    parts = []
+    for tag, width in (("68", "±1 SE"), ("95", "±2 SE")):
+        c, se = coverage[f"coverage_{tag}"], coverage[f"coverage_{tag}_se"]
+        parts.append(f"{width} intervals cover the truth in {number(100 * c.median(), 2)} % of replicates "
+                     f"(median of {len(c)} rows, range {number(100 * c.min(), 2)}–{number(100 * c.max(), 3)} %, "
+                     f"binomial SE {number(100 * se.median(), 2)} %; nominal {number(100 * coverage[f'nominal_{tag}'].iloc[0], 3)} %)")
+    verdict = ("**calibrated**: no observed coverage is more than 3 binomial SE from nominal" if flagged == 0
+               else f"**not calibrated everywhere**: {flagged} of {2 * len(coverage)} coverages are more than "
+                    "3 binomial SE from nominal (rows marked in section 2)")
+    return (f"{verdict}. With {n.min()}{'' if n.min() == n.max() else f'–{n.max()}'} replicates per noise "
+            f"level, the {parts[0]}; the {parts[1]}.")
+
+
+def claims_counts(claims: pd.DataFrame) -> str:
+    """How many of the paper's claims are reproduced, differ (with a reason) or are misprints."""
+    kind = claims.verdict.str.extract(r"^(reproduced|differs|misprint)")[0].fillna("other")
+    counts = kind.value_counts()
+    words = {"reproduced": "reproduced", "differs": "differ, each with its reason",
+             "misprint": "are misprints in the paper", "other": "have another verdict"}
+    listed = [f"{counts[k]} {words[k]}" for k in words if counts.get(k, 0)]
+    return f"{len(claims)} quantitative statements checked: " + ", ".join(listed) + " (section 3)."
+
+
+def speed_up(ratios: pd.DataFrame) -> str:
+    """The headline speed-up at equal or better accuracy of ā over the paper's procedure."""
+    if len(ratios) == 0:
+        return "No run of the paper's procedure reached the accuracy of a lightning solve in this benchmark set."
+    r = ratios.speed_ratio
+    best = ratios.loc[ratios.paper_err_abar.idxmin()]
+    return (f"at equal or better accuracy of ā, the lightning solver is {number(r.min(), 2)}–{number(r.max(), 2)} "
+            f"times faster than the paper's incremental procedure ({len(ratios)} comparisons over "
+            f"{ratios.vbar.nunique()} velocit{'y' if ratios.vbar.nunique() == 1 else 'ies'} v̄; at the paper procedure's best error, "
+            f"{number(best.paper_err_abar, 2)} at v̄ = {number(best.vbar, 3)}, {number(best.speed_ratio, 2)} times; "
+            "section 4).")
+
+
+def hard_case_verdict(hard: pd.DataFrame) -> str:
+    """Do the edge cases all either succeed with an error estimate or fail with a reason?"""
+    success = hard.success.astype(str).str.lower().eq("true")
+    has_error = pd.to_numeric(hard.estimated_error, errors="coerce").map(lambda x: math.isfinite(x))
+    has_reason = hard.outcome.fillna("").str.strip().ne("")
+    raised = ~success & hard.outcome.fillna("").str.match(r"^\w+(Error|Exception|Warning)\b")
+    flagged = ~success & ~raised
+    honest = bool(((success & has_error) | (~success & has_reason)).all())
+    verdict = ("every one succeeds with an error estimate or fails with a reason" if honest else
+               f"{int((~((success & has_error) | (~success & has_reason))).sum())} return a value without an "
+               "error estimate or fail without a reason")
+    return (f"{len(hard)} edge cases: {int(success.sum())} succeed with their estimated error, "
+            f"{int(flagged.sum())} return success = False with a reason, {int(raised.sum())} raise a one-line "
+            f"error; {verdict} (section 5).")
+
+
+def report_summary(recovered, coverage, claims, ratios, hard) -> str:
+    """The Markdown of the report's first screen (the overview table is shown beside it)."""
+    joint = recovered[recovered.load_mN.isna()]
+    worst = np.nanmax(np.abs(recovered.z.to_numpy(dtype=float)))
+    lines = [
+        f"- **Recovery**: the joint fit gives {_joint(joint, 'Ẽ')} and {_joint(joint, 'κ')}; over every "
+        f"fitted quantity |z| ≤ {number(worst, 2)} (table below, section 1).",
+        f"- **Calibration**: {calibration(coverage)}",
+        f"- **The paper's claims**: {claims_counts(claims)}",
+        f"- **Speed**: {speed_up(ratios)}",
+        f"- **Hard cases**: {hard_case_verdict(hard)}",
+    ]
+    return "\n".join(lines)
+
+
+def _joint(joint: pd.DataFrame, name: str) -> str:
+    prefix, _, scale, unit = next(o for o in OVERVIEW if o[1] == name)
+    r = joint[joint.quantity.str.startswith(prefix)].iloc[0]
+    value = f"{number(r.estimate * scale, 4)} ± {number(r.se * scale, 2)}"
+    value = f"({value}) × {unit}" if unit.startswith("10") else f"{value} {unit}"
+    return (f"{name} = {value} (true "
+            f"{number(r.truth * scale, 4)}, error {number(100 * r.rel_error, 2, signed=True)} %, "
+            f"z = {number(r.z, 2, signed=True)})")
