@@ -424,8 +424,9 @@ def test_flat_indentation_curve_stops_the_fit_with_its_reason(tmp_path):
 
 @pytest.mark.slow
 def test_paths_a_shell_would_mangle_and_damaged_outputs(tmp_path):
-    """Input names with spaces, quotes, $(...), backticks, ;, &, ( and non-ASCII run through the fit and
-    the Péclet table (the notebook rules still use a shell string: not covered here); a temporary file
+    """Input names with spaces, quotes, $(...), backticks, ;, &, ( and non-ASCII run through the fit,
+    the Péclet table and two notebooks that read those files (notebooks get their paths as papermill
+    parameters, no shell); a temporary file
     left by a killed job is removed at the start; a truncated fit output stops the next run with the
     file to delete, and deleting it rebuilds it."""
     cfg = yaml.safe_load((CONFIGS / "weird_paths.yaml").read_text())
@@ -434,9 +435,11 @@ def test_paths_a_shell_would_mangle_and_damaged_outputs(tmp_path):
     left = cwd / "results" / "fit" / f".material.json{io.PARTIAL}dead00.json"
     left.parent.mkdir(parents=True)
     left.write_text("half")
-    cwd, p = snakemake_in(tmp_path, CONFIGS / "weird_paths.yaml", "results/peclet.csv", inputs=inputs)
+    pages = ["results/notebooks/fig02_friction_velocity.html", "results/notebooks/figS1_indentation.html"]
+    cwd, p = snakemake_in(tmp_path, CONFIGS / "weird_paths.yaml", "results/peclet.csv", *pages, inputs=inputs)
     assert p.returncode == 0, p.stderr[-3000:]
     assert not list(cwd.rglob("QA_INJECTED*"))
+    assert all((cwd / page).stat().st_size > 0 for page in pages)
     assert not left.exists()
     assert len(io.read_result_csv(cwd / "results/peclet.csv", columns=("Pe",), rule="compute_peclet")) == 8
 
