@@ -8,8 +8,35 @@
 #     name: python3
 # ---
 
+# %% tags=["parameters"]
+png = "results/figures/fig01_setup.png"
+pdf = "results/figures/fig01_setup.pdf"
+
 # %% [markdown]
 # # Figure 1: schematic of the friction set-up
+#
+# **What it shows.** A schematic of the friction experiment: a glass probe pressed on the
+# hydrogel-coated glass substrate, which slides on a translation stage, with the normal and friction
+# forces measured and the contact imaged from below.
+#
+# **The paper's caption**, in a sentence: the custom friction set-up — substrate on a linear stage (a,
+# b), spherical glass probe (c) loaded by a coil actuator (d), friction force from a strain gauge (e),
+# and the immersed contact imaged in white light through a zoom lens and camera (f, g), a
+# semi-reflecting plate (h), crossed polarizers (i) and a quarter-wave plate (j).
+#
+# **What differs from the paper:** the paper's figure is a drawing of its apparatus that its source
+# does not include; this one is drawn by the project, not to scale, and where the camera sits and the
+# order of the optical elements are plausible choices, not the paper's.
+
+# %%
+from IPython.display import Markdown
+
+from poroslide.pipeline.summary import data_note
+
+Markdown(data_note())
+
+# %% [markdown]
+# ## Details
 #
 # Paper's caption: *Schematic of the custom friction set-up. The coated glass substrate (a) fixed on
 # a linear translation stage (b) is contacting a spherical glass probe (c) under an imposed normal
@@ -28,10 +55,6 @@
 # light goes back down through (j), (h), the crossed analyzer (i) and the zoom lens (f) to the
 # camera (g). Light reflected before the quarter-wave plate keeps its polarization and is blocked
 # by the analyzer, which is what lets the weak reflections of the immersed contact be seen.
-
-# %% tags=["parameters"]
-png = "results/figures/fig01_setup.png"
-pdf = "results/figures/fig01_setup.pdf"
 
 # %%
 import numpy as np

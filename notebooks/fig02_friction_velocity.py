@@ -8,26 +8,48 @@
 #     name: python3
 # ---
 
-# %% [markdown]
-# # Figure 2: friction force against sliding velocity
-#
-# Paper's caption: *Friction force $F_t$ as a function of sliding velocity $v$ for various applied
-# loads. Red: $F_n$ = 50 mN, blue: 200 mN, black: 600 mN. The colour arrows indicate the location
-# of the critical velocity $v_c$ at which the friction force is maximum. The dotted lines are guides
-# for the eye.* Here the data are the workflow's friction dataset; the guides are power laws fitted
-# below and above each load's friction peak, with their exponents (paper: 0.25 ± 0.05 and
-# −0.6 ± 0.05).
-
 # %% tags=["parameters"]
 friction_csv = "data_synthetic/friction.csv"
 png = "results/figures/fig02_friction_velocity.png"
 pdf = "results/figures/fig02_friction_velocity.pdf"
 
+# %% [markdown]
+# # Figure 2: friction force against sliding velocity
+#
+# **What it shows.** The steady friction force Fₜ against the sliding velocity v for each normal load
+# (log–log), with an arrow at each load's friction peak and power laws fitted below and above it.
+#
+# **The paper's caption**, in a sentence: friction force against sliding velocity at 50, 200 and 600
+# mN; the arrows mark the critical velocity v<sub>c</sub> of maximum friction and dotted lines are
+# guides for the eye.
+#
+# **What differs from the paper:** data drawn from this project's model rise as v<sup>1/2</sup> below
+# v<sub>c</sub> (the paper's friction law) where the paper measures v<sup>0.25</sup>, and above
+# v<sub>c</sub> they follow this project's extension of the model, not the paper's measured
+# v<sup>−0.6</sup>.
+
+# %%
+from IPython.display import Markdown
+
+from poroslide.pipeline.summary import data_note
+
+Markdown(data_note(friction_csv=friction_csv))
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Friction force Fₜ as a function of sliding velocity v for various applied
+# loads. Red: Fₙ = 50 mN, blue: 200 mN, black: 600 mN. The colour arrows indicate the location
+# of the critical velocity v<sub>c</sub> at which the friction force is maximum. The dotted lines are guides
+# for the eye.* Here the data are the workflow's friction dataset; the guides are power laws fitted
+# below and above each load's friction peak, with their exponents (paper: 0.25 ± 0.05 and
+# −0.6 ± 0.05).
+
 # %%
 import numpy as np
 import pandas as pd
 
-from poroslide.pipeline import figures
+from poroslide.pipeline import figures, tables
 
 plt = figures.style()
 df = pd.read_csv(friction_csv)
@@ -61,10 +83,10 @@ ax.legend(loc="lower center", frameon=False)
 fig.tight_layout()
 figures.save(fig, png, pdf)
 exponents = pd.DataFrame(rows)
-exponents
+tables.auto(exponents, digits=3)
 
 # %% [markdown]
 # The table gives, per load, the velocity of the friction peak (the arrows) and the fitted
 # exponents of the guides. The synthetic data follow this project's model, whose law below
-# $v_c$ is $F_t \propto \sqrt{\mathrm{Pe}} \propto v^{1/2}$ (paper's Eq. for $F_t$); the paper's
+# v<sub>c</sub> is Fₜ ∝ √Pe ∝ v<sup>1/2</sup> (paper's Eq. for Fₜ); the paper's
 # measurements give 0.25 and −0.6. The report compares both.

@@ -8,25 +8,46 @@
 #     name: python3
 # ---
 
+# %% tags=["parameters"]
+scene_npz = "results/scenes/F1000_v0.05.npz"
+png = "results/figures/fig03_cavitation.png"
+pdf = "results/figures/fig03_cavitation.pdf"
+
 # %% [markdown]
 # # Figure 3: cavitation at the trailing edge
 #
-# Paper's caption: *Contact image showing cavitation at the trailing edge ($F_n$ = 1 N,
-# $v$ = 0.05 mm s$^{-1}$). The coated glass substrate is moving from bottom to top with respect to
+# **What it shows.** A contact image at a load and velocity where the pore pressure at the rear of the
+# contact falls below the cavitation threshold, with the cavity drawn at the trailing edge.
+#
+# **The paper's caption**, in a sentence: a contact image showing cavitation at the trailing edge at 1
+# N and 0.05 mm s⁻¹, the substrate moving from bottom to top.
+#
+# **What differs from the paper:** the image is a rendering of the model's contact, not a photograph,
+# and the cavity is drawn where the computed pore pressure is below a threshold; in the model the most
+# negative pressure occurs near v<sub>c</sub>, so cavitation appears below rather than above a
+# velocity.
+
+# %%
+from IPython.display import Markdown
+
+from poroslide.pipeline.summary import data_note
+
+Markdown(data_note(scene_npz=scene_npz))
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Contact image showing cavitation at the trailing edge (Fₙ = 1 N,
+# v = 0.05 mm s⁻¹). The coated glass substrate is moving from bottom to top with respect to
 # the fixed glass lens.*
 #
 # The image is not a photograph: it is the workflow's contact scene, rendered from the model by
 # `poroslide.scenes` (600 × 600 px, 12 bit, white-light Newton rings outside the contact, the
 # lost-contact crescent at the trailing edge, camera noise). A cavity (bright vapour pocket) is
 # drawn where the pore pressure of the computed steady contact falls below the cavitation
-# threshold, $p < -6$ MPa by default (the workflow's config key `scenes.cavitation_MPa`). Here the
+# threshold, p < −6 MPa by default (the workflow's config key `scenes.cavitation_MPa`). Here the
 # image is shown in grey levels 0–4095, cropped around the contact, with a scale bar; the arrow on
 # the left gives the substrate's motion (bottom to top), so the trailing edge is at the top.
-
-# %% tags=["parameters"]
-scene_npz = "results/scenes/F1000_v0.05.npz"
-png = "results/figures/fig03_cavitation.png"
-pdf = "results/figures/fig03_cavitation.pdf"
 
 # %%
 import numpy as np
@@ -63,8 +84,8 @@ figures.save(fig, png, pdf)
 
 # %% [markdown]
 # Check of the cavitation criterion: the pore pressure of the steady contact at this scene's Péclet
-# number along the trailing half of the sliding axis ($y$ = 0), in MPa, with
-# $p = \bar p \cdot 2F_n/(\pi a_0^2)$, against the threshold.
+# number along the trailing half of the sliding axis (y = 0), in MPa, with
+# p = p̄ · 2Fₙ/(π a₀²), against the threshold.
 
 # %%
 contact = poroslide.contact_at_peclet(float(z["pe"]))
@@ -82,11 +103,11 @@ print(f"true a, b = {float(z['a_m']) * 1e6:.1f}, {float(z['b_m']) * 1e6:.1f} µm
       f"a, b = {float(z['a_measured_m']) * 1e6:.1f}, {float(z['b_measured_m']) * 1e6:.1f} µm")
 
 # %% [markdown]
-# Differences from the paper. The paper sees cavitation only for $F_n \geq$ 700 mN, above about
-# 0.1 mm s$^{-1}$ at 700 mN and 0.05 mm s$^{-1}$ at 1 N; the threshold of 6 MPa was chosen so that
-# this model reproduces the 1 N onset at 0.05 mm s$^{-1}$ and never cavitates at 600 mN (the
+# Differences from the paper. The paper sees cavitation only for Fₙ ≥ 700 mN, above about
+# 0.1 mm s⁻¹ at 700 mN and 0.05 mm s⁻¹ at 1 N; the threshold of 6 MPa was chosen so that
+# this model reproduces the 1 N onset at 0.05 mm s⁻¹ and never cavitates at 600 mN (the
 # printed minimum pressure is only slightly below −6 MPa, so the cavity is small). The cavity's
-# shape is a rendering choice (a bright region where $p < -6$ MPa), not a model of bubble
+# shape is a rendering choice (a bright region where p < −6 MPa), not a model of bubble
 # growth. Where the cavity sits on the sliding axis, `poroslide.scenes.measure` takes its bright
-# edge as the rear contact edge, so the *measured* $b$ of this image (printed above) is shorter
+# edge as the rear contact edge, so the *measured* b of this image (printed above) is shorter
 # than the true rear semi-axis; the cavitating scenes are not used for the friction dataset.

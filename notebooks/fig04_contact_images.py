@@ -8,33 +8,55 @@
 #     name: python3
 # ---
 
-# %% [markdown]
-# # Figure 4: contact images under steady sliding
-#
-# Paper's caption: *Contact images under steady state sliding ($F_n$ = 600 mN). top:
-# $v = 10^{-3}$ mm s$^{-1}$; bottom: $v$ = 1 mm s$^{-1}$. The coated glass substrate is moving from
-# bottom to top with respect to the fixed glass lens. As indicated by the white arrow, a loss of
-# contact at the trailing edge is evidenced for $v$ = 1 mm s$^{-1}$. Rings are fringes of equal
-# thickness in white light.*
-#
-# The two images are the workflow's contact scenes, rendered from the model by `poroslide.scenes`
-# (600 × 600 px, 12 bit; here cropped identically around the contact and shown on the same grey
-# scale, 0–4095, with the same scale bar). The white arrow points at the lost-contact crescent:
-# the grey band between the computed rear contact line and the circle of the front radius $a$,
-# at the top of the image (the trailing edge). The table gives the true $a$, $b$, $\zeta = b/a$ of
-# each scene and those measured back on the image by `poroslide.scenes.measure`.
-
 # %% tags=["parameters"]
 scene_low_npz = "results/scenes/F600_v0.001.npz"
 scene_high_npz = "results/scenes/F600_v1.npz"
 png = "results/figures/fig04_contact_images.png"
 pdf = "results/figures/fig04_contact_images.pdf"
 
+# %% [markdown]
+# # Figure 4: contact images under steady sliding
+#
+# **What it shows.** Two contact images at one load, at a slow and a fast velocity: above
+# v<sub>c</sub> the contact shrinks and loses contact at its trailing edge while the leading edge
+# stays circular.
+#
+# **The paper's caption**, in a sentence: contact images under steady sliding at 600 mN, at 10⁻³ and 1
+# mm s⁻¹; at 1 mm s⁻¹ a loss of contact at the trailing edge (white arrow); the rings are fringes of
+# equal thickness.
+#
+# **What differs from the paper:** the images are renderings of the model's contacts, not RICM
+# photographs; far above v<sub>c</sub> the model's contact is smaller and more asymmetric than the
+# paper measures.
+
+# %%
+from IPython.display import Markdown
+
+from poroslide.pipeline.summary import data_note
+
+Markdown(data_note(scene_low_npz=scene_low_npz, scene_high_npz=scene_high_npz))
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Contact images under steady state sliding (Fₙ = 600 mN). top:
+# v = 10⁻³ mm s⁻¹; bottom: v = 1 mm s⁻¹. The coated glass substrate is moving from
+# bottom to top with respect to the fixed glass lens. As indicated by the white arrow, a loss of
+# contact at the trailing edge is evidenced for v = 1 mm s⁻¹. Rings are fringes of equal
+# thickness in white light.*
+#
+# The two images are the workflow's contact scenes, rendered from the model by `poroslide.scenes`
+# (600 × 600 px, 12 bit; here cropped identically around the contact and shown on the same grey
+# scale, 0–4095, with the same scale bar). The white arrow points at the lost-contact crescent:
+# the grey band between the computed rear contact line and the circle of the front radius a,
+# at the top of the image (the trailing edge). The table gives the true a, b, ζ = b/a of
+# each scene and those measured back on the image by `poroslide.scenes.measure`.
+
 # %%
 import numpy as np
 import pandas as pd
 
-from poroslide.pipeline import figures
+from poroslide.pipeline import figures, tables
 
 plt = figures.style()
 scenes = [np.load(scene_low_npz), np.load(scene_high_npz)]
@@ -64,13 +86,13 @@ table = pd.DataFrame([{
     "zeta_true": float(z["b_m"]) / float(z["a_m"]),
     "zeta_measured": float(z["b_measured_m"]) / float(z["a_measured_m"]),
 } for z in scenes])
-table.round(3)
+tables.auto(table, digits=3)
 
 # %% [markdown]
 # Differences from the paper. The paper's images are RICM photographs; these are renderings of this
-# project's model. Both show a reduction of the contact size at 1 mm s$^{-1}$ and a loss of contact
-# at the trailing edge, with a circular leading edge. The model's contact at 1 mm s$^{-1}$
+# project's model. Both show a reduction of the contact size at 1 mm s⁻¹ and a loss of contact
+# at the trailing edge, with a circular leading edge. The model's contact at 1 mm s⁻¹
 # (Pe ≈ 450, table) is much smaller and more asymmetric than the paper's: here
-# $a/a_0 \approx 0.46$ and $\zeta \approx 0.47$, whereas the paper measures $\zeta$ no lower than
+# a/a₀ ≈ 0.46 and ζ ≈ 0.47, whereas the paper measures ζ no lower than
 # about 0.7 and rising again at the highest velocities, and notes that the model overestimates the
 # size reduction and cannot capture the return to a circular contact (incompressible layer).

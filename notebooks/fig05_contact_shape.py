@@ -8,24 +8,6 @@
 #     name: python3
 # ---
 
-# %% [markdown]
-# # Figure 5: contact shape against sliding velocity
-#
-# Paper's caption: *Contact shape as a function of sliding velocity. Top: contact radius $a$;
-# bottom: asymmetry factor $\zeta = b/a$. Red: $F_n$ = 50 mN, blue: $F_n$ = 200 mN, black:
-# $F_n$ = 600 mN. The colour arrows correspond to the characteristic velocity $v_c$ defined from
-# the peak in friction force (see Figure 2). In the top figure, open symbols on the left axis
-# indicates the equilibrium contact radius measured under a static indentation load. Dotted lines
-# are guides for the eye.* The text adds that the inset shows how $a$ (across the sliding
-# direction) and $b$ (along it) are measured on a contact image.
-#
-# Here $a$ and $b$ come from the workflow's friction dataset (measured on rendered contact
-# images); the open symbols are the static radii $a_0$ fitted to the indentation curves
-# (`per_load_csv`); each arrow is at the velocity of the largest friction force $F_t$ of its load
-# (as in Fig. 2); the dotted lines join the points. The inset is the rendered contact image at
-# $F_n$ = 600 mN, $v$ = 0.1 mm s$^{-1}$, with $a$ and $b$ measured on it by
-# `poroslide.scenes.measure` ($R$ = 25.9 mm) drawn from the front arc's centre.
-
 # %% tags=["parameters"]
 friction_csv = "data_synthetic/friction.csv"
 per_load_csv = "results/fit/per_load.csv"
@@ -34,12 +16,57 @@ scene_npz = "results/scenes/F600_v0.1.npz"
 png = "results/figures/fig05_contact_shape.png"
 pdf = "results/figures/fig05_contact_shape.pdf"
 
+# %% [markdown]
+# # Figure 5: contact shape against sliding velocity
+#
+# **What it shows.** The contact radius a (top) and the asymmetry ζ = b/a (bottom) against the sliding
+# velocity for each load, with the static radii a₀ and the friction peaks; the inset shows how a and b
+# are measured on an image.
+#
+# **The paper's caption**, in a sentence: contact radius and asymmetry factor against velocity for
+# three loads; arrows at v<sub>c</sub>, open symbols the static radii, dotted lines guides for the
+# eye.
+#
+# **What differs from the paper:** in data drawn from the model ζ decreases monotonically with
+# velocity, whereas the paper's ζ falls to about 0.7 and rises again at the highest velocities (which
+# the paper says its model cannot capture).
+
+# %%
+from IPython.display import Markdown
+
+from poroslide.pipeline.summary import data_note
+
+Markdown(data_note(
+    friction_csv=friction_csv,
+    per_load_csv=per_load_csv,
+    material_json=material_json,
+    scene_npz=scene_npz,
+))
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Contact shape as a function of sliding velocity. Top: contact radius a;
+# bottom: asymmetry factor ζ = b/a. Red: Fₙ = 50 mN, blue: Fₙ = 200 mN, black:
+# Fₙ = 600 mN. The colour arrows correspond to the characteristic velocity v<sub>c</sub> defined from
+# the peak in friction force (see Figure 2). In the top figure, open symbols on the left axis
+# indicates the equilibrium contact radius measured under a static indentation load. Dotted lines
+# are guides for the eye.* The text adds that the inset shows how a (across the sliding
+# direction) and b (along it) are measured on a contact image.
+#
+# Here a and b come from the workflow's friction dataset (measured on rendered contact
+# images); the open symbols are the static radii a₀ fitted to the indentation curves
+# (`per_load_csv`); each arrow is at the velocity of the largest friction force Fₜ of its load
+# (as in Fig. 2); the dotted lines join the points. The inset is the rendered contact image at
+# Fₙ = 600 mN, v = 0.1 mm s⁻¹, with a and b measured on it by
+# `poroslide.scenes.measure` (R = 25.9 mm) drawn from the front arc's centre.
+
 # %%
 import numpy as np
 import pandas as pd
 
 from poroslide import scenes
-from poroslide.pipeline import figures
+from poroslide.pipeline import figures, tables
 
 plt = figures.style()
 R = 25.9e-3  # sphere radius [m]
@@ -108,7 +135,7 @@ for s in ins.spines.values():
 fig.align_ylabels([ax_a, ax_z])
 figures.save(fig, png, pdf)
 summary = pd.DataFrame(rows)
-summary.round(3)
+tables.auto(summary, digits=4)
 
 # %%
 print(f"inset scene: Fn = {float(z['load_mN']):g} mN, v = {float(z['v_mm_s']):g} mm/s, Pe = {float(z['pe']):.3g}")
@@ -117,13 +144,13 @@ print(f"measured a = {m.a * 1e6:.1f} µm, b = {m.b * 1e6:.1f} µm, zeta = {m.zet
       f"crescent seen: {m.crescent}")
 
 # %% [markdown]
-# Differences from the paper. As in the paper, $a$ stays at its static value $a_0$ (open symbols)
-# and $\zeta \approx 1$ below $v_c$, and $a$ decreases above it. In the synthetic data, which follow
-# this project's model, $\zeta$ decreases monotonically up to 1 mm s$^{-1}$ (to about 0.47,
-# table above: `zeta_min`, reached at the largest velocity), whereas the paper's $\zeta$ first
+# Differences from the paper. As in the paper, a stays at its static value a₀ (open symbols)
+# and ζ ≈ 1 below v<sub>c</sub>, and a decreases above it. In the synthetic data, which follow
+# this project's model, ζ decreases monotonically up to 1 mm s⁻¹ (to about 0.47,
+# table above: `zeta_min`, reached at the largest velocity), whereas the paper's ζ first
 # decreases to about 0.7 and then increases at the highest velocities, which the paper itself says
 # its foundation model cannot capture (the layer becomes incompressible). The friction peaks here
-# are at $v_c$ = 0.02, 0.01 and 0.01 mm s$^{-1}$ for 50, 200 and 600 mN (table), against the
-# paper's 0.04, 0.03 and 0.015 mm s$^{-1}$; the velocity grid (1, 2, 5 per decade) limits their
+# are at v<sub>c</sub> = 0.02, 0.01 and 0.01 mm s⁻¹ for 50, 200 and 600 mN (table), against the
+# paper's 0.04, 0.03 and 0.015 mm s⁻¹; the velocity grid (1, 2, 5 per decade) limits their
 # resolution. In the inset the segments start at the image centre, where the scene puts the
 # sphere's apex; `measure`'s fitted front-arc centre coincides with it to well under a pixel.

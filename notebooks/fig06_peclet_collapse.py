@@ -8,34 +8,55 @@
 #     name: python3
 # ---
 
-# %% [markdown]
-# # Figure 6: contact radius and friction force against the Péclet number
-#
-# Paper's caption: *Normalized contact radius $a/a_0$ (top) and friction force $F_t/F_n$ (bottom)
-# as a function of Péclet number Pe ($a_0$ and $F_n$ are respectively the equilibrium contact
-# radius and the normal force). Inset: changes in the asymmetry parameter $\zeta$ as a function of
-# Pe. The black line in the top figure corresponds to the prediction of the poroelastic model. In
-# the bottom figure, the black line corresponds to a power law with exponent 0.5 as predicted by
-# Eq. (friction:force). Red: $F_n$ = 50 mN, blue: $F_n$ = 200 mN, black: $F_n$ = 600 mN.*
-#
-# Here the points are the workflow's Péclet table (friction data with Pe = τv/a, τ from the
-# indentation fit of each load); the black line on top is the model's branch ā(Pe) (inset: ζ(Pe)).
-# At the bottom, the black line is the paper's law $F_t/F_n = (\sqrt2/3)\sqrt{\mathrm{Pe}}$ for
-# Pe ≤ 1, and the dashed line is this project's extension of the friction model above Pe = 1
-# (branch column `Ft_over_Fn`; not in the paper).
-
 # %% tags=["parameters"]
 peclet_csv = "results/peclet.csv"
 branch_csv = "results/model/branch.csv"
 png = "results/figures/fig06_peclet_collapse.png"
 pdf = "results/figures/fig06_peclet_collapse.pdf"
 
+# %% [markdown]
+# # Figure 6: contact radius and friction force against the Péclet number
+#
+# **What it shows.** The contact radius a/a₀ and the friction coefficient Fₜ/Fₙ of all loads against
+# the Péclet number Pe = τv/a: both collapse onto single curves, compared with the model (inset: ζ
+# against Pe).
+#
+# **The paper's caption**, in a sentence: normalized contact radius (top) and friction force (bottom)
+# against Pe, with the poroelastic model's a/a₀ and the √Pe friction law; inset: ζ against Pe.
+#
+# **What differs from the paper:** above Pe = 1 the friction curve is this project's extension of the
+# model (the paper gives no law there), and the model's ζ keeps falling with Pe where the paper
+# measures a minimum and a rise.
+
+# %%
+from IPython.display import Markdown
+
+from poroslide.pipeline.summary import data_note
+
+Markdown(data_note(peclet_csv=peclet_csv, branch_csv=branch_csv))
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Normalized contact radius a/a₀ (top) and friction force Fₜ/Fₙ (bottom)
+# as a function of Péclet number Pe (a₀ and Fₙ are respectively the equilibrium contact
+# radius and the normal force). Inset: changes in the asymmetry parameter ζ as a function of
+# Pe. The black line in the top figure corresponds to the prediction of the poroelastic model. In
+# the bottom figure, the black line corresponds to a power law with exponent 0.5 as predicted by
+# Eq. (friction:force). Red: Fₙ = 50 mN, blue: Fₙ = 200 mN, black: Fₙ = 600 mN.*
+#
+# Here the points are the workflow's Péclet table (friction data with Pe = τv/a, τ from the
+# indentation fit of each load); the black line on top is the model's branch ā(Pe) (inset: ζ(Pe)).
+# At the bottom, the black line is the paper's law Fₜ/Fₙ = (√2/3)√Pe for
+# Pe ≤ 1, and the dashed line is this project's extension of the friction model above Pe = 1
+# (branch column `Ft_over_Fn`; not in the paper).
+
 # %%
 import numpy as np
 import pandas as pd
 from matplotlib import ticker
 
-from poroslide.pipeline import figures
+from poroslide.pipeline import figures, tables
 
 plt = figures.style()
 df = pd.read_csv(peclet_csv)
@@ -98,10 +119,11 @@ for load, g in list(below.groupby("load_mN")) + [("all", below)]:
 fits = pd.DataFrame(rows)
 peak = df.loc[df.groupby("load_mN").Ft_over_Fn.idxmax(), ["load_mN", "Pe", "Ft_over_Fn"]]
 model_peak = branch.loc[branch.Ft_over_Fn.idxmax(), ["pe", "Ft_over_Fn"]]
-fits
+tables.auto(fits, digits=3)
 
 # %%
-peak.rename(columns={"Pe": "Pe_at_peak", "Ft_over_Fn": "peak_Ft_over_Fn"}), model_peak
+print(f"model's friction peak: Fₜ/Fₙ = {model_peak.Ft_over_Fn:.3g} at Pe = {model_peak.pe:.3g}")
+tables.auto(peak.rename(columns={"Pe": "Pe_at_peak", "Ft_over_Fn": "peak_Ft_over_Fn"}).reset_index(drop=True), digits=3)
 
 # %%
 at50 = branch.iloc[(branch.pe - 50).abs().argmin()]
@@ -116,16 +138,16 @@ print(f"power law below Pe = 1, all loads: exponent {pooled.exponent:.3f} ± {po
 
 # %% [markdown]
 # **Comparison with the paper.** Both panels collapse onto single curves, as in the paper. The
-# fitted exponent of $F_t/F_n$ below Pe = 1 (table above, all loads pooled: 8 points over
+# fitted exponent of Fₜ/Fₙ below Pe = 1 (table above, all loads pooled: 8 points over
 # 0.11 < Pe < 0.8) is 0.46 ± 0.02 (per load 0.43–0.46) with prefactor 0.45, against the paper's
-# law 0.5 and $\sqrt2/3 = 0.47$. The synthetic data are drawn from that law (with 3 % log-normal
+# law 0.5 and √2/3 = 0.47. The synthetic data are drawn from that law (with 3 % log-normal
 # noise), so the shortfall is noise over a 0.7-decade span, not a different law; the paper's
 # own data give 0.25 in velocity (Fig. 2) and only "reasonably" fit 0.5 in Pe. The friction peak sits at
-# Pe ≈ 1.6–2.3 with $F_t/F_n$ ≈ 0.51–0.54 (model: 0.53 at Pe = 1.74; paper: ≈ 0.5 near Pe = 1).
+# Pe ≈ 1.6–2.3 with Fₜ/Fₙ ≈ 0.51–0.54 (model: 0.53 at Pe = 1.74; paper: ≈ 0.5 near Pe = 1).
 # Above Pe = 1 the dashed line and the data come from this project's friction extension
-# (α ≡ 0), which falls as Pe$^{-0.32}$ for 10 < Pe < 500; the paper proposes no law there and
-# measures $F_t \propto v^{-0.6}$. In the top panel the synthetic data follow the model by
-# construction, whereas the paper finds the model "slightly overestimates" the reduction of $a$.
+# (α ≡ 0), which falls as Pe<sup>−0.32</sup> for 10 < Pe < 500; the paper proposes no law there and
+# measures Fₜ ∝ v<sup>−0.6</sup>. In the top panel the synthetic data follow the model by
+# construction, whereas the paper finds the model "slightly overestimates" the reduction of a.
 # In the inset the model gives ζ = 0.56 at Pe = 50, matching the paper's value, but the
 # synthetic ζ keeps falling to 0.47 at Pe ≈ 450, while the paper measures a minimum of about 0.7
 # and a rise at the highest velocities, which the foundation model cannot produce.

@@ -8,19 +8,6 @@
 #     name: python3
 # ---
 
-# %% [markdown]
-# # Figure 7: poroelastic contact calculations at Pe = 1 and Pe = 30
-#
-# Paper's caption: *Poroelastic contact calculations for Pe ≥ 1. Top: normalized contact pressure
-# distributions for Pe = 1 and Pe = 30. The white lines delimit the calculated contact area. The
-# spherical probe is moving from left to right. Bottom: normalized pore pressure profiles taken
-# along the sliding direction in the contact mid-plane for Pe = 1 (red) and Pe = 30 (blue).*
-#
-# Here the maps are the workflow's model fields: the normalized contact stress
-# $\bar\sigma = \sigma/(2F_n/\pi a_0^2)$ on a grid in $\bar x = x/a_0$, $\bar y = y/a_0$ (one colour
-# scale for both), the computed contact line in white, and the normalized pore pressure
-# $\bar p$ along $\bar y = 0$. The probe moves toward $+\bar x$ (left to right).
-
 # %% tags=["parameters"]
 pe1_grid_csv = "results/model/fields_pe1/grid.csv"
 pe1_line_csv = "results/model/fields_pe1/line.csv"
@@ -33,13 +20,56 @@ pe30_meta_json = "results/model/fields_pe30/meta.json"
 png = "results/figures/fig07_contact_simulations.png"
 pdf = "results/figures/fig07_contact_simulations.pdf"
 
+# %% [markdown]
+# # Figure 7: poroelastic contact calculations at Pe = 1 and Pe = 30
+#
+# **What it shows.** The model's normalized contact stress at two Péclet numbers, with the computed
+# contact line, and the pore pressure along the sliding axis: at higher Pe the contact is smaller and
+# asymmetric and the pressure piles up at the leading edge.
+#
+# **The paper's caption**, in a sentence: poroelastic contact calculations for Pe ≥ 1 — contact
+# pressure maps at Pe = 1 and Pe = 30 (contact area in white, probe moving left to right) and
+# pore-pressure profiles along the sliding direction.
+#
+# **What differs from the paper:** the paper prints no values for this figure, so the comparison is
+# qualitative; both maps share one colour scale here.
+
+# %%
+from IPython.display import Markdown
+
+from poroslide.pipeline.summary import data_note
+
+Markdown(data_note(
+    pe1_grid_csv=pe1_grid_csv,
+    pe1_line_csv=pe1_line_csv,
+    pe1_profile_csv=pe1_profile_csv,
+    pe1_meta_json=pe1_meta_json,
+    pe30_grid_csv=pe30_grid_csv,
+    pe30_line_csv=pe30_line_csv,
+    pe30_profile_csv=pe30_profile_csv,
+    pe30_meta_json=pe30_meta_json,
+))
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Poroelastic contact calculations for Pe ≥ 1. Top: normalized contact pressure
+# distributions for Pe = 1 and Pe = 30. The white lines delimit the calculated contact area. The
+# spherical probe is moving from left to right. Bottom: normalized pore pressure profiles taken
+# along the sliding direction in the contact mid-plane for Pe = 1 (red) and Pe = 30 (blue).*
+#
+# Here the maps are the workflow's model fields: the normalized contact stress
+# σ̄ = σ/(2Fₙ/π a₀²) on a grid in x̄ = x/a₀, ȳ = y/a₀ (one colour
+# scale for both), the computed contact line in white, and the normalized pore pressure
+# p̄ along ȳ = 0. The probe moves toward +x̄ (left to right).
+
 # %%
 import json
 
 import numpy as np
 import pandas as pd
 
-from poroslide.pipeline import figures
+from poroslide.pipeline import figures, tables
 
 plt = figures.style()
 
@@ -114,14 +144,14 @@ for name, c in cases.items():
                      p_min=prof.p.min(), x_at_p_max=prof.x[prof.p.idxmax()],
                      lift_over_load=lift / (np.pi / 2), load_integral_over_pi_2=total / (np.pi / 2)))
 summary = pd.DataFrame(rows)
-summary
+tables.auto(summary, digits=3)
 
 # %% [markdown]
 # **Comparison with the paper.** As the paper describes, the contact at Pe = 1 is the circle
-# $\bar a = 1$ with an antisymmetric pore pressure ($\bar p = \mathrm{Pe}\,\bar x(1-\bar r^2)$,
+# ā = 1 with an antisymmetric pore pressure (p̄ = Pe x̄(1−r̄²),
 # extremes ±0.385, zero net lift), and at Pe = 30 it is asymmetric and smaller
-# ($\bar a$ = 0.70, ζ = 0.60: circular front, elliptical rear). Its pore pressure is strongly
-# skewed toward the leading edge (maximum 3.1 at $\bar x$ ≈ 0.38, a small suction of −0.40 at the
+# (ā = 0.70, ζ = 0.60: circular front, elliptical rear). Its pore pressure is strongly
+# skewed toward the leading edge (maximum 3.1 at x̄ ≈ 0.38, a small suction of −0.40 at the
 # rear), so the pore pressure carries about 78 % of the load (table above, `lift_over_load`). The
 # stress integrals reproduce the imposed load to 1e-4 (`load_integral_over_pi_2`). The paper
 # prints no values for this figure, so the comparison is qualitative. The maps share one colour

@@ -8,15 +8,6 @@
 #     name: python3
 # ---
 
-# %% [markdown]
-# # Figure K: permeability from sliding against permeability from indentation
-#
-# Not a figure of the paper (issue 15). Left: κ per load from the indentation creep (Appendix A)
-# and from the steady sliding contact shape, a/a0 = ā(v/v_c) and b/a = ζ(v/v_c) with
-# v_c = 4Ẽκ/a0, with ±1 SE bars; the bands are the joint fits (Ẽ and κ shared by the loads).
-# Right: the collapse of a/a0 and ζ = b/a against v/v_c with each load's sliding v_c and a0,
-# on the model's branch.
-
 # %% tags=["parameters"]
 friction_csv = "data_synthetic/friction.csv"
 per_load_csv = "results/fit/per_load.csv"
@@ -26,6 +17,41 @@ comparison_csv = "results/fit/sliding_vs_indentation.csv"
 png = "results/figures/figK_sliding_kappa.png"
 pdf = "results/figures/figK_sliding_kappa.pdf"
 
+# %% [markdown]
+# # Figure K: permeability from sliding against permeability from indentation
+#
+# **What it shows.** The permeability κ per load measured two ways — from the indentation creep and
+# from the steady sliding contact shape — with the joint fits as bands, and the collapse of a/a₀ and ζ
+# against v/v<sub>c</sub> on the model's branch.
+#
+# **The paper's caption**, in a sentence: none: this figure is not in the paper; it tests the paper's
+# reading of v<sub>c</sub> = 4Ẽκ/a₀ as a second route to κ.
+#
+# **What differs from the paper:** the paper measures κ only from indentation; the sliding route is
+# this project's (issue 15).
+
+# %%
+from IPython.display import Markdown
+
+from poroslide.pipeline.summary import data_note
+
+Markdown(data_note(
+    friction_csv=friction_csv,
+    per_load_csv=per_load_csv,
+    material_json=material_json,
+    sliding_csv=sliding_csv,
+    comparison_csv=comparison_csv,
+))
+
+# %% [markdown]
+# ## Details
+#
+# Not a figure of the paper (issue 15). Left: κ per load from the indentation creep (Appendix A)
+# and from the steady sliding contact shape, a/a0 = ā(v/v_c) and b/a = ζ(v/v_c) with
+# v_c = 4Ẽκ/a0, with ±1 SE bars; the bands are the joint fits (Ẽ and κ shared by the loads).
+# Right: the collapse of a/a0 and ζ = b/a against v/v_c with each load's sliding v_c and a0,
+# on the model's branch.
+
 # %%
 import json
 
@@ -33,7 +59,7 @@ import numpy as np
 import pandas as pd
 
 from poroslide.branch_interp import branch
-from poroslide.pipeline import figures
+from poroslide.pipeline import figures, tables
 
 plt = figures.style()
 friction = pd.read_csv(friction_csv)
@@ -83,4 +109,4 @@ fig.tight_layout()
 figures.save(fig, png, pdf)
 
 # %%
-comparison.round(4)
+tables.auto(comparison, digits=4)

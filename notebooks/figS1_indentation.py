@@ -8,24 +8,47 @@
 #     name: python3
 # ---
 
-# %% [markdown]
-# # Figure S1: normalized indentation depth against time
-#
-# Paper's caption: *Log-log plot of the measured normalized indentation depth $\delta/\delta_\infty$
-# versus time for three applied normal loads. Red: $F_n$ = 50 mN; green: $F_n$ = 200 mN; blue:
-# $F_n$ = 600 mN. Black solid lines correspond to fits of the experimental data to Eq. (SI1.1).*
-#
-# Here the points are the workflow's indentation dataset, converted to depth with
-# $\delta = a^2/2R$ (R = 25.9 mm) and normalized by each load's fitted $\delta_\infty$; the black
-# lines are the fitted creep law $t/\tau = \operatorname{artanh}(\delta/\delta_\infty) - \delta/\delta_\infty$
-# with the per-load τ and loading offset $t_0$.
-
 # %% tags=["parameters"]
 indentation_csv = "data_synthetic/indentation.csv"
 per_load_csv = "results/fit/per_load.csv"
 material_json = "results/fit/material.json"
 png = "results/figures/figS1_indentation.png"
 pdf = "results/figures/figS1_indentation.pdf"
+
+# %% [markdown]
+# # Figure S1: normalized indentation depth against time
+#
+# **What it shows.** The normalized indentation depth δ/δ∞ against time for each load (log–log), with
+# the fitted poroelastic creep law.
+#
+# **The paper's caption**, in a sentence: the measured normalized indentation depth against time at
+# 50, 200 and 600 mN, with fits of the creep law (Eq. SI1.1).
+#
+# **What differs from the paper:** for one material the creep time τ grows as Fₙ<sup>1/2</sup>; the
+# paper's three fitted τ do not follow that law (see the report's claims).
+
+# %%
+from IPython.display import Markdown
+
+from poroslide.pipeline.summary import data_note
+
+Markdown(data_note(
+    indentation_csv=indentation_csv,
+    per_load_csv=per_load_csv,
+    material_json=material_json,
+))
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Log-log plot of the measured normalized indentation depth δ/δ∞
+# versus time for three applied normal loads. Red: Fₙ = 50 mN; green: Fₙ = 200 mN; blue:
+# Fₙ = 600 mN. Black solid lines correspond to fits of the experimental data to Eq. (SI1.1).*
+#
+# Here the points are the workflow's indentation dataset, converted to depth with
+# δ = a²/2R (R = 25.9 mm) and normalized by each load's fitted δ∞; the black
+# lines are the fitted creep law t/τ = artanh(δ/δ∞) − δ/δ∞
+# with the per-load τ and loading offset t₀.
 
 # %%
 import json
@@ -84,12 +107,12 @@ print(f"joint fit: E_tilde = {material['E_tilde_Pa'] / 1e6:.2f} ± {material['E_
       "(paper: 43 ± 4 MPa, 5-6e-18)")
 
 # %% [markdown]
-# **Comparison with the paper.** The curves have the paper's shape: $\delta/\delta_\infty \propto t^{1/3}$
-# at $t \ll \tau$ (creep law, $u \approx (3t/\tau)^{1/3}$) and a plateau at 1 for $t \gtrsim 10\,\tau$,
+# **Comparison with the paper.** The curves have the paper's shape: δ/δ∞ ∝ t<sup>1/3</sup>
+# at t ≪ τ (creep law, u ≈ (3t/τ)<sup>1/3</sup>) and a plateau at 1 for t ≳ 10 τ,
 # with later saturation at larger loads. The fitted τ are 11.50 ± 0.12, 23.13 ± 0.22 and
 # 39.90 ± 0.24 s for 50, 200 and 600 mN (table above; the joint fit gives 11.52, 23.05, 39.92 s),
 # against the paper's 9.1, 25.3 and 39.8 s. The synthetic data are drawn from a single material
-# (Ẽ = 43 MPa, κ = 5.5e-18 m⁴ N⁻¹ s⁻¹, workflow config), for which τ = a0²/(4κẼ) ∝ $F_n^{1/2}$,
+# (Ẽ = 43 MPa, κ = 5.5e-18 m⁴ N⁻¹ s⁻¹, workflow config), for which τ = a0²/(4κẼ) ∝ Fₙ<sup>1/2</sup>,
 # so τ(200)/τ(50) = 2 and τ(600)/τ(50) = 3.46. The paper's values give 2.78 and 4.37, so its
 # 50 mN τ is about 20 % below what one material predicts; its 200 and 600 mN values lie within
 # 10 % of ours. The joint fit recovers Ẽ = 43.05 ± 0.06 MPa and κ = (5.49 ± 0.02)e-18 (paper:

@@ -8,28 +8,48 @@
 #     name: python3
 # ---
 
-# %% [markdown]
-# # Figure S2: computed contact radius and asymmetry against the Péclet number
-#
-# Paper's caption: *Calculated relative changes in contact radius $a/a_0$ (red) and in asymmetry
-# parameter ζ (blue) as a function of Pe number. $a_0$ is the equilibrium contact radius achieved
-# for Pe ≤ 1.*
-#
-# Here the curves are the workflow's model branch: for Pe > 1 the asymmetric steady contact (circular
-# front of radius $\bar a$, elliptical rear of semi-axis $\zeta\bar a$) solved at each Pe; for Pe ≤ 1
-# the circular contact $\bar a = \zeta = 1$, drawn as the plateau that precedes it (left of the
-# dotted line). The open square is the paper's check value ζ = 0.56 at Pe = 50.
-
 # %% tags=["parameters"]
 branch_csv = "results/model/branch.csv"
 png = "results/figures/figS2_branch.png"
 pdf = "results/figures/figS2_branch.pdf"
 
+# %% [markdown]
+# # Figure S2: computed contact radius and asymmetry against the Péclet number
+#
+# **What it shows.** The model's contact radius a/a₀ and asymmetry ζ against the Péclet number: both
+# start from 1 at Pe = 1 and decrease.
+#
+# **The paper's caption**, in a sentence: calculated relative changes in contact radius (red) and in
+# asymmetry parameter ζ (blue) against Pe.
+#
+# **What differs from the paper:** the paper's one quoted value (ζ at Pe = 50) is checked in the
+# figure; the model has no incompressible limit, so it cannot give the paper's lower bound on a/a₀ or
+# the rise of the measured ζ.
+
+# %%
+from IPython.display import Markdown
+
+from poroslide.pipeline.summary import data_note
+
+Markdown(data_note(branch_csv=branch_csv))
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Calculated relative changes in contact radius a/a₀ (red) and in asymmetry
+# parameter ζ (blue) as a function of Pe number. a₀ is the equilibrium contact radius achieved
+# for Pe ≤ 1.*
+#
+# Here the curves are the workflow's model branch: for Pe > 1 the asymmetric steady contact (circular
+# front of radius ā, elliptical rear of semi-axis ζā) solved at each Pe; for Pe ≤ 1
+# the circular contact ā = ζ = 1, drawn as the plateau that precedes it (left of the
+# dotted line). The open square is the paper's check value ζ = 0.56 at Pe = 50.
+
 # %%
 import numpy as np
 import pandas as pd
 
-from poroslide.pipeline import figures
+from poroslide.pipeline import figures, tables
 
 plt = figures.style()
 branch = pd.read_csv(branch_csv).sort_values("pe")
@@ -54,7 +74,7 @@ figures.save(fig, png, pdf)
 # %%
 targets = [1, 2, 5, 10, 30, 50, 100, 300, 1000]
 rows = [branch.iloc[(np.log(branch.pe) - np.log(t)).abs().argmin()] for t in targets]
-pd.DataFrame(rows)[["pe", "abar", "zeta", "vbar", "error"]].round(4).reset_index(drop=True)
+tables.auto(pd.DataFrame(rows)[["pe", "abar", "zeta", "vbar", "error"]].reset_index(drop=True))
 
 # %%
 log_pe = np.log(branch.pe)
@@ -63,9 +83,9 @@ print(f"Pe = 50: zeta = {zeta50:.3f} (paper 0.56), a/a0 = {abar50:.3f}")
 
 # %% [markdown]
 # **Comparison with the paper.** Both curves start from 1 at Pe = 1 and decrease monotonically, ζ
-# faster than $a/a_0$ at first, as in the paper's figure. The paper's one quoted value is matched:
-# ζ = 0.563 at Pe = 50 (paper: 0.56), where $a/a_0$ = 0.650. Going further than the paper quotes, the
-# branch gives $a/a_0$ = 0.82, 0.58, 0.40 and ζ = 0.70, 0.53, 0.45 at Pe = 10, 100, 1000; ζ levels off
-# toward its limit while $a/a_0$ keeps falling, and the curves cross near Pe ≈ 330. The foundation
+# faster than a/a₀ at first, as in the paper's figure. The paper's one quoted value is matched:
+# ζ = 0.563 at Pe = 50 (paper: 0.56), where a/a₀ = 0.650. Going further than the paper quotes, the
+# branch gives a/a₀ = 0.82, 0.58, 0.40 and ζ = 0.70, 0.53, 0.45 at Pe = 10, 100, 1000; ζ levels off
+# toward its limit while a/a₀ keeps falling, and the curves cross near Pe ≈ 330. The foundation
 # model has no incompressible limit, so it cannot reproduce the paper's bound
-# $a/a_0$ ≈ 0.50–0.60 or the rise of the measured ζ at high velocity.
+# a/a₀ ≈ 0.50–0.60 or the rise of the measured ζ at high velocity.

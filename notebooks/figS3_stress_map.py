@@ -8,16 +8,6 @@
 #     name: python3
 # ---
 
-# %% [markdown]
-# # Figure S3: computed contact stress at Pe = 30
-#
-# Paper's caption: *Calculated normalized contact stress distribution for Pe = 30. The white line
-# represents the contact line where $\bar p = 0$.*
-#
-# Here the map is the workflow's model field $\bar\sigma = \sigma/(2F_n/\pi a_0^2)$ on a grid in
-# $\bar x = x/a_0$, $\bar y = y/a_0$, with the computed contact line (circular front of radius
-# $\bar a$, elliptical rear of semi-axis $\zeta\bar a$) in white. The probe moves toward $+\bar x$.
-
 # %% tags=["parameters"]
 grid_csv = "results/model/fields_pe30/grid.csv"
 line_csv = "results/model/fields_pe30/line.csv"
@@ -25,6 +15,40 @@ profile_csv = "results/model/fields_pe30/profile.csv"
 meta_json = "results/model/fields_pe30/meta.json"
 png = "results/figures/figS3_stress_map.png"
 pdf = "results/figures/figS3_stress_map.pdf"
+
+# %% [markdown]
+# # Figure S3: computed contact stress at Pe = 30
+#
+# **What it shows.** The model's normalized contact stress over the contact at one Péclet number above
+# 1, with the computed contact line: circular front, elliptical rear.
+#
+# **The paper's caption**, in a sentence: calculated normalized contact stress distribution for Pe =
+# 30; the white line is the contact line where p̄ = 0.
+#
+# **What differs from the paper:** the paper prints no values for this figure, so the comparison is
+# qualitative.
+
+# %%
+from IPython.display import Markdown
+
+from poroslide.pipeline.summary import data_note
+
+Markdown(data_note(
+    grid_csv=grid_csv,
+    line_csv=line_csv,
+    profile_csv=profile_csv,
+    meta_json=meta_json,
+))
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Calculated normalized contact stress distribution for Pe = 30. The white line
+# represents the contact line where p̄ = 0.*
+#
+# Here the map is the workflow's model field σ̄ = σ/(2Fₙ/π a₀²) on a grid in
+# x̄ = x/a₀, ȳ = y/a₀, with the computed contact line (circular front of radius
+# ā, elliptical rear of semi-axis ζā) in white. The probe moves toward +x̄.
 
 # %%
 import json
@@ -71,10 +95,10 @@ print(f"rear semi-axis zeta*abar = {meta['zeta'] * meta['abar']:.3f}; "
 
 # %% [markdown]
 # **Comparison with the paper.** The map has the paper's features: a smaller, asymmetric contact
-# ($\bar a$ = 0.703, rear semi-axis $\zeta\bar a$ = 0.420) and stress piled up toward the leading
-# edge, with a maximum of 3.49 at $\bar x$ ≈ 0.37. The white line is where $\bar p = 0$, imposed as
-# the pore-pressure boundary condition. $\bar\sigma$ goes to zero continuously on the circular front,
-# but on the elliptical rear it jumps to the network stress $\bar a^2 - \bar r^2$ (0.32 on the axis).
-# The dark band just inside the rear edge (near $\bar x$ ≈ −0.31) is where σ̄ touches zero, which is
+# (ā = 0.703, rear semi-axis ζā = 0.420) and stress piled up toward the leading
+# edge, with a maximum of 3.49 at x̄ ≈ 0.37. The white line is where p̄ = 0, imposed as
+# the pore-pressure boundary condition. σ̄ goes to zero continuously on the circular front,
+# but on the elliptical rear it jumps to the network stress ā² − r̄² (0.32 on the axis).
+# The dark band just inside the rear edge (near x̄ ≈ −0.31) is where σ̄ touches zero, which is
 # this project's condition that fixes ζ (MODEL §3). The paper prints no values for this figure,
 # so the comparison is qualitative.

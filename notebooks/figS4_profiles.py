@@ -8,19 +8,6 @@
 #     name: python3
 # ---
 
-# %% [markdown]
-# # Figure S4: stress and pressure profiles along the sliding direction at Pe = 30
-#
-# Paper's caption: *Profiles of calculated normalized contact stress $\bar\sigma$ (red), pore pressure
-# $\bar p$ (blue) and network stress $\bar\sigma = \bar a^2 - \bar r^2$ (green) along $x$ direction
-# ($y$ = 0) for Pe = 30.*
-#
-# Here the profiles are the workflow's model fields along $\bar y = 0$, normalized by
-# $2F_n/\pi a_0^2$ and set to zero outside the contact; $\bar\sigma = (\bar a^2 - \bar x^2) + \bar p$.
-# The probe moves toward $+\bar x$.
-# (The paper writes the network stress with the symbol $\bar\sigma$ too; here it is labelled
-# $\bar a^2 - \bar x^2$.)
-
 # %% tags=["parameters"]
 grid_csv = "results/model/fields_pe30/grid.csv"
 line_csv = "results/model/fields_pe30/line.csv"
@@ -29,13 +16,50 @@ meta_json = "results/model/fields_pe30/meta.json"
 png = "results/figures/figS4_profiles.png"
 pdf = "results/figures/figS4_profiles.pdf"
 
+# %% [markdown]
+# # Figure S4: stress and pressure profiles along the sliding direction at Pe = 30
+#
+# **What it shows.** The model's normalized contact stress σ̄, pore pressure p̄ and network stress
+# along the sliding axis at one Péclet number above 1.
+#
+# **The paper's caption**, in a sentence: profiles of the calculated normalized contact stress (red),
+# pore pressure (blue) and network stress (green) along x at y = 0 for Pe = 30.
+#
+# **What differs from the paper:** the paper writes the network stress with the same symbol σ̄ as the
+# contact stress; here it is labelled ā² − x̄².
+
+# %%
+from IPython.display import Markdown
+
+from poroslide.pipeline.summary import data_note
+
+Markdown(data_note(
+    grid_csv=grid_csv,
+    line_csv=line_csv,
+    profile_csv=profile_csv,
+    meta_json=meta_json,
+))
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Profiles of calculated normalized contact stress σ̄ (red), pore pressure
+# p̄ (blue) and network stress σ̄ = ā² − r̄² (green) along x direction
+# (y = 0) for Pe = 30.*
+#
+# Here the profiles are the workflow's model fields along ȳ = 0, normalized by
+# 2Fₙ/π a₀² and set to zero outside the contact; σ̄ = (ā² − x̄²) + p̄.
+# The probe moves toward +x̄.
+# (The paper writes the network stress with the symbol σ̄ too; here it is labelled
+# ā² − x̄².)
+
 # %%
 import json
 
 import numpy as np
 import pandas as pd
 
-from poroslide.pipeline import figures
+from poroslide.pipeline import figures, tables
 
 plt = figures.style()
 profile = pd.read_csv(profile_csv)
@@ -71,14 +95,14 @@ for name in ("sigma", "p", "network"):
 print(f"contact along y = 0: x from {inside.x.min():.4f} to {inside.x.max():.4f} "
       f"(line: {line.x.min():.4f} to {line.x.max():.4f}); "
       f"max |sigma - network - p| = {np.abs(inside.sigma - inside.network - inside.p).max():.1e}")
-pd.DataFrame(rows).round(3)
+tables.auto(pd.DataFrame(rows), digits=3)
 
 # %% [markdown]
 # **Comparison with the paper.** The three profiles have the paper's structure: the network stress is
-# the parabola $\bar a^2 - \bar x^2$ (maximum $\bar a^2$ = 0.494), the pore pressure is large and
-# positive toward the leading edge (maximum 3.14 at $\bar x$ ≈ 0.38) with a small suction at the rear
-# (−0.40 at $\bar x$ ≈ −0.30), and their sum $\bar\sigma$ (maximum 3.49 at $\bar x$ ≈ 0.36) vanishes
-# at the front edge $\bar x = \bar a$ = 0.703. It jumps to 0.32 at the rear edge
-# $\bar x = -\zeta\bar a$ = −0.420 and touches zero at $\bar x$ ≈ −0.31, the condition that fixes ζ
-# in this project's solution. The identity $\bar\sigma = \bar a^2 - \bar x^2 + \bar p$ holds to 1e-9.
+# the parabola ā² − x̄² (maximum ā² = 0.494), the pore pressure is large and
+# positive toward the leading edge (maximum 3.14 at x̄ ≈ 0.38) with a small suction at the rear
+# (−0.40 at x̄ ≈ −0.30), and their sum σ̄ (maximum 3.49 at x̄ ≈ 0.36) vanishes
+# at the front edge x̄ = ā = 0.703. It jumps to 0.32 at the rear edge
+# x̄ = −ζā = −0.420 and touches zero at x̄ ≈ −0.31, the condition that fixes ζ
+# in this project's solution. The identity σ̄ = ā² − x̄² + p̄ holds to 1e-9.
 # The paper prints no values for this figure, so the comparison is qualitative.

@@ -49,18 +49,30 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from poroslide.pipeline import figures, io
+from IPython.display import Markdown, display
+
+from poroslide.pipeline import figures, io, summary, tables
 from poroslide.pipeline.claims import claims_table
 from poroslide.friction import alpha_for_exponent
 
 plt = figures.style()
-pd.set_option("display.max_colwidth", 200)
 truth = json.loads(Path(truth_json).read_text())
 fit = json.loads(Path(material_json).read_text())
 per_load = pd.read_csv(per_load_csv).sort_values("load_mN")
 friction = pd.read_csv(friction_csv)
 peclet = pd.read_csv(peclet_csv)
 branch = pd.read_csv(branch_csv)
+
+# %% [markdown]
+# ## Contents
+#
+# 1. [Recovered against true parameters](#1.-Recovered-against-true-parameters-(default-run))
+# 2. [Calibration over replicates](#2.-Calibration-over-replicates)
+# 3. [The paper's claims](#3.-The-paper's-claims)
+# 4. [Speed against error](#4.-Speed-against-error)
+# 5. [Hard cases](#5.-Hard-cases)
+# 6. [The friction closure α(ζ)](#6.-The-friction-closure-%CE%B1(%CE%B6))
+# 7. [Permeability from sliding](#7.-Permeability-from-sliding-(issue-15))
 
 # %% [markdown]
 # ## 1. Recovered against true parameters (default run)
@@ -88,7 +100,7 @@ for name, key, sekey, tru in [("Ẽ [Pa] (joint)", "E_tilde_Pa", "E_tilde_se_Pa"
 recovered = pd.DataFrame(rows)
 recovered["rel_error"] = recovered.estimate / recovered.truth - 1
 recovered["z"] = (recovered.estimate - recovered.truth) / recovered.se
-recovered.style.format({"truth": "{:.5g}", "estimate": "{:.5g}", "se": "{:.2g}", "rel_error": "{:+.2e}", "z": "{:+.2f}"})
+summary.recovered_table(recovered)
 
 # %% [markdown]
 # Péclet numbers: Pe from the fitted τ (as the paper does) against Pe from the true τ, both with the measured a.
@@ -99,7 +111,9 @@ pe_true = tau_true * peclet.v_mm_s * 1e-3 / (peclet.a_um * 1e-6)
 pe_cmp = pd.DataFrame(dict(load_mN=peclet.load_mN, v_mm_s=peclet.v_mm_s, Pe_fitted=peclet.Pe, Pe_true=pe_true,
                            rel_diff=peclet.Pe / pe_true - 1))
 print(f"max |Pe_fitted/Pe_true − 1| = {pe_cmp.rel_diff.abs().max():.2e} over {len(pe_cmp)} friction data")
-pe_cmp.groupby("load_mN").rel_diff.agg(["mean", "std", "min", "max"])
+tables.for_people(pe_cmp.groupby("load_mN").rel_diff.agg(["mean", "std", "min", "max"]).reset_index(),
+                  {"load_mN": "load (mN)", "mean": "mean", "std": "SD", "min": "min", "max": "max"},
+                  digits={"load_mN": "int", "mean": 2, "std": 2, "min": 2, "max": 2}, signed=["mean", "min", "max"])
 
 # %% [markdown]
 # ## 2. Calibration over replicates
@@ -119,21 +133,21 @@ io.write_csv(coverage, coverage_out_csv)
 flag = lambda c, n, s: abs(c - n) > 3 * s
 coverage["68 off by > 3σ"] = flag(coverage.coverage_68, 0.6827, coverage.coverage_68_se)
 coverage["95 off by > 3σ"] = flag(coverage.coverage_95, 0.9545, coverage.coverage_95_se)
-coverage
 
 # %%
-fig, axs = plt.subplots(1, 2, figsize=(9, 3.6), sharey=False)
+fig, axs = plt.subplots(1, 2, figsize=(9, max(3.6, 0.9 + 0.24 * len(coverage))), sharey=False)
 for ax, (nominal, col) in zip(axs, [(0.6827, "coverage_68"), (0.9545, "coverage_95")]):
-    labels = [f"{p.split('_')[0]} {l}, σa = {n:g} µm" for p, l, n in zip(coverage.parameter, coverage.load, coverage.noise_a_um)]
+    labels = [f"{summary.NAMES.get(p, p)} {l}, σa = {n:g} µm" for p, l, n in zip(coverage.parameter, coverage.load, coverage.noise_a_um)]
     y = np.arange(len(coverage))
     ax.errorbar(coverage[col], y, xerr=coverage[col + "_se"], fmt="o", ms=3, color="k")
     ax.axvline(nominal, color="r", lw=1)
-    ax.set_yticks(y, labels, fontsize=6)
+    ax.set_yticks(y, labels, fontsize=8)
     ax.set_xlabel(f"observed coverage (nominal {nominal:.3f})")
 fig.tight_layout()
 figures.save(fig, coverage_png)
 n_bad = int(coverage["68 off by > 3σ"].sum() + coverage["95 off by > 3σ"].sum())
 print(f"{n_bad} of {2 * len(coverage)} coverages differ from nominal by more than 3 binomial SE")
+display(tables.auto(coverage.replace({"parameter": summary.NAMES}), digits=3))
 
 # %% [markdown]
 # ## 3. The paper's claims
@@ -145,8 +159,9 @@ print(f"{n_bad} of {2 * len(coverage)} coverages differ from nominal by more tha
 claims = claims_table(truth=truth, per_load=per_load, material_fit=fit, friction=friction, branch=branch)
 io.write_csv(claims, claims_out_csv)
 counts = claims.verdict.str.extract(r"^(reproduced|differs|misprint)")[0].value_counts()
-print(counts.to_string())
-claims
+display(Markdown(summary.claims_counts(claims)))
+tables.for_people(claims, {"claim": "claim", "paper_value": "paper", "computed_value": "this project",
+                           "verdict": "verdict", "check": "checked by"})
 
 # %% [markdown]
 # ## 4. Speed against error
@@ -198,7 +213,11 @@ for vb, g in v.groupby("vbar"):
 ratios = pd.DataFrame(ratios)
 print(f"at equal (or better) accuracy the lightning solver is {ratios.speed_ratio.min():.0f}–"
       f"{ratios.speed_ratio.max():.0f} times faster than the paper's procedure")
-ratios
+tables.for_people(ratios, {"vbar": "v̄", "paper_step": "paper's step", "paper_err_abar": "paper: error of ā",
+                           "paper_time_s": "paper: time (s)", "lightning_err_abar": "lightning: error of ā",
+                           "lightning_time_s": "lightning: time (s)", "speed_ratio": "speed-up"},
+                  digits={"vbar": 3, "paper_step": 3, "paper_err_abar": 2, "paper_time_s": 2,
+                          "lightning_err_abar": 2, "lightning_time_s": 2, "speed_ratio": 2})
 
 # %%
 pe_rows = contact[contact.table == "peclet"]
@@ -212,7 +231,10 @@ print(f"whole branch, {int(br.param)} points for Pe in [1, {br.pe:.0f}]: {br.tim
 # finite-difference one; the joint fit includes the per-load fits that give its starting values).
 
 # %%
-pd.read_csv(bench_fits_csv).drop(columns=["machine", "blas_threads"])
+tables.for_people(pd.read_csv(bench_fits_csv),
+                  {"method": "method", "param": "points", "time_s": "time (s)", "err_tau": "error of τ",
+                   "err_E": "error of Ẽ", "err_kappa": "error of κ", "nfev": "function evaluations"},
+                  digits={"param": "int", "time_s": 2, "err_tau": 2, "err_E": 2, "err_kappa": 2, "nfev": "int"})
 
 # %% [markdown]
 # Per-rule wall times of this workflow run (Snakemake `benchmark:` files).
@@ -225,10 +247,12 @@ for f in sorted(Path(rule_benchmarks_dir).rglob("*.tsv")):
                            max_rss_MB=float(b.max_rss.iloc[0]) if "max_rss" in b else np.nan))
 rule_times = pd.DataFrame(bench_rows)
 rep = rule_times.rule.str.startswith("replicates/")
-summary = pd.concat([rule_times[~rep], pd.DataFrame([dict(rule=f"replicates/* ({rep.sum()} jobs, total)",
+rule_summary = pd.concat([rule_times[~rep], pd.DataFrame([dict(rule=f"replicates/* ({rep.sum()} jobs, total)",
                                                           wall_s=rule_times[rep].wall_s.sum(),
                                                           max_rss_MB=rule_times[rep].max_rss_MB.max())])])
-summary.sort_values("wall_s", ascending=False)
+tables.for_people(rule_summary.sort_values("wall_s", ascending=False),
+                  {"rule": "rule", "wall_s": "wall time (s)", "max_rss_MB": "peak memory (MB)"},
+                  digits={"wall_s": 3, "max_rss_MB": 3})
 
 # %% [markdown]
 # ## 5. Hard cases
@@ -236,7 +260,9 @@ summary.sort_values("wall_s", ascending=False)
 # `success`, and the message or the exception raised.
 
 # %%
-pd.read_csv(hard_cases_csv)
+tables.for_people(pd.read_csv(hard_cases_csv), {"case": "case", "value": "value returned", "estimated_error":
+                                                "estimated error", "success": "success", "outcome": "outcome"},
+                  digits={"estimated_error": 2}, missing={"value": "none (raised)", "estimated_error": "—"})
 
 # %% [markdown]
 # ## 6. The friction closure α(ζ)
@@ -289,7 +315,7 @@ print(f"α = 0 at the model's friction peak, Pe = {closure.pe.iloc[0]:.2f} (ζ =
 
 # %%
 sliding_comparison = pd.read_csv(sliding_comparison_csv)
-sliding_comparison
+tables.auto(sliding_comparison, digits=3)
 
 # %%
 cov_s = pd.read_csv(sliding_coverage_csv)

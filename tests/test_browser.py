@@ -37,3 +37,4 @@ def test_page_renders_offline_with_its_figures_and_without_code(html_build, page
     assert dom["code_inputs"] == 0 and dom["prompts"] == 0 and dom["scripts_with_src"] == 0
     assert dom["headings"] and dom["headings"][0]
     assert "import " not in dom["text"] and not re.search(r"^\s*\w+_csv\s*=", dom["text"], flags=re.M)
+    assert RAW_MATH.search(dom["text"]) is None, RAW_MATH.search(dom["text"])

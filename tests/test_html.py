@@ -3,6 +3,7 @@
 exactly the figure files the run saved. Slow: it needs the workflow run of conftest.html_build."""
 
 from pathlib import Path
+from urllib.parse import unquote
 
 import pytest
 
@@ -20,8 +21,8 @@ def page(build, name):
     return path.read_text(encoding="utf-8")
 
 
-def test_there_are_twelve_pages():
-    assert len(FIGURES) == 11 and (ROOT / "notebooks" / "report.py").exists()
+def test_every_figure_notebook_is_checked():
+    assert len(FIGURES) >= 11 and (ROOT / "notebooks" / "report.py").exists()
 
 
 @pytest.mark.parametrize("name", FIGURES + ["report"])
@@ -39,3 +40,29 @@ def test_report_embeds_each_of_its_plots_once_in_order(html_build):
     images = embedded_images(soup(page(html_build, "report")))
     expected = [(html_build / f"results/report/{n}.png").read_bytes() for n in REPORT_FIGURES]
     assert images == expected
+
+
+@pytest.mark.parametrize("name", FIGURES + ["report"])
+def test_page_passes_the_content_checks(html_build, name):
+    """No raw TeX, tables for people (no index, no nan, nothing truncated)."""
+    assert problems(page(html_build, name)) == []
+
+
+@pytest.mark.parametrize("name", FIGURES)
+def test_figure_page_opens_with_its_summary(html_build, name):
+    doc = soup(page(html_build, name))
+    text = doc.get_text(" ")
+    start = text.index(doc.find("h1").get_text(" "))
+    first = text[start:start + 3000]  # the first screen, before the figure
+    for part in ("What it shows.", "The paper's caption", "Data.", "What differs from the paper"):
+        assert part in first, (name, part)
+    assert first.index("What differs") < text.index("Details")
+
+
+def test_report_has_a_working_table_of_contents(html_build):
+    doc = soup(page(html_build, "report"))
+    h2 = [h.get_text(" ").replace("¶", "").strip() for h in doc.find_all("h2")]
+    assert h2[0] == "Contents" and len(h2) >= 7
+    ids = {t["id"] for t in doc.find_all(id=True)}
+    links = [a["href"][1:] for a in doc.select('a[href^="#"]') if "anchor-link" not in a.get("class", [])]
+    assert len(links) == len(h2) - 1 and all(link in ids or unquote(link) in ids for link in links), links

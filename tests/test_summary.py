@@ -38,7 +38,7 @@ def test_summary_states_each_verdict(tables):
     text = summary.report_summary(*tables)
     assert "Ẽ = 43.52 ± 0.43 MPa (true 43.00, error +1.2 %, z = +1.2)" in text
     assert "|z| ≤ 1.9" in text
-    assert "**calibrated**" in text and "70 %" not in text and "68 %" in text  # median of 70 and 66
+    assert "calibrated — no observed coverage" in text and "70 %" not in text and "68 %" in text  # median of 70 and 66
     assert "4 quantitative statements checked: 2 reproduced, 1 differ, each with its reason, 1 are misprints" in text
     assert "3.0–40 times faster" in text and "2 velocities" in text
     assert "4 edge cases: 2 succeed with their estimated error, 1 return success = False with a reason, 1 raise" in text
@@ -51,7 +51,7 @@ def test_verdicts_change_with_the_data(tables):
     cov.loc[0, "off_95"] = True
     hard.loc[0, "estimated_error"] = np.nan
     text = summary.report_summary(rec, cov, claims, ratios.iloc[:0], hard)
-    assert "**not calibrated everywhere**: 1 of 4 coverages" in text
+    assert "**not calibrated everywhere** — 1 of 4 coverages" in text
     assert "1 return a value without an error estimate" in text
     assert "No run of the paper's procedure reached" in text
 
@@ -78,7 +78,7 @@ def test_data_note_says_synthetic_with_the_truth(tmp_path, monkeypatch):
         loads=[{"load_mN": 50.0}, {"load_mN": 600.0}], noise={"indentation_a_um": 0.5, "friction_Ft_rel": 0.03})))
     text = summary.data_note(friction_csv="data_synthetic/friction.csv", grid_csv="results/model/fields_pe30/grid.csv")
     assert "**synthetic**" in text and "seed 7" in text and "R = 20.0 mm" in text and "loads 50, 600 mN" in text
-    assert "model field (dimensionless): ` results/model/fields_pe30/grid.csv `" in text
+    assert "model fields (dimensionless): ` results/model/fields_pe30/grid.csv `" in text
     assert "user's files" not in text
 
 

@@ -42,9 +42,33 @@ def test_table_for_people():
     assert rows[1][3] == long  # whole, not cut
     assert problems(html) == []
     css = doc.style.get_text()
-    assert "text-align: left" in css and "white-space: normal" in css
+    assert "text-align: left" in css and "white-space: normal" in css and "white-space: nowrap" in css
 
 
 def test_unknown_column_is_named():
     with pytest.raises(KeyError, match="no column.s. kappa; the table has a"):
         for_people(pd.DataFrame({"a": [1.0]}), {"kappa": "κ"})
+
+
+def test_scale_shows_a_column_in_the_headers_unit():
+    html = for_people(pd.DataFrame({"d": [2.1e-7]}), {"d": "δ∞ (nm)"}, scale={"d": 1e9}).to_html()
+    assert [td.get_text() for td in soup(html).select("tbody td")] == ["210"]
+
+
+@pytest.mark.parametrize("column,text", [("v_peak_mm_s", "v peak (mm s⁻¹)"), ("E_tilde_se_Pa", "Ẽ SE (Pa)"),
+                                         ("tau_s", "τ (s)"), ("kappa_m4_per_N_s", "κ (m⁴ N⁻¹ s⁻¹)"),
+                                         ("Ft_over_Fn", "Fₜ/Fₙ"), ("exponent_below", "exponent below"),
+                                         ("delta_inf_m", "δ∞ (m)"), ("load_mN", "load (mN)")])
+def test_header_from_column_names(column, text):
+    from poroslide.pipeline.tables import header
+
+    assert header(column) == text
+
+
+def test_auto_keeps_a_named_index_as_a_column():
+    from poroslide.pipeline.tables import auto
+
+    df = pd.DataFrame({"load_mN": [50.0, 600.0], "tau_s": [11.5, 39.9]}).set_index("load_mN")
+    doc = soup(auto(df).to_html())
+    assert [th.get_text() for th in doc.select("thead th")] == ["load (mN)", "τ (s)"]
+    assert problems(str(doc)) == []

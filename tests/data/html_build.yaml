@@ -6,3 +6,4 @@ indentation: {t_min_s: 0.1, t_max_s: 3000.0, n_times: 20, noise_a_um: 0.5, loadi
 model: {pe_max: 100.0, n_branch: 30, field_pe: [1.0, 30.0], field_grid: 41, rtol: 1.0e-10}
 benchmarks: {enabled: true, quick: true}
 replicates: {n: 6, noise_a_um: [0.5]}
+sliding: {friction: none, noise_ab_um: [0.5]}

@@ -13,6 +13,10 @@ import pandas as pd
 
 from .tables import for_people, number
 
+#: Reader's names of the fitted parameters (column names of the fit tables).
+NAMES = {"E_tilde_Pa": "Ẽ", "kappa_m4_per_N_s": "κ", "tau_s": "τ", "delta_inf_m": "δ∞", "a0_m": "a₀", "t0_s": "t₀",
+         "v_c_m_s": "v_c"}
+
 #: Parameters of the overview table: label in `recovered.quantity` (prefix), header, unit scale, unit.
 OVERVIEW = [("Ẽ [Pa]", "Ẽ", 1e-6, "MPa"), ("κ [m⁴/N s]", "κ", 1e18, "10⁻¹⁸ m⁴ N⁻¹ s⁻¹"), ("τ [s]", "τ", 1.0, "s")]
 
@@ -51,11 +55,11 @@ def calibration(coverage: pd.DataFrame) -> str:
         parts.append(f"{width} intervals cover the truth in {number(100 * c.median(), 2)} % of replicates "
                      f"(median of {len(c)} rows, range {number(100 * c.min(), 2)}–{number(100 * c.max(), 3)} %, "
                      f"binomial SE {number(100 * se.median(), 2)} %; nominal {number(100 * coverage[f'nominal_{tag}'].iloc[0], 3)} %)")
-    verdict = ("**calibrated**: no observed coverage is more than 3 binomial SE from nominal" if flagged == 0
-               else f"**not calibrated everywhere**: {flagged} of {2 * len(coverage)} coverages are more than "
+    verdict = ("calibrated — no observed coverage is more than 3 binomial SE from nominal" if flagged == 0
+               else f"**not calibrated everywhere** — {flagged} of {2 * len(coverage)} coverages are more than "
                     "3 binomial SE from nominal (rows marked in section 2)")
     return (f"{verdict}. With {n.min()}{'' if n.min() == n.max() else f'–{n.max()}'} replicates per noise "
-            f"level, the {parts[0]}; the {parts[1]}.")
+            f"level, {parts[0]}; {parts[1]}.")
 
 
 def claims_counts(claims: pd.DataFrame) -> str:
@@ -147,13 +151,18 @@ def data_note(**inputs) -> str:
         p = Path(str(path))
         kind = INPUT_KINDS.get(name)
         if kind is None:
-            kind = ("model field (dimensionless)" if "results/model/" in p.as_posix()
-                    else "rendered contact scene" if p.suffix == ".npz" else name.rsplit("_", 1)[0].replace("_", " "))
-        files.append(f"{kind}: {_code(p.as_posix())}")
+            kind = ("model fields (dimensionless)" if "results/model/" in p.as_posix()
+                    else "contact image rendered from the model with the fitted material" if p.suffix == ".npz" else name.rsplit("_", 1)[0].replace("_", " "))
+        files.append((kind, _code(p.as_posix())))
         if name in ("friction_csv", "indentation_csv"):
             (synthetic_dirs.add(p.parent) if (p.parent / "truth.json").is_file() and
              p.parent.name == "data_synthetic" else own.append(p.as_posix()))
-    lines = ["**Data.** " + ("; ".join(files) + "." if files else "nothing: the figure is a drawing.")]
+    kinds = {}
+    for kind, code in files:  # one entry per kind of input, its files listed together
+        kinds.setdefault(kind, []).append(code)
+    listed = [f"{kind}{'s' if len(codes) > 1 and not kind.endswith(')') else ''}: {', '.join(codes)}"
+              for kind, codes in kinds.items()]
+    lines = ["**Data.** " + ("; ".join(listed) + "." if listed else "nothing: the figure is a drawing.")]
     for d in sorted(synthetic_dirs):
         t = json.loads((d / "truth.json").read_text(encoding="utf-8"))
         noise = t.get("noise", {})
@@ -179,3 +188,25 @@ def _code(text: str) -> str:
 
     fence = "`" * (max((len(m) for m in re.findall(r"`+", text)), default=0) + 1)
     return f"{fence} {text} {fence}"
+
+
+#: Reader's units of the recovered quantities: label prefix in `recovered.quantity`, name (unit), scale.
+READER_UNITS = [("τ [s]", "τ (s)", 1.0), ("δ∞ [m]", "δ∞ (nm)", 1e9), ("a0 [m]", "a₀ (µm)", 1e6),
+                ("Ẽ [Pa]", "Ẽ (MPa)", 1e-6), ("κ [m⁴/N s]", "κ (10⁻¹⁸ m⁴ N⁻¹ s⁻¹)", 1e18),
+                ("v_c [m/s]", "v_c (µm s⁻¹)", 1e6)]
+
+
+def recovered_table(recovered: pd.DataFrame):
+    """The recovered-against-true table for a reader (Styler): each quantity in its usual unit."""
+    rows = []
+    for _, r in recovered.iterrows():
+        prefix, name, scale = next((u for u in READER_UNITS if str(r.quantity).startswith(u[0])),
+                                   (str(r.quantity), str(r.quantity), 1.0))
+        remark = str(r.quantity)[len(prefix):].strip().strip("()")
+        rows.append(dict(load="joint" if pd.isna(r.load_mN) else f"{r.load_mN:g}", quantity=name, remark=remark,
+                         truth=r.truth * scale, estimate=r.estimate * scale, se=r.se * scale,
+                         err=100 * r.rel_error, z=r.z))
+    return for_people(pd.DataFrame(rows),
+                      {"load": "load (mN)", "quantity": "quantity (unit)", "remark": "fit", "truth": "true",
+                       "estimate": "fitted", "se": "SE", "err": "error (%)", "z": "z"},
+                      digits={"truth": 4, "estimate": 4, "se": 2, "err": 2, "z": 2}, signed=["err", "z"])

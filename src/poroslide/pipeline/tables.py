@@ -57,7 +57,8 @@ def _missing(v) -> bool:
 
 
 def for_people(df, columns: Mapping[str, str], *, digits: int | Mapping[str, object] = 3,
-               signed=(), missing: str | Mapping[str, str] = "—", caption: str | None = None):
+               signed=(), missing: str | Mapping[str, str] = "—", scale: Mapping[str, float] | None = None,
+               caption: str | None = None):
     """A Styler showing `columns` of `df` (a mapping source column → header with unit, in the
     order shown).
 
@@ -71,6 +72,9 @@ def for_people(df, columns: Mapping[str, str], *, digits: int | Mapping[str, obj
         Columns whose positive values get a + (differences, z-scores).
     missing : str or mapping
         What NaN stands for (per column, e.g. ``{"load": "joint"}``); default an em dash.
+    scale : mapping, optional
+        Factors applied to columns before display, to show them in the header's unit
+        (e.g. ``{"delta_inf_m": 1e9}`` under "δ∞ (nm)").
     """
     missing_of = (lambda c: missing.get(c, "—")) if isinstance(missing, Mapping) else (lambda c: missing)
     unknown = [c for c in columns if c not in df.columns]
@@ -79,21 +83,28 @@ def for_people(df, columns: Mapping[str, str], *, digits: int | Mapping[str, obj
     from pandas.api.types import is_bool_dtype, is_numeric_dtype
 
     shown = df[list(columns)].reset_index(drop=True)
-    formats, text_columns = {}, []
+    for c, factor in (scale or {}).items():
+        shown[c] = shown[c] * factor
+    formats, text_columns, long_columns = {}, [], []
     for c in columns:
         is_text = not (is_numeric_dtype(shown[c]) or is_bool_dtype(shown[c]))
         spec = digits.get(c, "text" if is_text else 3) if isinstance(digits, Mapping) else (
             "text" if is_text else digits)
-        if spec == "text":
+        if spec == "text" or is_bool_dtype(shown[c]):
             text_columns.append(columns[c])
+        if spec == "text" and shown[c].astype(str).str.len().max() > 40:
+            long_columns.append(columns[c])
         formats[columns[c]] = _formatter(spec, c in set(signed), missing_of(c))
     shown = shown.rename(columns=dict(columns))
     styler = shown.style.format(formats).hide(axis="index")
     numeric = [h for h in shown.columns if h not in text_columns]
     styler = styler.set_properties(subset=numeric, **{"text-align": "right", "white-space": "nowrap",
                                                       "font-variant-numeric": "tabular-nums"})
-    if text_columns:
-        styler = styler.set_properties(subset=text_columns, **{"text-align": "left", "white-space": "normal",
+    short = [h for h in text_columns if h not in long_columns]
+    if short:
+        styler = styler.set_properties(subset=short, **{"text-align": "left", "white-space": "nowrap"})
+    if long_columns:  # long text wraps in a readable measure
+        styler = styler.set_properties(subset=long_columns, **{"text-align": "left", "white-space": "normal",
                                                                "min-width": "12em", "max-width": "42em"})
     styler = styler.set_table_styles([
         {"selector": "th", "props": [("text-align", "left"), ("vertical-align", "bottom")]},
@@ -102,3 +113,35 @@ def for_people(df, columns: Mapping[str, str], *, digits: int | Mapping[str, obj
     if caption:
         styler = styler.set_caption(caption)
     return styler
+
+
+#: Units of the project's column-name suffixes (longest first), for `auto`.
+UNIT_SUFFIXES = [("_m4_per_N_s", "m⁴ N⁻¹ s⁻¹"), ("_mm_s", "mm s⁻¹"), ("_m_s", "m s⁻¹"), ("_MPa", "MPa"),
+                 ("_mN", "mN"), ("_um", "µm"), ("_Pa", "Pa"), ("_MB", "MB"), ("_s", "s"), ("_m", "m"), ("_N", "N")]
+#: Symbols for the words of column names, for `auto`.
+SYMBOLS = {"E": "E", "tilde": "~", "kappa": "κ", "tau": "τ", "zeta": "ζ", "abar": "ā", "vbar": "v̄", "delta": "δ",
+           "inf": "∞", "a0": "a₀", "Ft": "Fₜ", "Fn": "Fₙ", "pe": "Pe", "se": "SE", "rel": "relative", "err": "error",
+           "sigma": "σ̄", "p": "p̄", "x": "x̄", "n": "number of", "over": "/", "t0": "t₀"}
+
+
+def header(column: str) -> str:
+    """A reader's header for a column named by the project's conventions: ``v_peak_mm_s`` →
+    "v peak (mm s⁻¹)", ``E_tilde_se_Pa`` → "Ẽ SE (Pa)", ``tau_s`` → "τ (s)"."""
+    base, unit = str(column), None
+    for suffix, u in UNIT_SUFFIXES:
+        if base.endswith(suffix) and len(base) > len(suffix):
+            base, unit = base[: -len(suffix)], u
+            break
+    words = [SYMBOLS.get(w, w) for w in base.split("_")]
+    text = " ".join(words).replace("E ~", "Ẽ").replace("δ ∞", "δ∞").replace(" / ", "/")
+    return f"{text} ({unit})" if unit else text
+
+
+def auto(df, digits: int = 4, **kwargs):
+    """`for_people` with headers from the column names (`header`); an index that is not a plain
+    row number becomes the first column."""
+    import pandas as pd
+
+    if not isinstance(df.index, pd.RangeIndex):
+        df = df.reset_index()
+    return for_people(df, {c: header(c) for c in df.columns}, digits=digits, **kwargs)
