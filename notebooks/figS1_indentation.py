@@ -58,7 +58,7 @@ import pandas as pd
 from matplotlib import ticker
 
 from poroslide import indentation
-from poroslide.pipeline import figures
+from poroslide.pipeline import figures, tables
 
 R_m = 25.9e-3  # sphere radius (paper)
 plt = figures.style()
@@ -98,8 +98,7 @@ table = pd.DataFrame([
          delta_inf_um=fit.delta_inf_m * 1e6, rms_a_um=fit.rms_a_m * 1e6)
     for load, fit in fits.iterrows()
 ])
-table.round({"tau_s": 2, "tau_se_s": 2, "tau_joint_s": 2, "tau_joint_se_s": 2,
-             "delta_inf_um": 4, "rms_a_um": 2})
+tables.auto(table, digits=4, missing={"paper_tau_s": "— (not a paper load)"})
 
 # %%
 print(f"joint fit: E_tilde = {material['E_tilde_Pa'] / 1e6:.2f} ± {material['E_tilde_se_Pa'] / 1e6:.2f} MPa, "

@@ -319,12 +319,14 @@ tables.auto(sliding_comparison, digits=3)
 
 # %%
 cov_s = pd.read_csv(sliding_coverage_csv)
-cov_s[["quantity", "load_mN", "noise_ab_um", "n", "bias_rel", "spread_rel", "mean_se_rel", "coverage_68",
-       "coverage_68_se", "coverage_95", "coverage_95_se"]].round(4)
+tables.auto(cov_s[["quantity", "load_mN", "noise_ab_um", "n", "bias_rel", "spread_rel", "mean_se_rel", "coverage_68",
+                   "coverage_68_se", "coverage_95", "coverage_95_se"]].replace({"quantity": summary.NAMES}),
+            digits=3, missing={"load_mN": "joint"})
 
 # %%
-pd.read_csv(sliding_paper_csv)[["load_mN", "reading", "v_peak_m_s", "tau_s", "a0_m", "vbar_peak",
-                                "kappa_indentation_m4_per_N_s", "kappa_sliding_m4_per_N_s", "ratio"]]
+tables.auto(pd.read_csv(sliding_paper_csv)[["load_mN", "reading", "v_peak_m_s", "tau_s", "a0_m", "vbar_peak",
+                                            "kappa_indentation_m4_per_N_s", "kappa_sliding_m4_per_N_s", "ratio"]],
+            digits=3)
 
 # %%
 joint_k = sliding_comparison[(sliding_comparison.fit == "joint") & (sliding_comparison.quantity == "kappa_m4_per_N_s")]
