@@ -35,27 +35,6 @@ from poroslide.pipeline.summary import data_note
 
 Markdown(data_note())
 
-# %% [markdown]
-# ## Details
-#
-# Paper's caption: *Schematic of the custom friction set-up. The coated glass substrate (a) fixed on
-# a linear translation stage (b) is contacting a spherical glass probe (c) under an imposed normal
-# force applied by a linear coil actuator (d) operated in closed-loop control. The friction force
-# is measured along the contact plane using a strain gauge transducer (e) linked to the glass probe
-# by steel strips. Images of the contact fully immersed in a droplet of water are recorded under
-# white light illumination using a zoom lens (f), a CMOS camera (g) and an optical set-up
-# consisting of a semi-reflecting plate (h), two crossed-polarizers (i) and a quarter-wave plate
-# (j).*
-#
-# Nothing is computed: the schematic is drawn with matplotlib patches. The paper gives no drawing
-# details, so the layout is this project's: the probe is loaded from above, the substrate slides
-# on the stage (which has a window under the contact), and the contact is imaged in reflection
-# from below, through the substrate. White light passes a polarizer (i), is sent up by the
-# semi-reflecting plate (h) and through the quarter-wave plate (j) to the contact; the reflected
-# light goes back down through (j), (h), the crossed analyzer (i) and the zoom lens (f) to the
-# camera (g). Light reflected before the quarter-wave plate keeps its polarization and is blocked
-# by the analyzer, which is what lets the weak reflections of the immersed contact be seen.
-
 # %%
 import numpy as np
 from matplotlib import patches
@@ -194,6 +173,27 @@ ax.text(X0 - 0.5, 10.0, "$F_n$", color="#c0392b", ha="right", va="center", fonts
 
 fig.tight_layout()
 figures.save(fig, png, pdf)
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Schematic of the custom friction set-up. The coated glass substrate (a) fixed on
+# a linear translation stage (b) is contacting a spherical glass probe (c) under an imposed normal
+# force applied by a linear coil actuator (d) operated in closed-loop control. The friction force
+# is measured along the contact plane using a strain gauge transducer (e) linked to the glass probe
+# by steel strips. Images of the contact fully immersed in a droplet of water are recorded under
+# white light illumination using a zoom lens (f), a CMOS camera (g) and an optical set-up
+# consisting of a semi-reflecting plate (h), two crossed-polarizers (i) and a quarter-wave plate
+# (j).*
+#
+# Nothing is computed: the schematic is drawn with matplotlib patches. The paper gives no drawing
+# details, so the layout is this project's: the probe is loaded from above, the substrate slides
+# on the stage (which has a window under the contact), and the contact is imaged in reflection
+# from below, through the substrate. White light passes a polarizer (i), is sent up by the
+# semi-reflecting plate (h) and through the quarter-wave plate (j) to the contact; the reflected
+# light goes back down through (j), (h), the crossed analyzer (i) and the zoom lens (f) to the
+# camera (g). Light reflected before the quarter-wave plate keeps its polarization and is blocked
+# by the analyzer, which is what lets the weak reflections of the immersed contact be seen.
 
 # %% [markdown]
 # The schematic is not to scale (the film is 3.1 µm thick and the probe's radius is 25.9 mm). The

@@ -35,16 +35,6 @@ from poroslide.pipeline.summary import data_note
 
 Markdown(data_note(friction_csv=friction_csv))
 
-# %% [markdown]
-# ## Details
-#
-# Paper's caption: *Friction force Fₜ as a function of sliding velocity v for various applied
-# loads. Red: Fₙ = 50 mN, blue: 200 mN, black: 600 mN. The colour arrows indicate the location
-# of the critical velocity v<sub>c</sub> at which the friction force is maximum. The dotted lines are guides
-# for the eye.* Here the data are the workflow's friction dataset; the guides are power laws fitted
-# below and above each load's friction peak, with their exponents (paper: 0.25 ± 0.05 and
-# −0.6 ± 0.05).
-
 # %%
 import numpy as np
 import pandas as pd
@@ -84,6 +74,16 @@ fig.tight_layout()
 figures.save(fig, png, pdf)
 exponents = pd.DataFrame(rows)
 tables.auto(exponents, digits=3)
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Friction force Fₜ as a function of sliding velocity v for various applied
+# loads. Red: Fₙ = 50 mN, blue: 200 mN, black: 600 mN. The colour arrows indicate the location
+# of the critical velocity v<sub>c</sub> at which the friction force is maximum. The dotted lines are guides
+# for the eye.* Here the data are the workflow's friction dataset; the guides are power laws fitted
+# below and above each load's friction peak, with their exponents (paper: 0.25 ± 0.05 and
+# −0.6 ± 0.05).
 
 # %% [markdown]
 # The table gives, per load, the velocity of the friction peak (the arrows) and the fitted

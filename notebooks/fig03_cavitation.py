@@ -34,21 +34,6 @@ from poroslide.pipeline.summary import data_note
 
 Markdown(data_note(scene_npz=scene_npz))
 
-# %% [markdown]
-# ## Details
-#
-# Paper's caption: *Contact image showing cavitation at the trailing edge (Fₙ = 1 N,
-# v = 0.05 mm s⁻¹). The coated glass substrate is moving from bottom to top with respect to
-# the fixed glass lens.*
-#
-# The image is not a photograph: it is the workflow's contact scene, rendered from the model by
-# `poroslide.scenes` (600 × 600 px, 12 bit, white-light Newton rings outside the contact, the
-# lost-contact crescent at the trailing edge, camera noise). A cavity (bright vapour pocket) is
-# drawn where the pore pressure of the computed steady contact falls below the cavitation
-# threshold, p < −6 MPa by default (the workflow's config key `scenes.cavitation_MPa`). Here the
-# image is shown in grey levels 0–4095, cropped around the contact, with a scale bar; the arrow on
-# the left gives the substrate's motion (bottom to top), so the trailing edge is at the top.
-
 # %%
 import numpy as np
 
@@ -81,6 +66,21 @@ ax.text(HALF, 2 * HALF - 12, "leading edge", color="white", ha="center", va="bot
 ax.set_title(f"$F_n$ = {load_mN / 1000:g} N, $v$ = {v_mm_s:g} mm s$^{{-1}}$", fontsize=10)
 fig.tight_layout()
 figures.save(fig, png, pdf)
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Contact image showing cavitation at the trailing edge (Fₙ = 1 N,
+# v = 0.05 mm s⁻¹). The coated glass substrate is moving from bottom to top with respect to
+# the fixed glass lens.*
+#
+# The image is not a photograph: it is the workflow's contact scene, rendered from the model by
+# `poroslide.scenes` (600 × 600 px, 12 bit, white-light Newton rings outside the contact, the
+# lost-contact crescent at the trailing edge, camera noise). A cavity (bright vapour pocket) is
+# drawn where the pore pressure of the computed steady contact falls below the cavitation
+# threshold, p < −6 MPa by default (the workflow's config key `scenes.cavitation_MPa`). Here the
+# image is shown in grey levels 0–4095, cropped around the contact, with a scale bar; the arrow on
+# the left gives the substrate's motion (bottom to top), so the trailing edge is at the top.
 
 # %% [markdown]
 # Check of the cavitation criterion: the pore pressure of the steady contact at this scene's Péclet

@@ -36,22 +36,6 @@ from poroslide.pipeline.summary import data_note
 
 Markdown(data_note(scene_low_npz=scene_low_npz, scene_high_npz=scene_high_npz))
 
-# %% [markdown]
-# ## Details
-#
-# Paper's caption: *Contact images under steady state sliding (Fₙ = 600 mN). top:
-# v = 10⁻³ mm s⁻¹; bottom: v = 1 mm s⁻¹. The coated glass substrate is moving from
-# bottom to top with respect to the fixed glass lens. As indicated by the white arrow, a loss of
-# contact at the trailing edge is evidenced for v = 1 mm s⁻¹. Rings are fringes of equal
-# thickness in white light.*
-#
-# The two images are the workflow's contact scenes, rendered from the model by `poroslide.scenes`
-# (600 × 600 px, 12 bit; here cropped identically around the contact and shown on the same grey
-# scale, 0–4095, with the same scale bar). The white arrow points at the lost-contact crescent:
-# the grey band between the computed rear contact line and the circle of the front radius a,
-# at the top of the image (the trailing edge). The table gives the true a, b, ζ = b/a of
-# each scene and those measured back on the image by `poroslide.scenes.measure`.
-
 # %%
 import numpy as np
 import pandas as pd
@@ -77,6 +61,22 @@ for ax, z in zip(axes, scenes):
                     arrowprops=dict(arrowstyle="-|>", color="white", lw=2.2, mutation_scale=16, shrinkB=1))
 fig.tight_layout()
 figures.save(fig, png, pdf)
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Contact images under steady state sliding (Fₙ = 600 mN). top:
+# v = 10⁻³ mm s⁻¹; bottom: v = 1 mm s⁻¹. The coated glass substrate is moving from
+# bottom to top with respect to the fixed glass lens. As indicated by the white arrow, a loss of
+# contact at the trailing edge is evidenced for v = 1 mm s⁻¹. Rings are fringes of equal
+# thickness in white light.*
+#
+# The two images are the workflow's contact scenes, rendered from the model by `poroslide.scenes`
+# (600 × 600 px, 12 bit; here cropped identically around the contact and shown on the same grey
+# scale, 0–4095, with the same scale bar). The white arrow points at the lost-contact crescent:
+# the grey band between the computed rear contact line and the circle of the front radius a,
+# at the top of the image (the trailing edge). The table gives the true a, b, ζ = b/a of
+# each scene and those measured back on the image by `poroslide.scenes.measure`.
 
 # %%
 table = pd.DataFrame([{

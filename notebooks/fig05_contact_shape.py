@@ -43,24 +43,6 @@ Markdown(data_note(
     scene_npz=scene_npz,
 ))
 
-# %% [markdown]
-# ## Details
-#
-# Paper's caption: *Contact shape as a function of sliding velocity. Top: contact radius a;
-# bottom: asymmetry factor ζ = b/a. Red: Fₙ = 50 mN, blue: Fₙ = 200 mN, black:
-# Fₙ = 600 mN. The colour arrows correspond to the characteristic velocity v<sub>c</sub> defined from
-# the peak in friction force (see Figure 2). In the top figure, open symbols on the left axis
-# indicates the equilibrium contact radius measured under a static indentation load. Dotted lines
-# are guides for the eye.* The text adds that the inset shows how a (across the sliding
-# direction) and b (along it) are measured on a contact image.
-#
-# Here a and b come from the workflow's friction dataset (measured on rendered contact
-# images); the open symbols are the static radii a₀ fitted to the indentation curves
-# (`per_load_csv`); each arrow is at the velocity of the largest friction force Fₜ of its load
-# (as in Fig. 2); the dotted lines join the points. The inset is the rendered contact image at
-# Fₙ = 600 mN, v = 0.1 mm s⁻¹, with a and b measured on it by
-# `poroslide.scenes.measure` (R = 25.9 mm) drawn from the front arc's centre.
-
 # %%
 import numpy as np
 import pandas as pd
@@ -136,6 +118,24 @@ fig.align_ylabels([ax_a, ax_z])
 figures.save(fig, png, pdf)
 summary = pd.DataFrame(rows)
 tables.auto(summary, digits=4)
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Contact shape as a function of sliding velocity. Top: contact radius a;
+# bottom: asymmetry factor ζ = b/a. Red: Fₙ = 50 mN, blue: Fₙ = 200 mN, black:
+# Fₙ = 600 mN. The colour arrows correspond to the characteristic velocity v<sub>c</sub> defined from
+# the peak in friction force (see Figure 2). In the top figure, open symbols on the left axis
+# indicates the equilibrium contact radius measured under a static indentation load. Dotted lines
+# are guides for the eye.* The text adds that the inset shows how a (across the sliding
+# direction) and b (along it) are measured on a contact image.
+#
+# Here a and b come from the workflow's friction dataset (measured on rendered contact
+# images); the open symbols are the static radii a₀ fitted to the indentation curves
+# (`per_load_csv`); each arrow is at the velocity of the largest friction force Fₜ of its load
+# (as in Fig. 2); the dotted lines join the points. The inset is the rendered contact image at
+# Fₙ = 600 mN, v = 0.1 mm s⁻¹, with a and b measured on it by
+# `poroslide.scenes.measure` (R = 25.9 mm) drawn from the front arc's centre.
 
 # %%
 print(f"inset scene: Fn = {float(z['load_mN']):g} mN, v = {float(z['v_mm_s']):g} mm/s, Pe = {float(z['pe']):.3g}")

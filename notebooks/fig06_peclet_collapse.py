@@ -35,22 +35,6 @@ from poroslide.pipeline.summary import data_note
 
 Markdown(data_note(peclet_csv=peclet_csv, branch_csv=branch_csv))
 
-# %% [markdown]
-# ## Details
-#
-# Paper's caption: *Normalized contact radius a/a₀ (top) and friction force Fₜ/Fₙ (bottom)
-# as a function of Péclet number Pe (a₀ and Fₙ are respectively the equilibrium contact
-# radius and the normal force). Inset: changes in the asymmetry parameter ζ as a function of
-# Pe. The black line in the top figure corresponds to the prediction of the poroelastic model. In
-# the bottom figure, the black line corresponds to a power law with exponent 0.5 as predicted by
-# Eq. (friction:force). Red: Fₙ = 50 mN, blue: Fₙ = 200 mN, black: Fₙ = 600 mN.*
-#
-# Here the points are the workflow's Péclet table (friction data with Pe = τv/a, τ from the
-# indentation fit of each load); the black line on top is the model's branch ā(Pe) (inset: ζ(Pe)).
-# At the bottom, the black line is the paper's law Fₜ/Fₙ = (√2/3)√Pe for
-# Pe ≤ 1, and the dashed line is this project's extension of the friction model above Pe = 1
-# (branch column `Ft_over_Fn`; not in the paper).
-
 # %%
 import numpy as np
 import pandas as pd
@@ -106,6 +90,22 @@ bottom.set_ylabel("$F_t/F_n$")
 bottom.legend(loc="upper right", frameon=False)
 fig.tight_layout()
 figures.save(fig, png, pdf)
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Normalized contact radius a/a₀ (top) and friction force Fₜ/Fₙ (bottom)
+# as a function of Péclet number Pe (a₀ and Fₙ are respectively the equilibrium contact
+# radius and the normal force). Inset: changes in the asymmetry parameter ζ as a function of
+# Pe. The black line in the top figure corresponds to the prediction of the poroelastic model. In
+# the bottom figure, the black line corresponds to a power law with exponent 0.5 as predicted by
+# Eq. (friction:force). Red: Fₙ = 50 mN, blue: Fₙ = 200 mN, black: Fₙ = 600 mN.*
+#
+# Here the points are the workflow's Péclet table (friction data with Pe = τv/a, τ from the
+# indentation fit of each load); the black line on top is the model's branch ā(Pe) (inset: ζ(Pe)).
+# At the bottom, the black line is the paper's law Fₜ/Fₙ = (√2/3)√Pe for
+# Pe ≤ 1, and the dashed line is this project's extension of the friction model above Pe = 1
+# (branch column `Ft_over_Fn`; not in the paper).
 
 # %%
 rows = []

@@ -50,19 +50,6 @@ Markdown(data_note(
     pe30_meta_json=pe30_meta_json,
 ))
 
-# %% [markdown]
-# ## Details
-#
-# Paper's caption: *Poroelastic contact calculations for Pe ≥ 1. Top: normalized contact pressure
-# distributions for Pe = 1 and Pe = 30. The white lines delimit the calculated contact area. The
-# spherical probe is moving from left to right. Bottom: normalized pore pressure profiles taken
-# along the sliding direction in the contact mid-plane for Pe = 1 (red) and Pe = 30 (blue).*
-#
-# Here the maps are the workflow's model fields: the normalized contact stress
-# σ̄ = σ/(2Fₙ/π a₀²) on a grid in x̄ = x/a₀, ȳ = y/a₀ (one colour
-# scale for both), the computed contact line in white, and the normalized pore pressure
-# p̄ along ȳ = 0. The probe moves toward +x̄ (left to right).
-
 # %%
 import json
 
@@ -131,6 +118,19 @@ ax.annotate("", xy=(0.98, 0.55), xytext=(0.83, 0.55), xycoords="axes fraction",
             arrowprops=dict(arrowstyle="-|>", color="k", lw=1.2))
 ax.text(0.905, 0.58, "probe", transform=ax.transAxes, ha="center", va="bottom", fontsize=8)
 figures.save(fig, png, pdf)
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Poroelastic contact calculations for Pe ≥ 1. Top: normalized contact pressure
+# distributions for Pe = 1 and Pe = 30. The white lines delimit the calculated contact area. The
+# spherical probe is moving from left to right. Bottom: normalized pore pressure profiles taken
+# along the sliding direction in the contact mid-plane for Pe = 1 (red) and Pe = 30 (blue).*
+#
+# Here the maps are the workflow's model fields: the normalized contact stress
+# σ̄ = σ/(2Fₙ/π a₀²) on a grid in x̄ = x/a₀, ȳ = y/a₀ (one colour
+# scale for both), the computed contact line in white, and the normalized pore pressure
+# p̄ along ȳ = 0. The probe moves toward +x̄ (left to right).
 
 # %%
 rows = []

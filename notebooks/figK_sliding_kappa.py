@@ -43,15 +43,6 @@ Markdown(data_note(
     comparison_csv=comparison_csv,
 ))
 
-# %% [markdown]
-# ## Details
-#
-# Not a figure of the paper (issue 15). Left: κ per load from the indentation creep (Appendix A)
-# and from the steady sliding contact shape, a/a0 = ā(v/v_c) and b/a = ζ(v/v_c) with
-# v_c = 4Ẽκ/a0, with ±1 SE bars; the bands are the joint fits (Ẽ and κ shared by the loads).
-# Right: the collapse of a/a0 and ζ = b/a against v/v_c with each load's sliding v_c and a0,
-# on the model's branch.
-
 # %%
 import json
 
@@ -107,6 +98,15 @@ bx.set_ylabel(r"$a/a_0$ (filled), $\zeta = b/a$ (open)")
 bx.legend(frameon=False, fontsize=7)
 fig.tight_layout()
 figures.save(fig, png, pdf)
+
+# %% [markdown]
+# ## Details
+#
+# Not a figure of the paper (issue 15). Left: κ per load from the indentation creep (Appendix A)
+# and from the steady sliding contact shape, a/a0 = ā(v/v_c) and b/a = ζ(v/v_c) with
+# v_c = 4Ẽκ/a0, with ±1 SE bars; the bands are the joint fits (Ẽ and κ shared by the loads).
+# Right: the collapse of a/a0 and ζ = b/a against v/v_c with each load's sliding v_c and a0,
+# on the model's branch.
 
 # %%
 tables.auto(comparison, digits=4)

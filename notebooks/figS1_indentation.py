@@ -38,18 +38,6 @@ Markdown(data_note(
     material_json=material_json,
 ))
 
-# %% [markdown]
-# ## Details
-#
-# Paper's caption: *Log-log plot of the measured normalized indentation depth δ/δ∞
-# versus time for three applied normal loads. Red: Fₙ = 50 mN; green: Fₙ = 200 mN; blue:
-# Fₙ = 600 mN. Black solid lines correspond to fits of the experimental data to Eq. (SI1.1).*
-#
-# Here the points are the workflow's indentation dataset, converted to depth with
-# δ = a²/2R (R = 25.9 mm) and normalized by each load's fitted δ∞; the black
-# lines are the fitted creep law t/τ = artanh(δ/δ∞) − δ/δ∞
-# with the per-load τ and loading offset t₀.
-
 # %%
 import json
 
@@ -87,6 +75,18 @@ ax.yaxis.set_minor_formatter(ticker.NullFormatter())
 ax.legend(loc="lower right", frameon=False)
 fig.tight_layout()
 figures.save(fig, png, pdf)
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Log-log plot of the measured normalized indentation depth δ/δ∞
+# versus time for three applied normal loads. Red: Fₙ = 50 mN; green: Fₙ = 200 mN; blue:
+# Fₙ = 600 mN. Black solid lines correspond to fits of the experimental data to Eq. (SI1.1).*
+#
+# Here the points are the workflow's indentation dataset, converted to depth with
+# δ = a²/2R (R = 25.9 mm) and normalized by each load's fitted δ∞; the black
+# lines are the fitted creep law t/τ = artanh(δ/δ∞) − δ/δ∞
+# with the per-load τ and loading offset t₀.
 
 # %%
 paper_tau_s = {50.0: 9.1, 200.0: 25.3, 600.0: 39.8}

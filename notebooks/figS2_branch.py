@@ -33,18 +33,6 @@ from poroslide.pipeline.summary import data_note
 
 Markdown(data_note(branch_csv=branch_csv))
 
-# %% [markdown]
-# ## Details
-#
-# Paper's caption: *Calculated relative changes in contact radius a/a₀ (red) and in asymmetry
-# parameter ζ (blue) as a function of Pe number. a₀ is the equilibrium contact radius achieved
-# for Pe ≤ 1.*
-#
-# Here the curves are the workflow's model branch: for Pe > 1 the asymmetric steady contact (circular
-# front of radius ā, elliptical rear of semi-axis ζā) solved at each Pe; for Pe ≤ 1
-# the circular contact ā = ζ = 1, drawn as the plateau that precedes it (left of the
-# dotted line). The open square is the paper's check value ζ = 0.56 at Pe = 50.
-
 # %%
 import numpy as np
 import pandas as pd
@@ -70,6 +58,18 @@ ax.set_ylabel(r"$a/a_0$, $\zeta$")
 ax.legend(loc="lower left", frameon=False)
 fig.tight_layout()
 figures.save(fig, png, pdf)
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Calculated relative changes in contact radius a/a₀ (red) and in asymmetry
+# parameter ζ (blue) as a function of Pe number. a₀ is the equilibrium contact radius achieved
+# for Pe ≤ 1.*
+#
+# Here the curves are the workflow's model branch: for Pe > 1 the asymmetric steady contact (circular
+# front of radius ā, elliptical rear of semi-axis ζā) solved at each Pe; for Pe ≤ 1
+# the circular contact ā = ζ = 1, drawn as the plateau that precedes it (left of the
+# dotted line). The open square is the paper's check value ζ = 0.56 at Pe = 50.
 
 # %%
 targets = [1, 2, 5, 10, 30, 50, 100, 300, 1000]

@@ -40,16 +40,6 @@ Markdown(data_note(
     meta_json=meta_json,
 ))
 
-# %% [markdown]
-# ## Details
-#
-# Paper's caption: *Calculated normalized contact stress distribution for Pe = 30. The white line
-# represents the contact line where p̄ = 0.*
-#
-# Here the map is the workflow's model field σ̄ = σ/(2Fₙ/π a₀²) on a grid in
-# x̄ = x/a₀, ȳ = y/a₀, with the computed contact line (circular front of radius
-# ā, elliptical rear of semi-axis ζā) in white. The probe moves toward +x̄.
-
 # %%
 import json
 
@@ -83,6 +73,16 @@ ax.set_title(f"Pe = {meta['pe']:.0f}: $\\bar a$ = {meta['abar']:.3f}, $\\zeta$ =
 fig.colorbar(image, ax=ax, label=r"$\bar\sigma$")
 fig.tight_layout()
 figures.save(fig, png, pdf)
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Calculated normalized contact stress distribution for Pe = 30. The white line
+# represents the contact line where p̄ = 0.*
+#
+# Here the map is the workflow's model field σ̄ = σ/(2Fₙ/π a₀²) on a grid in
+# x̄ = x/a₀, ȳ = y/a₀, with the computed contact line (circular front of radius
+# ā, elliptical rear of semi-axis ζā) in white. The probe moves toward +x̄.
 
 # %%
 k = int(np.argmax(grid.sigma.to_numpy()))

@@ -40,19 +40,6 @@ Markdown(data_note(
     meta_json=meta_json,
 ))
 
-# %% [markdown]
-# ## Details
-#
-# Paper's caption: *Profiles of calculated normalized contact stress σ̄ (red), pore pressure
-# p̄ (blue) and network stress σ̄ = ā² − r̄² (green) along x direction
-# (y = 0) for Pe = 30.*
-#
-# Here the profiles are the workflow's model fields along ȳ = 0, normalized by
-# 2Fₙ/π a₀² and set to zero outside the contact; σ̄ = (ā² − x̄²) + p̄.
-# The probe moves toward +x̄.
-# (The paper writes the network stress with the symbol σ̄ too; here it is labelled
-# ā² − x̄².)
-
 # %%
 import json
 
@@ -84,6 +71,19 @@ ax.set_title(f"Pe = {meta['pe']:.0f}", fontsize=9)
 ax.legend(loc="upper left", frameon=False)
 fig.tight_layout()
 figures.save(fig, png, pdf)
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Profiles of calculated normalized contact stress σ̄ (red), pore pressure
+# p̄ (blue) and network stress σ̄ = ā² − r̄² (green) along x direction
+# (y = 0) for Pe = 30.*
+#
+# Here the profiles are the workflow's model fields along ȳ = 0, normalized by
+# 2Fₙ/π a₀² and set to zero outside the contact; σ̄ = (ā² − x̄²) + p̄.
+# The probe moves toward +x̄.
+# (The paper writes the network stress with the symbol σ̄ too; here it is labelled
+# ā² − x̄².)
 
 # %%
 inside = profile[profile.network > 0]

@@ -72,3 +72,9 @@ def test_auto_keeps_a_named_index_as_a_column():
     doc = soup(auto(df).to_html())
     assert [th.get_text() for th in doc.select("thead th")] == ["load (mN)", "τ (s)"]
     assert problems(str(doc)) == []
+
+
+def test_whole_numbers_are_shown_as_integers_unless_digits_are_given():
+    df = pd.DataFrame({"load_mN": [50.0, 600.0], "n": [6, 6], "x": [2.0, 3.0]})
+    doc = soup(for_people(df, {"load_mN": "load (mN)", "n": "replicates", "x": "x"}, digits={"x": 3}).to_html())
+    assert [td.get_text() for td in doc.select("tbody td")][:3] == ["50", "6", "2.00"]

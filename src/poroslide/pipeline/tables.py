@@ -52,6 +52,17 @@ def _formatter(spec, signed: bool, missing: str):
     return lambda v: ("yes" if v else "no") if isinstance(v, (bool, np.bool_)) else number(v, int(spec), signed, missing)
 
 
+def _integral(column) -> bool:
+    """All finite values of a numeric column are whole numbers (and not booleans)."""
+    from pandas.api.types import is_bool_dtype
+
+    if is_bool_dtype(column):
+        return False
+    v = np.asarray(column, dtype=float)
+    v = v[np.isfinite(v)]
+    return len(v) > 0 and bool(np.all(v == np.round(v))) and bool(np.all(np.abs(v) < 10.0 ** HIGH))
+
+
 def _missing(v) -> bool:
     return v is None or (isinstance(v, float) and not math.isfinite(v))
 
@@ -88,8 +99,11 @@ def for_people(df, columns: Mapping[str, str], *, digits: int | Mapping[str, obj
     formats, text_columns, long_columns = {}, [], []
     for c in columns:
         is_text = not (is_numeric_dtype(shown[c]) or is_bool_dtype(shown[c]))
+        explicit = isinstance(digits, Mapping) and c in digits
         spec = digits.get(c, "text" if is_text else 3) if isinstance(digits, Mapping) else (
             "text" if is_text else digits)
+        if not explicit and not is_text and _integral(shown[c]):
+            spec = "int"  # loads, counts: 50, not 50.0
         if spec == "text" or is_bool_dtype(shown[c]):
             text_columns.append(columns[c])
         if spec == "text" and shown[c].astype(str).str.len().max() > 40:
