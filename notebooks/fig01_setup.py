@@ -8,33 +8,35 @@
 #     name: python3
 # ---
 
-# %% [markdown]
-# # Figure 1: schematic of the friction set-up
-#
-# Paper's caption: *Schematic of the custom friction set-up. The coated glass substrate (a) fixed on
-# a linear translation stage (b) is contacting a spherical glass probe (c) under an imposed normal
-# force applied by a linear coil actuator (d) operated in closed-loop control. The friction force
-# is measured along the contact plane using a strain gauge transducer (e) linked to the glass probe
-# by steel strips. Images of the contact fully immersed in a droplet of water are recorded under
-# white light illumination using a zoom lens (f), a CMOS camera (g) and an optical set-up
-# consisting of a semi-reflecting plate (h), two crossed-polarizers (i) and a quarter-wave plate
-# (j).*
-#
-# Nothing is computed: the schematic is drawn with matplotlib patches. The paper gives no drawing
-# details, so the layout is this project's: the probe is loaded from above, the substrate slides
-# on the stage (which has a window under the contact), and the contact is imaged in reflection
-# from below, through the substrate. White light passes a polarizer (i), is sent up by the
-# semi-reflecting plate (h) and through the quarter-wave plate (j) to the contact; the reflected
-# light goes back down through (j), (h), the crossed analyzer (i) and the zoom lens (f) to the
-# camera (g). Light reflected before the quarter-wave plate keeps its polarization and is blocked
-# by the analyzer, which is what lets the weak reflections of the immersed contact be seen.
-
 # %% tags=["parameters"]
 R_m = 0.02  # sphere radius [m] (the workflow passes the config's)
 e0_m = 3e-6  # film thickness [m] (the workflow passes the config's)
 png = "results/figures/fig01_setup.png"
 pdf = "results/figures/fig01_setup.pdf"
 axes_json = "results/figures/fig01_setup.axes.json"
+
+# %% [markdown]
+# # Figure 1: schematic of the friction set-up
+#
+# **What it shows.** A schematic of the friction experiment: a glass probe pressed on the
+# hydrogel-coated glass substrate, which slides on a translation stage, with the normal and friction
+# forces measured and the contact imaged from below.
+#
+# **The paper's caption**, in a sentence: the custom friction set-up — substrate on a linear stage (a,
+# b), spherical glass probe (c) loaded by a coil actuator (d), friction force from a strain gauge (e),
+# and the immersed contact imaged in white light through a zoom lens and camera (f, g), a
+# semi-reflecting plate (h), crossed polarizers (i) and a quarter-wave plate (j).
+#
+# **What differs from the paper:** the paper's figure is a drawing of its apparatus that its source
+# does not include; this one is drawn by the project, not to scale, and where the camera sits and the
+# order of the optical elements are plausible choices, not the paper's.
+
+# %%
+from IPython.display import Markdown
+
+from poroslide.pipeline.summary import data_note
+
+Markdown(data_note())
 
 # %%
 import numpy as np
@@ -176,6 +178,27 @@ fig.tight_layout()
 figures.save(fig, png, pdf)
 figures.write_extent(fig, axes_json)
 print(f"Not to scale: in this run the film is {e0_m * 1e6:g} µm thick and the probe's radius is {R_m * 1e3:g} mm.")
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Schematic of the custom friction set-up. The coated glass substrate (a) fixed on
+# a linear translation stage (b) is contacting a spherical glass probe (c) under an imposed normal
+# force applied by a linear coil actuator (d) operated in closed-loop control. The friction force
+# is measured along the contact plane using a strain gauge transducer (e) linked to the glass probe
+# by steel strips. Images of the contact fully immersed in a droplet of water are recorded under
+# white light illumination using a zoom lens (f), a CMOS camera (g) and an optical set-up
+# consisting of a semi-reflecting plate (h), two crossed-polarizers (i) and a quarter-wave plate
+# (j).*
+#
+# Nothing is computed: the schematic is drawn with matplotlib patches. The paper gives no drawing
+# details, so the layout is this project's: the probe is loaded from above, the substrate slides
+# on the stage (which has a window under the contact), and the contact is imaged in reflection
+# from below, through the substrate. White light passes a polarizer (i), is sent up by the
+# semi-reflecting plate (h) and through the quarter-wave plate (j) to the contact; the reflected
+# light goes back down through (j), (h), the crossed analyzer (i) and the zoom lens (f) to the
+# camera (g). Light reflected before the quarter-wave plate keeps its polarization and is blocked
+# by the analyzer, which is what lets the weak reflections of the immersed contact be seen.
 
 # %% [markdown]
 # The schematic is not to scale (the printed line above gives this run's film thickness and probe

@@ -8,18 +8,6 @@
 #     name: python3
 # ---
 
-# %% [markdown]
-# # Figure 2: friction force against sliding velocity
-#
-# Paper's caption: *Friction force $F_t$ as a function of sliding velocity $v$ for various applied
-# loads. Red: $F_n$ = 50 mN, blue: 200 mN, black: 600 mN. The colour arrows indicate the location
-# of the critical velocity $v_c$ at which the friction force is maximum. The dotted lines are guides
-# for the eye.* Here the points are the run's friction dataset, one colour per load of the data
-# (the paper's colours when the loads are the paper's); the arrows mark each load's friction peak
-# and the dotted guides are the power laws fitted below and above it by the workflow
-# (`power_laws_csv`, rule `figure_tables`), labelled with their exponents (paper: 0.25 ± 0.05 and
-# −0.6 ± 0.05).
-
 # %% tags=["parameters"]
 friction_csv = "data_synthetic/friction.csv"
 power_laws_csv = "results/tables/friction_power_laws.csv"
@@ -27,11 +15,33 @@ png = "results/figures/fig02_friction_velocity.png"
 pdf = "results/figures/fig02_friction_velocity.pdf"
 axes_json = "results/figures/fig02_friction_velocity.axes.json"
 
+# %% [markdown]
+# # Figure 2: friction force against sliding velocity
+#
+# **What it shows.** The steady friction force Fₜ against the sliding velocity v for each normal load
+# (log–log), with an arrow at each load's friction peak and power laws fitted below and above it.
+#
+# **The paper's caption**, in a sentence: friction force against sliding velocity at 50, 200 and 600
+# mN; the arrows mark the critical velocity v<sub>c</sub> of maximum friction and dotted lines are
+# guides for the eye.
+#
+# **What differs from the paper:** data drawn from this project's model rise as v<sup>1/2</sup> below
+# v<sub>c</sub> (the paper's friction law) where the paper measures v<sup>0.25</sup>, and above
+# v<sub>c</sub> they follow this project's extension of the model, not the paper's measured
+# v<sup>−0.6</sup>.
+
+# %%
+from IPython.display import Markdown
+
+from poroslide.pipeline.summary import data_note
+
+Markdown(data_note(friction_csv=friction_csv))
+
 # %%
 import numpy as np
 import pandas as pd
 
-from poroslide.pipeline import figures
+from poroslide.pipeline import figures, tables
 
 plt = figures.style()
 df = pd.read_csv(friction_csv)
@@ -61,12 +71,25 @@ ax.legend(loc="lower center", frameon=False)
 fig.tight_layout()
 figures.save(fig, png, pdf)
 figures.write_extent(fig, axes_json)
-laws[["v_peak_mm_s", "peak_inside", "Ft_peak_mN", "exponent_below", "n_below", "exponent_above", "n_above"]]
+tables.auto(laws.reset_index()[["load_mN", "v_peak_mm_s", "peak_inside", "Ft_peak_mN", "exponent_below", "n_below",
+                                "exponent_above", "n_above"]], digits=3)
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Friction force Fₜ as a function of sliding velocity v for various applied
+# loads. Red: Fₙ = 50 mN, blue: 200 mN, black: 600 mN. The colour arrows indicate the location
+# of the critical velocity v<sub>c</sub> at which the friction force is maximum. The dotted lines are guides
+# for the eye.* Here the points are the run's friction dataset, one colour per load of the data
+# (the paper's colours when the loads are the paper's); the arrows mark each load's friction peak
+# and the dotted guides are the power laws fitted below and above it by the workflow
+# (rule `figure_tables`), labelled with their exponents (paper: 0.25 ± 0.05 and −0.6 ± 0.05).
 
 # %% [markdown]
 # The table gives, per load, the velocity of the friction peak (the arrows) and the fitted
 # exponents of the guides, with the number of points of each fit (a guide needs at least two).
-# Where every velocity is below $v_c$ there is no peak inside the data (`peak_inside` false): the
-# largest $F_t$ is then at the fastest velocity, no arrow is drawn and only the rising guide is. Data drawn from this project's
-# model follow $F_t \propto \sqrt{\mathrm{Pe}} \propto v^{1/2}$ below $v_c$ (paper's Eq. for
-# $F_t$), whereas the paper's measurements give 0.25 and −0.6; the report compares both.
+# Where every velocity is below v<sub>c</sub> there is no peak inside the data (`peak_inside` false):
+# the largest Fₜ is then at the fastest velocity, no arrow is drawn and only the rising guide is.
+# The synthetic data follow this project's model, whose law below
+# v<sub>c</sub> is Fₜ ∝ √Pe ∝ v<sup>1/2</sup> (paper's Eq. for Fₜ); the paper's
+# measurements give 0.25 and −0.6. The report compares both.

@@ -8,28 +8,32 @@
 #     name: python3
 # ---
 
-# %% [markdown]
-# # Figure 3: cavitation at the trailing edge
-#
-# Paper's caption: *Contact image showing cavitation at the trailing edge ($F_n$ = 1 N,
-# $v$ = 0.05 mm s$^{-1}$). The coated glass substrate is moving from bottom to top with respect to
-# the fixed glass lens.*
-#
-# The image is not a photograph: it is the workflow's contact scene, rendered from the model with
-# the fitted material by `poroslide.scenes` (600 × 600 px, 12 bit, white-light Newton rings outside
-# the contact, the lost-contact crescent at the trailing edge, camera noise). Its load and velocity
-# (title) are chosen by the rule `choose_scenes` from the run (the largest of
-# `cavitation_loads_mN`, at the fastest data velocity whose trailing pore pressure is below the
-# cavitation threshold `scenes.cavitation_MPa`), unless the config's `scenes.figures.cavitation`
-# fixes them. A cavity (bright vapour pocket) is drawn where the pore pressure of the computed
-# steady contact is below minus that threshold. Grey levels 0–4095, cropped, with a scale bar; the
-# arrow gives the substrate's motion (bottom to top), so the trailing edge is at the top.
-
 # %% tags=["parameters"]
 scene_npz = "results/scenes/cavitation.npz"
 png = "results/figures/fig03_cavitation.png"
 pdf = "results/figures/fig03_cavitation.pdf"
 axes_json = "results/figures/fig03_cavitation.axes.json"
+
+# %% [markdown]
+# # Figure 3: cavitation at the trailing edge
+#
+# **What it shows.** A contact image at a load and velocity where the pore pressure at the rear of the
+# contact falls below the cavitation threshold, with the cavity drawn at the trailing edge.
+#
+# **The paper's caption**, in a sentence: a contact image showing cavitation at the trailing edge at 1
+# N and 0.05 mm s⁻¹, the substrate moving from bottom to top.
+#
+# **What differs from the paper:** the image is a rendering of the model's contact, not a photograph,
+# and the cavity is drawn where the computed pore pressure is below a threshold; in the model the most
+# negative pressure occurs near v<sub>c</sub>, so cavitation appears below rather than above a
+# velocity.
+
+# %%
+from IPython.display import Markdown
+
+from poroslide.pipeline.summary import data_note
+
+Markdown(data_note(scene_npz=scene_npz))
 
 # %%
 import numpy as np
@@ -62,8 +66,25 @@ figures.save(fig, png, pdf)
 figures.write_extent(fig, axes_json)
 
 # %% [markdown]
+# ## Details
+#
+# Paper's caption: *Contact image showing cavitation at the trailing edge (Fₙ = 1 N,
+# v = 0.05 mm s⁻¹). The coated glass substrate is moving from bottom to top with respect to
+# the fixed glass lens.*
+#
+# The image is not a photograph: it is the workflow's contact scene, rendered from the model with
+# the fitted material by `poroslide.scenes` (600 × 600 px, 12 bit, white-light Newton rings outside
+# the contact, the lost-contact crescent at the trailing edge, camera noise). Its load and velocity
+# (title) are chosen by the rule `choose_scenes` from the run (the largest of
+# `cavitation_loads_mN`, at the fastest data velocity whose trailing pore pressure is below the
+# cavitation threshold `scenes.cavitation_MPa`), unless the config's `scenes.figures.cavitation`
+# fixes them. A cavity (bright vapour pocket) is drawn where the pore pressure of the computed
+# steady contact is below minus that threshold. Grey levels 0–4095, cropped, with a scale bar; the
+# arrow gives the substrate's motion (bottom to top), so the trailing edge is at the top.
+
+# %% [markdown]
 # The cavitation criterion, from the scene's rule output: the lowest pore pressure of the steady
-# contact on the trailing axis ($p = \bar p \cdot 2F_n/(\pi a_0^2)$) against the threshold, and the
+# contact on the trailing axis (p = p̄ · 2Fₙ/(π a₀²)) against the threshold, and the
 # radii of the scene (true, and measured back on the image by `poroslide.scenes.measure`).
 
 # %%
@@ -76,13 +97,13 @@ print(f"true a, b = {float(z['a_m']) * 1e6:.1f}, {float(z['b_m']) * 1e6:.1f} µm
       f"a, b = {float(z['a_measured_m']) * 1e6:.1f}, {float(z['b_measured_m']) * 1e6:.1f} µm")
 
 # %% [markdown]
-# Differences from the paper. The paper sees cavitation only for $F_n \geq$ 700 mN, above about
-# 0.1 mm s$^{-1}$ at 700 mN and 0.05 mm s$^{-1}$ at 1 N. In this model the most negative pore
-# pressure is reached near $v_c$ and weakens at higher velocity, so a pressure threshold gives
+# Differences from the paper. The paper sees cavitation only for Fₙ ≥ 700 mN, above about
+# 0.1 mm s⁻¹ at 700 mN and 0.05 mm s⁻¹ at 1 N. In this model the most negative pore
+# pressure is reached near v<sub>c</sub> and weakens at higher velocity, so a pressure threshold gives
 # cavitation below, not above, a velocity; the default threshold was chosen so that the paper's
-# 1 N, 0.05 mm s$^{-1}$ scene cavitates and its 600 mN scenes never do. On a softer gel or at
-# velocities below $v_c$ the pressure may stay above the threshold: the title then says "no cavity".
+# 1 N, 0.05 mm s⁻¹ scene cavitates and its 600 mN scenes never do. On a softer gel or at
+# velocities below v<sub>c</sub> the pressure may stay above the threshold: the title then says "no cavity".
 # The cavity's shape is a rendering choice (a bright region below the threshold), not a model of
 # bubble growth. Where the cavity sits on the sliding axis, `measure` takes its bright edge as the
-# rear contact edge, so the *measured* $b$ of a cavitating image is shorter than the true one;
+# rear contact edge, so the *measured* b of a cavitating image is shorter than the true one;
 # cavitating scenes are not used for the friction dataset.

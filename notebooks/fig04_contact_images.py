@@ -8,24 +8,6 @@
 #     name: python3
 # ---
 
-# %% [markdown]
-# # Figure 4: contact images under steady sliding
-#
-# Paper's caption: *Contact images under steady state sliding ($F_n$ = 600 mN). top:
-# $v = 10^{-3}$ mm s$^{-1}$; bottom: $v$ = 1 mm s$^{-1}$. The coated glass substrate is moving from
-# bottom to top with respect to the fixed glass lens. As indicated by the white arrow, a loss of
-# contact at the trailing edge is evidenced for $v$ = 1 mm s$^{-1}$. Rings are fringes of equal
-# thickness in white light.*
-#
-# The two images are the workflow's contact scenes, rendered from the model with the fitted material
-# by `poroslide.scenes` (600 × 600 px, 12 bit; here cropped identically around the contact and shown
-# on the same grey scale, 0–4095, with the same scale bar). Their load and velocities (titles) are
-# chosen by the rule `choose_scenes`: the largest load of the data at its slowest and fastest
-# velocity, unless the config's `scenes.figures` fixes them. The white arrow points at the lost-contact crescent:
-# the grey band between the computed rear contact line and the circle of the front radius $a$,
-# at the top of the image (the trailing edge). The table gives the true $a$, $b$, $\zeta = b/a$ of
-# each scene and those measured back on the image by `poroslide.scenes.measure`.
-
 # %% tags=["parameters"]
 scene_low_npz = "results/scenes/contact_low.npz"
 scene_high_npz = "results/scenes/contact_high.npz"
@@ -33,11 +15,33 @@ png = "results/figures/fig04_contact_images.png"
 pdf = "results/figures/fig04_contact_images.pdf"
 axes_json = "results/figures/fig04_contact_images.axes.json"
 
+# %% [markdown]
+# # Figure 4: contact images under steady sliding
+#
+# **What it shows.** Two contact images at one load, at a slow and a fast velocity: above
+# v<sub>c</sub> the contact shrinks and loses contact at its trailing edge while the leading edge
+# stays circular.
+#
+# **The paper's caption**, in a sentence: contact images under steady sliding at 600 mN, at 10⁻³ and 1
+# mm s⁻¹; at 1 mm s⁻¹ a loss of contact at the trailing edge (white arrow); the rings are fringes of
+# equal thickness.
+#
+# **What differs from the paper:** the images are renderings of the model's contacts, not RICM
+# photographs; far above v<sub>c</sub> the model's contact is smaller and more asymmetric than the
+# paper measures.
+
+# %%
+from IPython.display import Markdown
+
+from poroslide.pipeline.summary import data_note
+
+Markdown(data_note(scene_low_npz=scene_low_npz, scene_high_npz=scene_high_npz))
+
 # %%
 import numpy as np
 import pandas as pd
 
-from poroslide.pipeline import figures
+from poroslide.pipeline import figures, tables
 
 plt = figures.style()
 scenes = [np.load(scene_low_npz), np.load(scene_high_npz)]
@@ -61,6 +65,24 @@ fig.tight_layout()
 figures.save(fig, png, pdf)
 figures.write_extent(fig, axes_json)
 
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Contact images under steady state sliding (Fₙ = 600 mN). top:
+# v = 10⁻³ mm s⁻¹; bottom: v = 1 mm s⁻¹. The coated glass substrate is moving from
+# bottom to top with respect to the fixed glass lens. As indicated by the white arrow, a loss of
+# contact at the trailing edge is evidenced for v = 1 mm s⁻¹. Rings are fringes of equal
+# thickness in white light.*
+#
+#  The two images are the workflow's contact scenes, rendered from the model with the fitted material
+# by `poroslide.scenes` (600 × 600 px, 12 bit; here cropped identically around the contact and shown
+# on the same grey scale, 0–4095, with the same scale bar). Their load and velocities (titles) are
+# chosen by the rule `choose_scenes`: the largest load of the data at its slowest and fastest
+# velocity, unless the config's `scenes.figures` fixes them. The white arrow points at the lost-contact crescent:
+# the grey band between the computed rear contact line and the circle of the front radius a,
+# at the top of the image (the trailing edge). The table gives the true a, b, ζ = b/a of
+# each scene and those measured back on the image by `poroslide.scenes.measure`.
+
 # %%
 table = pd.DataFrame([{
     "v_mm_s": float(z["v_mm_s"]), "Pe": float(z["pe"]),
@@ -69,13 +91,13 @@ table = pd.DataFrame([{
     "zeta_true": float(z["b_m"]) / float(z["a_m"]),
     "zeta_measured": float(z["b_measured_m"]) / float(z["a_measured_m"]),
 } for z in scenes])
-table.round(3)
+tables.auto(table, digits=3)
 
 # %% [markdown]
 # Differences from the paper. The paper's images are RICM photographs; these are renderings of this
-# project's model. Where the fast scene is above $v_c$ (Pe > 1 in the table), both show a smaller
-# contact and a loss of contact at the trailing edge, with a circular leading edge; below $v_c$ the
-# contact stays the static disk and no crescent is drawn. Far above $v_c$ the model's contact is
-# smaller and more asymmetric than the paper's: the paper measures $\zeta$ no lower than about 0.7
+# project's model. Where the fast scene is above v<sub>c</sub> (Pe > 1 in the table), both show a smaller
+# contact and a loss of contact at the trailing edge, with a circular leading edge; below v<sub>c</sub> the
+# contact stays the static disk and no crescent is drawn. Far above v<sub>c</sub> the model's contact is
+# smaller and more asymmetric than the paper's: the paper measures ζ no lower than about 0.7
 # and rising again at the highest velocities, and notes that the model overestimates the size
 # reduction and cannot capture the return to a circular contact (incompressible layer).

@@ -8,25 +8,6 @@
 #     name: python3
 # ---
 
-# %% [markdown]
-# # Figure 5: contact shape against sliding velocity
-#
-# Paper's caption: *Contact shape as a function of sliding velocity. Top: contact radius $a$;
-# bottom: asymmetry factor $\zeta = b/a$. Red: $F_n$ = 50 mN, blue: $F_n$ = 200 mN, black:
-# $F_n$ = 600 mN. The colour arrows correspond to the characteristic velocity $v_c$ defined from
-# the peak in friction force (see Figure 2). In the top figure, open symbols on the left axis
-# indicates the equilibrium contact radius measured under a static indentation load. Dotted lines
-# are guides for the eye.* The text adds that the inset shows how $a$ (across the sliding
-# direction) and $b$ (along it) are measured on a contact image.
-#
-# Here $a$ and $b$ come from the run's friction dataset, one colour per load of the data; the open
-# symbols are the static radii $a_0$ fitted to the indentation curves (`per_load_csv`); each arrow
-# is at the velocity of its load's friction peak (`power_laws_csv`, as in Fig. 2; none where the
-# largest force is at an end of the velocity range); the
-# dotted lines join the points. The inset is the scene chosen by the rule `choose_scenes` (largest
-# data load, the data velocity nearest 20 $v_c$, unless the config fixes it), with $a$ and $b$ as
-# the scene rule measured them on the image (`poroslide.scenes.measure`), drawn from its centre.
-
 # %% tags=["parameters"]
 friction_csv = "data_synthetic/friction.csv"
 per_load_csv = "results/fit/per_load.csv"
@@ -36,11 +17,38 @@ png = "results/figures/fig05_contact_shape.png"
 pdf = "results/figures/fig05_contact_shape.pdf"
 axes_json = "results/figures/fig05_contact_shape.axes.json"
 
+# %% [markdown]
+# # Figure 5: contact shape against sliding velocity
+#
+# **What it shows.** The contact radius a (top) and the asymmetry ζ = b/a (bottom) against the sliding
+# velocity for each load, with the static radii a₀ and the friction peaks; the inset shows how a and b
+# are measured on an image.
+#
+# **The paper's caption**, in a sentence: contact radius and asymmetry factor against velocity for
+# three loads; arrows at v<sub>c</sub>, open symbols the static radii, dotted lines guides for the
+# eye.
+#
+# **What differs from the paper:** in data drawn from the model ζ decreases monotonically with
+# velocity, whereas the paper's ζ falls to about 0.7 and rises again at the highest velocities (which
+# the paper says its model cannot capture).
+
+# %%
+from IPython.display import Markdown
+
+from poroslide.pipeline.summary import data_note
+
+Markdown(data_note(
+    friction_csv=friction_csv,
+    per_load_csv=per_load_csv,
+    power_laws_csv=power_laws_csv,
+    scene_npz=scene_npz,
+))
+
 # %%
 import numpy as np
 import pandas as pd
 
-from poroslide.pipeline import figures
+from poroslide.pipeline import figures, tables
 
 plt = figures.style()
 df = pd.read_csv(friction_csv).assign(zeta=lambda d: d.b_um / d.a_um)
@@ -99,15 +107,36 @@ figures.write_extent(fig, axes_json)
 print(f"inset scene: Fn = {float(z['load_mN']):g} mN, v = {float(z['v_mm_s']):g} mm/s, Pe = {float(z['pe']):.3g}; "
       f"measured a = {a_px * pixel * 1e6:.1f} µm, b = {b_px * pixel * 1e6:.1f} µm (true {float(z['a_m']) * 1e6:.1f}, "
       f"{float(z['b_m']) * 1e6:.1f} µm); crescent seen: {bool(z['crescent_measured'])}")
-df.groupby("load_mN").agg(a_min_um=("a_um", "min"), a_max_um=("a_um", "max"), zeta_min=("zeta", "min")).join(
-    a0_um.rename("a0_um")).join(laws.v_peak_mm_s)
+tables.auto(df.groupby("load_mN").agg(a_min_um=("a_um", "min"), a_max_um=("a_um", "max"), zeta_min=("zeta", "min")).join(
+    a0_um.rename("a0_um")).join(laws.v_peak_mm_s).reset_index(), digits=4)
 
 # %% [markdown]
-# Differences from the paper. As in the paper, $a$ stays at its static value $a_0$ (open symbols)
-# and $\zeta \approx 1$ below $v_c$, and $a$ decreases above it (table: the range of $a$ and the
-# smallest $\zeta$ per load, and the friction peak). In data drawn from this project's model
-# $\zeta$ decreases monotonically with velocity, whereas the paper's $\zeta$ first decreases to about
+# ## Details
+#
+# Paper's caption: *Contact shape as a function of sliding velocity. Top: contact radius a;
+# bottom: asymmetry factor ζ = b/a. Red: Fₙ = 50 mN, blue: Fₙ = 200 mN, black:
+# Fₙ = 600 mN. The colour arrows correspond to the characteristic velocity v<sub>c</sub> defined from
+# the peak in friction force (see Figure 2). In the top figure, open symbols on the left axis
+# indicates the equilibrium contact radius measured under a static indentation load. Dotted lines
+# are guides for the eye.*
+#
+# The text adds that the inset shows how a (across the sliding
+# direction) and b (along it) are measured on a contact image.
+#
+# Here a and b come from the run's friction dataset, one colour per load of the data; the open
+# symbols are the static radii a₀ fitted to the indentation curves (`per_load_csv`); each arrow
+# is at the velocity of its load's friction peak (`power_laws_csv`, as in Fig. 2; none where the
+# largest force is at an end of the velocity range); the
+# dotted lines join the points. The inset is the scene chosen by the rule `choose_scenes` (largest
+# data load, the data velocity nearest 20 v<sub>c</sub>, unless the config fixes it), with a and b as
+# the scene rule measured them on the image (`poroslide.scenes.measure`), drawn from its centre.
+
+# %% [markdown]
+# Differences from the paper. As in the paper, a stays at its static value a₀ (open symbols)
+# and ζ ≈ 1 below v<sub>c</sub>, and a decreases above it (table: the range of a and the
+# smallest ζ per load, and the friction peak). In data drawn from this project's model
+# ζ decreases monotonically with velocity, whereas the paper's ζ first decreases to about
 # 0.7 and then increases at the highest velocities, which the paper itself says its foundation model
 # cannot capture (the layer becomes incompressible). The arrows can only sit on the velocity grid of
-# the data, which limits the resolution of $v_c$. In the inset the segments start at the image
+# the data, which limits the resolution of v<sub>c</sub>. In the inset the segments start at the image
 # centre, where the scene puts the sphere's apex.

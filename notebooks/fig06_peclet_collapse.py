@@ -8,23 +8,6 @@
 #     name: python3
 # ---
 
-# %% [markdown]
-# # Figure 6: contact radius and friction force against the Péclet number
-#
-# Paper's caption: *Normalized contact radius $a/a_0$ (top) and friction force $F_t/F_n$ (bottom)
-# as a function of Péclet number Pe ($a_0$ and $F_n$ are respectively the equilibrium contact
-# radius and the normal force). Inset: changes in the asymmetry parameter $\zeta$ as a function of
-# Pe. The black line in the top figure corresponds to the prediction of the poroelastic model. In
-# the bottom figure, the black line corresponds to a power law with exponent 0.5 as predicted by
-# Eq. (friction:force). Red: $F_n$ = 50 mN, blue: $F_n$ = 200 mN, black: $F_n$ = 600 mN.*
-#
-# Here the points are the workflow's Péclet table (friction data with Pe = τv/a, τ from the
-# indentation fit of each load), one colour per load of the data; the black line on top is the
-# model's branch ā(Pe) (inset: ζ(Pe)) over the Pe range of the data. At the bottom, the black line
-# is the paper's law $F_t/F_n = (\sqrt2/3)\sqrt{\mathrm{Pe}}$ for Pe ≤ 1, and the dashed line is
-# this project's extension of the friction model above Pe = 1 (branch column `Ft_over_Fn`, with
-# the closure of the config's `friction.alpha0`; not in the paper), drawn where the data reach Pe > 1.
-
 # %% tags=["parameters"]
 peclet_csv = "results/peclet.csv"
 branch_csv = "results/model/branch.csv"
@@ -34,13 +17,34 @@ png = "results/figures/fig06_peclet_collapse.png"
 pdf = "results/figures/fig06_peclet_collapse.pdf"
 axes_json = "results/figures/fig06_peclet_collapse.axes.json"
 
+# %% [markdown]
+# # Figure 6: contact radius and friction force against the Péclet number
+#
+# **What it shows.** The contact radius a/a₀ and the friction coefficient Fₜ/Fₙ of all loads against
+# the Péclet number Pe = τv/a: both collapse onto single curves, compared with the model (inset: ζ
+# against Pe).
+#
+# **The paper's caption**, in a sentence: normalized contact radius (top) and friction force (bottom)
+# against Pe, with the poroelastic model's a/a₀ and the √Pe friction law; inset: ζ against Pe.
+#
+# **What differs from the paper:** above Pe = 1 the friction curve is this project's extension of the
+# model (the paper gives no law there), and the model's ζ keeps falling with Pe where the paper
+# measures a minimum and a rise.
+
+# %%
+from IPython.display import Markdown
+
+from poroslide.pipeline.summary import data_note
+
+Markdown(data_note(peclet_csv=peclet_csv, branch_csv=branch_csv))
+
 # %%
 import numpy as np
 import pandas as pd
 from matplotlib import ticker
 
 from poroslide import paper
-from poroslide.pipeline import figures
+from poroslide.pipeline import figures, tables
 
 plt = figures.style()
 df = pd.read_csv(peclet_csv)
@@ -87,7 +91,24 @@ bottom.legend(loc="upper left", frameon=False, fontsize=7)
 fig.tight_layout()
 figures.save(fig, png, pdf)
 figures.write_extent(fig, axes_json)
-fits
+tables.auto(fits, digits=3)
+
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Normalized contact radius a/a₀ (top) and friction force Fₜ/Fₙ (bottom)
+# as a function of Péclet number Pe (a₀ and Fₙ are respectively the equilibrium contact
+# radius and the normal force). Inset: changes in the asymmetry parameter ζ as a function of
+# Pe. The black line in the top figure corresponds to the prediction of the poroelastic model. In
+# the bottom figure, the black line corresponds to a power law with exponent 0.5 as predicted by
+# Eq. (friction:force). Red: Fₙ = 50 mN, blue: Fₙ = 200 mN, black: Fₙ = 600 mN.*
+#
+# Here the points are the workflow's Péclet table (friction data with Pe = τv/a, τ from the
+# indentation fit of each load), one colour per load of the data; the black line on top is the
+# model's branch ā(Pe) (inset: ζ(Pe)) over the Pe range of the data. At the bottom, the black line
+# is the paper's law Fₜ/Fₙ = (√2/3)√Pe for Pe ≤ 1, and the dashed line is
+# this project's extension of the friction model above Pe = 1 (branch column `Ft_over_Fn`, with
+# the closure of the config's `friction.alpha0`; not in the paper), drawn where the data reach Pe > 1.
 
 # %%
 at50 = branch.iloc[(branch.pe - 50).abs().argmin()]
@@ -99,12 +120,12 @@ print(f"power law below Pe = 1, all loads: exponent {pooled.exponent:.3f} ± {po
       f"sqrt(2)/3 = {np.sqrt(2) / 3:.3f})")
 
 # %% [markdown]
-# **Comparison with the paper.** The table gives the fits of $F_t/F_n = c\,\mathrm{Pe}^k$ below Pe = 1
+# **Comparison with the paper.** The table gives the fits of Fₜ/Fₙ = c Pe<sup>k</sup> below Pe = 1
 # per load and pooled, and each load's friction peak. Both panels collapse onto single curves, as
-# in the paper. Data drawn from this project's model follow the paper's law $k$ = 0.5,
-# $c = \sqrt2/3$ below Pe = 1 up to their noise; the paper's own data give 0.25 in velocity (Fig. 2)
+# in the paper. Data drawn from this project's model follow the paper's law k = 0.5,
+# c = √2/3 below Pe = 1 up to their noise; the paper's own data give 0.25 in velocity (Fig. 2)
 # and only "reasonably" fit 0.5 in Pe. Above Pe = 1 the dashed line and such data come from this
-# project's friction extension; the paper proposes no law there and measures $F_t \propto v^{-0.6}$.
+# project's friction extension; the paper proposes no law there and measures Fₜ ∝ v<sup>−0.6</sup>.
 # The model gives the paper's ζ at Pe = 50 (printed above), but its ζ keeps falling with Pe, while
 # the paper measures a minimum of about 0.7 and a rise at the highest velocities, which the
 # foundation model cannot produce.

@@ -8,20 +8,6 @@
 #     name: python3
 # ---
 
-# %% [markdown]
-# # Figure S1: normalized indentation depth against time
-#
-# Paper's caption: *Log-log plot of the measured normalized indentation depth $\delta/\delta_\infty$
-# versus time for three applied normal loads. Red: $F_n$ = 50 mN; green: $F_n$ = 200 mN; blue:
-# $F_n$ = 600 mN. Black solid lines correspond to fits of the experimental data to Eq. (SI1.1).*
-#
-# Here the points are the run's indentation dataset, converted to depth with $\delta = a^2/2R$
-# (R: the config's `material.R_m`, a papermill parameter) and normalized by each load's fitted
-# $\delta_\infty$, one colour per load of the data (the paper's colours when the loads are the
-# paper's); the black lines are the fitted creep law
-# $t/\tau = \operatorname{artanh}(\delta/\delta_\infty) - \delta/\delta_\infty$ with the per-load τ and
-# loading offset $t_0$.
-
 # %% tags=["parameters"]
 indentation_csv = "data_synthetic/indentation.csv"
 per_load_csv = "results/fit/per_load.csv"
@@ -31,6 +17,29 @@ png = "results/figures/figS1_indentation.png"
 pdf = "results/figures/figS1_indentation.pdf"
 axes_json = "results/figures/figS1_indentation.axes.json"
 
+# %% [markdown]
+# # Figure S1: normalized indentation depth against time
+#
+# **What it shows.** The normalized indentation depth δ/δ∞ against time for each load (log–log), with
+# the fitted poroelastic creep law.
+#
+# **The paper's caption**, in a sentence: the measured normalized indentation depth against time at
+# 50, 200 and 600 mN, with fits of the creep law (Eq. SI1.1).
+#
+# **What differs from the paper:** for one material the creep time τ grows as Fₙ<sup>1/2</sup>; the
+# paper's three fitted τ do not follow that law (see the report's claims).
+
+# %%
+from IPython.display import Markdown
+
+from poroslide.pipeline.summary import data_note
+
+Markdown(data_note(
+    indentation_csv=indentation_csv,
+    per_load_csv=per_load_csv,
+    material_json=material_json,
+))
+
 # %%
 import json
 
@@ -39,7 +48,7 @@ import pandas as pd
 from matplotlib import ticker
 
 from poroslide import indentation, paper
-from poroslide.pipeline import figures
+from poroslide.pipeline import figures, tables
 
 plt = figures.style()
 data = pd.read_csv(indentation_csv)
@@ -71,13 +80,27 @@ fig.tight_layout()
 figures.save(fig, png, pdf)
 figures.write_extent(fig, axes_json)
 
+# %% [markdown]
+# ## Details
+#
+# Paper's caption: *Log-log plot of the measured normalized indentation depth δ/δ∞
+# versus time for three applied normal loads. Red: Fₙ = 50 mN; green: Fₙ = 200 mN; blue:
+# Fₙ = 600 mN. Black solid lines correspond to fits of the experimental data to Eq. (SI1.1).*
+#
+# Here the points are the run's indentation dataset, converted to depth with δ = a²/2R
+# (R: the config's `material.R_m`, a papermill parameter) and normalized by each load's fitted
+# δ∞, one colour per load of the data (the paper's colours when the loads are the
+# paper's); the black lines are the fitted creep law
+# t/τ = artanh(δ/δ∞) − δ/δ∞ with the per-load τ and
+# loading offset t₀.
+
 # %%
 paper_tau_s = dict(zip((round(1e3 * F, 9) for F in paper.LOADS), paper.TAU))
 joint = pd.DataFrame(material["per_load"]).set_index("load_mN")
 table = fits[["tau_s", "tau_se_s", "t0_s", "delta_inf_m", "rms_a_m"]].join(
     joint[["tau_s", "tau_se_s"]].add_suffix("_joint"))
 table["paper_tau_s"] = [paper_tau_s.get(round(L, 9), np.nan) for L in table.index]
-table
+tables.auto(table.reset_index(), digits=4, missing={"paper_tau_s": "— (not a paper load)"})
 
 # %%
 print(f"joint fit: E_tilde = {material['E_tilde_Pa'] / 1e6:.2f} ± {material['E_tilde_se_Pa'] / 1e6:.2f} MPa, "
@@ -90,10 +113,10 @@ print("tau ratios to the smallest load: " + ", ".join(f"{r:.2f}" for r in taus /
       + ", ".join(f"{r:.2f}" for r in np.sqrt(fits.index.to_numpy() / fits.index[0])))
 
 # %% [markdown]
-# **Comparison with the paper.** The curves have the paper's shape: $\delta/\delta_\infty \propto t^{1/3}$
-# at $t \ll \tau$ (creep law, $u \approx (3t/\tau)^{1/3}$) and a plateau at 1 for $t \gtrsim 10\,\tau$,
+# **Comparison with the paper.** The curves have the paper's shape: δ/δ∞ ∝ t<sup>1/3</sup>
+# at t ≪ τ (creep law, u ≈ (3t/τ)<sup>1/3</sup>) and a plateau at 1 for t ≳ 10 τ,
 # with later saturation at larger loads. The table gives the fitted τ per load (separately and in
 # the joint fit) beside the paper's τ where the load is one of the paper's. For one material
-# τ = a0²/(4κẼ) ∝ $F_n^{1/2}$ (printed above against the fitted ratios); the paper's three τ do not
+# τ = a0²/(4κẼ) ∝ Fₙ<sup>1/2</sup> (printed above against the fitted ratios); the paper's three τ do not
 # follow that law (its smallest-load τ is about 20 % below it), which the report's claims table
 # discusses. The joint fit's Ẽ and κ are printed above beside the paper's.

@@ -49,15 +49,38 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from IPython.display import Markdown, display
+
 from poroslide import paper
-from poroslide.pipeline import figures
+from poroslide.pipeline import figures, summary, tables
 
 plt = figures.style()
-pd.set_option("display.max_colwidth", 200)
 truth = json.loads(Path(truth_json).read_text())
 print(f"set-up of this run: R = {truth['R_m'] * 1e3:g} mm, e0 = {truth['e0_m'] * 1e6:g} µm, "
       f"Ẽ = {truth['E_tilde_Pa'] / 1e6:g} MPa, κ = {truth['kappa_m4_per_N_s']:.3g} m⁴/N s, loads "
       + ", ".join(f"{row['load_mN']:g}" for row in truth["loads"]) + " mN")
+
+# %% [markdown]
+# ## Summary
+
+# %%
+recovered = pd.read_csv(recovered_csv)
+Markdown(summary.report_summary(recovered, *(pd.read_csv(p) for p in (coverage_csv, claims_csv, speed_ratios_csv,
+                                                                      hard_cases_csv))))
+
+# %%
+summary.overview_table(recovered)
+
+# %% [markdown]
+# ## Contents
+#
+# 1. [Recovered against true parameters](#1.-Recovered-against-true-parameters)
+# 2. [Calibration over replicates](#2.-Calibration-over-replicates)
+# 3. [The paper's claims](#3.-The-paper's-claims)
+# 4. [Speed against error](#4.-Speed-against-error)
+# 5. [Hard cases](#5.-Hard-cases)
+# 6. [The friction closure α(ζ)](#6.-The-friction-closure-%CE%B1(%CE%B6))
+# 7. [Permeability from sliding](#7.-Permeability-from-sliding-(issue-15))
 
 # %% [markdown]
 # ## 1. Recovered against true parameters
@@ -65,8 +88,7 @@ print(f"set-up of this run: R = {truth['R_m'] * 1e3:g} mm, e0 = {truth['e0_m'] *
 # (table `recovered.csv`, rule `report_tables`).
 
 # %%
-recovered = pd.read_csv(recovered_csv)
-recovered.style.format({"truth": "{:.5g}", "estimate": "{:.5g}", "se": "{:.2g}", "rel_error": "{:+.2e}", "z": "{:+.2f}"})
+summary.recovered_table(recovered)
 
 # %% [markdown]
 # Péclet numbers: Pe from the fitted τ (as the paper does) against Pe from the true τ, both with the measured a.
@@ -74,7 +96,9 @@ recovered.style.format({"truth": "{:.5g}", "estimate": "{:.5g}", "se": "{:.2g}",
 # %%
 pe_cmp = pd.read_csv(peclet_check_csv)
 print(f"max |Pe_fitted/Pe_true − 1| = {pe_cmp.rel_diff.abs().max():.2e} over {len(pe_cmp)} friction data")
-pe_cmp.groupby("load_mN").rel_diff.agg(["mean", "std", "min", "max"])
+tables.for_people(pe_cmp.groupby("load_mN").rel_diff.agg(["mean", "std", "min", "max"]).reset_index(),
+                  {"load_mN": "load (mN)", "mean": "mean", "std": "SD", "min": "min", "max": "max"},
+                  digits={"load_mN": "int", "mean": 2, "std": 2, "min": 2, "max": 2}, signed=["mean", "min", "max"])
 
 # %% [markdown]
 # ## 2. Calibration over replicates
@@ -85,20 +109,20 @@ pe_cmp.groupby("load_mN").rel_diff.agg(["mean", "std", "min", "max"])
 
 # %%
 coverage = pd.read_csv(coverage_csv)
-fig, axs = plt.subplots(1, 2, figsize=(9, 3.6), sharey=False)
+fig, axs = plt.subplots(1, 2, figsize=(9, max(3.6, 0.9 + 0.24 * len(coverage))), sharey=False)
 for ax, tag in zip(axs, ("68", "95")):
     nominal = coverage[f"nominal_{tag}"].iloc[0]
-    labels = [f"{p.split('_')[0]} {l}, σa = {n:g} µm" for p, l, n in zip(coverage.parameter, coverage.load, coverage.noise_a_um)]
+    labels = [f"{summary.NAMES.get(p, p)} {l}, σa = {n:g} µm" for p, l, n in zip(coverage.parameter, coverage.load, coverage.noise_a_um)]
     y = np.arange(len(coverage))
     ax.errorbar(coverage[f"coverage_{tag}"], y, xerr=coverage[f"coverage_{tag}_se"], fmt="o", ms=3, color="k")
     ax.axvline(nominal, color="r", lw=1)
-    ax.set_yticks(y, labels, fontsize=6)
+    ax.set_yticks(y, labels, fontsize=8)
     ax.set_xlabel(f"observed coverage (nominal {nominal:.3f})")
 fig.tight_layout()
 figures.save(fig, coverage_png)
 n_bad = int(coverage.off_68.sum() + coverage.off_95.sum())
 print(f"{n_bad} of {2 * len(coverage)} coverages differ from nominal by more than 3 binomial SE")
-coverage
+display(tables.auto(coverage.replace({"parameter": summary.NAMES}), digits=3))
 
 # %% [markdown]
 # ## 3. The paper's claims
@@ -108,8 +132,9 @@ coverage
 
 # %%
 claims = pd.read_csv(claims_csv)
-print(claims.verdict.str.extract(r"^(reproduced|differs|misprint)")[0].value_counts().to_string())
-claims
+display(Markdown(summary.claims_counts(claims)))
+tables.for_people(claims, {"claim": "claim", "paper_value": "paper", "computed_value": "this project",
+                           "verdict": "verdict", "check": "checked by"})
 
 # %% [markdown]
 # ## 4. Speed against error
@@ -151,7 +176,11 @@ figures.save(fig, work_precision_png)
 ratios = pd.read_csv(speed_ratios_csv)
 print(f"at equal (or better) accuracy the lightning solver is {ratios.speed_ratio.min():.0f}–"
       f"{ratios.speed_ratio.max():.0f} times faster than the paper's procedure")
-ratios
+tables.for_people(ratios, {"vbar": "v̄", "paper_step": "paper's step", "paper_err_abar": "paper: error of ā",
+                           "paper_time_s": "paper: time (s)", "lightning_err_abar": "lightning: error of ā",
+                           "lightning_time_s": "lightning: time (s)", "speed_ratio": "speed-up"},
+                  digits={"vbar": 3, "paper_step": 3, "paper_err_abar": 2, "paper_time_s": 2,
+                          "lightning_err_abar": 2, "lightning_time_s": 2, "speed_ratio": 2})
 
 # %%
 pe_rows = contact[contact.table == "peclet"]
@@ -165,13 +194,18 @@ print(f"whole branch, {int(br.param)} points for Pe in [1, {br.pe:.0f}]: {br.tim
 # finite-difference one; the joint fit includes the per-load fits that give its starting values).
 
 # %%
-pd.read_csv(bench_fits_csv).drop(columns=["machine", "blas_threads"])
+tables.for_people(pd.read_csv(bench_fits_csv),
+                  {"method": "method", "param": "points", "time_s": "time (s)", "err_tau": "error of τ",
+                   "err_E": "error of Ẽ", "err_kappa": "error of κ", "nfev": "function evaluations"},
+                  digits={"param": "int", "time_s": 2, "err_tau": 2, "err_E": 2, "err_kappa": 2, "nfev": "int"})
 
 # %% [markdown]
 # Per-rule wall times of this workflow run (Snakemake `benchmark:` files; rule `rule_times`).
 
 # %%
-pd.read_csv(rule_times_csv)
+tables.for_people(pd.read_csv(rule_times_csv).sort_values("wall_s", ascending=False),
+                  {"rule": "rule", "wall_s": "wall time (s)", "max_rss_MB": "peak memory (MB)"},
+                  digits={"wall_s": 3, "max_rss_MB": 3})
 
 # %% [markdown]
 # ## 5. Hard cases
@@ -179,7 +213,9 @@ pd.read_csv(rule_times_csv)
 # `success`, and the message or the exception raised.
 
 # %%
-pd.read_csv(hard_cases_csv)
+tables.for_people(pd.read_csv(hard_cases_csv), {"case": "case", "value": "value returned", "estimated_error":
+                                                "estimated error", "success": "success", "outcome": "outcome"},
+                  digits={"estimated_error": 2}, missing={"value": "none (raised)", "estimated_error": "—"})
 
 # %% [markdown]
 # ## 6. The friction closure α(ζ)
@@ -229,16 +265,18 @@ print(f"α = 0 at the model's friction peak, Pe = {c['pe_start']:.2f} (ζ = {c['
 
 # %%
 sliding_comparison = pd.read_csv(sliding_comparison_csv)
-sliding_comparison
+tables.auto(sliding_comparison, digits=3)
 
 # %%
 cov_s = pd.read_csv(sliding_coverage_csv)
-cov_s[["quantity", "load_mN", "noise_ab_um", "n", "bias_rel", "spread_rel", "mean_se_rel", "coverage_68",
-       "coverage_68_se", "coverage_95", "coverage_95_se"]].round(4)
+tables.auto(cov_s[["quantity", "load_mN", "noise_ab_um", "n", "bias_rel", "spread_rel", "mean_se_rel", "coverage_68",
+                   "coverage_68_se", "coverage_95", "coverage_95_se"]].replace({"quantity": summary.NAMES}),
+            digits=3, missing={"load_mN": "joint"})
 
 # %%
-pd.read_csv(sliding_paper_csv)[["load_mN", "reading", "v_peak_m_s", "tau_s", "a0_m", "vbar_peak",
-                                "kappa_indentation_m4_per_N_s", "kappa_sliding_m4_per_N_s", "ratio"]]
+tables.auto(pd.read_csv(sliding_paper_csv)[["load_mN", "reading", "v_peak_m_s", "tau_s", "a0_m", "vbar_peak",
+                                            "kappa_indentation_m4_per_N_s", "kappa_sliding_m4_per_N_s", "ratio"]],
+            digits=3)
 
 # %%
 joint_k = sliding_comparison[(sliding_comparison.fit == "joint") & (sliding_comparison.quantity == "kappa_m4_per_N_s")]

@@ -1,4 +1,5 @@
-# Figure notebooks (jupytext sources in notebooks/) executed with papermill, rendered to HTML.
+# Figure notebooks (jupytext sources in notebooks/) executed with papermill, rendered to HTML, in
+# one Python process per notebook (scripts/run_notebook.py; parameters as a dict, no shell).
 # One rule per notebook (render_<name>), so that each figure carries its own report caption; the captions
 # (workflow/report/*.rst) are Jinja templates that read the run's config and these params.
 # Each notebook also writes <name>.axes.json: its axes' limits and the range of the data drawn in them.
@@ -18,7 +19,7 @@ for _nb in NOTEBOOKS:
             pdf=f"results/figures/{_nb}.pdf",
             axes=f"results/figures/{_nb}.axes.json",
         params:
-            args=lambda wc, output, nb=_nb: papermill_args(nb, output),
+            parameters=lambda wc, output, nb=_nb: notebook_parameters(nb, output),
             legend=LEGEND["indentation" if _nb == "figS1_indentation" else "friction"],  # for the caption
         conda:
             "../envs/poroslide.yaml"
@@ -26,5 +27,5 @@ for _nb in NOTEBOOKS:
             f"logs/notebooks/{_nb}.log",
         benchmark:
             f"results/benchmarks/rules/render_{_nb}.tsv"
-        shell:
-            NOTEBOOK_SHELL
+        script:
+            "../scripts/run_notebook.py"

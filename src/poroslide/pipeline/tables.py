@@ -1,0 +1,161 @@
+"""Tables for people: what the notebooks display (the CSV files keep every digit).
+
+`for_people` turns a DataFrame into a pandas ``Styler``: the chosen columns under headers with
+units, no index column, numbers with significant digits chosen per column (powers of ten
+written ×10ⁿ, minus signs as −), a word instead of NaN, and long text left-aligned and wrapped,
+never truncated.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+import numpy as np
+
+#: Fixed-point notation for 10^LOW <= |x| < 10^HIGH, ×10ⁿ notation outside.
+LOW, HIGH = -3, 5
+_SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def number(x, digits: int = 3, signed: bool = False, missing: str = "—") -> str:
+    """`x` with `digits` significant digits: ``0.0123``, ``43.1``, ``5.50 × 10⁻¹⁸``, ``−1.2``.
+
+    `signed` writes a + before positive values; NaN, None and ±inf give `missing`."""
+    if x is None or isinstance(x, str):
+        return missing if x is None else x
+    x = float(x)
+    if not math.isfinite(x):
+        return missing
+    if x == 0:
+        return "0"
+    e = math.floor(math.log10(abs(x)))
+    if round(abs(x), digits - 1 - e) >= 10.0 ** (e + 1):  # 9.996 with 3 digits rounds to 10.0
+        e += 1
+    if LOW <= e < HIGH:
+        decimals = digits - 1 - e
+        text = f"{abs(x):.{decimals}f}" if decimals >= 0 else f"{round(abs(x), decimals):.0f}"
+    else:
+        text = f"{abs(x) / 10.0 ** e:.{digits - 1}f} × 10{str(e).translate(_SUPERSCRIPT)}"
+    sign = "−" if x < 0 else ("+" if signed else "")
+    return sign + text
+
+
+def _formatter(spec, signed: bool, missing: str):
+    """A cell formatter from a column's spec: significant digits (int), "int", "text" or a callable."""
+    if callable(spec):
+        return spec
+    if spec == "int":
+        return lambda v: missing if _missing(v) else f"{int(round(float(v))):d}".replace("-", "−")
+    if spec == "text":
+        return lambda v: missing if _missing(v) else ("yes" if v is True else "no" if v is False else str(v))
+    return lambda v: ("yes" if v else "no") if isinstance(v, (bool, np.bool_)) else number(v, int(spec), signed, missing)
+
+
+def _integral(column) -> bool:
+    """All finite values of a numeric column are whole numbers (and not booleans)."""
+    from pandas.api.types import is_bool_dtype
+
+    if is_bool_dtype(column):
+        return False
+    v = np.asarray(column, dtype=float)
+    v = v[np.isfinite(v)]
+    return len(v) > 0 and bool(np.all(v == np.round(v))) and bool(np.all(np.abs(v) < 10.0 ** HIGH))
+
+
+def _missing(v) -> bool:
+    return v is None or (isinstance(v, float) and not math.isfinite(v))
+
+
+def for_people(df, columns: Mapping[str, str], *, digits: int | Mapping[str, object] = 3,
+               signed=(), missing: str | Mapping[str, str] = "—", scale: Mapping[str, float] | None = None,
+               caption: str | None = None):
+    """A Styler showing `columns` of `df` (a mapping source column → header with unit, in the
+    order shown).
+
+    Parameters
+    ----------
+    digits : int or mapping
+        Per source column: significant digits (int), ``"int"``, ``"text"`` or a callable
+        value → str; a single int applies to every numeric column. Text (object) columns are
+        shown as they are, left-aligned and wrapped.
+    signed : iterable of str
+        Columns whose positive values get a + (differences, z-scores).
+    missing : str or mapping
+        What NaN stands for (per column, e.g. ``{"load": "joint"}``); default an em dash.
+    scale : mapping, optional
+        Factors applied to columns before display, to show them in the header's unit
+        (e.g. ``{"delta_inf_m": 1e9}`` under "δ∞ (nm)").
+    """
+    missing_of = (lambda c: missing.get(c, "—")) if isinstance(missing, Mapping) else (lambda c: missing)
+    unknown = [c for c in columns if c not in df.columns]
+    if unknown:
+        raise KeyError(f"for_people: no column(s) {', '.join(unknown)}; the table has {', '.join(map(str, df.columns))}")
+    from pandas.api.types import is_bool_dtype, is_numeric_dtype
+
+    shown = df[list(columns)].reset_index(drop=True)
+    for c, factor in (scale or {}).items():
+        shown[c] = shown[c] * factor
+    formats, text_columns, long_columns = {}, [], []
+    for c in columns:
+        is_text = not (is_numeric_dtype(shown[c]) or is_bool_dtype(shown[c]))
+        explicit = isinstance(digits, Mapping) and c in digits
+        spec = digits.get(c, "text" if is_text else 3) if isinstance(digits, Mapping) else (
+            "text" if is_text else digits)
+        if not explicit and not is_text and _integral(shown[c]):
+            spec = "int"  # loads, counts: 50, not 50.0
+        if spec == "text" or is_bool_dtype(shown[c]):
+            text_columns.append(columns[c])
+        if spec == "text" and shown[c].astype(str).str.len().max() > 40:
+            long_columns.append(columns[c])
+        formats[columns[c]] = _formatter(spec, c in set(signed), missing_of(c))
+    shown = shown.rename(columns=dict(columns))
+    styler = shown.style.format(formats).hide(axis="index")
+    numeric = [h for h in shown.columns if h not in text_columns]
+    styler = styler.set_properties(subset=numeric, **{"text-align": "right", "white-space": "nowrap",
+                                                      "font-variant-numeric": "tabular-nums"})
+    short = [h for h in text_columns if h not in long_columns]
+    if short:
+        styler = styler.set_properties(subset=short, **{"text-align": "left", "white-space": "nowrap"})
+    if long_columns:  # long text wraps in a readable measure
+        styler = styler.set_properties(subset=long_columns, **{"text-align": "left", "white-space": "normal",
+                                                               "min-width": "12em", "max-width": "42em"})
+    styler = styler.set_table_styles([
+        {"selector": "th", "props": [("text-align", "left"), ("vertical-align", "bottom")]},
+        {"selector": "td", "props": [("vertical-align", "top")]},
+    ])
+    if caption:
+        styler = styler.set_caption(caption)
+    return styler
+
+
+#: Units of the project's column-name suffixes (longest first), for `auto`.
+UNIT_SUFFIXES = [("_m4_per_N_s", "m⁴ N⁻¹ s⁻¹"), ("_mm_s", "mm s⁻¹"), ("_m_s", "m s⁻¹"), ("_MPa", "MPa"),
+                 ("_mN", "mN"), ("_um", "µm"), ("_Pa", "Pa"), ("_MB", "MB"), ("_s", "s"), ("_m", "m"), ("_N", "N")]
+#: Symbols for the words of column names, for `auto`.
+SYMBOLS = {"E": "E", "tilde": "~", "kappa": "κ", "tau": "τ", "zeta": "ζ", "abar": "ā", "vbar": "v̄", "delta": "δ",
+           "inf": "∞", "a0": "a₀", "Ft": "Fₜ", "Fn": "Fₙ", "pe": "Pe", "se": "SE", "rel": "relative", "err": "error",
+           "sigma": "σ̄", "p": "p̄", "x": "x̄", "n": "number of", "over": "/", "t0": "t₀"}
+
+
+def header(column: str) -> str:
+    """A reader's header for a column named by the project's conventions: ``v_peak_mm_s`` →
+    "v peak (mm s⁻¹)", ``E_tilde_se_Pa`` → "Ẽ SE (Pa)", ``tau_s`` → "τ (s)"."""
+    base, unit = str(column), None
+    for suffix, u in UNIT_SUFFIXES:
+        if base.endswith(suffix) and len(base) > len(suffix):
+            base, unit = base[: -len(suffix)], u
+            break
+    words = [SYMBOLS.get(w, w) for w in base.split("_")]
+    text = " ".join(words).replace("E ~", "Ẽ").replace("δ ∞", "δ∞").replace(" / ", "/")
+    return f"{text} ({unit})" if unit else text
+
+
+def auto(df, digits: int = 4, **kwargs):
+    """`for_people` with headers from the column names (`header`); an index that is not a plain
+    row number becomes the first column."""
+    import pandas as pd
+
+    if not isinstance(df.index, pd.RangeIndex):
+        df = df.reset_index()
+    return for_people(df, {c: header(c) for c in df.columns}, digits=digits, **kwargs)
