@@ -1,5 +1,7 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
-description: poroslide workflow configuration
+description: >-
+  poroslide workflow configuration. Types are strict: integer means a YAML integer (200, not 200.0),
+  number a YAML float or integer (write 5.0e-6: YAML reads 5e-6 as text).
 type: object
 additionalProperties: false
 required: [synthetic, seed, material, loads_mN, velocities_mm_s, indentation, friction, scenes, model, benchmarks]
@@ -10,12 +12,16 @@ properties:
   synthetic: {type: boolean}
   seed: {type: integer, minimum: 0}
   inputs:
+    description: real-data mode only (synthetic false); beyond the schema, see poroslide.pipeline.config.validate
     type: object
     additionalProperties: false
     properties:
       indentation: {type: [string, "null"]}
       friction: {type: [string, "null"]}
   material:
+    description: >-
+      SI units; plausible magnitudes checked in poroslide.pipeline.config.PLAUSIBLE. With synthetic
+      false, R_m and e0_m must come from the user's own config file, not these defaults.
     type: object
     additionalProperties: false
     required: [R_m, e0_m]
