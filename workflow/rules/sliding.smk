@@ -47,7 +47,7 @@ rule bench_sliding_fit:
     output:
         table="results/benchmarks/sliding_fit.csv",
     params:
-        quick="--quick" if config["benchmarks"]["quick"] else "",
+        quick=config["benchmarks"]["quick"],
     threads: 2
     conda:
         "../envs/poroslide.yaml"
@@ -55,5 +55,5 @@ rule bench_sliding_fit:
         "logs/benchmarks/sliding_fit.log",
     benchmark:
         "results/benchmarks/rules/bench_sliding_fit.tsv"
-    shell:
-        "OPENBLAS_NUM_THREADS=1 python {input.script} --out {output.table} {params.quick} > {log} 2>&1"
+    script:
+        "../scripts/run_benchmark.py"

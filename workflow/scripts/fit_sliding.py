@@ -1,8 +1,5 @@
 """Rule fit_sliding: v_c, a0 per load and Ẽ, κ jointly from the contact shape; comparison with indentation."""
-import json
 import sys
-
-import pandas as pd
 
 from poroslide.friction import alpha_linear
 from poroslide.pipeline import io
@@ -12,8 +9,8 @@ sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 p = snakemake.params
 friction = io.read_friction(snakemake.input.friction)
 table = fit_sliding_table(friction, R=p.R_m, e0=p.e0_m, mode=p.mode, alpha=alpha_linear(p.alpha0))
-material = json.loads(open(snakemake.input.material, encoding="utf-8").read())
-comparison = comparison_table(table, pd.read_csv(snakemake.input.per_load), material)
+per_load, material = io.read_fit(snakemake.input.per_load, snakemake.input.material)
+comparison = comparison_table(table, per_load, material)
 io.write_csv(table, snakemake.output.sliding)
 io.write_csv(comparison, snakemake.output.comparison)
 print(table.to_string())
