@@ -455,3 +455,13 @@ def test_paths_a_shell_would_mangle_and_damaged_outputs(tmp_path):
     cwd, p = snakemake_in(tmp_path, CONFIGS / "weird_paths.yaml", "results/fit/material.json", "results/peclet.csv")
     assert p.returncode == 0, p.stderr[-3000:]
     assert material.read_bytes() == good
+
+
+def test_the_workflow_has_one_onstart_handler():
+    """Snakemake keeps only the last `onstart:` defined: a second one would silently drop the other's
+    work (here: removing the partial files of killed jobs)."""
+    handlers = [f.name for f in (ROOT / "workflow").rglob("*.smk") for line in f.read_text().splitlines()
+                if line.startswith("onstart:")] + [l for l in (ROOT / "Snakefile").read_text().splitlines()
+                                                    if l.startswith("onstart:")]
+    assert len(handlers) == 1, handlers
+    assert "remove_partial_files()" in (ROOT / "workflow/rules" / handlers[0]).read_text()

@@ -73,7 +73,9 @@ def check_slurm():
 
 
 onstart:
+    # the workflow's one onstart handler (Snakemake keeps only the last one defined).
     # the executor is known only once the run starts (not while the Snakefile is read); onstart runs
     # after the DAG is built and before the first job is submitted, never in a dry run
+    remove_partial_files()  # common.smk
     if getattr(workflow.executor_plugin, "name", None) == "slurm" and workflow.is_main_process:
         check_slurm()

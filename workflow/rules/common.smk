@@ -46,10 +46,12 @@ if all(Path(f).exists() for f in ("results/fit/per_load.csv", "results/fit/mater
         sys.exit(f"output error: {err}")
 
 
-onstart:
-    # temporary files of jobs killed before their atomic rename (kill -9): never outputs, removed
-    for _f in partial_files("results", "data_synthetic"):
-        _f.unlink(missing_ok=True)
+def remove_partial_files():
+    """Temporary files of jobs killed before their atomic rename (kill -9): never outputs. Called by
+    the workflow's one `onstart` handler (cluster.smk; Snakemake keeps only the last one defined),
+    so it runs when a run starts, never in a dry run."""
+    for f in partial_files("results", "data_synthetic"):
+        f.unlink(missing_ok=True)
 
 
 FIELD_PE = [f"{pe:g}" for pe in config["model"]["field_pe"]]
