@@ -425,7 +425,7 @@ def test_flat_indentation_curve_stops_the_fit_with_its_reason(tmp_path):
 @pytest.mark.slow
 def test_paths_a_shell_would_mangle_and_damaged_outputs(tmp_path):
     """Input names with spaces, quotes, $(...), backticks, ;, &, ( and non-ASCII run through the fit and
-    the Péclet table (the notebook rules still use a shell string: not covered here); a temporary file
+    the Péclet table (the notebooks: test_paths_a_shell_would_mangle_reach_every_figure); a temporary file
     left by a killed job is removed at the start; a truncated fit output stops the next run with the
     file to delete, and deleting it rebuilds it."""
     cfg = yaml.safe_load((CONFIGS / "weird_paths.yaml").read_text())
@@ -465,3 +465,25 @@ def test_the_workflow_has_one_onstart_handler():
                                                     if l.startswith("onstart:")]
     assert len(handlers) == 1, handlers
     assert "remove_partial_files()" in (ROOT / "workflow/rules" / handlers[0]).read_text()
+
+
+NOTEBOOKS_VIA_SHELL = "NOTEBOOK_SHELL" in (ROOT / "workflow/rules/common.smk").read_text()
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(NOTEBOOKS_VIA_SHELL, reason="the notebook rules still build a shell string (replaced by the "
+                    "Python notebook runner); this test runs once that has landed")
+def test_paths_a_shell_would_mangle_reach_every_figure(tmp_path):
+    """The same input names through the whole real-data build, figure notebooks included: every figure
+    is drawn, no injected command ran, no temporary file is left."""
+    cfg = yaml.safe_load((CONFIGS / "weird_paths.yaml").read_text())
+    inputs = {cfg["inputs"]["indentation"]: IND, cfg["inputs"]["friction"]: FRI}
+    cwd, p = snakemake_in(tmp_path, CONFIGS / "weird_paths.yaml", inputs=inputs)
+    assert p.returncode == 0, p.stderr[-3000:]
+    assert not list(cwd.rglob("QA_INJECTED*"))
+    figures = sorted(f.stem for f in (cwd / "results" / "figures").glob("*.png"))
+    assert figures == sorted(f.stem for f in (ROOT / "notebooks").glob("fig*.py"))
+    assert not [f for f in (cwd / "results").rglob("*") if f.name.startswith(".") or f.name.endswith(".source.ipynb")]
+    notebook = json.loads((cwd / "results/notebooks/fig02_friction_velocity.ipynb").read_text())
+    # the name reached papermill intact
+    assert notebook["metadata"]["papermill"]["parameters"]["friction_csv"] == cfg["inputs"]["friction"]
