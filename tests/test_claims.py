@@ -31,7 +31,7 @@ def _branch(pe_peak):
 @pytest.fixture(scope="module")
 def inputs():
     truth = synthetic.truth(Material(**paper.MATERIAL), np.asarray(paper.LOADS))
-    per_load = pd.DataFrame([dict(load_mN=r["load_mN"], tau_s=r["tau_s"]) for r in truth["loads"]])
+    per_load = pd.DataFrame([dict(load_mN=r["load_mN"], tau_s=r["tau_s"], a0_m=r["a0_m"]) for r in truth["loads"]])
     fit = dict(E_tilde_Pa=paper.E_TILDE * 1.01, E_tilde_se_Pa=0.05e6)
     return dict(truth=truth, per_load=per_load, material_fit=fit, friction=_friction(truth), branch=_branch(1.7))
 
@@ -49,7 +49,7 @@ def _row(table, start):
 
 def test_every_claim_has_a_verdict_and_a_check(table):
     assert table.index.is_unique and len(table) >= 20
-    assert table.verdict.str.match(r"^(reproduced|differs because|misprint: )").all()
+    assert table.verdict.str.match(r"^(reproduced|partly reproduced|differs because|misprint: )").all()
     assert (table.check.str.len() > 0).all() and (table.paper_value.str.len() > 0).all()
 
 
@@ -90,6 +90,19 @@ def test_friction_peak_claim_follows_the_branch(inputs, table):
     far = _branch(40.0)
     row = _row(claims_table(**dict(inputs, branch=far)).set_index("claim"), "the friction peak is at Pe")
     assert row.computed_value.startswith(peak(far)) and row.verdict.startswith("differs")
+
+
+def test_incompressible_bound_row_follows_the_set_up(inputs, table):
+    """The bound is computed for the run's R, e0, Ẽ (the bound a/a0 scales as Ẽ^(1/12))."""
+    from poroslide import incompressible
+
+    row = _row(table, "incompressible-layer a/a0")
+    t = inputs["truth"]
+    bound, _ = incompressible.bound_ratio(t["R_m"], t["e0_m"], t["E_tilde_Pa"], np.asarray(paper.LOADS))
+    assert ", ".join(f"{b:.3g}" for b in bound) in row.computed_value and row.verdict.startswith("partly reproduced")
+    stiff = dict(inputs, truth=dict(t, E_tilde_Pa=2 * t["E_tilde_Pa"]))
+    row2 = _row(claims_table(**stiff).set_index("claim"), "incompressible-layer a/a0")
+    assert ", ".join(f"{b * 2 ** (1 / 12):.3g}" for b in bound) in row2.computed_value
 
 
 def test_friction_power_laws_recover_an_exact_power_law():

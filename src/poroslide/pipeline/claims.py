@@ -12,12 +12,14 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .. import paper
+from .. import incompressible, paper
 from ..contact import contact_at_peclet, contact_at_velocity, zeta_limit
 from ..friction import energy_release_poro
 from ..indentation import material_constants, static_scales
 from ..material import Material
 from ..sliding import friction_ratio_circular
+from .analysis import peclet_table
+from .regimes import regime_exponents
 from .report import friction_power_laws
 from .scene_choice import trailing_min_pressure
 
@@ -96,14 +98,19 @@ def claims_table(*, truth: dict, per_load: pd.DataFrame, material_fit: dict, fri
         "differs because the model's v_c is 3–4× smaller; it does decrease with load, as observed",
         "Eq. v_c with the truth; argmax of Ft(v) per load"))
 
-    below, above = _exponents(laws)
-    rows.append(_row("exponent of Ft(v) below v_c", f"{paper.FT_EXPONENT_LOW:g} ± 0.05", f"{below:.2f} (synthetic data); 0.5 (model)",
+    reg = regime_exponents(peclet_table(friction, per_load)).set_index("regime")
+    rise, fall = reg.loc["rising"], reg.loc["falling"]
+    rows.append(_row("exponent of Ft(v) below v_c", f"{paper.FT_EXPONENT_LOW:g} ± 0.05",
+                     f"{rise.exponent:.2f} ± {rise.se:.2f} (synthetic data, {rise.n_points:.0f} points at Pe < 1); "
+                     "0.5 (model)",
                      "differs because the model's law is Ft ∝ √Pe (Eq. friction:force), exponent 0.5",
-                     "power-law fit of Ft(v) below each load's peak, averaged over loads"))
-    rows.append(_row("exponent of Ft(v) above v_c", f"{paper.FT_EXPONENT_HIGH:g} ± 0.05".replace("-", "−"), f"{above:.2f} (synthetic data, α = 0)",
+                     "one slope shared by the loads, fitted over the points at Pe < 1 only (pipeline.regimes)"))
+    rows.append(_row("exponent of Ft(v) above v_c", f"{paper.FT_EXPONENT_HIGH:g} ± 0.05".replace("-", "−"),
+                     f"{fall.exponent:.2f} ± {fall.se:.2f} (synthetic data, α = 0, {fall.n_points:.0f} points)",
                      "differs because with α ≡ 0 this project's Pe > 1 extension decays more slowly; "
                      "the report's closure section gives the α(ζ) that −0.6 needs",
-                     "power-law fit of Ft(v) above each load's peak, averaged over loads"))
+                     "one slope shared by the loads, over the points past each load's friction maximum "
+                     "(pipeline.regimes)"))
 
     b = branch[branch.success]
     pe_peak = float(b.pe.iloc[int(np.argmax(b.Ft_over_Fn.to_numpy()))])
@@ -117,21 +124,35 @@ def claims_table(*, truth: dict, per_load: pd.DataFrame, material_fit: dict, fri
     rows.append(_row("asymmetry ζ at Pe = 50", f"{paper.ZETA_AT_PE50:g}", f"{z50.zeta:.4f} (error ≤ {z50.error:.0e})",
                      "reproduced" if abs(z50.zeta - paper.ZETA_AT_PE50) <= 0.01 else "differs",
                      "Pe > 1 contact solver (lightning), checked against scikit-fem in the tests"))
-    rows.append(_row("minimum measured ζ (about 0.7) consistent with the model", f"ζ_min ≈ 0.7 (data); model {paper.ZETA_AT_PE50:g} at Pe = 50",
-                     f"model ζ decreases monotonically to ζ∞ = {zeta_limit():.4f} as Pe → ∞ (ζ = {z50.zeta:.2f} at Pe = 50), "
-                     "so any ζ ≥ 0.39 is reachable", "reproduced",
-                     "computed branch and the limit where min P on the trailing axis reaches 0"))
+    pe_data = peclet_table(friction, per_load)
+    pe_top = float(pe_data.Pe.max())
+    zeta_top = contact_at_peclet(min(pe_top, 1e12)).zeta if pe_top > 1 else 1.0
+    rows.append(_row("minimum measured ζ (about 0.7), then a rise at the highest velocities",
+                     "ζ_min ≈ 0.7, rising again at the highest v",
+                     f"model ζ decreases monotonically (ζ∞ = {zeta_limit():.6f} as Pe → ∞); at the data's highest "
+                     f"Pe = {pe_top:.3g} it is {zeta_top:.2f}",
+                     "differs because the model's ζ keeps falling below the measured minimum and never rises "
+                     "(the paper attributes the rise to the layer becoming incompressible)",
+                     "contact solver at the largest Pe of the Péclet table; the branch is monotone (hard-case tests)"))
 
     high = friction.sort_values("v_mm_s").groupby("load_mN").tail(1)
     ab_high = []
     for L, v in zip(high.load_mN, high.v_mm_s):
         s = static_scales(R, e0, E, kappa, L * 1e-3)
         ab_high.append(contact_at_velocity(v * 1e-3 / float(s.v_c)).abar)
-    rows.append(_row("incompressible-layer a/a0 (lower bounds) at " + load_names, _fmt(paper.A_OVER_A0_INCOMPRESSIBLE),
-                     "this model's ā at 1 mm/s: " + _fmt(ab_high),
-                     "differs because not computed here: the bound needs Perriot's layered elastic contact model; "
-                     "this model's ā falls below it, consistent with the paper's remark that the model "
-                     "overestimates the reduction", "contact solver at the highest velocity of each load"))
+    bound, _ = incompressible.bound_ratio(R, e0, E, loads * 1e-3)
+    target = np.asarray(paper.A_OVER_A0_INCOMPRESSIBLE)
+    below = [f"{a:.2f} < {b:.2f}" for a, b in zip(ab_high, bound) if a < b]
+    rows.append(_row("incompressible-layer a/a0 (lower bounds) at " + load_names, _fmt(target),
+                     "thin bonded incompressible layer (ν = 0.45, no shear at the sphere): " + _fmt(bound)
+                     + f"; ratio to the paper's {_fmt(bound / target)}; this model's ā at the highest velocity: "
+                     + _fmt(ab_high),
+                     "partly reproduced: the same Fn^(−1/12) load dependence, values "
+                     f"{100 * (bound / target - 1).min():.0f}–{100 * (bound / target - 1).max():.0f} % above "
+                     "Perriot's (the thin-layer limit drops finite-thickness terms)"
+                     + ("; the model's contact falls below the bound (" + ", ".join(below) + ")" if below else ""),
+                     "poroslide.incompressible (closed form checked against an obstacle-problem solution); "
+                     "contact solver at the highest velocity of each load"))
 
     rows.append(_row("cavitation at the rear", "Fn ≥ 700 mN, above 0.1 mm/s (700 mN) and 0.05 mm/s (1 N)",
                      _cavitation_summary(R, e0, E, kappa),
