@@ -194,12 +194,6 @@ def claims_table(*, truth: dict, per_load: pd.DataFrame, material_fit: dict, fri
     return pd.DataFrame(rows)
 
 
-def _exponents(laws, min_points: int = 3):
-    """Mean over loads of the fitted exponents below and above the peak, from fits on ≥ `min_points` points."""
-    below = laws.exponent_below[laws.n_below >= min_points]
-    above = laws.exponent_above[laws.n_above >= min_points]
-    return float(np.mean(below)), float(np.mean(above))
-
 
 def _cavitation_summary(R, e0, E, kappa):
     material = Material(R, e0, E, kappa)
