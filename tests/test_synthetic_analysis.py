@@ -99,3 +99,23 @@ def test_radii_measured_on_scenes_are_within_a_pixel_of_the_model():
     assert (abs(measured["a_um"] - exact["a_um"]) < px).all()
     assert (abs(measured["b_um"] - exact["b_um"]) < px).all()
     assert not np.array_equal(measured["a_um"], exact["a_um"])
+
+
+def test_replicate_outputs_do_not_depend_on_the_seeds_per_job(tmp_path):
+    """The calibration study's all.csv and coverage.csv: same bytes with 1 and with 3 seeds per job."""
+    times = np.geomspace(0.1, 3000, 12)
+    outputs = {}
+    for per_job in (1, 3):
+        d = tmp_path / f"per_job{per_job}"
+        d.mkdir()
+        paths = []
+        for first in range(0, 3, per_job):
+            rows = analysis.replicate_chunk(MAT, LOADS[:2], times, seeds=range(first, first + per_job),
+                                            noise_levels_m=[5e-7, 2e-6])
+            paths.append(d / f"seeds{first}.csv")
+            analysis.write_replicate_rows(rows, paths[-1])
+        analysis.collect_replicates(paths, d / "all.csv", d / "coverage.csv")
+        outputs[per_job] = [(d / f).read_bytes() for f in ("all.csv", "coverage.csv")]
+    assert outputs[1] == outputs[3]
+    table = pd.read_csv(tmp_path / "per_job1/coverage.csv")
+    assert (table["n"] == 3).all() and set(table["noise_a_um"]) == {0.5, 2.0}

@@ -41,6 +41,7 @@ model:
 
 replicates:               # calibration study of the fits (report): fresh data per seed
   n: 200
+  seeds_per_job: 50        # seeds per job (one cluster job each): job start-up stays under ~10 % of its time
   noise_a_um: [0.5, 2.0]   # noise levels on the contact radius
 
 sliding:                  # permeability from sliding (issue 15): v_c per load, Ẽ and κ from the contact shape

@@ -116,7 +116,9 @@ def notebook_parameters(name, output):
 
 
 BENCHMARKS = ["creep", "fits", "contact", "baselines", "fem"]
-REPLICATE_SEEDS = range(config["replicates"]["n"])
+# the replicate study's jobs: seeds 0..n-1 in consecutive chunks of replicates.seeds_per_job
+_n, _per_job = config["replicates"]["n"], config["replicates"]["seeds_per_job"]
+REPLICATE_CHUNKS = [range(first, min(first + _per_job, _n)) for first in range(0, _n, _per_job)]
 
 
 REPORT_TABLES = ["hard_cases", "claims", "coverage", "recovered", "peclet_check", "speed_ratios", "closure"]

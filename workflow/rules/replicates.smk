@@ -1,12 +1,14 @@
-# Calibration study: the generate-and-fit chain on N replicate datasets, one job per seed
-# (parallel under -j, one cluster job each under the SLURM profile), then the coverage table.
+# Calibration study: the generate-and-fit chain on N replicate datasets, in chunks of
+# replicates.seeds_per_job seeds (one job per chunk under -j, one cluster job per chunk under the
+# SLURM profile), then the coverage table. The rows of a seed do not depend on its chunk.
 
 
 rule fit_replicate:
     output:
-        rows="results/replicates/seed{seed}.csv",
+        rows="results/replicates/seeds{first}-{last}.csv",
     wildcard_constraints:
-        seed=r"\d+",
+        first=r"\d+",
+        last=r"\d+",
     params:
         material=config["material"],
         loads_mN=config["loads_mN"],
@@ -15,16 +17,16 @@ rule fit_replicate:
     conda:
         "../envs/poroslide.yaml"
     log:
-        "logs/replicates/seed{seed}.log",
+        "logs/replicates/seeds{first}-{last}.log",
     benchmark:
-        "results/benchmarks/rules/replicates/seed{seed}.tsv"
+        "results/benchmarks/rules/replicates/seeds{first}-{last}.tsv"
     script:
         "../scripts/fit_replicate.py"
 
 
 rule collect_replicates:
     input:
-        rows=expand("results/replicates/seed{seed}.csv", seed=REPLICATE_SEEDS),
+        rows=[f"results/replicates/seeds{c.start}-{c.stop - 1}.csv" for c in REPLICATE_CHUNKS],
     output:
         replicates="results/replicates/all.csv",
         coverage="results/replicates/coverage.csv",

@@ -88,9 +88,10 @@ properties:
   replicates:
     type: object
     additionalProperties: false
-    required: [n, noise_a_um]
+    required: [n, seeds_per_job, noise_a_um]
     properties:
       n: {type: integer, minimum: 2}
+      seeds_per_job: {type: integer, minimum: 1}
       noise_a_um:
         type: array
         minItems: 1

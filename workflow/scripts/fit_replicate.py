@@ -1,22 +1,18 @@
-"""Rule fit_replicate: one seed of the calibration study, at every noise level."""
+"""Rule fit_replicate: one chunk of seeds of the calibration study, at every noise level."""
 import sys
 
 import numpy as np
-import pandas as pd
 
-from poroslide.pipeline import io
-from poroslide.pipeline.analysis import replicate_fits
 from poroslide.material import Material
+from poroslide.pipeline.analysis import replicate_chunk, write_replicate_rows
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 p = snakemake.params
-m = p.material
-material = Material.from_config(m)
+material = Material.from_config(p.material)
 ind = p.indentation
 times = np.geomspace(ind["t_min_s"], ind["t_max_s"], ind["n_times"])
-seed = int(snakemake.wildcards.seed)
-rows = []
-for k, noise in enumerate(p.noise_a_um):
-    rows += replicate_fits(material, np.asarray(p.loads_mN, float) * 1e-3, times, seed=seed * 1000 + k,
-                           noise_a_m=noise * 1e-6, fit_offset=ind["fit_offset"])
-io.write_csv(pd.DataFrame(rows), snakemake.output.rows, float_format="%.12g")
+seeds = range(int(snakemake.wildcards.first), int(snakemake.wildcards.last) + 1)
+rows = replicate_chunk(material, np.asarray(p.loads_mN, float) * 1e-3, times, seeds=seeds,
+                       noise_levels_m=[noise * 1e-6 for noise in p.noise_a_um], fit_offset=ind["fit_offset"])
+write_replicate_rows(rows, snakemake.output.rows)
+print(f"seeds {seeds.start}..{seeds.stop - 1}: {len(rows)} rows")

@@ -14,6 +14,7 @@ from ..contact import ContactSolverError, contact_at_peclet, trace_branch
 from ..fitting import fit_joint, fit_load
 from ..friction import Closure, alpha_zero, friction_ratio, friction_ratio_error
 from ..sliding import peclet
+from . import io
 
 
 def fit_indentation_table(df: pd.DataFrame, *, R: float, e0: float, fit_offset: bool = False):
@@ -129,6 +130,42 @@ def replicate_fits(material, loads_N, times_s, *, seed: int, noise_a_m: float, f
              se=joint["kappa_se_m4_per_N_s"], truth=material.kappa),
     ]
     return [dict(r, seed=seed, noise_a_um=noise_a_m * 1e6) for r in rows]
+
+
+def replicate_chunk(material, loads_N, times_s, *, seeds, noise_levels_m, fit_offset: bool = False) -> list[dict]:
+    """`replicate_fits` for several seeds (in the order given) at every noise level: one job's rows.
+
+    Seed s at noise level k uses the stream seed 1000·s + k, whatever the chunk it runs in, so the
+    rows do not depend on how the seeds are split into jobs.
+    """
+    rows = []
+    for seed in seeds:
+        for k, noise in enumerate(noise_levels_m):
+            rows += replicate_fits(material, loads_N, times_s, seed=int(seed) * 1000 + k, noise_a_m=noise,
+                                   fit_offset=fit_offset)
+    return rows
+
+
+def write_replicate_rows(rows: list[dict], path) -> None:
+    """Write one job's replicate rows (`replicate_chunk`) as CSV, atomically."""
+    io.write_csv(pd.DataFrame(rows), path, float_format=REPLICATE_FLOAT_FORMAT)
+
+
+def collect_replicates(paths, replicates_out, coverage_out) -> pd.DataFrame:
+    """Concatenate the chunks' rows (in the order of `paths`), write them and the coverage table.
+
+    Returns the coverage table. The bytes written depend only on the seeds, not on the chunking.
+    """
+    rows = pd.concat([io.read_result_csv(f, columns=io.REPLICATE_COLUMNS, rule="fit_replicate") for f in paths],
+                     ignore_index=True)
+    io.write_csv(rows, replicates_out, float_format=REPLICATE_FLOAT_FORMAT)
+    table = coverage_table(rows)
+    io.write_csv(table, coverage_out)
+    return table
+
+
+#: Replicate rows are written with 12 significant digits (far below their statistical spread).
+REPLICATE_FLOAT_FORMAT = "%.12g"
 
 
 def coverage_table(replicates: pd.DataFrame) -> pd.DataFrame:
