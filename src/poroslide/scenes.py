@@ -185,7 +185,7 @@ def measure(image, pixel: float, R: float) -> Measurement:
     step = 0.25
     angles = np.linspace(0, 2 * np.pi, 720, endpoint=False)
     s = np.arange(0, c - 1, step)
-    prof = _bilinear(smooth, c + np.cos(angles)[:, None] * s, c + np.sin(angles)[:, None] * s)
+    prof = _ray_profiles(smooth, c, angles, s, T)
     r_half, ok = _first_crossing(prof, s, T)
     th = angles[ok]
     r = np.sqrt(np.maximum(r_half[ok] ** 2 - ring_shift, 0.0))
@@ -204,6 +204,26 @@ def measure(image, pixel: float, R: float) -> Measurement:
     b_px = rb if crescent else ring_rb
     return Measurement(a=a_px * pixel, b=b_px * pixel, zeta=b_px / a_px, n_edge_points=int(lead.sum()),
                        crescent=bool(crescent))
+
+
+def _ray_profiles(img, c, angles, s, T, block: int = 64):
+    """Bilinear samples of img along rays from (c, c) at distances s, up to each ray's first sample ≥ T.
+
+    The rays are sampled block by block outward and a ray stops once it has reached T; its later
+    samples are −inf. The first crossing is therefore the same as with every sample computed, at
+    the cost of the contact region only (not the whole field of view).
+    """
+    prof = np.full((len(angles), len(s)), -np.inf)
+    cos, sin = np.cos(angles), np.sin(angles)
+    todo = np.arange(len(angles))
+    for start in range(0, len(s), block):
+        ss = s[start:start + block]
+        part = _bilinear(img, c + cos[todo, None] * ss, c + sin[todo, None] * ss)
+        prof[todo, start:start + len(ss)] = part
+        todo = todo[~(part >= T).any(axis=1)]
+        if not todo.size:
+            break
+    return prof
 
 
 def _first_crossing(profiles, s, T):
