@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import brentq
 
-from _common import best_time, parser, write_csv
+from _common import best_time, parser, pick, write_csv
 from poroslide.indentation import depth_deficit, depth_fraction
 
 
@@ -34,7 +34,7 @@ def brentq_u(s):
 
 def main():
     args = parser(__doc__, "results/benchmarks/creep.csv").parse_args()
-    n = 40 if args.quick else 200
+    n = pick(args, quick=40, report=100, full=200)
     ranges = {"1e-12..1e-3": (1e-12, 1e-3), "1e-3..1": (1e-3, 1.0), "1..30": (1.0, 30.0), "30..300": (30.0, 300.0)}
     rows = []
     for name, (lo, hi) in ranges.items():

@@ -16,7 +16,7 @@ import pandas as pd
 import scipy.sparse.linalg as spla
 from scipy.optimize import minimize_scalar
 
-from _common import parser, rel, write_csv
+from _common import parser, pick, rel, write_csv
 from poroslide.contact import Resolution, solve_unit
 
 from poroslide_oracle.fem_contact import physical_mesh, solve_unit_fem
@@ -52,9 +52,9 @@ def p1_solve(zeta, level):
 
 def main():
     args = parser(__doc__, "results/benchmarks/fem.csv").parse_args()
-    zetas = [0.7] if args.quick else [0.9, 0.7, 0.56]
-    levels_p1 = [2, 3, 4] if args.quick else [2, 3, 4, 5, 6]
-    levels_p2 = [2, 3] if args.quick else [2, 3, 4, 5]
+    zetas = pick(args, quick=[0.7], report=[0.56], full=[0.9, 0.7, 0.56])
+    levels_p1 = pick(args, quick=[2, 3, 4], report=[2, 3, 4, 5, 6], full=[2, 3, 4, 5, 6])
+    levels_p2 = pick(args, quick=[2, 3], report=[2, 3, 4, 5], full=[2, 3, 4, 5])
     rows = []
     for z in zetas:
         ref = solve_unit(z, Resolution(56, 56))

@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import least_squares
 
-from _common import best_time, parser, rel, write_csv
+from _common import best_time, parser, pick, rel, write_csv
 from poroslide.fitting import fit_joint, fit_load
 from poroslide.indentation import contact_radius, depth_fraction, static_scales
 
@@ -35,7 +35,7 @@ def finite_difference_fit(t, a, a0g, taug):
 def main():
     args = parser(__doc__, "results/benchmarks/fits.csv").parse_args()
     rows = []
-    for n in ([20, 60] if args.quick else [10, 20, 60, 200, 600]):
+    for n in pick(args, quick=[20, 60], report=[10, 20, 60, 200, 600], full=[10, 20, 60, 200, 600]):
         t, a, sc = curve(0.2, n)
         tau = float(sc.tau)
         f = fit_load(t, a, R=R, e0=E0, Fn=0.2)

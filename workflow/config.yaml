@@ -60,4 +60,5 @@ scenes:
 
 benchmarks:
   enabled: true            # false: skip the speed-against-error tables
-  quick: false             # true: fewer cases (smoke test)
+  quick: false             # true: fewest cases (smoke test)
+  full: false              # true: every case; false: the cases behind the report's statements (~20 s)

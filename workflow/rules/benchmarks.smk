@@ -1,5 +1,10 @@
 # Speed-against-error tables (benchmarks/*.py). Two threads: with -j2 each runs alone,
-# so its timings are not disturbed by other jobs. Run as an argument list, no shell.
+# so its timings are not disturbed by other jobs. Run as an argument list, no shell. By default
+# the cases behind the report's statements; benchmarks.full: true for every case (the CSVs'
+# case_set column says which).
+
+if config["benchmarks"]["quick"] and config["benchmarks"]["full"]:
+    sys.exit("config: benchmarks.quick and benchmarks.full exclude each other; set at most one to true")
 
 
 rule run_benchmark:
@@ -10,7 +15,7 @@ rule run_benchmark:
     wildcard_constraints:
         name="|".join(BENCHMARKS),
     params:
-        quick=config["benchmarks"]["quick"],
+        case_set="quick" if config["benchmarks"]["quick"] else "full" if config["benchmarks"]["full"] else "report",
     threads: 2
     conda:
         "../envs/poroslide.yaml"

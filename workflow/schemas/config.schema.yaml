@@ -132,7 +132,8 @@ properties:
   benchmarks:
     type: object
     additionalProperties: false
-    required: [enabled, quick]
+    required: [enabled, quick, full]
     properties:
       enabled: {type: boolean}
       quick: {type: boolean}
+      full: {type: boolean}
