@@ -10,6 +10,8 @@ import pytest
 
 from poroslide_oracle import fem_contact as fc
 
+pytestmark = pytest.mark.slow  # the oracle's own checks, with the FEM comparison (CI: pytest -m slow)
+
 
 # ---------------------------------------------------------------- ζ = 1
 def test_zeta_one_exact_solution():

@@ -11,10 +11,14 @@
 
 Each dataset draws from its own stream, ``numpy.random.default_rng([seed, k])``,
 so the same seed and configuration give the same numbers, and changing one
-dataset's settings leaves the other's draws unchanged.
+dataset's settings leaves the other's draws unchanged. The steady contacts are
+solved once per (v̄, rtol) in a process and reused by later datasets (the draws
+differ, the model does not).
 """
 
 from __future__ import annotations
+
+from functools import lru_cache
 
 import numpy as np
 
@@ -47,6 +51,12 @@ def indentation_dataset(material: Material, loads_N, times_s, *, noise_a_m: floa
     return {"load_mN": np.concatenate(load), "t_s": np.concatenate(time), "a_um": np.concatenate(radius)}
 
 
+@lru_cache(maxsize=1024)
+def _contact(vbar: float, rtol: float):
+    """The steady contact at v̄ (immutable; its integrals are computed once, on first use)."""
+    return contact_at_velocity(vbar, rtol=rtol)
+
+
 def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_rel: float, noise_ab_m: float = 0.0,
                      seed: int, alpha: Closure = alpha_zero, rtol: float = 1e-10, radii: str = "scenes",
                      camera: Camera = Camera()) -> Columns:
@@ -66,7 +76,7 @@ def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_re
     for Fn in loads:
         sc = material.scales(Fn)
         for vi in v:
-            c = contact_at_velocity(float(vi / sc.v_c), rtol=rtol)
+            c = _contact(float(vi / sc.v_c), rtol)
             if not c.success:
                 raise RuntimeError(f"contact solve failed at Fn={Fn} N, v={vi} m/s: {c.message}")
             a, b = c.abar * float(sc.a0), c.zeta * c.abar * float(sc.a0)
