@@ -105,10 +105,11 @@ def main():
     p.add_argument("--source", default=str(ROOT), help="repository to clone (default: this one, committed state)")
     p.add_argument("--noop-runs", type=int, default=3)
     p.add_argument("--no-tests", action="store_true", help="skip the two test stages")
+    p.add_argument("--keep", metavar="DIR", help="clone into DIR (must not exist) and keep it, outputs included")
     args = p.parse_args()
     snakemake = [sys.executable, "-m", "snakemake"]
     with tempfile.TemporaryDirectory(prefix="poroslide-bench-") as tmp:
-        clone = Path(tmp) / "clone"
+        clone = Path(args.keep).resolve() if args.keep else Path(tmp) / "clone"
         log = Path(tmp) / "log.txt"
         subprocess.run(["git", "clone", "--quiet", args.source, str(clone)], check=True)
         ENV["PYTHONPATH"] = str(clone / "src")  # the clone's poroslide, for the tests as for the jobs
