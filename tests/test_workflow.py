@@ -73,8 +73,10 @@ def test_figures_are_deterministic(small_build, tmp_path):
 
 def test_data_and_fits_are_byte_identical_when_regenerated(small_build, tmp_path):
     wf = small_build.copy(tmp_path)
-    wf.run("-j2", "--forcerun", "generate_synthetic", *PRODUCTS)
-    assert (wf.path / DATA[0]).stat().st_mtime > (small_build.path / DATA[0]).stat().st_mtime  # regenerated
+    data_products = [f for f in PRODUCTS if not f.startswith("results/model/")]  # the model reads no data
+    wf.run("-j2", "--forcerun", "generate_synthetic", *data_products)
+    for f in data_products:
+        assert (wf.path / f).stat().st_mtime > (small_build.path / f).stat().st_mtime, f  # rebuilt
     assert digest(wf) == digest(small_build)
 
 
