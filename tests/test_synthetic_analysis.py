@@ -119,3 +119,18 @@ def test_replicate_outputs_do_not_depend_on_the_seeds_per_job(tmp_path):
     assert outputs[1] == outputs[3]
     table = pd.read_csv(tmp_path / "per_job1/coverage.csv")
     assert (table["n"] == 3).all() and set(table["noise_a_um"]) == {0.5, 2.0}
+
+
+def test_branch_table_in_parts_joins_to_the_same_bytes(tmp_path):
+    """The branch computed in 2 jobs (each its slice of the points) is the table computed in one."""
+    kw = dict(pe_max=10.0, n=3)
+    analysis.write_branch(analysis.branch_table(**kw), tmp_path / "whole.csv")
+    parts = []
+    for k in range(2):
+        parts.append(tmp_path / f"part{k}.csv")
+        analysis.write_branch(analysis.branch_table(**kw, part=k, parts=2), parts[-1])
+    whole = analysis.merge_branch_parts(parts, tmp_path / "joined.csv")
+    assert (tmp_path / "joined.csv").read_bytes() == (tmp_path / "whole.csv").read_bytes()
+    assert len(whole) == 23 and len(pd.read_csv(parts[0])) == 12  # 20 points below Pe = 1, 3 above
+    with pytest.raises(ValueError, match=r"part must be in 0\.\.parts-1, got part=2, parts=2"):
+        analysis.branch_table(**kw, part=2, parts=2)

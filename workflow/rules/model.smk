@@ -1,13 +1,39 @@
 # The Pe > 1 contact solver: the branch and the fields the figures need.
 
 
-rule solve_branch:
+# The branch's points in BRANCH_JOBS jobs: each traces the branch (a few seconds) and computes
+# lift, J and friction for its slice of the points (most of the time); the parts are then joined.
+BRANCH_JOBS = 2
+
+
+rule solve_branch_part:
     output:
-        branch="results/model/branch.csv",
+        part=temp("results/model/branch_parts/part{part}of{parts}.csv"),
+    wildcard_constraints:
+        part=r"\d+",
+        parts=r"\d+",
     params:
         pe_max=config["model"]["pe_max"],
         n=config["model"]["n_branch"],
         alpha0=config["friction"]["alpha0"],
+        rtol=config["model"]["rtol"],
+    conda:
+        "../envs/poroslide.yaml"
+    log:
+        "logs/model/solve_branch_part{part}of{parts}.log",
+    benchmark:
+        "results/benchmarks/rules/solve_branch_part{part}of{parts}.tsv"
+    script:
+        "../scripts/solve_branch_part.py"
+
+
+rule solve_branch:
+    input:
+        parts=expand("results/model/branch_parts/part{part}of{parts}.csv", part=range(BRANCH_JOBS),
+                     parts=BRANCH_JOBS),
+    output:
+        branch="results/model/branch.csv",
+    params:
         rtol=config["model"]["rtol"],
     conda:
         "../envs/poroslide.yaml"

@@ -7,6 +7,8 @@ and write.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 
@@ -73,14 +75,49 @@ def peclet_table(friction: pd.DataFrame, per_load: pd.DataFrame) -> pd.DataFrame
     return out
 
 
-def branch_table(*, pe_max: float, n: int, alpha: Closure = alpha_zero, rtol: float = 1e-10) -> pd.DataFrame:
-    """The computed branch from Pe = 1 to pe_max, with the friction prediction, plus a Pe < 1 segment."""
+def branch_table(*, pe_max: float, n: int, alpha: Closure = alpha_zero, rtol: float = 1e-10, part: int = 0,
+                 parts: int = 1) -> pd.DataFrame:
+    """The computed branch from Pe = 1 to pe_max, with the friction prediction, plus a Pe < 1 segment.
+
+    Each point's solve gives its lift, J and Ft/Fn (J, the costly integral, is computed once per
+    point and reused by Ft/Fn). `part` of `parts`: only the rows of the part-th of `parts`
+    consecutive slices of the points (the branch itself is traced whole, so every part sees the
+    same points); the parts' rows in order are the whole table.
+    """
+    if not 0 <= part < parts:
+        raise ValueError(f"part must be in 0..parts-1, got part={part!r}, parts={parts!r}")
     below = [contact_at_peclet(p, rtol=rtol) for p in np.geomspace(1e-2, 1.0, 21)[:-1]]
     points = below + trace_branch(pe_max, n, rtol=rtol)
-    return pd.DataFrame([dict(pe=c.pe, abar=c.abar, zeta=c.zeta, vbar=c.vbar, V=c.V, lift=c.lift, J=c.J,
-                              Ft_over_Fn=friction_ratio(c, alpha), error=c.error, J_error=c.J_error,
-                              lift_error=c.lift_error, Ft_over_Fn_error=friction_ratio_error(c, alpha),
-                              residual=c.residual, success=c.success, status=c.status) for c in points])
+    mine = np.array_split(np.arange(len(points)), parts)[part]
+    return pd.DataFrame([_branch_row(points[k], alpha) for k in mine])
+
+
+def _branch_row(c, alpha: Closure) -> dict:
+    return dict(pe=c.pe, abar=c.abar, zeta=c.zeta, vbar=c.vbar, V=c.V, lift=c.lift, J=c.J,
+                Ft_over_Fn=friction_ratio(c, alpha), error=c.error, J_error=c.J_error,
+                lift_error=c.lift_error, Ft_over_Fn_error=friction_ratio_error(c, alpha),
+                residual=c.residual, success=c.success, status=c.status)
+
+
+def write_branch(table: pd.DataFrame, path) -> None:
+    """Write (a part of) the branch table as CSV, atomically, 15 significant digits."""
+    io.write_csv(table, path, float_format="%.15g")
+
+
+def merge_branch_parts(paths, out) -> pd.DataFrame:
+    """Concatenate the parts written by `write_branch` (in order) into `out`; returns the whole table.
+
+    The lines are joined as written, so `out` has the bytes of the table written in one piece.
+    """
+    lines = []
+    for k, f in enumerate(paths):
+        text = Path(f).read_text().splitlines(keepends=True)
+        if k and text[0] != lines[0]:
+            raise ValueError(f"{f}: header {text[0].strip()!r} differs from the first part's {lines[0].strip()!r}")
+        lines += text if k == 0 else text[1:]
+    with io.atomic_path(out) as tmp:
+        Path(tmp).write_text("".join(lines))
+    return pd.read_csv(out)
 
 
 def field_tables(pe: float, *, n_grid: int = 201, rtol: float = 1e-10):

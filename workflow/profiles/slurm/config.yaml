@@ -28,7 +28,7 @@ default-resources:
 
 # Per-rule resources on top of the defaults above.
 set-resources:
-  solve_branch:
+  solve_branch_part:
     runtime: 60
   run_benchmark:
     runtime: 120
