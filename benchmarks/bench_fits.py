@@ -13,10 +13,11 @@ import pandas as pd
 from scipy.optimize import least_squares
 
 from _common import best_time, parser, pick, rel, write_csv
+from poroslide import paper
 from poroslide.fitting import fit_joint, fit_load
 from poroslide.indentation import contact_radius, depth_fraction, static_scales
 
-R, E0, E, KAPPA = 25.9e-3, 3.1e-6, 43e6, 5.5e-18
+R, E0, E, KAPPA = paper.R, paper.E0, paper.E_TILDE, paper.KAPPA  # the benchmark's set-up: the paper's
 
 
 def curve(Fn, n):

@@ -66,7 +66,8 @@ def static_scales(R, e0, E_tilde, kappa, Fn) -> StaticScales:
 
     Examples
     --------
-    >>> s = static_scales(25.9e-3, 3.1e-6, 43e6, 5.5e-18, 0.2)
+    >>> from poroslide import paper
+    >>> s = static_scales(paper.R, paper.E0, paper.E_TILDE, paper.KAPPA, 0.2)
     >>> round(float(s.a0) * 1e6, 1), round(float(s.tau), 2)
     (147.7, 23.05)
     """
@@ -90,8 +91,9 @@ def material_constants(R, e0, Fn, a0, tau):
 
     Examples
     --------
-    >>> s = static_scales(25.9e-3, 3.1e-6, 43e6, 5.5e-18, 0.2)
-    >>> E, kappa = material_constants(25.9e-3, 3.1e-6, 0.2, s.a0, s.tau)
+    >>> from poroslide import paper
+    >>> s = static_scales(paper.R, paper.E0, paper.E_TILDE, paper.KAPPA, 0.2)
+    >>> E, kappa = material_constants(paper.R, paper.E0, 0.2, s.a0, s.tau)
     >>> round(float(E) / 1e6, 6), round(float(kappa) * 1e18, 6)
     (43.0, 5.5)
     """
