@@ -103,7 +103,7 @@ def speed_rows(quick: bool) -> list[dict]:
 
 def unit_rows(quick: bool) -> list[dict]:
     from poroslide.contact import Resolution, solve_unit
-    from poroslide.contact.branch import _branch_values
+    from poroslide.contact.unit import branch_values
 
     zetas = [0.9, 0.56] if quick else [0.95, 0.9, 0.7, 0.56, 0.45, 0.42]
     ns = [8, 16, 24, 32] if quick else [8, 12, 16, 20, 24, 28, 32, 36, 40, 44, 48]
@@ -113,7 +113,7 @@ def unit_rows(quick: bool) -> list[dict]:
         for n in ns:
             sol = solve_unit(z, Resolution(n, n))
             t = best_time(lambda: solve_unit(z, Resolution(n, n)), repeat=3)
-            rows.append(dict(table="unit", method="lightning", param=n, zeta=z, pe=_branch_values(ref)[1],
+            rows.append(dict(table="unit", method="lightning", param=n, zeta=z, pe=branch_values(ref)[1],
                              time_s=t, err_V=rel(sol.V, ref.V), err_IP=rel(sol.IP, ref.IP), residual=sol.residual))
     return rows
 

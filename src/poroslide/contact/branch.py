@@ -37,7 +37,7 @@ from . import domain, guide as _guide_mod
 from ._args import check_integer, check_real
 from ._threads import single_threaded
 from .lightning import Resolution
-from .unit import ContactSolverError, DiskSolution, UnitSolution, off_axis_minimum, solve_unit
+from .unit import ContactSolverError, DiskSolution, UnitSolution, branch_values, off_axis_minimum, solve_unit
 
 #: Below this Pe − 1 (or v̄ − 1) the expansion about the disk is used.
 PE_ASYMPTOTIC = 1e-6
@@ -237,12 +237,6 @@ def _asymptotic_result(pe: float) -> ContactResult:
     return _asymptotic_at_w(0.5 * (pe - 1.0), pe, 0)
 
 
-def _branch_values(sol) -> tuple[float, float, float]:
-    """(ā, Pe, v̄) of a unit solution."""
-    abar = (0.5 * np.pi / (sol.I0 + sol.V * sol.IP)) ** 0.25
-    return abar, sol.V / abar**2, sol.V / abar
-
-
 def _relative_errors(sol) -> tuple[float, float]:
     """First-order relative error bounds of ā and of Pe from those of V and IP."""
     eV, da, dpe, _ = _unit_errors(sol)
@@ -268,7 +262,7 @@ def _assemble(sol, q: float, dq: float, nfev: int, nit: int, rtol: float, conver
     the exact point at the target, where dq bounds |q − q*| (the solve's own value
     missed the target by `miss`, included in dq).
     """
-    abar, pe, vbar = _branch_values(sol)
+    abar, pe, vbar = branch_values(sol)
     V = sol.V
     if target is not None:
         pe, vbar = (target, target * abar) if which == 0 else (target / abar, target)
@@ -324,7 +318,7 @@ class _Branch:
         sol = self.solve(q)
         if isinstance(sol, Exception):
             raise sol
-        _, pe, vbar = _branch_values(sol)
+        _, pe, vbar = branch_values(sol)
         _, _, dpe, dv = _unit_errors(sol)
         value, err = (pe, dpe) if self.which == 0 else (vbar, dv)
         return float(np.log(value / self.target)), err

@@ -149,12 +149,11 @@ def load() -> Guide:
 
 def _node_values(q: float, w_inf: float, resolution: Resolution):
     """(x, y, ln ā) at q from one unit solve."""
-    from .branch import _branch_values
-    from .unit import solve_unit
+    from .unit import branch_values, solve_unit
 
     w = float(q_to_w(q, w_inf))
     sol = solve_unit(1.0 - w * w, resolution)
-    abar, pe, vbar = _branch_values(sol)
+    abar, pe, vbar = branch_values(sol)
     return np.array([np.log(pe - 1.0), np.log(vbar - 1.0), np.log(abar)]), sol
 
 
@@ -184,11 +183,10 @@ def expansion_coefficients(resolution: Resolution = GUIDE_RESOLUTION) -> dict:
     w ∈ [2e-3, 4e-2], where the solves are accurate to ~1e-12 (closer to the disk the
     error of V grows like 1/|P_min| ∝ 1/w); c_pe − c_v = 2/(3π) is the check.
     """
-    from .branch import _branch_values
-    from .unit import solve_unit
+    from .unit import branch_values, solve_unit
 
     ws = np.geomspace(2e-3, 4e-2, 12)
-    vals = np.array([_branch_values(solve_unit(1.0 - w * w, resolution))[1:] for w in ws])
+    vals = np.array([branch_values(solve_unit(1.0 - w * w, resolution))[1:] for w in ws])
     fit = lambda y: float(np.polynomial.polynomial.polyfit(ws, (y - 1 - 2 * ws) / ws**2, 2)[0])
     return {"c_pe": fit(vals[:, 0]), "c_v": fit(vals[:, 1])}
 

@@ -326,3 +326,9 @@ def abs_moment_error(sol, J: float) -> float:
     (maximum principle), plus the difference to a coarser rule (quadrature)."""
     quad = abs(J - _abs_moment(sol, n=J_NODES_CHECK))
     return RESIDUAL_SAFETY * sol.residual * (2.0 / 3.0) * (1.0 + sol.zeta**2) + quad
+
+
+def branch_values(sol) -> tuple[float, float, float]:
+    """(ā, Pe, v̄) of a unit solution (MODEL §3): ā = (π/(2(I0 + V·IP)))^¼, Pe = V/ā², v̄ = V/ā."""
+    abar = (0.5 * np.pi / (sol.I0 + sol.V * sol.IP)) ** 0.25
+    return abar, sol.V / abar**2, sol.V / abar
