@@ -352,13 +352,12 @@ def test_partial_files_of_killed_jobs_are_found(tmp_path):
 def snakemake_in(tmp_path, configfile, *args, inputs=None):
     """Run snakemake in a scratch copy with test_workflow's small settings and `configfile` over them;
     `inputs` maps names under the scratch directory to file contents."""
-    from test_workflow import scratch
+    from conftest import Workflow
 
     cwd = tmp_path / "wf"
     cwd.mkdir(exist_ok=True)
     if not (cwd / "Snakefile").exists():
-        from test_workflow import SMALL
-        scratch(cwd, SMALL)
+        Workflow.scratch(cwd)  # the small settings of tests/configs/small.yaml, as small.yaml
     (cwd / "mine.yaml").write_text(Path(configfile).read_text())
     for name, text in (inputs or {}).items():
         (cwd / name).parent.mkdir(parents=True, exist_ok=True)
