@@ -141,6 +141,18 @@ def test_circular_friction_alone_identifies_vc_below_pe1(clean):
     assert f.a0 == pytest.approx(float(sc.a0), rel=1e-6)
 
 
+def test_noisy_radii_all_below_v_c_do_not_identify_v_c():
+    """Noise on a and b at velocities all below v_c: the shape is the static disk, so no v_c may be
+    fitted to the noise (a real-data run with every point at Pe < 1 once gave one)."""
+    Fn = float(LOADS[1])
+    vc = float(MATERIAL.scales(Fn).v_c)
+    v = vc * np.geomspace(0.01, 0.9, 8)
+    for seed in range(20):
+        d = friction_dataset(MATERIAL, [Fn], v, noise_Ft_rel=0.0, noise_ab_m=1e-6, seed=seed, radii="noise")
+        with pytest.raises(IdentificationError, match="does not identify v_c"):
+            fit_sliding(v, d["a_um"] * 1e-6, d["b_um"] * 1e-6, R=MATERIAL.R, e0=MATERIAL.e0, Fn=Fn)
+
+
 @pytest.mark.parametrize("friction", ["none", "circular"])
 def test_noise_free_recovery_joint(clean, friction):
     j = fit_sliding_joint([load_data(clean, k) for k in range(len(LOADS))], R=MATERIAL.R, e0=MATERIAL.e0,

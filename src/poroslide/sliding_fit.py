@@ -68,6 +68,10 @@ _STATUS = {
 }
 
 
+#: Δrss/σ² (one parameter, 3σ) that the contact shape must gain over the static disk to identify v_c.
+IDENTIFY_CHI2 = 9.0
+
+
 class IdentificationError(FitError):
     """The data cannot identify v_c (e.g. every point at v ≤ v_c and friction not used)."""
 
@@ -313,13 +317,17 @@ def _grid_start(load: _Load, a0, friction):
         a0s = np.full(len(lv), a0)
     rss = np.sum((a0s[:, None] * A - load.a) ** 2 + (a0s[:, None] * B - load.b) ** 2, axis=1)
     k = int(np.argmin(rss))
-    flat = np.exp(lv[k]) >= vmax or np.ptp(rss) <= 1e-14 * rss.max()
+    # the disk (v_c above every point, the grid's last node) against the best fit: an F-type test with
+    # the residual variance of the best fit; below IDENTIFY_CHI2 the shape change is noise
+    dof = max(2 * len(load.v) - (1 if a0 is not None else 2), 1)
+    significant = (rss[-1] - rss[k]) > IDENTIFY_CHI2 * rss[k] / dof
+    flat = np.exp(lv[k]) >= vmax or np.ptp(rss) <= 1e-14 * rss.max() or not significant
     if flat:
         if friction == "none":
             raise IdentificationError(
                 f"Fn={load.Fn!r} N: the contact shape does not identify v_c: the best fit puts every point at "
-                f"v <= v_c (max v = {vmax:.6g} m/s), where the contact is the static disk; add faster velocities "
-                "or use friction='circular'")
+                f"v <= v_c (max v = {vmax:.6g} m/s), or improves on the static disk by less than the noise "
+                f"(Δrss/σ² ≤ {IDENTIFY_CHI2:g}); add faster velocities or use friction='circular'")
         # friction carries v_c: Ft/Fn = (√2/3) √(v/v_c) at v ≤ v_c
         lnvc = float(np.mean(np.log(load.v) + 2 * (np.log(load.Fn) + _LN_F0 - load.lnFt)))
         a0g = float(np.median(load.a)) if a0 is None else a0
