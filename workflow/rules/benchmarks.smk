@@ -15,7 +15,7 @@ rule run_benchmark:
     wildcard_constraints:
         name="|".join(BENCHMARKS),
     params:
-        case_set="quick" if config["benchmarks"]["quick"] else "full" if config["benchmarks"]["full"] else "report",
+        case_set=BENCHMARK_CASE_SET,
     threads: 2
     conda:
         "../envs/poroslide.yaml"

@@ -116,6 +116,8 @@ def notebook_parameters(name, output):
 
 
 BENCHMARKS = ["creep", "fits", "contact", "baselines", "fem"]
+#: which benchmark cases run (benchmarks/_common.py): a smoke set, the report's, or every case
+BENCHMARK_CASE_SET = "quick" if config["benchmarks"]["quick"] else "full" if config["benchmarks"]["full"] else "report"
 # the replicate study's jobs: seeds 0..n-1 in consecutive chunks of replicates.seeds_per_job
 _n, _per_job = config["replicates"]["n"], config["replicates"]["seeds_per_job"]
 REPLICATE_CHUNKS = [range(first, min(first + _per_job, _n)) for first in range(0, _n, _per_job)]

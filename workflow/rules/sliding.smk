@@ -47,7 +47,7 @@ rule bench_sliding_fit:
     output:
         table="results/benchmarks/sliding_fit.csv",
     params:
-        quick=config["benchmarks"]["quick"],
+        case_set=BENCHMARK_CASE_SET,
     threads: 2
     conda:
         "../envs/poroslide.yaml"
