@@ -92,6 +92,19 @@ def test_friction_peak_claim_follows_the_branch(inputs, table):
     assert row.computed_value.startswith(peak(far)) and row.verdict.startswith("differs")
 
 
+def test_friction_peak_row_says_whether_pe_star_is_sqrt3(inputs, table):
+    assert not [c for c in table.index if "Pe* = √3" in c]  # no benchmark row given: no claim
+    peak = dict(pe=1.7320498, zeta=0.95039, FtFn=0.529625, pe_minus_sqrt3=-1.0e-6, pe_spread=1.3e-11, param=4)
+    row = _row(claims_table(**dict(inputs, peak=peak)).set_index("claim"), "the friction peak of this project")
+    assert row.verdict.startswith("differs because Pe* is not √3") and "-1e-06" in row.computed_value
+    vague = _row(claims_table(**dict(inputs, peak=dict(peak, pe_spread=1e-6))).set_index("claim"),
+                 "the friction peak of this project")
+    assert "do not resolve" in vague.verdict
+    single = _row(claims_table(**dict(inputs, peak=dict(peak, pe_spread=0.0, param=1))).set_index("claim"),
+                  "the friction peak of this project")
+    assert "do not resolve" in single.verdict
+
+
 def test_incompressible_bound_row_follows_the_set_up(inputs, table):
     """The bound is computed for the run's R, e0, Ẽ (the bound a/a0 scales as Ẽ^(1/12))."""
     from poroslide import incompressible

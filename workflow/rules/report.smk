@@ -30,6 +30,7 @@ rule report_tables:
         branch=rules.solve_branch.output.branch,
         coverage=rules.collect_replicates.output.coverage,
         baselines="results/benchmarks/baselines.csv",
+        contact_bench="results/benchmarks/contact.csv",
     output:
         **{t: f"results/report/{t}.csv" for t in REPORT_TABLES},
         closure_json="results/report/closure.json",

@@ -20,7 +20,8 @@ middle_load_N = float(np.median(snakemake.params.loads_mN)) * 1e-3
 tables = {
     "hard_cases": hard_cases(R=m["R_m"], e0=m["e0_m"], E_tilde=m["E_tilde_Pa"], kappa=m["kappa_m4_per_N_s"],
                              Fn=middle_load_N),
-    "claims": claims_table(truth=truth, per_load=per_load, material_fit=fit, friction=friction, branch=branch),
+    "claims": claims_table(truth=truth, per_load=per_load, material_fit=fit, friction=friction, branch=branch,
+                           peak=report.friction_peak(pd.read_csv(i.contact_bench))),
     "coverage": report.coverage_summary(pd.read_csv(i.coverage)),
     "recovered": report.recovered_table(truth, per_load, fit),
     "peclet_check": report.peclet_check(peclet, truth),

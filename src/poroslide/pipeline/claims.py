@@ -44,7 +44,7 @@ def _fmt(values, unit="", digits=3):
 
 
 def claims_table(*, truth: dict, per_load: pd.DataFrame, material_fit: dict, friction: pd.DataFrame,
-                 branch: pd.DataFrame) -> pd.DataFrame:
+                 branch: pd.DataFrame, peak: dict | None = None) -> pd.DataFrame:
     """Every quantitative statement of the paper, checked (see module docstring)."""
     R, e0 = truth["R_m"], truth["e0_m"]
     E, kappa = truth["E_tilde_Pa"], truth["kappa_m4_per_N_s"]
@@ -117,6 +117,16 @@ def claims_table(*, truth: dict, per_load: pd.DataFrame, material_fit: dict, fri
     rows.append(_row("the friction peak is at Pe close to 1", "Pe ≈ 1", f"Pe = {pe_peak:.2f} (model, α = 0)",
                      "reproduced" if 0.5 < pe_peak < 3 else "differs because the model's peak is elsewhere",
                      "argmax of the model's Ft/Fn over the computed branch"))
+    if peak is not None:  # the benchmark's precise maximum (bench_contact.py, table "peak")
+        gap, spread = float(peak["pe_minus_sqrt3"]), float(peak.get("pe_spread", np.nan))
+        n_est = int(peak.get("param", 1))  # independent estimates behind the spread (1 in the quick set)
+        resolved = n_est >= 2 and np.isfinite(spread) and abs(gap) > 10 * spread
+        rows.append(_row("the friction peak of this project's extension (α ≡ 0) at Pe* = √3?", "(not in the paper)",
+                         f"Pe* = {float(peak['pe']):.6f}, Pe* − √3 = {gap:.3g} (spread of {n_est} estimates {spread:.2g}); "
+                         f"ζ* = {float(peak['zeta']):.6f}, Ft/Fn* = {float(peak['FtFn']):.6f}",
+                         "differs because Pe* is not √3: the gap is far above the estimates' spread" if resolved else
+                         "differs because the estimates do not resolve Pe* − √3 in this case set (run the default benchmarks)",
+                         "maximum of Ft/Fn along the branch from Chebyshev fits at rtol 1e-13 (benchmarks/bench_contact.py)"))
     ratio1 = float(friction_ratio_circular(1.0))
     rows.append(_row("Ft/Fn at Pe = 1", "≈ 0.5", f"{ratio1:.3f}", "reproduced", "Eq. friction:force: (√2/3)√Pe"))
 

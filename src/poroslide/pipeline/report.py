@@ -165,3 +165,9 @@ def rule_times(directory) -> pd.DataFrame:
         t = pd.concat([t[~rep], pd.DataFrame([dict(rule=f"replicates/* ({rep.sum()} jobs, total)",
                                                    wall_s=t[rep].wall_s.sum(), max_rss_MB=t[rep].max_rss_MB.max())])])
     return t.sort_values("wall_s", ascending=False).reset_index(drop=True)
+
+
+def friction_peak(contact_bench: pd.DataFrame) -> dict | None:
+    """The friction-peak row of bench_contact.py's table (Pe*, ζ*, Ft/Fn*, Pe* − √3), or None."""
+    rows = contact_bench[contact_bench["table"] == "peak"]
+    return None if rows.empty else rows.iloc[-1].to_dict()

@@ -64,9 +64,9 @@ def calibration(coverage: pd.DataFrame) -> str:
 
 def claims_counts(claims: pd.DataFrame) -> str:
     """How many of the paper's claims are reproduced, differ (with a reason) or are misprints."""
-    kind = claims.verdict.str.extract(r"^(reproduced|differs|misprint)")[0].fillna("other")
+    kind = claims.verdict.str.extract(r"^(reproduced|partly reproduced|differs|misprint)")[0].fillna("other")
     counts = kind.value_counts()
-    words = {"reproduced": "reproduced", "differs": "differ, each with its reason",
+    words = {"reproduced": "reproduced", "partly reproduced": "partly reproduced", "differs": "differ, each with its reason",
              "misprint": "are misprints in the paper", "other": "have another verdict"}
     listed = [f"{counts[k]} {words[k]}" for k in words if counts.get(k, 0)]
     return f"{len(claims)} quantitative statements checked: " + ", ".join(listed) + " (section 3)."
