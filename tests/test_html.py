@@ -62,7 +62,7 @@ def test_figure_page_opens_with_its_summary(html_build, name):
 def test_report_has_a_working_table_of_contents(html_build):
     doc = soup(page(html_build, "report"))
     h2 = [h.get_text(" ").replace("¶", "").strip() for h in doc.find_all("h2")]
-    assert h2[0] == "Contents" and len(h2) >= 7
+    assert h2[:2] == ["Summary", "Contents"] and len(h2) >= 8  # the one-screen summary, then the contents
     ids = {t["id"] for t in doc.find_all(id=True)}
     links = [a["href"][1:] for a in doc.select('a[href^="#"]') if "anchor-link" not in a.get("class", [])]
-    assert len(links) == len(h2) - 1 and all(link in ids or unquote(link) in ids for link in links), links
+    assert len(links) == len(h2) - 2 and all(link in ids or unquote(link) in ids for link in links), links
