@@ -376,16 +376,24 @@ def _newton(br: _Branch, q: float, g, rtol: float):
     tol = _q_tolerance(g, q, rtol)
     nit = 0
     best = None
-    for nit in range(1, MAX_NEWTON + 1):
-        try:
-            F, eF = br.F(q)
-        except ContactSolverError:
-            break
-        s = g.slope(q, br.which)
+
+    def probe(x):
+        """F and the guide's slope at x, the bound dq on |x − q*|, and whether x meets the tolerance;
+        keeps the point of smallest dq seen."""
+        nonlocal best
+        F, eF = br.F(x)
+        s = g.slope(x, br.which)
         dq = (abs(F) + eF) / s
         if best is None or dq < best[1]:
-            best = (q, dq)
-        if abs(F) / s <= tol or abs(F) <= eF:
+            best = (x, dq)
+        return F, s, dq, abs(F) / s <= tol or abs(F) <= eF
+
+    for nit in range(1, MAX_NEWTON + 1):
+        try:
+            F, s, dq, done = probe(q)
+        except ContactSolverError:
+            break
+        if done:
             return q, dq, True, nit
         q = q - F / s
     # bisection in q: F is increasing in q on the branch
@@ -393,15 +401,11 @@ def _newton(br: _Branch, q: float, g, rtol: float):
     for k in range(MAX_BISECT):
         mid = 0.5 * (lo + hi)
         try:
-            F, eF = br.F(mid)
+            F, s, dq, done = probe(mid)
         except ContactSolverError:
             hi = mid
             continue
-        s = g.slope(mid, br.which)
-        dq = (abs(F) + eF) / s
-        if best is None or dq < best[1]:
-            best = (mid, dq)
-        if abs(F) / s <= tol or abs(F) <= eF:
+        if done:
             return mid, dq, True, nit + k + 1
         if hi - lo <= 4 * np.finfo(float).eps * max(1.0, abs(mid)):
             break
