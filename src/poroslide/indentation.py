@@ -38,6 +38,10 @@ _S_DEFICIT = 3.0
 #: terms in the series (u² ≤ 1/4: the tail is below 4^-30).
 _N_SERIES = 30
 _NEWTON_ITERATIONS = 8
+_SERIES_COEF = 1.0 / (2 * np.arange(1, _N_SERIES + 1) + 1)  # 1/3, 1/5, …
+#: Newton stops once every step is below this fraction of its iterate: the step before was then
+#: already converged to rounding (quadratic convergence), so one more would change nothing.
+_STEP_TOL = 4 * np.finfo(float).eps
 
 
 @dataclass(frozen=True)
@@ -120,14 +124,16 @@ def creep_time(u):
 
 
 def _series(u):
-    """Σ_{k≥1} u^{2k+1}/(2k+1) by Horner in u², truncated where u^{2k} < 1e-17 (u ≤ 1/2)."""
+    """Σ_{k≥1} u^{2k+1}/(2k+1), truncated where u^{2k} < 1e-17 (u ≤ 1/2).
+
+    The powers u^{2k} come from one cumulative product and the positive terms are summed from the
+    smallest up (one array operation each instead of a loop over the terms): term k is below
+    4^-k of the first, so the rounding of the later products does not reach the sum."""
     u2 = u * u
     top = float(np.max(u2, initial=0.0))
     n = _N_SERIES if top >= 0.25 else int(np.clip(np.ceil(-17 / np.log10(max(top, 1e-300))), 1, _N_SERIES))
-    acc = np.zeros_like(u)
-    for k in range(n, 0, -1):
-        acc = acc * u2 + 1.0 / (2 * k + 1)
-    return acc * u2 * u
+    powers = np.cumprod(np.broadcast_to(u2[..., None], u2.shape + (n,)), axis=-1)
+    return (powers[..., ::-1] * _SERIES_COEF[n - 1::-1]).sum(axis=-1) * u
 
 
 def _invert(s):
@@ -144,7 +150,7 @@ def _invert(s):
             with np.errstate(divide="ignore", invalid="ignore"):
                 step = np.where(x > 0, (_series(x) - sl) * (1 - x * x) / (x * x), 0.0)
             x = x - step
-            if np.all(np.abs(step) <= 1e-17 * x):
+            if np.all(np.abs(step) <= _STEP_TOL * x):
                 break
         u[lo] = x
         d[lo] = 1 - x
@@ -158,7 +164,7 @@ def _invert(s):
             t = np.tanh(x)
             step = (x - t - sm) / (t * t)
             x = x - step
-            if np.all(np.abs(step) <= 1e-17 * x):
+            if np.all(np.abs(step) <= _STEP_TOL * x):
                 break
         u[mid] = np.tanh(x)
         d[mid] = 2 / (1 + np.exp(2 * x))
@@ -171,7 +177,7 @@ def _invert(s):
             e = q * np.exp(2 * D)
             step = (D - 2 * e / (1 + e)) / (1 - 4 * e / (1 + e) ** 2)
             D = D - step
-            if np.all(np.abs(step) <= 1e-17 * D):
+            if np.all(np.abs(step) <= _STEP_TOL * D):
                 break
         d[hi] = D
         u[hi] = 1 - D
