@@ -16,15 +16,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..contact import contact_at_velocity
 from ..material import Material
-from ..scenes import _min_pressure
 
 ROLES = ("cavitation", "contact_low", "contact_high", "shape_inset")
 
 
 def trailing_min_pressure(material: Material, load_mN: float, v_mm_s: float, *, rtol: float = 1e-10) -> float:
     """The lowest pore pressure [Pa] of the steady contact at a load and velocity, on the trailing axis."""
+    from ..contact import contact_at_velocity  # here, not at import: the Snakefile reads ROLES
+    from ..scenes import _min_pressure
+
     sc = material.scales(load_mN * 1e-3)
     c = contact_at_velocity(v_mm_s * 1e-3 / float(sc.v_c), rtol=rtol)
     return float(sc.p0) * _min_pressure(c)
