@@ -16,13 +16,12 @@ import time
 import numpy as np
 import pandas as pd
 
-from _common import best_time, parser, rel, write_csv
+from _common import best_time, parser, pick, rel, write_csv
 from poroslide import paper
 from poroslide.branch_interp import VBAR_MAX, branch, nodes
 from poroslide.contact import contact_at_velocity
 from poroslide.material import Material
 from poroslide.sliding_fit import fit_sliding, fit_sliding_joint
-from poroslide.synthetic import friction_dataset
 
 MATERIAL = Material(**paper.MATERIAL)
 LOADS = np.array(paper.LOADS)
@@ -51,20 +50,25 @@ def interpolant_rows(n_points):
     return rows
 
 
-def load(d, k):
-    m = d["load_mN"] == LOADS[k] * 1e3
-    return LOADS[k], d["v_mm_s"][m] * 1e-3, d["a_um"][m] * 1e-6, d["b_um"][m] * 1e-6
+def clean_radii(v):
+    """(Fn, v, a, b) per load: the model's radii (the fits below use no friction, so none is computed)."""
+    out = []
+    for Fn in LOADS:
+        sc = MATERIAL.scales(Fn)
+        cs = [contact_at_velocity(float(vi / sc.v_c), rtol=1e-10) for vi in v]
+        if not all(c.success for c in cs):
+            raise RuntimeError(f"contact solve failed at Fn={Fn} N: {next(c.message for c in cs if not c.success)}")
+        a = np.array([c.abar for c in cs]) * float(sc.a0)
+        out.append((Fn, v, a, a * np.array([c.zeta for c in cs])))
+    return out
 
 
 def fit_rows(n_velocities, rng):
-    clean = friction_dataset(MATERIAL, LOADS, np.geomspace(1e-6, 1e-3, n_velocities), noise_Ft_rel=0.0,
-                             radii="noise", noise_ab_m=0.0, seed=1)
+    clean = clean_radii(np.geomspace(1e-6, 1e-3, n_velocities))
     rows = []
     for noise in (0.0, 1e-6):
-        data = []
-        for k in range(len(LOADS)):
-            Fn, v, a, b = load(clean, k)
-            data.append((Fn, v, a + noise * rng.standard_normal(len(v)), b + noise * rng.standard_normal(len(v))))
+        data = [(Fn, v, a + noise * rng.standard_normal(len(v)), b + noise * rng.standard_normal(len(v)))
+                for Fn, v, a, b in clean]
         Fn, v, a, b = data[1]
         vc = float(MATERIAL.scales(Fn).v_c)
         f = fit_sliding(v, a, b, R=MATERIAL.R, e0=MATERIAL.e0, Fn=Fn)
@@ -84,8 +88,9 @@ def fit_rows(n_velocities, rng):
 def main():
     args = parser(__doc__, "results/benchmarks/sliding_fit.csv").parse_args()
     rng = np.random.default_rng(0)
-    rows = interpolant_rows(4 if args.quick else 16)
-    for n in ([8] if args.quick else [8, 20]):
+    # between-node points: the report's set samples the whole branch; the full set every other interval
+    rows = interpolant_rows(pick(args, quick=3, report=6, full=16))
+    for n in pick(args, quick=[8], report=[8, 20], full=[8, 20]):
         rows += fit_rows(n, rng)
     write_csv(pd.DataFrame(rows), args.out)
 

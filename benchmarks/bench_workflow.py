@@ -18,7 +18,6 @@ a loaded machine gives larger numbers (the load columns say how loaded it was).
 from __future__ import annotations
 
 import os
-import re
 import statistics
 import subprocess
 import sys
@@ -29,6 +28,7 @@ from pathlib import Path
 import pandas as pd
 
 from _common import parser, write_csv
+from poroslide.pipeline.workflow_cost import job_times, path_text, planned_jobs
 
 ROOT = Path(__file__).resolve().parents[1]
 ENV = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", MPLBACKEND="Agg")
@@ -53,50 +53,6 @@ def stage(name, cmd, cwd, log, runs=1) -> dict:
     times = [timed_run(cmd, cwd, log) for _ in range(runs)]
     return dict(stage=name, wall_s=statistics.median(times), runs=runs, all_s=" ".join(f"{t:.2f}" for t in times),
                 load_before=load0, load_after=os.getloadavg()[0])
-
-
-_FIELD = re.compile(r"^\s+(input|output|jobid|benchmark|wildcards):\s*(.*)$")
-
-
-def planned_jobs(dry_run_text: str) -> list[dict]:
-    """Jobs of a `snakemake --dry-run` listing: rule, jobid, input, output, benchmark, wildcards."""
-    jobs, job = [], None
-    for line in dry_run_text.splitlines():
-        m = re.match(r"^(?:local)?rule (\w+):\s*$", line)
-        if m:
-            job = dict(rule=m.group(1), input=[], output=[], benchmark=None, wildcards="")
-            jobs.append(job)
-            continue
-        m = _FIELD.match(line)
-        if job is not None and m:
-            key, value = m.groups()
-            if key in ("input", "output"):
-                job[key] = [v.strip() for v in value.split(",") if v.strip()]
-            elif key == "jobid":
-                job["jobid"] = int(value)
-            else:
-                job[key] = value.strip()
-    return [j for j in jobs if "jobid" in j]
-
-
-def critical_path(jobs: list[dict], seconds: dict[int, float]) -> list[int]:
-    """The chain of jobs (jobids, first to last) with the largest sum of job times."""
-    producer = {f: j["jobid"] for j in jobs for f in j["output"]}
-    deps = {j["jobid"]: sorted({producer[f] for f in j["input"] if f in producer} - {j["jobid"]}) for j in jobs}
-    finish, best = {}, {}
-
-    def visit(k):
-        if k not in finish:
-            prev = max(deps[k], key=visit, default=None)
-            finish[k] = seconds.get(k, 0.0) + (finish[prev] if prev is not None else 0.0)
-            best[k] = prev
-        return finish[k]
-
-    last = max(deps, key=visit)
-    path = [last]
-    while best[path[-1]] is not None:
-        path.append(best[path[-1]])
-    return path[::-1]
 
 
 def main():
@@ -124,25 +80,12 @@ def main():
                              clone, log),
                        stage("python -m pytest -m slow",
                              [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-m", "slow"], clone, log)]
-        rows = []
-        for j in jobs:
-            b = clone / j["benchmark"] if j["benchmark"] else None
-            t = pd.read_csv(b, sep="\t") if b is not None and b.exists() else None
-            rows.append(dict(rule=j["rule"], job=f"{j['rule']}({j['wildcards']})" if j["wildcards"] else j["rule"],
-                             jobid=j["jobid"], benchmark=j["benchmark"] or "",
-                             s=float(t.s.iloc[0]) if t is not None else float("nan"),
-                             max_rss_MB=float(t.max_rss.iloc[0]) if t is not None and "max_rss" in t else float("nan")))
-    table = pd.DataFrame(rows)
-    seconds = dict(zip(table.jobid, table.s.fillna(0.0)))
-    path = critical_path(jobs, seconds)
-    order = {k: i for i, k in enumerate(path)}
-    table["critical"] = table.jobid.isin(path)
-    table["critical_order"] = table.jobid.map(order).astype("Int64")
+        table = job_times(jobs, clone)
     stages += [dict(stage="jobs (sum of job times)", wall_s=float(table.s.sum()), runs=1),
                dict(stage="critical path (sum of job times along it)", wall_s=float(table.s[table.critical].sum()),
-                    runs=1, all_s=" -> ".join(table.set_index("jobid").job[k] for k in path))]
+                    runs=1, all_s=path_text(table))]
     write_csv(pd.DataFrame(stages), args.out)
-    write_csv(table.sort_values("s", ascending=False), args.rules_out)
+    write_csv(table, args.rules_out)
     print(pd.DataFrame(stages)[["stage", "wall_s", "runs"]].to_string(index=False))
 
 

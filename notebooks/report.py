@@ -28,12 +28,13 @@ speed_ratios_csv = "results/report/speed_ratios.csv"
 hard_cases_csv = "results/report/hard_cases.csv"
 closure_csv = "results/report/closure.csv"
 closure_json = "results/report/closure.json"
-rule_times_csv = "results/report/rule_times.csv"
+job_times_csv = "results/report/job_times.csv"
 bench_creep_csv = "results/benchmarks/creep.csv"
 bench_contact_csv = "results/benchmarks/contact.csv"
 bench_baselines_csv = "results/benchmarks/baselines.csv"
 bench_fem_csv = "results/benchmarks/fem.csv"
 bench_fits_csv = "results/benchmarks/fits.csv"
+bench_sliding_fit_csv = "results/benchmarks/sliding_fit.csv"
 work_precision_png = "results/report/work_precision.png"
 coverage_png = "results/report/coverage.png"
 closure_png = "results/report/closure.png"
@@ -138,13 +139,19 @@ tables.for_people(claims, {"claim": "claim", "paper_value": "paper", "computed_v
 
 # %% [markdown]
 # ## 4. Speed against error
-# Work-precision from the benchmark tables (timings on this 2-core machine, single-threaded BLAS).
+# Work-precision from the benchmark tables (single-threaded BLAS; the machine is named below).
+# The workflow runs the cases behind every statement of this section by default; `benchmarks.full:
+# true` runs every case of the scripts in benchmarks/ (the line below says which set this is).
 
 # %%
 contact = pd.read_csv(bench_contact_csv)
 base = pd.read_csv(bench_baselines_csv)
 creep = pd.read_csv(bench_creep_csv)
 fem = pd.read_csv(bench_fem_csv)
+sliding_fit = pd.read_csv(bench_sliding_fit_csv)
+bench_all = pd.concat([contact, base, creep, fem, sliding_fit, pd.read_csv(bench_fits_csv)])
+print(f"benchmark case set: {', '.join(sorted(bench_all.case_set.unique()))}; measured on "
+      f"{', '.join(sorted(bench_all.machine.unique()))}")
 unit = contact[contact.table == "unit"]
 zeta0 = float(unit.zeta.iloc[int(np.argmin(np.abs(unit.zeta - paper.ZETA_AT_PE50)))])  # the benchmarked ζ nearest the paper's
 fig, axs = plt.subplots(1, 3, figsize=(13, 4))
@@ -200,12 +207,43 @@ tables.for_people(pd.read_csv(bench_fits_csv),
                   digits={"param": "int", "time_s": 2, "err_tau": 2, "err_E": 2, "err_kappa": 2, "nfev": "int"})
 
 # %% [markdown]
-# Per-rule wall times of this workflow run (Snakemake `benchmark:` files; rule `rule_times`).
+# The sliding fit (section 7) evaluates the branch through a Chebyshev interpolant instead of the
+# solver: its error against the solver between the interpolation nodes (where it is largest), one
+# vectorised evaluation of many points against one solver call, and the fits' time and recovery
+# error (relative on noise-free data; in units of the fit's SE with 1 µm noise on a and b).
 
 # %%
-tables.for_people(pd.read_csv(rule_times_csv).sort_values("wall_s", ascending=False),
-                  {"rule": "rule", "wall_s": "wall time (s)", "max_rss_MB": "peak memory (MB)"},
-                  digits={"wall_s": 3, "max_rss_MB": 3})
+interp = sliding_fit[sliding_fit.method == "interpolant"]
+points = interp[interp.err_zeta.notna()]
+vec = interp[interp.err_zeta.isna()].iloc[0]
+print(f"interpolant against the solver at {len(points)} points between nodes: max |Δζ| = {points.err_zeta.max():.1e}, "
+      f"max |Δā|/ā = {points.err_abar.max():.1e} (solver's own error ≤ {points.solver_error.max():.1e}); "
+      f"{int(vec.param)} points in {vec.time_s * 1e3:.2f} ms, one solver call {points.time_s.median() * 1e3:.0f} ms (median)")
+fits = sliding_fit[sliding_fit.method != "interpolant"]
+tables.for_people(fits, {"method": "method", "case": "data", "param": "velocities per load", "time_s": "time (s)",
+                         "err_vc": "error of v_c", "err_kappa": "error of κ", "nfev": "function evaluations"},
+                  digits={"param": "int", "time_s": 2, "err_vc": 2, "err_kappa": 2, "nfev": "int"},
+                  missing={"err_vc": "—", "err_kappa": "—"})
+
+# %% [markdown]
+# The workflow's own cost. Every job of the DAG with its wall time in this run (Snakemake
+# `benchmark:` files; rule `rule_times`), and the critical path: the chain of dependent jobs with
+# the largest total time, which no number of cores can shorten. The report's own two rules run
+# after these tables and are not in them; a job that did not run in this run (its output was up
+# to date) shows the time of the run that made it.
+
+# %%
+jobs = pd.read_csv(job_times_csv)
+path = jobs[jobs.critical].sort_values("critical_order")
+print(f"{len(jobs)} jobs, {jobs.s.sum():.0f} s of job time in all; critical path {path.s.sum():.0f} s: "
+      + " → ".join(f"{j} ({s:.1f} s)" for j, s in zip(path.job, path.s)))
+by_rule = (jobs.groupby("rule").agg(jobs=("job", "size"), total_s=("s", "sum"), max_s=("s", "max"),
+                                    max_rss_MB=("max_rss_MB", "max"), critical=("critical", "any"))
+           .sort_values("total_s", ascending=False).reset_index())
+tables.for_people(by_rule, {"rule": "rule", "jobs": "jobs", "total_s": "job time, all jobs (s)",
+                            "max_s": "longest job (s)", "max_rss_MB": "peak memory (MB)",
+                            "critical": "on the critical path"},
+                  digits={"jobs": "int", "total_s": 3, "max_s": 3, "max_rss_MB": 3})
 
 # %% [markdown]
 # ## 5. Hard cases

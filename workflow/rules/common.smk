@@ -115,7 +115,7 @@ def notebook_parameters(name, output):
                 axes_json=output.axes)
 
 
-BENCHMARKS = ["creep", "fits", "contact", "baselines", "fem"]
+BENCHMARKS = ["creep", "fits", "contact", "baselines", "fem", "sliding_fit"]
 #: which benchmark cases run (benchmarks/_common.py): a smoke set, the report's, or every case
 BENCHMARK_CASE_SET = "quick" if config["benchmarks"]["quick"] else "full" if config["benchmarks"]["full"] else "report"
 # the replicate study's jobs: seeds 0..n-1 in consecutive chunks of replicates.seeds_per_job
@@ -134,7 +134,7 @@ REPORT_INPUTS = {
     "sliding_paper_csv": "results/fit/sliding_paper.csv",
     **{f"{t}_csv": f"results/report/{t}.csv" for t in REPORT_TABLES},
     "closure_json": "results/report/closure.json",
-    "rule_times_csv": "results/report/rule_times.csv",
+    "job_times_csv": "results/report/job_times.csv",
     **{f"bench_{b}_csv": f"results/benchmarks/{b}.csv" for b in BENCHMARKS},
 }
 
@@ -159,5 +159,4 @@ def all_outputs(report=True):
             out.append("results/report/report.html")
     if config["benchmarks"]["enabled"]:
         out += expand("results/benchmarks/{name}.csv", name=BENCHMARKS)
-        out.append("results/benchmarks/sliding_fit.csv")
     return out

@@ -51,9 +51,13 @@ rule rule_times:
     input:
         upstream=[f for f in all_outputs(report=False) if not f.startswith("results/report/")],
     output:
-        table="results/report/rule_times.csv",
+        jobs="results/report/job_times.csv",
     params:
-        directory="results/benchmarks/rules",
+        # for the dry run that lists the DAG's jobs (the critical path): this run's Snakefile and
+        # config files, and the --config settings (passed as a file, never on a command line)
+        snakefile=workflow.main_snakefile,
+        configfiles=list(workflow.configfiles),
+        overrides=dict(workflow.config_settings.overwrite_config),
     conda:
         "../envs/poroslide.yaml"
     log:

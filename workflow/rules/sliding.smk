@@ -37,23 +37,3 @@ rule sliding_replicates:
         "results/benchmarks/rules/sliding_replicates.tsv"
     script:
         "../scripts/fit_sliding_replicates.py"
-
-
-# Interpolant error against the solver and time per fit (benchmarks/bench_sliding_fit.py); kept out of
-# BENCHMARKS (benchmarks.smk) so that the report's inputs do not change.
-rule bench_sliding_fit:
-    input:
-        script="benchmarks/bench_sliding_fit.py",
-    output:
-        table="results/benchmarks/sliding_fit.csv",
-    params:
-        case_set=BENCHMARK_CASE_SET,
-    threads: 2
-    conda:
-        "../envs/poroslide.yaml"
-    log:
-        "logs/benchmarks/sliding_fit.log",
-    benchmark:
-        "results/benchmarks/rules/bench_sliding_fit.tsv"
-    script:
-        "../scripts/run_benchmark.py"

@@ -1,10 +1,16 @@
-"""Rule rule_times: wall time and memory of every rule of this run, from the Snakemake benchmark files."""
+"""Rule rule_times: every job of the DAG with its time and memory from the Snakemake benchmark
+files, and the critical path through it (`poroslide.pipeline.workflow_cost`). The jobs this
+rule does not wait for (the report's own) have no time in it."""
 import sys
+from pathlib import Path
 
 from poroslide.pipeline import io
-from poroslide.pipeline.report import rule_times
+from poroslide.pipeline.workflow_cost import dry_run_jobs, job_times, path_text
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
-table = rule_times(snakemake.params.directory)
-io.write_csv(table, snakemake.output.table)
-print(table.to_string())
+p = snakemake.params
+jobs = job_times(dry_run_jobs(Path.cwd(), snakefile=p.snakefile, configfiles=p.configfiles, config=p.overrides),
+                 Path.cwd(), measured=snakemake.input.upstream)
+io.write_csv(jobs, snakemake.output.jobs)
+print(jobs.to_string())
+print("critical path:", path_text(jobs))

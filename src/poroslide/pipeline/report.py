@@ -2,14 +2,12 @@
 
 Figures (both modes): `friction_power_laws` (Fig. 2 guides, Fig. 5 arrows), `peclet_power_law`
 (Fig. 6). Report (synthetic mode): `recovered_table`, `peclet_check`, `coverage_summary`,
-`speed_ratios`, `closure_table`, `rule_times`; the claims and hard cases are in `claims` and
+`speed_ratios`, `closure_table`; the claims and hard cases are in `claims` and
 `hardcases`. v_c comes from `indentation.static_scales` and Pe from `analysis.peclet_table`: nothing
 here re-derives them.
 """
 
 from __future__ import annotations
-
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -149,25 +147,3 @@ def closure_summary(closure: pd.DataFrame) -> dict:
     return dict(pe_start=at("pe", 0), zeta_start=at("zeta", 0), alpha_max=at("alpha", k), zeta_at_alpha_max=at("zeta", k),
                 pe_at_alpha_max=at("pe", k), alpha_end=at("alpha", -1), zeta_end=at("zeta", -1),
                 share_end=at("share", -1), share_monotone=bool((np.diff(closure.share.to_numpy()) >= -1e-12).all()))
-
-def rule_times(directory) -> pd.DataFrame:
-    """Wall time and peak memory of every rule of the run (Snakemake `benchmark:` files), the
-    replicate jobs summed into one row, slowest first."""
-    directory = Path(directory)
-    rows = []
-    for f in sorted(directory.rglob("*.tsv")):
-        b = pd.read_csv(f, sep="\t")
-        rows.append(dict(rule=str(f.relative_to(directory).with_suffix("")), wall_s=float(b.s.iloc[0]),
-                         max_rss_MB=float(b.max_rss.iloc[0]) if "max_rss" in b else np.nan))
-    t = pd.DataFrame(rows, columns=["rule", "wall_s", "max_rss_MB"])
-    rep = t.rule.str.startswith("replicates/")
-    if rep.any():
-        t = pd.concat([t[~rep], pd.DataFrame([dict(rule=f"replicates/* ({rep.sum()} jobs, total)",
-                                                   wall_s=t[rep].wall_s.sum(), max_rss_MB=t[rep].max_rss_MB.max())])])
-    return t.sort_values("wall_s", ascending=False).reset_index(drop=True)
-
-
-def friction_peak(contact_bench: pd.DataFrame) -> dict | None:
-    """The friction-peak row of bench_contact.py's table (Pe*, ζ*, Ft/Fn*, Pe* − √3), or None."""
-    rows = contact_bench[contact_bench["table"] == "peak"]
-    return None if rows.empty else rows.iloc[-1].to_dict()
