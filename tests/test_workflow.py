@@ -87,7 +87,8 @@ def test_recovered_parameters_are_close_to_the_truth(small_build):
         se = mat[k.replace("_Pa", "_se_Pa").replace("_m4", "_se_m4")]
         assert abs(mat[k] - truth[k]) < 5 * se, k
     pe = pd.read_csv(small_build.path / "results/peclet.csv")
-    assert set(pe.columns) >= {"Pe", "a_over_a0", "Ft_over_Fn"} and len(pe) == 8
+    friction = pd.read_csv(small_build.path / "data_synthetic/friction.csv")
+    assert set(pe.columns) >= {"Pe", "a_over_a0", "Ft_over_Fn"} and len(pe) == len(friction) > 0
 
 
 def test_kill_9_then_restart_completes_with_the_same_outputs(small_build, tmp_path):
