@@ -1,39 +1,64 @@
-"""The claims table: each computed value follows its inputs, each verdict follows its check."""
+"""The claims table: every verdict is a term of the vocabulary, each computed value follows its inputs,
+and each verdict follows its check (perturbed inputs change it)."""
 
 import numpy as np
 import pandas as pd
 import pytest
 
 from poroslide import paper, synthetic
+from poroslide.contact import contact_at_velocity
+from poroslide.friction import friction_ratio
 from poroslide.material import Material
-from poroslide.pipeline.claims import claims_table
+from poroslide.pipeline import claims as claims_mod
+from poroslide.pipeline.claims import VERDICTS, claims_table
 from poroslide.pipeline.report import friction_power_laws
+from poroslide.pipeline.summary import claims_counts
 
 VELOCITIES_MM_S = np.array([0.001, 0.003, 0.01, 0.03, 0.1, 0.3, 1.0])
 EXPONENTS = (0.5, -0.3)  # of the hand-made friction data below and above their peak at VELOCITIES_MM_S[3]
 
 
-def _friction(truth):
+def _friction(truth, exponents=EXPONENTS, scale=0.4):
+    """Ft = scale Fn (v/v_peak)^k, the exponents below and above the peak; a = b = a0 (the disk)."""
     v, vp = VELOCITIES_MM_S, VELOCITIES_MM_S[3]
     rows = []
     for r in truth["loads"]:
-        ft = 0.4 * r["load_mN"] * np.where(v <= vp, (v / vp) ** EXPONENTS[0], (v / vp) ** EXPONENTS[1])
+        ft = scale * r["load_mN"] * np.where(v <= vp, (v / vp) ** exponents[0], (v / vp) ** exponents[1])
         rows += [dict(load_mN=r["load_mN"], v_mm_s=x, Ft_mN=f, a_um=r["a0_m"] * 1e6, b_um=r["a0_m"] * 1e6)
                  for x, f in zip(v, ft)]
     return pd.DataFrame(rows)
 
 
-def _branch(pe_peak):
-    pe = np.geomspace(1.0, 100.0, 41)
-    return pd.DataFrame(dict(pe=pe, Ft_over_Fn=0.5 * np.exp(-np.log(pe / pe_peak) ** 2), success=True))
+def _collapsing_friction(truth):
+    """Ft/Fn = f(Pe) with Pe = τv/a0 at every load (f: 0.3√Pe up to Pe = 2, then falling as Pe^−0.3):
+    the data collapse in Pe, not in v."""
+    f = _friction(truth)
+    tau = {r["load_mN"]: (r["tau_s"], r["a0_m"]) for r in truth["loads"]}
+    pe = np.array([tau[L][0] * v * 1e-3 / tau[L][1] for L, v in zip(f.load_mN, f.v_mm_s)])
+    ratio = np.where(pe <= 2, 0.3 * np.sqrt(pe), 0.3 * np.sqrt(2) * (pe / 2) ** -0.3)
+    return f.assign(Ft_mN=ratio * f.load_mN)
 
 
 @pytest.fixture(scope="module")
-def inputs():
-    truth = synthetic.truth(Material(**paper.MATERIAL), np.asarray(paper.LOADS))
-    per_load = pd.DataFrame([dict(load_mN=r["load_mN"], tau_s=r["tau_s"], a0_m=r["a0_m"]) for r in truth["loads"]])
-    fit = dict(E_tilde_Pa=paper.E_TILDE * 1.01, E_tilde_se_Pa=0.05e6)
-    return dict(truth=truth, per_load=per_load, material_fit=fit, friction=_friction(truth), branch=_branch(1.7))
+def branch():
+    """The model's branch on a coarse grid of v/v_c (the workflow's branch.csv has the same columns)."""
+    rows = []
+    for vb in np.geomspace(0.05, 300, 31):
+        c = contact_at_velocity(vb)
+        rows.append(dict(pe=c.pe, vbar=c.vbar, abar=c.abar, zeta=c.zeta, lift=c.lift, J=c.J,
+                         Ft_over_Fn=friction_ratio(c), success=c.success))
+    return pd.DataFrame(rows)
+
+
+@pytest.fixture(scope="module")
+def inputs(branch):
+    truth = dict(synthetic.truth(Material(**paper.MATERIAL), np.asarray(paper.LOADS)),
+                 noise={"friction_Ft_rel": 0.03, "indentation_a_um": 0.5})
+    per_load = pd.DataFrame([dict(load_mN=r["load_mN"], tau_s=r["tau_s"] * 1.001, tau_se_s=0.01 * r["tau_s"],
+                                  a0_m=r["a0_m"], rms_a_m=0.5e-6) for r in truth["loads"]])
+    fit = dict(E_tilde_Pa=paper.E_TILDE * 1.001, E_tilde_se_Pa=0.05e6, kappa_m4_per_N_s=paper.KAPPA * 0.999,
+               kappa_se_m4_per_N_s=0.02e-18)
+    return dict(truth=truth, per_load=per_load, material_fit=fit, friction=_friction(truth), branch=branch)
 
 
 @pytest.fixture(scope="module")
@@ -47,75 +72,156 @@ def _row(table, start):
     return table.loc[hits[0]]
 
 
-def test_every_claim_has_a_verdict_and_a_check(table):
-    assert table.index.is_unique and len(table) >= 20
-    assert table.verdict.str.match(r"^(reproduced|partly reproduced|differs because|misprint: )").all()
-    assert (table.check.str.len() > 0).all() and (table.paper_value.str.len() > 0).all()
+def _again(inputs, start, **changes):
+    return _row(claims_table(**dict(inputs, **changes)).set_index("claim"), start)
 
 
-def test_modulus_claim_follows_the_fit(inputs, table):
+def test_every_verdict_is_a_term_of_the_vocabulary(table):
+    assert table.index.is_unique and len(table) >= 45
+    assert set(table.verdict) <= set(VERDICTS) and len(set(table.verdict)) == len(VERDICTS)  # each term is used
+    for col in ("where", "paper_value", "computed_value", "why", "check"):
+        assert (table[col].str.len() > 0).all(), col
+    assert all(len(d) > 40 for d in VERDICTS.values())
+    assert not table.computed_value.str.contains("nan").any()
+
+
+def test_a_verdict_outside_the_vocabulary_is_refused():
+    with pytest.raises(ValueError, match="'reproduced, roughly' .* not one of"):
+        claims_mod._row("x", "claim", "1", "1", "reproduced, roughly", "why", "check")
+
+
+def test_summary_counts_every_verdict(table):
+    text = claims_counts(table.reset_index())
+    assert text.startswith(f"{len(table)} quantitative statements checked: ")
+    counts = table.verdict.value_counts()
+    assert f"{counts['input recovered']} are inputs the fits recovered" in text
+    assert f"{counts[claims_mod.EXTENSION]} depend on this project's extension" in text
+    with pytest.raises(ValueError, match="row 1 has the verdict 'differs because x'"):
+        claims_counts(pd.DataFrame(dict(verdict=["reproduced", "differs because x"])))
+
+
+def test_modulus_and_kappa_are_inputs_recovered_until_the_fit_misses(inputs, table):
     row = _row(table, "oedometric modulus")
-    assert row.verdict == "reproduced" and f"{paper.E_TILDE * 1.01 / 1e6:.2f}" in row.computed_value
-    off = dict(inputs, material_fit=dict(E_tilde_Pa=paper.E_TILDE + 3 * paper.E_TILDE_SE, E_tilde_se_Pa=0.05e6))
-    row = _row(claims_table(**off).set_index("claim"), "oedometric modulus")
-    assert row.verdict.startswith("differs") and f"{(paper.E_TILDE + 3 * paper.E_TILDE_SE) / 1e6:.2f}" in row.computed_value
+    assert row.verdict == "input recovered" and f"{paper.E_TILDE * 1.001 / 1e6:.2f}" in row.computed_value
+    off = dict(inputs["material_fit"], E_tilde_Pa=paper.E_TILDE + 5 * 0.05e6)
+    assert _again(inputs, "oedometric modulus", material_fit=off).verdict == "differs"
+    assert _row(table, "κ = permeability").verdict == "input recovered"
+    off = dict(inputs["material_fit"], kappa_m4_per_N_s=paper.KAPPA * 1.1)
+    assert _again(inputs, "κ = permeability", material_fit=off).verdict == "differs"
 
 
-def test_tau_claim_quotes_the_truth_and_the_fits(inputs, table):
+def test_tau_rows_quote_the_truth_and_the_fits(inputs, table):
     row = _row(table, "poroelastic times")
     for r in inputs["truth"]["loads"]:
         assert f"{r['tau_s']:.3g}" in row.computed_value
-    assert ", ".join(f"{t:.3g}" for t in paper.TAU) in row.paper_value
+    assert row.verdict == "input recovered" and ", ".join(f"{t:.3g}" for t in paper.TAU) in row.paper_value
+    bad = inputs["per_load"].assign(tau_s=lambda d: d.tau_s * 1.2)
+    assert _again(inputs, "poroelastic times", per_load=bad).verdict == "differs"
+    assert _row(table, "the three τ follow").verdict == "differs"
 
 
-def test_peak_velocity_and_exponents_follow_the_friction_data(inputs, table):
-    row = _row(table, "critical velocity")
-    assert row.computed_value.endswith(", ".join([f"{VELOCITIES_MM_S[3]:.3g}"] * 3) + " mm/s")
-    for start, k in zip(("exponent of Ft(v) below", "exponent of Ft(v) above"), EXPONENTS):
-        assert float(_row(table, start).computed_value.split()[0]) == pytest.approx(k, abs=0.005)
-    # tilt the data by v^0.1 (the peaks stay): both exponents rise by 0.1
-    f = inputs["friction"].copy()
-    f["Ft_mN"] *= (f.v_mm_s / f.v_mm_s.min()) ** 0.1
-    tilted = claims_table(**dict(inputs, friction=f)).set_index("claim")
-    for start, k in zip(("exponent of Ft(v) below", "exponent of Ft(v) above"), EXPONENTS):
-        assert float(_row(tilted, start).computed_value.split()[0]) == pytest.approx(k + 0.1, abs=0.005)
+def test_exponents_follow_the_friction_data(inputs, table):
+    row = _row(table, "exponent of Ft(v) below")
+    assert float(row.computed_value.split()[0]) == pytest.approx(EXPONENTS[0], abs=0.005) and row.verdict == "differs"
+    assert float(_row(table, "exponent of Ft(v) above").computed_value.split()[0].replace("−", "-")) == \
+        pytest.approx(EXPONENTS[1], abs=0.005)
+    # the paper's own rising exponent in the data: the verdict turns
+    flat = _friction(inputs["truth"], exponents=(paper.FT_EXPONENT_LOW, EXPONENTS[1]))
+    row = _again(inputs, "exponent of Ft(v) below", friction=flat)
+    assert float(row.computed_value.split()[0]) == pytest.approx(paper.FT_EXPONENT_LOW, abs=0.005)
+    assert row.verdict == "reproduced"
 
 
-def test_friction_peak_claim_follows_the_branch(inputs, table):
-    def peak(b):
-        return f"Pe = {b.pe[b.Ft_over_Fn.idxmax()]:.2f} "
+def test_friction_variation_and_stress_ratio_follow_the_data(inputs, table):
+    row = _row(table, "Ft varies by more than")
+    assert row.verdict == claims_mod.EXTENSION and "vary only" in row.why
+    steep = _friction(inputs["truth"], exponents=(1.0, -1.0))
+    assert "vary by more than 10×" in _again(inputs, "Ft varies by more than", friction=steep).why
+    assert _row(table, "σn ≫ σf").verdict == "differs"  # Fn/Ft = 2.5 at the peak
+    assert _again(inputs, "σn ≫ σf", friction=_friction(inputs["truth"], scale=0.02)).verdict == "reproduced"
 
+
+def test_contact_frequency_uses_a0(inputs, table):
+    row = _row(table, "characteristic contact frequency")
+    f = 1e-3 / min(r["a0_m"] for r in inputs["truth"]["loads"])
+    assert row.verdict == "reproduced" and f"max v/a0 = {f:.2f} Hz" in row.computed_value
+    fast = inputs["friction"].assign(v_mm_s=lambda d: 2 * d.v_mm_s)
+    assert _again(inputs, "characteristic contact frequency", friction=fast).verdict == "differs"
+
+
+def test_zeta_rise_and_water_content_follow_the_data(inputs, table):
+    assert _row(table, "ζ first decreases").verdict == "differs"
+    dip = inputs["friction"].copy()
+    dip.loc[dip.v_mm_s == VELOCITIES_MM_S[-2], "b_um"] *= 0.8  # ζ falls to 0.8, then back to 1
+    assert _again(inputs, "ζ first decreases", friction=dip).verdict == "reproduced"
+    assert _row(table, "the water content").verdict == "reproduced"
+    big = inputs["friction"].assign(a_um=lambda d: 1.5 * d.a_um)  # δ ×2.25: the film would dry out
+    assert _again(inputs, "the water content", friction=big).verdict == "differs"
+
+
+def test_collapse_and_low_load_discrepancy_follow_the_data(inputs, table):
+    assert _row(table, "a/a0 and Ft/Fn of all loads collapse").verdict == "differs"  # the hand-made data collapse in v
+    good = _collapsing_friction(inputs["truth"])
+    assert _again(inputs, "a/a0 and Ft/Fn of all loads collapse", friction=good).verdict == "reproduced"
+    assert _again(inputs, "discrepancy at the lowest load", friction=good).verdict == "differs"
+    lifted = good.assign(Ft_mN=lambda d: np.where(d.load_mN == d.load_mN.min(), 1.3, 1.0) * d.Ft_mN)
+    assert _again(inputs, "discrepancy at the lowest load", friction=lifted).verdict == "reproduced"
+
+
+def test_the_two_exponents_of_the_paper_are_inconsistent_unless_equal(inputs, table, monkeypatch):
+    row = _row(table, "Ft ∝ v^0.25 below v_c and Ft/Fn ∝ Pe^0.5")
+    assert row.verdict == "differs" and "d log Pe/d log v at Pe < 1 = 1.0000" in row.computed_value
+    monkeypatch.setattr(paper, "FT_EXPONENT_LOW", paper.FRICTION_PE_EXPONENT)
+    assert _again(inputs, "Ft ∝ v^", friction=inputs["friction"]).verdict == "reproduced"
+
+
+def test_cavitation_verdict_follows_where_the_suction_peaks(inputs, table):
+    row = _row(table, "cavitation at the rear")
+    assert row.verdict == "differs" and "strongest suction" in row.computed_value
+    leaky = dict(inputs["truth"], kappa_m4_per_N_s=100 * inputs["truth"]["kappa_m4_per_N_s"])  # v_c × 100
+    assert _again(inputs, "cavitation at the rear", truth=leaky).verdict == "reproduced"
+
+
+def test_friction_peak_rows_depend_on_the_extension(inputs, table):
     row = _row(table, "the friction peak is at Pe")
-    assert row.computed_value.startswith(peak(inputs["branch"])) and row.verdict == "reproduced"
-    far = _branch(40.0)
-    row = _row(claims_table(**dict(inputs, branch=far)).set_index("claim"), "the friction peak is at Pe")
-    assert row.computed_value.startswith(peak(far)) and row.verdict.startswith("differs")
-
-
-def test_friction_peak_row_says_whether_pe_star_is_sqrt3(inputs, table):
+    b = inputs["branch"]
+    assert row.verdict == claims_mod.EXTENSION and row.computed_value.startswith(f"Pe = {b.pe[b.Ft_over_Fn.idxmax()]:.2f} ")
+    assert "close to 1" in row.why
+    far = b.assign(Ft_over_Fn=0.5 * np.exp(-np.log(b.pe / 40.0) ** 2))
+    assert "far from 1" in _again(inputs, "the friction peak is at Pe", branch=far).why
     assert not [c for c in table.index if "Pe* = √3" in c]  # no benchmark row given: no claim
     peak = dict(pe=1.7320498, zeta=0.95039, FtFn=0.529625, pe_minus_sqrt3=-1.0e-6, pe_spread=1.3e-11, param=4)
-    row = _row(claims_table(**dict(inputs, peak=peak)).set_index("claim"), "the friction peak of this project")
-    assert row.verdict.startswith("differs because Pe* is not √3") and "-1e-06" in row.computed_value
-    vague = _row(claims_table(**dict(inputs, peak=dict(peak, pe_spread=1e-6))).set_index("claim"),
-                 "the friction peak of this project")
-    assert "do not resolve" in vague.verdict
-    single = _row(claims_table(**dict(inputs, peak=dict(peak, pe_spread=0.0, param=1))).set_index("claim"),
-                  "the friction peak of this project")
-    assert "do not resolve" in single.verdict
+    row = _again(inputs, "the friction peak of this project", peak=peak)
+    assert row.verdict == claims_mod.EXTENSION and row.why.startswith("Pe* is not √3") and "-1e-06" in row.computed_value
+    assert "do not resolve" in _again(inputs, "the friction peak of this project", peak=dict(peak, pe_spread=1e-6)).why
+    assert "do not resolve" in _again(inputs, "the friction peak of this project",
+                                      peak=dict(peak, pe_spread=0.0, param=1)).why
 
 
-def test_incompressible_bound_row_follows_the_set_up(inputs, table):
+def test_closure_row_reads_the_alpha_that_the_branch_needs(table):
+    row = _row(table, "α(ζ) is positive")
+    assert row.verdict == claims_mod.EXTENSION and "not monotone" in row.why and "not at ζ = 1" in row.why
+
+
+def test_incompressible_bound_rows_follow_the_set_up(inputs, table):
     """The bound is computed for the run's R, e0, Ẽ (the bound a/a0 scales as Ẽ^(1/12))."""
     from poroslide import incompressible
 
     row = _row(table, "incompressible-layer a/a0")
     t = inputs["truth"]
     bound, _ = incompressible.bound_ratio(t["R_m"], t["e0_m"], t["E_tilde_Pa"], np.asarray(paper.LOADS))
-    assert ", ".join(f"{b:.3g}" for b in bound) in row.computed_value and row.verdict.startswith("partly reproduced")
-    stiff = dict(inputs, truth=dict(t, E_tilde_Pa=2 * t["E_tilde_Pa"]))
-    row2 = _row(claims_table(**stiff).set_index("claim"), "incompressible-layer a/a0")
+    assert ", ".join(f"{b:.3g}" for b in bound) in row.computed_value and row.verdict == "partly reproduced"
+    stiff = dict(t, E_tilde_Pa=2 * t["E_tilde_Pa"])
+    row2 = _again(inputs, "incompressible-layer a/a0", truth=stiff)
     assert ", ".join(f"{b * 2 ** (1 / 12):.3g}" for b in bound) in row2.computed_value
+    assert _row(table, "the incompressible a/a0 lies below").verdict == "differs"  # the model's 1 mm/s contacts
+
+
+def test_misprints_are_found_by_computation(table):
+    misprints = table[table.verdict == "misprint"]
+    assert len(misprints) == 5
+    assert "4 × the printed form" in _row(table, "pore pressure at Pe < 1").computed_value
+    assert "J m⁻², not J m⁻¹" in _row(table, "energy dissipated per unit crack area").why
 
 
 def test_friction_power_laws_recover_an_exact_power_law():

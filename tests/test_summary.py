@@ -25,7 +25,7 @@ def tables():
                             nominal_68=0.6827, coverage_68=[0.70, 0.66], coverage_68_se=[0.033, 0.033],
                             nominal_95=0.9545, coverage_95=[0.95, 0.96], coverage_95_se=[0.015, 0.015],
                             off_68=[False, False], off_95=[False, False]))
-    claims = pd.DataFrame(dict(verdict=["reproduced", "differs because x", "misprint: y", "reproduced"]))
+    claims = pd.DataFrame(dict(verdict=["reproduced", "differs", "misprint", "reproduced", "input recovered"]))
     ratios = pd.DataFrame(dict(vbar=[2.0, 2.0, 5.0], paper_err_abar=[1e-2, 1e-3, 1e-3], speed_ratio=[3.0, 15.0, 40.0]))
     hard = pd.DataFrame(dict(case=list("abcd"), estimated_error=[1e-12, np.nan, 2e-10, np.nan],
                              success=[True, True, False, False],
@@ -39,7 +39,8 @@ def test_summary_states_each_verdict(tables):
     assert "Ẽ = 43.52 ± 0.43 MPa (true 43.00, error +1.2 %, z = +1.2)" in text
     assert "|z| ≤ 1.9" in text
     assert "calibrated — no observed coverage" in text and "70 %" not in text and "68 %" in text  # median of 70 and 66
-    assert "4 quantitative statements checked: 2 reproduced, 1 differ, each with its reason, 1 are misprints" in text
+    assert ("5 quantitative statements checked: 1 are inputs the fits recovered, 2 reproduced, 1 differ, each with its "
+            "reason, 1 are misprints") in text
     assert "3.0–40 times faster" in text and "2 velocities" in text
     assert "4 edge cases: 2 succeed with their estimated error, 1 return success = False with a reason, 1 raise" in text
     assert "every one succeeds with an error estimate or fails with a reason" in text

@@ -37,6 +37,35 @@ FT_EXPONENT_LOW, FT_EXPONENT_HIGH = 0.25, -0.6
 FRICTION_PE_EXPONENT = 0.5
 #: Load of the cavitation onset [N] (Fig. 3).
 CAVITATION_ONSET_LOAD = 1.0
+#: Threshold velocities of cavitation at the cavitation loads [m/s] (Results, before Fig. 3).
+CAVITATION_ONSET_V = (0.1e-3, 0.05e-3)
+#: Dry thickness [m] and swelling ratio of the film (Synthesis of gel films).
+DRY_THICKNESS = 1.65e-6
+SWELLING_RATIO = 1.9
+#: Water content at the onset of PDMA's glass transition (Friction set-up, from ref. 21).
+WATER_CONTENT_GLASS = 0.2
+#: Poisson ratio of the drained network (Appendix A) and the μ, λ [Pa] printed with it.
+NU = 0.45
+MU_LAMBDA = (1e6, 10e6)
+#: EHL estimate (Results): gap h0 [m] and the lift it gives [N], "5 orders of magnitude" below Fn.
+EHL_GAP = 100e-9
+EHL_LIFT = 1e-7
+EHL_ORDERS_BELOW_FN = 5
+#: Upper bound of the contact frequency v/a [Hz] (Results, on viscoelasticity).
+CONTACT_FREQUENCY_MAX = 10.0
+#: Minimum measured asymmetry ζ (Discussion) and the Ft/Fn at Pe = 1 (Discussion, Eq. friction:force).
+ZETA_MIN_MEASURED = 0.7
+FRICTION_RATIO_AT_PE1 = 0.5
+#: Decades of Pe spanned by the friction data (Discussion, on the exponent 1/2).
+PE_DECADES = 1.5
+#: Péclet numbers of the computed contacts of Fig. 7 (Discussion).
+PE_FIG7 = (1.0, 30.0)
+#: E* ≈ Ẽ/3 (Discussion, before Eq. shear_stress_Pe).
+E_STAR_OVER_E_TILDE = 1.0 / 3.0
+#: Energy per unit crack area G_poro: "on the order of 1 J m⁻¹" (Discussion), value and the printed unit
+#: as exponents of (kg, m, s).
+G_PORO_ORDER = 1.0
+G_PORO_UNIT_PRINTED = (1, 1, -2)
 
 #: The set-up and material above as keyword arguments of `Material` and `static_scales`.
 MATERIAL = dict(R=R, e0=E0, E_tilde=E_TILDE, kappa=KAPPA)

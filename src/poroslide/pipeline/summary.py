@@ -63,12 +63,21 @@ def calibration(coverage: pd.DataFrame) -> str:
 
 
 def claims_counts(claims: pd.DataFrame) -> str:
-    """How many of the paper's claims are reproduced, differ (with a reason) or are misprints."""
-    kind = claims.verdict.str.extract(r"^(reproduced|partly reproduced|differs|misprint)")[0].fillna("other")
-    counts = kind.value_counts()
-    words = {"reproduced": "reproduced", "partly reproduced": "partly reproduced", "differs": "differ, each with its reason",
-             "misprint": "are misprints in the paper", "other": "have another verdict"}
-    listed = [f"{counts[k]} {words[k]}" for k in words if counts.get(k, 0)]
+    """How many of the paper's claims got each verdict of the vocabulary `claims.VERDICTS`.
+
+    Raises ValueError naming the row when a verdict is not in the vocabulary."""
+    from .claims import VERDICTS
+
+    unknown = claims.index[~claims.verdict.isin(list(VERDICTS))]
+    if len(unknown):
+        k = unknown[0]
+        raise ValueError(f"claims: row {k} has the verdict {claims.verdict[k]!r}, not one of {list(VERDICTS)}")
+    counts = claims.verdict.value_counts()
+    words = {"input recovered": "are inputs the fits recovered", "reproduced": "reproduced",
+             "partly reproduced": "partly reproduced", "differs": "differ, each with its reason",
+             "misprint": "are misprints in the paper",
+             "depends on this project's extension": "depend on this project's extension above Pe = 1"}
+    listed = [f"{counts[k]} {words[k]}" for k in VERDICTS if counts.get(k, 0)]
     return f"{len(claims)} quantitative statements checked: " + ", ".join(listed) + " (section 3)."
 
 
