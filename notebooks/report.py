@@ -54,6 +54,7 @@ from IPython.display import Markdown, display
 
 from poroslide import paper
 from poroslide.pipeline import figures, summary, tables
+from poroslide.pipeline.claims import VERDICTS
 
 plt = figures.style()
 truth = json.loads(Path(truth_json).read_text())
@@ -127,15 +128,24 @@ display(tables.auto(coverage.replace({"parameter": summary.NAMES}), digits=3))
 
 # %% [markdown]
 # ## 3. The paper's claims
-# One row per quantitative statement; the verdict is "reproduced", "differs because …" or
-# "misprint: …", with the check that decided it (`poroslide.pipeline.claims`, the paper's numbers
-# from `poroslide.paper`). Misprints are also listed in `src/poroslide/ERRATA.md`.
+# One row per quantitative statement of the paper, grouped by the paper's sections (`where`: section
+# and paragraph). Each verdict is one term of the fixed vocabulary below (`poroslide.pipeline.claims.VERDICTS`);
+# the reason, with its numbers, is in the column "why", and the computation that decided it in
+# "checked by" (`poroslide.pipeline.claims`, the paper's numbers from `poroslide.paper`). Misprints
+# are also listed in `src/poroslide/ERRATA.md`.
 
 # %%
 claims = pd.read_csv(claims_csv)
 display(Markdown(summary.claims_counts(claims)))
-tables.for_people(claims, {"claim": "claim", "paper_value": "paper", "computed_value": "this project",
-                           "verdict": "verdict", "check": "checked by"})
+counts = claims.verdict.value_counts()
+tables.for_people(pd.DataFrame(dict(verdict=list(VERDICTS), meaning=list(VERDICTS.values()),
+                                    rows=[int(counts.get(k, 0)) for k in VERDICTS])),
+                  {"verdict": "verdict", "meaning": "meaning", "rows": "rows"}, digits={"rows": "int"})
+
+# %%
+tables.for_people(claims, {"where": "paper: where", "claim": "claim", "paper_value": "paper",
+                           "computed_value": "this project", "verdict": "verdict", "why": "why",
+                           "check": "checked by"})
 
 # %% [markdown]
 # ## 4. Speed against error

@@ -192,7 +192,7 @@ def test_friction_peak_rows_depend_on_the_extension(inputs, table):
     assert not [c for c in table.index if "Pe* = √3" in c]  # no benchmark row given: no claim
     peak = dict(pe=1.7320498, zeta=0.95039, FtFn=0.529625, pe_minus_sqrt3=-1.0e-6, pe_spread=1.3e-11, param=4)
     row = _again(inputs, "the friction peak of this project", peak=peak)
-    assert row.verdict == claims_mod.EXTENSION and row.why.startswith("Pe* is not √3") and "-1e-06" in row.computed_value
+    assert row.verdict == claims_mod.EXTENSION and row.why.startswith("Pe* is not √3") and "−1e-06" in row.computed_value
     assert "do not resolve" in _again(inputs, "the friction peak of this project", peak=dict(peak, pe_spread=1e-6)).why
     assert "do not resolve" in _again(inputs, "the friction peak of this project",
                                       peak=dict(peak, pe_spread=0.0, param=1)).why

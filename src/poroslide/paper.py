@@ -34,6 +34,7 @@ ZETA_AT_PE50 = 0.56
 A_OVER_A0_INCOMPRESSIBLE = (0.60, 0.55, 0.50)
 #: Exponents of Ft(v) below and above the peak (Fig. 2) and of Ft/Fn(Pe) (Fig. 6).
 FT_EXPONENT_LOW, FT_EXPONENT_HIGH = 0.25, -0.6
+FT_EXPONENT_SE = 0.05
 FRICTION_PE_EXPONENT = 0.5
 #: Load of the cavitation onset [N] (Fig. 3).
 CAVITATION_ONSET_LOAD = 1.0

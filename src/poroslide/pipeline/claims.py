@@ -11,6 +11,8 @@ rebuilt with every run and every verdict follows its check. The checks themselve
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pandas as pd
 
@@ -59,8 +61,8 @@ ETA_WATER = cc.ETA_WATER
 def _row(where, claim, paper_value, computed, verdict, why, check):
     if verdict not in VERDICTS:
         raise ValueError(f"claims: verdict {verdict!r} of the claim {claim!r} is not one of {list(VERDICTS)}")
-    return dict(where=where, claim=claim, paper_value=paper_value, computed_value=computed, verdict=verdict,
-                why=why, check=check)
+    return dict(where=where, claim=claim, paper_value=_minus(paper_value), computed_value=_minus(computed),
+                verdict=verdict, why=_minus(why), check=check)
 
 
 def _fmt(values, unit="", digits=3):
@@ -68,8 +70,8 @@ def _fmt(values, unit="", digits=3):
 
 
 def _minus(text: str) -> str:
-    """Unicode minus signs in a formatted number."""
-    return text.replace("-", "−")
+    """Unicode minus signs before the numbers of a text (not in exponents like 1e-18, nor in words)."""
+    return re.sub(r"(?<![\w.])-(?=\.?\d)", "−", text)
 
 
 def _about(x, target):
@@ -91,6 +93,7 @@ class _Run:
         self.laws = friction_power_laws(friction)
         self.branch = branch[branch.success.astype(bool)].sort_values("pe").reset_index(drop=True)
         self.pe_top = float(self.pe.Pe.max())
+        self.vbar_peak = float(self.branch.vbar.iloc[int(np.argmax(self.branch.Ft_over_Fn.to_numpy()))])
         self.vbar_top = float(max(v * 1e-3 / float(static_scales(self.R, self.e0, self.E, self.kappa, L * 1e-3).v_c)
                                   for L, v in zip(friction.load_mN, friction.v_mm_s)))
 
@@ -139,8 +142,8 @@ def _friction_rows(run):
                       f"{var.max():.2g}× per load") + " (the fall above v_c is the extension's); the paper's own "
                       f"exponents over its velocity range from its peaks give {_fmt(paper_var, digits=2)}× "
                       f"({', '.join(f'{L:g}' for L in PAPER_LOADS_MN)} mN)"),
-                     "max/min of Ft per load over the friction dataset; the paper's +0.25/−0.6 laws from its v_c "
-                     "to the ends of its velocity range"))
+                     "max/min of Ft per load over the friction dataset; the paper's two power laws (Fig. 2) from its "
+                     "v_c to the ends of its velocity range"))
 
     vc_model = np.asarray(run.sc.v_c) * 1e3
     vc_paper = np.array([PAPER_VC[L] for L in run.loads])
@@ -154,21 +157,24 @@ def _friction_rows(run):
                      + _fmt([peaks.get(L, np.nan) for L in run.loads], "mm/s"), verdict,
                      ("v_c decreases with load as observed (∝ Fn^−¼)" if decreasing else "the load dependence differs")
                      + f"; the paper's values are {ratio.min():.2g}–{ratio.max():.2g}× the model's v_c"
-                     + ("" if verdict == "reproduced" else " (the model's peak, at about 1.7 v_c, is the extension's)"),
+                     + ("" if verdict == "reproduced" else f" (the model's peak, at v/v_c = {run.vbar_peak:.2f}, is the "
+                        "extension's)"),
                      "Eq. v_c with the truth; argmax of Ft(v) per load"))
 
     rise, fall = (pd.Series(cc.regime_exponent(run, r)) for r in ("rising", "falling"))
-    low_ok = abs(rise.exponent - paper.FT_EXPONENT_LOW) <= 0.05 + 3 * rise.se
-    rows.append(_row("Results ¶1 (Fig. 2)", "exponent of Ft(v) below v_c", f"{paper.FT_EXPONENT_LOW:g} ± 0.05",
+    low_ok = abs(rise.exponent - paper.FT_EXPONENT_LOW) <= paper.FT_EXPONENT_SE + 3 * rise.se
+    rows.append(_row("Results ¶1 (Fig. 2)", "exponent of Ft(v) below v_c",
+                     f"{paper.FT_EXPONENT_LOW:g} ± {paper.FT_EXPONENT_SE:g}",
                      f"{rise.exponent:.3f} ± {rise.se:.3f} (synthetic data, {rise.n:.0f} points at Pe < 1); "
                      "0.5 (model)", "reproduced" if low_ok else "differs",
                      f"the data's {rise.exponent:.2f} ± {rise.se:.2f} is "
-                     + ("within" if low_ok else "outside") + f" {paper.FT_EXPONENT_LOW:g} ± 0.05 (+3 SE); the model's "
+                     + ("within" if low_ok else "outside") + f" {paper.FT_EXPONENT_LOW:g} ± {paper.FT_EXPONENT_SE:g} (+3 SE); the model's "
                      "law is Ft ∝ √Pe (Eq. friction:force), exponent 0.5",
                      "one slope shared by the loads, fitted over the points at Pe < 1 only (pipeline.regimes); "
                      "SE from the residuals or the data's stated noise, whichever is larger"))
-    high_ok = abs(fall.exponent - paper.FT_EXPONENT_HIGH) <= 0.05 + 3 * fall.se
-    rows.append(_row("Results ¶1 (Fig. 2)", "exponent of Ft(v) above v_c", f"{paper.FT_EXPONENT_HIGH:g} ± 0.05".replace("-", "−"),
+    high_ok = abs(fall.exponent - paper.FT_EXPONENT_HIGH) <= paper.FT_EXPONENT_SE + 3 * fall.se
+    rows.append(_row("Results ¶1 (Fig. 2)", "exponent of Ft(v) above v_c",
+                     _minus(f"{paper.FT_EXPONENT_HIGH:g} ± {paper.FT_EXPONENT_SE:g}"),
                      _minus(f"{fall.exponent:.3f} ± {fall.se:.3f} (synthetic data, α ≡ 0, {fall.n:.0f} points)"), EXTENSION,
                      ("the extension with α ≡ 0 " + ("gives the paper's exponent" if high_ok else
                       f"decays more slowly ({_minus(f'{fall.exponent:.2f}')})") + "; the report's closure section "
@@ -241,7 +247,7 @@ def _shape_rows(run):
     rows.append(_row("Results ¶6 (Fig. 5)", "ζ first decreases, then increases at the highest velocities",
                      "ζ has a minimum, then rises",
                      f"data: ζ at the highest velocity minus its minimum {_fmt(z['rises'], digits=2)} per load (noise "
-                     f"of ζ {z['noise']:.1g}); model: ζ monotone along the branch = {z['branch_monotone']}",
+                     f"of ζ {z['noise']:.1g}); model: ζ along the branch {'monotone' if z['branch_monotone'] else 'not monotone'}",
                      "reproduced" if rise else "differs",
                      "the data rise past their minimum" if rise else
                      "the model's ζ falls monotonically toward ζ∞ and the synthetic data never rise; the paper "
@@ -374,7 +380,7 @@ def _discussion_contact_rows(run):
     mono = cc.zeta_course(run)["branch_monotone"]
     rows.append(_row("Discussion ¶3", "the model does not predict the increase of ζ at the highest velocities",
                      "no rise of ζ in the model", f"ζ along the branch (Pe {run.branch.pe.min():.2g}–"
-                     f"{run.branch.pe.max():.3g}) monotone non-increasing: {mono}; ζ → ζ∞ = {zeta_limit():.4f}",
+                     f"{run.branch.pe.max():.3g}) {'monotone non-increasing' if mono else 'not monotone'}; ζ → ζ∞ = {zeta_limit():.4f}",
                      "reproduced" if mono else "differs",
                      "the model's ζ only falls" if mono else "the computed ζ rises somewhere", "computed branch"))
 
@@ -464,10 +470,11 @@ def _discussion_friction_rows(run, peak):
                      "log(Ft/Fn) = c_L + k log Pe over Pe < 1 (one slope, an intercept per load)"))
 
     inc = cc.exponent_consistency(run)
-    consistent = abs(inc["pe_vs_v"] * paper.FRICTION_PE_EXPONENT - paper.FT_EXPONENT_LOW) <= 0.05 + 3 * inc["pe_vs_v_se"]
+    consistent = (abs(inc["pe_vs_v"] * paper.FRICTION_PE_EXPONENT - paper.FT_EXPONENT_LOW)
+                  <= paper.FT_EXPONENT_SE + 3 * inc["pe_vs_v_se"])
     rows.append(_row("Results ¶1 (Fig. 2) with Discussion ¶6 (Fig. 6)", "Ft ∝ v^0.25 below v_c and Ft/Fn ∝ Pe^0.5, "
                      "while a = a0 so that Pe ∝ v", f"{paper.FT_EXPONENT_LOW:g} and {paper.FRICTION_PE_EXPONENT:g}",
-                     f"d log Pe/d log v at Pe < 1 = {inc['pe_vs_v']:.4f} ± {inc['pe_vs_v_se']:.4f} (data); so Ft/Fn ∝ "
+                     f"d log Pe/d log v at Pe < 1 = {inc['pe_vs_v']:.4f} ± {inc['pe_vs_v_se']:.1g} (data); so Ft/Fn ∝ "
                      f"Pe^{paper.FRICTION_PE_EXPONENT:g} means Ft ∝ v^{inc['pe_vs_v'] * paper.FRICTION_PE_EXPONENT:.3f}",
                      "reproduced" if consistent else "differs",
                      "the two exponents are consistent" if consistent else
@@ -516,7 +523,7 @@ def _discussion_friction_rows(run, peak):
     a = cc.closure_shape(closure_table(run.branch))
     rows.append(_row("Discussion ¶7 (Eq. Gapp_Pe_gt_1)", "α(ζ) is positive, a decreasing function of ζ, and 0 at ζ = 1",
                      "α > 0, dα/dζ < 0, α(1) = 0",
-                     f"α giving Ft ∝ v^−0.6: ≥ {a['min']:.2g}, zero at ζ = {a['zeta_zero']:.3f}, largest {a['max']:.3f} at "
+                     f"α giving Ft ∝ v^{_minus(f'{paper.FT_EXPONENT_HIGH:g}')}: ≥ {a['min']:.2g}, zero at ζ = {a['zeta_zero']:.3f}, largest {a['max']:.3f} at "
                      f"ζ = {a['zeta_max']:.3f}, {a['end']:.3f} at ζ = {a['zeta_end']:.3f}", EXTENSION,
                      ("within the extension α is " + ("monotone in ζ" if a["monotone"] else "not monotone in ζ (it rises, "
                       "then falls as ζ decreases)") + f" and vanishes at the extension's friction peak ζ = {a['zeta_zero']:.3f}, "

@@ -62,8 +62,8 @@ def friction_variation(friction) -> pd.Series:
 
 
 def paper_friction_variation():
-    """max/min Ft per paper load from the paper's own laws: +0.25 from the slowest velocity to its peak,
-    −0.6 from the peak to the fastest velocity."""
+    """max/min Ft per paper load from the paper's own laws (Fig. 2): FT_EXPONENT_LOW from the slowest velocity
+    to its peak, FT_EXPONENT_HIGH from the peak to the fastest velocity."""
     v_lo, v_hi = paper.VELOCITY_RANGE
     out = []
     for vp in paper.V_PEAK:
