@@ -4,7 +4,7 @@
 - `io`: the dataset schemas (CSV readers with one-line errors) and the one atomic writer.
 - `analysis`: the workflow's steps on tables (fits, Péclet numbers, branch and field tables,
   replicates, coverage).
-- `claims`, `hardcases`: the report's tables (the paper's claims checked; the solver's hard cases).
+- `claims` (with `claims_checks`), `hardcases`: the report's tables (the paper's claims checked; the solver's hard cases).
 - `figures`: the figures' shared look and deterministic saving.
 
 Unlike the physics modules of `poroslide` (numpy and scipy only), this package uses pandas and

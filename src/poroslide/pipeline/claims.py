@@ -47,6 +47,8 @@ EXTENSION = "depends on this project's extension"
 ABOUT = 0.1
 #: Largest |z| of a recovered input.
 Z_RECOVERED = 3.0
+#: Largest |a/a0 − 1| (and 1 − ζ) of a contact that counts as the static disk.
+DISK_TOL = 0.01
 
 #: The paper's loads [mN]; its τ [s] and friction-peak velocities [mm/s] at those loads (`poroslide.paper`).
 PAPER_LOADS_MN = tuple(1e3 * F for F in paper.LOADS)
@@ -217,7 +219,7 @@ def _friction_rows(run):
 def _shape_rows(run):
     rows = []
     disk = cc.disk_and_shrink(run)
-    ok = disk["model_disk"] and disk["model_shrinks"] and disk["data_disk"] < ABOUT / 10 and disk["data_shrinks"]
+    ok = disk["model_disk"] and disk["model_shrinks"] and disk["data_disk"] < DISK_TOL and disk["data_shrinks"]
     rows.append(_row("Abstract; Results ¶6 (Fig. 5); Results ¶8 (Fig. 6); Discussion ¶1",
                      "below Pe = 1 (v < v_c) the contact is the static disk; above, it shrinks and turns asymmetric",
                      "a = a0, ζ ≈ 1 for Pe < 1; a and ζ decrease for Pe > 1",
@@ -230,8 +232,8 @@ def _shape_rows(run):
                      "contact solver at Pe = 0.99 and just above 1; Péclet table of the friction data"))
 
     s = cc.fig4_scene(run)
-    ok = (s["v_low"] < s["v_c"] < s["v_high"] and abs(s["a_low"] - 1) < ABOUT / 10 and s["zeta_low"] > 1 - ABOUT / 10
-          and s["a_high"] < 1 - ABOUT / 10 and s["zeta_high"] < 1 - ABOUT / 10)
+    ok = (s["v_low"] < s["v_c"] < s["v_high"] and abs(s["a_low"] - 1) < DISK_TOL and s["zeta_low"] > 1 - DISK_TOL
+          and s["a_high"] < 1 - DISK_TOL and s["zeta_high"] < 1 - DISK_TOL)
     rows.append(_row("Results ¶4 (Fig. 4)", f"at {s['load']:g} mN the contact at the slowest velocity is the static "
                      "circle, at the fastest it is smaller and lost at the trailing edge",
                      "circular at 10⁻³ mm/s < v_c; smaller, trailing edge lost at 1 mm/s > v_c",
@@ -532,8 +534,9 @@ def _discussion_friction_rows(run, peak):
     s = cc.stress_ratio(run)
     ok = s["min_above"] >= 10
     rows.append(_row("Discussion ¶7", "σn ≫ σf in the experiments", "σn/σf ≫ 1",
-                     f"σn/σf = Fn/Ft: {s['min']:.2f}–{s['max']:.1f} over the data, {s['min_above']:.2f}–{s['max_above']:.1f} "
-                     f"at Pe > 1; {s['at_pe1']:.2f} from Eq. friction:force at Pe = 1", "reproduced" if ok else "differs",
+                     f"σn/σf = Fn/Ft: {_fmt(s['at_peaks'], digits=3)} at each load's friction peak, {s['min']:.2f}–{s['max']:.1f} "
+                     f"over the data ({s['min_above']:.2f}–{s['max_above']:.1f} at Pe > 1); {s['at_pe1']:.2f} from "
+                     "Eq. friction:force at Pe = 1", "reproduced" if ok else "differs",
                      "σn/σf exceeds 10 wherever Pe > 1" if ok else
                      f"near the friction peak σn/σf is only {s['min']:.2f} (the paper's own Ft/Fn ≈ 0.5 at Pe = 1 "
                      f"gives {s['at_pe1']:.2f})", "σn = Fn/A, σf = Ft/A on the same area A"))

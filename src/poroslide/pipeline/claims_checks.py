@@ -401,8 +401,9 @@ def stress_ratio(run) -> dict:
     """σn/σf = Fn/Ft over the data, at Pe > 1, and at Pe = 1 from Eq. friction:force."""
     r = 1 / run.pe.Ft_over_Fn
     above = r[run.pe.Pe > 1]
+    peaks = [float(1 / g.Ft_over_Fn.max()) for _, g in run.pe.groupby("load_mN")]
     return dict(min=float(r.min()), max=float(r.max()), min_above=float(above.min()), max_above=float(above.max()),
-                at_pe1=float(1 / friction_ratio_circular(1.0)))
+                at_pe1=float(1 / friction_ratio_circular(1.0)), at_peaks=np.array(peaks))
 
 
 def friction_stress_trend(run) -> dict:
