@@ -206,12 +206,13 @@ def _friction_rows(run):
                                f"(v/v_c ≈ {c['vbar']:.2g}), {c['p_onset'] / 1e6:.2f} MPa at the observed onset {c['v_onset']:g} mm/s, "
                                f"a suction as strong from {c['v_from']:.2g} mm/s on" for c in cav),
                      "differs" if below else "reproduced",
-                     ("in the model the trailing suction is strongest near v_c (at a few v_c) and weakens at higher v, "
+                     (f"in the model the trailing suction is strongest near v_c (at v/v_c = {cav[0]['vbar']:.2f}) and "
+                      "weakens at higher v, "
                       "so a pressure threshold reached at the observed onset would be reached at lower velocities "
                       "first: the model would cavitate below, not above, the observed onset velocity")
                      if below else "the model's suction still grows at the observed onset velocities",
-                     "min p = p0 min p̄ on the trailing axis along the branch (contact solver, v/v_c on a grid of "
-                     "8 per decade); 'from': lowest v where min p reaches its value at the onset"))
+                     "min p = p0 min p̄ on the trailing axis along the branch (contact solver; v/v_c of the strongest "
+                     "suction by bounded minimization); 'from': lowest v where min p reaches its value at the onset"))
     return rows
 
 

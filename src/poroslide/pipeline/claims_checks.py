@@ -91,22 +91,38 @@ def _vbar_grid(run):
     return [10 ** (k / SWEEP_PER_DECADE) for k in range(-3, top + 1)]
 
 
+@lru_cache(maxsize=1)
+def strongest_suction() -> tuple[float, float]:
+    """(v̄*, min p̄ there): where the trailing suction of the branch is strongest, a property of the model
+    alone (p̄ is normalized by p0). Grid of SWEEP_PER_DECADE points per decade of v̄, refined by a bounded
+    minimization in ln v̄ between the grid neighbours of the grid's minimum."""
+    from scipy.optimize import minimize_scalar
+
+    grid = np.array([10 ** (k / SWEEP_PER_DECADE) for k in range(0, 2 * SWEEP_PER_DECADE + 1)])
+    p = np.array([_min_pressure(contact_v(vb)) for vb in grid])
+    k = int(np.argmin(p))
+    if k in (0, len(grid) - 1):
+        raise ValueError(f"the strongest suction is at the edge of v̄ = {grid[0]:g}..{grid[-1]:g}")
+    res = minimize_scalar(lambda u: _min_pressure(contact_v(float(np.exp(u)))), method="bounded",
+                          bounds=(np.log(grid[k - 1]), np.log(grid[k + 1])), options=dict(xatol=1e-4))
+    return float(np.exp(res.x)), float(res.fun)
+
+
 def cavitation(run) -> list[dict]:
     """Per cavitation load: the strongest trailing suction over v, where it is, its value at the
-    paper's onset velocity, and the lowest v at which the suction is already that strong."""
-    vbars = np.array(_vbar_grid(run))
-    pbar = np.array([_min_pressure(contact_v(vb)) for vb in vbars])
+    paper's onset velocity, and the lowest v at which the suction is already that strong (log
+    interpolation on the rising side of the suction, below v̄*)."""
+    vbar_star, pbar_star = strongest_suction()
+    rising = np.array([vb for vb in _vbar_grid(run) if vb < vbar_star])
+    p_rising = np.array([_min_pressure(contact_v(vb)) for vb in rising])  # decreasing in v̄
     out = []
     for F, v_on in zip(paper.CAVITATION_LOADS, paper.CAVITATION_ONSET_V):
         sc = static_scales(run.R, run.e0, run.E, run.kappa, F)
-        v = vbars * float(sc.v_c)
-        p = pbar * float(sc.p0)
-        k = int(np.argmin(p))
-        p_on = float(sc.p0) * _min_pressure(contact_v(v_on / float(sc.v_c)))
-        reached = np.nonzero(p <= p_on)[0]
-        out.append(dict(load=F * 1e3, p_min=float(p[k]), v_strongest=float(v[k] * 1e3), vbar=float(vbars[k]),
-                        v_onset=v_on * 1e3, p_onset=p_on,
-                        v_from=float(v[reached[0]] * 1e3) if len(reached) else np.nan))
+        pbar_on = _min_pressure(contact_v(v_on / float(sc.v_c)))
+        vbar_from = float(np.exp(np.interp(-pbar_on, -p_rising, np.log(rising)))) if len(rising) else np.nan
+        out.append(dict(load=F * 1e3, p_min=pbar_star * float(sc.p0), v_strongest=vbar_star * float(sc.v_c) * 1e3,
+                        vbar=vbar_star, v_onset=v_on * 1e3, p_onset=pbar_on * float(sc.p0),
+                        v_from=vbar_from * float(sc.v_c) * 1e3))
     return out
 
 
