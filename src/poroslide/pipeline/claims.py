@@ -39,7 +39,7 @@ VERDICTS = {
     "misprint": "the paper's formula, value or unit is wrong as printed; the corrected form is reproduced "
                 "(src/poroslide/ERRATA.md)",
     "depends on this project's extension": "the check rests on this project's friction law above Pe = 1 "
-                                           "(MODEL §4, closure α ≡ 0), which the paper does not give; "
+                                           "(MODEL §4; default closure α ≡ 0), which the paper does not give; "
                                            "'why' says what the extension finds",
 }
 EXTENSION = "depends on this project's extension"
@@ -86,6 +86,8 @@ class _Run:
     def __init__(self, truth, per_load, material_fit, friction, branch):
         self.truth, self.per_load, self.fit, self.friction = truth, per_load.sort_values("load_mN"), material_fit, friction
         self.R, self.e0 = truth["R_m"], truth["e0_m"]
+        alpha0 = float(truth.get("alpha0", 0.0))
+        self.closure = "α ≡ 0" if alpha0 == 0 else f"α = {alpha0:g}(1 − ζ)"  # the synthetic data's and the branch's
         self.E, self.kappa = truth["E_tilde_Pa"], truth["kappa_m4_per_N_s"]
         self.loads = np.array(PAPER_LOADS_MN)
         self.load_names = ", ".join(f"{L:g}" for L in self.loads) + " mN"
@@ -177,8 +179,8 @@ def _friction_rows(run):
     high_ok = abs(fall.exponent - paper.FT_EXPONENT_HIGH) <= paper.FT_EXPONENT_SE + 3 * fall.se
     rows.append(_row("Results ¶1 (Fig. 2)", "exponent of Ft(v) above v_c",
                      _minus(f"{paper.FT_EXPONENT_HIGH:g} ± {paper.FT_EXPONENT_SE:g}"),
-                     _minus(f"{fall.exponent:.3f} ± {fall.se:.3f} (synthetic data, α ≡ 0, {fall.n:.0f} points)"), EXTENSION,
-                     ("the extension with α ≡ 0 " + ("gives the paper's exponent" if high_ok else
+                     _minus(f"{fall.exponent:.3f} ± {fall.se:.3f} (synthetic data, {run.closure}, {fall.n:.0f} points)"), EXTENSION,
+                     (f"the extension with {run.closure} " + ("gives the paper's exponent" if high_ok else
                       f"decays more slowly ({_minus(f'{fall.exponent:.2f}')})") + "; the report's closure section "
                       f"gives the α(ζ) that {_minus(f'{paper.FT_EXPONENT_HIGH:g}')} needs"),
                      "one slope shared by the loads, over the points past each load's friction maximum "
@@ -507,7 +509,7 @@ def _discussion_friction_rows(run, peak):
     pe_peak = float(b.pe.iloc[int(np.argmax(b.Ft_over_Fn.to_numpy()))])
     data_peaks = cc.data_peak_pe(run)
     rows.append(_row("Abstract; Results ¶8 (Fig. 6)", "the friction peak is at Pe close to 1", "Pe ≈ 1",
-                     f"Pe = {pe_peak:.2f} (model, α = 0); data peaks at Pe = {_fmt(data_peaks, digits=2)}", EXTENSION,
+                     f"Pe = {pe_peak:.2f} (model, {run.closure}); data peaks at Pe = {_fmt(data_peaks, digits=2)}", EXTENSION,
                      (f"the extension peaks at Pe = {pe_peak:.2f}, " +
                       ("close to 1" if 0.5 < pe_peak < 3 else "far from 1") + "; below Pe = 1 the paper's law only rises"),
                      "argmax of the model's Ft/Fn over the computed branch; argmax of Ft per load in the Péclet table"))
@@ -546,7 +548,7 @@ def _discussion_friction_rows(run, peak):
     rows.append(_row("Discussion ¶7", "the frictional stress decreases with increasing velocity when Pe > 1",
                      "σf falls with v at Pe > 1", f"σf = Ft/A ∝ v^{fs['exponent']:.3f} ± {fs['se']:.3f} past the peak "
                      f"(A = πa(a + b)/2, {fs['n']} points)", EXTENSION,
-                     ("with α ≡ 0 the friction stress " + ("falls" if fs["exponent"] < 0 else "rises") + " past the peak: "
+                     (f"with {run.closure} the friction stress " + ("falls" if fs["exponent"] < 0 else "rises") + " past the peak: "
                       "the contact shrinks faster than Ft" * (fs["exponent"] >= 0)
                       + "; the paper's decrease needs the α σn² term"),
                      "one slope shared by the loads over the falling regime (pipeline.regimes)"))
