@@ -233,3 +233,10 @@ def test_friction_power_laws_recover_an_exact_power_law():
     assert r.exponent_below == pytest.approx(0.25, abs=1e-12) and r.exponent_above == pytest.approx(-0.6, abs=1e-12)
     rising = friction_power_laws(pd.DataFrame(dict(load_mN=30.0, v_mm_s=v, Ft_mN=v**0.5, a_um=1.0, b_um=1.0)))
     assert not rising.peak_inside.iloc[0] and rising.n_above.iloc[0] == 1 and np.isnan(rising.exponent_above.iloc[0])
+
+
+def test_friction_peak_reads_the_benchmarks_peak_row():
+    from poroslide.pipeline.report import friction_peak
+
+    bench = pd.DataFrame(dict(table=["unit", "peak", "peak"], pe=[2.0, 1.7, 1.73205], pe_minus_sqrt3=[np.nan, -0.03, -1e-6]))
+    assert friction_peak(bench)["pe"] == 1.73205 and friction_peak(bench[bench.table == "unit"]) is None

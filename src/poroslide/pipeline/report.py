@@ -147,3 +147,9 @@ def closure_summary(closure: pd.DataFrame) -> dict:
     return dict(pe_start=at("pe", 0), zeta_start=at("zeta", 0), alpha_max=at("alpha", k), zeta_at_alpha_max=at("zeta", k),
                 pe_at_alpha_max=at("pe", k), alpha_end=at("alpha", -1), zeta_end=at("zeta", -1),
                 share_end=at("share", -1), share_monotone=bool((np.diff(closure.share.to_numpy()) >= -1e-12).all()))
+
+
+def friction_peak(contact_bench: pd.DataFrame) -> dict | None:
+    """The friction-peak row of bench_contact.py's table (Pe*, ζ*, Ft/Fn*, Pe* − √3), or None."""
+    rows = contact_bench[contact_bench["table"] == "peak"]
+    return None if rows.empty else rows.iloc[-1].to_dict()
