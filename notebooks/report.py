@@ -128,8 +128,8 @@ display(tables.auto(coverage.replace({"parameter": summary.NAMES}), digits=3))
 
 # %% [markdown]
 # ## 3. The paper's claims
-# One row per quantitative statement of the paper, grouped by the paper's sections (`where`: section
-# and paragraph). Each verdict is one term of the fixed vocabulary below (`poroslide.pipeline.claims.VERDICTS`);
+# One row per quantitative statement of the paper, grouped by the paper's sections ("paper: where":
+# section and paragraph). Each verdict is one term of the fixed vocabulary below (`poroslide.pipeline.claims.VERDICTS`);
 # the reason, with its numbers, is in the column "why", and the computation that decided it in
 # "checked by" (`poroslide.pipeline.claims`, the paper's numbers from `poroslide.paper`). Misprints
 # are also listed in `src/poroslide/ERRATA.md`.
@@ -143,7 +143,7 @@ tables.for_people(pd.DataFrame(dict(verdict=list(VERDICTS), meaning=list(VERDICT
                   {"verdict": "verdict", "meaning": "meaning", "rows": "rows"}, digits={"rows": "int"})
 
 # %%
-tables.for_people(claims, {"where": "paper: where", "claim": "claim", "paper_value": "paper",
+tables.for_people(claims, {"section": "paper: where", "claim": "claim", "paper_value": "paper",
                            "computed_value": "this project", "verdict": "verdict", "why": "why",
                            "check": "checked by"})
 

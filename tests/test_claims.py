@@ -79,7 +79,7 @@ def _again(inputs, start, **changes):
 def test_every_verdict_is_a_term_of_the_vocabulary(table):
     assert table.index.is_unique and len(table) >= 45
     assert set(table.verdict) <= set(VERDICTS) and len(set(table.verdict)) == len(VERDICTS)  # each term is used
-    for col in ("where", "paper_value", "computed_value", "why", "check"):
+    for col in ("section", "paper_value", "computed_value", "why", "check"):
         assert (table[col].str.len() > 0).all(), col
     assert all(len(d) > 40 for d in VERDICTS.values())
     assert not table.computed_value.str.contains("nan").any()

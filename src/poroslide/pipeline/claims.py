@@ -1,7 +1,7 @@
 """The paper's quantitative claims, each checked by a computation of this project.
 
-`claims_table` returns one row per quantitative statement of the paper: where it is (section and
-paragraph), the statement, the paper's value, what this project computes, a verdict from the fixed
+`claims_table` returns one row per quantitative statement of the paper: where it is (`section`: section
+and paragraph), the statement, the paper's value, what this project computes, a verdict from the fixed
 vocabulary `VERDICTS` (the term only), why that verdict (`why`, with the numbers) and the check
 that decided it. Inputs are the workflow's products (truth, fits, friction data, model branch,
 the benchmark's friction peak) and the paper's numbers (`poroslide.paper`), so the table is
@@ -60,10 +60,10 @@ CAVITATION_V_MM_S = tuple(1e3 * v for v in paper.CAVITATION_ONSET_V)
 ETA_WATER = cc.ETA_WATER
 
 
-def _row(where, claim, paper_value, computed, verdict, why, check):
+def _row(section, claim, paper_value, computed, verdict, why, check):
     if verdict not in VERDICTS:
         raise ValueError(f"claims: verdict {verdict!r} of the claim {claim!r} is not one of {list(VERDICTS)}")
-    return dict(where=where, claim=claim, paper_value=_minus(paper_value), computed_value=_minus(computed),
+    return dict(section=section, claim=claim, paper_value=_minus(paper_value), computed_value=_minus(computed),
                 verdict=verdict, why=_minus(why), check=check)
 
 
