@@ -81,9 +81,16 @@ def contact_frequency(run) -> dict:
     k0, k = int(np.argmax(f0.to_numpy())), int(np.argmax(fa.to_numpy()))
     r = pe.iloc[k]
     bound = float(incompressible.bound_ratio(run.R, run.e0, run.E, r.load_mN * 1e-3, nu=paper.NU)[0])
-    return dict(with_a0=float(f0.iloc[k0]), a0_um=float(pe.a0_um.iloc[k0]), load0=float(pe.load_mN.iloc[k0]),
-                with_a=float(fa.iloc[k]), load=float(r.load_mN), v=float(r.v_mm_s), a_over_a0=float(r.a_over_a0),
-                bound=bound)
+    return dict(
+        with_a0=float(f0.iloc[k0]),
+        a0_um=float(pe.a0_um.iloc[k0]),
+        load0=float(pe.load_mN.iloc[k0]),
+        with_a=float(fa.iloc[k]),
+        load=float(r.load_mN),
+        v=float(r.v_mm_s),
+        a_over_a0=float(r.a_over_a0),
+        bound=bound,
+    )
 
 
 def _vbar_grid(run):
@@ -103,8 +110,12 @@ def strongest_suction() -> tuple[float, float]:
     k = int(np.argmin(p))
     if k in (0, len(grid) - 1):
         raise ValueError(f"the strongest suction is at the edge of v̄ = {grid[0]:g}..{grid[-1]:g}")
-    res = minimize_scalar(lambda u: _min_pressure(contact_v(float(np.exp(u)))), method="bounded",
-                          bounds=(np.log(grid[k - 1]), np.log(grid[k + 1])), options=dict(xatol=1e-4))
+    res = minimize_scalar(
+        lambda u: _min_pressure(contact_v(float(np.exp(u)))),
+        method="bounded",
+        bounds=(np.log(grid[k - 1]), np.log(grid[k + 1])),
+        options=dict(xatol=1e-4),
+    )
     return float(np.exp(res.x)), float(res.fun)
 
 
@@ -120,9 +131,17 @@ def cavitation(run) -> list[dict]:
         sc = static_scales(run.R, run.e0, run.E, run.kappa, F)
         pbar_on = _min_pressure(contact_v(v_on / float(sc.v_c)))
         vbar_from = float(np.exp(np.interp(-pbar_on, -p_rising, np.log(rising)))) if len(rising) else np.nan
-        out.append(dict(load=F * 1e3, p_min=pbar_star * float(sc.p0), v_strongest=vbar_star * float(sc.v_c) * 1e3,
-                        vbar=vbar_star, v_onset=v_on * 1e3, p_onset=pbar_on * float(sc.p0),
-                        v_from=vbar_from * float(sc.v_c) * 1e3))
+        out.append(
+            dict(
+                load=F * 1e3,
+                p_min=pbar_star * float(sc.p0),
+                v_strongest=vbar_star * float(sc.v_c) * 1e3,
+                vbar=vbar_star,
+                v_onset=v_on * 1e3,
+                p_onset=pbar_on * float(sc.p0),
+                v_from=vbar_from * float(sc.v_c) * 1e3,
+            )
+        )
     return out
 
 
@@ -132,20 +151,34 @@ def disk_and_shrink(run, pe_split: float = 1.2) -> dict:
     below, above = contact_pe(0.99), contact_pe(1.1)
     pe = run.pe
     lo, hi = pe[pe.Pe < 1], pe[pe.Pe > pe_split]
-    return dict(model_disk=below.abar == 1.0 and below.zeta == 1.0, model_shrinks=above.abar < 1 and above.zeta < 1,
-                abar_above=above.abar, zeta_above=above.zeta, pe_above=1.1,
-                data_disk=float((lo.a_over_a0 - 1).abs().max()), data_shrinks=bool((hi.a_over_a0 < 1).all()
-                                                                                   and (hi.zeta < 1).all()),
-                data_max_above=float(hi.a_over_a0.max()), data_zeta_above=float(hi.zeta.max()), pe_split=pe_split)
+    return dict(
+        model_disk=below.abar == 1.0 and below.zeta == 1.0,
+        model_shrinks=above.abar < 1 and above.zeta < 1,
+        abar_above=above.abar,
+        zeta_above=above.zeta,
+        pe_above=1.1,
+        data_disk=float((lo.a_over_a0 - 1).abs().max()),
+        data_shrinks=bool((hi.a_over_a0 < 1).all() and (hi.zeta < 1).all()),
+        data_max_above=float(hi.a_over_a0.max()),
+        data_zeta_above=float(hi.zeta.max()),
+        pe_split=pe_split,
+    )
 
 
 def fig4_scene(run) -> dict:
     """The largest load at its slowest and fastest velocity (the paper's Fig. 4)."""
     top = run.pe[run.pe.load_mN == run.pe.load_mN.max()].sort_values("v_mm_s")
     lo, hi = top.iloc[0], top.iloc[-1]
-    return dict(load=float(lo.load_mN), v_low=float(lo.v_mm_s), v_high=float(hi.v_mm_s),
-                v_c=float(_scales(run, lo.load_mN).v_c) * 1e3, a_low=float(lo.a_over_a0), zeta_low=float(lo.zeta),
-                a_high=float(hi.a_over_a0), zeta_high=float(hi.zeta))
+    return dict(
+        load=float(lo.load_mN),
+        v_low=float(lo.v_mm_s),
+        v_high=float(hi.v_mm_s),
+        v_c=float(_scales(run, lo.load_mN).v_c) * 1e3,
+        a_low=float(lo.a_over_a0),
+        zeta_low=float(lo.zeta),
+        a_high=float(hi.a_over_a0),
+        zeta_high=float(hi.zeta),
+    )
 
 
 def zeta_course(run) -> dict:
@@ -155,8 +188,12 @@ def zeta_course(run) -> dict:
     rises = pe.groupby("load_mN").zeta.agg(lambda z: float(z.iloc[-1] - z.min()))
     noise = float(pe[pe.Pe < 1].zeta.std(ddof=1))
     z = run.branch.sort_values("pe").zeta.to_numpy()
-    return dict(rises=rises.to_numpy(), rise=float(rises.max()), noise=noise if np.isfinite(noise) else 0.0,
-                branch_monotone=bool((np.diff(z) <= 1e-12).all()))
+    return dict(
+        rises=rises.to_numpy(),
+        rise=float(rises.max()),
+        noise=noise if np.isfinite(noise) else 0.0,
+        branch_monotone=bool((np.diff(z) <= 1e-12).all()),
+    )
 
 
 def concomitant_decrease(run) -> dict:
@@ -178,8 +215,13 @@ def ehl_lift(run) -> dict:
     lam = 2 * mu * paper.NU / (1 - 2 * paper.NU)
     lift_paper = geom / (2 * paper.MU_LAMBDA[0] + paper.MU_LAMBDA[1])
     loads = run.friction.load_mN.unique() * 1e-3
-    return dict(v=v * 1e3, lift_paper=lift_paper, lift_fixed=geom / (2 * mu + lam),
-                orders_below=float(np.log10(loads.min() / lift_paper)), orders_max=float(np.log10(loads.max() / lift_paper)))
+    return dict(
+        v=v * 1e3,
+        lift_paper=lift_paper,
+        lift_fixed=geom / (2 * mu + lam),
+        orders_below=float(np.log10(loads.min() / lift_paper)),
+        orders_max=float(np.log10(loads.max() / lift_paper)),
+    )
 
 
 def _noise(run) -> float:
@@ -202,7 +244,12 @@ def _intercepts(x, y, groups, noise: float = 0.0):
     resid = y - A @ coef
     cov = np.linalg.inv(A.T @ A) * max((resid @ resid) / (n - p), noise**2)
     se = np.sqrt(np.diag(cov))
-    return float(coef[0]), float(se[0]), {g: (float(coef[1 + i]), float(se[1 + i])) for i, g in enumerate(labels)}, n
+    return (
+        float(coef[0]),
+        float(se[0]),
+        {g: (float(coef[1 + i]), float(se[1 + i])) for i, g in enumerate(labels)},
+        n,
+    )
 
 
 def _intercepts_or_nan(x, y, groups, noise: float = 0.0):
@@ -237,11 +284,21 @@ def collapse(run) -> dict:
         return dict(spread_low=np.nan, z_max=np.nan, ft_high=np.nan, a_high=np.nan)
     vals = np.array([v[0] for v in c.values()])
     ses = np.array([v[1] for v in c.values()])
-    z = max((abs(vals[i] - vals[j]) / max(np.hypot(ses[i], ses[j]), 1e-12) for i in range(len(vals)) for j in range(i)),
-            default=0.0)
+    z = max(
+        (
+            abs(vals[i] - vals[j]) / max(np.hypot(ses[i], ses[j]), 1e-12)
+            for i in range(len(vals))
+            for j in range(i)
+        ),
+        default=0.0,
+    )
     high = run.regimes[run.regimes.regime == "falling"]
-    return dict(spread_low=float(np.exp(vals.max() - vals.min()) - 1), z_max=float(z),
-                ft_high=_interpolated_spread(high, "Ft_over_Fn"), a_high=_interpolated_spread(high, "a_over_a0"))
+    return dict(
+        spread_low=float(np.exp(vals.max() - vals.min()) - 1),
+        z_max=float(z),
+        ft_high=_interpolated_spread(high, "Ft_over_Fn"),
+        a_high=_interpolated_spread(high, "a_over_a0"),
+    )
 
 
 # ---- model -------------------------------------------------------------------------------------------------------
@@ -257,7 +314,14 @@ def static_forms(run) -> float:
     tau_b = a0_c**2 / (4 * k * E)
     p_a, p_b = 2 * Fn / (np.pi * a0_c**2), E * a0_c**2 / (2 * R * e0)
     sc = static_scales(R, e0, E, k, Fn)
-    gaps = [a0_a / a0_c, a0_b / a0_c, tau_a / tau_b, p_a / p_b, np.asarray(sc.a0) / a0_c, np.asarray(sc.tau) / tau_b]
+    gaps = [
+        a0_a / a0_c,
+        a0_b / a0_c,
+        tau_a / tau_b,
+        p_a / p_b,
+        np.asarray(sc.a0) / a0_c,
+        np.asarray(sc.tau) / tau_b,
+    ]
     return float(max(np.max(np.abs(g - 1)) for g in gaps))
 
 
@@ -273,8 +337,15 @@ def peclet_forms(run) -> dict:
     r, t = np.meshgrid(np.linspace(0, 1, 201)[:-1], np.linspace(-np.pi, np.pi, 361))
     sig = lambda P: float(np.min((1 - r**2) * (1 + P * r * np.cos(t))))  # noqa: E731
     lo, hi = 0.99, 1.01
-    return dict(gap=gap, pe_below=lo, pe_above=hi, min_below=sig(lo), min_above=sig(hi),
-                compressed_below=sig(lo) >= 0, compressed_above=sig(hi) >= 0)
+    return dict(
+        gap=gap,
+        pe_below=lo,
+        pe_above=hi,
+        min_below=sig(lo),
+        min_above=sig(hi),
+        compressed_below=sig(lo) >= 0,
+        compressed_above=sig(hi) >= 0,
+    )
 
 
 def pressure_prefactor(run) -> float:
@@ -382,9 +453,13 @@ def peclet_span(run) -> dict:
     v_lo, v_hi = paper.VELOCITY_RANGE
     a0 = np.asarray(static_scales(paper.R, paper.E0, paper.E_TILDE, paper.KAPPA, np.asarray(paper.LOADS)).a0)
     pe_paper = np.asarray(paper.TAU) / a0
-    return dict(data=float(np.log10(pe.max() / pe.min())), pe_min=float(pe.min()), pe_max=float(pe.max()),
-                below=float(np.log10(below.max() / below.min())) if len(below) > 1 else 0.0,
-                paper_min=float(np.log10(pe_paper.max() * v_hi / (pe_paper.min() * v_lo))))
+    return dict(
+        data=float(np.log10(pe.max() / pe.min())),
+        pe_min=float(pe.min()),
+        pe_max=float(pe.max()),
+        below=float(np.log10(below.max() / below.min())) if len(below) > 1 else 0.0,
+        paper_min=float(np.log10(pe_paper.max() * v_hi / (pe_paper.min() * v_lo))),
+    )
 
 
 def low_load_discrepancy(run) -> dict:
@@ -409,8 +484,15 @@ def closure_shape(closure: pd.DataFrame) -> dict:
     a, z = closure.alpha.to_numpy(), closure.zeta.to_numpy()
     k = int(np.nanargmax(a))
     order = np.argsort(-z)  # ζ decreasing: α should rise monotonically if it is a decreasing function of ζ
-    return dict(min=float(np.nanmin(a)), zeta_zero=float(z[0]), max=float(a[k]), zeta_max=float(z[k]),
-                end=float(a[-1]), zeta_end=float(z[-1]), monotone=bool((np.diff(a[order]) >= -1e-12).all()))
+    return dict(
+        min=float(np.nanmin(a)),
+        zeta_zero=float(z[0]),
+        max=float(a[k]),
+        zeta_max=float(z[k]),
+        end=float(a[-1]),
+        zeta_end=float(z[-1]),
+        monotone=bool((np.diff(a[order]) >= -1e-12).all()),
+    )
 
 
 def stress_ratio(run) -> dict:
@@ -418,8 +500,14 @@ def stress_ratio(run) -> dict:
     r = 1 / run.pe.Ft_over_Fn
     above = r[run.pe.Pe > 1]
     peaks = [float(1 / g.Ft_over_Fn.max()) for _, g in run.pe.groupby("load_mN")]
-    return dict(min=float(r.min()), max=float(r.max()), min_above=float(above.min()), max_above=float(above.max()),
-                at_pe1=float(1 / friction_ratio_circular(1.0)), at_peaks=np.array(peaks))
+    return dict(
+        min=float(r.min()),
+        max=float(r.max()),
+        min_above=float(above.min()),
+        max_above=float(above.max()),
+        at_pe1=float(1 / friction_ratio_circular(1.0)),
+        at_peaks=np.array(peaks),
+    )
 
 
 def friction_stress_trend(run) -> dict:
