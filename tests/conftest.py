@@ -83,3 +83,35 @@ def html_build(request) -> Path:
     if os.environ.get("POROSLIDE_HTML_BUILD"):
         return Path(os.environ["POROSLIDE_HTML_BUILD"]).resolve()
     return request.getfixturevalue("small_build").path
+
+
+def _snakemake(cwd, *args):
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
+    p = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=cwd, env=env, capture_output=True, text=True,
+                       timeout=1800)
+    assert p.returncode == 0, f"snakemake {' '.join(args)} failed:\n{p.stdout[-3000:]}\n{p.stderr[-3000:]}"
+
+
+@pytest.fixture(scope="session")
+def other_run(tmp_path_factory):
+    """A real-data build on another set-up than the paper's (tests/configs/other_setup.yaml): its
+    dataset made with the synthetic generator, then analysed as real data, every figure and the
+    report, under input names that a shell would mangle (tests/configs/other_setup_real.yaml).
+    Shared by test_figures_follow_data and test_bad_input. Returns (folder, merged config)."""
+    cwd = tmp_path_factory.mktemp("other")
+    for name in ("Snakefile", "workflow", "src", "benchmarks", "notebooks", "tests"):
+        (shutil.copytree if (ROOT / name).is_dir() else shutil.copy)(ROOT / name, cwd / name)
+    (cwd / "data_synthetic").mkdir()
+    generate = ["tests/configs/other_setup.yaml"]
+    _snakemake(cwd, "-j2", "data_synthetic/indentation.csv", "data_synthetic/friction.csv", "--configfile", *generate)
+    config = yaml.safe_load((ROOT / "tests/configs/other_setup.yaml").read_text())
+    config.update(yaml.safe_load((ROOT / "tests/configs/other_setup_real.yaml").read_text()))
+    for kind in ("indentation", "friction"):
+        target = cwd / config["inputs"][kind]
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.move(cwd / "data_synthetic" / f"{kind}.csv", target)
+    (cwd / "data_synthetic" / "truth.json").unlink()
+    configs = ["tests/configs/other_setup.yaml", "tests/configs/other_setup_real.yaml"]
+    _snakemake(cwd, "-j2", "--configfile", *configs)
+    _snakemake(cwd, "--report", "report.html", "--configfile", *configs)
+    return cwd, config

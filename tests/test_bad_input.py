@@ -472,17 +472,18 @@ NOTEBOOKS_VIA_SHELL = "NOTEBOOK_SHELL" in (ROOT / "workflow/rules/common.smk").r
 @pytest.mark.slow
 @pytest.mark.skipif(NOTEBOOKS_VIA_SHELL, reason="the notebook rules still build a shell string (replaced by the "
                     "Python notebook runner); this test runs once that has landed")
-def test_paths_a_shell_would_mangle_reach_every_figure(tmp_path):
-    """The same input names through the whole real-data build, figure notebooks included: every figure
-    is drawn, no injected command ran, no temporary file is left."""
-    cfg = yaml.safe_load((CONFIGS / "weird_paths.yaml").read_text())
-    inputs = {cfg["inputs"]["indentation"]: IND, cfg["inputs"]["friction"]: FRI}
-    cwd, p = snakemake_in(tmp_path, CONFIGS / "weird_paths.yaml", inputs=inputs)
-    assert p.returncode == 0, p.stderr[-3000:]
+def test_paths_a_shell_would_mangle_reach_every_figure(other_run):
+    """Input names a shell would mangle through a whole real-data build, figure notebooks and report
+    included (conftest's `other_run`): every figure is drawn, no injected command ran, no temporary
+    file is left, and the names reach papermill intact."""
+    cwd, cfg = other_run
+    names = cfg["inputs"]
+    assert all(c in names["indentation"] + names["friction"] for c in "'\"$();&` ") and not names["friction"].isascii()
     assert not list(cwd.rglob("QA_INJECTED*"))
     figures = sorted(f.stem for f in (cwd / "results" / "figures").glob("*.png"))
     assert figures == sorted(f.stem for f in (ROOT / "notebooks").glob("fig*.py"))
     assert not [f for f in (cwd / "results").rglob("*") if f.name.startswith(".") or f.name.endswith(".source.ipynb")]
-    notebook = json.loads((cwd / "results/notebooks/fig02_friction_velocity.ipynb").read_text())
-    # the name reached papermill intact
-    assert notebook["metadata"]["papermill"]["parameters"]["friction_csv"] == cfg["inputs"]["friction"]
+    for name, key, kind in (("fig02_friction_velocity", "friction_csv", "friction"),
+                            ("figS1_indentation", "indentation_csv", "indentation")):
+        notebook = json.loads((cwd / f"results/notebooks/{name}.ipynb").read_text())
+        assert notebook["metadata"]["papermill"]["parameters"][key] == names[kind]

@@ -118,34 +118,7 @@ def test_scenes_are_chosen_from_the_data_unless_the_config_fixes_them():
 
 # --- end to end: real-data mode on another set-up -----------------------------------------
 
-SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 NOTEBOOKS = sorted(p.stem for p in (ROOT / "notebooks").glob("fig*.py"))
-
-
-def _snakemake(cwd, *args):
-    env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
-    p = subprocess.run(SNAKEMAKE + list(args), cwd=cwd, env=env, capture_output=True, text=True, timeout=1800)
-    assert p.returncode == 0, f"snakemake {' '.join(args)} failed:\n{p.stdout[-3000:]}\n{p.stderr[-3000:]}"
-
-
-@pytest.fixture(scope="module")
-def other_run(tmp_path_factory):
-    """Make the other set-up's dataset with the synthetic generator, then analyse it as real data."""
-    cwd = tmp_path_factory.mktemp("other")
-    for name in ("Snakefile", "workflow", "src", "benchmarks", "notebooks", "tests"):
-        (shutil.copytree if (ROOT / name).is_dir() else shutil.copy)(ROOT / name, cwd / name)
-    (cwd / "data_synthetic").mkdir()
-    generate = ["tests/configs/other_setup.yaml"]
-    _snakemake(cwd, "-j2", "data_synthetic/indentation.csv", "data_synthetic/friction.csv", "--configfile", *generate)
-    (cwd / "other_data").mkdir()
-    for f in ("indentation.csv", "friction.csv", "truth.json"):
-        shutil.move(cwd / "data_synthetic" / f, cwd / "other_data" / f)
-    configs = ["tests/configs/other_setup.yaml", "tests/configs/other_setup_real.yaml"]
-    _snakemake(cwd, "-j2", "--configfile", *configs)
-    _snakemake(cwd, "--report", "report.html", "--configfile", *configs)
-    config = yaml.safe_load((CONFIGS / "other_setup.yaml").read_text())
-    config.update(yaml.safe_load((CONFIGS / "other_setup_real.yaml").read_text()))
-    return cwd, config
 
 
 def _parameters(cwd, name):
