@@ -247,13 +247,15 @@ jobs = pd.read_csv(job_times_csv)
 path = jobs[jobs.critical].sort_values("critical_order")
 print(f"{len(jobs)} jobs, {jobs.s.sum():.0f} s of job time in all; critical path {path.s.sum():.0f} s: "
       + " → ".join(f"{j} ({s:.1f} s)" for j, s in zip(path.job, path.s)))
-by_rule = (jobs.groupby("rule").agg(jobs=("job", "size"), total_s=("s", "sum"), max_s=("s", "max"),
-                                    max_rss_MB=("max_rss_MB", "max"), critical=("critical", "any"))
-           .sort_values("total_s", ascending=False).reset_index())
+by_rule = (jobs[jobs.rule != "all"].groupby("rule")
+           .agg(jobs=("job", "size"), total_s=("s", lambda s: s.sum(min_count=1)), max_s=("s", "max"),
+                max_rss_MB=("max_rss_MB", "max"), critical=("critical", "any"))
+           .sort_values("total_s", ascending=False, na_position="last").reset_index())
 tables.for_people(by_rule, {"rule": "rule", "jobs": "jobs", "total_s": "job time, all jobs (s)",
                             "max_s": "longest job (s)", "max_rss_MB": "peak memory (MB)",
                             "critical": "on the critical path"},
-                  digits={"jobs": "int", "total_s": 3, "max_s": 3, "max_rss_MB": 3})
+                  digits={"jobs": "int", "total_s": 3, "max_s": 3, "max_rss_MB": 3},
+                  missing={"total_s": "after this table", "max_s": "—", "max_rss_MB": "—"})
 
 # %% [markdown]
 # ## 5. Hard cases

@@ -78,11 +78,25 @@ def _again(inputs, start, **changes):
 
 def test_every_verdict_is_a_term_of_the_vocabulary(table):
     assert table.index.is_unique and len(table) >= 45
-    assert set(table.verdict) <= set(VERDICTS) and len(set(table.verdict)) == len(VERDICTS)  # each term is used
+    assert set(table.verdict) <= set(VERDICTS)
+    assert set(table.verdict) == set(VERDICTS) - {claims_mod.NOT_CHECKABLE}  # each term is used on full data
     for col in ("section", "paper_value", "computed_value", "why", "check"):
         assert (table[col].str.len() > 0).all(), col
     assert all(len(d) > 40 for d in VERDICTS.values())
     assert not table.computed_value.str.contains("nan").any()
+
+
+def test_sparse_data_give_no_verdict_where_a_number_is_undefined(inputs):
+    """Two velocities per load below the peak: the rising exponent (a shared slope and one intercept
+    per load) is undefined, so its row is not checkable instead of a verdict drawn from a NaN."""
+    f = inputs["friction"]
+    sparse = f[f.v_mm_s.isin(VELOCITIES_MM_S[[0, 3, 5, 6]])].reset_index(drop=True)
+    t = claims_table(**dict(inputs, friction=sparse))
+    undefined = t.computed_value.str.contains(r"\bnan\b", case=False)
+    assert undefined.any()  # the case this test is about occurs
+    assert (t.verdict[undefined & (t.verdict != "misprint")] == claims_mod.NOT_CHECKABLE).all()
+    assert _row(t.set_index("claim"), "exponent of Ft(v) below").verdict == claims_mod.NOT_CHECKABLE
+    assert "cannot be checked on this run's data" in claims_counts(t)
 
 
 def test_a_verdict_outside_the_vocabulary_is_refused():

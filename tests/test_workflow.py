@@ -66,7 +66,8 @@ def test_figures_are_deterministic(small_build, tmp_path):
     wf = small_build.copy(tmp_path)
     names = ("fig02_friction_velocity", "figS2_branch")
     before = {n: (wf.path / f"results/figures/{n}.png").read_bytes() for n in names}
-    wf.run("-j2", "--forcerun", *(f"render_{n}" for n in names))
+    # targets before --forcerun, which takes every value after it (as rules or files)
+    wf.run("-j2", *(f"results/figures/{n}.png" for n in names), "--forcerun", *(f"render_{n}" for n in names))
     for n, b in before.items():
         assert (wf.path / f"results/figures/{n}.png").read_bytes() == b, n
 
@@ -74,7 +75,7 @@ def test_figures_are_deterministic(small_build, tmp_path):
 def test_data_and_fits_are_byte_identical_when_regenerated(small_build, tmp_path):
     wf = small_build.copy(tmp_path)
     data_products = [f for f in PRODUCTS if not f.startswith("results/model/")]  # the model reads no data
-    wf.run("-j2", "--forcerun", "generate_synthetic", *data_products)
+    wf.run("-j2", *data_products, "--forcerun", "generate_synthetic")  # targets first: see above
     for f in data_products:
         assert (wf.path / f).stat().st_mtime > (small_build.path / f).stat().st_mtime, f  # rebuilt
     assert digest(wf) == digest(small_build)

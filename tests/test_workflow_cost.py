@@ -97,6 +97,9 @@ def test_job_times_reads_benchmarks_and_marks_the_path(tmp_path):
     assert table.set_index("job").s.to_dict() == pytest.approx(
         {"make(name=a)": 2.0, "make(name=b)": 5.0, "fit": 1.5, "all": np.nan}, nan_ok=True)
     assert path_text(table).startswith("make(name=b) (5.0 s) -> fit (1.5 s)")  # `all` (0 s) may end it
-    # a job whose output is not among the measured files keeps no time (an earlier run's file)
-    only = job_times(planned_jobs(DRY_RUN), tmp_path, measured=["data/a.csv", "data/b.csv"])
-    assert np.isnan(only.set_index("job").s["fit"]) and only.set_index("job").s["make(name=b)"] == 5.0
+    # a job neither making a measured file nor upstream of one keeps no time (an earlier run's file)
+    only = job_times(planned_jobs(DRY_RUN), tmp_path, measured=["data/b.csv"]).set_index("job").s
+    assert np.isnan(only["fit"]) and np.isnan(only["make(name=a)"]) and only["make(name=b)"] == 5.0
+    # jobs upstream of a measured file are measured too
+    up = job_times(planned_jobs(DRY_RUN), tmp_path, measured=["results/fit.json"]).set_index("job").s
+    assert up[["make(name=a)", "make(name=b)", "fit"]].tolist() == [2.0, 5.0, 1.5]

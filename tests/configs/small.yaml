@@ -14,9 +14,9 @@ indentation:
   fit_offset: false
 model:
   pe_max: 100.0
-  n_branch: 30
+  n_branch: 16
   field_pe: [1.0, 30.0]
-  field_grid: 41
+  field_grid: 25
   rtol: 1.0e-10
 benchmarks:
   enabled: true

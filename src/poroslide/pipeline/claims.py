@@ -41,8 +41,12 @@ VERDICTS = {
     "depends on this project's extension": "the check rests on this project's friction law above Pe = 1 "
     "(MODEL §4; default closure α ≡ 0), which the paper does not give; "
     "'why' says what the extension finds",
+    "not checkable on these data": "this run's data do not define a number the check needs (e.g. fewer "
+    "points in a regime than the fit has parameters): no verdict; a run with more velocities decides it",
 }
 EXTENSION = "depends on this project's extension"
+NOT_CHECKABLE = "not checkable on these data"
+_NAN = re.compile(r"\bnan\b", re.IGNORECASE)
 #: Relative tolerance of the paper's 'about', '≈', '∼' statements.
 ABOUT = 0.1
 #: Largest |z| of a recovered input.
@@ -63,6 +67,10 @@ ETA_WATER = cc.ETA_WATER
 def _row(section, claim, paper_value, computed, verdict, why, check):
     if verdict not in VERDICTS:
         raise ValueError(f"claims: verdict {verdict!r} of the claim {claim!r} is not one of {list(VERDICTS)}")
+    if _NAN.search(computed) and verdict != "misprint":
+        # a number the check compares is undefined (too few data): any verdict drawn from it would be
+        # the accident of a NaN comparison, so none is given
+        verdict, why = NOT_CHECKABLE, "a number this check needs is undefined on this run's data (nan above)"
     return dict(
         section=section,
         claim=claim,

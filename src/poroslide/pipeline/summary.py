@@ -76,7 +76,8 @@ def claims_counts(claims: pd.DataFrame) -> str:
     words = {"input recovered": "are inputs the fits recovered", "reproduced": "reproduced",
              "partly reproduced": "partly reproduced", "differs": "differ, each with its reason",
              "misprint": "are misprints in the paper",
-             "depends on this project's extension": "depend on this project's extension above Pe = 1"}
+             "depends on this project's extension": "depend on this project's extension above Pe = 1",
+             "not checkable on these data": "cannot be checked on this run's data"}
     listed = [f"{counts[k]} {words[k]}" for k in VERDICTS if counts.get(k, 0)]
     return f"{len(claims)} quantitative statements checked: " + ", ".join(listed) + " (section 3)."
 

@@ -117,9 +117,10 @@ def for_people(df, columns: Mapping[str, str], *, digits: int | Mapping[str, obj
     short = [h for h in text_columns if h not in long_columns]
     if short:
         styler = styler.set_properties(subset=short, **{"text-align": "left", "white-space": "nowrap"})
-    if long_columns:  # long text wraps in a readable measure
+    if long_columns:  # long text wraps in a readable measure; many such columns share ~54em of a page
+        least = f"{max(6.0, min(12.0, 54.0 / len(long_columns))):g}em"
         styler = styler.set_properties(subset=long_columns, **{"text-align": "left", "white-space": "normal",
-                                                               "min-width": "12em", "max-width": "42em"})
+                                                               "min-width": least, "max-width": "42em"})
     styler = styler.set_table_styles([
         {"selector": "th", "props": [("text-align", "left"), ("vertical-align", "bottom")]},
         {"selector": "td", "props": [("vertical-align", "top")]},

@@ -70,6 +70,20 @@ def critical_path(jobs: list[dict], seconds: dict[int, float]) -> list[int]:
     return path[::-1]
 
 
+def _upstream(jobs: list[dict], files) -> set[int]:
+    """The jobids of the jobs that make `files` and of every job they depend on, transitively."""
+    producer = {str(Path(f)): j["jobid"] for j in jobs for f in j["output"]}
+    inputs = {j["jobid"]: j["input"] for j in jobs}
+    todo = [producer[str(Path(f))] for f in files if str(Path(f)) in producer]
+    seen = set()
+    while todo:
+        k = todo.pop()
+        if k not in seen:
+            seen.add(k)
+            todo += [producer[str(Path(f))] for f in inputs[k] if str(Path(f)) in producer]
+    return seen
+
+
 def dry_run_jobs(directory, *, snakefile=None, configfiles=(), config: dict | None = None,
                  targets=()) -> list[dict]:
     """Every job of the DAG (`--forceall`) as `planned_jobs` lists them, from a dry run of Snakemake
@@ -107,14 +121,15 @@ def job_times(jobs: list[dict], directory, *, measured=None) -> pd.DataFrame:
     read from it (NaN when the job has no benchmark file or it is absent), `critical` (on the
     critical path) and `critical_order` (0 = first job of the path).
 
-    `measured`: if given, only jobs with an output among these files are read (the others, e.g.
-    jobs still to run, get NaN: a benchmark file left by an earlier run is not this run's time)."""
+    `measured`: if given, only the jobs that make these files, and every job upstream of them, are
+    read (the others, e.g. jobs still to run, get NaN: a benchmark file left by an earlier run is not
+    this run's time)."""
     directory = Path(directory)
-    measured = None if measured is None else {str(Path(f)) for f in measured}
+    done = None if measured is None else _upstream(jobs, measured)
     rows = []
     for j in jobs:
         b = directory / j["benchmark"] if j["benchmark"] else None
-        if measured is not None and not measured.intersection(str(Path(f)) for f in j["output"]):
+        if done is not None and j["jobid"] not in done:
             b = None
         t = pd.read_csv(b, sep="\t") if b is not None and b.is_file() else None
         rows.append(dict(rule=j["rule"], job=f"{j['rule']}({j['wildcards']})" if j["wildcards"] else j["rule"],
