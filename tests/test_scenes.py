@@ -87,3 +87,38 @@ def test_measure_rejects_an_image_without_contact():
         measure(flat, 2e-6, R)
     with pytest.raises(ValueError, match=r"^pixel must be finite and > 0"):
         measure(scene(0.2, 1e-6)[1].image, -1.0, R)
+
+
+def test_supersampled_edge_pixels_are_the_mean_over_the_pixel():
+    """Where the anti-aliased image differs from the pixel-centre one (the crescent's and the cavity's
+    edges), each pixel equals the block mean of a 4× finer pixel-centre image: the 4 × 4 subsamples
+    of a pixel are the centres of the finer pixels. Noise-free camera (12-bit rounding only)."""
+    quiet = dict(photons_full_scale=1e12, read_noise=0.0)
+    coarse, fine = Camera(size=150, pixel=8e-6, **quiet), Camera(size=600, pixel=2e-6, **quiet)
+    sc = static_scales(Fn=1.0, **PAPER)
+    c = poroslide.contact_at_velocity(5e-5 / float(sc.v_c))  # paper Fig. 3: crescent and cavity
+    shot = lambda cam, k: render(c, a0=float(sc.a0), R=R, p0=float(sc.p0), camera=cam,  # noqa: E731
+                                 cavitation_pressure=6.0e6, supersample=k)
+    img, centre = shot(coarse, 4).image.astype(float), shot(coarse, 1).image.astype(float)
+    block = shot(fine, 1).image.astype(float).reshape(150, 4, 150, 4).mean(axis=(1, 3))
+    edge = np.abs(img - centre) > 2  # (elsewhere they differ by the rounding of the noise only)
+    assert shot(coarse, 4).cavity and edge.sum() > 50
+    assert np.abs(img - block)[edge].max() <= 1.0
+    assert np.abs(centre - block)[edge].mean() > 100 * max(np.abs(img - block)[edge].mean(), 0.01)
+    # intermediate greys between the dark contact and the crescent: the edge is no longer a stair
+    crescent_grey = 4095 * float(fringe_intensity(60e-9))
+    assert ((img > 0.2 * crescent_grey) & (img < 0.8 * crescent_grey) & edge).sum() > 10
+
+
+@pytest.mark.parametrize("Fn", [0.05, 0.6])
+@pytest.mark.parametrize("vbar", [3**0.5, 3.0, 30.0])
+def test_anti_aliased_rear_edge_is_measured_within_one_pixel(Fn, vbar):
+    """Near the friction peak (the data's extra velocities, v/v_c = √3, 3) and far above it."""
+    sc = static_scales(Fn=Fn, **PAPER)
+    c = poroslide.contact_at_velocity(vbar)
+    for seed in range(2):
+        s = render(c, a0=float(sc.a0), R=R, p0=float(sc.p0), seed=seed)
+        m = measure(s.image, s.camera.pixel, R)
+        assert abs(m.a - s.a) < s.camera.pixel and abs(m.b - s.b) < s.camera.pixel, ((m.a - s.a) / s.camera.pixel,
+                                                                                       (m.b - s.b) / s.camera.pixel)
+        assert m.crescent

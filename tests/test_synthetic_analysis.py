@@ -134,3 +134,20 @@ def test_branch_table_in_parts_joins_to_the_same_bytes(tmp_path):
     assert len(whole) == 23 and len(pd.read_csv(parts[0])) == 12  # 20 points below Pe = 1, 3 above
     with pytest.raises(ValueError, match=r"part must be in 0\.\.parts-1, got part=2, parts=2"):
         analysis.branch_table(**kw, part=2, parts=2)
+
+
+def test_velocities_near_vc_bracket_each_loads_peak():
+    v = np.array([1e-6, 1e-5, 1e-4])
+    vc = 6.4e-6
+    out = synthetic.velocities_near_vc(v, vc, n=5, span=3.0)
+    assert np.all(np.diff(out) > 0) and set(v) <= set(out) and len(out) == 8
+    assert np.allclose(np.sort(out[~np.isin(out, v)]) / vc, [1 / 3, 3**-0.5, 1, 3**0.5, 3])
+    assert np.array_equal(synthetic.velocities_near_vc(v, vc, n=0), v)
+    assert len(synthetic.velocities_near_vc(v, 1e-5, n=1)) == 3  # v_c itself already in the grid: kept once
+    with pytest.raises(ValueError, match="span must be > 1"):
+        synthetic.velocities_near_vc(v, vc, n=3, span=1.0)
+    d = synthetic.friction_dataset(MAT, LOADS, V, noise_Ft_rel=0.0, radii="noise", seed=0, near_vc=(3, 2.0))
+    for load, vc_load in zip(LOADS, MAT.scales(np.asarray(LOADS)).v_c):
+        got = d["v_mm_s"][d["load_mN"] == load * 1e3] * 1e-3
+        assert np.allclose(np.sort(got[~np.isin(np.round(got, 15), np.round(np.asarray(V), 15))]) / vc_load,
+                           [0.5, 1, 2])

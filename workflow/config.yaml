@@ -31,6 +31,7 @@ friction:
   radii: scenes            # a, b measured on rendered contact images (scenes) or model + noise (noise)
   noise_ab_um: 1.0         # Gaussian noise on a and b when radii: noise
   alpha0: 0.0              # closure alpha(zeta) = alpha0 (1 - zeta); 0 is the default alpha = 0
+  near_vc: {n: 5, span: 3.0}  # synthetic only: per load, n more velocities log-spaced over [v_c/span, v_c span] (locates the peak; n: 0 for none)
 
 model:
   pe_max: 1000.0           # the computed branch spans Pe from 1 to pe_max

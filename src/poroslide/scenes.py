@@ -42,6 +42,11 @@ BANDWIDTH = 70e-9
 N_WATER = 1.333
 COHERENCE = LAMBDA0**2 / (2 * np.pi * N_WATER * BANDWIDTH)
 FULL_SCALE = 4095  # 12 bit
+#: Points per pixel side where a pixel straddles two regions (`render`: anti-aliased edges).
+SUPERSAMPLE = 4
+#: Regions of the image plane (`render`), and the intensity of a cavity (a bright vapour pocket).
+CONTACT, CRESCENT, FREE, CAVITY = 0, 1, 2, 3
+CAVITY_INTENSITY = 0.95
 
 
 @dataclass(frozen=True)
@@ -81,7 +86,7 @@ def fringe_intensity(h, camera: Camera = Camera()):
 
 
 def render(contact, *, a0: float, R: float, p0: float, camera: Camera = Camera(), crescent_gap: float = 60e-9,
-           cavitation_pressure: float | None = None, seed: int = 0) -> Scene:
+           cavitation_pressure: float | None = None, seed: int = 0, supersample: int = SUPERSAMPLE) -> Scene:
     """Render the steady contact `contact` (a ContactResult) at scale a0 [m], sphere R [m].
 
     Parameters
@@ -94,32 +99,62 @@ def render(contact, *, a0: float, R: float, p0: float, camera: Camera = Camera()
         Cavitation where p < −cavitation_pressure [Pa]; None: no cavitation.
     seed : int
         Camera noise seed.
+    supersample : int
+        A pixel records the mean intensity over its area: where its 3 × 3 neighbourhood spans
+        more than one region (contact, crescent, cavity, free gap), the intensity is averaged over
+        supersample × supersample points of the pixel (anti-aliased edges of the crescent and the
+        cavity); elsewhere the pixel centre's value is used. 1: pixel centres only.
     """
     a0 = _checks.positive_scalar("a0", a0)
     R = _checks.positive_scalar("R", R)
     p0 = _checks.positive_scalar("p0", p0)
-    x, y = camera.grid()
+    if not (isinstance(supersample, (int, np.integer)) and supersample >= 1):
+        raise ValueError(f"supersample must be an integer >= 1, got {supersample!r}")
     a = contact.abar * a0
-    xs, ys = x / a0, y / a0                      # normalized coordinates
-    inside = contains((xs + 1j * ys) / contact.abar, contact.zeta)  # σ̄ ≥ 0 there by construction
-    r2 = x * x + y * y
-    gap = np.maximum((r2 - a * a) / (2 * R), 0.0)
-    crescent = ~inside & (r2 < a * a)
-    gap = np.where(crescent, crescent_gap, gap)
-    I = fringe_intensity(gap, camera)
-    cavity = np.zeros_like(inside)
-    if cavitation_pressure is not None and contact.zeta < 1.0 and _min_pressure(contact) * p0 < -cavitation_pressure:
-        # the pressure is only needed in the rear half of the contact, and only if it can cavitate there
-        rear = inside & (x < 0)
-        p = np.zeros_like(x)
-        p[rear] = p0 * contact.pressure(xs[rear], ys[rear])
-        cavity = p < -cavitation_pressure
-    I = np.where(cavity, 0.95, I)
+    cavitates = (cavitation_pressure is not None and contact.zeta < 1.0
+                 and _min_pressure(contact) * p0 < -cavitation_pressure)
+    threshold = -cavitation_pressure if cavitates else None
+
+    def regions(x, y):
+        """Region of each point: CONTACT, CRESCENT, FREE or CAVITY."""
+        xs, ys = x / a0, y / a0                      # normalized coordinates
+        inside = contains((xs + 1j * ys) / contact.abar, contact.zeta)  # σ̄ ≥ 0 there by construction
+        label = np.where(inside, CONTACT, np.where(x * x + y * y < a * a, CRESCENT, FREE))
+        if threshold is not None:
+            # the pressure is only needed in the rear half of the contact, and only if it can cavitate there
+            rear = inside & (x < 0)
+            p = np.zeros_like(x)
+            p[rear] = p0 * contact.pressure(xs[rear], ys[rear])
+            label = np.where(p < threshold, CAVITY, label)
+        return label
+
+    def intensity(label, x, y):
+        gap = np.where(label == CRESCENT, crescent_gap, np.maximum((x * x + y * y - a * a) / (2 * R), 0.0))
+        gap = np.where(label == CONTACT, 0.0, gap)
+        return np.where(label == CAVITY, CAVITY_INTENSITY, fringe_intensity(gap, camera))
+
+    x, y = camera.grid()
+    label = regions(x, y)
+    I = intensity(label, x, y)
+    if supersample > 1:
+        edge = _mixed_neighbourhood(label)
+        offsets = ((np.arange(supersample) + 0.5) / supersample - 0.5) * camera.pixel
+        xs = (x[edge][:, None, None] + offsets[None, :, None]) + 0 * offsets[None, None, :]
+        ys = (y[edge][:, None, None] + offsets[None, None, :]) + 0 * offsets[None, :, None]
+        I[edge] = intensity(regions(xs, ys), xs, ys).mean(axis=(1, 2))
     rng = np.random.default_rng(seed)
     photons = rng.poisson(np.clip(I, 0, None) * camera.photons_full_scale)
     grey = photons * (FULL_SCALE / camera.photons_full_scale) + camera.read_noise * rng.standard_normal(I.shape)
     image = np.clip(np.rint(grey), 0, FULL_SCALE).astype(np.uint16)
-    return Scene(image, camera, a, contact.zeta * a, bool(cavity.any()))
+    return Scene(image, camera, a, contact.zeta * a, bool((label == CAVITY).any()))
+
+
+def _mixed_neighbourhood(label):
+    """Pixels whose 3 × 3 neighbourhood holds more than one label."""
+    p = np.pad(label, 1, mode="edge")
+    n = label.shape
+    shifted = [p[i:i + n[0], j:j + n[1]] for i in range(3) for j in range(3)]
+    return np.logical_or.reduce([s != label for s in shifted])
 
 
 def _min_pressure(contact) -> float:

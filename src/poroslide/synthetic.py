@@ -57,25 +57,52 @@ def _contact(vbar: float, rtol: float):
     return contact_at_velocity(vbar, rtol=rtol)
 
 
+def velocities_near_vc(velocities_m_s, v_c: float, *, n: int = 0, span: float = 3.0) -> np.ndarray:
+    """One load's velocities: `velocities_m_s` and `n` more log-spaced over [v_c/span, v_c·span]
+    (sorted; a velocity within 1e-9 relative of another is kept once).
+
+    With n odd the middle one is v_c itself; n = 5, span = 3 gives v/v_c = 1/3, 1/√3, 1, √3, 3,
+    which brackets the friction peak of this project's model (v/v_c ≈ 1.73, MODEL §4)."""
+    v = _checks.positive("velocities_m_s", velocities_m_s, ndim=1)
+    if not (isinstance(n, (int, np.integer)) and n >= 0):
+        raise ValueError(f"n must be an integer >= 0, got {n!r}")
+    if not span > 1.0:
+        raise ValueError(f"span must be > 1, got {span!r}")
+    ratios = np.geomspace(1.0 / span, span, n) if n > 1 else np.ones(n)  # n = 1: v_c alone
+    extra = float(_checks.positive_scalar("v_c", v_c)) * ratios
+    v = np.sort(np.concatenate([v, extra]))
+    keep = np.concatenate([[True], np.diff(np.log(v)) > 1e-9])
+    return v[keep]
+
+
+def near_vc_setting(friction_config: dict) -> tuple[int, float]:
+    """(n, span) of the workflow config's ``friction.near_vc`` (absent: (0, 3.0), no extra velocity)."""
+    near = friction_config.get("near_vc") or {"n": 0, "span": 3.0}
+    return int(near["n"]), float(near["span"])
+
+
 def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_rel: float, noise_ab_m: float = 0.0,
                      seed: int, alpha: Closure = alpha_zero, rtol: float = 1e-10, radii: str = "scenes",
-                     camera: Camera = Camera()) -> Columns:
+                     camera: Camera = Camera(), near_vc: tuple[int, float] = (0, 3.0)) -> Columns:
     """Rows (load_mN, v_mm_s, Ft_mN, a_um, b_um) from the steady contact at each load and velocity.
 
     `radii`: "scenes" (measured on rendered images; `noise_ab_m` unused) or
-    "noise" (model radii plus N(0, noise_ab_m²)).
+    "noise" (model radii plus N(0, noise_ab_m²)). `near_vc` = (n, span): each load also gets
+    n velocities log-spaced over [v_c/span, v_c·span] around its own v_c (`velocities_near_vc`),
+    so that its friction peak is sampled.
     """
     if radii not in ("scenes", "noise"):
         raise ValueError(f"radii must be 'scenes' or 'noise', got {radii!r}")
     loads = _checks.positive("loads_N", loads_N, ndim=1)
     v = _checks.positive("velocities_m_s", velocities_m_s, ndim=1)
+    n_near, span = near_vc
     sig_F = float(_checks.nonnegative("noise_Ft_rel", noise_Ft_rel, ndim=0))
     sig_ab = float(_checks.nonnegative("noise_ab_m", noise_ab_m, ndim=0))
     rng = np.random.default_rng([int(seed), 2])
     rows = []
     for Fn in loads:
         sc = material.scales(Fn)
-        for vi in v:
+        for vi in velocities_near_vc(v, float(sc.v_c), n=n_near, span=span):
             c = _contact(float(vi / sc.v_c), rtol)
             if not c.success:
                 raise RuntimeError(f"contact solve failed at Fn={Fn} N, v={vi} m/s: {c.message}")

@@ -28,6 +28,7 @@ rule sliding_replicates:
         noise_Ft_rel=config["friction"]["noise_Ft_rel"],
         mode=SLIDING["friction"],
         alpha0=config["friction"]["alpha0"],
+        friction=config["friction"],
         rtol=config["model"]["rtol"],
     conda:
         "../envs/poroslide.yaml"

@@ -72,6 +72,13 @@ properties:
       radii: {enum: [scenes, noise]}
       noise_ab_um: {$ref: "#/definitions/nonnegative"}
       alpha0: {$ref: "#/definitions/nonnegative"}
+      near_vc:
+        type: object
+        additionalProperties: false
+        required: [n, span]
+        properties:
+          n: {type: integer, minimum: 0}
+          span: {type: number, exclusiveMinimum: 1}
   model:
     type: object
     additionalProperties: false

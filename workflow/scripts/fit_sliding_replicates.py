@@ -8,7 +8,7 @@ from poroslide.friction import alpha_linear
 from poroslide.material import Material
 from poroslide.pipeline import io
 from poroslide.pipeline.sliding import coverage, replicate_rows
-from poroslide.synthetic import friction_dataset
+from poroslide.synthetic import friction_dataset, near_vc_setting
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 p = snakemake.params
@@ -16,7 +16,8 @@ material = Material.from_config(p.material)
 alpha = alpha_linear(p.alpha0)
 clean = pd.DataFrame(friction_dataset(material, np.asarray(p.loads_mN, float) * 1e-3,
                                       np.asarray(p.velocities_mm_s, float) * 1e-3, noise_Ft_rel=0.0, radii="noise",
-                                      noise_ab_m=0.0, seed=0, alpha=alpha, rtol=p.rtol))
+                                      noise_ab_m=0.0, seed=0, alpha=alpha, rtol=p.rtol,
+                                      near_vc=near_vc_setting(p.friction)))
 rows = []
 for k, noise in enumerate(p.noise_ab_um):
     for seed in range(p.n):

@@ -22,7 +22,8 @@ fr = p.friction
 friction = synthetic.friction_dataset(material, loads, np.asarray(p.velocities_mm_s, float) * 1e-3,
                                       noise_Ft_rel=fr["noise_Ft_rel"], noise_ab_m=fr["noise_ab_um"] * 1e-6,
                                       seed=p.seed, alpha=alpha_linear(fr["alpha0"]), rtol=p.rtol, radii=fr["radii"],
-                                      camera=Camera(pixel=p.scenes["pixel_um"] * 1e-6))
+                                      camera=Camera(pixel=p.scenes["pixel_um"] * 1e-6),
+                                      near_vc=synthetic.near_vc_setting(fr))
 truth = synthetic.truth(material, loads)
 truth.update(seed=p.seed, noise=dict(indentation_a_um=ind["noise_a_um"], friction_Ft_rel=fr["noise_Ft_rel"],
                                      friction_ab_um=fr["noise_ab_um"]), friction_radii=fr["radii"], alpha0=fr["alpha0"])
