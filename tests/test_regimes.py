@@ -47,3 +47,33 @@ def test_too_few_points_give_nan_not_a_number_from_nothing():
     assert np.isnan(out.loc["rising", "exponent"]) and out.loc["rising", "n_points"] == 2
     with pytest.raises(ValueError, match="x > 0"):
         shared_exponent([0, 1, 2], [1, 2, 3], [1, 1, 1])
+
+
+def test_peak_vertex_finds_the_maximum_of_a_log_parabola_between_the_points():
+    from poroslide.pipeline.regimes import peak_vertex
+
+    v = np.geomspace(1e-3, 1, 10)
+    Ft = np.exp(3.0 - 0.4 * (np.log(v) - np.log(0.0137)) ** 2)
+    vp, Fp, how = peak_vertex(v, Ft)
+    assert how == "vertex" and vp == pytest.approx(0.0137, rel=1e-10) and Fp == pytest.approx(np.exp(3.0), rel=1e-10)
+    assert peak_vertex(v, v**0.5)[2] == "none" and np.isnan(peak_vertex(v, v**0.5)[0])
+
+
+def test_friction_guides_meet_at_a_corner_and_recover_the_slopes():
+    """A broken power law (0.5 below, −0.3 above the corner): shared slopes, prefactors per load and the
+    corner are recovered exactly, and the two guides of a load are continuous there."""
+    from poroslide.pipeline.regimes import friction_guides
+
+    rows = []
+    for load, vc, c in [(50.0, 0.01, 20.0), (600.0, 0.005, 300.0)]:
+        v = np.geomspace(1e-3, 1, 13)
+        ft = np.where(v < vc, c * (v / vc) ** 0.5, c * (v / vc) ** -0.3)
+        rows += [dict(load_mN=load, v_mm_s=x, Ft_mN=f, Pe=x / vc) for x, f in zip(v, ft)]
+    g = friction_guides(pd.DataFrame(rows), {50.0: 0.04}).set_index("load_mN")
+    assert g.exponent_rising.iloc[0] == pytest.approx(0.5, abs=1e-10)
+    assert g.exponent_falling.iloc[0] == pytest.approx(-0.3, abs=1e-10)
+    for load, vc in [(50.0, 0.01), (600.0, 0.005)]:
+        r = g.loc[load]
+        assert r.v_corner_mm_s == pytest.approx(vc, rel=1e-8)
+        assert r.prefactor_rising * vc**r.exponent_rising == pytest.approx(r.prefactor_falling * vc**r.exponent_falling)
+    assert g.loc[50.0, "paper_v_peak_mm_s"] == 0.04 and np.isnan(g.loc[600.0, "paper_v_peak_mm_s"])

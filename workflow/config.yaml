@@ -31,7 +31,7 @@ friction:
   radii: scenes            # a, b measured on rendered contact images (scenes) or model + noise (noise)
   noise_ab_um: 1.0         # Gaussian noise on a and b when radii: noise
   alpha0: 0.0              # closure alpha(zeta) = alpha0 (1 - zeta); 0 is the default alpha = 0
-  near_vc: {n: 5, span: 3.0}  # synthetic only: per load, n more velocities log-spaced over [v_c/span, v_c span] (locates the peak; n: 0 for none)
+  near_vc: {n: 3, span: 2.0}  # synthetic only: per load, n more velocities log-spaced over [v_c/span, v_c span] (v_c/2, v_c, 2 v_c: the peak, at ~1.7 v_c, between close points; n: 0 for none)
 
 model:
   pe_max: 1000.0           # the computed branch spans Pe from 1 to pe_max

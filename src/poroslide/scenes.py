@@ -47,6 +47,9 @@ SUPERSAMPLE = 4
 #: Regions of the image plane (`render`), and the intensity of a cavity (a bright vapour pocket).
 CONTACT, CRESCENT, FREE, CAVITY = 0, 1, 2, 3
 CAVITY_INTENSITY = 0.95
+#: Beyond this gap the fringe term e^{−(h/h_c)²} < 1e-21 and the intensity is the far-field grey
+#: background·contrast to the last bit (`render` evaluates the fringes only nearer).
+FADED_GAP = 7 * COHERENCE
 
 
 @dataclass(frozen=True)
@@ -118,7 +121,9 @@ def render(contact, *, a0: float, R: float, p0: float, camera: Camera = Camera()
     def regions(x, y):
         """Region of each point: CONTACT, CRESCENT, FREE or CAVITY."""
         xs, ys = x / a0, y / a0                      # normalized coordinates
-        inside = contains((xs + 1j * ys) / contact.abar, contact.zeta)  # σ̄ ≥ 0 there by construction
+        disk = x * x + y * y < a * a * (1 + 1e-6)    # the contact lies in the circle of the front radius
+        inside = np.zeros(x.shape, dtype=bool)
+        inside[disk] = contains((xs[disk] + 1j * ys[disk]) / contact.abar, contact.zeta)  # σ̄ ≥ 0 there by construction
         label = np.where(inside, CONTACT, np.where(x * x + y * y < a * a, CRESCENT, FREE))
         if threshold is not None:
             # the pressure is only needed in the rear half of the contact, and only if it can cavitate there
@@ -131,7 +136,10 @@ def render(contact, *, a0: float, R: float, p0: float, camera: Camera = Camera()
     def intensity(label, x, y):
         gap = np.where(label == CRESCENT, crescent_gap, np.maximum((x * x + y * y - a * a) / (2 * R), 0.0))
         gap = np.where(label == CONTACT, 0.0, gap)
-        return np.where(label == CAVITY, CAVITY_INTENSITY, fringe_intensity(gap, camera))
+        I = np.full(gap.shape, camera.background * camera.contrast)  # rings faded: exactly this value
+        near = gap < FADED_GAP
+        I[near] = fringe_intensity(gap[near], camera)
+        return np.where(label == CAVITY, CAVITY_INTENSITY, I)
 
     x, y = camera.grid()
     label = regions(x, y)

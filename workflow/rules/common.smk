@@ -75,12 +75,13 @@ def _fields(pe, prefix=""):
 
 SCENES = {role: f"results/scenes/{role}.npz" for role in SCENE_ROLES}
 TABLES = {"friction_power_laws_csv": "results/tables/friction_power_laws.csv",
+          "friction_guides_csv": "results/tables/friction_guides.csv",
           "peclet_power_law_csv": "results/tables/peclet_power_law.csv"}
 
 NOTEBOOKS = {
     "fig01_setup": {},
     "fig02_friction_velocity": {"friction_csv": DATA["friction"],
-                                "power_laws_csv": TABLES["friction_power_laws_csv"]},
+                                "guides_csv": TABLES["friction_guides_csv"]},
     "fig03_cavitation": {"scene_npz": SCENES["cavitation"]},
     "fig04_contact_images": {"scene_low_npz": SCENES["contact_low"], "scene_high_npz": SCENES["contact_high"]},
     "fig05_contact_shape": {"friction_csv": DATA["friction"], "per_load_csv": FIT["per_load_csv"],

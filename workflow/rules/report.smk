@@ -9,6 +9,7 @@ rule figure_tables:
         peclet=rules.compute_peclet.output.peclet,
     output:
         friction_power_laws=TABLES["friction_power_laws_csv"],
+        friction_guides=TABLES["friction_guides_csv"],
         peclet_power_law=TABLES["peclet_power_law_csv"],
     conda:
         "../envs/poroslide.yaml"

@@ -1,15 +1,23 @@
-"""Rule figure_tables: the power laws the figures draw (Fig. 2 guides and Fig. 5 arrows; Fig. 6 fit below Pe = 1)."""
+"""Rule figure_tables: the power laws the figures draw (Fig. 2 guides and peaks, Fig. 5 arrows; Fig. 6 fit below
+Pe = 1)."""
 import sys
 
 import pandas as pd
 
+from poroslide import paper
 from poroslide.pipeline import io
+from poroslide.pipeline.regimes import friction_guides
 from poroslide.pipeline.report import friction_power_laws, peclet_power_law
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 laws = friction_power_laws(io.read_friction(snakemake.input.friction))
 io.write_csv(laws, snakemake.output.friction_power_laws)
-pe = peclet_power_law(pd.read_csv(snakemake.input.peclet))
+peclet = pd.read_csv(snakemake.input.peclet)
+paper_peaks = {round(F * 1e3, 9): v * 1e3 for F, v in zip(paper.LOADS, paper.V_PEAK)}  # the paper's reading of its Fig. 2
+guides = friction_guides(peclet, paper_peaks)
+io.write_csv(guides, snakemake.output.friction_guides)
+pe = peclet_power_law(peclet)
 io.write_csv(pe, snakemake.output.peclet_power_law)
 print(laws.to_string())
+print(guides.to_string())
 print(pe.to_string())

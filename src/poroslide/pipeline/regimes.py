@@ -68,3 +68,72 @@ def regime_exponents(peclet: pd.DataFrame) -> pd.DataFrame:
         except ValueError:
             rows.append(dict(regime=regime, exponent=np.nan, se=np.nan, n_points=len(g), n_loads=g["load_mN"].nunique()))
     return pd.DataFrame(rows)
+
+
+def shared_power_law(x, y, groups) -> tuple[Exponent, dict]:
+    """`shared_exponent` and each group's prefactor c_g (y = c_g x^k), as {group: c_g}."""
+    e = shared_exponent(x, y, groups)
+    x, y, groups = np.asarray(x, float), np.asarray(y, float), np.asarray(groups)
+    prefactors = {g: float(np.exp(np.mean(np.log(y[groups == g]) - e.exponent * np.log(x[groups == g]))))
+                  for g in np.unique(groups)}
+    return e, prefactors
+
+
+def peak_vertex(v, Ft, half_width: int = 2) -> tuple[float, float, str]:
+    """The friction peak of one load: the vertex of a parabola in (ln v, ln Ft) through the largest
+    Ft and up to `half_width` neighbours on each side, when it has a maximum inside their span
+    ("vertex"); otherwise the largest point ("largest point"), or NaN where the largest Ft is at the
+    slowest or fastest velocity ("none": no peak inside the data)."""
+    order = np.argsort(np.asarray(v, float))
+    lv, lF = np.log(np.asarray(v, float)[order]), np.log(np.asarray(Ft, float)[order])
+    k = int(np.argmax(lF))
+    if k == 0 or k == len(lv) - 1:
+        return np.nan, np.nan, "none"
+    sl = slice(max(k - half_width, 0), k + half_width + 1)
+    c2, c1, c0 = np.polyfit(lv[sl], lF[sl], 2)
+    if c2 < 0 and lv[sl][0] < -c1 / (2 * c2) < lv[sl][-1]:
+        u = -c1 / (2 * c2)
+        return float(np.exp(u)), float(np.exp(c0 + c1 * u + c2 * u * u)), "vertex"
+    return float(np.exp(lv[k])), float(np.exp(lF[k])), "largest point"
+
+
+def friction_guides(peclet: pd.DataFrame, paper_peaks: dict | None = None) -> pd.DataFrame:
+    """Per load, the guides of Fig. 2 and its friction peak.
+
+    Guides: Ft = c v^k per regime (`regime_points`: rising Pe < 1, falling past the maximum), the
+    slope k shared by the loads with its SE (`shared_exponent`), the prefactor per load. The two
+    guides of a load are drawn as one continuous broken line: the rising one from the slowest
+    velocity to the corner where the two meet (v_corner), the falling one from there to the fastest
+    (a missing regime: the other guide over the load's whole range). Peak: `peak_vertex`, with Pe
+    there interpolated in ln–ln along the load's points; `paper_peaks` {load_mN: v_peak_mm_s}, the
+    paper's reading, where the load is one of the paper's."""
+    pts = regime_points(peclet)
+    fits = {}
+    for regime in ("rising", "falling"):
+        g = pts[pts["regime"] == regime]
+        try:
+            fits[regime] = shared_power_law(g["v_mm_s"], g["Ft_mN"], g["load_mN"])
+        except ValueError:
+            fits[regime] = None
+    rows = []
+    for load, g in pts.groupby("load_mN"):
+        g = g.sort_values("v_mm_s")
+        row = dict(load_mN=float(load))
+        for regime, fit in fits.items():
+            have = fit is not None and load in fit[1]
+            row.update({f"n_{regime}": int((g["regime"] == regime).sum()),
+                        f"exponent_{regime}": fit[0].exponent if have else np.nan,
+                        f"exponent_{regime}_se": fit[0].se if have else np.nan,
+                        f"prefactor_{regime}": fit[1][load] if have else np.nan})
+        v0, v1 = float(g["v_mm_s"].iloc[0]), float(g["v_mm_s"].iloc[-1])
+        kr, cr, kf, cf = (row[k] for k in ("exponent_rising", "prefactor_rising", "exponent_falling", "prefactor_falling"))
+        corner = np.exp(np.log(cf / cr) / (kr - kf)) if np.isfinite([kr, kf]).all() and kr != kf else np.nan
+        if not np.isfinite(corner):
+            corner = v1 if np.isfinite(kr) else v0
+        row.update(v_start_mm_s=v0, v_corner_mm_s=float(np.clip(corner, v0, v1)), v_end_mm_s=v1)
+        vp, Fp, how = peak_vertex(g["v_mm_s"], g["Ft_mN"])
+        pe = np.exp(np.interp(np.log(vp), np.log(g["v_mm_s"]), np.log(g["Pe"]))) if np.isfinite(vp) else np.nan
+        row.update(v_peak_mm_s=vp, Ft_peak_mN=Fp, peak_located=how, Pe_peak=float(pe),
+                   paper_v_peak_mm_s=(paper_peaks or {}).get(float(load), np.nan))
+        rows.append(row)
+    return pd.DataFrame(rows)

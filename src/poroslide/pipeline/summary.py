@@ -144,6 +144,7 @@ INPUT_KINDS = {
     "peclet_csv": "Péclet table (friction data with Pe = τv/a)",
     "branch_csv": "the model's branch ā(Pe), ζ(Pe)",
     "power_laws_csv": "power laws fitted to Fₜ(v)",
+    "guides_csv": "power laws of Fₜ(v) per regime and the friction peaks",
 }
 
 
