@@ -24,9 +24,9 @@ axes_json = "results/figures/fig03_cavitation.axes.json"
 # N and 0.05 mm s⁻¹, the substrate moving from bottom to top.
 #
 # **What differs from the paper:** the image is a rendering of the model's contact, not a photograph,
-# and the cavity is drawn where the computed pore pressure is below a threshold; in the model the most
-# negative pressure occurs near v<sub>c</sub>, so cavitation appears below rather than above a
-# velocity.
+# and the cavity is drawn where the computed pore pressure is below a threshold. The model does not
+# reproduce the paper's onset: its suction is strongest near v<sub>c</sub>, so it would cavitate below,
+# not above, the observed onset velocity (numbers at the end).
 
 # %%
 from IPython.display import Markdown
@@ -97,13 +97,37 @@ print(f"true a, b = {float(z['a_m']) * 1e6:.1f}, {float(z['b_m']) * 1e6:.1f} µm
       f"a, b = {float(z['a_measured_m']) * 1e6:.1f}, {float(z['b_measured_m']) * 1e6:.1f} µm")
 
 # %% [markdown]
-# Differences from the paper. The paper sees cavitation only for Fₙ ≥ 700 mN, above about
-# 0.1 mm s⁻¹ at 700 mN and 0.05 mm s⁻¹ at 1 N. In this model the most negative pore
-# pressure is reached near v<sub>c</sub> and weakens at higher velocity, so a pressure threshold gives
-# cavitation below, not above, a velocity; the default threshold was chosen so that the paper's
-# 1 N, 0.05 mm s⁻¹ scene cavitates and its 600 mN scenes never do. On a softer gel or at
-# velocities below v<sub>c</sub> the pressure may stay above the threshold: the title then says "no cavity".
-# The cavity's shape is a rendering choice (a bright region below the threshold), not a model of
-# bubble growth. Where the cavity sits on the sliding axis, `measure` takes its bright edge as the
-# rear contact edge, so the *measured* b of a cavitating image is shorter than the true one;
-# cavitating scenes are not used for the friction dataset.
+# Differences from the paper. The paper sees cavitation only for Fₙ ≥ 700 mN, and only *above* a
+# velocity: about 0.1 mm s⁻¹ at 700 mN and 0.05 mm s⁻¹ at 1 N. This model does not reproduce that
+# onset. Its suction at the trailing edge is strongest near v<sub>c</sub> and weakens at higher velocity,
+# so a pressure threshold gives cavitation *below* a velocity, not above it. The scene's rule
+# output gives the trailing pore pressure at the scene's load over the data velocities:
+
+# %%
+if "suction_v_mm_s" in z.files:
+    v_s, p_s = np.asarray(z["suction_v_mm_s"]), np.asarray(z["suction_min_pressure_Pa"]) / 1e6
+    v_c = float(z["v_c_mm_s"])
+    k = int(np.argmin(p_s))
+    below = v_s[p_s < -threshold_MPa]
+    print(f"at {load_mN:g} mN (v_c = {v_c:.3g} mm/s) the lowest trailing pore pressure over the data velocities is "
+          f"{p_s[k]:.2f} MPa, at v = {v_s[k]:.3g} mm/s (v/v_c = {v_s[k] / v_c:.3g}); it weakens to {p_s[-1]:.2f} MPa at the "
+          f"fastest, {v_s[-1]:.3g} mm/s")
+    if len(below):
+        print(f"below the threshold (-{threshold_MPa:g} MPa) from {below.min():.3g} to {below.max():.3g} mm/s "
+              f"(v/v_c = {below.min() / v_c:.3g} to {below.max() / v_c:.3g}): the model would cavitate over that range "
+              f"and not at faster sliding")
+    else:
+        print(f"never below the threshold (-{threshold_MPa:g} MPa) at the data velocities: no cavity in the model")
+
+# %% [markdown]
+# The default threshold (`scenes.cavitation_MPa`) was chosen so that the paper's 1 N,
+# 0.05 mm s⁻¹ scene cavitates and its 600 mN scenes never do. With it the model cavitates over the
+# range printed above: from a little above v<sub>c</sub>, around the velocity of its strongest suction,
+# up to a velocity beyond which the suction has weakened below the threshold. The paper's cavities
+# instead appear above an onset velocity and persist at faster sliding. The scene drawn is the fastest
+# cavitating data velocity, not an onset. On a softer gel or at velocities
+# below v<sub>c</sub> the pressure may stay above the threshold: the title then says "no cavity".
+# The cavity's shape is a rendering choice (a bright region below the threshold, its edge anti-aliased
+# like the crescent's), not a model of bubble growth. Where the cavity sits on the sliding axis,
+# `measure` takes its bright edge as the rear contact edge, so the *measured* b of a cavitating image is
+# shorter than the true one; cavitating scenes are not used for the friction dataset.

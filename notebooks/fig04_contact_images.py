@@ -28,7 +28,7 @@ axes_json = "results/figures/fig04_contact_images.axes.json"
 #
 # **What differs from the paper:** the images are renderings of the model's contacts, not RICM
 # photographs; far above v<sub>c</sub> the model's contact is smaller and more asymmetric than the
-# paper measures.
+# paper measures, and can fall below the incompressible-layer bound (dashed circle).
 
 # %%
 from IPython.display import Markdown
@@ -56,6 +56,14 @@ for ax, z in zip(axes, scenes):
     figures.show_scene(ax, image, pixel, half=half, bar_um=bar_um, fontsize=8, arrow_lw=1.8,
                        arrow=((0.07 * 2 * half, 0.23 * 2 * half), (0.07 * 2 * half, 0.77 * 2 * half)))
     ax.set_title(f"$F_n$ = {float(z['load_mN']):g} mN, $v$ = {float(z['v_mm_s']):g} mm s$^{{-1}}$", fontsize=10)
+    ax.text(half, 10, "trailing edge", color="white", ha="center", va="top", fontsize=7)
+    ax.text(half, 2 * half - 10, "leading edge", color="white", ha="center", va="bottom", fontsize=7)
+    bound = float(z["abar_incompressible"])
+    if float(z["abar"]) < bound:  # the contact is smaller than an incompressible layer's: draw that bound
+        r_bound = bound * float(z["a0_m"]) / pixel
+        ax.add_patch(plt.Circle((half - 0.5, half - 0.5), r_bound, fill=False, ls="--", lw=1.0, color="#ffd24d"))
+        ax.text(half - 0.5 + 0.72 * r_bound, half - 0.5 + 0.72 * r_bound, f"incompressible\nbound a/a$_0$ = {bound:.2f}",
+                color="#ffd24d", fontsize=6.5, ha="left", va="top")
     if float(z["zeta"]) < 1:
         # middle of the crescent on the sliding axis, between the rear contact line and the circle of radius a
         r_mid = half - 0.5 * (float(z["a_m"]) + float(z["b_m"])) / pixel
@@ -82,6 +90,13 @@ figures.write_extent(fig, axes_json)
 # the grey band between the computed rear contact line and the circle of the front radius a,
 # at the top of the image (the trailing edge). The table gives the true a, b, ζ = b/a of
 # each scene and those measured back on the image by `poroslide.scenes.measure`.
+#
+# The dashed yellow circle, drawn only where the contact is smaller, is the paper's lower bound on
+# the contact: the contact of the same film if it were an incompressible elastic layer (no time to
+# drain), a/a₀ from `poroslide.incompressible` (thin bonded layer, no shear at the sphere, the paper's
+# ν = 0.45, the fitted Ẽ; table column a_over_a0_incompressible). The paper computes its bound with
+# Perriot's layered model and finds that the measured contacts stay above it; this model's contact
+# falls below it at the fastest velocities, since it has no incompressible limit.
 
 # %%
 table = pd.DataFrame([{
@@ -90,6 +105,7 @@ table = pd.DataFrame([{
     "b_true_um": float(z["b_m"]) * 1e6, "b_measured_um": float(z["b_measured_m"]) * 1e6,
     "zeta_true": float(z["b_m"]) / float(z["a_m"]),
     "zeta_measured": float(z["b_measured_m"]) / float(z["a_measured_m"]),
+    "a_over_a0": float(z["abar"]), "a_over_a0_incompressible": float(z["abar_incompressible"]),
 } for z in scenes])
 tables.auto(table, digits=3)
 

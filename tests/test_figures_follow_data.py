@@ -104,6 +104,9 @@ def test_scenes_are_chosen_from_the_data_unless_the_config_fixes_them():
     p = {x: trailing_min_pressure(m, 1000.0, x) for x in v}
     assert c["cavitation"]["load_mN"] == 1000.0
     assert c["cavitation"]["v_mm_s"] == max(x for x in v if p[x] < -6e6)
+    suction = c["cavitation_suction"]  # the pressures behind the choice, kept for Fig. 3's text
+    assert suction["load_mN"] == 1000.0 and suction["v_mm_s"] == v
+    assert suction["min_pressure_Pa"] == pytest.approx([p[x] for x in v], rel=1e-12)
     vc = float(m.scales(0.45).v_c) * 1e3
     assert c["shape_inset"]["v_mm_s"] == min(v, key=lambda x: abs(np.log(x / (20 * vc))))
     fixed = choose_scenes(friction, m, settings={"contact_high": {"load_mN": 30.0, "v_mm_s": 0.1},
@@ -112,6 +115,7 @@ def test_scenes_are_chosen_from_the_data_unless_the_config_fixes_them():
     assert (fixed["contact_high"]["load_mN"], fixed["contact_high"]["v_mm_s"]) == (30.0, 0.1)
     assert fixed["cavitation"] == dict(load_mN=450.0, v_mm_s=0.05,
                                        chosen="load: largest data load; velocity: config")
+    assert fixed["cavitation_suction"]["load_mN"] == 450.0
     nothing = choose_scenes(friction, m, settings={}, cavitation_loads_mN=[], cavitation_Pa=1e9)
     assert "none is below" in nothing["cavitation"]["chosen"]
 

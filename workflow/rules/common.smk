@@ -76,6 +76,7 @@ def _fields(pe, prefix=""):
 SCENES = {role: f"results/scenes/{role}.npz" for role in SCENE_ROLES}
 TABLES = {"friction_power_laws_csv": "results/tables/friction_power_laws.csv",
           "friction_guides_csv": "results/tables/friction_guides.csv",
+          "incompressible_bounds_csv": "results/tables/incompressible_bounds.csv",
           "peclet_power_law_csv": "results/tables/peclet_power_law.csv"}
 
 NOTEBOOKS = {
@@ -87,7 +88,8 @@ NOTEBOOKS = {
     "fig05_contact_shape": {"friction_csv": DATA["friction"], "per_load_csv": FIT["per_load_csv"],
                             "power_laws_csv": TABLES["friction_power_laws_csv"], "scene_npz": SCENES["shape_inset"]},
     "fig06_peclet_collapse": {"peclet_csv": "results/peclet.csv", "branch_csv": "results/model/branch.csv",
-                              "power_law_csv": TABLES["peclet_power_law_csv"]},
+                              "power_law_csv": TABLES["peclet_power_law_csv"],
+                              "bounds_csv": TABLES["incompressible_bounds_csv"]},
     "fig07_contact_simulations": {**_fields(1.0, "pe1_"), **_fields(30.0, "pe30_")},
     "figS1_indentation": {"indentation_csv": DATA["indentation"], **FIT},
     "figS2_branch": {"branch_csv": "results/model/branch.csv"},

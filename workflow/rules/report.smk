@@ -7,10 +7,15 @@ rule figure_tables:
     input:
         friction=DATA["friction"],
         peclet=rules.compute_peclet.output.peclet,
+        material=rules.fit_indentation.output.material,
     output:
         friction_power_laws=TABLES["friction_power_laws_csv"],
         friction_guides=TABLES["friction_guides_csv"],
         peclet_power_law=TABLES["peclet_power_law_csv"],
+        incompressible_bounds=TABLES["incompressible_bounds_csv"],
+    params:
+        R_m=config["material"]["R_m"],
+        e0_m=config["material"]["e0_m"],
     conda:
         "../envs/poroslide.yaml"
     log:

@@ -1,5 +1,5 @@
 """Rule figure_tables: the power laws the figures draw (Fig. 2 guides and peaks, Fig. 5 arrows; Fig. 6 fit below
-Pe = 1)."""
+Pe = 1) and the incompressible-layer bound on a/a0 per data load (Fig. 6; fitted Ẽ)."""
 import sys
 
 import pandas as pd
@@ -7,6 +7,7 @@ import pandas as pd
 from poroslide import paper
 from poroslide.pipeline import io
 from poroslide.pipeline.regimes import friction_guides
+from poroslide.pipeline.report import incompressible_bounds
 from poroslide.pipeline.report import friction_power_laws, peclet_power_law
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
@@ -17,7 +18,11 @@ paper_peaks = {round(F * 1e3, 9): v * 1e3 for F, v in zip(paper.LOADS, paper.V_P
 guides = friction_guides(peclet, paper_peaks)
 io.write_csv(guides, snakemake.output.friction_guides)
 pe = peclet_power_law(peclet)
+fit = io.read_result_json(snakemake.input.material, keys=io.FIT_MATERIAL_KEYS, rule="fit_indentation")
+bounds = incompressible_bounds(snakemake.params.R_m, snakemake.params.e0_m, fit["E_tilde_Pa"], sorted(peclet.load_mN.unique()))
+io.write_csv(bounds, snakemake.output.incompressible_bounds)
 io.write_csv(pe, snakemake.output.peclet_power_law)
 print(laws.to_string())
 print(guides.to_string())
 print(pe.to_string())
+print(bounds.to_string())

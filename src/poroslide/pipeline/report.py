@@ -14,6 +14,7 @@ import pandas as pd
 
 from .. import paper
 from ..friction import alpha_for_exponent
+from ..incompressible import bound_ratio
 from ..indentation import static_scales
 from .analysis import peclet_table
 from .io import FRICTION_COLUMNS
@@ -61,6 +62,15 @@ def peclet_power_law(peclet: pd.DataFrame, pe_max: float = 1.0) -> pd.DataFrame:
         rows.append(dict(load_mN=load, n_points=len(g), Pe_min=g.Pe.min(), Pe_max=g.Pe.max(), exponent=k,
                          exponent_se=k_se, prefactor=c, Pe_at_peak=p.Pe, peak_Ft_over_Fn=p.Ft_over_Fn))
     return pd.DataFrame(rows)
+
+
+def incompressible_bounds(R: float, e0: float, E_tilde: float, loads_mN) -> pd.DataFrame:
+    """Per load, the incompressible thin-layer lower bound on a/a0 (`incompressible.bound_ratio`: slip at
+    the sphere, the paper's ν = 0.45) and that contact's radius, with the Ẽ used."""
+    loads = np.asarray(loads_mN, float)
+    ratio, a = bound_ratio(R, e0, E_tilde, loads * 1e-3)
+    return pd.DataFrame(dict(load_mN=loads, a_over_a0=np.atleast_1d(ratio), a_um=np.atleast_1d(a) * 1e6,
+                             E_tilde_Pa=float(E_tilde)))
 
 
 def recovered_table(truth: dict, per_load: pd.DataFrame, material_fit: dict) -> pd.DataFrame:

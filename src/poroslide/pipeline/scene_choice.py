@@ -42,7 +42,9 @@ def choose_scenes(friction, material: Material, *, settings: dict, cavitation_lo
 
     `friction` has columns load_mN and v_mm_s; `settings` is the config's `scenes.figures`
     section ({role: {load_mN, v_mm_s}}, nulls chosen here; shape_inset also has v_over_vc).
-    `chosen` says, for each scene, how its load and velocity were set.
+    `chosen` says, for each scene, how its load and velocity were set. One more entry,
+    ``cavitation_suction``, holds the trailing pore pressure at the cavitation scene's load over the
+    data velocities (load_mN, v_c_mm_s, v_mm_s, min_pressure_Pa): where the model's suction is strongest.
     """
     loads = np.sort(np.unique(np.asarray(friction["load_mN"], float)))
     top = float(loads[-1])
@@ -59,8 +61,15 @@ def choose_scenes(friction, material: Material, *, settings: dict, cavitation_lo
                          chosen=f"load: {'config' if given_load is not None else how[0]}; "
                                 f"velocity: {'config' if given_v is not None else how[1]}")
 
-    def cavitating(L):
+    def suction(L):
+        """The trailing pore pressure at load L over the data velocities (kept for Fig. 3's text)."""
         p = np.array([trailing_min_pressure(material, L, v, rtol=rtol) for v in v_all])
+        out["cavitation_suction"] = dict(load_mN=float(L), v_c_mm_s=float(material.scales(L * 1e-3).v_c) * 1e3,
+                                         v_mm_s=v_all.tolist(), min_pressure_Pa=p.tolist())
+        return p
+
+    def cavitating(L):
+        p = suction(L)
         below = p < -cavitation_Pa
         cav_how[0] = "fastest data velocity below the cavitation pressure" if below.any() else \
             "data velocity of the lowest pressure (none is below the cavitation pressure)"
@@ -70,6 +79,8 @@ def choose_scenes(friction, material: Material, *, settings: dict, cavitation_lo
     pick("cavitation", max(cav) if cav else top, cavitating,
          ("largest of cavitation_loads_mN" if cav else "largest data load", "{how}"))
     out["cavitation"]["chosen"] = out["cavitation"]["chosen"].format(how=cav_how[0])
+    if out.get("cavitation_suction", {}).get("load_mN") != out["cavitation"]["load_mN"]:  # velocity set in the config
+        suction(out["cavitation"]["load_mN"])
     pick("contact_low", top, float(v_top[0]), ("largest data load", "slowest velocity of that load"))
     pick("contact_high", top, float(v_top[-1]), ("largest data load", "fastest velocity of that load"))
     k = float((settings.get("shape_inset") or {}).get("v_over_vc") or 20.0)
