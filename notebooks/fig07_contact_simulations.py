@@ -33,7 +33,8 @@ axes_json = "results/figures/fig07_contact_simulations.axes.json"
 # pore-pressure profiles along the sliding direction.
 #
 # **What differs from the paper:** the paper prints no values for this figure, so the comparison is
-# qualitative; both maps share one colour scale here.
+# qualitative; each map has its own colour scale (0 to its maximum), so that the Pe = 1 map is not washed
+# out by the larger stresses at Pe = 30: compare the colour bars, not the colours.
 
 # %%
 from IPython.display import Markdown
@@ -79,15 +80,14 @@ colours = {"Pe = 1": "red", "Pe = 30": "blue"}
 
 # %%
 fig = plt.figure(figsize=(7.0, 6.4))
-grid_spec = fig.add_gridspec(2, 3, width_ratios=[1, 1, 0.05], height_ratios=[1.15, 1],
-                             hspace=0.3, wspace=0.12)
-vmax = max(float(c["sigma"].to_numpy().max()) for c in cases.values())
+grid_spec = fig.add_gridspec(2, 5, width_ratios=[1, 0.05, 0.3, 1, 0.05], height_ratios=[1.15, 1],
+                             hspace=0.3, wspace=0.08)  # map, its colour bar, a gap, map, its colour bar
 for k, (name, c) in enumerate(cases.items()):
-    ax = fig.add_subplot(grid_spec[0, k])
+    ax = fig.add_subplot(grid_spec[0, 3 * k])
     s = c["sigma"]
     x, y = s.columns.to_numpy(), s.index.to_numpy()
-    image = ax.pcolormesh(x, y, s.to_numpy(), cmap="viridis", vmin=0, vmax=vmax, shading="nearest",
-                          rasterized=True)
+    image = ax.pcolormesh(x, y, s.to_numpy(), cmap="viridis", vmin=0, vmax=float(s.to_numpy().max()),
+                          shading="nearest", rasterized=True)  # one colour scale per map: 0 to its own maximum
     line = c["line"]
     ax.plot(np.r_[line.x, line.x.iloc[0]], np.r_[line.y, line.y.iloc[0]], "w-", lw=1.5)
     ax.set_aspect("equal")
@@ -97,16 +97,17 @@ for k, (name, c) in enumerate(cases.items()):
     if k == 0:
         ax.set_ylabel(r"$\bar y$")
     else:
-        ax.tick_params(labelleft=False)
+        ax.tick_params(labelleft=False)  # same ȳ axis as the left map
+    colourbar = fig.colorbar(image, cax=fig.add_subplot(grid_spec[0, 3 * k + 1]))
+    colourbar.set_label(r"$\bar\sigma$", labelpad=2)
+    colourbar.ax.tick_params(labelsize=8)
     meta = c["meta"]
     ax.set_title(f"{name}: $\\bar a$ = {meta['abar']:.2f}, $\\zeta$ = {meta['zeta']:.2f}", fontsize=9)
     ax.annotate("", xy=(0.95, -0.88), xytext=(0.35, -0.88),
                 arrowprops=dict(arrowstyle="-|>", color="white", lw=1.5))
     ax.text(0.65, -0.8, "probe", color="white", ha="center", va="bottom", fontsize=8)
-colourbar = fig.colorbar(image, cax=fig.add_subplot(grid_spec[0, 2]))
-colourbar.set_label(r"$\bar\sigma$")
 
-ax = fig.add_subplot(grid_spec[1, :2])
+ax = fig.add_subplot(grid_spec[1, :])
 for name, c in cases.items():
     prof = c["profile"]
     ax.plot(prof.x, prof.p, "-", color=colours[name], lw=1.5, label=name)
@@ -153,5 +154,6 @@ tables.auto(summary, digits=3)
 # rear), so the pore pressure carries about 78 % of the load (table above, `lift_over_load`, from the
 # rule `contact_fields`). The stress integral reproduces the imposed load to rounding
 # (`force_balance` = ∫∫σ̄ dĀ − π/2). The paper
-# prints no values for this figure, so the comparison is qualitative. The maps share one colour
-# scale (0 to max σ̄ at Pe = 30), so the Pe = 1 map, whose maximum is 1.19, looks faint.
+# prints no values for this figure, so the comparison is qualitative. Each map has its own colour scale
+# (0 to its own maximum σ̄, on its colour bar): with one shared scale the Pe = 1 map, whose stresses are
+# a few times smaller than at Pe = 30, would look faint.

@@ -65,6 +65,10 @@ ax.axhline(0, color="0.5", lw=0.8)
 ax.annotate("", xy=(0.98, 0.45), xytext=(0.85, 0.45), xycoords="axes fraction",
             arrowprops=dict(arrowstyle="-|>", color="k", lw=1.2))
 ax.text(0.915, 0.48, "probe", transform=ax.transAxes, ha="center", va="bottom", fontsize=8)
+edge = profile[profile.network > 0].x.idxmin()  # the rear contact edge on the axis: σ̄ steps to 0 behind it
+ax.annotate("step at the rear edge:\n" + r"$\bar p$ = 0 on the contact line," + "\n" + r"$\bar\sigma = \bar a^2(1-\zeta^2)$ > 0",
+            xy=(profile.x[edge], 0.5 * profile.sigma[edge]), xytext=(-0.98, 1.2), fontsize=7, ha="left", va="center",
+            arrowprops=dict(arrowstyle="-|>", color="0.3", lw=0.8))
 ax.set_xlim(profile.x.min(), profile.x.max())
 ax.set_xlabel(r"$\bar x$ ($\bar y$ = 0)")
 ax.set_ylabel(r"$\bar\sigma$, $\bar p$, $\bar a^2 - \bar x^2$")
@@ -108,3 +112,22 @@ tables.auto(pd.DataFrame(rows), digits=3)
 # x̄ = −ζā = −0.420 and touches zero at x̄ ≈ −0.31, the condition that fixes ζ
 # in this project's solution. The identity σ̄ = ā² − x̄² + p̄ holds to 1e-9.
 # The paper prints no values for this figure, so the comparison is qualitative.
+
+# %% [markdown]
+# **Why σ̄ jumps at the rear edge.** On the whole contact line the pore pressure is zero (p̄ = 0 is
+# its boundary condition), so σ̄ there equals the network stress ā² − r̄². At the front edge the line
+# is the circle r̄ = ā, where the sphere's indentation of the film vanishes, so σ̄ falls continuously to
+# zero. The rear edge is the half-ellipse x̄ = −ζā cos t, which lies *inside* that circle: there the
+# sphere still indents the film (ā² − r̄² > 0), and on the sliding axis σ̄ = ā²(1 − ζ²) at the edge.
+# Behind it, in the lost-contact crescent, the model takes the film out of contact and σ̄ is 0, so the
+# profile steps from ā²(1 − ζ²) to 0. Nothing in the model forbids this: the network stress of the
+# thin film is local (each point responds to its own indentation, MODEL §3), so σ̄ need not be
+# continuous at a contact line. What fixes ζ is that σ̄ just touches zero at an *interior* point of the
+# trailing half (the dip of the red curve), not at the edge: the rear edge is pulled inward until σ̄ ≥ 0
+# holds everywhere inside, and the suction near the rear leaves the step behind. From the data:
+
+# %%
+rear = inside.loc[inside.x.idxmin()]
+print(f"rear edge on the axis: x = {rear.x:.4f}; sigma there = {rear.sigma:.4f} (the step to 0 behind it); "
+      f"abar^2 (1 - zeta^2) = {meta['abar'] ** 2 * (1 - meta['zeta'] ** 2):.4f}; "
+      f"sigma's interior minimum {inside.sigma.min():.2e} at x = {inside.x[inside.sigma.idxmin()]:.3f}")
