@@ -13,6 +13,7 @@ friction_csv = "data_synthetic/friction.csv"
 per_load_csv = "results/fit/per_load.csv"
 power_laws_csv = "results/tables/friction_power_laws.csv"
 scene_npz = "results/scenes/shape_inset.npz"
+zeta_trend_csv = "results/tables/zeta_trend.csv"
 png = "results/figures/fig05_contact_shape.png"
 pdf = "results/figures/fig05_contact_shape.pdf"
 axes_json = "results/figures/fig05_contact_shape.axes.json"
@@ -42,6 +43,7 @@ Markdown(data_note(
     per_load_csv=per_load_csv,
     power_laws_csv=power_laws_csv,
     scene_npz=scene_npz,
+    zeta_trend_csv=zeta_trend_csv,
 ))
 
 # %%
@@ -54,6 +56,7 @@ plt = figures.style()
 df = pd.read_csv(friction_csv).assign(zeta=lambda d: d.b_um / d.a_um)
 a0_um = pd.read_csv(per_load_csv).set_index("load_mN").a0_m * 1e6
 laws = pd.read_csv(power_laws_csv).set_index("load_mN")
+trend = pd.read_csv(zeta_trend_csv)
 z = np.load(scene_npz)
 image, pixel = z["image"], float(z["pixel_m"])
 palette = figures.load_palette(df.load_mN)
@@ -82,6 +85,14 @@ ax_z.set_ylim(figures.limits(df.zeta, include=[1.0], min_span=0.3))
 ax_z.axhline(1.0, color="0.6", lw=0.6, zorder=0)
 ax_z.set_ylabel(r"$\zeta = b/a$")
 ax_z.set_xlabel("$v$ (mm s$^{-1}$)")
+if trend.monotone.all():  # said only where the data show it (rule figure_tables: no rise beyond the resolution)
+    ax_z.text(0.98, 0.86, "model: ζ falls monotonically with v\n(every load of these data); the paper's\n"
+              "minimum and rise at the highest v\nare not in the model",
+              transform=ax_z.transAxes, fontsize=7, ha="right", va="top")
+else:
+    rises = ", ".join(f"{L:g}" for L in trend.load_mN[~trend.monotone])
+    ax_z.text(0.98, 0.86, f"ζ rises beyond the measurement\nresolution at {rises} mN", transform=ax_z.transAxes,
+              fontsize=7, ha="right", va="top")
 
 # inset at the lower left, below the data there: how a (across the sliding direction) and b (along it, rearward) are measured
 left = np.log(df.v_mm_s / x_lim[0]) / np.log(x_lim[1] / x_lim[0]) < 0.33
@@ -134,9 +145,16 @@ tables.auto(df.groupby("load_mN").agg(a_min_um=("a_um", "min"), a_max_um=("a_um"
 # %% [markdown]
 # Differences from the paper. As in the paper, a stays at its static value a₀ (open symbols)
 # and ζ ≈ 1 below v<sub>c</sub>, and a decreases above it (table: the range of a and the
-# smallest ζ per load, and the friction peak). In data drawn from this project's model
-# ζ decreases monotonically with velocity, whereas the paper's ζ first decreases to about
-# 0.7 and then increases at the highest velocities, which the paper itself says its foundation model
-# cannot capture (the layer becomes incompressible). The arrows can only sit on the velocity grid of
-# the data, which limits the resolution of v<sub>c</sub>. In the inset the segments start at the image
+# smallest ζ per load, and the friction peak). In this project's model ζ decreases monotonically
+# with velocity (its branch ζ(Pe) is monotone, a tested property), whereas the paper's ζ first
+# decreases to about 0.7 and then increases at the highest velocities, which the paper itself says its
+# foundation model cannot capture (the layer becomes incompressible): that rise is not in the model.
+# The figure says so only when the data agree: the table below (rule `figure_tables`) gives, per load,
+# the largest rise of ζ between consecutive velocities against the resolution of ζ at that step
+# ((1 + ζ) times the radius resolution over a: the image pixel, or 3σ of the synthetic noise on a and b).
+# The arrows can only sit on the velocity grid of the data, which limits the resolution of v<sub>c</sub>
+# (Fig. 2 locates the peaks between the points). In the inset the segments start at the image
 # centre, where the scene puts the sphere's apex.
+
+# %%
+tables.auto(trend, digits=3)

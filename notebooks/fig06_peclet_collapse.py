@@ -12,7 +12,9 @@
 peclet_csv = "results/peclet.csv"
 branch_csv = "results/model/branch.csv"
 power_law_csv = "results/tables/peclet_power_law.csv"
+bounds_csv = "results/tables/incompressible_bounds.csv"
 alpha0 = 0.0  # slope of the branch closure alpha, config friction.alpha0
+synthetic = True  # config synthetic: the data were drawn from this project's model
 png = "results/figures/fig06_peclet_collapse.png"
 pdf = "results/figures/fig06_peclet_collapse.pdf"
 axes_json = "results/figures/fig06_peclet_collapse.axes.json"
@@ -36,7 +38,7 @@ from IPython.display import Markdown
 
 from poroslide.pipeline.summary import data_note
 
-Markdown(data_note(peclet_csv=peclet_csv, branch_csv=branch_csv))
+Markdown(data_note(peclet_csv=peclet_csv, branch_csv=branch_csv, bounds_csv=bounds_csv))
 
 # %%
 import numpy as np
@@ -51,6 +53,7 @@ df = pd.read_csv(peclet_csv)
 branch = pd.read_csv(branch_csv)
 branch = branch[branch.success.astype(bool)].sort_values("pe")
 fits = pd.read_csv(power_law_csv)
+bounds = pd.read_csv(bounds_csv).set_index("load_mN")
 palette = figures.load_palette(df.load_mN)
 pe_lim = figures.limits(df.Pe, log=True, pad=0.1)
 shown = branch[(branch.pe >= pe_lim[0]) & (branch.pe <= pe_lim[1])]
@@ -64,8 +67,18 @@ for load, g in df.groupby("load_mN"):
     bottom.loglog(g.Pe, g.Ft_over_Fn, "o", color=colour, ms=5)
     inset.semilogx(g.Pe, g.zeta, "o", color=colour, ms=3)
 top.semilogx(shown.pe, shown.abar, "k-", lw=1.2, label="poroelastic model")
+for load, g in df.groupby("load_mN"):  # the incompressible-layer bound of each load, from where the model crosses it
+    bound = bounds.loc[load, "a_over_a0"]
+    below = shown[shown.abar < bound]
+    if len(below) or (g.a_over_a0 < bound).any():
+        pe_from = below.pe.min() if len(below) else g.Pe[g.a_over_a0 < bound].min()
+        top.plot([pe_from / 3, pe_lim[1]], [bound, bound], "--", color=figures.load_colour(load, palette), lw=1.0,
+                 zorder=1)
+if len(bounds):
+    top.plot([], [], "--", color="0.4", lw=1.0, label="incompressible layer (lower bound)")
 top.set_ylabel("$a/a_0$")
-top.set_ylim(min(df.a_over_a0.min(), 0.9) - 0.08, max(1.1, 1.05 * df.a_over_a0.max()))  # room for the inset below 1
+top.set_ylim(min(df.a_over_a0.min(), bounds.a_over_a0.min(), 0.9) - 0.08,
+             max(1.1, 1.05 * df.a_over_a0.max()))  # room for the inset below 1
 top.legend(loc="upper right", frameon=False)
 inset.semilogx(shown.pe, shown.zeta, "k-", lw=1)
 inset.set_xlim(pe_lim)
@@ -80,6 +93,17 @@ above = shown[shown.pe >= 1.0]
 if len(above):
     alpha_label = r"$\alpha \equiv 0$" if alpha0 == 0 else rf"$\alpha = {alpha0:g}(1-\zeta)$"
     bottom.loglog(above.pe, above.Ft_over_Fn, "k--", lw=1.2, label=f"model, Pe > 1 (this project's extension, {alpha_label})")
+# the paper's measured slope above the peak, -0.6 (Fig. 2, Ft against v), for reference: a grey segment over half a
+# decade of Pe, above the model's curve
+pe_ref = np.array([pe_lim[1] / 100, pe_lim[1] / 100 * 10**0.5])
+ft_ref = 1.8 * (np.interp(np.log(pe_ref[0]), np.log(shown.pe), shown.Ft_over_Fn) if len(shown) else df.Ft_over_Fn.max())
+bottom.loglog(pe_ref, ft_ref * (pe_ref / pe_ref[0]) ** paper.FT_EXPONENT_HIGH, "-", color="0.55", lw=2.2)
+bottom.text(pe_ref[1] * 1.1, ft_ref * (pe_ref[1] / pe_ref[0]) ** paper.FT_EXPONENT_HIGH,
+            f"paper: slope {paper.FT_EXPONENT_HIGH:+.1f}".replace("-", "−"), color="0.4", fontsize=7, ha="left",
+            va="center")
+if synthetic:
+    bottom.text(0.02, 0.86, "synthetic data, drawn from the model\nat each Pe: the collapse holds\nby construction",
+                transform=bottom.transAxes, fontsize=7, ha="left", va="top", color="0.25")
 bottom.set_xlim(pe_lim)
 bottom.set_ylim(figures.limits(df.Ft_over_Fn, log=True, include=[1.6 * df.Ft_over_Fn.max()]))
 bottom.yaxis.set_major_locator(ticker.LogLocator(subs=(1.0, 2.0, 5.0)))  # 1, 2, 5 per decade, labelled
@@ -109,6 +133,18 @@ tables.auto(fits, digits=3)
 # is the paper's law Fₜ/Fₙ = (√2/3)√Pe for Pe ≤ 1, and the dashed line is
 # this project's extension of the friction model above Pe = 1 (branch column `Ft_over_Fn`, with
 # the closure of the config's `friction.alpha0`; not in the paper), drawn where the data reach Pe > 1.
+#
+# The dashed lines on top, one per load in its colour, are the paper's lower bound on a/a₀: the contact
+# of the film if it were an incompressible elastic layer (thin bonded layer, no shear at the sphere, the
+# paper's ν = 0.45 and the fitted Ẽ; `poroslide.incompressible`, rule `figure_tables`, table below),
+# drawn from where the model's branch crosses it. The paper computes it with Perriot's layered model and
+# its contacts stay above it; the model has no incompressible limit and its contacts fall below it. At the
+# bottom, the grey segment is the paper's measured slope above the friction peak, −0.6 (Fig. 2, measured
+# against v; at fixed a it is the same against Pe), for reference.
+#
+# On synthetic data the collapse holds by construction: each datum is drawn from the model's steady
+# contact at its Pe (v/v<sub>c</sub> alone fixes ā, ζ and Fₜ/Fₙ), so only the noise and the fitted τ
+# could break it. The collapse tests the model only on measured data.
 
 # %%
 at50 = branch.iloc[(branch.pe - 50).abs().argmin()]
@@ -118,9 +154,11 @@ pooled = fits[fits.load_mN == "all"].iloc[0]
 print(f"power law below Pe = 1, all loads: exponent {pooled.exponent:.3f} ± {pooled.exponent_se:.3f}, prefactor "
       f"{pooled.prefactor:.3f} over {pooled.n_points:.0f} points (paper's law: {paper.FRICTION_PE_EXPONENT} and "
       f"sqrt(2)/3 = {np.sqrt(2) / 3:.3f})")
+tables.auto(bounds.reset_index().merge(df.groupby("load_mN").a_over_a0.min().rename("a_over_a0_smallest_in_data"),
+                                       on="load_mN"), digits=3)
 
 # %% [markdown]
-# **Comparison with the paper.** The table gives the fits of Fₜ/Fₙ = c Pe<sup>k</sup> below Pe = 1
+# **Comparison with the paper.** The first table gives the fits of Fₜ/Fₙ = c Pe<sup>k</sup> below Pe = 1
 # per load and pooled, and each load's friction peak. Both panels collapse onto single curves, as
 # in the paper. Data drawn from this project's model follow the paper's law k = 0.5,
 # c = √2/3 below Pe = 1 up to their noise; the paper's own data give 0.25 in velocity (Fig. 2)

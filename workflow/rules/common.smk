@@ -77,6 +77,7 @@ SCENES = {role: f"results/scenes/{role}.npz" for role in SCENE_ROLES}
 TABLES = {"friction_power_laws_csv": "results/tables/friction_power_laws.csv",
           "friction_guides_csv": "results/tables/friction_guides.csv",
           "incompressible_bounds_csv": "results/tables/incompressible_bounds.csv",
+          "zeta_trend_csv": "results/tables/zeta_trend.csv",
           "peclet_power_law_csv": "results/tables/peclet_power_law.csv"}
 
 NOTEBOOKS = {
@@ -86,7 +87,8 @@ NOTEBOOKS = {
     "fig03_cavitation": {"scene_npz": SCENES["cavitation"]},
     "fig04_contact_images": {"scene_low_npz": SCENES["contact_low"], "scene_high_npz": SCENES["contact_high"]},
     "fig05_contact_shape": {"friction_csv": DATA["friction"], "per_load_csv": FIT["per_load_csv"],
-                            "power_laws_csv": TABLES["friction_power_laws_csv"], "scene_npz": SCENES["shape_inset"]},
+                            "power_laws_csv": TABLES["friction_power_laws_csv"], "scene_npz": SCENES["shape_inset"],
+                            "zeta_trend_csv": TABLES["zeta_trend_csv"]},
     "fig06_peclet_collapse": {"peclet_csv": "results/peclet.csv", "branch_csv": "results/model/branch.csv",
                               "power_law_csv": TABLES["peclet_power_law_csv"],
                               "bounds_csv": TABLES["incompressible_bounds_csv"]},
@@ -102,7 +104,7 @@ NOTEBOOKS = {
 _material = {"R_m": config["material"]["R_m"], "e0_m": config["material"]["e0_m"]}
 NOTEBOOK_VALUES = {
     "fig01_setup": _material,
-    "fig06_peclet_collapse": {"alpha0": config["friction"]["alpha0"]},
+    "fig06_peclet_collapse": {"alpha0": config["friction"]["alpha0"], "synthetic": config["synthetic"]},
     "figS1_indentation": {"R_m": config["material"]["R_m"]},
 }
 

@@ -13,9 +13,13 @@ rule figure_tables:
         friction_guides=TABLES["friction_guides_csv"],
         peclet_power_law=TABLES["peclet_power_law_csv"],
         incompressible_bounds=TABLES["incompressible_bounds_csv"],
+        zeta_trend=TABLES["zeta_trend_csv"],
     params:
         R_m=config["material"]["R_m"],
         e0_m=config["material"]["e0_m"],
+        # how well a and b are measured: the pixel of the images, or 3 sigma of the synthetic noise on them
+        radius_resolution_um=(3 * config["friction"]["noise_ab_um"] if config["synthetic"]
+                              and config["friction"]["radii"] == "noise" else config["scenes"]["pixel_um"]),
     conda:
         "../envs/poroslide.yaml"
     log:

@@ -7,7 +7,7 @@ import pandas as pd
 from poroslide import paper
 from poroslide.pipeline import io
 from poroslide.pipeline.regimes import friction_guides
-from poroslide.pipeline.report import incompressible_bounds
+from poroslide.pipeline.report import incompressible_bounds, zeta_trend
 from poroslide.pipeline.report import friction_power_laws, peclet_power_law
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
@@ -21,8 +21,11 @@ pe = peclet_power_law(peclet)
 fit = io.read_result_json(snakemake.input.material, keys=io.FIT_MATERIAL_KEYS, rule="fit_indentation")
 bounds = incompressible_bounds(snakemake.params.R_m, snakemake.params.e0_m, fit["E_tilde_Pa"], sorted(peclet.load_mN.unique()))
 io.write_csv(bounds, snakemake.output.incompressible_bounds)
+trend = zeta_trend(pd.read_csv(snakemake.input.friction), snakemake.params.radius_resolution_um)
+io.write_csv(trend, snakemake.output.zeta_trend)
 io.write_csv(pe, snakemake.output.peclet_power_law)
 print(laws.to_string())
 print(guides.to_string())
 print(pe.to_string())
 print(bounds.to_string())
+print(trend.to_string())

@@ -64,6 +64,24 @@ def peclet_power_law(peclet: pd.DataFrame, pe_max: float = 1.0) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def zeta_trend(friction: pd.DataFrame, resolution_um: float) -> pd.DataFrame:
+    """Per load, whether ζ = b/a falls monotonically with v in the data: the largest rise of ζ between
+    consecutive velocities against the resolution of that step, (1 + ζ) · resolution_um / a (a and b
+    each measured to `resolution_um`); `monotone` when no rise exceeds it."""
+    rows = []
+    for load, g in friction.groupby("load_mN"):
+        g = g.sort_values("v_mm_s")
+        zeta = (g.b_um / g.a_um).to_numpy()
+        rise = np.diff(zeta)
+        tol = ((1 + zeta[1:]) * resolution_um / g.a_um.to_numpy()[1:])
+        k = int(np.argmax(rise - tol)) if len(rise) else 0
+        rows.append(dict(load_mN=float(load), n_points=len(g), zeta_first=zeta[0], zeta_last=zeta[-1],
+                         zeta_min=zeta.min(), largest_rise=float(rise.max()) if len(rise) else np.nan,
+                         resolution_at_largest=float(tol[k]) if len(rise) else np.nan,
+                         monotone=bool((rise <= tol).all())))
+    return pd.DataFrame(rows)
+
+
 def incompressible_bounds(R: float, e0: float, E_tilde: float, loads_mN) -> pd.DataFrame:
     """Per load, the incompressible thin-layer lower bound on a/a0 (`incompressible.bound_ratio`: slip at
     the sphere, the paper's ν = 0.45) and that contact's radius, with the Ẽ used."""

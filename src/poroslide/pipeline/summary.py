@@ -145,6 +145,8 @@ INPUT_KINDS = {
     "branch_csv": "the model's branch ā(Pe), ζ(Pe)",
     "power_laws_csv": "power laws fitted to Fₜ(v)",
     "guides_csv": "power laws of Fₜ(v) per regime and the friction peaks",
+    "zeta_trend_csv": "the trend of ζ = b/a with v per load",
+    "bounds_csv": "incompressible-layer bounds on a/a₀ per load",
 }
 
 
