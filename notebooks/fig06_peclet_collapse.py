@@ -67,17 +67,19 @@ for load, g in df.groupby("load_mN"):
     bottom.loglog(g.Pe, g.Ft_over_Fn, "o", color=colour, ms=5)
     inset.semilogx(g.Pe, g.zeta, "o", color=colour, ms=3)
 top.semilogx(shown.pe, shown.abar, "k-", lw=1.2, label="poroelastic model")
+drawn = []
 for load, g in df.groupby("load_mN"):  # the incompressible-layer bound of each load, from where the model crosses it
     bound = bounds.loc[load, "a_over_a0"]
     below = shown[shown.abar < bound]
-    if len(below) or (g.a_over_a0 < bound).any():
+    if len(below) or (g.a_over_a0 < bound).any():  # only where a contact falls below it
         pe_from = below.pe.min() if len(below) else g.Pe[g.a_over_a0 < bound].min()
         top.plot([pe_from / 3, pe_lim[1]], [bound, bound], "--", color=figures.load_colour(load, palette), lw=1.0,
                  zorder=1)
-if len(bounds):
+        drawn.append(bound)
+if drawn:
     top.plot([], [], "--", color="0.4", lw=1.0, label="incompressible layer (lower bound)")
 top.set_ylabel("$a/a_0$")
-top.set_ylim(min(df.a_over_a0.min(), bounds.a_over_a0.min(), 0.9) - 0.08,
+top.set_ylim(min(df.a_over_a0.min(), *drawn, 0.9) - 0.08,
              max(1.1, 1.05 * df.a_over_a0.max()))  # room for the inset below 1
 top.legend(loc="upper right", frameon=False)
 inset.semilogx(shown.pe, shown.zeta, "k-", lw=1)
