@@ -16,6 +16,9 @@ Only what the image needs is modelled:
   thickness `crescent_gap`, hence a grey band;
 - where the pore pressure p = p0 p̄ falls below −`cavitation_pressure`, a
   cavity (bright, the strong reflection of a vapour pocket);
+- a pixel records the mean intensity over its area where it straddles two of
+  these regions (4 × 4 supersampling of those pixels only), so the crescent's
+  and the cavity's edges are anti-aliased as a camera's are;
 - camera noise: shot noise of `photons_full_scale` photons at full scale,
   Gaussian read noise, and 12-bit quantization.
 
