@@ -63,7 +63,7 @@ ax.set_title(f"$F_n$ = {load_mN:g} mN, $v$ = {v_mm_s:g} mm s$^{{-1}}$"
              + ("" if len(cav) else " (no cavity)"), fontsize=10)
 fig.tight_layout()
 figures.save(fig, png, pdf)
-figures.write_extent(fig, axes_json)
+_ = figures.write_extent(fig, axes_json)  # (no data points: nothing to show)
 
 # %% [markdown]
 # ## Details
@@ -109,13 +109,13 @@ if "suction_v_mm_s" in z.files:
     v_c = float(z["v_c_mm_s"])
     k = int(np.argmin(p_s))
     below = v_s[p_s < -threshold_MPa]
-    print(f"at {load_mN:g} mN (v_c = {v_c:.3g} mm/s) the lowest trailing pore pressure over the data velocities is "
-          f"{p_s[k]:.2f} MPa, at v = {v_s[k]:.3g} mm/s (v/v_c = {v_s[k] / v_c:.3g}); it weakens to {p_s[-1]:.2f} MPa at the "
-          f"fastest, {v_s[-1]:.3g} mm/s")
+    print(f"at {load_mN:g} mN (v_c = {v_c:.3g} mm/s): lowest trailing pore pressure {p_s[k]:.2f} MPa, "
+          f"at v = {v_s[k]:.3g} mm/s (v/v_c = {v_s[k] / v_c:.3g})")
+    print(f"it weakens to {p_s[-1]:.2f} MPa at the fastest data velocity, {v_s[-1]:.3g} mm/s")
     if len(below):
         print(f"below the threshold (-{threshold_MPa:g} MPa) from {below.min():.3g} to {below.max():.3g} mm/s "
-              f"(v/v_c = {below.min() / v_c:.3g} to {below.max() / v_c:.3g}): the model would cavitate over that range "
-              f"and not at faster sliding")
+              f"(v/v_c = {below.min() / v_c:.3g} to {below.max() / v_c:.3g}):")
+        print("the model would cavitate over that range, and not at faster sliding")
     else:
         print(f"never below the threshold (-{threshold_MPa:g} MPa) at the data velocities: no cavity in the model")
 

@@ -71,7 +71,7 @@ for ax, z in zip(axes, scenes):
                     arrowprops=dict(arrowstyle="-|>", color="white", lw=2.2, mutation_scale=16, shrinkB=1))
 fig.tight_layout()
 figures.save(fig, png, pdf)
-figures.write_extent(fig, axes_json)
+_ = figures.write_extent(fig, axes_json)
 
 # %% [markdown]
 # ## Details
