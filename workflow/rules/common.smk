@@ -75,18 +75,23 @@ def _fields(pe, prefix=""):
 
 SCENES = {role: f"results/scenes/{role}.npz" for role in SCENE_ROLES}
 TABLES = {"friction_power_laws_csv": "results/tables/friction_power_laws.csv",
+          "friction_guides_csv": "results/tables/friction_guides.csv",
+          "incompressible_bounds_csv": "results/tables/incompressible_bounds.csv",
+          "zeta_trend_csv": "results/tables/zeta_trend.csv",
           "peclet_power_law_csv": "results/tables/peclet_power_law.csv"}
 
 NOTEBOOKS = {
     "fig01_setup": {},
     "fig02_friction_velocity": {"friction_csv": DATA["friction"],
-                                "power_laws_csv": TABLES["friction_power_laws_csv"]},
+                                "guides_csv": TABLES["friction_guides_csv"]},
     "fig03_cavitation": {"scene_npz": SCENES["cavitation"]},
     "fig04_contact_images": {"scene_low_npz": SCENES["contact_low"], "scene_high_npz": SCENES["contact_high"]},
     "fig05_contact_shape": {"friction_csv": DATA["friction"], "per_load_csv": FIT["per_load_csv"],
-                            "power_laws_csv": TABLES["friction_power_laws_csv"], "scene_npz": SCENES["shape_inset"]},
+                            "power_laws_csv": TABLES["friction_power_laws_csv"], "scene_npz": SCENES["shape_inset"],
+                            "zeta_trend_csv": TABLES["zeta_trend_csv"]},
     "fig06_peclet_collapse": {"peclet_csv": "results/peclet.csv", "branch_csv": "results/model/branch.csv",
-                              "power_law_csv": TABLES["peclet_power_law_csv"]},
+                              "power_law_csv": TABLES["peclet_power_law_csv"],
+                              "bounds_csv": TABLES["incompressible_bounds_csv"]},
     "fig07_contact_simulations": {**_fields(1.0, "pe1_"), **_fields(30.0, "pe30_")},
     "figS1_indentation": {"indentation_csv": DATA["indentation"], **FIT},
     "figS2_branch": {"branch_csv": "results/model/branch.csv"},
@@ -99,7 +104,7 @@ NOTEBOOKS = {
 _material = {"R_m": config["material"]["R_m"], "e0_m": config["material"]["e0_m"]}
 NOTEBOOK_VALUES = {
     "fig01_setup": _material,
-    "fig06_peclet_collapse": {"alpha0": config["friction"]["alpha0"]},
+    "fig06_peclet_collapse": {"alpha0": config["friction"]["alpha0"], "synthetic": config["synthetic"]},
     "figS1_indentation": {"R_m": config["material"]["R_m"]},
 }
 

@@ -14,6 +14,7 @@ import pandas as pd
 
 from .. import paper
 from ..friction import alpha_for_exponent
+from ..incompressible import bound_ratio
 from ..indentation import static_scales
 from .analysis import peclet_table
 from .io import FRICTION_COLUMNS
@@ -61,6 +62,33 @@ def peclet_power_law(peclet: pd.DataFrame, pe_max: float = 1.0) -> pd.DataFrame:
         rows.append(dict(load_mN=load, n_points=len(g), Pe_min=g.Pe.min(), Pe_max=g.Pe.max(), exponent=k,
                          exponent_se=k_se, prefactor=c, Pe_at_peak=p.Pe, peak_Ft_over_Fn=p.Ft_over_Fn))
     return pd.DataFrame(rows)
+
+
+def zeta_trend(friction: pd.DataFrame, resolution_um: float) -> pd.DataFrame:
+    """Per load, whether ζ = b/a falls monotonically with v in the data: the largest rise of ζ between
+    consecutive velocities against the resolution of that step, (1 + ζ) · resolution_um / a (a and b
+    each measured to `resolution_um`); `monotone` when no rise exceeds it."""
+    rows = []
+    for load, g in friction.groupby("load_mN"):
+        g = g.sort_values("v_mm_s")
+        zeta = (g.b_um / g.a_um).to_numpy()
+        rise = np.diff(zeta)
+        tol = ((1 + zeta[1:]) * resolution_um / g.a_um.to_numpy()[1:])
+        k = int(np.argmax(rise - tol)) if len(rise) else 0
+        rows.append(dict(load_mN=float(load), n_points=len(g), zeta_first=zeta[0], zeta_last=zeta[-1],
+                         zeta_min=zeta.min(), largest_rise=float(rise.max()) if len(rise) else np.nan,
+                         resolution_at_largest=float(tol[k]) if len(rise) else np.nan,
+                         monotone=bool((rise <= tol).all())))
+    return pd.DataFrame(rows)
+
+
+def incompressible_bounds(R: float, e0: float, E_tilde: float, loads_mN) -> pd.DataFrame:
+    """Per load, the incompressible thin-layer lower bound on a/a0 (`incompressible.bound_ratio`: slip at
+    the sphere, the paper's ν = 0.45) and that contact's radius, with the Ẽ used."""
+    loads = np.asarray(loads_mN, float)
+    ratio, a = bound_ratio(R, e0, E_tilde, loads * 1e-3)
+    return pd.DataFrame(dict(load_mN=loads, a_over_a0=np.atleast_1d(ratio), a_um=np.atleast_1d(a) * 1e6,
+                             E_tilde_Pa=float(E_tilde)))
 
 
 def recovered_table(truth: dict, per_load: pd.DataFrame, material_fit: dict) -> pd.DataFrame:
