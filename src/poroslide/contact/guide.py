@@ -26,6 +26,7 @@ Regenerate with ``python -m poroslide.contact.guide`` (about a minute);
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
 from importlib import resources
@@ -38,6 +39,10 @@ from scipy.optimize import brentq
 from .lightning import Resolution, fit_harmonic
 
 DATA_FILE = "branch_guide.json"
+#: Table values used by the local interpolant that polishes the root finds' start (`Guide.start`).
+START_NODES = 12
+#: Barycentric weights of the uniform nodes, (−1)^j C(m − 1, j).
+_BARY = np.array([(-1.0) ** j * math.comb(START_NODES - 1, j) for j in range(START_NODES)])
 #: Resolution of the solves behind the guide, and those of the ζ∞ convergence check.
 GUIDE_RESOLUTION = Resolution(40, 40)
 ZETA_INF_RESOLUTIONS = (40, 48, 56)
@@ -108,7 +113,33 @@ class Guide:
         if t > nodes[-1]:  # ln(Pe − 1) ≈ 3q + const beyond it
             slope = (self.dx_dq if which == 0 else self.dy_dq)[-1]
             return float(self.q[-1] + (t - nodes[-1]) / slope)
-        return float(self._splines[which](t))
+        return self._refine_start(float(self._splines[which](t)), t, nodes)
+
+    def _refine_start(self, q: float, t: float, nodes: np.ndarray) -> float:
+        """Polish the cubic Hermite start q of `start` (good to ~1e-8): Newton on the local
+        Lagrange interpolant through the START_NODES table values nearest q (degree 11 on the
+        uniform q nodes; measured against rtol 1e-13 root finds: |Δq| ≤ 2e-13 up to Pe = 3e4,
+        where the table's own solves are that accurate, against ~5e-8 for the cubic). This puts
+        the first unit solve of a root find within its tolerance, so most points need one solve."""
+        m = START_NODES
+        for _ in range(3):
+            i = int(np.clip(np.searchsorted(self.q, q) - m // 2, 0, len(self.q) - m))
+            qs, xs = self.q[i:i + m], nodes[i:i + m]
+            d = q - qs
+            if np.any(d == 0.0):  # on a node: the barycentric formula needs q off the nodes
+                q += 1e-9
+                d = q - qs
+            c = _BARY / d
+            val = float(c @ xs / c.sum())
+            # derivative of the interpolant: p'(q) = Σ c_j (p(q) − x_j)/(q − q_j) / Σ c_j
+            der = float((c * (val - xs) / d).sum() / c.sum())
+            if not (np.isfinite(val) and np.isfinite(der) and der > 0):
+                break
+            step = (val - t) / der
+            q -= step
+            if abs(step) <= 1e-15 * max(1.0, abs(q)):
+                break
+        return float(q)
 
     def slope(self, q: float, which: int) -> float:
         """d ln(Pe) / dq (which=0) or d ln(v̄) / dq (which=1) at q: the derivative of the cubic
