@@ -53,6 +53,10 @@ MAX_RESOLUTION = Resolution(48, 48)
 MAX_NEWTON, MAX_BISECT = 8, 80
 #: Safety factor on the slopes of the branch in the error bounds.
 SLOPE_SAFETY = 1.1
+#: Grid of the off-axis check of each result (`unit.off_axis_minimum`, (n − 1)² points): at n = 60
+#: and n = 30 alike the grid's smallest ratio lies on the axis for every ζ from 0.9999 to ζ∞
+#: (measured), so the coarser grid gives the same verdict at a quarter of the cost.
+OFF_AXIS_GRID = 30
 
 _STATUS = {
     0: "converged: estimated relative error of every field within rtol",
@@ -280,7 +284,7 @@ def _assemble(sol, q: float, dq: float, nfev: int, nit: int, rtol: float, conver
         e_pe, e_v = (rnd, e_a + rnd) if which == 0 else (e_a + rnd, rnd)
         errs = _errors(pe=e_pe, vbar=e_v, abar=e_a, zeta=s_z * k, V=(2 if which == 0 else 1) * e_a + rnd)
     error = max(errs.values())
-    om, _ = off_axis_minimum(sol)
+    om, _ = off_axis_minimum(sol, OFF_AXIS_GRID)
     if om < sol.V * (1 - 1e-9):
         status = 4
     elif error > rtol:

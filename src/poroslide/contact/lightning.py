@@ -27,10 +27,12 @@ singularities via rational functions", SIAM J. Numer. Anal. 57 (2019)
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from functools import lru_cache
 
 import numpy as np
 import scipy.linalg
 
+from . import quadrature
 from .domain import front_arc, rear_arc
 
 #: Tapering constant σ and outer pole distance L of the lightning poles.
@@ -87,7 +89,7 @@ def _arnoldi(Z: np.ndarray, degree: int):
     for k in range(degree):
         q = Z * Q[:, k]
         for _ in range(2):
-            c = (Q[:, : k + 1].conj().T @ q).real / M
+            c = (np.conj(q) @ Q[:, : k + 1]).real / M  # Re Q^H q, conjugating the vector, not Q
             H[: k + 1, k] += c
             q = q - Q[:, : k + 1] @ c
         H[k + 1, k] = np.sqrt(np.vdot(q, q).real / M)
@@ -133,32 +135,46 @@ def _pole_terms(z: np.ndarray, poles: np.ndarray, beta: np.ndarray, power: int =
     return sign * np.concatenate([a + b, 1j * (a - b)], axis=1)
 
 
+#: Points per block of `_evaluate` (the basis of one block stays in cache).
+EVAL_BLOCK = 2048
+
+
 def _evaluate(z, H, coef, poles, beta, *, derivative: bool) -> np.ndarray:
     """f(z), or f'(z), of real coefficients `coef` on the basis of `HarmonicFit`.
 
-    Sums term by term, without forming the basis matrix (memory O(degree · len(z))):
-    the Arnoldi recurrence for the polynomial part, and each pole pair as
-    β (γ/(z − p) + γ̄/(z − p̄)) with γ = c₁ + i c₂ (the two real unknowns of the pair).
+    Sums term by term, without forming the basis matrix of all points: the Arnoldi
+    recurrence for the polynomial part, in blocks of EVAL_BLOCK points (memory
+    O(degree · EVAL_BLOCK)), and each pole pair as β (γ/(z − p) + γ̄/(z − p̄)) with
+    γ = c₁ + i c₂ (the two real unknowns of the pair).
     """
     degree = H.shape[1]
-    Q = np.empty((degree + 1, len(z)), dtype=complex)
-    Q[0] = 1.0
-    D = np.zeros_like(Q) if derivative else None
-    for k in range(degree):
-        Q[k + 1] = (z * Q[k] - H[: k + 1, k] @ Q[: k + 1]) / H[k + 1, k]
-        if derivative:
-            D[k + 1] = (Q[k] + z * D[k] - H[: k + 1, k] @ D[: k + 1]) / H[k + 1, k]
-    c = coef[: degree + 1]
-    f = c @ (D if derivative else Q)
     n = len(poles)
-    gamma = coef[degree + 1 : degree + 1 + n] + 1j * coef[degree + 1 + n :]
-    for p, b, g in zip(poles, beta, gamma):
-        ra, rb = 1.0 / (z - p), 1.0 / (z - np.conj(p))
+    c = coef[: degree + 1]
+    gb = beta * (coef[degree + 1 : degree + 1 + n] + 1j * coef[degree + 1 + n :])
+    terms = list(zip(poles, np.conj(poles), gb, np.conj(gb)))
+    cols = [(H[: k + 1, k], H[k + 1, k]) for k in range(degree)]
+    out = np.empty(len(z), dtype=complex)
+    for s in range(0, len(z), EVAL_BLOCK):
+        zb = z[s : s + EVAL_BLOCK]
+        Q = np.empty((degree + 1, len(zb)), dtype=complex)
+        Q[0] = 1.0
         if derivative:
-            f -= b * (g * ra * ra + np.conj(g) * rb * rb)
+            D = np.empty_like(Q)
+            D[0] = 0.0
+        for k, (hk, hd) in enumerate(cols):
+            Q[k + 1] = (zb * Q[k] - hk @ Q[: k + 1]) / hd
+            if derivative:
+                D[k + 1] = (Q[k] + zb * D[k] - hk @ D[: k + 1]) / hd
+        f = c @ (D if derivative else Q)
+        if derivative:
+            for p, pc, g, gc in terms:
+                ra, rb = 1.0 / (zb - p), 1.0 / (zb - pc)
+                f -= g * (ra * ra) + gc * (rb * rb)
         else:
-            f += b * (g * ra + np.conj(g) * rb)
-    return f
+            for p, pc, g, gc in terms:
+                f += g / (zb - p) + gc / (zb - pc)
+        out[s : s + EVAL_BLOCK] = f
+    return out
 
 
 @dataclass(frozen=True, eq=False)
@@ -182,6 +198,8 @@ class HarmonicFit:
     beta: np.ndarray
     coef: np.ndarray
     residual: float
+    #: f at the upper-half nodes of `quadrature.boundary_rule(zeta)` (None if not kept)
+    boundary_f: np.ndarray | None = None
 
     def analytic(self, z) -> np.ndarray:
         """f(z) (complex), whose real part is h."""
@@ -210,10 +228,35 @@ def check_points(zeta: float) -> np.ndarray:
     return np.concatenate([front_arc(half - d), rear_arc(half + d, zeta), [1.0, -zeta + 0j]])
 
 
+#: Log-graded and even samples per arc of the fit's check set (`fit_check_points`).
+CHECK_LOG, CHECK_EVEN = 75, 181
+
+
+@lru_cache(maxsize=64)
+def fit_check_points(zeta: float) -> tuple[np.ndarray, int]:
+    """The check set of `fit_harmonic`: the upper-half nodes of `quadrature.boundary_rule`
+    (where `solve_unit` needs f for IP anyway) followed by a graded set like `check_points`
+    at a quarter of its density; returns (points, number of boundary-rule nodes first).
+
+    Measured against 20 400 graded samples per arc (ζ from 0.999 to 0.395, n = 12…48, misfits
+    above 1e-13): the sampled maximum is ≥ 0.90 of the dense one (`check_points`: ≥ 0.99), well
+    inside the factor `unit.RESIDUAL_SAFETY` = 2 of the error bounds.
+    """
+    half = 0.5 * np.pi
+    zb, _ = quadrature.boundary_rule(zeta)
+    upper = zb[zb.imag > 0]
+    d = np.concatenate([np.logspace(-14, np.log10(half), CHECK_LOG), np.linspace(0, half, CHECK_EVEN)[1:-1]])
+    z = np.concatenate([upper, front_arc(half - d), rear_arc(half + d, zeta), [1.0, -zeta + 0j]])
+    z.setflags(write=False)
+    return z, len(upper)
+
+
 def fit_harmonic(zeta: float, data, resolution: Resolution, *, n_uniform: int | None = None) -> HarmonicFit:
     """Least-squares lightning fit of h = data(z) on ∂D(ζ).
 
-    `data` maps complex boundary points to real values and must be even in y.
+    `data` maps complex boundary points to real values and must be even in y. The fit
+    keeps f at the upper-half nodes of `quadrature.boundary_rule` (`HarmonicFit.boundary_f`),
+    evaluated with its check set.
     """
     beta = pole_offsets(resolution.poles)
     poles = 1j * (1.0 + beta)
@@ -224,5 +267,7 @@ def fit_harmonic(zeta: float, data, resolution: Resolution, *, n_uniform: int | 
     A = np.concatenate([Q, _pole_terms(Z, poles, beta)], axis=1).real
     coef, *_ = scipy.linalg.lstsq(A, data(Z), lapack_driver="gelsy", check_finite=False)
     fit = HarmonicFit(zeta, resolution, H, poles, beta, coef.astype(complex), np.nan)
-    zc = check_points(zeta)
-    return replace(fit, residual=float(np.max(np.abs(fit(zc) - data(zc)))))
+    zc, nb = fit_check_points(zeta)
+    f = fit.analytic(zc)
+    f.setflags(write=False)
+    return replace(fit, residual=float(np.max(np.abs(f.real - data(zc)))), boundary_f=f[:nb])

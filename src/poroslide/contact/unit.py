@@ -129,8 +129,8 @@ def _ratio_on_axis(sol_P, x):
 
 
 #: Zoom rounds and points per round of the axis minimisation (each round shrinks the
-#: bracket 16-fold; the last parabola leaves |Δx| ~ 1e-9, |ΔV|/V ~ 1e-17).
-AXIS_ZOOM_ROUNDS, AXIS_ZOOM_POINTS = 4, 33
+#: bracket 64-fold; the last parabola, through samples ~1e-6 apart, leaves |ΔV|/V ≲ 1e-20).
+AXIS_ZOOM_ROUNDS, AXIS_ZOOM_POINTS = 2, 129
 
 
 def _axis_minimum(zeta, P, dPdx=None):
@@ -138,7 +138,8 @@ def _axis_minimum(zeta, P, dPdx=None):
 
     A scan (graded toward the apex x = −ζ, where the minimiser moves as ζ → ζ∞) is
     followed by vectorised zoom rounds around the smallest sample and a parabola
-    through the last three; `dPdx` is accepted for compatibility and unused.
+    through the smallest sample of the last round and its neighbours; `dPdx` is accepted
+    for compatibility and unused.
     """
     d = np.concatenate([np.logspace(-13, np.log10(zeta), 160), np.linspace(0, zeta, 161)[1:-1]])
     x = np.unique(-zeta + d)
@@ -151,24 +152,28 @@ def _axis_minimum(zeta, P, dPdx=None):
             "(zeta is at or below the limit zeta_inf of the branch)"
         )
     lo, hi, x_best = x[max(k - 1, 0)], x[min(k + 1, len(x) - 1)], x[k]
+    r3 = None
     for _ in range(AXIS_ZOOM_ROUNDS):
         xs = np.linspace(lo, hi, AXIS_ZOOM_POINTS)
         Rs = _ratio_on_axis(P, xs)
         j = int(np.argmin(Rs))
         if not np.isfinite(Rs[j]):
+            r3 = None
             break
         x_best = xs[j]
         lo, hi = xs[max(j - 1, 0)], xs[min(j + 1, len(xs) - 1)]
+        r3 = Rs[[max(j - 1, 0), j, min(j + 1, len(xs) - 1)]] if 0 < j < len(xs) - 1 else None
     xm = float(x_best)
-    # parabola through (lo, xm, hi) when xm is interior
-    if lo < xm < hi:
-        r3 = _ratio_on_axis(P, np.array([lo, xm, hi]))
+    # parabola through (lo, xm, hi), the last round's samples, when xm is interior
+    if r3 is not None and np.isfinite(r3).all() and lo < xm < hi:
         den = (r3[0] - 2 * r3[1] + r3[2])
-        if np.isfinite(r3).all() and den > 0:
+        if den > 0:
             h = 0.5 * (hi - lo)
             cand = xm + 0.5 * h * (r3[0] - r3[2]) / den
-            if lo < cand < hi and _ratio_on_axis(P, np.array([cand]))[0] <= r3[1]:
-                xm = float(cand)
+            if lo < cand < hi:
+                pc = float(P(np.array([cand + 0j]))[0])
+                if pc < 0 and (1 - cand * cand) / -pc <= r3[1]:
+                    return (1 - cand * cand) / -pc, float(cand), pc
     pm = float(P(np.array([xm + 0j]))[0])
     return (1 - xm * xm) / -pm, xm, pm
 
@@ -194,9 +199,18 @@ def solve_unit(zeta: float, resolution: Resolution | None = None) -> DiskSolutio
         return -3 * x * x + fit.derivative(np.array([x + 0j]))[0].real
 
     V, xm, pm = _axis_minimum(zeta, P, dPdx)
-    z, dz = quadrature.boundary_rule(zeta)
-    IP = -domain.integral_x_r2(zeta) + float((np.sum(fit.analytic(z) * np.conj(z) * dz) / 2j).real)
+    IP = -domain.integral_x_r2(zeta) + boundary_integral_h(fit)
     return UnitSolution(zeta, fit, V, xm, pm, IP, domain.integral_network(zeta))
+
+
+def boundary_integral_h(fit: HarmonicFit) -> float:
+    """∫∫_D h dA = Re (1/2i) ∮ f z̄ dz (`quadrature.boundary_rule`), from the upper half of the
+    rule: f(z̄) = conj f(z) (real coefficients) makes the lower half's sum −conj of the upper
+    half's, so the integral is Im Σ_upper f z̄ dz."""
+    z, dz = quadrature.boundary_rule(fit.zeta)
+    up = z.imag > 0
+    f = fit.boundary_f if fit.boundary_f is not None else fit.analytic(z[up])
+    return float(np.sum(f * np.conj(z[up]) * dz[up]).imag)
 
 
 def off_axis_minimum(sol, n: int = 60) -> tuple[float, complex]:
@@ -241,9 +255,21 @@ def nodal_angle(sol) -> float | None:
     return float(brentq(lambda t: float(g(t)[0]), th[k], th[k + 1], xtol=1e-15, rtol=4 * np.finfo(float).eps))
 
 
+#: Bound on what the bracket of a cut may still change in one slice integral of `_abs_moment`
+#: (absolute; J ≈ 0.15–0.26).
+CUT_TOLERANCE = 1e-18
+
+
 def _first_zero(sol, a, b, n_samples, n_iter=60):
     """On segments z = a + u (b − a), u ∈ (0, 1], with P < 0 just after a: the first
-    zero of P (u = 1 if P < 0 up to b). Vectorised safeguarded Newton–bisection."""
+    zero of P (u = 1 if P < 0 up to b). Vectorised safeguarded Newton–bisection.
+
+    A segment stops iterating when its step or its bracket [lo, hi] reaches 1e-15, or when
+    the bracket can no longer move the slice integral of `_abs_moment` (|x P| ≤ |P| on the
+    bracket, |P| ≤ |f| + |f'|(hi − lo), |x|, |b − a| ≤ 1): (|f| + |f'|(hi − lo))(hi − lo) ≤
+    `CUT_TOLERANCE`. Slices that graze the end of the nodal line on ∂D, where two zeros
+    nearly meet and P is at rounding level, stop by that test instead of iterating on noise.
+    """
     u = np.linspace(0, 1, n_samples + 1)[1:]
     d = b - a
     sign = np.sign(sol.P(a[:, None] + u[None, :] * d[:, None]))
@@ -254,11 +280,12 @@ def _first_zero(sol, a, b, n_samples, n_iter=60):
     hi = np.where(has, u[k], 1.0)
     x = np.where(has, 0.5 * (lo + hi), 1.0)
     idx = np.nonzero(has)[0]
-    if len(idx) == 0:
-        return x
-    lo, hi, ai, di = lo[idx], hi[idx], a[idx], d[idx]
+    lo, hi = lo[idx], hi[idx]
     ui = 0.5 * (lo + hi)
     for _ in range(n_iter):
+        if len(idx) == 0:
+            break
+        ai, di = a[idx], d[idx]
         z = ai + ui * di
         f = sol.P(z)
         gx, gy = sol.grad_P(z)
@@ -269,11 +296,11 @@ def _first_zero(sol, a, b, n_samples, n_iter=60):
             step = ui - f / df
         ok = np.isfinite(step) & (step >= lo) & (step <= hi)
         new = np.where(ok, step, 0.5 * (lo + hi))
-        done = np.all((np.abs(new - ui) <= 1e-15) | (hi - lo <= 1e-15))
-        ui = new
-        if done:
-            break
-    x[idx] = ui
+        width = hi - lo
+        done = (np.abs(new - ui) <= 1e-15) | (width <= 1e-15) | ((np.abs(f) + np.abs(df) * width) * width <= CUT_TOLERANCE)
+        x[idx] = new
+        keep = ~done
+        idx, lo, hi, ui = idx[keep], lo[keep], hi[keep], new[keep]
     return x
 
 
