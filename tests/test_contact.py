@@ -1,6 +1,7 @@
 """The Pe > 1 contact solver: mathematics of the unit problem, the branch, hard cases, input checks."""
 
 import dataclasses
+import types
 
 import numpy as np
 import pytest
@@ -239,6 +240,24 @@ def test_lift_and_J_integrals():
     x, y = R * np.cos(th)[:, None], R * np.sin(th)[:, None]
     J_mid = 2 * np.sum(np.abs(r.pressure(x, y) * x) * R * rho[:, None] * r.abar) * (np.pi / n_th) / n_r
     assert r.J == pytest.approx(J_mid, rel=1e-5)
+
+
+@pytest.mark.parametrize("zeta", [0.9999, 0.95, 0.7, 0.45, 0.393])
+def test_boundary_form_of_the_whole_moment_matches_the_area_rule(zeta):
+    """∫∫_D |x| P dA by Green's identity on the boundary (what J uses) against the polar area
+    rule it replaced (Gauss panels in θ and r, ~150 000 points at n = 24), and the polynomial
+    part's closed form against the area rule alone."""
+    from poroslide.contact.unit import _whole_moment, _whole_moment_polar
+
+    sol = solve_unit(zeta, Resolution(35, 35))
+    area = _whole_moment_polar(sol, n=24)
+    assert abs(_whole_moment(sol) - area) <= 1e-15
+    assert abs(_whole_moment(sol, n=10) - area) <= 1e-15
+
+    poly = types.SimpleNamespace(  # P = −x|s|² alone (h = 0)
+        zeta=zeta, P=lambda z: -z.real * np.abs(z) ** 2,
+        grad_P=lambda z: (-3 * z.real**2 - z.imag**2, -2 * z.real * z.imag))
+    assert _whole_moment(poly) == pytest.approx(_whole_moment_polar(poly, n=24), abs=1e-15)
 
 
 def test_result_is_immutable_and_fields_vanish_outside():

@@ -258,11 +258,13 @@ def nodal_angle(sol) -> float | None:
 #: Bound on what the bracket of a cut may still change in one slice integral of `_abs_moment`
 #: (absolute; J ≈ 0.15–0.26).
 CUT_TOLERANCE = 1e-18
+#: Geometric samples (ratio 1/4) below the first even sample of a slice.
+GEOMETRIC_SAMPLES = 12
 
 
 def _first_zero(sol, a, b, n_samples, n_iter=60):
     """On segments z = a + u (b − a), u ∈ (0, 1], with P < 0 just after a: the first
-    zero of P (u = 1 if P < 0 up to b). Vectorised safeguarded Newton–bisection.
+    zero of P (u = 1 if P < 0 up to b). Vectorised safeguarded Newton–bisection on P(u)/u.
 
     A segment stops iterating when its step or its bracket [lo, hi] reaches 1e-15, or when
     the bracket can no longer move the slice integral of `_abs_moment` (|x P| ≤ |P| on the
@@ -278,6 +280,17 @@ def _first_zero(sol, a, b, n_samples, n_iter=60):
     k = np.argmax(pos, axis=1)
     lo = np.where(k > 0, u[np.maximum(k - 1, 0)], 0.0)
     hi = np.where(has, u[k], 1.0)
+    first = np.nonzero(has & (k == 0))[0]
+    if len(first):
+        # P ≥ 0 from the first sample on: the zero lies in (0, u[0]), often very close to 0
+        # (slices near the end of the nodal line). Geometric samples down from u[0] find the
+        # largest one with P < 0, which brackets it within a factor 4.
+        ug = u[0] * 0.25 ** np.arange(1, GEOMETRIC_SAMPLES + 1)
+        neg = sol.P(a[first, None] + ug[None, :] * d[first, None]) < 0
+        j = np.argmax(neg, axis=1)
+        found = neg.any(axis=1)
+        lo[first] = np.where(found, ug[j], 0.0)
+        hi[first] = np.where(found, np.where(j > 0, ug[np.maximum(j - 1, 0)], u[0]), ug[-1])
     x = np.where(has, 0.5 * (lo + hi), 1.0)
     idx = np.nonzero(has)[0]
     lo, hi = lo[idx], hi[idx]
@@ -293,7 +306,9 @@ def _first_zero(sol, a, b, n_samples, n_iter=60):
         neg = f < 0
         lo, hi = np.where(neg, ui, lo), np.where(neg, hi, ui)
         with np.errstate(divide="ignore", invalid="ignore"):
-            step = ui - f / df
+            # Newton on P(u)/u: P = 0 at u = 0 (the boundary), and where the cut u₀ is close to
+            # it, P ≈ c u (u − u₀) makes plain Newton halve its distance per step
+            step = ui - f * ui / (df * ui - f)
         ok = np.isfinite(step) & (step >= lo) & (step <= hi)
         new = np.where(ok, step, 0.5 * (lo + hi))
         width = hi - lo
@@ -308,16 +323,10 @@ def _first_zero(sol, a, b, n_samples, n_iter=60):
 J_NODES, J_NODES_CHECK = 14, 12
 
 
-def _abs_moment(sol, n: int = J_NODES, n_samples: int = 16) -> float:
-    """∫∫_D |P x| dA = ∫∫_D |x| P dA + 2 ∫∫_{D−} x P dA, D− = {P < 0} (in x < 0).
-
-    The first integral is a polar Gauss rule split at θ = π/2, where |x| has its
-    kink, graded toward the junctions in θ and toward the boundary in r. D− lies between
-    the rear boundary and the nodal line of P, which meets ∂D at polar angle θ_c
-    (`nodal_angle`, height y_c): it is integrated in horizontal slices
-    0 ≤ y ≤ y_c (Gauss panels graded toward y_c), each slice from the boundary to
-    the first zero of P (Newton), so no kink of |P| lies inside a panel.
-    """
+def _whole_moment_polar(sol, n: int = J_NODES) -> float:
+    """∫∫_D |x| P dA by a polar Gauss rule split at θ = π/2, where |x| has its kink, graded
+    toward the junctions in θ and toward the boundary in r (about 40 000 points at n = 14):
+    the independent check of `_whole_moment` (tests)."""
     zeta = sol.zeta
     half = 0.5 * np.pi
     g, wt = quadrature.panel_rule(quadrature.graded_panels(half, grading=0.15, smallest=1e-9), n)
@@ -327,7 +336,50 @@ def _abs_moment(sol, n: int = J_NODES, n_samples: int = 16) -> float:
     r = rho[:, None] * g[None, :]
     zz = r * np.exp(1j * th)[:, None]
     w = wt[:, None] * rho[:, None] * wr[None, :] * r
-    whole = 2.0 * float(np.sum(w * np.abs(zz.real) * sol.P(zz)))
+    return 2.0 * float(np.sum(w * np.abs(zz.real) * sol.P(zz)))
+
+
+def _whole_moment(sol, n: int = quadrature.NODES_PER_PANEL) -> float:
+    """∫∫_D |x| P dA with P = −x|s|² + h, h harmonic, as a boundary integral.
+
+    The polynomial part is exact: −∫∫ x|x||s|² dA = −π/12 + πζ³(3ζ² + 1)/48. For h, Green's
+    second identity with ψ = |x|³/6 (Δψ = |x|, ψ ∈ C²) gives
+    ∫∫ |x| h dA = ∮ (h ∂ₙψ − ψ ∂ₙh) ds, with ∂ₙψ ds = (x|x|/2) Im dz and
+    ∂ₙh ds = hₓ Im dz − h_y Re dz, on `quadrature.boundary_rule(ζ, n)` (graded toward the
+    junctions, where the weight |x|³ also vanishes). h and ∇h come from P and ∇P (any
+    solution with `P` and `grad_P`); the rule's lower half mirrors the upper half (h even in y).
+    """
+    zeta = sol.zeta
+    poly = -np.pi / 12.0 + np.pi * zeta**3 * (3.0 * zeta**2 + 1.0) / 48.0
+    z, dz = quadrature.boundary_rule(zeta, n)
+    up = z.imag > 0
+    z, dz = z[up], dz[up]
+    x, y = z.real, z.imag
+    fit = getattr(sol, "fit", None)
+    if fit is not None and n == quadrature.NODES_PER_PANEL and fit.boundary_f is not None:
+        h = fit.boundary_f.real  # the fit kept f at these nodes
+    else:
+        h = sol.P(z) + x * (x * x + y * y)
+    gx, gy = sol.grad_P(z)
+    hx, hy = gx + 3.0 * x * x + y * y, gy + 2.0 * x * y
+    ax = np.abs(x)
+    integrand = h * (0.5 * x * ax) * dz.imag - (ax**3 / 6.0) * (hx * dz.imag - hy * dz.real)
+    return float(poly + 2.0 * np.sum(integrand))
+
+
+def _abs_moment(sol, n: int = J_NODES, n_samples: int = 16) -> float:
+    """∫∫_D |P x| dA = ∫∫_D |x| P dA + 2 ∫∫_{D−} x P dA, D− = {P < 0} (in x < 0).
+
+    The first integral is a boundary integral (`_whole_moment`, Gauss panels of n − 2 points;
+    `_whole_moment_polar` is its check). D− lies between
+    the rear boundary and the nodal line of P, which meets ∂D at polar angle θ_c
+    (`nodal_angle`, height y_c): it is integrated in horizontal slices
+    0 ≤ y ≤ y_c (Gauss panels graded toward y_c), each slice from the boundary to
+    the first zero of P (Newton), so no kink of |P| lies inside a panel.
+    """
+    zeta = sol.zeta
+    half = 0.5 * np.pi
+    whole = _whole_moment(sol, n - 2)
     tc = nodal_angle(sol)
     if tc is None or tc <= half:
         # ζ so close to 1 that θ_c is within the scan's 1e-10 of π/2: D− is the rear half
