@@ -14,6 +14,12 @@ Tables in one CSV (column `table`):
 - `branch`: `trace_branch(1e3, 200)`, the whole branch, median time (both envs).
 - `peak`: the friction peak Pe*, ζ*, (Ft/Fn)* (α ≡ 0) from a polynomial fit of
   the shear term against ζ near its maximum, with the spread over fits.
+
+Case sets (`CASES`): `report` (the default) keeps what the report and the claims read: the
+unit table at ζ = 0.56 (and 0.9) over every resolution, every Pe of the `peclet` table at
+rtol 1e-6 and 1e-10, the speed table and the whole branch in one child process per
+environment, two estimates of the friction peak (its spread needs two); `full` every case,
+`quick` a smoke set.
 """
 
 from __future__ import annotations
@@ -33,6 +39,23 @@ SPEED_PES = [1.1, 2.0, 10.0, 50.0, 1000.0]
 WP_PES = [1.1, 10.0, 1e3, 1e6, 1e9]
 FIELDS = ("pe", "vbar", "abar", "zeta", "V")
 
+#: The cases of each case set.
+CASES = {
+    "quick": dict(speed_rounds=1, speed_repeat=3, branch_n=40, branch_repeat=1,
+                  unit_zetas=[0.9, 0.56], unit_ns=[8, 16, 24, 32], unit_min_total=0.02,
+                  wp_pes=[10.0, 1e6], wp_rtols=[1e-6, 1e-10], wp_repeat=3,
+                  friction_pes=[30.0], peak_fits=[(2e-3, 6, 13)]),
+    "report": dict(speed_rounds=1, speed_repeat=5, branch_n=200, branch_repeat=1,
+                   unit_zetas=[0.9, 0.56], unit_ns=list(range(8, 49, 4)), unit_min_total=0.02,
+                   wp_pes=WP_PES, wp_rtols=[1e-6, 1e-10], wp_repeat=3,
+                   friction_pes=[2.0, 30.0, 1e3], peak_fits=[(2e-3, 6, 13), (1e-3, 6, 13)]),
+    "full": dict(speed_rounds=2, speed_repeat=9, branch_n=200, branch_repeat=3,
+                 unit_zetas=[0.95, 0.9, 0.7, 0.56, 0.45, 0.42], unit_ns=list(range(8, 49, 4)), unit_min_total=0.05,
+                 wp_pes=WP_PES, wp_rtols=[1e-4, 1e-6, 1e-8, 1e-10, 1e-12], wp_repeat=7,
+                 friction_pes=[1.1, 2.0, 10.0, 30.0, 1e3, 1e4],
+                 peak_fits=[(4e-3, 8, 17), (2e-3, 6, 13), (1e-3, 6, 13), (2e-3, 8, 21)]),
+}
+
 
 def median_time(fn, repeat: int = 7) -> float:
     ts = []
@@ -43,8 +66,9 @@ def median_time(fn, repeat: int = 7) -> float:
     return float(np.median(ts))
 
 
-def probe(quick: bool) -> dict:
+def probe(case_set: str) -> dict:
     """Run in a child process: first-call cost, then medians per point (this process's env)."""
+    c = CASES[case_set]
     t0 = time.perf_counter()
     from poroslide.contact import contact_at_peclet, trace_branch
 
@@ -56,29 +80,29 @@ def probe(quick: bool) -> dict:
     points = {}
     for pe in SPEED_PES:
         r = contact_at_peclet(pe)
-        points[str(pe)] = dict(ms=1e3 * median_time(lambda: contact_at_peclet(pe), 3 if quick else 9),
+        points[str(pe)] = dict(ms=1e3 * median_time(lambda: contact_at_peclet(pe), c["speed_repeat"]),
                                nfev=r.nfev, nit=r.nit)
-    n = 40 if quick else 200
-    branch = median_time(lambda: trace_branch(1e3, n), 1 if quick else 3)
+    n = c["branch_n"]
+    branch = median_time(lambda: trace_branch(1e3, n), c["branch_repeat"])
     return dict(import_s=t_import, first_s=first, later_s=later, points=points, branch_s=branch, branch_n=n)
 
 
-def run_probe(env_threads: str | None, quick: bool) -> dict:
+def run_probe(env_threads: str | None, case_set: str) -> dict:
     env = dict(os.environ)
     env.pop("OPENBLAS_NUM_THREADS", None)
     if env_threads is not None:
         env["OPENBLAS_NUM_THREADS"] = env_threads
-    cmd = [sys.executable, __file__, "--probe"] + (["--quick"] if quick else [])
+    cmd = [sys.executable, __file__, "--probe", "--probe-case-set", case_set]
     out = subprocess.run(cmd, env=env, capture_output=True, text=True, check=True)
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
-def speed_rows(quick: bool) -> list[dict]:
-    # alternate the two environments, twice, and keep the median of each
+def speed_rows(case_set: str) -> list[dict]:
+    # alternate the two environments (twice in the full set), and keep the median of each
     runs = {"default": [], "1": []}
-    for _ in range(1 if quick else 2):
-        runs["default"].append(run_probe(None, quick))
-        runs["1"].append(run_probe("1", quick))
+    for _ in range(CASES[case_set]["speed_rounds"]):
+        runs["default"].append(run_probe(None, case_set))
+        runs["1"].append(run_probe("1", case_set))
     rows = []
     med = lambda env, f: float(np.median([f(r) for r in runs[env]]))
     for pe in SPEED_PES:
@@ -101,34 +125,34 @@ def speed_rows(quick: bool) -> list[dict]:
     return rows
 
 
-def unit_rows(quick: bool) -> list[dict]:
+def unit_rows(case_set: str) -> list[dict]:
     from poroslide.contact import Resolution, solve_unit
     from poroslide.contact.unit import branch_values
 
-    zetas = [0.9, 0.56] if quick else [0.95, 0.9, 0.7, 0.56, 0.45, 0.42]
-    ns = [8, 16, 24, 32] if quick else [8, 12, 16, 20, 24, 28, 32, 36, 40, 44, 48]
+    c = CASES[case_set]
+    zetas, ns = c["unit_zetas"], c["unit_ns"]
     rows = []
     for z in zetas:
         ref = solve_unit(z, Resolution(56, 56))
         for n in ns:
             sol = solve_unit(z, Resolution(n, n))
-            t = best_time(lambda: solve_unit(z, Resolution(n, n)), repeat=3)
+            t = best_time(lambda: solve_unit(z, Resolution(n, n)), repeat=3, min_total=c["unit_min_total"])
             rows.append(dict(table="unit", method="lightning", param=n, zeta=z, pe=branch_values(ref)[1],
                              time_s=t, err_V=rel(sol.V, ref.V), err_IP=rel(sol.IP, ref.IP), residual=sol.residual))
     return rows
 
 
-def peclet_rows(quick: bool) -> list[dict]:
+def peclet_rows(case_set: str) -> list[dict]:
     from poroslide.contact import contact_at_peclet
 
-    pes = [10.0, 1e6] if quick else WP_PES
-    rtols = [1e-6, 1e-10] if quick else [1e-4, 1e-6, 1e-8, 1e-10, 1e-12]
+    c = CASES[case_set]
+    pes, rtols = c["wp_pes"], c["wp_rtols"]
     rows = []
     for pe in pes:
         ref = contact_at_peclet(pe, rtol=1e-13)
         for rtol in rtols:
             r = contact_at_peclet(pe, rtol=rtol)
-            t = median_time(lambda: contact_at_peclet(pe, rtol=rtol), 3 if quick else 7)
+            t = median_time(lambda: contact_at_peclet(pe, rtol=rtol), c["wp_repeat"])
             true = max(rel(getattr(r, f), getattr(ref, f)) for f in FIELDS)
             rows.append(dict(table="peclet", method="lightning", param=rtol, zeta=r.zeta, pe=pe, time_s=t,
                              err_true=true, err_abar=rel(r.abar, ref.abar), err_zeta=rel(r.zeta, ref.zeta),
@@ -137,13 +161,13 @@ def peclet_rows(quick: bool) -> list[dict]:
     return rows
 
 
-def friction_rows(quick: bool) -> list[dict]:
+def friction_rows(case_set: str) -> list[dict]:
     from poroslide.contact import contact_at_peclet
     from poroslide.contact.unit import _abs_moment
     from poroslide.friction import friction_ratio, friction_ratio_error
 
     rows = []
-    for pe in ([30.0] if quick else [1.1, 2.0, 10.0, 30.0, 1e3, 1e4]):
+    for pe in CASES[case_set]["friction_pes"]:
         r, ref = contact_at_peclet(pe), contact_at_peclet(pe, rtol=1e-13)
         J_ref = ref.vbar * ref.abar**6 * _abs_moment(ref.unit, n=24, n_samples=60)
         f_ref = np.sqrt(2 * J_ref * (1 + ref.zeta) ** 2 * ref.abar**3 / (3 * np.pi))
@@ -153,7 +177,7 @@ def friction_rows(quick: bool) -> list[dict]:
     return rows
 
 
-def peak_rows(quick: bool) -> list[dict]:
+def peak_rows(case_set: str) -> list[dict]:
     """Maximise the shear term S(ζ) = (Ft/Fn)² (α ≡ 0) along the branch."""
     from poroslide.contact import contact_at_zeta
     from poroslide.friction import shear_term
@@ -163,7 +187,7 @@ def peak_rows(quick: bool) -> list[dict]:
     zs = np.linspace(0.93, 0.97, 9)
     z0 = zs[int(np.argmax([S(z) for z in zs]))]
     est = []
-    for half, deg, m in ([(2e-3, 6, 13)] if quick else [(4e-3, 8, 17), (2e-3, 6, 13), (1e-3, 6, 13), (2e-3, 8, 21)]):
+    for half, deg, m in CASES[case_set]["peak_fits"]:
         z = np.linspace(z0 - half, z0 + half, m)
         p = np.polynomial.Chebyshev.fit(z, [S(v) for v in z], deg)
         roots = p.deriv().roots()
@@ -183,12 +207,14 @@ def peak_rows(quick: bool) -> list[dict]:
 def main():
     p = parser(__doc__, "results/benchmarks/contact.csv")
     p.add_argument("--probe", action="store_true", help=argparse_hidden())
+    p.add_argument("--probe-case-set", choices=sorted(CASES), default="report", help=argparse_hidden())
     args = p.parse_args()
     if args.probe:
-        print(json.dumps(probe(args.quick)))
+        print(json.dumps(probe(args.probe_case_set)))
         return
-    rows = speed_rows(args.quick)  # first: the children must not compete with this process
-    rows += unit_rows(args.quick) + peclet_rows(args.quick) + friction_rows(args.quick) + peak_rows(args.quick)
+    cs = args.case_set
+    rows = speed_rows(cs)  # first: the children must not compete with this process
+    rows += unit_rows(cs) + peclet_rows(cs) + friction_rows(cs) + peak_rows(cs)
     write_csv(pd.DataFrame(rows), args.out)
 
 

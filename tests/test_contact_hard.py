@@ -57,11 +57,29 @@ def test_shipped_guide_matches_a_fresh_computation_everywhere():
         np.testing.assert_allclose(fresh[:, k], getattr(g, col), rtol=1e-9, atol=1e-12, err_msg=col)
 
 
-def test_guide_start_is_close_enough_for_two_solves():
-    """Between the nodes, the Hermite start lands within ~1e-8 in q of the root."""
+def test_guide_start_is_close_enough_for_one_solve():
+    """Between the nodes, the polished start lands within the root find's tolerance (|Δq| ~ 1e-13),
+    so the first unit solve is the answer; a perturbed start still converges, in more solves."""
     for pe in (1.1, 2.0, 10.0, 50.0, 1e3):
         r = poroslide.contact_at_peclet(pe)
-        assert r.success and r.nfev <= 3
+        assert r.success and r.nfev == 1
+        assert poroslide.contact_at_velocity(r.vbar).nfev == 1
+
+
+def test_guide_interpolants_are_scipys():
+    """The guide's numpy interpolants (so that importing the package skips scipy.interpolate) are
+    scipy's cubic Hermite and not-a-knot cubic splines through the same table."""
+    from scipy.interpolate import CubicHermiteSpline, CubicSpline
+
+    g = guide.load()
+    q = np.linspace(g.q[0], g.q[-1], 777)
+    lnJ, x = CubicSpline(g.q, g.lnJ), CubicHermiteSpline(g.q, g.x, g.dx_dq)
+    np.testing.assert_allclose([g.dlnJ(v) for v in q], lnJ(q, 1), rtol=1e-12, atol=1e-13)
+    value = 1.0 + np.exp(x(q))
+    np.testing.assert_allclose([g.slope(v, 0) for v in q], x(q, 1) * (value - 1.0) / value, rtol=1e-12, atol=1e-13)
+    t = np.linspace(g.x[0], g.x[-1], 555)
+    np.testing.assert_allclose([guide._hermite(g.x, g.q, 1.0 / g.dx_dq, v)[0] for v in t],
+                               CubicHermiteSpline(g.x, g.q, 1.0 / g.dx_dq)(t), rtol=1e-13, atol=1e-13)
 
 
 # ---- the whole range ---------------------------------------------------------------------

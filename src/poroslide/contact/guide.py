@@ -11,8 +11,11 @@ solver supports (Pe − 1 from below 1e-6 to above `branch.PE_MAX`):
 x = ln(Pe − 1), y = ln(v̄ − 1), ln ā and ln J, with dx/dq, dy/dq, d ln ā/dq from
 4th-order central differences of fine unit solves (not extrapolated). The guide
 interpolates q(x), q(y) and x(q), y(q) by cubic Hermite splines (start values and
-slopes of the root finds, good to ~1e-8 in q and ~1e-6 in slope) and d ln ā/dq
-linearly (error propagation).
+slopes of the root finds, good to ~1e-8 in q and ~1e-6 in slope); the start is then
+polished on a local degree-11 interpolant of the table values (~1e-13 in q up to Pe ~ 3e4,
+so one unit solve usually ends the root find). d ln ā/dq is interpolated linearly and
+d ln J/dq is the derivative of a cubic spline (error propagation). The interpolants are
+numpy only: importing the package does not import scipy.interpolate.
 
 ζ∞ is the root of its defining condition (MODEL §6): ∂P/∂x = 0 at the rear apex
 x = −ζ (there P = 0; for ζ > ζ∞ P < 0 just inside the apex, so min P on the
@@ -33,8 +36,6 @@ from importlib import resources
 from pathlib import Path
 
 import numpy as np
-from scipy.interpolate import CubicHermiteSpline, CubicSpline
-from scipy.optimize import brentq
 
 from .lightning import Resolution, fit_harmonic
 
@@ -62,6 +63,8 @@ def apex_slope(zeta: float, n: int) -> float:
 
 def zeta_inf_by_condition(n: int, bracket=(0.385, 0.398)) -> float:
     """The root of ∂P/∂x(−ζ) = 0 at resolution n (Brent, to the spacing of doubles)."""
+    from scipy.optimize import brentq  # development time only
+
     return float(brentq(lambda z: apex_slope(z, n), *bracket, xtol=1e-16, rtol=4 * np.finfo(float).eps))
 
 
@@ -99,10 +102,10 @@ class Guide:
         return float(np.sqrt(1.0 - self.zeta_inf))
 
     @cached_property
-    def _splines(self):
-        return (CubicHermiteSpline(self.x, self.q, 1.0 / self.dx_dq),
-                CubicHermiteSpline(self.y, self.q, 1.0 / self.dy_dq), CubicSpline(self.q, self.lnJ),
-                CubicHermiteSpline(self.q, self.x, self.dx_dq), CubicHermiteSpline(self.q, self.y, self.dy_dq))
+    def _lnJ_slopes(self) -> np.ndarray:
+        """Slopes of the not-a-knot cubic spline through (q, ln J) (scipy's `CubicSpline`, solved
+        here with numpy so that importing the package does not import scipy.interpolate)."""
+        return _not_a_knot_slopes(self.q, self.lnJ)
 
     def start(self, value: float, which: int) -> float:
         """q where Pe (which=0) or v̄ (which=1) equals `value` (> 1), from the table."""
@@ -113,7 +116,9 @@ class Guide:
         if t > nodes[-1]:  # ln(Pe − 1) ≈ 3q + const beyond it
             slope = (self.dx_dq if which == 0 else self.dy_dq)[-1]
             return float(self.q[-1] + (t - nodes[-1]) / slope)
-        return self._refine_start(float(self._splines[which](t)), t, nodes)
+        # cubic Hermite interpolant of q(ln(value − 1)), then polished
+        q0, _ = _hermite(nodes, self.q, 1.0 / (self.dx_dq if which == 0 else self.dy_dq), float(t))
+        return self._refine_start(q0, t, nodes)
 
     def _refine_start(self, q: float, t: float, nodes: np.ndarray) -> float:
         """Polish the cubic Hermite start q of `start` (good to ~1e-8): Newton on the local
@@ -144,10 +149,11 @@ class Guide:
     def slope(self, q: float, which: int) -> float:
         """d ln(Pe) / dq (which=0) or d ln(v̄) / dq (which=1) at q: the derivative of the cubic
         Hermite interpolant of ln(value − 1) through the computed values and slopes."""
-        sp = self._splines[3 + which]
         qq = float(np.clip(q, self.q[0], self.q[-1]))
-        t = float(sp(qq))
-        d = float(sp(qq, 1)) if q >= self.q[0] else 1.0
+        vals, ders = (self.x, self.dx_dq) if which == 0 else (self.y, self.dy_dq)
+        t, d = _hermite(self.q, vals, ders, qq)
+        if q < self.q[0]:
+            d = 1.0
         value = 1.0 + np.exp(t + (q - qq if q < self.q[0] else 0.0))
         return float(d * (value - 1.0) / value)
 
@@ -158,7 +164,40 @@ class Guide:
     def dlnJ(self, q: float) -> float:
         """d ln J / dq at q (derivative of a spline through the computed ln J)."""
         qq = float(np.clip(q, self.q[0], self.q[-1]))
-        return float(self._splines[2](qq, 1))
+        return _hermite(self.q, self.lnJ, self._lnJ_slopes, qq)[1]
+
+
+def _hermite(xn: np.ndarray, yn: np.ndarray, mn: np.ndarray, t: float) -> tuple[float, float]:
+    """Value and derivative at t of the cubic Hermite interpolant through (xn, yn) with slopes mn
+    (xn increasing; t clipped to the end intervals, as scipy's `CubicHermiteSpline` extrapolates)."""
+    i = int(np.clip(np.searchsorted(xn, t) - 1, 0, len(xn) - 2))
+    h = float(xn[i + 1] - xn[i])
+    u = (t - float(xn[i])) / h
+    y0, y1, m0, m1 = float(yn[i]), float(yn[i + 1]), float(mn[i]) * h, float(mn[i + 1]) * h
+    val = (2 * u**3 - 3 * u**2 + 1) * y0 + (u**3 - 2 * u**2 + u) * m0 + (-2 * u**3 + 3 * u**2) * y1 + (u**3 - u**2) * m1
+    der = ((6 * u**2 - 6 * u) * y0 + (3 * u**2 - 4 * u + 1) * m0 + (6 * u - 6 * u**2) * y1 + (3 * u**2 - 2 * u) * m1) / h
+    return float(val), float(der)
+
+
+def _not_a_knot_slopes(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Slopes at the nodes of the not-a-knot cubic spline through (x, y), as scipy's `CubicSpline`
+    (the same tridiagonal system, solved densely: ~250 nodes, once)."""
+    n = len(x)
+    dx = np.diff(x)
+    sl = np.diff(y) / dx
+    A = np.zeros((n, n))
+    b = np.zeros(n)
+    i = np.arange(1, n - 1)
+    A[i, i - 1] = dx[1:]
+    A[i, i] = 2.0 * (dx[:-1] + dx[1:])
+    A[i, i + 1] = dx[:-1]
+    b[1:-1] = 3.0 * (dx[1:] * sl[:-1] + dx[:-1] * sl[1:])
+    d0, d1 = x[2] - x[0], x[-1] - x[-3]
+    A[0, 0], A[0, 1] = dx[1], d0
+    b[0] = ((dx[0] + 2 * d0) * dx[1] * sl[0] + dx[0] ** 2 * sl[1]) / d0
+    A[-1, -1], A[-1, -2] = dx[-2], d1
+    b[-1] = (dx[-1] ** 2 * sl[-2] + (2 * d1 + dx[-1]) * dx[-2] * sl[-1]) / d1
+    return np.linalg.solve(A, b)
 
 
 def _from_dict(d: dict) -> Guide:

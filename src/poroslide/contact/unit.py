@@ -20,7 +20,6 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
-from scipy.optimize import brentq
 
 from . import domain, quadrature
 from ._threads import single_threaded
@@ -251,6 +250,8 @@ def nodal_angle(sol) -> float | None:
     k = np.nonzero((gs[:-1] < 0) & (gs[1:] >= 0))[0]
     if len(k) == 0:
         return None
+    from scipy.optimize import brentq  # imported on first use: scipy.optimize costs ~0.15 s to import
+
     k = int(k[-1])
     return float(brentq(lambda t: float(g(t)[0]), th[k], th[k + 1], xtol=1e-15, rtol=4 * np.finfo(float).eps))
 
