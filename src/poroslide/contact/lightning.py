@@ -137,23 +137,28 @@ def _pole_terms(z: np.ndarray, poles: np.ndarray, beta: np.ndarray, power: int =
 
 #: Points per block of `_evaluate` (the basis of one block stays in cache).
 EVAL_BLOCK = 2048
+#: Up to this many points × pole terms, `_evaluate` sums the poles as one matrix product
+#: (fewer, larger numpy operations; faster for the small point sets of the root finds).
+POLE_MATRIX_MAX = 40_000
 
 
-def _evaluate(z, H, coef, poles, beta, *, derivative: bool) -> np.ndarray:
-    """f(z), or f'(z), of real coefficients `coef` on the basis of `HarmonicFit`.
+def _evaluate(z, H, coef, poles, beta, *, derivative: bool, both: bool = False):
+    """f(z), or f'(z), or both (`both`), of real coefficients `coef` on the basis of `HarmonicFit`.
 
     Sums term by term, without forming the basis matrix of all points: the Arnoldi
     recurrence for the polynomial part, in blocks of EVAL_BLOCK points (memory
     O(degree · EVAL_BLOCK)), and each pole pair as β (γ/(z − p) + γ̄/(z − p̄)) with
     γ = c₁ + i c₂ (the two real unknowns of the pair).
     """
+    derivative = derivative or both
     degree = H.shape[1]
     n = len(poles)
     c = coef[: degree + 1]
     gb = beta * (coef[degree + 1 : degree + 1 + n] + 1j * coef[degree + 1 + n :])
-    terms = list(zip(poles, np.conj(poles), gb, np.conj(gb)))
+    p_all, g_all = np.concatenate([poles, np.conj(poles)]), np.concatenate([gb, np.conj(gb)])
     cols = [(H[: k + 1, k], H[k + 1, k]) for k in range(degree)]
     out = np.empty(len(z), dtype=complex)
+    out_d = np.empty(len(z), dtype=complex) if both else None
     for s in range(0, len(z), EVAL_BLOCK):
         zb = z[s : s + EVAL_BLOCK]
         Q = np.empty((degree + 1, len(zb)), dtype=complex)
@@ -165,16 +170,26 @@ def _evaluate(z, H, coef, poles, beta, *, derivative: bool) -> np.ndarray:
             Q[k + 1] = (zb * Q[k] - hk @ Q[: k + 1]) / hd
             if derivative:
                 D[k + 1] = (Q[k] + zb * D[k] - hk @ D[: k + 1]) / hd
-        f = c @ (D if derivative else Q)
-        if derivative:
-            for p, pc, g, gc in terms:
-                ra, rb = 1.0 / (zb - p), 1.0 / (zb - pc)
-                f -= g * (ra * ra) + gc * (rb * rb)
+        f = c @ Q if (both or not derivative) else None
+        fp = c @ D if derivative else None
+        if len(zb) * len(p_all) <= POLE_MATRIX_MAX:
+            R = 1.0 / (zb[:, None] - p_all[None, :])
+            if f is not None:
+                f += R @ g_all
+            if fp is not None:
+                fp -= (R * R) @ g_all
         else:
-            for p, pc, g, gc in terms:
-                f += g / (zb - p) + gc / (zb - pc)
-        out[s : s + EVAL_BLOCK] = f
-    return out
+            for p, g in zip(p_all, g_all):
+                r = 1.0 / (zb - p)
+                if f is not None:
+                    f += g * r
+                if fp is not None:
+                    fp -= g * (r * r)
+        if both:
+            out[s : s + EVAL_BLOCK], out_d[s : s + EVAL_BLOCK] = f, fp
+        else:
+            out[s : s + EVAL_BLOCK] = fp if derivative else f
+    return (out, out_d) if both else out
 
 
 @dataclass(frozen=True, eq=False)
@@ -210,6 +225,12 @@ class HarmonicFit:
         """f'(z); ∂h/∂x = Re f', ∂h/∂y = −Im f'."""
         z = np.asarray(z, dtype=complex)
         return _evaluate(z.ravel(), self.H, self.coef.real, self.poles, self.beta, derivative=True).reshape(z.shape)
+
+    def analytic_and_derivative(self, z) -> tuple[np.ndarray, np.ndarray]:
+        """(f(z), f'(z)) in one pass of the recurrence."""
+        z = np.asarray(z, dtype=complex)
+        f, fp = _evaluate(z.ravel(), self.H, self.coef.real, self.poles, self.beta, derivative=True, both=True)
+        return f.reshape(z.shape), fp.reshape(z.shape)
 
     def __call__(self, z) -> np.ndarray:
         return self.analytic(z).real

@@ -110,6 +110,13 @@ class UnitSolution:
         fp = self.fit.derivative(z)
         return -3 * x**2 - y**2 + fp.real, -2 * x * y - fp.imag
 
+    def P_and_grad(self, z):
+        """(P, (∂P/∂x, ∂P/∂y)) at complex points z, in one pass."""
+        z = np.asarray(z, dtype=complex)
+        x, y = z.real, z.imag
+        f, fp = self.fit.analytic_and_derivative(z)
+        return -x * np.abs(z) ** 2 + f.real, (-3 * x**2 - y**2 + fp.real, -2 * x * y - fp.imag)
+
     @cached_property
     def J(self) -> float:
         """∫∫_D |P x| dA, with each ray split at the zeros of P (`_abs_moment`)."""
@@ -301,8 +308,11 @@ def _first_zero(sol, a, b, n_samples, n_iter=60):
             break
         ai, di = a[idx], d[idx]
         z = ai + ui * di
-        f = sol.P(z)
-        gx, gy = sol.grad_P(z)
+        if hasattr(sol, "P_and_grad"):
+            f, (gx, gy) = sol.P_and_grad(z)
+        else:
+            f = sol.P(z)
+            gx, gy = sol.grad_P(z)
         df = gx * di.real + gy * di.imag
         neg = f < 0
         lo, hi = np.where(neg, ui, lo), np.where(neg, hi, ui)
