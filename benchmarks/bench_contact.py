@@ -11,7 +11,8 @@ Tables in one CSV (column `table`):
 - `speed`: per Pe point, median time in a default environment (no threading
   variable) and with OPENBLAS_NUM_THREADS=1, measured in child processes of this
   run, with unit solves; `first_call` is the first call after import.
-- `branch`: `trace_branch(1e3, 200)`, the whole branch, median time (both envs).
+- `branch`: `trace_branch(1e3, 200)`, the whole branch, median time (single-threaded; also in
+  the default environment in the full set).
 - `peak`: the friction peak Pe*, ζ*, (Ft/Fn)* (α ≡ 0) from a polynomial fit of
   the shear term against ζ near its maximum, with the spread over fits.
 
@@ -31,9 +32,11 @@ import sys
 import time
 
 import numpy as np
-import pandas as pd
 
-from _common import best_time, parser, rel, write_csv
+if "--probe" not in sys.argv:  # the probe child imports only the solver (pandas would add ~0.4 s)
+    import pandas as pd
+
+    from _common import best_time, parser, rel, write_csv
 
 SPEED_PES = [1.1, 2.0, 10.0, 50.0, 1000.0]
 WP_PES = [1.1, 10.0, 1e3, 1e6, 1e9]
@@ -41,15 +44,15 @@ FIELDS = ("pe", "vbar", "abar", "zeta", "V")
 
 #: The cases of each case set.
 CASES = {
-    "quick": dict(speed_rounds=1, speed_repeat=3, branch_n=40, branch_repeat=1,
+    "quick": dict(speed_rounds=1, speed_repeat=3, branch_n=40, branch_repeat=1, branch_envs=("default", "1"),
                   unit_zetas=[0.9, 0.56], unit_ns=[8, 16, 24, 32], unit_min_total=0.02,
                   wp_pes=[10.0, 1e6], wp_rtols=[1e-6, 1e-10], wp_repeat=3,
                   friction_pes=[30.0], peak_fits=[(2e-3, 6, 13)]),
-    "report": dict(speed_rounds=1, speed_repeat=5, branch_n=200, branch_repeat=1,
+    "report": dict(speed_rounds=1, speed_repeat=5, branch_n=200, branch_repeat=1, branch_envs=("1",),
                    unit_zetas=[0.9, 0.56], unit_ns=list(range(8, 49, 4)), unit_min_total=0.02,
                    wp_pes=WP_PES, wp_rtols=[1e-6, 1e-10], wp_repeat=3,
                    friction_pes=[2.0, 30.0, 1e3], peak_fits=[(2e-3, 6, 13), (1e-3, 6, 13)]),
-    "full": dict(speed_rounds=2, speed_repeat=9, branch_n=200, branch_repeat=3,
+    "full": dict(speed_rounds=2, speed_repeat=9, branch_n=200, branch_repeat=3, branch_envs=("default", "1"),
                  unit_zetas=[0.95, 0.9, 0.7, 0.56, 0.45, 0.42], unit_ns=list(range(8, 49, 4)), unit_min_total=0.05,
                  wp_pes=WP_PES, wp_rtols=[1e-4, 1e-6, 1e-8, 1e-10, 1e-12], wp_repeat=7,
                  friction_pes=[1.1, 2.0, 10.0, 30.0, 1e3, 1e4],
@@ -67,7 +70,8 @@ def median_time(fn, repeat: int = 7) -> float:
 
 
 def probe(case_set: str) -> dict:
-    """Run in a child process: first-call cost, then medians per point (this process's env)."""
+    """Run in a child process: import and first-call cost, then medians per point (this process's
+    env)."""
     c = CASES[case_set]
     t0 = time.perf_counter()
     from poroslide.contact import contact_at_peclet, trace_branch
@@ -83,7 +87,8 @@ def probe(case_set: str) -> dict:
         points[str(pe)] = dict(ms=1e3 * median_time(lambda: contact_at_peclet(pe), c["speed_repeat"]),
                                nfev=r.nfev, nit=r.nit)
     n = c["branch_n"]
-    branch = median_time(lambda: trace_branch(1e3, n), c["branch_repeat"])
+    env = os.environ.get("OPENBLAS_NUM_THREADS", "default")
+    branch = median_time(lambda: trace_branch(1e3, n), c["branch_repeat"]) if env in c["branch_envs"] else float("nan")
     return dict(import_s=t_import, first_s=first, later_s=later, points=points, branch_s=branch, branch_n=n)
 
 
@@ -205,23 +210,20 @@ def peak_rows(case_set: str) -> list[dict]:
 
 
 def main():
-    p = parser(__doc__, "results/benchmarks/contact.csv")
-    p.add_argument("--probe", action="store_true", help=argparse_hidden())
-    p.add_argument("--probe-case-set", choices=sorted(CASES), default="report", help=argparse_hidden())
-    args = p.parse_args()
-    if args.probe:
-        print(json.dumps(probe(args.probe_case_set)))
+    if "--probe" in sys.argv:  # a child of speed_rows
+        import argparse
+
+        a = argparse.ArgumentParser()
+        a.add_argument("--probe", action="store_true")
+        a.add_argument("--probe-case-set", choices=sorted(CASES), default="report")
+        print(json.dumps(probe(a.parse_args().probe_case_set)))
         return
+    p = parser(__doc__, "results/benchmarks/contact.csv")
+    args = p.parse_args()
     cs = args.case_set
     rows = speed_rows(cs)  # first: the children must not compete with this process
     rows += unit_rows(cs) + peclet_rows(cs) + friction_rows(cs) + peak_rows(cs)
     write_csv(pd.DataFrame(rows), args.out)
-
-
-def argparse_hidden():
-    import argparse
-
-    return argparse.SUPPRESS
 
 
 if __name__ == "__main__":

@@ -64,14 +64,28 @@ def pole_offsets(n: int, sigma: float = SIGMA, scale: float = POLE_SCALE) -> np.
     return scale * np.exp(-sigma * (np.sqrt(n) - np.sqrt(j)))
 
 
-def _upper_boundary_samples(zeta: float, beta: np.ndarray, n_uniform: int) -> np.ndarray:
-    """Samples on the upper half of ∂D, clustered toward i like the poles."""
+@lru_cache(maxsize=16)
+def _sample_layout(n_poles: int, n_uniform: int):
+    """What the fitting samples of `_upper_boundary_samples` share for every ζ: the front-arc
+    points, the cos and sin of the rear-arc parameters, and the front rows of `_pole_terms`
+    (read-only; cached per resolution)."""
     half = 0.5 * np.pi
+    beta = pole_offsets(n_poles)
     cluster = np.concatenate([beta * f for f in (0.3, 1.0, 3.0)])
     cluster = cluster[cluster < half]
     phi = np.concatenate([np.linspace(0.0, half, n_uniform, endpoint=False), half - cluster])
     t = np.concatenate([np.linspace(half, np.pi, n_uniform + 1)[1:], half + cluster])
-    return np.concatenate([front_arc(phi), rear_arc(t, zeta), [1j]])
+    front = front_arc(phi)
+    out = (front, np.cos(t), np.sin(t), _pole_terms(front, 1j * (1.0 + beta), beta))
+    for a in out:
+        a.setflags(write=False)
+    return out
+
+
+def _upper_boundary_samples(zeta: float, beta: np.ndarray, n_uniform: int) -> np.ndarray:
+    """Samples on the upper half of ∂D, clustered toward i like the poles."""
+    front, cos_t, sin_t, _ = _sample_layout(len(beta), n_uniform)
+    return np.concatenate([front, zeta * cos_t + 1j * sin_t, [1j]])
 
 
 def _arnoldi(Z: np.ndarray, degree: int):
@@ -161,17 +175,26 @@ def _evaluate(z, H, coef, poles, beta, *, derivative: bool, both: bool = False):
     out_d = np.empty(len(z), dtype=complex) if both else None
     for s in range(0, len(z), EVAL_BLOCK):
         zb = z[s : s + EVAL_BLOCK]
+        # the real coefficients of the recurrence act on real and imaginary parts alike: real
+        # views (degree + 1, 2 × points) halve the work of the products with H
         Q = np.empty((degree + 1, len(zb)), dtype=complex)
+        Qv = Q.view(float)
         Q[0] = 1.0
         if derivative:
             D = np.empty_like(Q)
+            Dv = D.view(float)
             D[0] = 0.0
         for k, (hk, hd) in enumerate(cols):
-            Q[k + 1] = (zb * Q[k] - hk @ Q[: k + 1]) / hd
+            np.multiply(zb, Q[k], out=Q[k + 1])
+            Qv[k + 1] -= hk @ Qv[: k + 1]
+            Qv[k + 1] /= hd
             if derivative:
-                D[k + 1] = (Q[k] + zb * D[k] - hk @ D[: k + 1]) / hd
-        f = c @ Q if (both or not derivative) else None
-        fp = c @ D if derivative else None
+                np.multiply(zb, D[k], out=D[k + 1])
+                D[k + 1] += Q[k]
+                Dv[k + 1] -= hk @ Dv[: k + 1]
+                Dv[k + 1] /= hd
+        f = (c @ Qv).view(complex) if (both or not derivative) else None
+        fp = (c @ Dv).view(complex) if derivative else None
         if len(zb) * len(p_all) <= POLE_MATRIX_MAX:
             R = 1.0 / (zb[:, None] - p_all[None, :])
             if f is not None:
@@ -253,6 +276,15 @@ def check_points(zeta: float) -> np.ndarray:
 CHECK_LOG, CHECK_EVEN = 75, 181
 
 
+@lru_cache(maxsize=1)
+def _check_layout():
+    """The ζ-independent part of `fit_check_points`: front-arc points, cos and sin of the rear
+    parameters."""
+    half = 0.5 * np.pi
+    d = np.concatenate([np.logspace(-14, np.log10(half), CHECK_LOG), np.linspace(0, half, CHECK_EVEN)[1:-1]])
+    return front_arc(half - d), np.cos(half + d), np.sin(half + d)
+
+
 @lru_cache(maxsize=64)
 def fit_check_points(zeta: float) -> tuple[np.ndarray, int]:
     """The check set of `fit_harmonic`: the upper-half nodes of `quadrature.boundary_rule`
@@ -263,11 +295,10 @@ def fit_check_points(zeta: float) -> tuple[np.ndarray, int]:
     above 1e-13): the sampled maximum is ≥ 0.90 of the dense one (`check_points`: ≥ 0.99), well
     inside the factor `unit.RESIDUAL_SAFETY` = 2 of the error bounds.
     """
-    half = 0.5 * np.pi
     zb, _ = quadrature.boundary_rule(zeta)
     upper = zb[zb.imag > 0]
-    d = np.concatenate([np.logspace(-14, np.log10(half), CHECK_LOG), np.linspace(0, half, CHECK_EVEN)[1:-1]])
-    z = np.concatenate([upper, front_arc(half - d), rear_arc(half + d, zeta), [1.0, -zeta + 0j]])
+    front, cos_t, sin_t = _check_layout()
+    z = np.concatenate([upper, front, zeta * cos_t + 1j * sin_t, [1.0, -zeta + 0j]])
     z.setflags(write=False)
     return z, len(upper)
 
@@ -285,7 +316,10 @@ def fit_harmonic(zeta: float, data, resolution: Resolution, *, n_uniform: int | 
         n_uniform = 4 * resolution.degree + 40
     Z = _upper_boundary_samples(zeta, beta, n_uniform)
     Q, H = _arnoldi(Z, resolution.degree)
-    A = np.concatenate([Q, _pole_terms(Z, poles, beta)], axis=1).real
+    front_terms = _sample_layout(len(beta), n_uniform)[3]  # the front rows do not depend on ζ
+    nf = len(front_terms)
+    terms = np.concatenate([front_terms, _pole_terms(Z[nf:], poles, beta)])
+    A = np.concatenate([Q, terms], axis=1).real
     coef, *_ = scipy.linalg.lstsq(A, data(Z), lapack_driver="gelsy", check_finite=False)
     fit = HarmonicFit(zeta, resolution, H, poles, beta, coef.astype(complex), np.nan)
     zc, nb = fit_check_points(zeta)

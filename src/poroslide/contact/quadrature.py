@@ -55,10 +55,15 @@ def _graded_at_end(length, n):
     return panel_rule(graded_panels(length, longest=LONGEST_PANEL), n)
 
 
+@lru_cache(maxsize=16)
 def _graded_at_ends(length, n):
-    """Rule on [0, 2·length] graded toward 0 and 2·length."""
+    """Rule on [0, 2·length] graded toward 0 and 2·length (read-only; cached, as it does not
+    depend on ζ)."""
     g, w = _graded_at_end(length, n)
-    return np.concatenate([length - g, length + g]), np.concatenate([w, w])
+    s, w = np.concatenate([length - g, length + g]), np.concatenate([w, w])
+    s.setflags(write=False)
+    w.setflags(write=False)
+    return s, w
 
 
 def _graded_at_middle(length, n):
