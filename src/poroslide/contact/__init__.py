@@ -7,6 +7,11 @@ the branch guide and ζ∞ ship as package data (`guide`, `branch_guide.json`).
 from .branch import PE_MAX, ContactResult, contact_at_peclet, contact_at_velocity, contact_at_zeta, trace_branch, zeta_limit
 from .lightning import Resolution
 from .unit import ContactSolverError, solve_unit
+from ._threads import _get_controller
+from .guide import load as _load_guide
+
+_get_controller()  # find the BLAS/OpenMP pools now (~10 ms), not in the first solve
+_load_guide()  # and read the shipped guide (~2 ms)
 
 __all__ = [
     "PE_MAX",

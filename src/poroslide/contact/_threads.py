@@ -21,7 +21,7 @@ _controller: ThreadpoolController | None = None
 
 def _get_controller() -> ThreadpoolController:
     global _controller
-    if _controller is None:  # created lazily, once numpy and scipy have loaded their BLAS
+    if _controller is None:  # created once numpy and scipy have loaded their BLAS (package import)
         _controller = ThreadpoolController()
     return _controller
 

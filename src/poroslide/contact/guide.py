@@ -181,23 +181,24 @@ def _hermite(xn: np.ndarray, yn: np.ndarray, mn: np.ndarray, t: float) -> tuple[
 
 def _not_a_knot_slopes(x: np.ndarray, y: np.ndarray) -> np.ndarray:
     """Slopes at the nodes of the not-a-knot cubic spline through (x, y), as scipy's `CubicSpline`
-    (the same tridiagonal system, solved densely: ~250 nodes, once)."""
+    (the same tridiagonal system and banded solver)."""
+    from scipy.linalg import solve_banded  # scipy.linalg is loaded by the solver anyway
+
     n = len(x)
     dx = np.diff(x)
     sl = np.diff(y) / dx
-    A = np.zeros((n, n))
+    A = np.zeros((3, n))  # banded: upper, diagonal, lower
     b = np.zeros(n)
-    i = np.arange(1, n - 1)
-    A[i, i - 1] = dx[1:]
-    A[i, i] = 2.0 * (dx[:-1] + dx[1:])
-    A[i, i + 1] = dx[:-1]
+    A[1, 1:-1] = 2.0 * (dx[:-1] + dx[1:])
+    A[0, 2:] = dx[:-1]
+    A[-1, :-2] = dx[1:]
     b[1:-1] = 3.0 * (dx[1:] * sl[:-1] + dx[:-1] * sl[1:])
     d0, d1 = x[2] - x[0], x[-1] - x[-3]
-    A[0, 0], A[0, 1] = dx[1], d0
+    A[1, 0], A[0, 1] = dx[1], d0
     b[0] = ((dx[0] + 2 * d0) * dx[1] * sl[0] + dx[0] ** 2 * sl[1]) / d0
-    A[-1, -1], A[-1, -2] = dx[-2], d1
+    A[1, -1], A[-1, -2] = dx[-2], d1
     b[-1] = (dx[-1] ** 2 * sl[-2] + (2 * d1 + dx[-1]) * dx[-2] * sl[-1]) / d1
-    return np.linalg.solve(A, b)
+    return solve_banded((1, 1), A, b, overwrite_ab=True, overwrite_b=True, check_finite=False)
 
 
 def _from_dict(d: dict) -> Guide:
