@@ -17,7 +17,7 @@ Tables in one CSV (column `table`):
   the shear term against ζ near its maximum, with the spread over fits.
 
 Case sets (`CASES`): `report` (the default) keeps what the report and the claims read: the
-unit table at ζ = 0.56 (and 0.9) over every resolution, every Pe of the `peclet` table at
+unit table at ζ = 0.56 over every resolution, every Pe of the `peclet` table at
 rtol 1e-6 and 1e-10, the speed table and the whole branch in one child process per
 environment, two estimates of the friction peak (its spread needs two); `full` every case,
 `quick` a smoke set.
@@ -49,9 +49,9 @@ CASES = {
                   wp_pes=[10.0, 1e6], wp_rtols=[1e-6, 1e-10], wp_repeat=3,
                   friction_pes=[30.0], peak_fits=[(2e-3, 6, 13)]),
     "report": dict(speed_rounds=1, speed_repeat=5, branch_n=200, branch_repeat=1, branch_envs=("1",),
-                   unit_zetas=[0.9, 0.56], unit_ns=list(range(8, 49, 4)), unit_min_total=0.02,
+                   unit_zetas=[0.56], unit_ns=list(range(8, 49, 4)), unit_min_total=0.02,
                    wp_pes=WP_PES, wp_rtols=[1e-6, 1e-10], wp_repeat=3,
-                   friction_pes=[2.0, 30.0, 1e3], peak_fits=[(2e-3, 6, 13), (1e-3, 6, 13)]),
+                   friction_pes=[2.0, 1e3], peak_fits=[(2e-3, 6, 13), (1e-3, 6, 13)]),
     "full": dict(speed_rounds=2, speed_repeat=9, branch_n=200, branch_repeat=3, branch_envs=("default", "1"),
                  unit_zetas=[0.95, 0.9, 0.7, 0.56, 0.45, 0.42], unit_ns=list(range(8, 49, 4)), unit_min_total=0.05,
                  wp_pes=WP_PES, wp_rtols=[1e-4, 1e-6, 1e-8, 1e-10, 1e-12], wp_repeat=7,

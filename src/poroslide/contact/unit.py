@@ -119,7 +119,7 @@ class UnitSolution:
 
     @cached_property
     def J(self) -> float:
-        """∫∫_D |P x| dA, with each ray split at the zeros of P (`_abs_moment`)."""
+        """∫∫_D |P x| dA: a boundary integral for ∫∫|x| P and slices of D− = {P < 0} (`_abs_moment`)."""
         return _abs_moment(self)
 
     @cached_property
