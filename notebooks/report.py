@@ -207,6 +207,29 @@ br = contact[contact.table == "branch"].iloc[0]
 print(f"whole branch, {int(br.param)} points for Pe in [1, {br.pe:.0f}]: {br.time_s:.1f} s")
 
 # %% [markdown]
+# The solver as a user calls it: time per point in a default environment (no threading variables
+# set; the solver limits BLAS threads around its small solves itself) against single-threaded BLAS,
+# unit solves per point, and the first call after import against a later one (each measured in a
+# fresh process, `bench_contact.py`'s `speed` table).
+
+# %%
+speed = contact[contact.table == "speed"]
+per_point = speed[speed.method == "lightning"]
+tables.for_people(per_point.assign(ratio=per_point.ms_default / per_point.ms_single),
+                  {"pe": "Pe", "param": "rtol", "ms_default": "default env (ms)", "ms_single": "single thread (ms)",
+                   "ratio": "default ÷ single", "nfev": "unit solves"},
+                  digits={"pe": 4, "param": 2, "ms_default": 3, "ms_single": 3, "ratio": 3, "nfev": "int"})
+
+# %%
+first = speed[speed.method == "first_call"]
+if len(first):
+    f = first.iloc[0]
+    print(f"first call after import at Pe = {f.pe:g}: {f.ms_default:.1f} ms (default env), {f.ms_single:.1f} ms "
+          f"(single thread), against {f.later_ms_default:.1f} and {f.later_ms_single:.1f} ms for a later call: "
+          f"{f.ms_default / f.later_ms_default:.2f}× and {f.ms_single / f.later_ms_single:.2f}×; "
+          f"import of poroslide.contact {f.import_ms_single:.0f} ms")
+
+# %% [markdown]
 # The fits on noise-free curves: time against recovery error (analytic Jacobian against scipy's
 # finite-difference one; the joint fit includes the per-load fits that give its starting values).
 

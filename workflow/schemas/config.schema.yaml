@@ -86,6 +86,7 @@ properties:
     properties:
       pe_max: {type: number, exclusiveMinimum: 1}
       n_branch: {type: integer, minimum: 2}
+      branch_jobs: {type: integer, minimum: 1, default: 1}
       field_pe:
         type: array
         minItems: 1
