@@ -72,6 +72,8 @@ rule rule_times:
         "../envs/poroslide.yaml"
     log:
         "logs/report/rule_times.log",
+    benchmark:
+        "results/benchmarks/rules/rule_times.tsv"
     script:
         "../scripts/rule_times.py"
 

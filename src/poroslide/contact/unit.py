@@ -127,6 +127,11 @@ class UnitSolution:
         """Absolute error bound of `J` (`abs_moment_error`)."""
         return abs_moment_error(self, self.J)
 
+    @cached_property
+    def theta_c(self) -> float | None:
+        """`nodal_angle` of this solution, found once for `J` and the coarser rule of `err_J`."""
+        return nodal_angle(self)
+
 
 def _ratio_on_axis(sol_P, x):
     P = sol_P(x + 0j)
@@ -391,7 +396,7 @@ def _abs_moment(sol, n: int = J_NODES, n_samples: int = 16) -> float:
     zeta = sol.zeta
     half = 0.5 * np.pi
     whole = _whole_moment(sol, n - 2)
-    tc = nodal_angle(sol)
+    tc = sol.theta_c if isinstance(sol, UnitSolution) else nodal_angle(sol)
     if tc is None or tc <= half:
         # ζ so close to 1 that θ_c is within the scan's 1e-10 of π/2: D− is the rear half
         # up to the junction (the slices find the nodal line next to x = 0)
