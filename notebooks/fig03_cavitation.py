@@ -95,6 +95,11 @@ print(f"min p = {min_p_MPa:.2f} MPa on the trailing axis, threshold -{threshold_
       f"cavity {'drawn' if bool(z['cavity']) else 'not drawn'}")
 print(f"true a, b = {float(z['a_m']) * 1e6:.1f}, {float(z['b_m']) * 1e6:.1f} µm; measured on the image "
       f"a, b = {float(z['a_measured_m']) * 1e6:.1f}, {float(z['b_measured_m']) * 1e6:.1f} µm")
+off_px = abs(float(z["b_measured_m"]) - float(z["b_m"])) / pixel
+if bool(z["cavity"]) and off_px > 1:
+    print(f"the rear radius measured on this image is {off_px:.0f} px off: the measurement takes the bright cavity "
+          "for the end of the dark contact, so b cannot be read on a cavitating image (the friction data's images "
+          "have no cavity)")
 
 # %% [markdown]
 # Differences from the paper. The paper sees cavitation only for Fₙ ≥ 700 mN, and only *above* a
