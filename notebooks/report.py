@@ -209,8 +209,8 @@ print(f"whole branch, {int(br.param)} points for Pe in [1, {br.pe:.0f}]: {br.tim
 # %% [markdown]
 # The solver as a user calls it: time per point in a default environment (no threading variables
 # set; the solver limits BLAS threads around its small solves itself) against single-threaded BLAS,
-# unit solves per point, and the first call after import against a later one (each measured in a
-# fresh process, `bench_contact.py`'s `speed` table).
+# unit solves per point, and the first call in a fresh process against a later one
+# (`bench_contact.py`'s `speed` table).
 
 # %%
 speed = contact[contact.table == "speed"]
@@ -224,10 +224,11 @@ tables.for_people(per_point.assign(ratio=per_point.ms_default / per_point.ms_sin
 first = speed[speed.method == "first_call"]
 if len(first):
     f = first.iloc[0]
-    print(f"first call after import at Pe = {f.pe:g}: {f.ms_default:.1f} ms (default env), {f.ms_single:.1f} ms "
+    print(f"first call in a fresh process at Pe = {f.pe:g}: {f.ms_default:.1f} ms (default env), "
+          f"{f.ms_single:.1f} ms "
           f"(single thread), against {f.later_ms_default:.1f} and {f.later_ms_single:.1f} ms for a later call: "
           f"{f.ms_default / f.later_ms_default:.2f}× and {f.ms_single / f.later_ms_single:.2f}×; "
-          f"import of poroslide.contact {f.import_ms_single:.0f} ms")
+          f"loading the module poroslide.contact takes {f.import_ms_single:.0f} ms")
 
 # %% [markdown]
 # The fits on noise-free curves: time against recovery error (analytic Jacobian against scipy's
