@@ -82,6 +82,27 @@ def _row(section, claim, paper_value, computed, verdict, why, check):
     )
 
 
+#: Largest relative difference of two forms of one identity that counts as rounding.
+IDENTITY_TOL = 1e-12
+
+
+def _identity_row(section, claim, gap, where, whys, check):
+    """A row for formulas that must agree (the paper's alternative forms): reproduced when their
+    largest relative difference `gap` is rounding; `whys` = (reason if they agree, if not)."""
+    holds = gap < IDENTITY_TOL
+    return _row(section, claim, "identities", f"largest relative difference {gap:.1e} at {where}",
+                "reproduced" if holds else "differs", whys[0] if holds else whys[1], check)
+
+
+def _recovered_row(section, claim, paper_value, computed, name, z, check):
+    """A row for a parameter the synthetic data were drawn from: input recovered when the fit's
+    z = (fit − truth)/SE is within `Z_RECOVERED`."""
+    found = abs(z) <= Z_RECOVERED
+    why = (f"the joint fit finds the {name} the data were drawn from (z = {z:+.1f})" if found
+           else f"the joint fit misses the truth (z = {z:+.1f})")
+    return _row(section, claim, paper_value, computed, "input recovered" if found else "differs", why, check)
+
+
 def _fmt(values, unit="", digits=3):
     return ", ".join(f"{v:.{digits}g}" for v in np.atleast_1d(values)) + (f" {unit}" if unit else "")
 
@@ -472,14 +493,11 @@ def _model_rows(run):
     rows = []
     gap = cc.static_forms(run)
     rows.append(
-        _row(
+        _identity_row(
             "Model (Eqs. radius_equilibrium, tau, v_c); Appendix A (Eqs. tau, delta_inf, a_infty)",
             "the static scales' alternative forms agree: a0 = √(2Rδ∞) = (4Re0Fn/πẼ)^¼, "
             "τ = (1/2κ)(Re0Fn/πẼ³)^½ = a0²/(4κẼ), 2Fn/(πa0²) = Ẽa0²/(2Re0)",
-            "identities",
-            f"largest relative difference {gap:.1e} at {run.load_names}",
-            "reproduced" if gap < 1e-12 else "differs",
-            "the forms agree to rounding" if gap < 1e-12 else "the forms disagree",
+            gap, run.load_names, ("the forms agree to rounding", "the forms disagree"),
             "each form evaluated with the truth's R, e0, Ẽ, κ",
         )
     )
@@ -744,13 +762,10 @@ def _discussion_friction_rows(run, peak):
 
     chain = cc.friction_chain(run)
     rows.append(
-        _row(
+        _identity_row(
             "Discussion ¶5 (Eqs. Gapp, shear_stress_Pe, friction:force)",
             "G_app = G_poro with E* = Ẽ/3 gives σf = (ẼFn/(18πRe0))^½ √Pe and Ft = σf π a0² = (√2/3)Fn√Pe",
-            "identities",
-            f"largest relative difference {chain:.1e} at {run.load_names}",
-            "reproduced" if chain < 1e-12 else "differs",
-            "the chain of equations is consistent" if chain < 1e-12 else "the chain is inconsistent",
+            chain, run.load_names, ("the chain of equations is consistent", "the chain is inconsistent"),
             "each equation evaluated with the truth's set-up at Pe = 0.5",
         )
     )
@@ -986,16 +1001,12 @@ def _appendix_rows(run):
     Ef, Ese = run.fit["E_tilde_Pa"], run.fit["E_tilde_se_Pa"]
     zE = (Ef - run.E) / Ese
     rows.append(
-        _row(
+        _recovered_row(
             "Appendix A ¶4",
             "oedometric modulus Ẽ",
             f"{paper.E_TILDE / 1e6:g} ± {paper.E_TILDE_SE / 1e6:g} MPa",
             f"{Ef / 1e6:.2f} ± {Ese / 1e6:.2f} MPa (joint fit; truth {run.E / 1e6:g} MPa)",
-            "input recovered" if abs(zE) <= Z_RECOVERED else "differs",
-            f"the joint fit finds the Ẽ the data were drawn from (z = {zE:+.1f})"
-            if abs(zE) <= Z_RECOVERED
-            else f"the joint fit misses the truth (z = {zE:+.1f})",
-            "joint fit of the three indentation curves (Ẽ, κ shared)",
+            "Ẽ", zE, "joint fit of the three indentation curves (Ẽ, κ shared)",
         )
     )
 
@@ -1004,16 +1015,12 @@ def _appendix_rows(run):
     k_lo, k_hi = paper.KAPPA_RANGE
     k_range = f"{k_lo:.0e}–{k_hi:.0e} m⁴ N⁻¹ s⁻¹"
     rows.append(
-        _row(
+        _recovered_row(
             "Appendix A ¶5; Discussion ¶4",
             "κ = permeability/viscosity",
             k_range,
             f"{kf:.4g} ± {kse:.2g} m⁴ N⁻¹ s⁻¹ (joint fit; truth {run.kappa:.3g})",
-            "input recovered" if abs(zk) <= Z_RECOVERED else "differs",
-            f"the joint fit finds the κ the data were drawn from (z = {zk:+.1f})"
-            if abs(zk) <= Z_RECOVERED
-            else f"the joint fit misses the truth (z = {zk:+.1f})",
-            "joint fit of the indentation curves",
+            "κ", zk, "joint fit of the indentation curves",
         )
     )
 
