@@ -28,7 +28,7 @@ from pathlib import Path
 import pandas as pd
 
 from _common import parser, write_csv
-from poroslide.pipeline.workflow_cost import job_times, path_text, planned_jobs
+from poroslide.pipeline.workflow_cost import dry_run_jobs, job_times, path_text
 
 ROOT = Path(__file__).resolve().parents[1]
 ENV = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", MPLBACKEND="Agg")
@@ -69,9 +69,7 @@ def main():
         log = Path(tmp) / "log.txt"
         subprocess.run(["git", "clone", "--quiet", args.source, str(clone)], check=True)
         ENV["PYTHONPATH"] = str(clone / "src")  # the clone's poroslide, for the tests as for the jobs
-        dry = subprocess.run(snakemake + ["-j2", "--dry-run"], cwd=clone, env=ENV, capture_output=True, text=True,
-                             check=True)
-        jobs = planned_jobs(dry.stdout + "\n" + dry.stderr)
+        jobs = dry_run_jobs(clone, env=ENV)  # the fresh clone: every job of the DAG is planned
         stages = [stage("snakemake -j2 (fresh clone)", snakemake + ["-j2", "--quiet", "rules"], clone, log),
                   stage("snakemake -j2 (no-op rerun)", snakemake + ["-j2", "--quiet", "rules"], clone, log,
                         runs=args.noop_runs)]

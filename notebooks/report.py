@@ -159,7 +159,8 @@ base = pd.read_csv(bench_baselines_csv)
 creep = pd.read_csv(bench_creep_csv)
 fem = pd.read_csv(bench_fem_csv)
 sliding_fit = pd.read_csv(bench_sliding_fit_csv)
-bench_all = pd.concat([contact, base, creep, fem, sliding_fit, pd.read_csv(bench_fits_csv)])
+fits_bench = pd.read_csv(bench_fits_csv)
+bench_all = pd.concat([contact, base, creep, fem, sliding_fit, fits_bench])
 print(f"benchmark case set: {', '.join(sorted(bench_all.case_set.unique()))}; measured on "
       f"{', '.join(sorted(bench_all.machine.unique()))}")
 unit = contact[contact.table == "unit"]
@@ -235,7 +236,7 @@ if len(first):
 # finite-difference one; the joint fit includes the per-load fits that give its starting values).
 
 # %%
-tables.for_people(pd.read_csv(bench_fits_csv),
+tables.for_people(fits_bench,
                   {"method": "method", "param": "points", "time_s": "time (s)", "err_tau": "error of τ",
                    "err_E": "error of Ẽ", "err_kappa": "error of κ", "nfev": "function evaluations"},
                   digits={"param": "int", "time_s": 2, "err_tau": 2, "err_E": 2, "err_kappa": 2, "nfev": "int"})

@@ -85,13 +85,13 @@ def _upstream(jobs: list[dict], files) -> set[int]:
 
 
 def dry_run_jobs(directory, *, snakefile=None, configfiles=(), config: dict | None = None,
-                 targets=()) -> list[dict]:
+                 targets=(), env: dict | None = None) -> list[dict]:
     """Every job of the DAG (`--forceall`) as `planned_jobs` lists them, from a dry run of Snakemake
     in `directory` (argument list, no shell; `--nolock` and `--rerun-incomplete`, so that it may
     run inside a build, beside the jobs still running).
 
     `config` (e.g. the settings given with ``--config``) is passed as one more config file, so no
-    value is formatted into a command line."""
+    value is formatted into a command line. `env`: the environment of the run (default: this one)."""
     import yaml  # comes with Snakemake, which this function runs
 
     cmd = [sys.executable, "-m", "snakemake", "--dry-run", "--forceall", "--nolock", "--rerun-incomplete", "-j1"]
@@ -106,7 +106,7 @@ def dry_run_jobs(directory, *, snakefile=None, configfiles=(), config: dict | No
         if files:
             cmd += ["--configfile", *files]
         cmd += ["--", *targets] if targets else []
-        p = subprocess.run(cmd, cwd=directory, capture_output=True, text=True)
+        p = subprocess.run(cmd, cwd=directory, env=env, capture_output=True, text=True)
     if p.returncode != 0:
         tail = "\n".join((p.stdout + p.stderr).splitlines()[-15:])
         raise RuntimeError(f"snakemake --dry-run in {directory} failed ({p.returncode}):\n{tail}")
