@@ -11,7 +11,7 @@ from poroslide.contact import Resolution, solve_unit, zeta_limit
 from poroslide.contact import domain, quadrature
 from poroslide.contact.branch import PE_ASYMPTOTIC, _asymptotic_result, contact_at_zeta
 from poroslide.contact.lightning import fit_harmonic, pole_offsets
-from poroslide.contact.unit import RESIDUAL_SAFETY, ContactSolverError, _abs_moment, off_axis_minimum
+from poroslide.contact.unit import RESIDUAL_SAFETY, ContactSolverError, _abs_moment_slices, off_axis_minimum
 from poroslide.sliding import pressure_circular, stress_circular
 
 
@@ -229,7 +229,7 @@ def test_lift_and_J_integrals():
     assert r.lift == pytest.approx(np.pi / 2 - network, rel=1e-12)
     assert r.lift > 0 and r.lift_error < 1e-10
     # J: self-convergence of the split rule, and an independent midpoint rule (error ~h²)
-    J_fine = r.vbar * r.abar**6 * _abs_moment(r.unit, n=24, n_samples=60)
+    J_fine = r.vbar * r.abar**6 * _abs_moment_slices(r.unit, n=24, n_samples=60)
     assert abs(r.J - J_fine) <= r.J_error * r.J and r.J_error <= 1e-10
     assert r.J == pytest.approx(J_fine, rel=1e-12)
     n_th, n_r = 1200, 600
@@ -240,6 +240,22 @@ def test_lift_and_J_integrals():
     x, y = R * np.cos(th)[:, None], R * np.sin(th)[:, None]
     J_mid = 2 * np.sum(np.abs(r.pressure(x, y) * x) * R * rho[:, None] * r.abar) * (np.pi / n_th) / n_r
     assert r.J == pytest.approx(J_mid, rel=1e-5)
+
+
+@pytest.mark.parametrize("zeta", [0.999999, 0.9999, 0.99, 0.95, 0.87, 0.8, 0.7, 0.55, 0.45, 0.393])
+def test_contour_form_of_J_matches_the_slice_area_rule(zeta):
+    """J by boundary integrals only (Green's identities on D and on D− = {P < 0}, `_abs_moments`)
+    against the rule it replaced, which integrates D− as an area in slices (n = 24, 60 samples
+    per slice), from next to the disk to next to ζ∞; the error bound `err_J` covers the
+    difference, and the coarser rule of the bound is itself close."""
+    from poroslide.contact.unit import J_NODES, J_NODES_CHECK, _abs_moments
+
+    sol = solve_unit(zeta, Resolution.for_rtol(1e-10))
+    area = _abs_moment_slices(sol, n=24, n_samples=60)
+    (J, dropped), (J_check, _) = _abs_moments(sol, (J_NODES, J_NODES_CHECK))
+    assert J == sol.J and abs(J - area) <= sol.err_J
+    assert abs(J - area) <= 5e-15 and abs(J_check - area) <= 5e-14
+    assert 0.0 <= dropped <= 1e-14
 
 
 @pytest.mark.parametrize("zeta", [0.9999, 0.95, 0.7, 0.45, 0.393])

@@ -118,14 +118,20 @@ class UnitSolution:
         return -x * np.abs(z) ** 2 + f.real, (-3 * x**2 - y**2 + fp.real, -2 * x * y - fp.imag)
 
     @cached_property
-    def J(self) -> float:
-        """∫∫_D |P x| dA: a boundary integral for ∫∫|x| P and slices of D− = {P < 0} (`_abs_moment`)."""
-        return _abs_moment(self)
+    def _J_rules(self) -> list[tuple[float, float]]:
+        """∫∫_D |P x| dA by the rules of J_NODES and J_NODES_CHECK points (`_abs_moments`)."""
+        return _abs_moments(self, (J_NODES, J_NODES_CHECK))
 
-    @cached_property
+    @property
+    def J(self) -> float:
+        """∫∫_D |P x| dA, as boundary integrals (`_abs_moments`)."""
+        return self._J_rules[0][0]
+
+    @property
     def err_J(self) -> float:
-        """Absolute error bound of `J` (`abs_moment_error`)."""
-        return abs_moment_error(self, self.J)
+        """Absolute error bound of `J` (`abs_moment_error`, with the coarser rule)."""
+        (J, dropped), (J_check, _) = self._J_rules
+        return abs_moment_error(self, J, J_check, dropped)
 
     @cached_property
     def theta_c(self) -> float | None:
@@ -335,8 +341,12 @@ def _first_zero(sol, a, b, n_samples, n_iter=60):
     return x
 
 
-#: Gauss points per panel of the |P x| rule, and of the coarser rule for its error estimate.
+#: Gauss points per panel of the |P x| rule (`_abs_moments`, and `_abs_moment_slices`, which
+#: checks it), and of the coarser rule for its error estimate.
 J_NODES, J_NODES_CHECK = 14, 12
+#: Largest flux of one cut of `_abs_moments` that may be dropped as rounding at the end of the
+#: nodal line (measured along the branch: ≤ 4e-17; the sum dropped goes into `err_J`).
+NOISE_FLUX = 1e-14
 
 
 def _whole_moment_polar(sol, n: int = J_NODES) -> float:
@@ -383,8 +393,110 @@ def _whole_moment(sol, n: int = quadrature.NODES_PER_PANEL) -> float:
     return float(poly + 2.0 * np.sum(integrand))
 
 
+def _theta_c(sol) -> float | None:
+    return sol.theta_c if isinstance(sol, UnitSolution) else nodal_angle(sol)
+
+
 def _abs_moment(sol, n: int = J_NODES, n_samples: int = 16) -> float:
-    """∫∫_D |P x| dA = ∫∫_D |x| P dA + 2 ∫∫_{D−} x P dA, D− = {P < 0} (in x < 0).
+    """∫∫_D |P x| dA by the rule of n Gauss points per panel (`_abs_moments`)."""
+    return _abs_moments(sol, (n,), n_samples)[0][0]
+
+
+def _abs_moments(sol, ns=(J_NODES,), n_samples: int = 16) -> list[tuple[float, float]]:
+    """∫∫_D |P x| dA = ∫∫_D |x| P dA + 2 ∫∫_{D−} x P dA, D− = {P < 0} (in x < 0), as boundary
+    integrals only, by one rule of n Gauss points per panel for each n in `ns`; the rules share
+    one root find and one evaluation of ∇P.
+
+    ∫∫_D |x| P dA is `_whole_moment` (panels of n − 2 points: at 12, the nodes where the fit
+    kept f). D− lies between the rear boundary and the nodal line of
+    P, which meets ∂D at polar angle θ_c (`nodal_angle`, height y_c; rear-arc parameter
+    t_c = π − arcsin y_c). P = 0 on all of ∂D− and ΔP = −8x, so Green's second identity with
+    ψ = x³/6 (Δψ = x) and Green's theorem for ∫∫ x⁴ dA = ∮ x⁵/5 dy give
+
+        ∫∫_{D−} x P dA = −(4/15) ∮ x⁵ dy − (1/6) ∮ x³ ∂ₙP ds    (∂D− counterclockwise),
+
+    plus ∮ P ∂ₙψ ds = ∮ P (x²/2) dy, which vanishes for the exact P but is kept, so that the rule
+    integrates the fitted P (whose misfit on ∂D is up to ~1e-13) and not a slightly different one;
+
+    twice the upper half's part by symmetry. Returns (J, dropped) per rule, `dropped` bounding
+    the flux of cuts left out as rounding (see the code). On the rear arc, t from t_c to π,
+    ∂ₙP ds = P_x Im dz − P_y Re dz. The nodal line x = x_c(y), 0 ≤ y ≤ y_c, is found slice
+    by slice (`_first_zero`, Gauss panels graded toward y_c); there dx = −(P_y/P_x) dy, so
+    ∂ₙP ds = |∇P|²/P_x dy. Where a slice has no zero (P < 0 up to x = 0, ζ close to 1) the
+    contour runs along x = 0, where ψ and ∂ₙψ vanish: it adds nothing. `_abs_moment_slices`,
+    which integrates D− as an area, is the independent check.
+    """
+    zeta = sol.zeta
+    half = 0.5 * np.pi
+    tc = _theta_c(sol)
+    # ζ so close to 1 that θ_c is within the scan's 1e-10 of π/2: D− is the rear half up to the
+    # junction (the slices find the nodal line next to x = 0)
+    yc = 1.0 if tc is None or tc <= half else float(min(domain.polar_radius(tc, zeta) * np.sin(tc), 1.0))
+    length_t = np.arcsin(yc)  # π − t_c
+    rules, a, zr = [], [], []
+    for n in ns:
+        g, wy = quadrature.panel_rule(quadrature.graded_panels(yc, grading=0.15, smallest=1e-9 * yc), n)
+        s, ws = quadrature.panel_rule(quadrature.graded_panels(length_t, grading=0.15, smallest=1e-9 * length_t), n)
+        t = np.pi - s  # graded toward t_c
+        rules.append((len(g), wy, len(t), t, ws))
+        a.append(-zeta * np.sqrt(np.maximum(1.0 - g * g, 0.0)) + 1j * g)
+        zr.append(domain.rear_arc(t, zeta))
+    a = np.concatenate(a)
+    b = 1j * a.imag
+    cut = _first_zero(sol, a, b, n_samples)
+    zc = np.where(cut >= 1.0, b, a + cut * (b - a))
+    zs = np.concatenate([zc] + zr)
+    if hasattr(sol, "P_and_grad"):
+        Ps, (gx, gy) = sol.P_and_grad(zs)
+    else:
+        Ps, (gx, gy) = sol.P(zs), sol.grad_P(zs)
+    out, i, j = [], 0, len(zc)
+    for n, (ny, wy, nt, t, ws) in zip(ns, rules):
+        xc, px, py = zc[i : i + ny].real, gx[i : i + ny], gy[i : i + ny]
+        grad2 = px * px + py * py
+        on_line = xc < 0
+        # Near the end of the nodal line ∇P → 0 and P is rounding (within ~1e-7 of it, where
+        # |P| ≲ the misfit): there the cuts are noise and P_x may come out ≤ 0. Such a cut's
+        # flux, about (2/3) wy |x|³ |∇P| in J, is dropped and added to `dropped`; larger ones
+        # mean the cut does not cross from P < 0 to P > 0.
+        drop = on_line & ~(px > 0)
+        size = (2.0 / 3.0) * wy * np.abs(xc) ** 3 * np.sqrt(grad2)
+        if (drop & (size > NOISE_FLUX)).any():
+            k = int(np.argmax(drop & (size > NOISE_FLUX)))
+            raise ContactSolverError(
+                f"nodal line of P not crossed from P < 0 to P > 0 at y={zc[i + k].imag!r} "
+                f"(dP/dx={px[k]!r}) for zeta={zeta!r}: J's contour form does not apply"
+            )
+        with np.errstate(divide="ignore", invalid="ignore"):
+            flux = np.where(on_line & ~drop, grad2 / px, 0.0)
+        zt, qx, qy = zr[len(out)], gx[j : j + nt], gy[j : j + nt]
+        dz = (-zeta * np.sin(t) + 1j * np.cos(t)) * ws  # dz/dt dt, t increasing toward the apex
+        x = zt.real
+        x5 = np.sum(wy * xc**5) + np.sum(x**5 * dz.imag)
+        x3_flux = np.sum(wy * xc**3 * flux) + np.sum(x**3 * (qx * dz.imag - qy * dz.real))
+        # ∮ P ∂ₙψ ds, zero for the exact P: the fit's misfit on the arc and the cuts' residue
+        p_term = np.sum(wy * Ps[i : i + ny] * xc**2) + np.sum(Ps[j : j + nt] * x**2 * dz.imag)
+        neg = 2.0 * (-(4.0 / 15.0) * x5 + 0.5 * p_term - x3_flux / 6.0)
+        out.append((float(_whole_moment(sol, n - 2) + 2.0 * neg), float(np.sum(size[drop]))))
+        i, j = i + ny, j + nt
+    return out
+
+
+def abs_moment_error(sol, J: float, J_check: float | None = None, dropped: float = 0.0) -> float:
+    """Bound on |J − ∫∫|P_exact x|| (absolute): the misfit η' times ∫∫_D |x| dA = (2/3)(1 + ζ²)
+    (maximum principle), plus the difference to a coarser rule (quadrature; `J_check`, the rule
+    of J_NODES_CHECK points, computed here if not given) and the flux J's rule left out as
+    rounding (`dropped`, from `_abs_moments`)."""
+    if J_check is None:
+        J_check = _abs_moment(sol, n=J_NODES_CHECK)
+    return RESIDUAL_SAFETY * sol.residual * (2.0 / 3.0) * (1.0 + sol.zeta**2) + abs(J - J_check) + dropped
+
+
+def _abs_moment_slices(sol, n: int = J_NODES, n_samples: int = 16) -> float:
+    """∫∫_D |P x| dA with D− integrated as an area, in slices: the independent check of
+    `_abs_moment` (tests, benchmarks), and the rule it replaced (three times the cost).
+
+    ∫∫_D |P x| dA = ∫∫_D |x| P dA + 2 ∫∫_{D−} x P dA, D− = {P < 0} (in x < 0).
 
     The first integral is a boundary integral (`_whole_moment`, Gauss panels of n − 2 points;
     `_whole_moment_polar` is its check). D− lies between
@@ -396,7 +508,7 @@ def _abs_moment(sol, n: int = J_NODES, n_samples: int = 16) -> float:
     zeta = sol.zeta
     half = 0.5 * np.pi
     whole = _whole_moment(sol, n - 2)
-    tc = sol.theta_c if isinstance(sol, UnitSolution) else nodal_angle(sol)
+    tc = _theta_c(sol)
     if tc is None or tc <= half:
         # ζ so close to 1 that θ_c is within the scan's 1e-10 of π/2: D− is the rear half
         # up to the junction (the slices find the nodal line next to x = 0)
@@ -414,13 +526,6 @@ def _abs_moment(sol, n: int = J_NODES, n_samples: int = 16) -> float:
     zs = x + 1j * g[:, None]
     neg = 2.0 * float(np.sum(wy[:, None] * width * wx[None, :] * x * sol.P(zs)))
     return whole + 2.0 * neg
-
-
-def abs_moment_error(sol, J: float) -> float:
-    """Bound on |J − ∫∫|P_exact x|| (absolute): the misfit η' times ∫∫_D |x| dA = (2/3)(1 + ζ²)
-    (maximum principle), plus the difference to a coarser rule (quadrature)."""
-    quad = abs(J - _abs_moment(sol, n=J_NODES_CHECK))
-    return RESIDUAL_SAFETY * sol.residual * (2.0 / 3.0) * (1.0 + sol.zeta**2) + quad
 
 
 def branch_values(sol) -> tuple[float, float, float]:
