@@ -62,6 +62,52 @@ def test_harmonic_fit_reproduces_a_known_harmonic_function():
     assert fit.residual < 1e-8  # the pole at z = 2 limits the polynomial part to ~2^-24
 
 
+@pytest.mark.parametrize("zeta", [0.99, 0.7, 0.4])
+@pytest.mark.parametrize("degree", [35, 48])
+def test_newton_form_of_the_polynomial_part_matches_the_arnoldi_recurrence(zeta, degree):
+    """The fit evaluates its polynomial part Σ c_k q_k in Newton form at Leja points of the unit
+    disk (O(degree) per point); the Arnoldi recurrence that defines the basis is the reference,
+    on ∂D, next to it and deep inside, and toward the junction."""
+    from poroslide.contact.lightning import _arnoldi_eval, _evaluate
+
+    fit = fit_harmonic(zeta, lambda z: z.real * np.abs(z) ** 2, Resolution(degree, degree))
+    th = np.linspace(0, 2 * np.pi, 1500, endpoint=False)
+    edge = domain.polar_radius(th, zeta) * np.exp(1j * th)
+    z = np.concatenate([edge * r for r in (1.0, 0.999, 0.9, 0.5, 0.1)] + [1j * (1 - np.geomspace(1e-12, 1e-2, 30))])
+    c = fit.coef.real[: degree + 1]
+    ref = _arnoldi_eval(z, fit.H) @ c
+    no_poles = np.zeros(2 * len(fit.poles))
+    newton = _evaluate(z, fit.nodes, fit.newton, no_poles, fit.poles, fit.beta, derivative=False)
+    assert np.max(np.abs(newton - ref)) <= 5e-15 * max(1.0, np.max(np.abs(ref)))
+
+
+def test_evaluation_paths_agree_with_the_pole_terms_written_out():
+    """f and f' of a fit by its three evaluation paths (Python scalars for one or two points, one
+    matrix product for small sets, a loop over the pole pairs for large ones) against the pole
+    terms summed one by one as β(γ/(z − p) + γ̄/(z − p̄)), toward the junction and inside."""
+    from poroslide.contact import lightning
+
+    fit = fit_harmonic(0.8, lambda z: z.real * np.abs(z) ** 2, Resolution(35, 35))
+    rng = np.random.default_rng(2)
+    z = np.concatenate([1j * (1 - np.geomspace(1e-12, 1e-2, 40)) + 1e-13,
+                        (rng.random(3000) - 0.8) * 0.6 + 1j * rng.random(3000) * 0.99])
+    n, c = len(fit.poles), fit._pole_coef
+    gamma = fit.beta * (c[:n] + 1j * c[n:])
+    R, Rc = 1.0 / (z[:, None] - fit.poles), 1.0 / (z[:, None] - np.conj(fit.poles))
+    poles_f = R @ gamma + Rc @ np.conj(gamma)
+    poles_d = -(R * R) @ gamma - (Rc * Rc) @ np.conj(gamma)
+    no_poles = np.zeros(2 * n)
+    poly_f, poly_d = lightning._evaluate(z, fit.nodes, fit.newton, no_poles, fit.poles, fit.beta, derivative=True,
+                                         both=True)
+    ref_f, ref_d = poly_f + poles_f, poly_d + poles_d
+    scale_f, scale_d = np.maximum(1.0, np.abs(ref_f)), np.maximum(1.0, np.abs(ref_d))
+    for idx in (slice(0, 1), slice(0, 2), slice(0, 40), slice(40, 130), slice(None)):  # scalars, matrix, loop
+        f, d = fit.analytic_and_derivative(z[idx])
+        assert np.max(np.abs(f - ref_f[idx]) / scale_f[idx]) <= 2e-15, idx
+        assert np.max(np.abs(d - ref_d[idx]) / scale_d[idx]) <= 2e-15, idx
+    assert len(z) * n > lightning.POLE_MATRIX_MAX >= 130 * n and lightning.SCALAR_MAX >= 2
+
+
 def test_derivative_of_the_fit_matches_finite_differences():
     sol = solve_unit(0.7)
     z = np.array([-0.3 + 0.2j, 0.4 - 0.1j])

@@ -77,7 +77,9 @@ def test_disk_below_vc_and_continuous_at_vc():
     np.testing.assert_array_equal(below.zeta, 1.0)
     np.testing.assert_allclose(below.shear, 2 * np.array([1e-3, 0.5, 1.0]) / 9, rtol=1e-15)  # (√2/3)² Pe
     above = br(1 + 1e-9)
-    assert abs(above.zeta - 1) < 1e-15 and abs(above.abar - 1) < 1e-15
+    # continuous at v̄ = 1 to the rounding of the series' fit to its node values (≤ 16 ε; 8 ε measured)
+    eps = np.finfo(float).eps
+    assert abs(above.zeta - 1) <= 16 * eps and abs(above.abar - 1) <= 16 * eps
     assert abs(above.dzeta_du) < 1e-8 and abs(above.dabar_du) < 1e-8
     assert above.shear == pytest.approx(2 / 9, rel=1e-7)
 

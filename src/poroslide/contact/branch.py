@@ -37,7 +37,8 @@ from . import domain, guide as _guide_mod
 from ._args import check_integer, check_real
 from ._threads import single_threaded
 from .lightning import Resolution
-from .unit import ContactSolverError, DiskSolution, UnitSolution, branch_values, off_axis_minimum, solve_unit
+from .unit import (OFF_AXIS_GRID, ContactSolverError, DiskSolution, UnitSolution, branch_values, off_axis_minimum,
+                   solve_unit)
 
 #: Below this Pe − 1 (or v̄ − 1) the expansion about the disk is used.
 PE_ASYMPTOTIC = 1e-6
@@ -53,10 +54,6 @@ MAX_RESOLUTION = Resolution(48, 48)
 MAX_NEWTON, MAX_BISECT = 8, 80
 #: Safety factor on the slopes of the branch in the error bounds.
 SLOPE_SAFETY = 1.1
-#: Grid of the off-axis check of each result (`unit.off_axis_minimum`, (n − 1)² points): at n = 60
-#: and n = 30 alike the grid's smallest ratio lies on the axis for every ζ from 0.9999 to ζ∞
-#: (measured), so the coarser grid gives the same verdict at a quarter of the cost.
-OFF_AXIS_GRID = 30
 
 _STATUS = {
     0: "converged: estimated relative error of every field within rtol",

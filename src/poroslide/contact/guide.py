@@ -22,7 +22,7 @@ x = −ζ (there P = 0; for ζ > ζ∞ P < 0 just inside the apex, so min P on t
 trailing axis is < 0; for ζ < ζ∞ it is > 0). It is stored with the roots found at
 three resolutions as its convergence check.
 
-Regenerate with ``python -m poroslide.contact.guide`` (about a minute);
+Regenerate with ``python -m poroslide.contact.guide`` (about 10 s);
 `tests/test_contact_guide.py` checks the shipped file against fresh solves.
 """
 

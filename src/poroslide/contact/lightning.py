@@ -97,18 +97,22 @@ def _arnoldi(Z: np.ndarray, degree: int):
     coefficients. Classical Gram–Schmidt with one reorthogonalisation (CGS2).
     """
     M = len(Z)
-    Q = np.empty((M, degree + 1), dtype=complex)
+    # rows of Qt are the basis vectors; their real views (2M reals) make Re Q^H q and the
+    # update real matrix-vector products over contiguous rows
+    Qt = np.empty((degree + 1, M), dtype=complex)
+    Qv = Qt.view(float)
     H = np.zeros((degree + 1, degree))
-    Q[:, 0] = 1.0
+    Qt[0] = 1.0
     for k in range(degree):
-        q = Z * Q[:, k]
+        q = Z * Qt[k]
+        qv = q.view(float)
         for _ in range(2):
-            c = (np.conj(q) @ Q[:, : k + 1]).real / M  # Re Q^H q, conjugating the vector, not Q
+            c = (Qv[: k + 1] @ qv) / M  # Re Q^H q
             H[: k + 1, k] += c
-            q = q - Q[:, : k + 1] @ c
-        H[k + 1, k] = np.sqrt(np.vdot(q, q).real / M)
-        Q[:, k + 1] = q / H[k + 1, k]
-    return Q, H
+            qv -= c @ Qv[: k + 1]
+        H[k + 1, k] = np.sqrt((qv @ qv) / M)
+        np.divide(q, H[k + 1, k], out=Qt[k + 1])
+    return Qt.T, H
 
 
 def _arnoldi_eval(z: np.ndarray, H: np.ndarray) -> np.ndarray:
@@ -149,69 +153,130 @@ def _pole_terms(z: np.ndarray, poles: np.ndarray, beta: np.ndarray, power: int =
     return sign * np.concatenate([a + b, 1j * (a - b)], axis=1)
 
 
-#: Points per block of `_evaluate` (the basis of one block stays in cache).
+#: Points per block of `_evaluate` (the arrays of one block stay in cache).
 EVAL_BLOCK = 2048
-#: Up to this many points × pole terms, `_evaluate` sums the poles as one matrix product
+#: Up to this many points × pole pairs, `_evaluate` sums the poles as one matrix product
 #: (fewer, larger numpy operations; faster for the small point sets of the root finds).
-POLE_MATRIX_MAX = 40_000
+POLE_MATRIX_MAX = 20_000
+@lru_cache(maxsize=8)
+def _leja_points(m: int) -> np.ndarray:
+    """The first m Leja points of the unit disk from z = 1: exp(2πi v_k), v_k the base-2 van der
+    Corput sequence (0, 1/2, 1/4, 3/4, …; read-only, cached). D(ζ) lies in the closed unit disk,
+    its front arc on the unit circle."""
+    v = np.zeros(m)
+    k = np.arange(m)
+    f = 0.5
+    while np.any(k):
+        v += f * (k & 1)
+        k >>= 1
+        f *= 0.5
+    out = np.exp(2j * np.pi * v)
+    out.setflags(write=False)
+    return out
 
 
-def _evaluate(z, H, coef, poles, beta, *, derivative: bool, both: bool = False):
-    """f(z), or f'(z), or both (`both`), of real coefficients `coef` on the basis of `HarmonicFit`.
+def _newton_form(H: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The polynomial part p = Σ c_k q_k of a fit in Newton form at the Leja points of the unit
+    disk: (nodes z_j, divided differences a_j), p(z) = a_0 + (z − z_0)(a_1 + (z − z_1)(a_2 + …)).
 
-    Sums term by term, without forming the basis matrix of all points: the Arnoldi
-    recurrence for the polynomial part, in blocks of EVAL_BLOCK points (memory
-    O(degree · EVAL_BLOCK)), and each pole pair as β (γ/(z − p) + γ̄/(z − p̄)) with
-    γ = c₁ + i c₂ (the two real unknowns of the pair).
+    Evaluating it costs O(degree) per point against O(degree²) for the Arnoldi recurrence.
+    Newton interpolation at Leja points is stable on the disk (L. Reichel, "Newton interpolation
+    at Leja points", BIT 30 (1990) 332–346), and |p| ≤ 1 on the unit circle for these fits:
+    measured against the recurrence on and inside ∂D(ζ), |Δp| ≤ 3.3e-15 for ζ from 0.4 to
+    0.99 and degree 35 to 48 (tests/test_contact.py checks it).
+    """
+    nodes = _leja_points(H.shape[1] + 1)
+    a = (_arnoldi_eval(nodes, H) @ c).astype(complex)
+    m = len(nodes)
+    for j in range(1, m):
+        a[j:] = (a[j:] - a[j - 1 : m - 1]) / (nodes[j:] - nodes[: m - j])
+    return nodes, a
+
+
+def _pair_coefficients(coef_poles, poles, beta):
+    """(s, A, B) of the pole pairs: with p = i s (poles on the imaginary axis) and γ = c₁ + i c₂
+    the pair's two real unknowns (`coef_poles` holds the c₁ of all pairs, then the c₂),
+    β (γ/(z − p) + γ̄/(z − p̄)) = (A z − B) / ((z − p)(z − p̄)), A = 2 Re βγ, B = 2 s Im βγ:
+    one complex division per pair instead of two."""
+    n = len(poles)
+    g = beta * (coef_poles[:n] + 1j * coef_poles[n:])
+    s = poles.imag
+    return s, 2.0 * g.real, 2.0 * s * g.imag
+
+
+#: Up to this many points, `_evaluate` works in Python complex scalars (no numpy call overhead:
+#: the root finds' one-point evaluations).
+SCALAR_MAX = 2
+
+
+def _evaluate_scalars(z, nodes, newton, pairs, derivative, both):
+    s, A, B = (v.tolist() for v in pairs)
+    nodes, newton = nodes.tolist(), newton.tolist()
+    out, out_d = [], []
+    for zz in z.tolist():
+        f, fp = newton[-1], 0j
+        for zk, ak in zip(nodes[-2::-1], newton[-2::-1]):
+            t = zz - zk
+            fp = fp * t + f
+            f = f * t + ak
+        for sj, aj, bj in zip(s, A, B):
+            r = 1.0 / ((zz - 1j * sj) * (zz + 1j * sj))
+            u = (aj * zz - bj) * r
+            f += u
+            fp += (aj - 2.0 * zz * u) * r
+        out.append(f)
+        out_d.append(fp)
+    out, out_d = np.array(out, dtype=complex), np.array(out_d, dtype=complex)
+    if both:
+        return out, out_d
+    return out_d if derivative else out
+
+
+def _evaluate(z, nodes, newton, coef_poles, poles, beta, *, derivative: bool, both: bool = False):
+    """f(z), or f'(z), or both (`both`), of a `HarmonicFit`: its polynomial part in Newton form
+    (`nodes`, `newton`; see `_newton_form`), and its pole pairs (`_pair_coefficients`).
+
+    In blocks of EVAL_BLOCK points; up to SCALAR_MAX points in Python scalars.
     """
     derivative = derivative or both
-    degree = H.shape[1]
-    n = len(poles)
-    c = coef[: degree + 1]
-    gb = beta * (coef[degree + 1 : degree + 1 + n] + 1j * coef[degree + 1 + n :])
-    p_all, g_all = np.concatenate([poles, np.conj(poles)]), np.concatenate([gb, np.conj(gb)])
-    cols = [(H[: k + 1, k], H[k + 1, k]) for k in range(degree)]
+    pairs = _pair_coefficients(coef_poles, poles, beta)
+    if len(z) <= SCALAR_MAX:
+        return _evaluate_scalars(z, nodes, newton, pairs, derivative, both)
+    s, A, B = pairs
+    last = newton[-1]
     out = np.empty(len(z), dtype=complex)
     out_d = np.empty(len(z), dtype=complex) if both else None
-    for s in range(0, len(z), EVAL_BLOCK):
-        zb = z[s : s + EVAL_BLOCK]
-        # the real coefficients of the recurrence act on real and imaginary parts alike: real
-        # views (degree + 1, 2 × points) halve the work of the products with H
-        Q = np.empty((degree + 1, len(zb)), dtype=complex)
-        Qv = Q.view(float)
-        Q[0] = 1.0
-        if derivative:
-            D = np.empty_like(Q)
-            Dv = D.view(float)
-            D[0] = 0.0
-        for k, (hk, hd) in enumerate(cols):
-            np.multiply(zb, Q[k], out=Q[k + 1])
-            Qv[k + 1] -= hk @ Qv[: k + 1]
-            Qv[k + 1] /= hd
+    for k in range(0, len(z), EVAL_BLOCK):
+        zb = z[k : k + EVAL_BLOCK]
+        f = np.full(len(zb), last, dtype=complex)
+        fp = np.zeros(len(zb), dtype=complex) if derivative else None
+        t = np.empty_like(f)
+        for zk, ak in zip(nodes[-2::-1], newton[-2::-1]):
+            np.subtract(zb, zk, out=t)
             if derivative:
-                np.multiply(zb, D[k], out=D[k + 1])
-                D[k + 1] += Q[k]
-                Dv[k + 1] -= hk @ Dv[: k + 1]
-                Dv[k + 1] /= hd
-        f = (c @ Qv).view(complex) if (both or not derivative) else None
-        fp = (c @ Dv).view(complex) if derivative else None
-        if len(zb) * len(p_all) <= POLE_MATRIX_MAX:
-            R = 1.0 / (zb[:, None] - p_all[None, :])
-            if f is not None:
-                f += R @ g_all
-            if fp is not None:
-                fp -= (R * R) @ g_all
+                fp *= t
+                fp += f
+            f *= t
+            f += ak
+        if len(zb) * len(s) <= POLE_MATRIX_MAX:
+            # (z − p)(z − p̄) as a product: no cancellation next to the poles
+            R = 1.0 / ((zb[:, None] - 1j * s[None, :]) * (zb[:, None] + 1j * s[None, :]))
+            RA, RB = R @ A, R @ B
+            f += zb * RA - RB
+            if derivative:
+                R2 = R * R
+                fp += RA - 2.0 * zb * (zb * (R2 @ A) - R2 @ B)
         else:
-            for p, g in zip(p_all, g_all):
-                r = 1.0 / (zb - p)
-                if f is not None:
-                    f += g * r
-                if fp is not None:
-                    fp -= g * (r * r)
+            for sj, aj, bj in zip(s, A, B):
+                r = 1.0 / ((zb - 1j * sj) * (zb + 1j * sj))
+                u = (aj * zb - bj) * r
+                f += u
+                if derivative:
+                    fp += (aj - 2.0 * zb * u) * r
         if both:
-            out[s : s + EVAL_BLOCK], out_d[s : s + EVAL_BLOCK] = f, fp
+            out[k : k + EVAL_BLOCK], out_d[k : k + EVAL_BLOCK] = f, fp
         else:
-            out[s : s + EVAL_BLOCK] = fp if derivative else f
+            out[k : k + EVAL_BLOCK] = fp if derivative else f
     return (out, out_d) if both else out
 
 
@@ -236,23 +301,32 @@ class HarmonicFit:
     beta: np.ndarray
     coef: np.ndarray
     residual: float
+    #: the polynomial part in Newton form (`_newton_form`): Leja nodes and divided differences
+    nodes: np.ndarray
+    newton: np.ndarray
     #: f at the upper-half nodes of `quadrature.boundary_rule(zeta)` (None if not kept)
     boundary_f: np.ndarray | None = None
+    #: f at the `extra` points of `fit_harmonic` (None if none were asked for)
+    extra_f: np.ndarray | None = None
+
+    @property
+    def _pole_coef(self) -> np.ndarray:
+        return self.coef.real[self.H.shape[1] + 1 :]
 
     def analytic(self, z) -> np.ndarray:
         """f(z) (complex), whose real part is h."""
         z = np.asarray(z, dtype=complex)
-        return _evaluate(z.ravel(), self.H, self.coef.real, self.poles, self.beta, derivative=False).reshape(z.shape)
+        return _evaluate(z.ravel(), self.nodes, self.newton, self._pole_coef, self.poles, self.beta, derivative=False).reshape(z.shape)
 
     def derivative(self, z) -> np.ndarray:
         """f'(z); ∂h/∂x = Re f', ∂h/∂y = −Im f'."""
         z = np.asarray(z, dtype=complex)
-        return _evaluate(z.ravel(), self.H, self.coef.real, self.poles, self.beta, derivative=True).reshape(z.shape)
+        return _evaluate(z.ravel(), self.nodes, self.newton, self._pole_coef, self.poles, self.beta, derivative=True).reshape(z.shape)
 
     def analytic_and_derivative(self, z) -> tuple[np.ndarray, np.ndarray]:
         """(f(z), f'(z)) in one pass of the recurrence."""
         z = np.asarray(z, dtype=complex)
-        f, fp = _evaluate(z.ravel(), self.H, self.coef.real, self.poles, self.beta, derivative=True, both=True)
+        f, fp = _evaluate(z.ravel(), self.nodes, self.newton, self._pole_coef, self.poles, self.beta, derivative=True, both=True)
         return f.reshape(z.shape), fp.reshape(z.shape)
 
     def __call__(self, z) -> np.ndarray:
@@ -303,17 +377,29 @@ def fit_check_points(zeta: float) -> tuple[np.ndarray, int]:
     return z, len(upper)
 
 
-def fit_harmonic(zeta: float, data, resolution: Resolution, *, n_uniform: int | None = None) -> HarmonicFit:
+def uniform_samples(degree: int) -> int:
+    """Evenly spaced fitting samples per arc (besides those clustered toward the junctions).
+
+    Measured over 33 ζ from 1 − 1e-8 to ζ∞ + 1e-6 at degree 21–48: 3·degree + 20 leaves the
+    misfit where 4·degree + 40 (the earlier choice, 30 % more rows) had it (median ratio
+    1.00–1.07, the largest misfit of each degree within 4 %; larger ratios only where both are
+    rounding, ≤ 3e-15).
+    """
+    return 3 * degree + 20
+
+
+def fit_harmonic(zeta: float, data, resolution: Resolution, *, n_uniform: int | None = None,
+                 extra=None) -> HarmonicFit:
     """Least-squares lightning fit of h = data(z) on ∂D(ζ).
 
     `data` maps complex boundary points to real values and must be even in y. The fit
     keeps f at the upper-half nodes of `quadrature.boundary_rule` (`HarmonicFit.boundary_f`),
-    evaluated with its check set.
+    evaluated with its check set, and at the points `extra` if given (`HarmonicFit.extra_f`).
     """
     beta = pole_offsets(resolution.poles)
     poles = 1j * (1.0 + beta)
     if n_uniform is None:
-        n_uniform = 4 * resolution.degree + 40
+        n_uniform = uniform_samples(resolution.degree)
     Z = _upper_boundary_samples(zeta, beta, n_uniform)
     Q, H = _arnoldi(Z, resolution.degree)
     front_terms = _sample_layout(len(beta), n_uniform)[3]  # the front rows do not depend on ζ
@@ -321,8 +407,11 @@ def fit_harmonic(zeta: float, data, resolution: Resolution, *, n_uniform: int | 
     terms = np.concatenate([front_terms, _pole_terms(Z[nf:], poles, beta)])
     A = np.concatenate([Q, terms], axis=1).real
     coef, *_ = scipy.linalg.lstsq(A, data(Z), lapack_driver="gelsy", check_finite=False)
-    fit = HarmonicFit(zeta, resolution, H, poles, beta, coef.astype(complex), np.nan)
+    nodes, newton = _newton_form(H, coef[: resolution.degree + 1])
+    fit = HarmonicFit(zeta, resolution, H, poles, beta, coef.astype(complex), np.nan, nodes, newton)
     zc, nb = fit_check_points(zeta)
-    f = fit.analytic(zc)
+    nc = len(zc)
+    f = fit.analytic(zc if extra is None else np.concatenate([zc, np.ravel(extra)]))
     f.setflags(write=False)
-    return replace(fit, residual=float(np.max(np.abs(f.real - data(zc)))), boundary_f=f[:nb])
+    return replace(fit, residual=float(np.max(np.abs(f[:nc].real - data(zc)))), boundary_f=f[:nb],
+                   extra_f=None if extra is None else f[nc:])

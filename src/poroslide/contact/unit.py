@@ -16,8 +16,8 @@ P = x(1 − |s|²) is used (`DiskSolution`).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from functools import cached_property
+from dataclasses import dataclass, replace
+from functools import cached_property, lru_cache
 
 import numpy as np
 
@@ -85,6 +85,8 @@ class UnitSolution:
     P_min: float
     IP: float
     I0: float
+    #: (min ratio, where) on the grid of `off_axis_minimum` at n = OFF_AXIS_GRID, or None
+    off_axis: tuple[float, complex] | None = None
 
     @property
     def residual(self) -> float:
@@ -139,36 +141,52 @@ class UnitSolution:
         return nodal_angle(self)
 
 
-def _ratio_on_axis(sol_P, x):
-    P = sol_P(x + 0j)
+def _ratio(x, P):
+    """(1 − x²)/(−P) where P < 0, else inf."""
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.where(P < 0, (1 - x * x) / -P, np.inf)
+
+
+def _ratio_on_axis(sol_P, x):
+    return _ratio(x, sol_P(x + 0j))
 
 
 #: Zoom rounds and points per round of the axis minimisation (each round shrinks the
 #: bracket 64-fold; the last parabola, through samples ~1e-6 apart, leaves |ΔV|/V ≲ 1e-20).
 AXIS_ZOOM_ROUNDS, AXIS_ZOOM_POINTS = 2, 129
+#: Grid of the off-axis check of each solution (`off_axis_minimum`, (n − 1)² points): at n = 60
+#: and n = 30 alike the grid's smallest ratio lies on the axis for every ζ from 0.9999 to ζ∞
+#: (measured), so the coarser grid gives the same verdict at a quarter of the cost.
+OFF_AXIS_GRID = 30
 
 
-def _axis_minimum(zeta, P, dPdx=None):
-    """Minimise (1 − x²)/(−P) over y = 0, −ζ < x < 0; returns (V, x_min, P_min).
-
-    A scan (graded toward the apex x = −ζ, where the minimiser moves as ζ → ζ∞) is
-    followed by vectorised zoom rounds around the smallest sample and a parabola
-    through the smallest sample of the last round and its neighbours; `dPdx` is accepted
-    for compatibility and unused.
-    """
+@lru_cache(maxsize=64)
+def _axis_scan(zeta: float) -> np.ndarray:
+    """The scan of `_axis_minimum`: −ζ < x < 0, graded toward the apex x = −ζ (read-only)."""
     d = np.concatenate([np.logspace(-13, np.log10(zeta), 160), np.linspace(0, zeta, 161)[1:-1]])
     x = np.unique(-zeta + d)
     x = x[(x > -zeta) & (x < 0)]
-    R = _ratio_on_axis(P, x)
+    x.setflags(write=False)
+    return x
+
+
+def _axis_minimum(zeta, P, dPdx=None, *, scan_P=None):
+    """Minimise (1 − x²)/(−P) over y = 0, −ζ < x < 0; returns (V, x_min, P_min).
+
+    A scan (`_axis_scan`, graded toward the apex x = −ζ, where the minimiser moves as ζ → ζ∞;
+    `scan_P` gives P there if already evaluated) is followed by vectorised zoom rounds around
+    the smallest sample and a parabola through the smallest sample of the last round and its
+    neighbours; `dPdx` is accepted for compatibility and unused.
+    """
+    x = _axis_scan(zeta)
+    R = _ratio(x, P(x + 0j) if scan_P is None else scan_P)
     k = int(np.argmin(R))
     if not np.isfinite(R[k]):
         raise ContactSolverError(
             f"P ≥ 0 on the whole trailing axis for zeta={zeta!r}: no sliding contact exists "
             "(zeta is at or below the limit zeta_inf of the branch)"
         )
-    lo, hi, x_best = x[max(k - 1, 0)], x[min(k + 1, len(x) - 1)], x[k]
+    lo, hi, x_best, r_best = x[max(k - 1, 0)], x[min(k + 1, len(x) - 1)], x[k], R[k]
     r3 = None
     for _ in range(AXIS_ZOOM_ROUNDS):
         xs = np.linspace(lo, hi, AXIS_ZOOM_POINTS)
@@ -177,7 +195,7 @@ def _axis_minimum(zeta, P, dPdx=None):
         if not np.isfinite(Rs[j]):
             r3 = None
             break
-        x_best = xs[j]
+        x_best, r_best = xs[j], Rs[j]
         lo, hi = xs[max(j - 1, 0)], xs[min(j + 1, len(xs) - 1)]
         r3 = Rs[[max(j - 1, 0), j, min(j + 1, len(xs) - 1)]] if 0 < j < len(xs) - 1 else None
     xm = float(x_best)
@@ -195,9 +213,30 @@ def _axis_minimum(zeta, P, dPdx=None):
     return (1 - xm * xm) / -pm, xm, pm
 
 
+@lru_cache(maxsize=64)
+def _off_axis_grid(zeta: float, n: int) -> np.ndarray:
+    """The polar grid of `off_axis_minimum` on the trailing half ((n − 1)² points, read-only)."""
+    th = np.linspace(0.5 * np.pi, np.pi, n)[1:]
+    r = np.linspace(0, 1, n + 1)[1:-1]
+    rho = domain.polar_radius(th, zeta)
+    z = (rho[:, None] * r[None, :]) * np.exp(1j * th[:, None])
+    z.setflags(write=False)
+    return z
+
+
+def _grid_minimum(z, P) -> tuple[float, complex]:
+    with np.errstate(divide="ignore", invalid="ignore"):
+        R = np.where(P < 0, (1 - np.abs(z) ** 2) / -P, np.inf)
+    k = np.unravel_index(np.argmin(R), R.shape)
+    return float(R[k]), complex(z[k])
+
+
 @single_threaded
 def solve_unit(zeta: float, resolution: Resolution | None = None) -> DiskSolution | UnitSolution:
     """Solve the unit problem on D(ζ), 0 < ζ ≤ 1.
+
+    The fit's check pass also evaluates P on the scan of `_axis_minimum` and on the grid of
+    `off_axis_minimum` (one evaluation instead of three).
 
     Raises
     ------
@@ -207,17 +246,19 @@ def solve_unit(zeta: float, resolution: Resolution | None = None) -> DiskSolutio
     if zeta == 1.0:
         return DiskSolution()
     resolution = resolution or Resolution(30, 30)
-    fit = fit_harmonic(zeta, _data, resolution)
+    xs, grid = _axis_scan(zeta), _off_axis_grid(zeta, OFF_AXIS_GRID)
+    extra = np.concatenate([xs + 0j, grid.ravel()])
+    fit = fit_harmonic(zeta, _data, resolution, extra=extra)
+    P_extra = -extra.real * np.abs(extra) ** 2 + fit.extra_f.real
 
     def P(z):
         return -z.real * np.abs(z) ** 2 + fit(z)
 
-    def dPdx(x):
-        return -3 * x * x + fit.derivative(np.array([x + 0j]))[0].real
-
-    V, xm, pm = _axis_minimum(zeta, P, dPdx)
+    V, xm, pm = _axis_minimum(zeta, P, scan_P=P_extra[: len(xs)])
+    off_axis = _grid_minimum(grid, P_extra[len(xs) :].reshape(grid.shape))
     IP = -domain.integral_x_r2(zeta) + boundary_integral_h(fit)
-    return UnitSolution(zeta, fit, V, xm, pm, IP, domain.integral_network(zeta))
+    return UnitSolution(zeta, replace(fit, extra_f=None), V, xm, pm, IP, domain.integral_network(zeta),
+                        off_axis=off_axis)
 
 
 def boundary_integral_h(fit: HarmonicFit) -> float:
@@ -234,44 +275,61 @@ def off_axis_minimum(sol, n: int = 60) -> tuple[float, complex]:
     """Smallest ratio (1 − |s|²)/(−P) on a polar grid of the trailing half.
 
     A diagnostic for the assumption that the minimiser lies on y = 0; returns
-    (min ratio, where).
+    (min ratio, where). At n = OFF_AXIS_GRID, the value `solve_unit` found with its fit.
     """
-    th = np.linspace(0.5 * np.pi, np.pi, n)[1:]
-    r = np.linspace(0, 1, n + 1)[1:-1]
-    rho = domain.polar_radius(th, sol.zeta)
-    z = (rho[:, None] * r[None, :]) * np.exp(1j * th[:, None])
-    P = sol.P(z)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        R = np.where(P < 0, (1 - np.abs(z) ** 2) / -P, np.inf)
-    k = np.unravel_index(np.argmin(R), R.shape)
-    return float(R[k]), complex(z[k])
+    if n == OFF_AXIS_GRID and getattr(sol, "off_axis", None) is not None:
+        return sol.off_axis
+    z = _off_axis_grid(sol.zeta, n)
+    return _grid_minimum(z, sol.P(z))
 
 
-def nodal_angle(sol) -> float | None:
+def _radial_derivative(sol, th, grad=None):
+    """∂P/∂r on ∂D at polar angles th (from ∇P there, if given)."""
+    th = np.atleast_1d(np.asarray(th, dtype=float))
+    e = np.exp(1j * th)
+    gx, gy = sol.grad_P(domain.polar_radius(th, sol.zeta) * e) if grad is None else grad
+    return gx * e.real + gy * e.imag
+
+
+@lru_cache(maxsize=1)
+def _nodal_scan_angles() -> np.ndarray:
+    half = 0.5 * np.pi
+    d = np.logspace(-15, np.log10(half) - 1e-9, 90)
+    th = np.unique(np.concatenate([half - d[::-1], [half], half + d]))
+    th = th[(th > 0) & (th < np.pi)]
+    th.setflags(write=False)
+    return th
+
+
+def _nodal_scan_points(zeta: float) -> np.ndarray:
+    th = _nodal_scan_angles()
+    return domain.polar_radius(th, zeta) * np.exp(1j * th)
+
+
+#: Tolerance of θ_c (`nodal_angle`): J moves by ≤ its rounding when θ_c moves by 1e-8 (measured
+#: at ζ = 0.95, 0.8, 0.6, 0.45), so 1e-12 leaves a margin of 10⁴.
+THETA_C_XTOL = 1e-12
+
+
+def nodal_angle(sol, scan_grad=None) -> float | None:
     """Polar angle θ_c ∈ (0, π) where the nodal line of P (P = 0 inside) meets ∂D, upper half.
 
     On ∂D P = 0, so ∇P is normal there; the nodal line ends where the radial
     derivative of P on the boundary changes sign (negative on the front, where
     P > 0 inside; positive at the rear apex, where P < 0). None if no sign change.
+    A scan graded toward the junction (`_nodal_scan_points`; `scan_grad` gives ∇P there if
+    already evaluated) brackets it, Brent's method finds it to THETA_C_XTOL.
     """
-    def g(th):
-        th = np.atleast_1d(np.asarray(th, dtype=float))
-        e = np.exp(1j * th)
-        gx, gy = sol.grad_P(domain.polar_radius(th, sol.zeta) * e)
-        return gx * e.real + gy * e.imag
-
-    half = 0.5 * np.pi
-    d = np.logspace(-15, np.log10(half) - 1e-9, 90)
-    th = np.unique(np.concatenate([half - d[::-1], [half], half + d]))
-    th = th[(th > 0) & (th < np.pi)]
-    gs = g(th)
+    th = _nodal_scan_angles()
+    gs = _radial_derivative(sol, th, scan_grad)
     k = np.nonzero((gs[:-1] < 0) & (gs[1:] >= 0))[0]
     if len(k) == 0:
         return None
     from scipy.optimize import brentq  # imported on first use: scipy.optimize costs ~0.15 s to import
 
     k = int(k[-1])
-    return float(brentq(lambda t: float(g(t)[0]), th[k], th[k + 1], xtol=1e-15, rtol=4 * np.finfo(float).eps))
+    return float(brentq(lambda t: float(_radial_derivative(sol, t)[0]), th[k], th[k + 1], xtol=THETA_C_XTOL,
+                        rtol=4 * np.finfo(float).eps))
 
 
 #: Bound on what the bracket of a cut may still change in one slice integral of `_abs_moment`
@@ -293,12 +351,19 @@ def _first_zero(sol, a, b, n_samples, n_iter=60):
     """
     u = np.linspace(0, 1, n_samples + 1)[1:]
     d = b - a
-    sign = np.sign(sol.P(a[:, None] + u[None, :] * d[:, None]))
-    pos = sign >= 0
+    Ps = sol.P(a[:, None] + u[None, :] * d[:, None])
+    pos = Ps >= 0
     has = pos.any(axis=1)
     k = np.argmax(pos, axis=1)
     lo = np.where(k > 0, u[np.maximum(k - 1, 0)], 0.0)
     hi = np.where(has, u[k], 1.0)
+    # start: the secant of P(u)/u through the bracketing samples (the midpoint where lo = 0)
+    rows = np.arange(len(a))
+    g_lo = Ps[rows, np.maximum(k - 1, 0)] / np.where(k > 0, lo, 1.0)
+    g_hi = Ps[rows, k] / hi
+    with np.errstate(divide="ignore", invalid="ignore"):
+        start = lo + (hi - lo) * g_lo / (g_lo - g_hi)
+    start = np.where((k > 0) & np.isfinite(start) & (start > lo) & (start < hi), start, 0.5 * (lo + hi))
     first = np.nonzero(has & (k == 0))[0]
     if len(first):
         # P ≥ 0 from the first sample on: the zero lies in (0, u[0]), often very close to 0
@@ -310,20 +375,17 @@ def _first_zero(sol, a, b, n_samples, n_iter=60):
         found = neg.any(axis=1)
         lo[first] = np.where(found, ug[j], 0.0)
         hi[first] = np.where(found, np.where(j > 0, ug[np.maximum(j - 1, 0)], u[0]), ug[-1])
-    x = np.where(has, 0.5 * (lo + hi), 1.0)
+        start[first] = 0.5 * (lo[first] + hi[first])
+    x = np.where(has, start, 1.0)
     idx = np.nonzero(has)[0]
     lo, hi = lo[idx], hi[idx]
-    ui = 0.5 * (lo + hi)
+    ui = start[idx]
     for _ in range(n_iter):
         if len(idx) == 0:
             break
         ai, di = a[idx], d[idx]
         z = ai + ui * di
-        if hasattr(sol, "P_and_grad"):
-            f, (gx, gy) = sol.P_and_grad(z)
-        else:
-            f = sol.P(z)
-            gx, gy = sol.grad_P(z)
+        f, (gx, gy) = _P_and_grad(sol, z)
         df = gx * di.real + gy * di.imag
         neg = f < 0
         lo, hi = np.where(neg, ui, lo), np.where(neg, hi, ui)
@@ -365,7 +427,14 @@ def _whole_moment_polar(sol, n: int = J_NODES) -> float:
     return 2.0 * float(np.sum(w * np.abs(zz.real) * sol.P(zz)))
 
 
-def _whole_moment(sol, n: int = quadrature.NODES_PER_PANEL) -> float:
+def _whole_moment_nodes(zeta: float, n: int):
+    """Upper-half nodes and dz-weights of `_whole_moment`'s rule."""
+    z, dz = quadrature.boundary_rule(zeta, n)
+    up = z.imag > 0
+    return z[up], dz[up]
+
+
+def _whole_moment(sol, n: int = quadrature.NODES_PER_PANEL, values=None) -> float:
     """∫∫_D |x| P dA with P = −x|s|² + h, h harmonic, as a boundary integral.
 
     The polynomial part is exact: −∫∫ x|x||s|² dA = −π/12 + πζ³(3ζ² + 1)/48. For h, Green's
@@ -373,24 +442,43 @@ def _whole_moment(sol, n: int = quadrature.NODES_PER_PANEL) -> float:
     ∫∫ |x| h dA = ∮ (h ∂ₙψ − ψ ∂ₙh) ds, with ∂ₙψ ds = (x|x|/2) Im dz and
     ∂ₙh ds = hₓ Im dz − h_y Re dz, on `quadrature.boundary_rule(ζ, n)` (graded toward the
     junctions, where the weight |x|³ also vanishes). h and ∇h come from P and ∇P (any
-    solution with `P` and `grad_P`); the rule's lower half mirrors the upper half (h even in y).
+    solution with `P` and `grad_P`; `values` = (P, (P_x, P_y)) at `_whole_moment_nodes` if
+    already evaluated); the rule's lower half mirrors the upper half (h even in y).
     """
     zeta = sol.zeta
     poly = -np.pi / 12.0 + np.pi * zeta**3 * (3.0 * zeta**2 + 1.0) / 48.0
-    z, dz = quadrature.boundary_rule(zeta, n)
-    up = z.imag > 0
-    z, dz = z[up], dz[up]
+    z, dz = _whole_moment_nodes(zeta, n)
     x, y = z.real, z.imag
-    fit = getattr(sol, "fit", None)
-    if fit is not None and n == quadrature.NODES_PER_PANEL and fit.boundary_f is not None:
-        h = fit.boundary_f.real  # the fit kept f at these nodes
+    if values is None:
+        fit = getattr(sol, "fit", None)
+        if fit is not None and n == quadrature.NODES_PER_PANEL and fit.boundary_f is not None:
+            Pz = fit.boundary_f.real - x * (x * x + y * y)  # the fit kept f at these nodes
+        else:
+            Pz = sol.P(z)
+        gx, gy = sol.grad_P(z)
     else:
-        h = sol.P(z) + x * (x * x + y * y)
-    gx, gy = sol.grad_P(z)
+        Pz, (gx, gy) = values
+    h = Pz + x * (x * x + y * y)
     hx, hy = gx + 3.0 * x * x + y * y, gy + 2.0 * x * y
     ax = np.abs(x)
     integrand = h * (0.5 * x * ax) * dz.imag - (ax**3 / 6.0) * (hx * dz.imag - hy * dz.real)
     return float(poly + 2.0 * np.sum(integrand))
+
+
+def _P_and_grad(sol, z):
+    if hasattr(sol, "P_and_grad"):
+        return sol.P_and_grad(z)
+    return sol.P(z), sol.grad_P(z)
+
+
+@lru_cache(maxsize=8)
+def _unit_graded_rule(n: int):
+    """Gauss rule of n points per panel on [0, 1], panels graded toward 1 (ratio 0.15, smallest
+    1e-9): scaled to [0, L] for the y- and t-rules of `_abs_moments` (read-only; cached)."""
+    g, w = quadrature.panel_rule(quadrature.graded_panels(1.0, grading=0.15, smallest=1e-9), n)
+    g.setflags(write=False)
+    w.setflags(write=False)
+    return g, w
 
 
 def _theta_c(sol) -> float | None:
@@ -402,7 +490,7 @@ def _abs_moment(sol, n: int = J_NODES, n_samples: int = 16) -> float:
     return _abs_moments(sol, (n,), n_samples)[0][0]
 
 
-def _abs_moments(sol, ns=(J_NODES,), n_samples: int = 16) -> list[tuple[float, float]]:
+def _abs_moments(sol, ns=(J_NODES,), n_samples: int = 8) -> list[tuple[float, float]]:
     """∫∫_D |P x| dA = ∫∫_D |x| P dA + 2 ∫∫_{D−} x P dA, D− = {P < 0} (in x < 0), as boundary
     integrals only, by one rule of n Gauss points per panel for each n in `ns`; the rules share
     one root find and one evaluation of ∇P.
@@ -428,6 +516,16 @@ def _abs_moments(sol, ns=(J_NODES,), n_samples: int = 16) -> list[tuple[float, f
     """
     zeta = sol.zeta
     half = 0.5 * np.pi
+    # one evaluation of P and ∇P for the whole-moment rules and the scan of θ_c
+    nodes = [_whole_moment_nodes(zeta, n - 2)[0] for n in ns]
+    need_tc = isinstance(sol, UnitSolution) and "theta_c" not in sol.__dict__
+    pts = nodes + ([_nodal_scan_points(zeta)] if need_tc else [])
+    Pv, (Gx, Gy) = _P_and_grad(sol, np.concatenate(pts))
+    cuts = np.cumsum([0] + [len(z) for z in pts])
+    values = [(Pv[a:b], (Gx[a:b], Gy[a:b])) for a, b in zip(cuts[:-1], cuts[1:])]
+    if need_tc:
+        sol.__dict__["theta_c"] = nodal_angle(sol, scan_grad=values[-1][1])
+    wholes = [_whole_moment(sol, n - 2, v) for n, v in zip(ns, values)]
     tc = _theta_c(sol)
     # ζ so close to 1 that θ_c is within the scan's 1e-10 of π/2: D− is the rear half up to the
     # junction (the slices find the nodal line next to x = 0)
@@ -435,9 +533,9 @@ def _abs_moments(sol, ns=(J_NODES,), n_samples: int = 16) -> list[tuple[float, f
     length_t = np.arcsin(yc)  # π − t_c
     rules, a, zr = [], [], []
     for n in ns:
-        g, wy = quadrature.panel_rule(quadrature.graded_panels(yc, grading=0.15, smallest=1e-9 * yc), n)
-        s, ws = quadrature.panel_rule(quadrature.graded_panels(length_t, grading=0.15, smallest=1e-9 * length_t), n)
-        t = np.pi - s  # graded toward t_c
+        g, w = _unit_graded_rule(n)
+        g, wy, ws = yc * g, yc * w, length_t * w
+        t = np.pi - length_t * _unit_graded_rule(n)[0]  # graded toward t_c
         rules.append((len(g), wy, len(t), t, ws))
         a.append(-zeta * np.sqrt(np.maximum(1.0 - g * g, 0.0)) + 1j * g)
         zr.append(domain.rear_arc(t, zeta))
@@ -445,13 +543,9 @@ def _abs_moments(sol, ns=(J_NODES,), n_samples: int = 16) -> list[tuple[float, f
     b = 1j * a.imag
     cut = _first_zero(sol, a, b, n_samples)
     zc = np.where(cut >= 1.0, b, a + cut * (b - a))
-    zs = np.concatenate([zc] + zr)
-    if hasattr(sol, "P_and_grad"):
-        Ps, (gx, gy) = sol.P_and_grad(zs)
-    else:
-        Ps, (gx, gy) = sol.P(zs), sol.grad_P(zs)
+    Ps, (gx, gy) = _P_and_grad(sol, np.concatenate([zc] + zr))
     out, i, j = [], 0, len(zc)
-    for n, (ny, wy, nt, t, ws) in zip(ns, rules):
+    for n, whole, (ny, wy, nt, t, ws) in zip(ns, wholes, rules):
         xc, px, py = zc[i : i + ny].real, gx[i : i + ny], gy[i : i + ny]
         grad2 = px * px + py * py
         on_line = xc < 0
@@ -477,7 +571,7 @@ def _abs_moments(sol, ns=(J_NODES,), n_samples: int = 16) -> list[tuple[float, f
         # ∮ P ∂ₙψ ds, zero for the exact P: the fit's misfit on the arc and the cuts' residue
         p_term = np.sum(wy * Ps[i : i + ny] * xc**2) + np.sum(Ps[j : j + nt] * x**2 * dz.imag)
         neg = 2.0 * (-(4.0 / 15.0) * x5 + 0.5 * p_term - x3_flux / 6.0)
-        out.append((float(_whole_moment(sol, n - 2) + 2.0 * neg), float(np.sum(size[drop]))))
+        out.append((float(whole + 2.0 * neg), float(np.sum(size[drop]))))
         i, j = i + ny, j + nt
     return out
 
