@@ -588,7 +588,9 @@ def abs_moment_error(sol, J: float, J_check: float | None = None, dropped: float
 
 def _abs_moment_slices(sol, n: int = J_NODES, n_samples: int = 16) -> float:
     """∫∫_D |P x| dA with D− integrated as an area, in slices: the independent check of
-    `_abs_moment` (tests, benchmarks), and the rule it replaced (three times the cost).
+    `_abs_moment` (tests, benchmarks), and the rule it replaced (measured: 1.5 times the cost of
+    one rule of `_abs_moments`; the area rule needs P on every slice, the contour form only at
+    the cuts).
 
     ∫∫_D |P x| dA = ∫∫_D |x| P dA + 2 ∫∫_{D−} x P dA, D− = {P < 0} (in x < 0).
 
