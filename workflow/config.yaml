@@ -36,7 +36,7 @@ friction:
 model:
   pe_max: 1000.0           # the computed branch spans Pe from 1 to pe_max
   n_branch: 200
-  branch_jobs: 1           # jobs the branch's points are split over (each traces the branch, ~1.5 s, then its share)
+  branch_jobs: 1           # jobs the branch's points are split over (each traces the branch, ~0.9 s, then its share)
   field_pe: [1.0, 30.0]    # Pe of the stress maps and profiles (paper Fig. 7, S3, S4)
   field_grid: 201          # points per side of the field maps
   rtol: 1.0e-10
