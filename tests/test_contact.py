@@ -73,7 +73,8 @@ def test_newton_form_of_the_polynomial_part_matches_the_arnoldi_recurrence(zeta,
     fit = fit_harmonic(zeta, lambda z: z.real * np.abs(z) ** 2, Resolution(degree, degree))
     th = np.linspace(0, 2 * np.pi, 1500, endpoint=False)
     edge = domain.polar_radius(th, zeta) * np.exp(1j * th)
-    z = np.concatenate([edge * r for r in (1.0, 0.999, 0.9, 0.5, 0.1)] + [1j * (1 - np.geomspace(1e-12, 1e-2, 30))])
+    junction = 1j * (1 - np.geomspace(1e-12, 1e-2, 30))
+    z = np.concatenate([edge * r for r in (1.0, 0.999, 0.9, 0.5, 0.1)] + [junction])
     c = fit.coef.real[: degree + 1]
     ref = _arnoldi_eval(z, fit.H) @ c
     no_poles = np.zeros(2 * len(fit.poles))
@@ -97,8 +98,8 @@ def test_evaluation_paths_agree_with_the_pole_terms_written_out():
     poles_f = R @ gamma + Rc @ np.conj(gamma)
     poles_d = -(R * R) @ gamma - (Rc * Rc) @ np.conj(gamma)
     no_poles = np.zeros(2 * n)
-    poly_f, poly_d = lightning._evaluate(z, fit.nodes, fit.newton, no_poles, fit.poles, fit.beta, derivative=True,
-                                         both=True)
+    poly_f, poly_d = lightning._evaluate(z, fit.nodes, fit.newton, no_poles, fit.poles, fit.beta,
+                                         derivative=True, both=True)
     ref_f, ref_d = poly_f + poles_f, poly_d + poles_d
     scale_f, scale_d = np.maximum(1.0, np.abs(ref_f)), np.maximum(1.0, np.abs(ref_d))
     for idx in (slice(0, 1), slice(0, 2), slice(0, 40), slice(40, 130), slice(None)):  # scalars, matrix, loop

@@ -37,8 +37,8 @@ from . import domain, guide as _guide_mod
 from ._args import check_integer, check_real
 from ._threads import single_threaded
 from .lightning import Resolution
-from .unit import (OFF_AXIS_GRID, ContactSolverError, DiskSolution, UnitSolution, branch_values, off_axis_minimum,
-                   solve_unit)
+from .unit import (OFF_AXIS_GRID, ContactSolverError, DiskSolution, UnitSolution, branch_values,
+                   off_axis_minimum, solve_unit)
 
 #: Below this Pe − 1 (or v̄ − 1) the expansion about the disk is used.
 PE_ASYMPTOTIC = 1e-6

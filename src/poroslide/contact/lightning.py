@@ -11,6 +11,10 @@ outside, β_j = L exp(−σ(√n − √j)) (tapered spacing). d_j = β_j scales
 to O(1) on the boundary. The real coefficients are found by least squares on
 boundary samples that cluster toward the junctions like the poles.
 
+The fit evaluates the polynomial part in Newton form at the Leja points of the unit disk
+(`_newton_form`: O(degree) per point; the Arnoldi recurrence, O(degree²), defines the basis and
+checks it) and each pole pair with one complex division (`_pair_coefficients`).
+
 Because h − h_exact is harmonic, the maximum principle bounds the error of h
 everywhere in D by its largest misfit on ∂D; `HarmonicFit.residual` is that
 misfit measured on a dense check set separate from the fitting samples.
@@ -158,6 +162,8 @@ EVAL_BLOCK = 2048
 #: Up to this many points × pole pairs, `_evaluate` sums the poles as one matrix product
 #: (fewer, larger numpy operations; faster for the small point sets of the root finds).
 POLE_MATRIX_MAX = 20_000
+
+
 @lru_cache(maxsize=8)
 def _leja_points(m: int) -> np.ndarray:
     """The first m Leja points of the unit disk from z = 1: exp(2πi v_k), v_k the base-2 van der
@@ -313,21 +319,23 @@ class HarmonicFit:
     def _pole_coef(self) -> np.ndarray:
         return self.coef.real[self.H.shape[1] + 1 :]
 
+    def _evaluate(self, z, derivative: bool, both: bool = False):
+        z = np.asarray(z, dtype=complex)
+        out = _evaluate(z.ravel(), self.nodes, self.newton, self._pole_coef, self.poles, self.beta,
+                        derivative=derivative, both=both)
+        return tuple(v.reshape(z.shape) for v in out) if both else out.reshape(z.shape)
+
     def analytic(self, z) -> np.ndarray:
         """f(z) (complex), whose real part is h."""
-        z = np.asarray(z, dtype=complex)
-        return _evaluate(z.ravel(), self.nodes, self.newton, self._pole_coef, self.poles, self.beta, derivative=False).reshape(z.shape)
+        return self._evaluate(z, derivative=False)
 
     def derivative(self, z) -> np.ndarray:
         """f'(z); ∂h/∂x = Re f', ∂h/∂y = −Im f'."""
-        z = np.asarray(z, dtype=complex)
-        return _evaluate(z.ravel(), self.nodes, self.newton, self._pole_coef, self.poles, self.beta, derivative=True).reshape(z.shape)
+        return self._evaluate(z, derivative=True)
 
     def analytic_and_derivative(self, z) -> tuple[np.ndarray, np.ndarray]:
-        """(f(z), f'(z)) in one pass of the recurrence."""
-        z = np.asarray(z, dtype=complex)
-        f, fp = _evaluate(z.ravel(), self.nodes, self.newton, self._pole_coef, self.poles, self.beta, derivative=True, both=True)
-        return f.reshape(z.shape), fp.reshape(z.shape)
+        """(f(z), f'(z)) in one pass."""
+        return self._evaluate(z, derivative=True, both=True)
 
     def __call__(self, z) -> np.ndarray:
         return self.analytic(z).real

@@ -186,7 +186,7 @@ def _axis_minimum(zeta, P, dPdx=None, *, scan_P=None):
             f"P ≥ 0 on the whole trailing axis for zeta={zeta!r}: no sliding contact exists "
             "(zeta is at or below the limit zeta_inf of the branch)"
         )
-    lo, hi, x_best, r_best = x[max(k - 1, 0)], x[min(k + 1, len(x) - 1)], x[k], R[k]
+    lo, hi, x_best = x[max(k - 1, 0)], x[min(k + 1, len(x) - 1)], x[k]
     r3 = None
     for _ in range(AXIS_ZOOM_ROUNDS):
         xs = np.linspace(lo, hi, AXIS_ZOOM_POINTS)
@@ -195,7 +195,7 @@ def _axis_minimum(zeta, P, dPdx=None, *, scan_P=None):
         if not np.isfinite(Rs[j]):
             r3 = None
             break
-        x_best, r_best = xs[j], Rs[j]
+        x_best = xs[j]
         lo, hi = xs[max(j - 1, 0)], xs[min(j + 1, len(xs) - 1)]
         r3 = Rs[[max(j - 1, 0), j, min(j + 1, len(xs) - 1)]] if 0 < j < len(xs) - 1 else None
     xm = float(x_best)
@@ -332,8 +332,10 @@ def nodal_angle(sol, scan_grad=None) -> float | None:
                         rtol=4 * np.finfo(float).eps))
 
 
-#: Bound on what the bracket of a cut may still change in one slice integral of `_abs_moment`
-#: (absolute; J ≈ 0.15–0.26).
+#: Bound on what the bracket of a cut may still change in one slice integral of
+#: `_abs_moment_slices` (absolute; J ≈ 0.15–0.26). In the contour form of `_abs_moments` the cut
+#: enters to first order: there this early stop moves J by ≤ 3e-17 (measured along the branch
+#: against iterating every cut to a step of 1e-15).
 CUT_TOLERANCE = 1e-18
 #: Geometric samples (ratio 1/4) below the first even sample of a slice.
 GEOMETRIC_SAMPLES = 12
@@ -344,7 +346,7 @@ def _first_zero(sol, a, b, n_samples, n_iter=60):
     zero of P (u = 1 if P < 0 up to b). Vectorised safeguarded Newton–bisection on P(u)/u.
 
     A segment stops iterating when its step or its bracket [lo, hi] reaches 1e-15, or when
-    the bracket can no longer move the slice integral of `_abs_moment` (|x P| ≤ |P| on the
+    the bracket can no longer move the slice integral of `_abs_moment_slices` (|x P| ≤ |P| on the
     bracket, |P| ≤ |f| + |f'|(hi − lo), |x|, |b − a| ≤ 1): (|f| + |f'|(hi − lo))(hi − lo) ≤
     `CUT_TOLERANCE`. Slices that graze the end of the nodal line on ∂D, where two zeros
     nearly meet and P is at rounding level, stop by that test instead of iterating on noise.
@@ -485,7 +487,7 @@ def _theta_c(sol) -> float | None:
     return sol.theta_c if isinstance(sol, UnitSolution) else nodal_angle(sol)
 
 
-def _abs_moment(sol, n: int = J_NODES, n_samples: int = 16) -> float:
+def _abs_moment(sol, n: int = J_NODES, n_samples: int = 8) -> float:
     """∫∫_D |P x| dA by the rule of n Gauss points per panel (`_abs_moments`)."""
     return _abs_moments(sol, (n,), n_samples)[0][0]
 
@@ -501,13 +503,12 @@ def _abs_moments(sol, ns=(J_NODES,), n_samples: int = 8) -> list[tuple[float, fl
     t_c = π − arcsin y_c). P = 0 on all of ∂D− and ΔP = −8x, so Green's second identity with
     ψ = x³/6 (Δψ = x) and Green's theorem for ∫∫ x⁴ dA = ∮ x⁵/5 dy give
 
-        ∫∫_{D−} x P dA = −(4/15) ∮ x⁵ dy − (1/6) ∮ x³ ∂ₙP ds    (∂D− counterclockwise),
+        ∫∫_{D−} x P dA = −(4/15) ∮ x⁵ dy − (1/6) ∮ x³ ∂ₙP ds + ∮ P ∂ₙψ ds   (∂D− counterclockwise),
 
-    plus ∮ P ∂ₙψ ds = ∮ P (x²/2) dy, which vanishes for the exact P but is kept, so that the rule
-    integrates the fitted P (whose misfit on ∂D is up to ~1e-13) and not a slightly different one;
-
-    twice the upper half's part by symmetry. Returns (J, dropped) per rule, `dropped` bounding
-    the flux of cuts left out as rounding (see the code). On the rear arc, t from t_c to π,
+    twice the upper half's part by symmetry. The last term, ∮ P (x²/2) dy, vanishes for the
+    exact P; it is kept so that the rule integrates the fitted P (whose misfit on ∂D is up to
+    ~1e-13), not a slightly different function. Returns (J, dropped) per rule, `dropped`
+    bounding the flux of cuts left out as rounding (see the code). On the rear arc, t from t_c to π,
     ∂ₙP ds = P_x Im dz − P_y Re dz. The nodal line x = x_c(y), 0 ≤ y ≤ y_c, is found slice
     by slice (`_first_zero`, Gauss panels graded toward y_c); there dx = −(P_y/P_x) dy, so
     ∂ₙP ds = |∇P|²/P_x dy. Where a slice has no zero (P < 0 up to x = 0, ζ close to 1) the
@@ -523,7 +524,7 @@ def _abs_moments(sol, ns=(J_NODES,), n_samples: int = 8) -> list[tuple[float, fl
     Pv, (Gx, Gy) = _P_and_grad(sol, np.concatenate(pts))
     cuts = np.cumsum([0] + [len(z) for z in pts])
     values = [(Pv[a:b], (Gx[a:b], Gy[a:b])) for a, b in zip(cuts[:-1], cuts[1:])]
-    if need_tc:
+    if need_tc:  # fill the cached property from this evaluation's scan
         sol.__dict__["theta_c"] = nodal_angle(sol, scan_grad=values[-1][1])
     wholes = [_whole_moment(sol, n - 2, v) for n, v in zip(ns, values)]
     tc = _theta_c(sol)
@@ -533,9 +534,9 @@ def _abs_moments(sol, ns=(J_NODES,), n_samples: int = 8) -> list[tuple[float, fl
     length_t = np.arcsin(yc)  # π − t_c
     rules, a, zr = [], [], []
     for n in ns:
-        g, w = _unit_graded_rule(n)
-        g, wy, ws = yc * g, yc * w, length_t * w
-        t = np.pi - length_t * _unit_graded_rule(n)[0]  # graded toward t_c
+        u, w = _unit_graded_rule(n)
+        g, wy = yc * u, yc * w  # slices 0 ≤ y ≤ y_c, graded toward y_c
+        t, ws = np.pi - length_t * u, length_t * w  # rear arc t_c ≤ t ≤ π, graded toward t_c
         rules.append((len(g), wy, len(t), t, ws))
         a.append(-zeta * np.sqrt(np.maximum(1.0 - g * g, 0.0)) + 1j * g)
         zr.append(domain.rear_arc(t, zeta))
