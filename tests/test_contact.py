@@ -102,7 +102,8 @@ def test_evaluation_paths_agree_with_the_pole_terms_written_out():
                                          derivative=True, both=True)
     ref_f, ref_d = poly_f + poles_f, poly_d + poles_d
     scale_f, scale_d = np.maximum(1.0, np.abs(ref_f)), np.maximum(1.0, np.abs(ref_d))
-    for idx in (slice(0, 1), slice(0, 2), slice(0, 40), slice(40, 130), slice(None)):  # scalars, matrix, loop
+    # Python scalars, matrix product (twice), loop over the pairs
+    for idx in (slice(0, 1), slice(0, 2), slice(0, 40), slice(40, 130), slice(None)):
         f, d = fit.analytic_and_derivative(z[idx])
         assert np.max(np.abs(f - ref_f[idx]) / scale_f[idx]) <= 2e-15, idx
         assert np.max(np.abs(d - ref_d[idx]) / scale_d[idx]) <= 2e-15, idx
@@ -275,7 +276,7 @@ def test_lift_and_J_integrals():
     network = r.abar**4 * domain.integral_network(r.zeta)
     assert r.lift == pytest.approx(np.pi / 2 - network, rel=1e-12)
     assert r.lift > 0 and r.lift_error < 1e-10
-    # J: self-convergence of the split rule, and an independent midpoint rule (error ~h²)
+    # J against the slice area rule (independent of J's contour form) and a midpoint rule (error ~h²)
     J_fine = r.vbar * r.abar**6 * _abs_moment_slices(r.unit, n=24, n_samples=60)
     assert abs(r.J - J_fine) <= r.J_error * r.J and r.J_error <= 1e-10
     assert r.J == pytest.approx(J_fine, rel=1e-12)
