@@ -77,8 +77,9 @@ def test_newton_form_of_the_polynomial_part_matches_the_arnoldi_recurrence(zeta,
     z = np.concatenate([edge * r for r in (1.0, 0.999, 0.9, 0.5, 0.1)] + [junction])
     c = fit.coef.real[: degree + 1]
     ref = _arnoldi_eval(z, fit.H) @ c
-    no_poles = np.zeros(2 * len(fit.poles))
-    newton = _evaluate(z, fit.nodes, fit.newton, no_poles, fit.poles, fit.beta, derivative=False)
+    s = fit.poles.imag
+    no_poles = (s, np.zeros_like(s), np.zeros_like(s))
+    newton = _evaluate(z, fit.nodes, fit.newton, no_poles, derivative=False)
     assert np.max(np.abs(newton - ref)) <= 5e-15 * max(1.0, np.max(np.abs(ref)))
 
 
@@ -92,14 +93,13 @@ def test_evaluation_paths_agree_with_the_pole_terms_written_out():
     rng = np.random.default_rng(2)
     z = np.concatenate([1j * (1 - np.geomspace(1e-12, 1e-2, 40)) + 1e-13,
                         (rng.random(3000) - 0.8) * 0.6 + 1j * rng.random(3000) * 0.99])
-    n, c = len(fit.poles), fit._pole_coef
+    n, c = len(fit.poles), fit.coef.real[fit.H.shape[1] + 1 :]  # the pairs' c₁, then their c₂
     gamma = fit.beta * (c[:n] + 1j * c[n:])
     R, Rc = 1.0 / (z[:, None] - fit.poles), 1.0 / (z[:, None] - np.conj(fit.poles))
     poles_f = R @ gamma + Rc @ np.conj(gamma)
     poles_d = -(R * R) @ gamma - (Rc * Rc) @ np.conj(gamma)
-    no_poles = np.zeros(2 * n)
-    poly_f, poly_d = lightning._evaluate(z, fit.nodes, fit.newton, no_poles, fit.poles, fit.beta,
-                                         derivative=True, both=True)
+    no_poles = (fit.poles.imag, np.zeros(n), np.zeros(n))
+    poly_f, poly_d = lightning._evaluate(z, fit.nodes, fit.newton, no_poles, derivative=True, both=True)
     ref_f, ref_d = poly_f + poles_f, poly_d + poles_d
     scale_f, scale_d = np.maximum(1.0, np.abs(ref_f)), np.maximum(1.0, np.abs(ref_d))
     # Python scalars, matrix product (twice), loop over the pairs

@@ -130,17 +130,6 @@ def _arnoldi_eval(z: np.ndarray, H: np.ndarray) -> np.ndarray:
     return Q
 
 
-def _arnoldi_eval_derivative(z: np.ndarray, H: np.ndarray) -> np.ndarray:
-    degree = H.shape[1]
-    Q = np.empty((len(z), degree + 1), dtype=complex)
-    D = np.zeros_like(Q)
-    Q[:, 0] = 1.0
-    for k in range(degree):
-        Q[:, k + 1] = (z * Q[:, k] - Q[:, : k + 1] @ H[: k + 1, k]) / H[k + 1, k]
-        D[:, k + 1] = (Q[:, k] + z * D[:, k] - D[:, : k + 1] @ H[: k + 1, k]) / H[k + 1, k]
-    return D
-
-
 def _pole_terms(z: np.ndarray, poles: np.ndarray, beta: np.ndarray, power: int = 1):
     """Complex basis terms of the pole pairs (two real unknowns per pair).
 
@@ -238,14 +227,14 @@ def _evaluate_scalars(z, nodes, newton, pairs, derivative, both):
     return out_d if derivative else out
 
 
-def _evaluate(z, nodes, newton, coef_poles, poles, beta, *, derivative: bool, both: bool = False):
+def _evaluate(z, nodes, newton, pairs, *, derivative: bool, both: bool = False):
     """f(z), or f'(z), or both (`both`), of a `HarmonicFit`: its polynomial part in Newton form
-    (`nodes`, `newton`; see `_newton_form`), and its pole pairs (`_pair_coefficients`).
+    (`nodes`, `newton`; see `_newton_form`), and its pole pairs (`pairs` = (s, A, B) of
+    `_pair_coefficients`).
 
     In blocks of EVAL_BLOCK points; up to SCALAR_MAX points in Python scalars.
     """
     derivative = derivative or both
-    pairs = _pair_coefficients(coef_poles, poles, beta)
     if len(z) <= SCALAR_MAX:
         return _evaluate_scalars(z, nodes, newton, pairs, derivative, both)
     s, A, B = pairs
@@ -307,22 +296,20 @@ class HarmonicFit:
     beta: np.ndarray
     coef: np.ndarray
     residual: float
-    #: the polynomial part in Newton form (`_newton_form`): Leja nodes and divided differences
+    #: the form `_evaluate` uses, made once by `fit_harmonic`: the polynomial part in Newton form
+    #: (`_newton_form`: Leja nodes and divided differences) and the pole pairs' (s, A, B)
+    #: (`_pair_coefficients`)
     nodes: np.ndarray
     newton: np.ndarray
+    pairs: tuple
     #: f at the upper-half nodes of `quadrature.boundary_rule(zeta)` (None if not kept)
     boundary_f: np.ndarray | None = None
     #: f at the `extra` points of `fit_harmonic` (None if none were asked for)
     extra_f: np.ndarray | None = None
 
-    @property
-    def _pole_coef(self) -> np.ndarray:
-        return self.coef.real[self.H.shape[1] + 1 :]
-
     def _evaluate(self, z, derivative: bool, both: bool = False):
         z = np.asarray(z, dtype=complex)
-        out = _evaluate(z.ravel(), self.nodes, self.newton, self._pole_coef, self.poles, self.beta,
-                        derivative=derivative, both=both)
+        out = _evaluate(z.ravel(), self.nodes, self.newton, self.pairs, derivative=derivative, both=both)
         return tuple(v.reshape(z.shape) for v in out) if both else out.reshape(z.shape)
 
     def analytic(self, z) -> np.ndarray:
@@ -416,7 +403,8 @@ def fit_harmonic(zeta: float, data, resolution: Resolution, *, n_uniform: int | 
     A = np.concatenate([Q, terms], axis=1).real
     coef, *_ = scipy.linalg.lstsq(A, data(Z), lapack_driver="gelsy", check_finite=False)
     nodes, newton = _newton_form(H, coef[: resolution.degree + 1])
-    fit = HarmonicFit(zeta, resolution, H, poles, beta, coef.astype(complex), np.nan, nodes, newton)
+    pairs = _pair_coefficients(coef[resolution.degree + 1 :], poles, beta)
+    fit = HarmonicFit(zeta, resolution, H, poles, beta, coef.astype(complex), np.nan, nodes, newton, pairs)
     zc, nb = fit_check_points(zeta)
     nc = len(zc)
     f = fit.analytic(zc if extra is None else np.concatenate([zc, np.ravel(extra)]))

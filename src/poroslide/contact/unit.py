@@ -147,10 +147,6 @@ def _ratio(x, P):
         return np.where(P < 0, (1 - x * x) / -P, np.inf)
 
 
-def _ratio_on_axis(sol_P, x):
-    return _ratio(x, sol_P(x + 0j))
-
-
 #: Zoom rounds and points per round of the axis minimisation (each round shrinks the
 #: bracket 64-fold; the last parabola, through samples ~1e-6 apart, leaves |ΔV|/V ≲ 1e-20).
 AXIS_ZOOM_ROUNDS, AXIS_ZOOM_POINTS = 2, 129
@@ -190,7 +186,7 @@ def _axis_minimum(zeta, P, dPdx=None, *, scan_P=None):
     r3 = None
     for _ in range(AXIS_ZOOM_ROUNDS):
         xs = np.linspace(lo, hi, AXIS_ZOOM_POINTS)
-        Rs = _ratio_on_axis(P, xs)
+        Rs = _ratio(xs, P(xs + 0j))
         j = int(np.argmin(Rs))
         if not np.isfinite(Rs[j]):
             r3 = None
