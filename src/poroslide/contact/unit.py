@@ -483,6 +483,15 @@ def _theta_c(sol) -> float | None:
     return sol.theta_c if isinstance(sol, UnitSolution) else nodal_angle(sol)
 
 
+def _nodal_height(zeta: float, tc: float | None) -> float:
+    """y_c, the height where the nodal line of P meets ∂D (polar angle θ_c). With ζ so close to 1
+    that θ_c is within the scan's 1e-10 of π/2 (or not found), 1: D− is the rear half up to the
+    junction (the slices find the nodal line next to x = 0)."""
+    if tc is None or tc <= 0.5 * np.pi:
+        return 1.0
+    return float(min(domain.polar_radius(tc, zeta) * np.sin(tc), 1.0))
+
+
 def _abs_moment(sol, n: int = J_NODES, n_samples: int = 8) -> float:
     """∫∫_D |P x| dA by the rule of n Gauss points per panel (`_abs_moments`)."""
     return _abs_moments(sol, (n,), n_samples)[0][0]
@@ -512,7 +521,6 @@ def _abs_moments(sol, ns=(J_NODES,), n_samples: int = 8) -> list[tuple[float, fl
     which integrates D− as an area, is the independent check.
     """
     zeta = sol.zeta
-    half = 0.5 * np.pi
     # one evaluation of P and ∇P for the whole-moment rules and the scan of θ_c
     nodes = [_whole_moment_nodes(zeta, n - 2)[0] for n in ns]
     need_tc = isinstance(sol, UnitSolution) and "theta_c" not in sol.__dict__
@@ -523,10 +531,7 @@ def _abs_moments(sol, ns=(J_NODES,), n_samples: int = 8) -> list[tuple[float, fl
     if need_tc:  # fill the cached property from this evaluation's scan
         sol.__dict__["theta_c"] = nodal_angle(sol, scan_grad=values[-1][1])
     wholes = [_whole_moment(sol, n - 2, v) for n, v in zip(ns, values)]
-    tc = _theta_c(sol)
-    # ζ so close to 1 that θ_c is within the scan's 1e-10 of π/2: D− is the rear half up to the
-    # junction (the slices find the nodal line next to x = 0)
-    yc = 1.0 if tc is None or tc <= half else float(min(domain.polar_radius(tc, zeta) * np.sin(tc), 1.0))
+    yc = _nodal_height(zeta, _theta_c(sol))
     length_t = np.arcsin(yc)  # π − t_c
     rules, a, zr = [], [], []
     for n in ns:
@@ -573,13 +578,11 @@ def _abs_moments(sol, ns=(J_NODES,), n_samples: int = 8) -> list[tuple[float, fl
     return out
 
 
-def abs_moment_error(sol, J: float, J_check: float | None = None, dropped: float = 0.0) -> float:
+def abs_moment_error(sol, J: float, J_check: float, dropped: float = 0.0) -> float:
     """Bound on |J − ∫∫|P_exact x|| (absolute): the misfit η' times ∫∫_D |x| dA = (2/3)(1 + ζ²)
     (maximum principle), plus the difference to a coarser rule (quadrature; `J_check`, the rule
-    of J_NODES_CHECK points, computed here if not given) and the flux J's rule left out as
-    rounding (`dropped`, from `_abs_moments`)."""
-    if J_check is None:
-        J_check = _abs_moment(sol, n=J_NODES_CHECK)
+    of J_NODES_CHECK points) and the flux J's rule left out as rounding (`dropped`, from
+    `_abs_moments`)."""
     return RESIDUAL_SAFETY * sol.residual * (2.0 / 3.0) * (1.0 + sol.zeta**2) + abs(J - J_check) + dropped
 
 
@@ -599,16 +602,11 @@ def _abs_moment_slices(sol, n: int = J_NODES, n_samples: int = 16) -> float:
     the first zero of P (Newton), so no kink of |P| lies inside a panel.
     """
     zeta = sol.zeta
-    half = 0.5 * np.pi
     whole = _whole_moment(sol, n - 2)
     tc = _theta_c(sol)
-    if tc is None or tc <= half:
-        # ζ so close to 1 that θ_c is within the scan's 1e-10 of π/2: D− is the rear half
-        # up to the junction (the slices find the nodal line next to x = 0)
-        yc = 1.0
-    else:
-        yc = float(domain.polar_radius(tc, zeta) * np.sin(tc))
-    g, wy = quadrature.panel_rule(quadrature.graded_panels(yc, grading=0.15, smallest=1e-9 * yc), n)
+    yc = _nodal_height(zeta, tc)
+    u, w = _unit_graded_rule(n)
+    g, wy = yc * u, yc * w
     xb = -zeta * np.sqrt(np.maximum(1.0 - g * g, 0.0))
     a = xb + 1j * g
     b = 0.0 + 1j * g
