@@ -5,7 +5,6 @@ point of each kind.
 """
 
 import time
-import warnings
 
 import numpy as np
 import pytest
