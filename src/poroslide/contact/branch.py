@@ -37,8 +37,9 @@ from . import domain, guide as _guide_mod
 from ._args import check_integer, check_real
 from ._threads import single_threaded
 from .lightning import Resolution
-from .unit import (OFF_AXIS_GRID, ContactSolverError, DiskSolution, UnitSolution, branch_values,
-                   off_axis_minimum, solve_unit)
+from .unit import (OFF_AXIS_GRID, ContactSolverError, DiskSolution, ExpansionSolution, UnitSolution,
+                   branch_values, off_axis_minimum, solve_unit)
+from .unit import relative_errors as _unit_errors
 
 #: Below this Pe − 1 (or v̄ − 1) the expansion about the disk is used.
 PE_ASYMPTOTIC = 1e-6
@@ -54,6 +55,8 @@ MAX_RESOLUTION = Resolution(48, 48)
 MAX_NEWTON, MAX_BISECT = 8, 80
 #: Safety factor on the slopes of the branch in the error bounds.
 SLOPE_SAFETY = 1.1
+#: Safety factor on the first term left out of the expansion about the disk (`_asymptotic_at_w`).
+EXPANSION_SAFETY = 4.0
 
 _STATUS = {
     0: "converged: estimated relative error of every field within rtol",
@@ -105,7 +108,7 @@ class ContactResult:
     error: float
     residual: float
     nfev: int
-    unit: DiskSolution | UnitSolution = field(repr=False)
+    unit: DiskSolution | ExpansionSolution | UnitSolution = field(repr=False)
     nit: int = 0
     errors: MappingProxyType = field(default_factory=lambda: MappingProxyType({}), repr=False)
     #: d ln(·)/dq and the error of q, for carrying errors to J and the lift
@@ -168,6 +171,9 @@ class ContactResult:
         ā⁴ (4 I0 e_ā + |I0'(ζ)| ζ e_ζ). Relative to a lift that vanishes at Pe = 1."""
         if isinstance(self.unit, DiskSolution) or self.lift == 0.0:
             return 0.0
+        if isinstance(self.unit, ExpansionSolution):  # lift = v̄ ā⁵ IP, IP from the expansion
+            u = self.unit
+            return float(u.err_IP / u.IP + self.errors["vbar"] + 5 * self.errors["abar"])
         e_a, e_z = self.errors.get("abar", 0.0), self.errors.get("zeta", 0.0)
         dI0 = np.pi * (3.0 - 3.0 * self.zeta**2) / 8.0
         absolute = abs(self.force_balance()) + self.abar**4 * (
@@ -189,6 +195,8 @@ class ContactResult:
         u = self.unit
         if isinstance(u, DiskSolution):
             return self.errors.get("pe", 0.0)
+        if isinstance(u, ExpansionSolution):  # J = v̄ ā⁶ J_unit, J_unit from the expansion
+            return float(u.err_J / u.J + self.errors["vbar"] + 6 * self.errors["abar"])
         eV, da, _, _ = _unit_errors(u)
         if not self._dq:  # the exact point at this ζ: J = V ā⁵ J_unit
             return float(u.err_J / u.J + eV + 5 * da)
@@ -214,42 +222,49 @@ def _disk_result(pe: float) -> ContactResult:
     return ContactResult(pe, pe, 1.0, 1.0, pe, True, 1, 0.0, 0.0, 0, DiskSolution(), errors=_errors())
 
 
-def _expansion_coefficients() -> tuple[float, float]:
-    """c_pe, c_v of Pe − 1 = 2w + c_pe w², v̄ − 1 = 2w + c_v w² (fitted in `guide`)."""
-    g = _guide_mod.load()
-    return g.c_pe, g.c_v
-
-
 def _asymptotic_at_w(w: float, value: float | None = None, which: int = 0) -> ContactResult:
-    """The expansion about the disk at w = √(1 − ζ) (error O(w³) in every field)."""
+    """The expansion about the disk at w = √(1 − ζ) (`guide.expansion_coefficients`):
+
+        Pe − 1 = 2w + c_pe w² + c_pe3 w³,  v̄ − 1 = 2w + c_v w² + c_v3 w³,
+        ā = 1 − 2ε/(3π) − 4εw/(3π),  IP = (4/3)ε + IP_eps2 ε²,  J_unit = π/12 + J_eps ε + J_eps2 ε².
+
+    The error of each field is bounded by EXPANSION_SAFETY times the first term left out (w⁴, ε²
+    and ε³ with coefficients measured ≤ 11, 1.3 and 1.1 along w ∈ [1e-4, 3e-2]), and by rounding.
+    With `value`, Pe (which=0) or v̄ (which=1) is kept exactly.
+    """
+    g = _guide_mod.load()
     eps = w * w
-    abar = 1.0 - 2.0 * eps / (3.0 * np.pi)
-    c_pe, c_v = _expansion_coefficients()
-    pe = 1.0 + 2.0 * w + c_pe * eps
-    vbar = 1.0 + 2.0 * w + c_v * eps
+    rnd = 2 * np.finfo(float).eps
+    abar = 1.0 - 2.0 * eps * (1.0 + 2.0 * w) / (3.0 * np.pi)
+    pe = 1.0 + 2.0 * w + g.c_pe * eps + g.c_pe3 * eps * w
+    vbar = 1.0 + 2.0 * w + g.c_v * eps + g.c_v3 * eps * w
     if value is not None:  # keep the requested value exactly
         pe, vbar = (value, value * abar) if which == 0 else (value / abar, value)
-    err = max(10.0 * w**3, np.finfo(float).eps)
-    return ContactResult(pe, vbar, abar, 1.0 - eps, pe * abar**2, True, 2, err, 0.0, 0, DiskSolution(),
-                         errors=_errors(pe=err, vbar=err, abar=err, zeta=err, V=err))
+    err = EXPANSION_SAFETY * 11.0 * eps * eps + rnd
+    e_a = EXPANSION_SAFETY * 1.0 * eps * eps + rnd
+    V = pe * abar**2
+    IP = (4.0 / 3.0) * eps + g.IP_eps2 * eps * eps
+    J = np.pi / 12.0 + g.J_eps * eps + g.J_eps2 * eps * eps
+    unit = ExpansionSolution(zeta=1.0 - eps, V=V, IP=IP, I0=domain.integral_network(1.0 - eps), J=J,
+                             err_V=V * (err + 2 * e_a), err_IP=EXPANSION_SAFETY * 1.3 * eps**3 + rnd * IP,
+                             err_J=EXPANSION_SAFETY * 1.1 * eps**3 + rnd)
+    errs = _errors(pe=err, vbar=err, abar=e_a, zeta=err, V=err + 2 * e_a)
+    return ContactResult(pe, vbar, abar, 1.0 - eps, V, True, 2, max(errs.values()), 0.0, 0, unit, errors=errs)
+
+
+def _w_from_value(value: float, which: int) -> float:
+    """w where the expansion's Pe (which=0) or v̄ (which=1) equals `value` (fixed point, ≤ 4 steps)."""
+    g = _guide_mod.load()
+    c2, c3 = (g.c_pe, g.c_pe3) if which == 0 else (g.c_v, g.c_v3)
+    t = value - 1.0
+    w = 0.5 * t
+    for _ in range(4):
+        w = 0.5 * (t - c2 * w * w - c3 * w**3)
+    return w
 
 
 def _asymptotic_result(pe: float) -> ContactResult:
-    return _asymptotic_at_w(0.5 * (pe - 1.0), pe, 0)
-
-
-def _relative_errors(sol) -> tuple[float, float]:
-    """First-order relative error bounds of ā and of Pe from those of V and IP."""
-    eV, da, dpe, _ = _unit_errors(sol)
-    return da, dpe
-
-
-def _unit_errors(sol) -> tuple[float, float, float, float]:
-    """Relative error bounds of V, ā, Pe, v̄ at the unit solution's own ζ."""
-    S = sol.I0 + sol.V * sol.IP
-    eV = sol.err_V / sol.V
-    da = (abs(sol.IP) * sol.err_V + sol.V * sol.err_IP) / (4 * S)
-    return eV, da, eV + 2 * da, eV + da
+    return _asymptotic_at_w(_w_from_value(pe, 0), pe, 0)
 
 
 def _assemble(sol, q: float, dq: float, nfev: int, nit: int, rtol: float, converged: bool = True,
@@ -573,7 +588,7 @@ def contact_at_velocity(vbar, *, rtol: float = RTOL) -> ContactResult:
     if vbar <= 1.0:
         return _disk_result(vbar)
     if vbar - 1.0 < PE_ASYMPTOTIC:
-        return _asymptotic_at_w(0.5 * (vbar - 1.0), vbar, 1)
+        return _asymptotic_at_w(_w_from_value(vbar, 1), vbar, 1)
     return _solve_on_branch(vbar, 1, rtol)
 
 

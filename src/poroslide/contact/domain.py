@@ -50,6 +50,13 @@ def integral_network(zeta: float) -> float:
     return 0.25 * np.pi + np.pi * zeta * (3.0 - zeta**2) / 8.0
 
 
+def integral_disk_part(zeta: float) -> float:
+    """∫∫_D x (1 − |z|²) dA = (4/15)(1 − ζ²)², with 1 − ζ² = ε(2 − ε), ε = 1 − ζ: O(ε²) and
+    without cancellation next to the disk (the polynomial part of P, `unit.disk_part`)."""
+    eps = 1.0 - zeta
+    return (4.0 / 15.0) * (eps * (2.0 - eps)) ** 2
+
+
 def integral_x_r2(zeta: float) -> float:
     """∫∫_D x |z|² dA = 2/5 − ζ² (4ζ² + 2)/15 (zero at ζ = 1 by symmetry)."""
     return 0.4 - zeta**2 * (4.0 * zeta**2 + 2.0) / 15.0

@@ -51,14 +51,13 @@ ZETA_INF_RESOLUTIONS = (40, 48, 56)
 Q_MIN, Q_MAX, Q_STEP, FD_STEP = -14.5, 10.5, 0.1, 0.01
 
 
-def _data(z):
-    return z.real * np.abs(z) ** 2
-
-
 def apex_slope(zeta: float, n: int) -> float:
-    """∂P/∂x at the rear apex x = −ζ, from a lightning fit of degree = poles = n."""
-    fit = fit_harmonic(zeta, _data, Resolution(n, n))
-    return float(-3 * zeta * zeta + fit.derivative(np.array([-zeta + 0j]))[0].real)
+    """∂P/∂x at the rear apex x = −ζ, from a lightning fit of degree = poles = n
+    (P = x(1 − |s|²) + g, `unit.boundary_data`)."""
+    from .unit import boundary_data
+
+    fit = fit_harmonic(zeta, boundary_data(zeta), Resolution(n, n))
+    return float(1.0 - 3 * zeta * zeta + fit.derivative(np.array([-zeta + 0j]))[0].real)
 
 
 def zeta_inf_by_condition(n: int, bracket=(0.385, 0.398)) -> float:
@@ -96,6 +95,18 @@ class Guide:
     lnJ: np.ndarray
     c_pe: float
     c_v: float
+    #: higher terms of the expansion about the disk (`expansion_coefficients`)
+    c_pe3: float = 0.0
+    c_v3: float = 0.0
+    J_eps: float = -3.0 * np.pi / 16.0
+    J_eps2: float = 0.0
+    IP_eps2: float = 0.0
+    #: error bounds of x, dx/dq, y, dy/dq, ln ā at the nodes (`ERROR_COLUMNS`, absolute)
+    x_err: np.ndarray | None = None
+    dx_dq_err: np.ndarray | None = None
+    y_err: np.ndarray | None = None
+    dy_dq_err: np.ndarray | None = None
+    lna_err: np.ndarray | None = None
 
     @property
     def w_inf(self) -> float:
@@ -202,11 +213,14 @@ def _not_a_knot_slopes(x: np.ndarray, y: np.ndarray) -> np.ndarray:
 
 
 def _from_dict(d: dict) -> Guide:
-    cols = {k: np.asarray(d[k], dtype=float) for k in COLUMNS}
+    cols = {k: np.asarray(d[k], dtype=float) for k in COLUMNS + ERROR_COLUMNS if k in d}
     for v in cols.values():
         v.setflags(write=False)
-    return Guide(zeta_inf=float(d["zeta_inf"]), zeta_inf_check=dict(d["zeta_inf_check"]),
-                 c_pe=float(d["c_pe"]), c_v=float(d["c_v"]), **cols)
+    coefs = {k: float(d[k]) for k in EXPANSION_KEYS if k in d}
+    return Guide(zeta_inf=float(d["zeta_inf"]), zeta_inf_check=dict(d["zeta_inf_check"]), **coefs, **cols)
+
+
+EXPANSION_KEYS = ("c_pe", "c_v", "c_pe3", "c_v3", "J_eps", "J_eps2", "IP_eps2")
 
 
 @lru_cache(maxsize=1)
@@ -218,48 +232,110 @@ def load() -> Guide:
 
 # ---- generation (development time) -----------------------------------------------------
 
+def exact_q(zeta: float, w_inf: float) -> float:
+    """The q of the domain that is solved for ζ: from w = √(1 − ζ) (1 − ζ exact), not the q asked.
+
+    ζ = 1 − w² rounds to a double; next to the disk (1 − ζ ~ 1e-13) that moves w, hence q, by up
+    to 1e-16/(2(1 − ζ)) ≈ 4e-4 relative, while ln(Pe − 1) ≈ q + const follows the solved domain.
+    For q ≥ 0 (ζ ≤ 1 − w∞²/4) the shift is below 1e-12 and w∞ − w would lose more than that to
+    cancellation: the q asked is kept."""
+    w = math.sqrt(1.0 - zeta)
+    if w >= 0.5 * w_inf:
+        return float("nan")
+    return math.log(w / (w_inf - w))
+
+
 def _node_values(q: float, w_inf: float, resolution: Resolution):
-    """(x, y, ln ā) at q from one unit solve."""
+    """(x, y, ln ā) from one unit solve at q, the exact q of that solve (`exact_q`; q itself for
+    q ≥ 0), and the solution."""
     from .unit import branch_values, solve_unit
 
     w = float(q_to_w(q, w_inf))
-    sol = solve_unit(1.0 - w * w, resolution)
+    zeta = 1.0 - w * w
+    sol = solve_unit(zeta, resolution)
     abar, pe, vbar = branch_values(sol)
-    return np.array([np.log(pe - 1.0), np.log(vbar - 1.0), np.log(abar)]), sol
+    qa = exact_q(zeta, w_inf)
+    return np.array([np.log(pe - 1.0), np.log(vbar - 1.0), np.log(abar)]), (q if np.isnan(qa) else qa), sol
 
 
 COLUMNS = ("q", "x", "dx_dq", "y", "dy_dq", "lna", "dlna_dq", "lnJ")
+#: Error bounds stored with the table (absolute): x, y and ln ā from the middle solve's bounds
+#: (`unit.relative_errors`: |Δx| ≤ e_Pe Pe/(Pe − 1), |Δy| ≤ e_v̄ v̄/(v̄ − 1), |Δ ln ā| ≤ e_ā), the
+#: slopes from the stencil's (the derivative weights sum to 1.5/FD_STEP in absolute value).
+ERROR_COLUMNS = ("x_err", "dx_dq_err", "y_err", "dy_dq_err", "lna_err")
 
 
-def node_rows(q_nodes, zeta_inf: float, *, resolution: Resolution = GUIDE_RESOLUTION, with_J: bool = True):
-    """Rows (COLUMNS) of the guide at `q_nodes`: values from one solve, slopes from a
-    4th-order central difference of four more (step FD_STEP in q)."""
+def _value_errors(sol) -> np.ndarray:
+    """Absolute error bounds of (x, y, ln ā) of one unit solve."""
+    from .unit import branch_values, relative_errors
+
+    _, pe, vbar = branch_values(sol)
+    _, da, dpe, dv = relative_errors(sol)
+    return np.array([dpe * pe / (pe - 1.0), dv * vbar / (vbar - 1.0), da])
+
+
+def node_rows(q_nodes, zeta_inf: float, *, resolution: Resolution = GUIDE_RESOLUTION, with_J: bool = True,
+              errors: bool = False):
+    """Rows (COLUMNS) of the guide at `q_nodes` (and, with `errors`, the rows of ERROR_COLUMNS
+    as a second array): values and slopes at each node's q from the
+    degree-4 interpolant through five solves at q + k·FD_STEP, k = −2…2, each placed at its exact
+    q (`exact_q`; on the uniform stencil it is the 4th-order central difference). ln J is from
+    the middle solve (error propagation only: next to the disk its q is off by ≤ 4e-5 where
+    d ln J/dq ≈ 2w ≲ 1e-6, so ln J by ≲ 4e-11)."""
     w_inf = float(np.sqrt(1.0 - zeta_inf))
     h = FD_STEP
-    rows = []
+    rows, errs = [], []
     for q in q_nodes:
-        v0, sol = _node_values(float(q), w_inf, resolution)
-        st = [_node_values(float(q) + k * h, w_inf, resolution)[0] for k in (-2, -1, 1, 2)]
-        d = (st[0] - 8 * st[1] + 8 * st[2] - st[3]) / (12 * h)
+        q = float(q)
+        st = [_node_values(q + k * h, w_inf, resolution) for k in (-2, -1, 0, 1, 2)]
+        t = np.array([(qa - q) / h for _, qa, _ in st])
+        vals = np.array([v for v, _, _ in st])
+        c = np.linalg.solve(np.vander(t, 5, increasing=True), vals)  # interpolant in t = (q' − q)/h
+        v0, d = c[0], c[1] / h
+        sol = st[2][2]
         # J = ∫∫|p̄ x̄| = v̄ ā⁶ J_unit = V ā⁵ J_unit
-        lnJ = float(np.log(sol.V) + 5 * v0[2] + np.log(sol.J)) if with_J else np.nan
-        rows.append([float(q), v0[0], d[0], v0[1], d[1], v0[2], d[2], lnJ])
-    return np.array(rows)
+        lnJ = float(np.log(sol.V) + 5 * st[2][0][2] + np.log(sol.J)) if with_J else np.nan
+        rows.append([q, v0[0], d[0], v0[1], d[1], v0[2], d[2], lnJ])
+        if errors:
+            e0 = _value_errors(sol)
+            es = 1.5 / h * np.max([_value_errors(s) for _, _, s in st], axis=0)
+            errs.append([e0[0], es[0], e0[1], es[1], e0[2]])
+    return (np.array(rows), np.array(errs)) if errors else np.array(rows)
+
+
+#: w of the solves behind the expansion coefficients (`expansion_coefficients`): small enough that
+#: the next terms are resolved by a cubic in w, large enough that (Pe − 1 − 2w)/w² keeps 8 digits.
+EXPANSION_W = (1e-4, 3e-2, 14)
 
 
 def expansion_coefficients(resolution: Resolution = GUIDE_RESOLUTION) -> dict:
-    """c_pe, c_v of Pe − 1 = 2w + c_pe w² + O(w³), v̄ − 1 = 2w + c_v w² + O(w³).
+    """Coefficients of the expansion about the disk, in w = √(1 − ζ), ε = w²:
 
-    Least-squares fit of (value − 1 − 2w)/w² by a quadratic in w over 12 solves with
-    w ∈ [2e-3, 4e-2], where the solves are accurate to ~1e-12 (closer to the disk the
-    error of V grows like 1/|P_min| ∝ 1/w); c_pe − c_v = 2/(3π) is the check.
+        Pe − 1 = 2w + c_pe w² + c_pe3 w³,   v̄ − 1 = 2w + c_v w² + c_v3 w³,
+        J_unit = π/12 + J_eps ε + J_eps2 ε²,   IP = (4/3) ε + IP_eps2 ε²,
+
+    each a least-squares fit of a cubic in w to (value − known terms)/w² (or /ε) over solves at
+    EXPANSION_W, where the solver is well conditioned (P = x(1 − |s|²) + g, `unit`). Checks, in
+    the tests: c_pe − c_v = 2/(3π) (from Pe = v̄/ā, ā = 1 − 2ε/(3π) − 4εw/(3π) + O(ε²)), IP's
+    4/3 (force balance), J_eps = −3π/16 to the fit's accuracy.
     """
     from .unit import branch_values, solve_unit
 
-    ws = np.geomspace(2e-3, 4e-2, 12)
-    vals = np.array([branch_values(solve_unit(1.0 - w * w, resolution))[1:] for w in ws])
-    fit = lambda y: float(np.polynomial.polynomial.polyfit(ws, (y - 1 - 2 * ws) / ws**2, 2)[0])
-    return {"c_pe": fit(vals[:, 0]), "c_v": fit(vals[:, 1])}
+    P = np.polynomial.polynomial
+    rows = []
+    for w in np.geomspace(*EXPANSION_W):
+        zeta = 1.0 - float(w) ** 2
+        sol = solve_unit(zeta, resolution)
+        abar, pe, vbar = branch_values(sol)
+        rows.append([math.sqrt(1.0 - zeta), pe, vbar, sol.J, sol.IP])
+    w, pe, vbar, J, IP = np.array(rows).T
+    eps = w * w
+    c_pe = P.polyfit(w, (pe - 1 - 2 * w) / eps, 3)
+    c_v = P.polyfit(w, (vbar - 1 - 2 * w) / eps, 3)
+    cJ = P.polyfit(w, (J - np.pi / 12) / eps, 3)
+    cIP = P.polyfit(w, (IP / eps - 4.0 / 3.0) / eps, 2)
+    return {"c_pe": float(c_pe[0]), "c_v": float(c_v[0]), "c_pe3": float(c_pe[1]), "c_v3": float(c_v[1]),
+            "J_eps": float(cJ[0]), "J_eps2": float(cJ[2]), "IP_eps2": float(cIP[0])}
 
 
 def compute(*, resolution: Resolution = GUIDE_RESOLUTION) -> dict:
@@ -267,11 +343,12 @@ def compute(*, resolution: Resolution = GUIDE_RESOLUTION) -> dict:
     checks = {str(n): zeta_inf_by_condition(n) for n in ZETA_INF_RESOLUTIONS}
     zeta_inf = checks[str(ZETA_INF_RESOLUTIONS[1])]
     q_nodes = np.round(np.arange(Q_MIN, Q_MAX + 0.5 * Q_STEP, Q_STEP), 10)
-    rows = node_rows(q_nodes, zeta_inf, resolution=resolution)
+    rows, errs = node_rows(q_nodes, zeta_inf, resolution=resolution, errors=True)
     out = {"zeta_inf": zeta_inf, "zeta_inf_check": checks,
            "resolution": [resolution.degree, resolution.poles], "fd_step": FD_STEP}
     out.update(expansion_coefficients(resolution))
     out.update({k: [float(v) for v in rows[:, i]] for i, k in enumerate(COLUMNS)})
+    out.update({k: [float(f"{1.001 * v:.3e}") for v in errs[:, i]] for i, k in enumerate(ERROR_COLUMNS)})
     return out
 
 

@@ -9,9 +9,14 @@ touching zero at an interior point of the trailing half) fixes
 
 and the force balance ∫∫σ̄ dĀ = π/2 fixes ā = (π / (2 (I0 + V IP)))^¼.
 
-P is written as −x|s|² + h with h harmonic, h = x|s|² on ∂D, computed by the
-lightning solver (`lightning.fit_harmonic`). At ζ = 1 the closed form
-P = x(1 − |s|²) is used (`DiskSolution`).
+P is written as x(1 − |s|²) + g with g harmonic (`lightning.fit_harmonic`), g = 0 on the
+front arc and g = −(1 − ζ²) x³/ζ² on the rear (`boundary_data`). The disk solution
+x(1 − |s|²) is thereby deflated: g, its boundary data and so the fit's misfit are O(1 − ζ), and
+1 − ζ² is formed from ε = 1 − ζ (exact in floating point) without cancellation. Next to the disk
+(1 − ζ = 1e-13, Pe − 1 ≈ 6e-7) V − 1 and P(x_min) are then fixed to the relative accuracy of the
+fit, independently of the BLAS kernel behind the least-squares solve; the earlier form
+P = −x|s|² + h (h = x|s|² on ∂D, O(1) data) amplified the fit's absolute misfit by ~1/(4(1 − ζ)).
+At ζ = 1, g = 0 and P = x(1 − |s|²) (`DiskSolution`).
 """
 
 from __future__ import annotations
@@ -28,10 +33,45 @@ from .lightning import HarmonicFit, Resolution, fit_harmonic
 
 #: Factor between the sampled boundary misfit and the bound used for errors.
 RESIDUAL_SAFETY = 2.0
+#: Rounding floor of the relative errors of V (the ratio (1 − |x|)(1 + |x|)/(−P) at its minimum:
+#: about five roundings) and of ā (the quartic root of the force balance), in units of the
+#: machine epsilon 2⁻⁵². With the fit's misfit scaled by 1 − ζ, the misfit term alone falls far
+#: below a rounding next to the disk (1e-21 at 1 − ζ = 1e-13), and these floors are what bound
+#: ln(Pe − 1) there (1e-9 at Pe − 1 = 1e-6).
+ROUNDING_V, ROUNDING_A = 8 * 2.0**-52, 4 * 2.0**-52
 
 
-def _data(z):
-    return z.real * np.abs(z) ** 2
+def boundary_data(zeta: float):
+    """The boundary data of g = h − x on ∂D(ζ), as a function of complex boundary points:
+    0 on the front arc (x ≥ 0), −(1 − ζ²) x³/ζ² on the rear half-ellipse, where x(1 − |s|²) =
+    (1 − ζ²) x³/ζ². 1 − ζ² = ε(2 − ε) with ε = 1 − ζ, exact for ζ ≥ 1/2 (Sterbenz)."""
+    eps = 1.0 - zeta
+    c = eps * (2.0 - eps) / (zeta * zeta)
+
+    def data(z):
+        x = np.real(z)
+        return np.where(x < 0, -c * x * x * x, 0.0)
+
+    return data
+
+
+def one_minus_r2(z) -> np.ndarray:
+    """1 − |z|² as (1 − |x|)(1 + |x|) − y²: exact on the axis next to |x| = 1 (the rear apex of
+    a domain close to the disk), where 1 − x·x loses all digits of a value ~2(1 − ζ)."""
+    x, y = np.real(z), np.imag(z)
+    ax = np.abs(x)
+    return (1.0 - ax) * (1.0 + ax) - y * y
+
+
+def disk_part(z) -> np.ndarray:
+    """x(1 − |z|²), the disk's solution and the polynomial part of P."""
+    return np.real(z) * one_minus_r2(z)
+
+
+def disk_part_grad(z):
+    """(∂/∂x, ∂/∂y) of x(1 − |z|²)."""
+    x, y = np.real(z), np.imag(z)
+    return 1.0 - 3.0 * x * x - y * y, -2.0 * x * y
 
 
 class ContactSolverError(RuntimeError):
@@ -54,8 +94,38 @@ class DiskSolution:
     err_J: float = 0.0
 
     def P(self, z):
-        z = np.asarray(z, dtype=complex)
-        return z.real * (1.0 - np.abs(z) ** 2)
+        return disk_part(np.asarray(z, dtype=complex))
+
+    def grad_P(self, z):
+        return disk_part_grad(np.asarray(z, dtype=complex))
+
+
+@dataclass(frozen=True, eq=False)
+class ExpansionSolution:
+    """1 − ζ = ε next to the disk (Pe − 1 below `branch.PE_ASYMPTOTIC`): the expansion about the
+    disk in w = √ε (`branch._asymptotic_at_w`; coefficients fitted to the solver in `guide`).
+
+    V, IP = (4/3)ε + c ε² (the lift; 4/3 from the force balance) and J = π/12 + J_eps ε + J_eps2 ε²
+    carry absolute error bounds (`err_V`, `err_IP`, `err_J`) from the first term left out. P is the
+    disk's x(1 − |s|²): the correction g is O(ε), within ~2ε of P everywhere.
+    """
+
+    zeta: float
+    V: float
+    IP: float
+    I0: float
+    J: float
+    err_V: float
+    err_IP: float
+    err_J: float
+    x_min: float = -1.0
+    residual: float = 0.0
+
+    def P(self, z):
+        return disk_part(np.asarray(z, dtype=complex))
+
+    def grad_P(self, z):
+        return disk_part_grad(np.asarray(z, dtype=complex))
 
 
 @dataclass(frozen=True, eq=False)
@@ -101,23 +171,23 @@ class UnitSolution:
         return RESIDUAL_SAFETY * self.residual * domain.area(self.zeta)
 
     def P(self, z):
-        """P at complex points z (inside D; no check)."""
+        """P = x(1 − |z|²) + g at complex points z (inside D; no check)."""
         z = np.asarray(z, dtype=complex)
-        return -z.real * np.abs(z) ** 2 + self.fit(z)
+        return disk_part(z) + self.fit(z)
 
     def grad_P(self, z):
-        """(∂P/∂x, ∂P/∂y) at complex points z."""
+        """(∂P/∂x, ∂P/∂y) at complex points z (∂g/∂x = Re f', ∂g/∂y = −Im f')."""
         z = np.asarray(z, dtype=complex)
-        x, y = z.real, z.imag
         fp = self.fit.derivative(z)
-        return -3 * x**2 - y**2 + fp.real, -2 * x * y - fp.imag
+        dx, dy = disk_part_grad(z)
+        return dx + fp.real, dy - fp.imag
 
     def P_and_grad(self, z):
         """(P, (∂P/∂x, ∂P/∂y)) at complex points z, in one pass."""
         z = np.asarray(z, dtype=complex)
-        x, y = z.real, z.imag
         f, fp = self.fit.analytic_and_derivative(z)
-        return -x * np.abs(z) ** 2 + f.real, (-3 * x**2 - y**2 + fp.real, -2 * x * y - fp.imag)
+        dx, dy = disk_part_grad(z)
+        return disk_part(z) + f.real, (dx + fp.real, dy - fp.imag)
 
     @cached_property
     def _J_rules(self) -> list[tuple[float, float]]:
@@ -142,9 +212,9 @@ class UnitSolution:
 
 
 def _ratio(x, P):
-    """(1 − x²)/(−P) where P < 0, else inf."""
+    """(1 − x²)/(−P) where P < 0, else inf (1 − x² as (1 − |x|)(1 + |x|))."""
     with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(P < 0, (1 - x * x) / -P, np.inf)
+        return np.where(P < 0, one_minus_r2(x) / -P, np.inf)
 
 
 #: Zoom rounds and points per round of the axis minimisation (each round shrinks the
@@ -203,10 +273,10 @@ def _axis_minimum(zeta, P, dPdx=None, *, scan_P=None):
             cand = xm + 0.5 * h * (r3[0] - r3[2]) / den
             if lo < cand < hi:
                 pc = float(P(np.array([cand + 0j]))[0])
-                if pc < 0 and (1 - cand * cand) / -pc <= r3[1]:
-                    return (1 - cand * cand) / -pc, float(cand), pc
+                if pc < 0 and float(one_minus_r2(cand)) / -pc <= r3[1]:
+                    return float(one_minus_r2(cand)) / -pc, float(cand), pc
     pm = float(P(np.array([xm + 0j]))[0])
-    return (1 - xm * xm) / -pm, xm, pm
+    return float(one_minus_r2(xm)) / -pm, xm, pm
 
 
 @lru_cache(maxsize=64)
@@ -222,7 +292,7 @@ def _off_axis_grid(zeta: float, n: int) -> np.ndarray:
 
 def _grid_minimum(z, P) -> tuple[float, complex]:
     with np.errstate(divide="ignore", invalid="ignore"):
-        R = np.where(P < 0, (1 - np.abs(z) ** 2) / -P, np.inf)
+        R = np.where(P < 0, one_minus_r2(z) / -P, np.inf)
     k = np.unravel_index(np.argmin(R), R.shape)
     return float(R[k]), complex(z[k])
 
@@ -244,21 +314,21 @@ def solve_unit(zeta: float, resolution: Resolution | None = None) -> DiskSolutio
     resolution = resolution or Resolution(30, 30)
     xs, grid = _axis_scan(zeta), _off_axis_grid(zeta, OFF_AXIS_GRID)
     extra = np.concatenate([xs + 0j, grid.ravel()])
-    fit = fit_harmonic(zeta, _data, resolution, extra=extra)
-    P_extra = -extra.real * np.abs(extra) ** 2 + fit.extra_f.real
+    fit = fit_harmonic(zeta, boundary_data(zeta), resolution, extra=extra)
+    P_extra = disk_part(extra) + fit.extra_f.real
 
     def P(z):
-        return -z.real * np.abs(z) ** 2 + fit(z)
+        return disk_part(z) + fit(z)
 
     V, xm, pm = _axis_minimum(zeta, P, scan_P=P_extra[: len(xs)])
     off_axis = _grid_minimum(grid, P_extra[len(xs) :].reshape(grid.shape))
-    IP = -domain.integral_x_r2(zeta) + boundary_integral_h(fit)
+    IP = domain.integral_disk_part(zeta) + boundary_integral_h(fit)
     return UnitSolution(zeta, replace(fit, extra_f=None), V, xm, pm, IP, domain.integral_network(zeta),
                         off_axis=off_axis)
 
 
 def boundary_integral_h(fit: HarmonicFit) -> float:
-    """∫∫_D h dA = Re (1/2i) ∮ f z̄ dz (`quadrature.boundary_rule`), from the upper half of the
+    """∫∫_D Re f dA (for the fit of g) = Re (1/2i) ∮ f z̄ dz (`quadrature.boundary_rule`), from the upper half of the
     rule: f(z̄) = conj f(z) (real coefficients) makes the lower half's sum −conj of the upper
     half's, so the integral is Im Σ_upper f z̄ dz."""
     z, dz = quadrature.boundary_rule(fit.zeta)
@@ -450,7 +520,7 @@ def _whole_moment(sol, n: int = quadrature.NODES_PER_PANEL, values=None) -> floa
     if values is None:
         fit = getattr(sol, "fit", None)
         if fit is not None and n == quadrature.NODES_PER_PANEL and fit.boundary_f is not None:
-            Pz = fit.boundary_f.real - x * (x * x + y * y)  # the fit kept f at these nodes
+            Pz = disk_part(z) + fit.boundary_f.real  # the fit kept f at these nodes
         else:
             Pz = sol.P(z)
         gx, gy = sol.grad_P(z)
@@ -623,3 +693,12 @@ def branch_values(sol) -> tuple[float, float, float]:
     """(ā, Pe, v̄) of a unit solution (MODEL §3): ā = (π/(2(I0 + V·IP)))^¼, Pe = V/ā², v̄ = V/ā."""
     abar = (0.5 * np.pi / (sol.I0 + sol.V * sol.IP)) ** 0.25
     return abar, sol.V / abar**2, sol.V / abar
+
+
+def relative_errors(sol) -> tuple[float, float, float, float]:
+    """First-order relative error bounds of V, ā, Pe, v̄ at the unit solution's own ζ (from err_V
+    and err_IP through ā = (π/(2(I0 + V·IP)))^¼, Pe = V/ā², v̄ = V/ā)."""
+    S = sol.I0 + sol.V * sol.IP
+    eV = sol.err_V / sol.V + ROUNDING_V
+    da = (abs(sol.IP) * sol.err_V + sol.V * sol.err_IP) / (4 * S) + ROUNDING_A
+    return eV, da, eV + 2 * da, eV + da
