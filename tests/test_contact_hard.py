@@ -40,20 +40,102 @@ def test_below_zeta_inf_there_is_no_contact_and_above_min_P_is_negative():
 
 # ---- the shipped guide -------------------------------------------------------------------
 
-def test_shipped_guide_matches_a_fresh_computation_at_three_nodes():
+#: the guide's value columns, each with its error-bound column and its column in `node_rows`
+CHECKED = (("x", "x_err", 1), ("dx_dq", "dx_dq_err", 2), ("y", "y_err", 3), ("dy_dq", "dy_dq_err", 4),
+           ("lna", "lna_err", 5))
+
+
+def _off_bound(fresh, ferr, g, idx):
+    """{column: |fresh − shipped| / (bound_fresh + bound_shipped)} at the nodes idx: ≤ 1 means the two
+    agree within their own error bounds (rounding of the last digit of a value: 4 ulp)."""
+    out = {}
+    for col, ecol, k in CHECKED:
+        shipped = getattr(g, col)[idx]
+        bound = ferr[:, CHECKED.index((col, ecol, k))] + getattr(g, ecol)[idx] + 4 * np.spacing(np.abs(shipped))
+        out[col] = np.abs(fresh[:, k] - shipped) / bound
+    return out
+
+
+def _guide_nodes_sample(g):
+    """Nodes where the guide is hardest to reproduce: next to the disk (Pe − 1 ~ 1e-6 and 1e-5), the
+    middle, and next to ζ∞ (Pe ~ 1e12)."""
+    return np.array([3, 25, len(g.q) // 2, len(g.q) - 4])
+
+
+def test_shipped_guide_matches_a_fresh_computation_within_its_bounds():
+    """Each value and slope of a fresh computation is within the sum of its own bound and the shipped
+    one's (the guide stores x_err … lna_err): what another CPU or BLAS kernel computes must pass too."""
     g = guide.load()
-    idx = [3, len(g.q) // 2, len(g.q) - 4]
-    fresh = guide.node_rows(g.q[idx], g.zeta_inf, with_J=False)
-    for col, k in (("x", 1), ("dx_dq", 2), ("y", 3), ("dy_dq", 4), ("dlna_dq", 6)):
-        np.testing.assert_allclose(fresh[:, k], getattr(g, col)[idx], rtol=1e-9, atol=1e-12, err_msg=col)
+    idx = _guide_nodes_sample(g)
+    fresh, ferr = guide.node_rows(g.q[idx], g.zeta_inf, with_J=False, errors=True)
+    for col, ratio in _off_bound(fresh, ferr, g, idx).items():
+        assert (ratio <= 1).all(), (col, ratio)
+
+
+def test_the_guide_check_fails_for_a_few_times_its_bound():
+    """The bound is tight enough to mean something: moving a shipped value by 3 times the sum of the
+    bounds fails the check, at every sampled node and column."""
+    g = guide.load()
+    idx = _guide_nodes_sample(g)
+    fresh, ferr = guide.node_rows(g.q[idx], g.zeta_inf, with_J=False, errors=True)
+    for col, ecol, k in CHECKED:
+        j = CHECKED.index((col, ecol, k))
+        moved = fresh.copy()
+        moved[:, k] += 3 * (ferr[:, j] + getattr(g, ecol)[idx] + 4 * np.spacing(np.abs(fresh[:, k])))
+        assert (_off_bound(moved, ferr, g, idx)[col] > 1).all(), col
+
+
+def test_equally_valid_solves_agree_within_their_bounds(monkeypatch):
+    """What another CPU does, by other means: resolution 46 and 48 instead of 40, LAPACK's gelsd in
+    place of gelsy, one more fitting sample per arc. Next to the disk (q = −14.2, −12.0) and next to ζ∞
+    (q = 9.5) every variant stays within the bounds of the shipped guide (measured: identical bits
+    next to the disk, ≤ 8 % of the bound elsewhere)."""
+    import scipy.linalg
+
+    from poroslide.contact import lightning
+    from poroslide.contact.lightning import Resolution
+
+    g = guide.load()
+    idx = np.array([3, 25, len(g.q) - 11])
+    variants = [dict(resolution=Resolution(46, 46)), dict(resolution=Resolution(48, 48))]
+    for kw in variants:
+        fresh, ferr = guide.node_rows(g.q[idx], g.zeta_inf, with_J=False, errors=True, **kw)
+        for col, ratio in _off_bound(fresh, ferr, g, idx).items():
+            assert (ratio <= 1).all(), (kw, col, ratio)
+    lstsq = scipy.linalg.lstsq
+    monkeypatch.setattr(scipy.linalg, "lstsq", lambda A, b, lapack_driver=None, check_finite=False:
+                        lstsq(A, b, lapack_driver="gelsd", check_finite=False))
+    fresh, ferr = guide.node_rows(g.q[idx], g.zeta_inf, with_J=False, errors=True)
+    for col, ratio in _off_bound(fresh, ferr, g, idx).items():
+        assert (ratio <= 1).all(), ("gelsd", col, ratio)
+    monkeypatch.setattr(scipy.linalg, "lstsq", lstsq)
+    samples = lightning.uniform_samples
+    monkeypatch.setattr(lightning, "uniform_samples", lambda degree: samples(degree) + 1)
+    fresh, ferr = guide.node_rows(g.q[idx], g.zeta_inf, with_J=False, errors=True)
+    for col, ratio in _off_bound(fresh, ferr, g, idx).items():
+        assert (ratio <= 1).all(), ("one more sample", col, ratio)
 
 
 @pytest.mark.slow
 def test_shipped_guide_matches_a_fresh_computation_everywhere():
     g = guide.load()
-    fresh = guide.node_rows(g.q, g.zeta_inf)
-    for k, col in enumerate(guide.COLUMNS):
-        np.testing.assert_allclose(fresh[:, k], getattr(g, col), rtol=1e-9, atol=1e-12, err_msg=col)
+    idx = np.arange(len(g.q))
+    fresh, ferr = guide.node_rows(g.q, g.zeta_inf, errors=True)
+    for col, ratio in _off_bound(fresh, ferr, g, idx).items():
+        assert (ratio <= 1).all(), (col, np.nonzero(ratio > 1)[0], ratio.max())
+    assert (np.abs(fresh[:, 7] - g.lnJ) <= ferr[:, 5] + g.lnJ_err).all()
+
+
+def test_guide_nodes_next_to_the_disk_follow_the_expansion():
+    """Below Pe − 1 ≈ 1e-5 the nodes are the expansion Pe − 1 = 2w + c_pe w² + c_pe3 w³ at the node's
+    own q, within the node's bound (the w⁴ term is below 1e-22 there), and dx/dq = d ln(Pe − 1)/dq."""
+    g = guide.load()
+    low = g.x < np.log(1e-5)
+    w = guide.q_to_w(g.q[low], g.w_inf)
+    pe1 = 2 * w + g.c_pe * w**2 + g.c_pe3 * w**3
+    assert (np.abs(g.x[low] - np.log(pe1)) <= g.x_err[low]).all()
+    slope = (2 + 2 * g.c_pe * w + 3 * g.c_pe3 * w**2) * w / pe1 * guide.dlnw_dq(g.q[low])
+    assert (np.abs(g.dx_dq[low] - slope) <= g.dx_dq_err[low]).all()
 
 
 def test_guide_start_is_close_enough_for_one_solve():
@@ -158,6 +240,45 @@ def test_contact_at_zeta_next_to_one_uses_the_expansion():
     w = np.sqrt(2.0**-53)
     assert r.pe - 1 == pytest.approx(2 * w, rel=1e-6)
     assert set(r.errors) == {"pe", "vbar", "abar", "zeta", "V"} and r.error == max(r.errors.values())
+
+
+def test_expansion_coefficients_pass_their_checks():
+    """c_pe − c_v = 2/(3π) (Pe = v̄/ā), J_unit's ε term −3π/16, IP's ε² term −19/15: each fitted
+    coefficient matches within what the cubic fit over w ∈ [1e-4, 3e-2] resolves (measured: 1e-8)."""
+    g = guide.load()
+    assert abs(g.c_pe - g.c_v - 2 / (3 * np.pi)) < 1e-7
+    assert abs(g.J_eps + 3 * np.pi / 16) < 1e-7
+    assert abs(g.IP_eps2 + 19 / 15) < 1e-6
+
+
+@pytest.mark.parametrize("k", [42, 46, 50])
+def test_expansion_band_is_complete_and_bounded(k):
+    """In the expansion band (1 − ζ = 2^-k, exact, so that the expansion and a direct solve see one
+    domain; Pe − 1 = 9.5e-7, 2.4e-7, 6e-8) every field, J, the lift and Ft/Fn are within their
+    bounds of a direct unit solve (well conditioned there: g = h − x is fitted), the lift is 4ε/3 to
+    first order and the force balance closes to O(ε²)."""
+    from poroslide.contact.lightning import Resolution
+    from poroslide.contact.unit import branch_values, relative_errors, solve_unit
+
+    eps = 2.0**-k
+    r = contact_at_zeta(1 - eps)
+    assert r.status == 2 and r.success and 1 - r.zeta == eps
+    sol = solve_unit(1 - eps, Resolution(40, 40))
+    abar, pe, vbar = branch_values(sol)
+    eV, ea, epe, ev = relative_errors(sol)
+    for name, mine, ref, e_ref in (("pe", r.pe, pe, epe), ("vbar", r.vbar, vbar, ev), ("abar", r.abar, abar, ea),
+                                   ("V", r.V, sol.V, eV)):
+        assert abs(mine - ref) <= (r.errors[name] + e_ref) * ref, name
+    J = vbar * abar**6 * sol.J
+    assert abs(r.J - J) <= (r.J_error + sol.err_J / sol.J + ev + 6 * ea) * J
+    lift = vbar * abar**5 * sol.IP
+    assert abs(r.lift - lift) <= (r.lift_error + sol.err_IP / sol.IP + ev + 5 * ea) * lift
+    assert r.lift == pytest.approx(4 * eps / 3, rel=2 * eps)
+    assert 0 < r.lift_error < 1e-14 and 0 < r.J_error < 1e-14
+    assert abs(r.force_balance()) <= 10 * eps**2 + 4 * np.finfo(float).eps
+    f, ef = friction_ratio(r), friction_ratio_error(r)
+    assert 0 < ef < 1e-13
+    assert f == pytest.approx(np.sqrt(2) / 3 * np.sqrt(r.pe), rel=2 * np.sqrt(eps))  # continuous at Pe = 1
 
 
 def test_contact_at_zeta_and_at_peclet_agree_across_the_handover():

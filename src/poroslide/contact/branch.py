@@ -4,11 +4,12 @@ asymmetric free-boundary solution of MODEL §3 for 1 < Pe ≤ `PE_MAX`.
 The unknown ζ is found by a one-dimensional root find of ln Pe (or ln v̄) in
 q = ln(w/(w∞ − w)), w = √(1 − ζ) (`guide`): every real q is a point of the
 branch, so the iteration can neither leave it nor underflow. The root find is
-Newton's method from the shipped branch guide (start and slope good to ~1e-8),
-usually two unit solves; a bisection in q, bounded in steps, takes over if
-Newton does not settle. Below Pe − 1 = `PE_ASYMPTOTIC` the expansion about the
-disk, V = 1 + 2w + O(w²), ā = 1 − 2w²/(3π) + O(w³), is used directly (checked
-against the solver in the tests).
+Newton's method from the shipped branch guide (start polished to ~1e-13 in q): one
+unit solve up to Pe ≈ 3e3 at the default rtol, usually two above; a bisection in q,
+bounded in steps, takes over if Newton does not settle. Below Pe − 1 = `PE_ASYMPTOTIC`
+the expansion about the disk, Pe = 1 + 2w + c w² + c' w³, ā = 1 − 2w²(1 + 2w)/(3π),
+J and the lift to their O(ε²) terms, is used directly (`_asymptotic_at_w`; checked
+against direct solves in the tests).
 
 Error estimates (`ContactResult.errors`) are first-order bounds: the boundary
 misfit η of the lightning fit bounds the error of P everywhere (maximum
@@ -314,7 +315,7 @@ class _Branch:
 
     def __init__(self, resolution: Resolution, which: int, target: float):
         self.resolution, self.which, self.target = resolution, which, target
-        g = _guide_mod.load()
+        self.guide = g = _guide_mod.load()
         self.w_inf = g.w_inf
         self.cache: dict[float, object] = {}
         self.nfev = 0
@@ -330,14 +331,21 @@ class _Branch:
         return self.cache[q]
 
     def F(self, q: float) -> tuple[float, float]:
-        """(ln(value(q)/target), its error bound from the solve)."""
+        """(ln(value(q)/target), its error bound: the solve's, and the representation of ζ).
+
+        ζ is a double: next to the disk the target's exact ζ lies between two of them, and the
+        value moves by |d ln value/dζ|·spacing(ζ)/2 ≈ 2⁻⁵³/w between neighbours (2e-10 at
+        Pe − 1 = 1e-6), a floor no root find can go below.
+        """
         sol = self.solve(q)
         if isinstance(sol, Exception):
             raise sol
         _, pe, vbar = branch_values(sol)
         _, _, dpe, dv = _unit_errors(sol)
         value, err = (pe, dpe) if self.which == 0 else (vbar, dv)
-        return float(np.log(value / self.target)), err
+        dzeta_dq = 2.0 * (1.0 - sol.zeta) * float(_guide_mod.dlnw_dq(q))  # −dζ/dq
+        representation = 0.5 * float(np.spacing(sol.zeta)) * self.guide.slope(q, self.which) / dzeta_dq
+        return float(np.log(value / self.target)), err + representation
 
 
 def _solve_on_branch(target: float, which: int, rtol: float) -> ContactResult:

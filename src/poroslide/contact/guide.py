@@ -9,11 +9,15 @@ nor underflow.
 `branch_guide.json` holds, at nodes evenly spaced in q over the whole range the
 solver supports (Pe − 1 from below 1e-6 to above `branch.PE_MAX`):
 x = ln(Pe − 1), y = ln(v̄ − 1), ln ā and ln J, with dx/dq, dy/dq, d ln ā/dq from
-4th-order central differences of fine unit solves (not extrapolated). The guide
-interpolates q(x), q(y) and x(q), y(q) by cubic Hermite splines (start values and
-slopes of the root finds, good to ~1e-8 in q and ~1e-6 in slope); the start is then
-polished on a local degree-11 interpolant of the table values (~1e-13 in q up to Pe ~ 3e4,
-so one unit solve usually ends the root find). d ln ā/dq is interpolated linearly and
+4th-order differences of fine unit solves (not extrapolated), each node at its nominal q
+(`exact_q`: ζ = 1 − w² rounds to a double, which next to the disk moves q by up to 4e-4), and
+the error bound of every value and slope (`ERROR_COLUMNS`: ≤ 5e-9 in x and 7e-7 in dx/dq next to
+the disk, ≤ 3e-14 and 4e-12 mid-branch, 7e-6 and 1e-3 at the last node, Pe ≈ 2e12). The guide
+interpolates q(x), q(y) and x(q), y(q) by cubic Hermite splines (start values and slopes of the
+root finds: measured against rtol 1e-13 root finds, |Δq| ≤ 3e-9 below Pe = 1.05 and ≤ 4e-8
+above); the start is then polished on a local degree-11 interpolant of the table values
+(|Δq| ≤ 5e-14 from Pe − 1 = 1e-6 to 1e9), so that one unit solve ends the root find up to
+Pe ≈ 3e3 at the default rtol (two above). d ln ā/dq is interpolated linearly and
 d ln J/dq is the derivative of a cubic spline (error propagation). The interpolants are
 numpy only: importing the package does not import scipy.interpolate.
 
@@ -107,6 +111,7 @@ class Guide:
     y_err: np.ndarray | None = None
     dy_dq_err: np.ndarray | None = None
     lna_err: np.ndarray | None = None
+    lnJ_err: np.ndarray | None = None
 
     @property
     def w_inf(self) -> float:
@@ -134,9 +139,10 @@ class Guide:
     def _refine_start(self, q: float, t: float, nodes: np.ndarray) -> float:
         """Polish the cubic Hermite start q of `start` (good to ~1e-8): Newton on the local
         Lagrange interpolant through the START_NODES table values nearest q (degree 11 on the
-        uniform q nodes; measured against rtol 1e-13 root finds: |Δq| ≤ 2e-13 up to Pe = 3e4,
-        where the table's own solves are that accurate, against ~5e-8 for the cubic). This puts
-        the first unit solve of a root find within its tolerance, so most points need one solve."""
+        uniform q nodes; measured against rtol 1e-13 root finds: |Δq| ≤ 5e-14 from Pe − 1 = 1e-6
+        to Pe = 1e9, against ≤ 4e-8 for the cubic). This puts the first unit solve of a root find
+        within its tolerance up to Pe ≈ 3e3 at the default rtol; above, the tolerance in q
+        shrinks with d ln ā/dq and a second solve is usual."""
         m = START_NODES
         for _ in range(3):
             i = int(np.clip(np.searchsorted(self.q, q) - m // 2, 0, len(self.q) - m))
@@ -261,8 +267,9 @@ def _node_values(q: float, w_inf: float, resolution: Resolution):
 COLUMNS = ("q", "x", "dx_dq", "y", "dy_dq", "lna", "dlna_dq", "lnJ")
 #: Error bounds stored with the table (absolute): x, y and ln ā from the middle solve's bounds
 #: (`unit.relative_errors`: |Δx| ≤ e_Pe Pe/(Pe − 1), |Δy| ≤ e_v̄ v̄/(v̄ − 1), |Δ ln ā| ≤ e_ā), the
-#: slopes from the stencil's (the derivative weights sum to 1.5/FD_STEP in absolute value).
-ERROR_COLUMNS = ("x_err", "dx_dq_err", "y_err", "dy_dq_err", "lna_err")
+#: slopes from the stencil's (the derivative weights sum to 1.5/FD_STEP in absolute value), ln J
+#: from err_J/J_unit + e_V + 5 e_ā.
+ERROR_COLUMNS = ("x_err", "dx_dq_err", "y_err", "dy_dq_err", "lna_err", "lnJ_err")
 
 
 def _value_errors(sol) -> np.ndarray:
@@ -282,6 +289,8 @@ def node_rows(q_nodes, zeta_inf: float, *, resolution: Resolution = GUIDE_RESOLU
     q (`exact_q`; on the uniform stencil it is the 4th-order central difference). ln J is from
     the middle solve (error propagation only: next to the disk its q is off by ≤ 4e-5 where
     d ln J/dq ≈ 2w ≲ 1e-6, so ln J by ≲ 4e-11)."""
+    from .unit import relative_errors
+
     w_inf = float(np.sqrt(1.0 - zeta_inf))
     h = FD_STEP
     rows, errs = [], []
@@ -299,7 +308,8 @@ def node_rows(q_nodes, zeta_inf: float, *, resolution: Resolution = GUIDE_RESOLU
         if errors:
             e0 = _value_errors(sol)
             es = 1.5 / h * np.max([_value_errors(s) for _, _, s in st], axis=0)
-            errs.append([e0[0], es[0], e0[1], es[1], e0[2]])
+            eJ = (sol.err_J / sol.J + relative_errors(sol)[0] + 5 * e0[2]) if with_J else np.nan
+            errs.append([e0[0], es[0], e0[1], es[1], e0[2], eJ])
     return (np.array(rows), np.array(errs)) if errors else np.array(rows)
 
 
