@@ -16,12 +16,14 @@ paper leaves open; it must vanish at ζ = 1. The default is α ≡ 0.
 
 from __future__ import annotations
 
+import warnings
 from typing import Callable
 
 import numpy as np
 
 from . import _checks
 from .contact import ContactResult, contact_at_peclet
+from .errors import DegradedResultWarning
 
 Closure = Callable[[float], float]
 
@@ -92,8 +94,22 @@ def friction_ratio_error(contact: ContactResult, alpha: Closure = alpha_zero) ->
 
 
 def friction_ratio_at_peclet(pe, alpha: Closure = alpha_zero, *, rtol: float = 1e-10) -> float:
-    """Ft/Fn at Péclet number pe > 0 (solves the contact first)."""
-    return friction_ratio(contact_at_peclet(pe, rtol=rtol), alpha)
+    """Ft/Fn at Péclet number pe > 0 (solves the contact first).
+
+    A number cannot carry the contact's status: when the contact did not meet `rtol` (success
+    False: ζ so close to ζ∞ that min P is of the order of the misfit) or the error bound of Ft/Fn
+    (`friction_ratio_error`) exceeds `rtol`, a `DegradedResultWarning` says so and gives the
+    bound. `contact_at_peclet` with `friction_ratio` gives the result with its status.
+    """
+    contact = contact_at_peclet(pe, rtol=rtol)
+    ratio = friction_ratio(contact, alpha)
+    err = friction_ratio_error(contact, alpha)
+    if not contact.success or err > rtol:
+        why = "" if contact.success else (f"the contact did not meet rtol (status {contact.status}: "
+                                          f"{contact.message}); ")
+        warnings.warn(f"friction ratio at Pe={contact.pe!r}: {why}the error bound of Ft/Fn is {err:.1e} "
+                      f"(rtol={rtol:g})", DegradedResultWarning, stacklevel=2)
+    return ratio
 
 
 def energy_release_poro(contact: ContactResult, Fn, R) -> float:

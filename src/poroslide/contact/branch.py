@@ -344,7 +344,9 @@ class _Branch:
         _, _, dpe, dv = _unit_errors(sol)
         value, err = (pe, dpe) if self.which == 0 else (vbar, dv)
         dzeta_dq = 2.0 * (1.0 - sol.zeta) * float(_guide_mod.dlnw_dq(q))  # −dζ/dq
-        representation = 0.5 * float(np.spacing(sol.zeta)) * self.guide.slope(q, self.which) / dzeta_dq
+        # (0 only where e^−q underflows, far past PE_MAX, where a bisection may probe)
+        representation = (0.5 * float(np.spacing(sol.zeta)) * self.guide.slope(q, self.which) / dzeta_dq
+                          if dzeta_dq > 0 else 0.0)
         return float(np.log(value / self.target)), err + representation
 
 
@@ -356,7 +358,16 @@ def _solve_on_branch(target: float, which: int, rtol: float) -> ContactResult:
     nfev = nit = 0
     while True:
         br = _Branch(resolution, which, target)
-        q, dq, converged, its = _newton(br, q, g, rtol)
+        try:
+            q, dq, converged, its = _newton(br, q, g, rtol)
+        except ContactSolverError:
+            # a coarse fit next to ζ∞ (v̄ ~ 1e12 at rtol 1e-2) can leave P ≥ 0 on the whole trailing
+            # axis around the target: no branch to bracket at this resolution, so refine
+            if resolution.degree >= MAX_RESOLUTION.degree:
+                raise
+            nfev += br.nfev
+            resolution = resolution.refined()
+            continue
         nfev, nit = nfev + br.nfev, nit + its
         result = _assemble(br.solve(q), q, dq, nfev, nit, rtol, converged, target=target, which=which)
         if max(result.error, _J_error_without_quadrature(result)) <= rtol:

@@ -475,8 +475,17 @@ def _first_zero(sol, a, b, n_samples, n_iter=60):
 #: checks it), and of the coarser rule for its error estimate.
 J_NODES, J_NODES_CHECK = 14, 12
 #: Largest flux of one cut of `_abs_moments` that may be dropped as rounding at the end of the
-#: nodal line (measured along the branch: ≤ 4e-17; the sum dropped goes into `err_J`).
+#: nodal line, for a fit whose misfit is at rounding level (measured along the branch at rtol
+#: 1e-8 … 1e-13: ≤ 2e-15; the sum dropped goes into `err_J`). For coarser fits see `NOISE_MISFIT`.
 NOISE_FLUX = 1e-14
+#: The same threshold in units of the misfit bound η' = RESIDUAL_SAFETY·η (`_noise_flux`). Within
+#: δ ~ √(η/|∇²P|) of the end of the nodal line the fit's misfit decides the sign of P; a cut there
+#: has |∇P| ≲ √(η|∇²P|) and, on the rule graded toward y_c, a weight ≲ δ, so its flux
+#: (2/3) wy |x|³ |∇P| is O(η) whatever the curvature. Measured on 60 Pe from 1 + 1e-5 to 1e12 at
+#: 23 rtol from 1e-2 to 1e-13 (both rules; misfit up to 3e-7): the largest dropped cut is 0.35 η'
+#: (≤ 0.04 η' among the 367 cases where it exceeds NOISE_FLUX), the sum per rule ≤ 0.74 η'. With
+#: NOISE_FLUX alone, 34, 18 and 6 of 63 contacts at rtol 1e-2, 1e-4, 1e-6 raised from J.
+NOISE_MISFIT = 1.0
 
 
 def _whole_moment_polar(sol, n: int = J_NODES) -> float:
@@ -562,6 +571,12 @@ def _nodal_height(zeta: float, tc: float | None) -> float:
     return float(min(domain.polar_radius(tc, zeta) * np.sin(tc), 1.0))
 
 
+def _noise_flux(sol) -> float:
+    """Largest flux of one cut that `_abs_moments` may drop as noise: NOISE_FLUX, or NOISE_MISFIT
+    times the misfit bound η' = RESIDUAL_SAFETY·η of a coarser fit."""
+    return max(NOISE_FLUX, NOISE_MISFIT * RESIDUAL_SAFETY * float(getattr(sol, "residual", 0.0)))
+
+
 def _abs_moment(sol, n: int = J_NODES, n_samples: int = 8) -> float:
     """∫∫_D |P x| dA by the rule of n Gauss points per panel (`_abs_moments`)."""
     return _abs_moments(sol, (n,), n_samples)[0][0]
@@ -582,9 +597,10 @@ def _abs_moments(sol, ns=(J_NODES,), n_samples: int = 8) -> list[tuple[float, fl
 
     twice the upper half's part by symmetry. The last term, ∮ P (x²/2) dy, vanishes for the
     exact P; it is kept so that the rule integrates the fitted P (whose misfit on ∂D is up to
-    ~1e-13), not a slightly different function. Returns (J, dropped) per rule, `dropped`
-    bounding the flux of cuts left out as rounding (see the code). On the rear arc, t from t_c to π,
-    ∂ₙP ds = P_x Im dz − P_y Re dz. The nodal line x = x_c(y), 0 ≤ y ≤ y_c, is found slice
+    ~1e-13 at rtol 1e-10, 3e-7 at rtol 1e-2), not a slightly different function. Returns
+    (J, dropped) per rule, `dropped` bounding the flux of cuts left out as noise (`_noise_flux`;
+    see the code). On the rear arc, t from t_c to π, ∂ₙP ds = P_x Im dz − P_y Re dz. The nodal
+    line x = x_c(y), 0 ≤ y ≤ y_c, is found slice
     by slice (`_first_zero`, Gauss panels graded toward y_c); there dx = −(P_y/P_x) dy, so
     ∂ₙP ds = |∇P|²/P_x dy. Where a slice has no zero (P < 0 up to x = 0, ζ close to 1) the
     contour runs along x = 0, where ψ and ∂ₙψ vanish: it adds nothing. `_abs_moment_slices`,
@@ -616,19 +632,20 @@ def _abs_moments(sol, ns=(J_NODES,), n_samples: int = 8) -> list[tuple[float, fl
     cut = _first_zero(sol, a, b, n_samples)
     zc = np.where(cut >= 1.0, b, a + cut * (b - a))
     Ps, (gx, gy) = _P_and_grad(sol, np.concatenate([zc] + zr))
+    noise = _noise_flux(sol)
     out, i, j = [], 0, len(zc)
     for n, whole, (ny, wy, nt, t, ws) in zip(ns, wholes, rules):
         xc, px, py = zc[i : i + ny].real, gx[i : i + ny], gy[i : i + ny]
         grad2 = px * px + py * py
         on_line = xc < 0
-        # Near the end of the nodal line ∇P → 0 and P is rounding (within ~1e-7 of it, where
-        # |P| ≲ the misfit): there the cuts are noise and P_x may come out ≤ 0. Such a cut's
+        # Near the end of the nodal line ∇P → 0 and the sign of P is decided by the fit's misfit
+        # (within ~√η of it): there the cuts are noise and P_x may come out ≤ 0. Such a cut's
         # flux, about (2/3) wy |x|³ |∇P| in J, is dropped and added to `dropped`; larger ones
-        # mean the cut does not cross from P < 0 to P > 0.
+        # (above `_noise_flux`) mean the cut does not cross from P < 0 to P > 0.
         drop = on_line & ~(px > 0)
         size = (2.0 / 3.0) * wy * np.abs(xc) ** 3 * np.sqrt(grad2)
-        if (drop & (size > NOISE_FLUX)).any():
-            k = int(np.argmax(drop & (size > NOISE_FLUX)))
+        if (drop & (size > noise)).any():
+            k = int(np.argmax(drop & (size > noise)))
             raise ContactSolverError(
                 f"nodal line of P not crossed from P < 0 to P > 0 at y={zc[i + k].imag!r} "
                 f"(dP/dx={px[k]!r}) for zeta={zeta!r}: J's contour form does not apply"
@@ -648,12 +665,22 @@ def _abs_moments(sol, ns=(J_NODES,), n_samples: int = 8) -> list[tuple[float, fl
     return out
 
 
+#: Rounding floor of J's rule (relative, in units of 2⁻⁵²). Next to the disk the misfit term of
+#: `abs_moment_error` vanishes with 1 − ζ and both rules agree to the last bits, so without a floor
+#: the bound fell to 0–1 ulp while J was up to 8.6 ulps of J off the expansion
+#: π/12 + J_eps ε + J_eps2 ε² (exact to ~1e-22 there); measured at 80 values of 1 − ζ from 1e-13
+#: to 3e-8 at the resolutions of rtol 1e-2 and 1e-10 (before the floor: 31 % of them outside the
+#: bound). Along the rest of the branch the misfit term (η ≥ 5e-16) is larger.
+ROUNDING_J = 16 * 2.0**-52
+
+
 def abs_moment_error(sol, J: float, J_check: float, dropped: float = 0.0) -> float:
     """Bound on |J − ∫∫|P_exact x|| (absolute): the misfit η' times ∫∫_D |x| dA = (2/3)(1 + ζ²)
     (maximum principle), plus the difference to a coarser rule (quadrature; `J_check`, the rule
-    of J_NODES_CHECK points) and the flux J's rule left out as rounding (`dropped`, from
-    `_abs_moments`)."""
-    return RESIDUAL_SAFETY * sol.residual * (2.0 / 3.0) * (1.0 + sol.zeta**2) + abs(J - J_check) + dropped
+    of J_NODES_CHECK points), the flux J's rule left out as noise (`dropped`, from
+    `_abs_moments`) and the rounding of the rule (ROUNDING_J·|J|)."""
+    misfit = RESIDUAL_SAFETY * sol.residual * (2.0 / 3.0) * (1.0 + sol.zeta**2)
+    return misfit + abs(J - J_check) + dropped + ROUNDING_J * abs(J)
 
 
 def _abs_moment_slices(sol, n: int = J_NODES, n_samples: int = 16) -> float:
