@@ -569,7 +569,9 @@ def contact_at_peclet(pe, *, rtol: float = RTOL) -> ContactResult:
         Circular (ζ = 1, ā = 1) for pe ≤ 1. `success` is False, with a status
         and message, when the estimated error exceeds `rtol` at the finest
         resolution (ζ so close to ζ∞ that min P is of the order of the misfit:
-        about Pe > 1e7 at rtol 1e-10, Pe > 1e9 at rtol 1e-8).
+        measured on 61 Pe per range: from Pe ≈ 6e6 at rtol 1e-10, every point above
+        1.2e7; from Pe ≈ 3e9 at rtol 1e-8, every point above 7.1e9; none up to PE_MAX at
+        rtol 1e-6).
 
     Raises
     ------
