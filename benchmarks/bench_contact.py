@@ -168,13 +168,13 @@ def peclet_rows(case_set: str) -> list[dict]:
 
 def friction_rows(case_set: str) -> list[dict]:
     from poroslide.contact import contact_at_peclet
-    from poroslide.contact.unit import _abs_moment_slices
+    from poroslide.contact.dissipation import abs_moment_slices
     from poroslide.friction import friction_ratio, friction_ratio_error
 
     rows = []
     for pe in CASES[case_set]["friction_pes"]:
         r, ref = contact_at_peclet(pe), contact_at_peclet(pe, rtol=1e-13)
-        J_ref = ref.vbar * ref.abar**6 * _abs_moment_slices(ref.unit, n=24, n_samples=60)
+        J_ref = ref.vbar * ref.abar**6 * abs_moment_slices(ref.unit, n=24, n_samples=60)
         f_ref = np.sqrt(2 * J_ref * (1 + ref.zeta) ** 2 * ref.abar**3 / (3 * np.pi))
         rows.append(dict(table="friction", method="lightning", param=1e-10, pe=pe,
                          err_J=rel(r.J, J_ref), est_J=r.J_error, err_lift=rel(r.lift, ref.lift), est_lift=r.lift_error,

@@ -1,7 +1,7 @@
 """J, Ft/Fn and the lift at every documented rtol (1e-13 … 1e-2) and Pe ∈ (1, PE_MAX].
 
 Coarse fits (rtol ≥ 1e-6, misfit up to 3e-7) leave noise near the end of the nodal line that
-J's contour form drops (`unit._noise_flux`, scaled by the misfit); the sum dropped goes into
+J's contour form drops (`dissipation._noise_flux`, scaled by the misfit); the sum dropped goes into
 `err_J`. Every contact that reports success must give J, Ft/Fn and the lift without raising, and
 each within its own error bound of two independent checks: the slice area rule
 (`_abs_moment_slices`, n = 24, 60 samples) on the same unit solution (the quadrature), and the
@@ -18,7 +18,8 @@ import pytest
 import poroslide
 from poroslide.contact.branch import PE_MAX, _asymptotic_at_w
 from poroslide.contact.lightning import Resolution
-from poroslide.contact.unit import ContactSolverError, UnitSolution, _abs_moment_slices, solve_unit
+from poroslide.contact.dissipation import abs_moment_slices
+from poroslide.contact.unit import ContactSolverError, UnitSolution, solve_unit
 from poroslide.errors import DegradedResultWarning
 from poroslide.friction import friction_ratio, friction_ratio_at_peclet, friction_ratio_error, shear_term
 
@@ -60,7 +61,7 @@ def _check(pe: float, rtol: float) -> dict:
     u = r.unit
     if isinstance(u, UnitSolution):
         # the quadrature on the same unit solution (the misfit is common to both rules)
-        slices = _abs_moment_slices(u, n=24, n_samples=60)
+        slices = abs_moment_slices(u, n=24, n_samples=60)
         assert abs(u.J - slices) <= u.err_J, (pe, rtol, u.J - slices, u.err_J)
         J_sl = r.vbar * r.abar**6 * slices
         assert abs(J - J_sl) <= eJ * J, (pe, rtol, J - J_sl, eJ * J)
@@ -122,7 +123,7 @@ def test_J_next_to_the_disk_within_err_J_of_the_expansion(rtol):
         sol = solve_unit(1.0 - float(eps), Resolution.for_rtol(rtol))
         ref = _asymptotic_at_w(float(np.sqrt(1.0 - sol.zeta))).unit
         assert abs(sol.J - ref.J) <= sol.err_J + ref.err_J, (eps, sol.J - ref.J, sol.err_J, ref.err_J)
-        assert abs(sol.J - _abs_moment_slices(sol, n=24, n_samples=60)) <= sol.err_J
+        assert abs(sol.J - abs_moment_slices(sol, n=24, n_samples=60)) <= sol.err_J
 
 
 # ---- slow: 60 Pe × 3 rtol ------------------------------------------------------------------------

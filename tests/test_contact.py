@@ -1,4 +1,10 @@
-"""The Pe > 1 contact solver: mathematics of the unit problem, the branch, hard cases, input checks."""
+"""The Pe > 1 contact solver: mathematics of the unit problem, the branch, hard cases, input checks.
+
+Tolerances come from the bound each compared number carries: the result's `errors`, `J_error`,
+`lift_error`, the unit solution's `residual`, `err_V`, `err_J`, or, where two computations of
+the same function are compared, the rounding of the sums and evaluations involved
+(`sum_rounding`, k·ε·scale with k stated), or a Richardson estimate of a discretisation error.
+"""
 
 import dataclasses
 import types
@@ -9,34 +15,88 @@ import pytest
 import poroslide
 from poroslide.contact import Resolution, solve_unit, zeta_limit
 from poroslide.contact import domain, quadrature
-from poroslide.contact.branch import PE_ASYMPTOTIC, _asymptotic_result, contact_at_zeta
+from poroslide.branch_interp import branch
+from poroslide.contact import guide
+from poroslide.contact.branch import PE_ASYMPTOTIC, SLOPE_SAFETY, _asymptotic_result, contact_at_zeta
 from poroslide.contact.lightning import fit_harmonic, pole_offsets
-from poroslide.contact.unit import RESIDUAL_SAFETY, ContactSolverError, _abs_moment_slices, off_axis_minimum
+from poroslide.contact.dissipation import abs_moment_slices
+from poroslide.contact.unit import (RESIDUAL_SAFETY, ROUNDING_V, ContactSolverError, off_axis_minimum, relative_errors)
 from poroslide.sliding import pressure_circular, stress_circular
+
+EPS = np.finfo(float).eps
+
+
+def sum_rounding(terms) -> float:
+    """Bound on the rounding of np.sum(terms), each term formed with a few roundings:
+    (⌈log2 N⌉ + 16) ε Σ|term|. numpy adds blocks of up to 128 terms eight-way unrolled (≤ 16
+    additions per partial sum, three to join the eight), then pairwise (⌈log2 N⌉ levels); the
+    remaining margin covers the roundings in forming each term."""
+    a = np.abs(np.asarray(terms)).ravel()
+    return float((np.ceil(np.log2(max(a.size, 2))) + 16) * EPS * a.sum())
+
+
+def newton_scales(z, nodes, newton):
+    """(Σ_k |a_k| Π_{j<k} |z − z_j|, the same for the z-derivative of each product): the scales of
+    the rounding of the Newton form and of its derivative, evaluated by Horner's scheme (whose
+    error is ≤ 2 (degree + 1) ε times them)."""
+    prod, dprod = np.ones(len(z)), np.zeros(len(z))
+    s_f, s_d = np.full(len(z), abs(newton[0])), np.zeros(len(z))
+    for k in range(1, len(newton)):
+        t = np.abs(z - nodes[k - 1])
+        dprod = dprod * t + prod
+        prod = prod * t
+        s_f += abs(newton[k]) * prod
+        s_d += abs(newton[k]) * dprod
+    return s_f, s_d
+
+
+def root_find_miss(r) -> float:
+    """Bound on |ln(Pe_solve/Pe)| for a result of the root find in Pe: its point q is within dq of
+    the root (`branch._newton`: dq = (|F| + eF)/slope, stored as SLOPE_SAFETY·dq), and F = ln Pe
+    moves at the guide's slope d ln Pe/dq."""
+    return guide.load().slope(r._q, 0) * r._dq / SLOPE_SAFETY
+
+
+def slopes_in_ln_pe(vbar: float) -> tuple[float, float]:
+    """(dζ/d ln Pe, d ln ā/d ln Pe) on the branch at v̄, from the shipped interpolant (its slopes are
+    good to far better than the 10% margin they are given where used): with u = ln v̄,
+    ln Pe = u − ln ā."""
+    b = branch()(vbar)
+    dlnpe_du = 1.0 - float(b.dabar_du / b.abar)
+    return float(b.dzeta_du) / dlnpe_du, float(b.dabar_du / b.abar) / dlnpe_du
 
 
 # ---- geometry and quadrature ------------------------------------------------------------
 
 @pytest.mark.parametrize("zeta", [1.0, 0.8, 0.56, 0.4])
 def test_closed_forms_of_the_domain_match_quadrature(zeta):
+    """The rules integrate these polynomials to rounding: the difference is within the rounding
+    bound of their sums (the closed forms' few roundings fit in its margin)."""
     z, dz = quadrature.boundary_rule(zeta)
-    assert (np.sum(np.conj(z) * dz) / 2j).real == pytest.approx(domain.area(zeta), rel=1e-14)
+    terms = np.conj(z) * dz / 2j
+    assert abs(np.sum(terms).real - domain.area(zeta)) <= sum_rounding(terms)
     zz, w = quadrature.area_rule_upper(zeta)
-    assert 2 * np.sum(w * (1 - np.abs(zz) ** 2)) == pytest.approx(domain.integral_network(zeta), rel=1e-11)
-    assert 2 * np.sum(w * zz.real * np.abs(zz) ** 2) == pytest.approx(domain.integral_x_r2(zeta), abs=1e-11)
+    terms = 2 * w * (1 - np.abs(zz) ** 2)
+    assert abs(np.sum(terms) - domain.integral_network(zeta)) <= sum_rounding(terms)
+    terms = 2 * w * zz.real * np.abs(zz) ** 2
+    assert abs(np.sum(terms) - domain.integral_x_r2(zeta)) <= sum_rounding(terms)
 
 
 def test_polar_radius_traces_the_ellipse():
     th = np.linspace(np.pi / 2, 3 * np.pi / 2, 50)
     rho = domain.polar_radius(th, 0.6)
     x, y = rho * np.cos(th), rho * np.sin(th)
+    # closed form: ρ, cos, sin, the products, squares and sum are ≤ 16 roundings (16 ε < 1e-14)
     np.testing.assert_allclose((x / 0.6) ** 2 + y**2, 1.0, rtol=1e-14)
 
 
 # ---- the lightning solver -----------------------------------------------------------------
 
 def test_lightning_converges_root_exponentially():
-    """Boundary misfit falls like exp(−c√N): log(residual) is linear in √N with c > 1."""
+    """Boundary misfit falls like exp(−c√N): log(residual) is linear in √N with c > 1.
+
+    The misfits are truncation errors, not rounding (the BLAS kernels move them by ~1e-4
+    relative): the slope (measured −5.5) and the last misfit (2.6e-12) are claims on the rate."""
     ns = [8, 12, 16, 20, 24]
     res = [fit_harmonic(0.6, lambda z: z.real * np.abs(z) ** 2, Resolution(n, n)).residual for n in ns]
     slope = np.polyfit(np.sqrt(ns), np.log(res), 1)[0]
@@ -58,8 +118,9 @@ def test_harmonic_fit_reproduces_a_known_harmonic_function():
     rng = np.random.default_rng(0)
     th = rng.uniform(0, 2 * np.pi, 500)
     z = rng.uniform(0, 1, 500) * domain.polar_radius(th, 0.7) * np.exp(1j * th)
-    assert np.max(np.abs(fit(z) - g(z))) <= fit.residual * 1.0001
-    assert fit.residual < 1e-8  # the pole at z = 2 limits the polynomial part to ~2^-24
+    # the sampled misfit's bound (RESIDUAL_SAFETY: the maximum may lie between the samples)
+    assert np.max(np.abs(fit(z) - g(z))) <= RESIDUAL_SAFETY * fit.residual
+    assert fit.residual < 1e-8  # truncation: the pole at z = 2 limits the polynomial part (measured 1e-9)
 
 
 @pytest.mark.parametrize("zeta", [0.99, 0.7, 0.4])
@@ -76,11 +137,16 @@ def test_newton_form_of_the_polynomial_part_matches_the_arnoldi_recurrence(zeta,
     junction = 1j * (1 - np.geomspace(1e-12, 1e-2, 30))
     z = np.concatenate([edge * r for r in (1.0, 0.999, 0.9, 0.5, 0.1)] + [junction])
     c = fit.coef.real[: degree + 1]
-    ref = _arnoldi_eval(z, fit.H) @ c
+    Q = _arnoldi_eval(z, fit.H)
+    ref = Q @ c
     s = fit.poles.imag
     no_poles = (s, np.zeros_like(s), np.zeros_like(s))
     newton = _evaluate(z, fit.nodes, fit.newton, no_poles, derivative=False)
-    assert np.max(np.abs(newton - ref)) <= 5e-15 * max(1.0, np.max(np.abs(ref)))
+    # each form sums degree + 1 terms: Horner's scheme in Newton form, rounding ≤ 2 (degree + 1) ε
+    # Σ|a_k| Π|z − z_j| (up to 25 times Σ|c_k q_k| near z = 0, measured), and the Arnoldi
+    # recurrence and product, ≤ 2 (degree + 1) ε Σ|c_k q_k(z)| (measured: ≤ 0.07 of the sum)
+    scale = np.abs(Q) @ np.abs(c) + newton_scales(z, fit.nodes, fit.newton)[0]
+    assert np.all(np.abs(newton - ref) <= 2 * (degree + 1) * EPS * scale)
 
 
 def test_evaluation_paths_agree_with_the_pole_terms_written_out():
@@ -101,12 +167,17 @@ def test_evaluation_paths_agree_with_the_pole_terms_written_out():
     no_poles = (fit.poles.imag, np.zeros(n), np.zeros(n))
     poly_f, poly_d = lightning._evaluate(z, fit.nodes, fit.newton, no_poles, derivative=True, both=True)
     ref_f, ref_d = poly_f + poles_f, poly_d + poles_d
-    scale_f, scale_d = np.maximum(1.0, np.abs(ref_f)), np.maximum(1.0, np.abs(ref_d))
+    # rounding of sums of 2n pole terms and of Horner's scheme for the degree + 1 polynomial terms
+    # (`newton_scales`), for the path tested and the reference each (measured: ≤ 0.02 of it)
+    k = 2 * (2 * n + fit.H.shape[1] + 1) * EPS
+    s_f, s_d = newton_scales(z, fit.nodes, fit.newton)
+    tol_f = k * (s_f + np.abs(R) @ np.abs(gamma) + np.abs(Rc) @ np.abs(gamma))
+    tol_d = k * (s_d + np.abs(R * R) @ np.abs(gamma) + np.abs(Rc * Rc) @ np.abs(gamma))
     # Python scalars, matrix product (twice), loop over the pairs
     for idx in (slice(0, 1), slice(0, 2), slice(0, 40), slice(40, 130), slice(None)):
         f, d = fit.analytic_and_derivative(z[idx])
-        assert np.max(np.abs(f - ref_f[idx]) / scale_f[idx]) <= 2e-15, idx
-        assert np.max(np.abs(d - ref_d[idx]) / scale_d[idx]) <= 2e-15, idx
+        assert np.all(np.abs(f - ref_f[idx]) <= tol_f[idx]), idx
+        assert np.all(np.abs(d - ref_d[idx]) <= tol_d[idx]), idx
     assert len(z) * n > lightning.POLE_MATRIX_MAX >= 130 * n and lightning.SCALAR_MAX >= 2
 
 
@@ -115,6 +186,8 @@ def test_derivative_of_the_fit_matches_finite_differences():
     z = np.array([-0.3 + 0.2j, 0.4 - 0.1j])
     h = 1e-6
     gx, gy = sol.grad_P(z)
+    # central differences: truncation h²|P‴|/6 ~ 1e-11, rounding ≤ 4 ε |P|/h ~ 4e-10, against
+    # |∇P| ≥ 0.03 here: ≤ 1.5e-8 relative, within rtol
     np.testing.assert_allclose(gx, (sol.P(z + h) - sol.P(z - h)) / (2 * h), rtol=1e-7)
     np.testing.assert_allclose(gy, (sol.P(z + 1j * h) - sol.P(z - 1j * h)) / (2 * h), rtol=1e-7)
 
@@ -127,12 +200,19 @@ def test_unit_solution_solves_the_poisson_problem(zeta):
     # P = 0 on the boundary, to the reported residual
     t = np.linspace(-np.pi, np.pi, 2001)
     zb = domain.polar_radius(t, zeta) * np.exp(1j * t)
-    assert np.max(np.abs(sol.P(zb))) <= RESIDUAL_SAFETY * sol.residual and sol.residual < 1e-12
-    # −∇²P = 8x inside (five-point stencil)
+    # the misfit's bound, plus the rounding of these boundary points (a few ulp, |∇P| ≤ 2) and of P
+    assert np.max(np.abs(sol.P(zb))) <= RESIDUAL_SAFETY * sol.residual + 8 * EPS
+    assert sol.residual < 1e-12  # truncation at the default resolution (measured ≤ 1.9e-13)
+    # −∇²P = 8x inside (five-point stencil): its O(h²) error from Richardson (h and 2h), doubled,
+    # plus the rounding 8·4 ε max|P|/h² of the stencil
     z = np.array([0.2 + 0.1j, -0.3 * zeta + 0.3j, -0.5 * zeta])
+
+    def lap(h):
+        return (sol.P(z + h) + sol.P(z - h) + sol.P(z + 1j * h) + sol.P(z - 1j * h) - 4 * sol.P(z)) / h**2
+
     h = 1e-3
-    lap = (sol.P(z + h) + sol.P(z - h) + sol.P(z + 1j * h) + sol.P(z - 1j * h) - 4 * sol.P(z)) / h**2
-    np.testing.assert_allclose(-lap, 8 * z.real, atol=1e-5)
+    tol = 2 * np.abs(lap(h) - lap(2 * h)) / 3 + 32 * EPS / h**2
+    assert np.all(np.abs(-lap(h) - 8 * z.real) <= tol)
 
 
 @pytest.mark.parametrize("zeta", [0.999, 0.9, 0.7, 0.56, 0.45])
@@ -140,7 +220,7 @@ def test_minimiser_is_interior_on_the_axis_in_the_trailing_half(zeta):
     sol = solve_unit(zeta)
     assert -zeta < sol.x_min < 0 and sol.P_min < 0
     ratio, where = off_axis_minimum(sol, n=80)
-    assert ratio >= sol.V * (1 - 1e-12)
+    assert ratio >= sol.V * (1 - ROUNDING_V)  # the ratio's rounding (library's floor)
     # locally a minimum across the axis too
     y = 1e-3
     r = lambda z: (1 - abs(z) ** 2) / -sol.P(np.array([z]))[0]
@@ -148,21 +228,25 @@ def test_minimiser_is_interior_on_the_axis_in_the_trailing_half(zeta):
 
 
 def test_area_integral_of_P_by_two_independent_quadratures():
+    """Both integrate the same fitted P (the boundary form is exact for it: g is harmonic), so
+    they differ by rounding: the area sum's bound, twice (the boundary sum has fewer terms)."""
     sol = solve_unit(0.6)
     zz, w = quadrature.area_rule_upper(0.6)
-    assert 2 * np.sum(w * sol.P(zz)) == pytest.approx(sol.IP, rel=1e-11)
+    terms = 2 * w * sol.P(zz)
+    assert abs(np.sum(terms) - sol.IP) <= 2 * sum_rounding(terms)
 
 
 def test_disk_limit_is_the_closed_form():
     sol = solve_unit(1.0)
     z = np.array([0.3 + 0.4j, -0.5 - 0.1j])
+    # two forms of x(1 − r²), ≤ 4 roundings each, no cancellation at these points: 8 u < 1e-15
     np.testing.assert_allclose(sol.P(z), pressure_circular(z.real, z.imag, 1.0), rtol=1e-15)
-    assert sol.V == 1.0 and sol.IP == 0.0
+    assert sol.V == 1.0 and sol.IP == 0.0  # constants of DiskSolution
 
 
 def test_no_contact_below_zeta_inf():
     zi = zeta_limit()
-    assert 0.3915 < zi < 0.3916
+    assert 0.3915 < zi < 0.3916  # ζ∞ = 0.391553…; the guide fixes it far better than this window
     with pytest.raises(ContactSolverError, match="zeta_inf"):
         solve_unit(zi - 0.01)
 
@@ -177,32 +261,44 @@ def test_paper_check_value_zeta_at_pe_50():
 @pytest.mark.parametrize("pe", [1.5, 10.0, 300.0])
 def test_contact_satisfies_its_defining_conditions(pe):
     r = poroslide.contact_at_peclet(pe)
-    assert r.success and r.error <= 1e-10
-    assert r.pe == pytest.approx(pe, rel=1e-10)
-    # V = Pe ā² at the target differs from the unit solve's V by its miss of the target (≤ rtol)
-    assert abs(r.force_balance()) <= 1e-10
-    assert r.vbar == pytest.approx(r.pe * r.abar, rel=1e-14)
-    # σ̄ ≥ 0 in the contact and just touches 0 at the interior point (x_min ā, 0)
+    u = r.unit
+    assert r.success and r.error <= 1e-10  # rtol, the default
+    assert abs(r.pe / pe - 1) <= r.errors["pe"]  # the target, kept (rounding only)
+    # V = Pe ā² at the target differs from the unit solve's V by the root find's miss of the
+    # target; ā makes the force balance exact (to rounding) for the solve's own V
+    dV = abs(r.V - u.V)
+    assert dV <= r.V * 1.01 * root_find_miss(r)  # (1.01: e^x − 1 against x at x ≤ 1e-10)
+    assert abs(r.force_balance()) <= r.abar**4 * abs(u.IP) * dV + 8 * EPS * 0.5 * np.pi
+    assert abs(r.vbar - r.pe * r.abar) <= EPS * r.vbar  # one rounding
+    # σ̄ ≥ 0 in the contact and just touches 0 at the interior point (x_min ā, 0): σ̄ =
+    # ā²(1 − |s|² + V P), and the fit's ratio (1 − |s|²)/(−P) ≥ V_solve − 2 err_V in D, so σ̄ ≥
+    # −ā² |P| (|V − V_solve| + 2 err_V), and at x_min σ̄ = ā² P_min (V − V_solve); plus rounding
     th = np.linspace(-np.pi, np.pi, 181)
     s = np.linspace(0, 1, 120)[1:-1]
     rho = domain.polar_radius(th, r.zeta)[:, None] * s[None, :] * r.abar
     x, y = rho * np.cos(th)[:, None], rho * np.sin(th)[:, None]
-    assert r.stress(x, y).min() > -1e-10
-    xm = r.unit.x_min * r.abar
-    assert abs(r.stress(xm, 0.0)) < 1e-10
-    # p̄ = 0 on the contact line, and the front arc is a circle of radius ā
+    P_max = float(np.max(np.abs(u.P((x + 1j * y) / r.abar))))
+    rounding = 16 * EPS * r.abar**2 * (1 + r.V * P_max)
+    assert r.stress(x, y).min() >= -(r.abar**2 * P_max * (dV + 2 * u.err_V) + rounding)
+    xm = u.x_min * r.abar
+    assert abs(r.stress(xm, 0.0)) <= r.abar**2 * abs(u.P_min) * dV + rounding
+    # p̄ = 0 on the contact line (to the misfit's bound, plus the rounding of the points: a few
+    # ulp, |∇P| ≤ 2), and the front arc is a circle of radius ā (closed form, ≤ 4 roundings)
     xl, yl = r.contact_line(400)
-    assert np.max(np.abs(r.unit.P((xl + 1j * yl) / r.abar))) < 1e-12
+    assert np.max(np.abs(u.P((xl + 1j * yl) / r.abar))) <= RESIDUAL_SAFETY * r.residual + 8 * EPS
     front = xl >= 0
     np.testing.assert_allclose(np.hypot(xl[front], yl[front]), r.abar, rtol=1e-14)
 
 
 def test_branch_is_monotone():
+    """Strictly decreasing beyond the error bounds of neighbouring points."""
     pes = np.geomspace(1.001, 1e4, 15)
     rs = [poroslide.contact_at_peclet(p, rtol=1e-8) for p in pes]
     zeta = np.array([r.zeta for r in rs])
     abar = np.array([r.abar for r in rs])
-    assert (np.diff(zeta) < 0).all() and (np.diff(abar) < 0).all()
+    e_z = np.array([r.errors["zeta"] for r in rs]) * zeta
+    e_a = np.array([r.errors["abar"] for r in rs]) * abar
+    assert (np.diff(zeta) < -(e_z[1:] + e_z[:-1])).all() and (np.diff(abar) < -(e_a[1:] + e_a[:-1])).all()
     assert (zeta > zeta_limit()).all()
 
 
@@ -223,11 +319,13 @@ def test_continuity_at_pe_1_from_above():
     above = poroslide.contact_at_peclet(PE_ASYMPTOTIC * 1.01 + 1)
     assert below.status == 2 and above.status == 0
     expansion = _asymptotic_result(above.pe)  # the expansion, just past where it hands over
-    assert above.zeta == pytest.approx(expansion.zeta, abs=1e-15)
-    assert above.abar == pytest.approx(expansion.abar, abs=1e-15)
+    for name in ("zeta", "abar"):  # each within its own bound of the exact point at this Pe
+        a, b = getattr(above, name), getattr(expansion, name)
+        assert abs(a - b) <= a * above.errors[name] + b * expansion.errors[name], name
 
 
 def test_pe_one_plus_1e_minus_9():
+    """Exact arithmetic: 1 − ζ = w² ≈ 2.5e-19 is below half an ulp of 1, so ζ and ā round to 1."""
     r = poroslide.contact_at_peclet(1 + 1e-9)
     assert r.success and r.status == 2
     assert 0 <= 1 - r.zeta < 1e-18 and 0 <= 1 - r.abar < 1e-18
@@ -238,14 +336,16 @@ def test_pe_at_or_below_1_is_the_circular_contact():
     for pe in [1e-6, 0.5, 1.0]:
         r = poroslide.contact_at_peclet(pe)
         assert (r.zeta, r.abar, r.vbar, r.status) == (1.0, 1.0, pe, 1)
+        # closed forms, ≤ 4 roundings each (8 u < 1e-15)
         assert r.J == pytest.approx(np.pi * pe / 12, rel=1e-15)
         np.testing.assert_allclose(r.stress(0.3, -0.2), stress_circular(0.3, -0.2, pe), rtol=1e-15)
 
 
 def test_hard_case_pe_1e4_reports_its_error():
     r = poroslide.contact_at_peclet(1e4)
+    # rtol met; the misfit (truncation, measured 2.4e-15) far below what rtol needs
     assert r.success and r.error <= 1e-10 and r.residual < 1e-12
-    assert r.pe == pytest.approx(1e4, rel=1e-10)
+    assert abs(r.pe / 1e4 - 1) <= r.errors["pe"]
 
 
 def test_near_zeta_inf_the_solver_says_it_cannot_reach_rtol():
@@ -257,37 +357,53 @@ def test_near_zeta_inf_the_solver_says_it_cannot_reach_rtol():
 
 
 def test_velocity_and_peclet_parametrizations_agree():
+    """r is within its bounds of the exact point at v̄ = 20, whose Pe is within r.errors["pe"] of
+    r.pe; q within its bounds of the exact point at Pe = r.pe: ζ and ā differ by both bounds plus
+    the branch's slope times that Pe error."""
     r = poroslide.contact_at_velocity(20.0)
     q = poroslide.contact_at_peclet(r.pe)
-    assert r.vbar == pytest.approx(20.0, rel=1e-10)
-    assert q.zeta == pytest.approx(r.zeta, rel=1e-9) and q.abar == pytest.approx(r.abar, rel=1e-9)
+    assert abs(r.vbar / 20.0 - 1) <= r.errors["vbar"]
+    dzeta, dlna = slopes_in_ln_pe(r.vbar)
+    shift = 1.1 * r.errors["pe"]
+    assert abs(q.zeta - r.zeta) <= q.zeta * q.errors["zeta"] + r.zeta * r.errors["zeta"] + abs(dzeta) * shift
+    assert abs(np.log(q.abar / r.abar)) <= q.errors["abar"] + r.errors["abar"] + abs(dlna) * shift
     assert poroslide.contact_at_velocity(0.5).pe == 0.5
 
 
 def test_contact_at_zeta_is_consistent_with_the_root_find():
+    """q solves at r's ζ: its Pe is within q.errors["pe"] of the exact Pe(ζ_r), which is within
+    |d ln Pe/dζ| ζ r.errors["zeta"] of 7; both ā come from unit solves at ζ_r, each within its
+    solve's bound of the exact ā(ζ_r)."""
     r = poroslide.contact_at_peclet(7.0)
     q = contact_at_zeta(r.zeta)
-    assert q.pe == pytest.approx(7.0, rel=1e-9) and q.abar == pytest.approx(r.abar, rel=1e-12)
+    dzeta, _ = slopes_in_ln_pe(r.vbar)
+    assert abs(np.log(q.pe / 7.0)) <= q.errors["pe"] + 1.1 * r.zeta * r.errors["zeta"] / abs(dzeta)
+    assert abs(q.abar / r.abar - 1) <= q.errors["abar"] + relative_errors(r.unit)[1]
 
 
 def test_lift_and_J_integrals():
     r = poroslide.contact_at_peclet(30.0)
-    # lift = ∫∫ p̄ = π/2 − ∫∫ (ā² − r̄²) by force balance
+    # lift = ∫∫ p̄ = π/2 − ∫∫ (ā² − r̄²) up to the result's force-balance defect (an identity)
     network = r.abar**4 * domain.integral_network(r.zeta)
-    assert r.lift == pytest.approx(np.pi / 2 - network, rel=1e-12)
+    assert abs(r.lift - (np.pi / 2 - network)) <= abs(r.force_balance()) + 8 * EPS * 0.5 * np.pi
     assert r.lift > 0 and r.lift_error < 1e-10
-    # J against the slice area rule (independent of J's contour form) and a midpoint rule (error ~h²)
-    J_fine = r.vbar * r.abar**6 * _abs_moment_slices(r.unit, n=24, n_samples=60)
+    # J against the slice area rule (independent of J's contour form): within J's bound, and,
+    # both rules integrating the same unit solution, within that solution's err_J (scaled)
+    J_fine = r.vbar * r.abar**6 * abs_moment_slices(r.unit, n=24, n_samples=60)
     assert abs(r.J - J_fine) <= r.J_error * r.J and r.J_error <= 1e-10
-    assert r.J == pytest.approx(J_fine, rel=1e-12)
-    n_th, n_r = 1200, 600
-    th = (np.arange(n_th) + 0.5) / n_th * np.pi
-    rho = domain.polar_radius(th, r.zeta)
-    u = (np.arange(n_r) + 0.5) / n_r
-    R = rho[:, None] * u[None, :] * r.abar
-    x, y = R * np.cos(th)[:, None], R * np.sin(th)[:, None]
-    J_mid = 2 * np.sum(np.abs(r.pressure(x, y) * x) * R * rho[:, None] * r.abar) * (np.pi / n_th) / n_r
-    assert r.J == pytest.approx(J_mid, rel=1e-5)
+    assert abs(r.J - J_fine) <= r.vbar * r.abar**6 * r.unit.err_J + 8 * EPS * r.J
+
+    def J_mid(n_th, n_r):  # midpoint rule in (θ, r/ρ), error O(h²)
+        th = (np.arange(n_th) + 0.5) / n_th * np.pi
+        rho = domain.polar_radius(th, r.zeta)
+        u = (np.arange(n_r) + 0.5) / n_r
+        R = rho[:, None] * u[None, :] * r.abar
+        x, y = R * np.cos(th)[:, None], R * np.sin(th)[:, None]
+        return 2 * np.sum(np.abs(r.pressure(x, y) * x) * R * rho[:, None] * r.abar) * (np.pi / n_th) / n_r
+
+    fine, coarse = J_mid(1200, 600), J_mid(600, 300)
+    # Richardson: the fine rule's error ≈ (fine − coarse)/3 (measured: 2.7438e-6 against 2.7435e-6); doubled
+    assert abs(r.J - fine) <= 2 * abs(fine - coarse) / 3
 
 
 @pytest.mark.parametrize("zeta", [0.999999, 0.9999, 0.99, 0.95, 0.87, 0.8, 0.7, 0.55, 0.45, 0.393])
@@ -296,14 +412,19 @@ def test_contour_form_of_J_matches_the_slice_area_rule(zeta):
     against the rule it replaced, which integrates D− as an area in slices (n = 24, 60 samples
     per slice), from next to the disk to next to ζ∞; the error bound `err_J` covers the
     difference, and the coarser rule of the bound is itself close."""
-    from poroslide.contact.unit import J_NODES, J_NODES_CHECK, _abs_moments
+    from poroslide.contact.dissipation import J_NODES, J_NODES_CHECK, abs_moments
 
     sol = solve_unit(zeta, Resolution.for_rtol(1e-10))
-    area = _abs_moment_slices(sol, n=24, n_samples=60)
-    (J, dropped), (J_check, _) = _abs_moments(sol, (J_NODES, J_NODES_CHECK))
-    assert J == sol.J and abs(J - area) <= sol.err_J
-    assert abs(J - area) <= 5e-15 and abs(J_check - area) <= 5e-14
-    assert 0.0 <= dropped <= 1e-14
+    area = abs_moment_slices(sol, n=24, n_samples=60)
+    (J, dropped), (J_check, _) = abs_moments(sol, (J_NODES, J_NODES_CHECK))
+    assert J == sol.J and abs(J - area) <= sol.err_J  # the same computation; the bound
+    # the rules integrate the same fitted P: they differ by quadrature error, which the
+    # bound's quadrature part |J − J_check| + dropped covers alone, and by the rounding of sums
+    # of < 2^16 terms of total size J (`sum_rounding`: 32 ε J; measured ≤ 5 ε J)
+    floor = 32 * EPS * J
+    assert abs(J - area) <= abs(J - J_check) + dropped + floor
+    # the cuts dropped as rounding carry no more than the misfit's share of err_J
+    assert 0.0 <= dropped <= RESIDUAL_SAFETY * sol.residual * (2 / 3) * (1 + zeta**2) + floor
 
 
 @pytest.mark.parametrize("zeta", [0.9999, 0.95, 0.7, 0.45, 0.393])
@@ -311,17 +432,26 @@ def test_boundary_form_of_the_whole_moment_matches_the_area_rule(zeta):
     """∫∫_D |x| P dA by Green's identity on the boundary (what J uses) against the polar area
     rule it replaced (Gauss panels in θ and r, ~150 000 points at n = 24), and the polynomial
     part's closed form against the area rule alone."""
-    from poroslide.contact.unit import _whole_moment, _whole_moment_polar
+    from poroslide.contact.dissipation import _whole_moment, _whole_moment_polar
 
     sol = solve_unit(zeta, Resolution(35, 35))
     area = _whole_moment_polar(sol, n=24)
-    assert abs(_whole_moment(sol) - area) <= 1e-15
-    assert abs(_whole_moment(sol, n=10) - area) <= 1e-15
+
+    def rounding(s):
+        """32 ε ∫∫ |x||P| dA: pairwise sums of ~150 000 area terms (≤ 18 + 16 roundings of
+        each, `sum_rounding`) and of the boundary terms, of that total size (the scale from the
+        coarser polar rule, n = 14)."""
+        absolute = types.SimpleNamespace(zeta=zeta, P=lambda z: np.abs(s.P(z)))
+        return 32 * EPS * _whole_moment_polar(absolute, n=14)
+
+    tol = rounding(sol)
+    assert abs(_whole_moment(sol) - area) <= tol
+    assert abs(_whole_moment(sol, n=10) - area) <= tol
 
     poly = types.SimpleNamespace(  # P = −x|s|² alone (h = 0)
         zeta=zeta, P=lambda z: -z.real * np.abs(z) ** 2,
         grad_P=lambda z: (-3 * z.real**2 - z.imag**2, -2 * z.real * z.imag))
-    assert _whole_moment(poly) == pytest.approx(_whole_moment_polar(poly, n=24), abs=1e-15)
+    assert abs(_whole_moment(poly) - _whole_moment_polar(poly, n=24)) <= rounding(poly)
 
 
 def test_result_is_immutable_and_fields_vanish_outside():
@@ -377,5 +507,9 @@ def test_quadrature_rules_integrate_monomials_to_degree_50(zeta):
     z, dz = quadrature.boundary_rule(zeta)
     zz, w = quadrature.area_rule_upper(zeta)
     for n in range(51):
-        assert (np.sum(z**n * np.conj(z) * dz) / 2j).real == pytest.approx(exact[n], abs=1e-14)
-        assert 2 * np.sum(w * (zz**n).real) == pytest.approx(exact[n], abs=1e-14)
+        # the closed form: a binomial sum of n + 1 terms ≤ πζ/(n + 2) in all, and π/2 (right half)
+        closed = (n + 16) * EPS * np.pi * (0.5 + zeta / (n + 2))
+        terms = z**n * np.conj(z) * dz / 2j
+        assert abs(np.sum(terms).real - exact[n]) <= sum_rounding(terms) + closed, n
+        terms = 2 * w * (zz**n).real
+        assert abs(np.sum(terms) - exact[n]) <= sum_rounding(terms) + closed, n

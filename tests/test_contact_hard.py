@@ -13,7 +13,7 @@ import poroslide
 from poroslide.contact import ContactSolverError, contact_at_zeta, trace_branch, zeta_limit
 from poroslide.contact import guide
 from poroslide.contact.branch import PE_MAX
-from poroslide.contact.unit import _abs_moment_slices
+from poroslide.contact.dissipation import abs_moment_slices
 from poroslide.friction import friction_ratio, friction_ratio_error
 
 
@@ -294,7 +294,7 @@ def test_contact_at_zeta_and_at_peclet_agree_across_the_handover():
 @pytest.mark.parametrize("pe", [1.1, 30.0, 1e3])
 def test_J_to_1e_10_with_an_error_bound(pe):
     r = poroslide.contact_at_peclet(pe)
-    fine = r.vbar * r.abar**6 * _abs_moment_slices(r.unit, n=24, n_samples=60)
+    fine = r.vbar * r.abar**6 * abs_moment_slices(r.unit, n=24, n_samples=60)
     assert abs(r.J - fine) <= r.J_error * r.J
     assert r.J_error <= 1e-10
     tight = poroslide.contact_at_peclet(pe, rtol=1e-13)

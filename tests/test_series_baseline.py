@@ -1,13 +1,32 @@
-"""The paper's plain harmonic series and its Appendix B marching procedure (the baseline)."""
+"""The paper's plain harmonic series and its Appendix B marching procedure (the baseline).
 
+Tolerances come from the solutions' own bounds (`residual` with RESIDUAL_SAFETY, `err_V`,
+`err_IP`, `abs_moment_error`), from the condition of the least-squares fit (`cond`), or from the
+rounding of a closed form (k·ε with k stated)."""
+
+import mpmath as mp
 import numpy as np
 import pytest
 
 import poroslide
 from poroslide.contact import domain, solve_unit
 from poroslide.contact.baseline import paper_branch, paper_procedure, paper_procedure_at_peclet
-from poroslide.contact.series import monomial_moments, solve_unit_series
-from poroslide.contact.unit import off_axis_minimum
+from poroslide.contact.series import RESIDUAL_SAFETY, monomial_moments, solve_unit_series
+from poroslide.contact.dissipation import J_NODES_CHECK, _abs_moment, abs_moment_error
+from poroslide.contact.unit import _ratio, off_axis_minimum
+
+EPS = np.finfo(float).eps
+
+
+def series_J_error(s) -> float:
+    """`dissipation.abs_moment_error` for a series solution (which has no err_J): its misfit bound and
+    the difference to the coarser rule."""
+    return abs_moment_error(s, s.J, _abs_moment(s, J_NODES_CHECK))
+
+
+def ratio(sol, x) -> float:
+    """The contact-condition ratio (1 − x²)/(−P) of a solution on the axis at x."""
+    return float(_ratio(np.array([x]), sol.P(np.array([x + 0j])))[0])
 
 
 # ---- the plain series ---------------------------------------------------------------------
@@ -17,33 +36,49 @@ def test_series_is_exact_on_the_disk():
     sol = solve_unit_series(1.0, 12)
     expected = np.zeros(13)
     expected[1] = 1.0
-    np.testing.assert_allclose(sol.alpha, expected, atol=1e-14)
-    assert sol.residual < 1e-14
+    # the data are fitted exactly (zero residual): backward-stable least squares leaves
+    # |Δα| ≤ m·cond·ε (m collocation points; cond ≈ 1.4 here; measured 4 ε)
+    d_alpha = sol.n_points * sol.cond * EPS
+    np.testing.assert_allclose(sol.alpha, expected, rtol=0, atol=d_alpha)
+    # misfit and P: Σ|Δα_n| |z|ⁿ ≤ (N + 1)·d_alpha, plus the few roundings of P and of the data
+    assert sol.residual <= 13 * d_alpha + 8 * EPS
     z = 0.9 * np.sqrt(np.linspace(0, 1, 7))[:, None] * np.exp(1j * np.linspace(0, 2 * np.pi, 11))[None, :]
-    np.testing.assert_allclose(sol.P(z), z.real * (1 - np.abs(z) ** 2), atol=1e-14)
+    np.testing.assert_allclose(sol.P(z), z.real * (1 - np.abs(z) ** 2), rtol=0, atol=13 * d_alpha + 8 * EPS)
     assert (sol.V, sol.x_min, sol.err_V) == (1.0, -1.0, 0.0)  # the limit of a 0/0 ratio at x = −1
-    assert sol.IP == pytest.approx(0.0, abs=1e-15)
-    assert sol.J == pytest.approx(np.pi / 12, rel=1e-12)
+    # IP = −∫∫x|s|² + Σ α_n m_n, exactly 0: Σ|m_n| d_alpha plus the closed forms' rounding
+    assert abs(sol.IP) <= np.abs(monomial_moments(1.0, 12)).sum() * d_alpha + 8 * EPS
+    assert abs(sol.J - np.pi / 12) <= series_J_error(sol)
 
 
 @pytest.mark.parametrize("zeta", [1.0, 0.7, 0.3])
 def test_monomial_moments_match_polar_quadrature(zeta):
-    """∫∫_D rⁿ cos nθ dA in closed form against ∫ cos nθ ρ(θ)ⁿ⁺²/(n+2) dθ, n ≤ 40
-    (Gauss–Legendre, 200 nodes on each half, where ρ is analytic)."""
-    x, w = np.polynomial.legendre.leggauss(200)
-    th = np.concatenate([0.5 * np.pi * x, np.pi + 0.5 * np.pi * x])
-    w = np.concatenate([w, w]) * 0.5 * np.pi
-    rho = domain.polar_radius(th, zeta)
-    n = np.arange(41)[:, None]
-    expected = np.sum(w * np.cos(n * th) * rho ** (n + 2) / (n + 2), axis=1)
+    """∫∫_D rⁿ cos nθ dA in closed form against ∫ cos nθ ρ(θ)ⁿ⁺²/(n+2) dθ, n ≤ 40, by mpmath's
+    Gauss–Legendre at 20 digits on the left half (where ρ is analytic; the right half, ρ = 1, is
+    2 sin(nπ/2)/(n(n+2)) exactly). The reference is exact to double precision, so the tolerance is
+    the closed form's rounding: a binomial sum of n + 1 terms of total size ≤ πζ/(n + 2) (binom.pmf
+    and the sum, ≤ (n + 16) ε of it) and the right half (a few ε). numpy's 200-node Gauss–Legendre
+    rule is not a usable reference at this level: its weights carry relative errors up to 2e-11
+    (measured against mpmath), 9e-15 on these integrals."""
     m = monomial_moments(zeta, 40)
-    np.testing.assert_allclose(m, expected, rtol=0, atol=1e-14)
-    assert m[0] == pytest.approx(domain.area(zeta), rel=1e-15)
+    z = mp.mpf(zeta)
+    with mp.workdps(20):
+        for n in range(41):
+            power = -mp.mpf(n + 2) / 2
+            rho_power = lambda t: (mp.cos(t) ** 2 / z**2 + mp.sin(t) ** 2) ** power  # noqa: E731
+            # the integrand is even about θ = π: twice the quarter [π/2, π]
+            left = 2 * mp.quad(lambda t: mp.cos(n * t) * rho_power(t), [mp.pi / 2, mp.pi],
+                               method="gauss-legendre") / (n + 2)
+            right = mp.pi / 2 if n == 0 else 2 * mp.sin(n * mp.pi / 2) / (n * (n + 2))
+            assert abs(m[n] - float(left + right)) <= (n + 16) * EPS * np.pi * (0.5 + zeta / (n + 2)), n
+    assert m[0] == pytest.approx(domain.area(zeta), rel=1e-15)  # π(1 + ζ)/2 both ways: ≤ 4 roundings
 
 
 @pytest.mark.parametrize("zeta", [0.7, 0.56])
 def test_series_residual_decays_algebraically(zeta):
-    """The curvature jump at ±i limits the series to an algebraic rate, about N⁻²."""
+    """The curvature jump at ±i limits the series to an algebraic rate, about N⁻².
+
+    The misfits are truncation errors: even at N = 160 (cond ~1e16) the BLAS kernels move them by
+    ≤ 4% (measured), against windows of 30% and more on the rates."""
     ns = np.array([10, 20, 40, 80, 160])
     res = np.array([solve_unit_series(zeta, int(n)).residual for n in ns])
     assert np.all(np.diff(res) < 0)
@@ -56,7 +91,7 @@ def test_series_residual_decays_algebraically(zeta):
 
 def test_monomial_matrix_becomes_ill_conditioned():
     cond = [solve_unit_series(0.6, n).cond for n in (10, 40, 80)]
-    assert cond[0] < 1e3 and cond[2] > 1e9 and cond[1] < cond[2]
+    assert cond[0] < 1e3 and cond[2] > 1e9 and cond[1] < cond[2]  # orders of magnitude: 21, 3e5, 2e11
 
 
 @pytest.mark.parametrize("zeta", [0.9, 0.7, 0.56, 0.45])
@@ -65,20 +100,37 @@ def test_series_agrees_with_lightning_within_its_own_bound(zeta, n_terms):
     s, u = solve_unit_series(zeta, n_terms), solve_unit(zeta)
     assert abs(s.V - u.V) <= s.err_V + u.err_V
     assert abs(s.IP - u.IP) <= s.err_IP + u.err_IP
-    assert s.I0 == u.I0
+    assert s.I0 == u.I0  # the same closed form
     z = np.array([-0.3 * zeta + 0.2j, 0.5 - 0.4j, 0.0])
-    np.testing.assert_allclose(s.P(z), u.P(z), rtol=0, atol=s.residual + u.residual)
-    assert s.x_min == pytest.approx(u.x_min, abs=0.05)
+    # |P − P_exact| ≤ RESIDUAL_SAFETY·residual for each (maximum principle), plus rounding
+    atol = RESIDUAL_SAFETY * (s.residual + u.residual) + 8 * EPS
+    np.testing.assert_allclose(s.P(z), u.P(z), rtol=0, atol=atol)
+    # the minimiser: each ratio is within its err_V (first order) of the exact one near x_min, so
+    # the lightning ratio at the series' minimiser exceeds its minimum by ≤ 2(err_V + err_V), and
+    # with curvature R'' at the minimum, |Δx| ≤ √(2·that/R'')
+    E = 2 * (s.err_V + u.err_V)
+    assert ratio(u, s.x_min) - u.V <= E + 8 * EPS * u.V
+    h = 1e-2
+    curvature = (ratio(u, u.x_min + h) + ratio(u, u.x_min - h) - 2 * u.V) / h**2
+    assert abs(s.x_min - u.x_min) <= np.sqrt(2 * 1.1 * E / curvature)  # 1.1: R'' varies across ±h
 
 
 def test_series_solution_works_where_a_unit_solution_does():
     s, u = solve_unit_series(0.7, 40), solve_unit(0.7)
-    assert abs(s.J - u.J) <= s.residual * domain.area(0.7)
+    assert abs(s.J - u.J) <= series_J_error(s) + u.err_J
+    # off the axis the series' ratio is within its err_V of the exact one, whose minimum is on the
+    # axis: no grid point below V − 2 err_V; the smallest within two grid rows (π/2/59 apart) of it
     om, where = off_axis_minimum(s)
-    assert om >= s.V * (1 - 1e-3) and abs(where.imag) < 0.05
+    assert om >= s.V - 2 * s.err_V and abs(where.imag) <= 2 * (np.pi / 2) / 59
+    # ∇(P_s − P_u), P_s − P_u harmonic with |P_s − P_u| ≤ M = RESIDUAL_SAFETY (η_s + η_u) in D:
+    # |∇| ≤ 2M/d at distance d from ∂D (mean-value estimate)
     z = np.array([-0.3 + 0.2j, 0.4 + 0.1j])
+    t = np.linspace(-np.pi, np.pi, 20001)
+    zb = domain.polar_radius(t, 0.7) * np.exp(1j * t)
+    d = np.min(np.abs(z[:, None] - zb[None, :]), axis=1) - np.max(np.abs(np.diff(zb)))
+    M = RESIDUAL_SAFETY * (s.residual + u.residual)
     for gs, gu in zip(s.grad_P(z), u.grad_P(z)):
-        np.testing.assert_allclose(gs, gu, atol=1e-3)
+        assert np.all(np.abs(gs - gu) <= 2 * M / d + 8 * EPS)
 
 
 # ---- the Appendix B procedure -------------------------------------------------------------
@@ -89,7 +141,11 @@ def _error(result, reference):
 
 @pytest.mark.parametrize("vbar", [2.0, 20.0])
 def test_paper_procedure_converges_to_the_branch_with_the_step(vbar):
-    """Error O(Δ): measured ≤ 1.2 Δ over v̄ ∈ [1.5, 30]; smaller Δ, smaller error."""
+    """Error O(Δ): measured ≤ 1.2 Δ over v̄ ∈ [1.5, 30]; smaller Δ, smaller error.
+
+    The marching stops within a step of the crossing in each of ζ and ā (the discrete decisions do
+    not move with rounding: the measured errors are the same on every BLAS kernel): 2Δ is that
+    step plus the series' own error at the step's resolution."""
     ref = poroslide.contact_at_velocity(vbar)
     coarse = paper_procedure(vbar, dzeta=2e-3, dabar=2e-3)
     fine = paper_procedure(vbar, dzeta=5e-4, dabar=5e-4)
@@ -98,11 +154,13 @@ def test_paper_procedure_converges_to_the_branch_with_the_step(vbar):
     assert _error(coarse, ref) <= 2 * 2e-3
     assert _error(fine, ref) <= 2 * 5e-4
     assert fine.nfev > 3 * coarse.nfev  # cost ∝ 1/Δ
+    # closed forms: v̄ kept, Pe = v̄/ā (one or two roundings)
     assert fine.vbar == pytest.approx(vbar, rel=1e-14)
     assert fine.pe == pytest.approx(vbar / fine.abar, rel=1e-14)
 
 
 def test_final_state_satisfies_both_conditions():
+    """The stopping tests recomputed from the same numbers (exact: the same operations)."""
     r = paper_procedure(5.0, dzeta=2e-3, dabar=2e-3)
     u = r.unit
     assert u.zeta == r.zeta and r.nit >= 2
@@ -117,7 +175,7 @@ def test_paper_procedure_at_peclet_recovers_the_paper_check_value():
     r = paper_procedure_at_peclet(50.0, dzeta=2e-3, dabar=2e-3)
     ref = poroslide.contact_at_peclet(50.0)
     assert r.success and r.pe == pytest.approx(50.0, rel=1e-14)
-    assert round(r.zeta, 2) == 0.56
+    assert round(r.zeta, 2) == 0.56  # ζ = 0.5619: 1.5 steps (0.003) from the rounding boundary 0.565
     assert _error(r, ref) <= 2 * 2e-3
 
 

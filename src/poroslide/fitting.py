@@ -43,8 +43,8 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import least_squares
 
+from ._lsq import levenberg_marquardt
 from . import _checks
 from .errors import DegradedResultWarning
 from .indentation import depth_fraction, material_constants, static_scales
@@ -177,18 +177,8 @@ def _offset(p, k, tmin, fitted):
 
 def _least_squares(fun_jac, p0):
     """Levenberg–Marquardt (MINPACK) on the unconstrained log/offset parameters."""
-    cache = {}
-
-    def get(p):
-        key = p.tobytes()
-        if key not in cache:
-            cache.clear()
-            cache[key] = fun_jac(p)
-        return cache[key]
-
     try:
-        res = least_squares(lambda p: get(p)[0], np.asarray(p0, float), jac=lambda p: get(p)[1], method="lm",
-                            x_scale="jac", ftol=FTOL, xtol=XTOL, gtol=GTOL, max_nfev=4000)
+        res, _ = levenberg_marquardt(fun_jac, p0, ftol=FTOL, xtol=XTOL, gtol=GTOL, max_nfev=4000)
     except ValueError as exc:  # residuals not finite at the start: nothing to fit
         raise FitError(f"indentation fit could not start: {exc}") from None
     if res.status < 0 or not np.isfinite(res.x).all():

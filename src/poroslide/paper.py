@@ -36,8 +36,6 @@ A_OVER_A0_INCOMPRESSIBLE = (0.60, 0.55, 0.50)
 FT_EXPONENT_LOW, FT_EXPONENT_HIGH = 0.25, -0.6
 FT_EXPONENT_SE = 0.05
 FRICTION_PE_EXPONENT = 0.5
-#: Load of the cavitation onset [N] (Fig. 3).
-CAVITATION_ONSET_LOAD = 1.0
 #: Threshold velocities of cavitation at the cavitation loads [m/s] (Results, before Fig. 3).
 CAVITATION_ONSET_V = (0.1e-3, 0.05e-3)
 #: Dry thickness [m] and swelling ratio of the film (Synthesis of gel films).

@@ -32,8 +32,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import least_squares
 
+from ._lsq import levenberg_marquardt
 from . import _checks
 from .branch_interp import VBAR_MAX, branch
 from .errors import DegradedResultWarning
@@ -214,22 +214,7 @@ def _groups(load: _Load, ln_vc, ln_a0, friction, alpha, select):
 
 
 def _lm(fun_jac, p0):
-    cache, count = {}, {"jac": 0}
-
-    def get(p):
-        key = p.tobytes()
-        if key not in cache:
-            cache.clear()
-            cache[key] = fun_jac(p)
-        return cache[key]
-
-    def jac(p):
-        count["jac"] += 1
-        return get(p)[1]
-
-    res = least_squares(lambda p: get(p)[0], np.asarray(p0, float), jac=jac, method="lm", x_scale="jac",
-                        ftol=FTOL, xtol=XTOL, gtol=GTOL, max_nfev=MAX_NFEV)
-    return res, count["jac"]
+    return levenberg_marquardt(fun_jac, p0, ftol=FTOL, xtol=XTOL, gtol=GTOL, max_nfev=MAX_NFEV)
 
 
 class _Problem:

@@ -4,7 +4,8 @@ Depends on numpy, scipy and threadpoolctl (one BLAS thread around the solves, se
 the branch guide and ζ∞ ship as package data (`guide`, `branch_guide.json`).
 """
 
-from .branch import PE_MAX, ContactResult, contact_at_peclet, contact_at_velocity, contact_at_zeta, trace_branch, zeta_limit
+from .branch import PE_MAX, contact_at_peclet, contact_at_velocity, contact_at_zeta, trace_branch, zeta_limit
+from .result import ContactResult
 from .lightning import Resolution
 from .unit import ContactSolverError, solve_unit
 from ._threads import _get_controller

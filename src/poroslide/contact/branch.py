@@ -26,20 +26,17 @@ contact package depend on numpy, scipy and threadpoolctl.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
 import warnings
-from types import MappingProxyType
 
 import numpy as np
 
-from .. import _checks
 from ..errors import DegradedResultWarning
 from . import domain, guide as _guide_mod
 from ._args import check_integer, check_real
 from ._threads import single_threaded
 from .lightning import Resolution
-from .unit import (OFF_AXIS_GRID, ContactSolverError, DiskSolution, ExpansionSolution, UnitSolution,
-                   branch_values, off_axis_minimum, solve_unit)
+from .result import ContactResult, _disk_result, _errors, _J_error_without_quadrature
+from .unit import OFF_AXIS_GRID, ContactSolverError, ExpansionSolution, branch_values, off_axis_minimum, solve_unit
 from .unit import relative_errors as _unit_errors
 
 #: Below this Pe − 1 (or v̄ − 1) the expansion about the disk is used.
@@ -58,170 +55,6 @@ MAX_NEWTON, MAX_BISECT = 8, 80
 SLOPE_SAFETY = 1.1
 #: Safety factor on the first term left out of the expansion about the disk (`_asymptotic_at_w`).
 EXPANSION_SAFETY = 4.0
-
-_STATUS = {
-    0: "converged: estimated relative error of every field within rtol",
-    1: "circular contact (Pe <= 1): closed form",
-    2: "asymptotic expansion about the disk (Pe - 1 below PE_ASYMPTOTIC)",
-    3: "estimated error exceeds rtol at the finest resolution (zeta too close to zeta_inf)",
-    4: "minimiser of the contact condition is not on the symmetry axis",
-    5: "root find did not reach rtol (iteration limit); the estimate says how far it is",
-}
-
-FIELDS = ("pe", "vbar", "abar", "zeta", "V")
-
-
-@dataclass(frozen=True, eq=False)
-class ContactResult:
-    """One steady sliding contact, in the normalized variables of the paper.
-
-    Attributes
-    ----------
-    pe, vbar, abar, zeta : float
-        Péclet number τv/a, v/v_c, a/a0 and the asymmetry b/a.
-    V : float
-        v̄ ā, the one parameter of the branch on the unit domain.
-    success : bool
-    status : int
-    message : str
-    error : float
-        max of `errors`: a bound on the relative error of every returned field.
-    errors : mapping
-        Relative error bound of each of pe, vbar, abar, zeta, V against the exact
-        branch point at the requested Pe (or v̄, or ζ).
-    residual : float
-        Boundary misfit η of the pressure solve (|P error| ≤ η in D).
-    nfev : int
-        Unit-domain solves used.
-    nit : int
-        Root-find iterations (0 for closed forms and `contact_at_zeta`).
-    unit : DiskSolution or UnitSolution
-        The unit-domain solution: p̄(x̄, ȳ) = v̄ ā³ P(x̄/ā, ȳ/ā).
-    """
-
-    pe: float
-    vbar: float
-    abar: float
-    zeta: float
-    V: float
-    success: bool
-    status: int
-    error: float
-    residual: float
-    nfev: int
-    unit: DiskSolution | ExpansionSolution | UnitSolution = field(repr=False)
-    nit: int = 0
-    errors: MappingProxyType = field(default_factory=lambda: MappingProxyType({}), repr=False)
-    #: d ln(·)/dq and the error of q, for carrying errors to J and the lift
-    _dq: float = field(default=0.0, repr=False)
-    _q: float = field(default=-np.inf, repr=False)
-    _which: int = field(default=0, repr=False)
-
-    @property
-    def message(self) -> str:
-        return _STATUS[self.status]
-
-    # ---- fields -------------------------------------------------------
-    def _scaled(self, x, y):
-        x = _checks.real_array("x", x)
-        y = _checks.real_array("y", y)
-        x, y = np.broadcast_arrays(x, y)
-        s = (x + 1j * y) / self.abar
-        return s, domain.contains(s, self.zeta)
-
-    @single_threaded
-    def pressure(self, x, y):
-        """Normalized pore pressure p̄ at (x̄, ȳ); 0 outside the contact."""
-        s, inside = self._scaled(x, y)
-        return np.where(inside, self.vbar * self.abar**3 * self.unit.P(np.where(inside, s, 0)), 0.0)
-
-    @single_threaded
-    def stress(self, x, y):
-        """Normalized contact stress σ̄ = ā² − r̄² + p̄ at (x̄, ȳ); 0 outside."""
-        s, inside = self._scaled(x, y)
-        sig = self.abar**2 * (1 - np.abs(s) ** 2 + self.V * self.unit.P(np.where(inside, s, 0)))
-        return np.where(inside, sig, 0.0)
-
-    def network_stress(self, x, y):
-        """ā² − r̄² inside the contact, 0 outside."""
-        s, inside = self._scaled(x, y)
-        return np.where(inside, self.abar**2 * (1 - np.abs(s) ** 2), 0.0)
-
-    def contact_line(self, n: int = 400):
-        """(x̄, ȳ) of the closed contact line, counterclockwise from (ā, 0)."""
-        n = check_integer("n", n, minimum=2)
-        t = np.linspace(-np.pi, np.pi, n)
-        r = domain.polar_radius(t, self.zeta) * self.abar
-        return r * np.cos(t), r * np.sin(t)
-
-    # ---- integrals ------------------------------------------------------
-    @property
-    def area(self) -> float:
-        """Normalized contact area A/a0² = π ā² (1 + ζ)/2."""
-        return domain.area(self.zeta) * self.abar**2
-
-    @property
-    def lift(self) -> float:
-        """∫∫ p̄ dĀ = v̄ ā⁵ IP (the pore-pressure share of the load; π/2 is all)."""
-        return self.vbar * self.abar**5 * self.unit.IP
-
-    @property
-    def lift_error(self) -> float:
-        """Relative error bound of `lift` against the exact point: the exact lift is
-        π/2 − ā⁴ I0(ζ) (force balance), so |lift − lift*| ≤ |force_balance()| +
-        ā⁴ (4 I0 e_ā + |I0'(ζ)| ζ e_ζ). Relative to a lift that vanishes at Pe = 1."""
-        if isinstance(self.unit, DiskSolution) or self.lift == 0.0:
-            return 0.0
-        if isinstance(self.unit, ExpansionSolution):  # lift = v̄ ā⁵ IP, IP from the expansion
-            u = self.unit
-            return float(u.err_IP / u.IP + self.errors["vbar"] + 5 * self.errors["abar"])
-        e_a, e_z = self.errors.get("abar", 0.0), self.errors.get("zeta", 0.0)
-        dI0 = np.pi * (3.0 - 3.0 * self.zeta**2) / 8.0
-        absolute = abs(self.force_balance()) + self.abar**4 * (
-            4 * domain.integral_network(self.zeta) * e_a + dI0 * self.zeta * e_z)
-        return float(absolute / abs(self.lift))
-
-    @property
-    @single_threaded
-    def J(self) -> float:
-        """∫∫ |p̄ x̄| dĀ = v̄ ā⁶ ∫∫_D |P x| (MODEL §4); π Pe/12 for Pe ≤ 1."""
-        return self.vbar * self.abar**6 * self.unit.J
-
-    @property
-    @single_threaded
-    def J_error(self) -> float:
-        """Relative error bound of `J` = v̄ ā⁶ J_unit(ζ) against the exact point: the errors
-        of v̄ and ā, J_unit's quadrature and misfit (`unit.abs_moment_error`), and the root
-        find's |q − q*| through d ln J_unit/dq (from the guide's computed slopes)."""
-        u = self.unit
-        if isinstance(u, DiskSolution):
-            return self.errors.get("pe", 0.0)
-        if isinstance(u, ExpansionSolution):  # J = v̄ ā⁶ J_unit, J_unit from the expansion
-            return float(u.err_J / u.J + self.errors["vbar"] + 6 * self.errors["abar"])
-        eV, da, _, _ = _unit_errors(u)
-        if not self._dq:  # the exact point at this ζ: J = V ā⁵ J_unit
-            return float(u.err_J / u.J + eV + 5 * da)
-        # at the target (Pe, or v̄): J = Pe ā⁷ J_unit (or v̄ ā⁶ J_unit); along the branch
-        # d ln J_unit/dq = d ln J/dq − d ln V/dq − 5 d ln ā/dq
-        g = _guide_mod.load()
-        s_a = g.dlna(self._q)
-        dlnJu = g.dlnJ(self._q) - (g.slope(self._q, 0) + 2 * s_a) - 5 * s_a
-        p = 7 if self._which == 0 else 6
-        return float(u.err_J / u.J + p * da + abs(p * s_a + dlnJu) * self._dq)
-
-    def force_balance(self) -> float:
-        """∫∫ σ̄ dĀ − π/2: zero up to rounding when the result is consistent."""
-        u = self.unit
-        return self.abar**4 * (u.I0 + self.V * u.IP) - 0.5 * np.pi
-
-
-def _errors(**kw) -> MappingProxyType:
-    return MappingProxyType({k: float(kw.get(k, 0.0)) for k in FIELDS})
-
-
-def _disk_result(pe: float) -> ContactResult:
-    return ContactResult(pe, pe, 1.0, 1.0, pe, True, 1, 0.0, 0.0, 0, DiskSolution(), errors=_errors())
-
 
 def _asymptotic_at_w(w: float, value: float | None = None, which: int = 0) -> ContactResult:
     """The expansion about the disk at w = √(1 − ζ) (`guide.expansion_coefficients`):
@@ -381,21 +214,6 @@ def _solve_on_branch(target: float, which: int, rtol: float) -> ContactResult:
         resolution = resolution.refined()
 
 
-def _J_error_without_quadrature(r: ContactResult) -> float:
-    """`ContactResult.J_error` without its quadrature term (which needs J itself): what the
-    solve and the root find contribute, so that J meets rtol with the other fields."""
-    eV, da, _, _ = _unit_errors(r.unit)
-    g = _guide_mod.load()
-    s_a = g.dlna(r._q)
-    dlnJu = g.dlnJ(r._q) - (g.slope(r._q, 0) + 2 * s_a) - 5 * s_a
-    p = 7 if r._which == 0 else 6
-    return float(p * da + abs(p * s_a + dlnJu) * r._dq)
-
-
-def _with_status(result: ContactResult, success: bool, status: int) -> ContactResult:
-    return replace(result, success=success, status=status)
-
-
 def _q_tolerance(g, q: float, rtol: float) -> float:
     """|Δq| that moves ā, ζ and J (at the target) by at most rtol/10 (relative), from the
     branch's slopes."""
@@ -506,12 +324,16 @@ def contact_at_zeta(zeta, *, rtol: float = RTOL) -> ContactResult:
     g = _guide_mod.load()
     if zeta <= g.zeta_inf:
         raise ContactSolverError(f"zeta={zeta!r} is at or below zeta_inf={g.zeta_inf!r}: no sliding contact exists")
-    q = float(np.log(w / (g.w_inf - w)))
+    return _at_zeta(zeta, float(np.log(w / (g.w_inf - w))), rtol)
+
+
+def _at_zeta(zeta: float, q: float, rtol: float) -> ContactResult:
+    """The exact branch point at ζ (its q given): unit solves from `Resolution.for_rtol`, refined
+    until the error bound meets rtol or the finest resolution has been tried."""
     resolution, nfev = Resolution.for_rtol(rtol), 0
     while True:
-        sol = solve_unit(zeta, resolution)
         nfev += 1
-        result = _assemble(sol, q, 0.0, nfev, 0, rtol)
+        result = _assemble(solve_unit(zeta, resolution), q, 0.0, nfev, 0, rtol)
         if result.error <= rtol or resolution.degree >= MAX_RESOLUTION.degree:
             return result
         resolution = resolution.refined()
@@ -540,15 +362,7 @@ def trace_branch(pe_max: float = 1e3, n: int = 200, *, rtol: float = RTOL) -> li
             continue
         q = g.start(float(t), 0)
         w = float(_guide_mod.q_to_w(q, g.w_inf))
-        resolution, nfev = Resolution.for_rtol(rtol), 0
-        while True:
-            sol = solve_unit(1.0 - w * w, resolution)
-            nfev += 1
-            r = _assemble(sol, q, 0.0, nfev, 0, rtol)
-            if r.error <= rtol or resolution.degree >= MAX_RESOLUTION.degree:
-                break
-            resolution = resolution.refined()
-        out.append(r)
+        out.append(_at_zeta(1.0 - w * w, q, rtol))
     return out
 
 

@@ -96,7 +96,7 @@ def boundary_rule(zeta: float, n: int = NODES_PER_PANEL):
 
 
 @lru_cache(maxsize=64)
-def area_rule_upper(zeta: float, n: int = NODES_PER_PANEL, n_radial: int = 4):
+def area_rule_upper(zeta: float, n: int = NODES_PER_PANEL):
     """Polar nodes and weights for ∫∫ over the upper half (y ≥ 0) of D(ζ).
 
     θ ∈ [0, π] is split at π/2 and graded toward it; each ray r ∈ [0, ρ(θ)]

@@ -42,7 +42,8 @@ from scipy.stats import binom
 from .. import _checks
 from . import domain
 from .lightning import check_points
-from .unit import _abs_moment, _axis_minimum
+from .dissipation import _abs_moment
+from .unit import _axis_minimum
 
 #: Largest degree N accepted (beyond it the monomial matrix is numerically singular anyway).
 MAX_TERMS = 400
@@ -219,18 +220,14 @@ def solve_unit_series(zeta, n_terms) -> SeriesSolution:
     zeta = _checks.in_interval("zeta", zeta, 0.0, 1.0)
     n_terms = _check_terms(n_terms)
     alpha, residual, cond, m = fit_series(zeta, n_terms)
-    dalpha = npoly.polyder(alpha)
 
     def P(z):
         return -z.real * np.abs(z) ** 2 + npoly.polyval(z, alpha).real
 
-    def dPdx(x):
-        return -3 * x * x + float(npoly.polyval(x, dalpha))
-
     if zeta == 1.0:  # minimiser at the boundary point −1, where the ratio is 0/0
         V, xm, pm = 1.0, -1.0, 0.0
     else:
-        V, xm, pm = _axis_minimum(zeta, P, dPdx)
+        V, xm, pm = _axis_minimum(zeta, P)
     IP = -domain.integral_x_r2(zeta) + float(monomial_moments(zeta, n_terms) @ alpha)
     return SeriesSolution(
         zeta, alpha, float(V), float(xm), float(pm), IP, domain.integral_network(zeta), residual, cond, m
