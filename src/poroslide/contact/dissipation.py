@@ -87,33 +87,8 @@ def _first_zero(sol, a, b, n_samples, n_iter=60):
     `CUT_TOLERANCE`. Slices that graze the end of the nodal line on ∂D, where two zeros
     nearly meet and P is at rounding level, stop by that test instead of iterating on noise.
     """
-    u = np.linspace(0, 1, n_samples + 1)[1:]
     d = b - a
-    Ps = sol.P(a[:, None] + u[None, :] * d[:, None])
-    pos = Ps >= 0
-    has = pos.any(axis=1)
-    k = np.argmax(pos, axis=1)
-    lo = np.where(k > 0, u[np.maximum(k - 1, 0)], 0.0)
-    hi = np.where(has, u[k], 1.0)
-    # start: the secant of P(u)/u through the bracketing samples (the midpoint where lo = 0)
-    rows = np.arange(len(a))
-    g_lo = Ps[rows, np.maximum(k - 1, 0)] / np.where(k > 0, lo, 1.0)
-    g_hi = Ps[rows, k] / hi
-    with np.errstate(divide="ignore", invalid="ignore"):
-        start = lo + (hi - lo) * g_lo / (g_lo - g_hi)
-    start = np.where((k > 0) & np.isfinite(start) & (start > lo) & (start < hi), start, 0.5 * (lo + hi))
-    first = np.nonzero(has & (k == 0))[0]
-    if len(first):
-        # P ≥ 0 from the first sample on: the zero lies in (0, u[0]), often very close to 0
-        # (slices near the end of the nodal line). Geometric samples down from u[0] find the
-        # largest one with P < 0, which brackets it within a factor 4.
-        ug = u[0] * 0.25 ** np.arange(1, GEOMETRIC_SAMPLES + 1)
-        neg = sol.P(a[first, None] + ug[None, :] * d[first, None]) < 0
-        j = np.argmax(neg, axis=1)
-        found = neg.any(axis=1)
-        lo[first] = np.where(found, ug[j], 0.0)
-        hi[first] = np.where(found, np.where(j > 0, ug[np.maximum(j - 1, 0)], u[0]), ug[-1])
-        start[first] = 0.5 * (lo[first] + hi[first])
+    has, lo, hi, start = _bracket_first_zero(sol, a, d, n_samples)
     x = np.where(has, start, 1.0)
     idx = np.nonzero(has)[0]
     lo, hi = lo[idx], hi[idx]
@@ -139,6 +114,40 @@ def _first_zero(sol, a, b, n_samples, n_iter=60):
         keep = ~done
         idx, lo, hi, ui = idx[keep], lo[keep], hi[keep], new[keep]
     return x
+
+
+def _bracket_first_zero(sol, a, d, n_samples):
+    """The start of `_first_zero`: n_samples even samples per segment bracket its first zero of P
+    (geometric ones below the first sample where P ≥ 0 there already); returns (has a zero,
+    lo, hi, start), the start being the secant of P(u)/u through the bracket (its midpoint
+    where that fails or lo = 0)."""
+    u = np.linspace(0, 1, n_samples + 1)[1:]
+    Ps = sol.P(a[:, None] + u[None, :] * d[:, None])
+    pos = Ps >= 0
+    has = pos.any(axis=1)
+    k = np.argmax(pos, axis=1)
+    lo = np.where(k > 0, u[np.maximum(k - 1, 0)], 0.0)
+    hi = np.where(has, u[k], 1.0)
+    # start: the secant of P(u)/u through the bracketing samples (the midpoint where lo = 0)
+    rows = np.arange(len(a))
+    g_lo = Ps[rows, np.maximum(k - 1, 0)] / np.where(k > 0, lo, 1.0)
+    g_hi = Ps[rows, k] / hi
+    with np.errstate(divide="ignore", invalid="ignore"):
+        start = lo + (hi - lo) * g_lo / (g_lo - g_hi)
+    start = np.where((k > 0) & np.isfinite(start) & (start > lo) & (start < hi), start, 0.5 * (lo + hi))
+    first = np.nonzero(has & (k == 0))[0]
+    if len(first):
+        # P ≥ 0 from the first sample on: the zero lies in (0, u[0]), often very close to 0
+        # (slices near the end of the nodal line). Geometric samples down from u[0] find the
+        # largest one with P < 0, which brackets it within a factor 4.
+        ug = u[0] * 0.25 ** np.arange(1, GEOMETRIC_SAMPLES + 1)
+        neg = sol.P(a[first, None] + ug[None, :] * d[first, None]) < 0
+        j = np.argmax(neg, axis=1)
+        found = neg.any(axis=1)
+        lo[first] = np.where(found, ug[j], 0.0)
+        hi[first] = np.where(found, np.where(j > 0, ug[np.maximum(j - 1, 0)], u[0]), ug[-1])
+        start[first] = 0.5 * (lo[first] + hi[first])
+    return has, lo, hi, start
 
 
 #: Gauss points per panel of the |P x| rule (`abs_moments`, and `abs_moment_slices`, which
@@ -277,7 +286,28 @@ def abs_moments(sol, ns=(J_NODES,), n_samples: int = 8) -> list[tuple[float, flo
     which integrates D− as an area, is the independent check.
     """
     zeta = sol.zeta
-    # one evaluation of P and ∇P for the whole-moment rules and the scan of θ_c
+    wholes = _whole_moments(sol, ns)
+    yc = _nodal_height(zeta, _theta_c(sol))
+    rules, a, zr = _contour_rules(zeta, yc, ns)
+    b = 1j * a.imag
+    cut = _first_zero(sol, a, b, n_samples)
+    zc = np.where(cut >= 1.0, b, a + cut * (b - a))
+    Ps, (gx, gy) = _P_and_grad(sol, np.concatenate([zc] + zr))
+    noise = _noise_flux(sol)
+    out, i, j = [], 0, len(zc)
+    for whole, (ny, wy, nt, t, ws), zt in zip(wholes, rules, zr):
+        cuts = (zc[i : i + ny], Ps[i : i + ny], gx[i : i + ny], gy[i : i + ny])
+        arc = (zt, Ps[j : j + nt], gx[j : j + nt], gy[j : j + nt], t, ws)
+        neg, dropped = _negative_part(zeta, wy, cuts, arc, noise)
+        out.append((float(whole + 2.0 * neg), dropped))
+        i, j = i + ny, j + nt
+    return out
+
+
+def _whole_moments(sol, ns) -> list[float]:
+    """`_whole_moment` for each rule of `abs_moments`, from one evaluation of P and ∇P (which also
+    gives the scan of θ_c, filling the solution's cached `theta_c` if it is not known yet)."""
+    zeta = sol.zeta
     nodes = [_whole_moment_nodes(zeta, n - 2)[0] for n in ns]
     need_tc = isinstance(sol, UnitSolution) and "theta_c" not in sol.__dict__
     pts = nodes + ([_nodal_scan_points(zeta)] if need_tc else [])
@@ -286,8 +316,13 @@ def abs_moments(sol, ns=(J_NODES,), n_samples: int = 8) -> list[tuple[float, flo
     values = [(Pv[a:b], (Gx[a:b], Gy[a:b])) for a, b in zip(cuts[:-1], cuts[1:])]
     if need_tc:  # fill the cached property from this evaluation's scan
         sol.__dict__["theta_c"] = nodal_angle(sol, scan_grad=values[-1][1])
-    wholes = [_whole_moment(sol, n - 2, v) for n, v in zip(ns, values)]
-    yc = _nodal_height(zeta, _theta_c(sol))
+    return [_whole_moment(sol, n - 2, v) for n, v in zip(ns, values)]
+
+
+def _contour_rules(zeta: float, yc: float, ns):
+    """Per rule of `abs_moments`: (slices, their weights, arc points, t, arc weights) as
+    (ny, wy, nt, t, ws); the slices' starts on the rear boundary (all rules, concatenated); the
+    rear-arc points from the apex to the end of the nodal line (a list, one array per rule)."""
     length_t = np.arcsin(yc)  # π − t_c
     rules, a, zr = [], [], []
     for n in ns:
@@ -297,42 +332,40 @@ def abs_moments(sol, ns=(J_NODES,), n_samples: int = 8) -> list[tuple[float, flo
         rules.append((len(g), wy, len(t), t, ws))
         a.append(-zeta * np.sqrt(np.maximum(1.0 - g * g, 0.0)) + 1j * g)
         zr.append(domain.rear_arc(t, zeta))
-    a = np.concatenate(a)
-    b = 1j * a.imag
-    cut = _first_zero(sol, a, b, n_samples)
-    zc = np.where(cut >= 1.0, b, a + cut * (b - a))
-    Ps, (gx, gy) = _P_and_grad(sol, np.concatenate([zc] + zr))
-    noise = _noise_flux(sol)
-    out, i, j = [], 0, len(zc)
-    for n, whole, (ny, wy, nt, t, ws) in zip(ns, wholes, rules):
-        xc, px, py = zc[i : i + ny].real, gx[i : i + ny], gy[i : i + ny]
-        grad2 = px * px + py * py
-        on_line = xc < 0
-        # Near the end of the nodal line ∇P → 0 and the sign of P is decided by the fit's misfit
-        # (within ~√η of it): there the cuts are noise and P_x may come out ≤ 0. Such a cut's
-        # flux, about (2/3) wy |x|³ |∇P| in J, is dropped and added to `dropped`; larger ones
-        # (above `_noise_flux`) mean the cut does not cross from P < 0 to P > 0.
-        drop = on_line & ~(px > 0)
-        size = (2.0 / 3.0) * wy * np.abs(xc) ** 3 * np.sqrt(grad2)
-        if (drop & (size > noise)).any():
-            k = int(np.argmax(drop & (size > noise)))
-            raise ContactSolverError(
-                f"nodal line of P not crossed from P < 0 to P > 0 at y={zc[i + k].imag!r} "
-                f"(dP/dx={px[k]!r}) for zeta={zeta!r}: J's contour form does not apply"
-            )
-        with np.errstate(divide="ignore", invalid="ignore"):
-            flux = np.where(on_line & ~drop, grad2 / px, 0.0)
-        zt, qx, qy = zr[len(out)], gx[j : j + nt], gy[j : j + nt]
-        dz = (-zeta * np.sin(t) + 1j * np.cos(t)) * ws  # dz/dt dt, t increasing toward the apex
-        x = zt.real
-        x5 = np.sum(wy * xc**5) + np.sum(x**5 * dz.imag)
-        x3_flux = np.sum(wy * xc**3 * flux) + np.sum(x**3 * (qx * dz.imag - qy * dz.real))
-        # ∮ P ∂ₙψ ds, zero for the exact P: the fit's misfit on the arc and the cuts' residue
-        p_term = np.sum(wy * Ps[i : i + ny] * xc**2) + np.sum(Ps[j : j + nt] * x**2 * dz.imag)
-        neg = 2.0 * (-(4.0 / 15.0) * x5 + 0.5 * p_term - x3_flux / 6.0)
-        out.append((float(whole + 2.0 * neg), float(np.sum(size[drop]))))
-        i, j = i + ny, j + nt
-    return out
+    return rules, np.concatenate(a), zr
+
+
+def _negative_part(zeta: float, wy, cuts, arc, noise: float) -> tuple[float, float]:
+    """∫∫_{D−} x P dA (upper half, doubled) by the contour form of `abs_moments` for one rule, and
+    the flux of the cuts dropped as noise. `cuts` = (points, P, P_x, P_y) on the nodal line,
+    `arc` = (points, P, P_x, P_y, t, weights) on the rear arc."""
+    zc, Pc, px, py = cuts
+    zt, Pa, qx, qy, t, ws = arc
+    xc = zc.real
+    grad2 = px * px + py * py
+    on_line = xc < 0
+    # Near the end of the nodal line ∇P → 0 and the sign of P is decided by the fit's misfit
+    # (within ~√η of it): there the cuts are noise and P_x may come out ≤ 0. Such a cut's
+    # flux, about (2/3) wy |x|³ |∇P| in J, is dropped and added to `dropped`; larger ones
+    # (above `_noise_flux`) mean the cut does not cross from P < 0 to P > 0.
+    drop = on_line & ~(px > 0)
+    size = (2.0 / 3.0) * wy * np.abs(xc) ** 3 * np.sqrt(grad2)
+    if (drop & (size > noise)).any():
+        k = int(np.argmax(drop & (size > noise)))
+        raise ContactSolverError(
+            f"nodal line of P not crossed from P < 0 to P > 0 at y={zc[k].imag!r} "
+            f"(dP/dx={px[k]!r}) for zeta={zeta!r}: J's contour form does not apply"
+        )
+    with np.errstate(divide="ignore", invalid="ignore"):
+        flux = np.where(on_line & ~drop, grad2 / px, 0.0)
+    dz = (-zeta * np.sin(t) + 1j * np.cos(t)) * ws  # dz/dt dt, t increasing toward the apex
+    x = zt.real
+    x5 = np.sum(wy * xc**5) + np.sum(x**5 * dz.imag)
+    x3_flux = np.sum(wy * xc**3 * flux) + np.sum(x**3 * (qx * dz.imag - qy * dz.real))
+    # ∮ P ∂ₙψ ds, zero for the exact P: the fit's misfit on the arc and the cuts' residue
+    p_term = np.sum(wy * Pc * xc**2) + np.sum(Pa * x**2 * dz.imag)
+    neg = 2.0 * (-(4.0 / 15.0) * x5 + 0.5 * p_term - x3_flux / 6.0)
+    return neg, float(np.sum(size[drop]))
 
 
 #: Rounding floor of J's rule (relative, in units of 2⁻⁵²). Next to the disk the misfit term of
