@@ -155,6 +155,7 @@ def _model(t, a0, tau, t0):
 
 
 def _check_curve(t, a, name: str = "curve"):
+    """t and a as checked 1-D arrays of at least MIN_POINTS finite positive values."""
     t = _checks.real_array(f"{name} t", t, ndim=1)
     a = _checks.real_array(f"{name} a", a, ndim=1)
     _checks.same_shape(t=t, a=a)
@@ -212,11 +213,13 @@ def _health(res, checks):
 
 
 def _tau_checks(tau, t, where=""):
+    """(2, details) when τ lies outside the sampled times, else (0, details)."""
     tmin, tmax = float(t.min()), float(t.max())
     return (2 if not tmin <= tau <= tmax else 0), dict(where=where, tau=tau, tmin=tmin, tmax=tmax)
 
 
 def _degraded(tau, tau_rel_se, t, where, stacklevel):
+    """Warn (at `stacklevel` above the caller) when τ is near an end of the sampled times or poorly known."""
     tmin, tmax = float(t.min()), float(t.max())
     if tau < TAU_MARGIN * tmin or tau * TAU_MARGIN > tmax:
         warnings.warn(f"{where}τ = {tau:.3g} s is within a factor {TAU_MARGIN:g} of the sampled times' end "
@@ -228,6 +231,7 @@ def _degraded(tau, tau_rel_se, t, where, stacklevel):
 
 
 def _covariance(res, n_params):
+    """s² (JᵀJ)⁻¹ at the optimum (NaN when singular) and the degrees of freedom n − p."""
     J = res.jac
     dof = len(res.fun) - n_params
     with np.errstate(over="ignore", invalid="ignore"):
@@ -241,8 +245,30 @@ def _covariance(res, n_params):
 
 
 def _material(R, e0, Fn, a0, tau):
+    """δ∞ = a0²/(2R), Ẽ and κ of one load."""
     E, kappa = material_constants(R, e0, Fn, a0, tau)
     return a0**2 / (2 * R), float(E), float(kappa)
+
+
+def _depth_check(delta, e0, where=""):
+    """(4, details) when δ∞ reaches the film thickness e0, else (0, details)."""
+    return (4 if delta >= e0 else 0), dict(where=where, delta=delta, e0=e0)
+
+
+def _load_residuals(t, a, fit_offset):
+    """Residual a(t) − data and its Jacobian in (ln a0, ln τ[, q]) for one load (t0 = min t − e^q)."""
+    n_par = 3 if fit_offset else 2
+    tmin = float(t.min())
+
+    def fun_jac(p):
+        t0, dt0 = _offset(p, 2, tmin, fit_offset)
+        m, J = _model(t, np.exp(p[0]), np.exp(p[1]), t0)
+        J = J[:, :n_par].copy()
+        if fit_offset:
+            J[:, 2] *= dt0
+        return m - a, J
+
+    return fun_jac
 
 
 def fit_load(t, a, *, R, e0, Fn, fit_offset: bool = False, a0_guess=None, tau_guess=None) -> LoadFit:
@@ -269,33 +295,18 @@ def fit_load(t, a, *, R, e0, Fn, fit_offset: bool = False, a0_guess=None, tau_gu
     a0g = float(a0_guess) if a0_guess is not None else float(np.max(a)) * 1.02
     taug = float(tau_guess) if tau_guess is not None else _tau_guess(t, a, a0g)
     n_par = 3 if fit_offset else 2
-
     tmin = float(t.min())
-
-    def fun_jac(p):
-        t0, dt0 = _offset(p, 2, tmin, fit_offset)
-        m, J = _model(t, np.exp(p[0]), np.exp(p[1]), t0)
-        J = J[:, :n_par].copy()
-        if fit_offset:
-            J[:, 2] *= dt0
-        return m - a, J
-
     p0 = [np.log(a0g), np.log(taug)] + ([np.log(tmin)] if fit_offset else [])
-    res = _least_squares(fun_jac, p0)
+    res = _least_squares(_load_residuals(t, a, fit_offset), p0)
     cov, dof = _covariance(res, n_par)
     a0, tau = float(np.exp(res.x[0])), float(np.exp(res.x[1]))
     t0, dt0 = _offset(res.x, 2, tmin, fit_offset)
     se_ln_a0, se_ln_tau = np.sqrt(np.diag(cov)[:2])
-    c = cov[0, 1]
     delta_inf, E, kappa = _material(R, e0, Fn, a0, tau)
     # delta method in logs: ln δ∞ = 2 ln a0 − ln 2R; ln Ẽ = −4 ln a0 + const;
     # ln κ = 2 ln a0 − ln τ − ln Ẽ = 6 ln a0 − ln τ + const
-    var_ln_kappa = 36 * cov[0, 0] + cov[1, 1] - 12 * c
-    status, message = _health(res, [
-        ((4 if delta_inf >= e0 else 0), dict(where="", delta=delta_inf, e0=e0)),
-        _tau_checks(tau, t),
-        _identification(cov[:2, :2], ["a0", "τ"]),
-    ])
+    var_ln_kappa = 36 * cov[0, 0] + cov[1, 1] - 12 * cov[0, 1]
+    status, message = _load_health(res, cov, t, tau, delta_inf, e0)
     if status == 0:
         _degraded(tau, float(se_ln_tau), t, "", stacklevel=2)
     return LoadFit(
@@ -308,6 +319,15 @@ def fit_load(t, a, *, R, e0, Fn, fit_offset: bool = False, a0_guess=None, tau_gu
     )
 
 
+def _load_health(res, cov, t, tau, delta_inf, e0):
+    """(status, message) of a one-load fit: converged, not deeper than the film, τ sampled, identified."""
+    return _health(res, [
+        _depth_check(delta_inf, e0),
+        _tau_checks(tau, t),
+        _identification(cov[:2, :2], ["a0", "τ"]),
+    ])
+
+
 def _tau_guess(t, a, a0):
     """τ from the median point of the curve, inverting the creep law there."""
     from .indentation import creep_time
@@ -316,6 +336,82 @@ def _tau_guess(t, a, a0):
     k = len(t) // 2
     s = float(creep_time(u[k]))
     return float(t[k] / s) if s > 0 else float(np.median(t))
+
+
+def _check_curves(curves):
+    """The curves as a list of checked (Fn, t, a), distinct loads."""
+    if len(curves) == 0:
+        raise ValueError("curves must hold at least one (Fn, t, a) curve, got none")
+    data = []
+    for k, (Fn, t, a) in enumerate(curves):
+        Fn = _checks.positive_scalar(f"curves[{k}] Fn", Fn)
+        t, a = _check_curve(t, a, f"curves[{k}]")
+        data.append((Fn, t, a))
+    loads = [d[0] for d in data]
+    if len(set(loads)) != len(loads):
+        raise ValueError(f"curves must have distinct loads Fn, got {loads!r}")
+    return data
+
+
+def _single_fits(data, R, e0, fit_offset):
+    """`fit_load` of each curve, its degraded-result warnings silenced (starting values only)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DegradedResultWarning)
+        return [fit_load(t, a, R=R, e0=e0, Fn=Fn, fit_offset=fit_offset) for Fn, t, a in data]
+
+
+def _joint_scales(p, R, e0, Fn):
+    """Per-load a0 and τ of the shared material p = (ln Ẽ, ln κ, ...)."""
+    E, kappa = np.exp(p[0]), np.exp(p[1])
+    sc = static_scales(R, e0, E, kappa, Fn)
+    return sc.a0, sc.tau
+
+
+def _joint_residuals(data, R, e0, Fn, fit_offset):
+    """Residuals of all curves and their Jacobian in (ln Ẽ, ln κ[, q_k per curve])."""
+    n_par = 2 + (len(data) if fit_offset else 0)
+
+    def fun_jac(p):
+        a0, tau = _joint_scales(p, R, e0, Fn)
+        r, rows = [], []
+        for k, (_, t, a) in enumerate(data):
+            t0, dt0 = _offset(p, 2 + k, float(t.min()), fit_offset)
+            mdl, J = _model(t, a0[k], tau[k], t0)
+            # ln a0 = −¼ ln Ẽ + c; ln τ = 2 ln a0 − ln κ − ln Ẽ = −3/2 ln Ẽ − ln κ + c
+            Jk = np.zeros((len(t), n_par))
+            Jk[:, 0] = -0.25 * J[:, 0] - 1.5 * J[:, 1]
+            Jk[:, 1] = -J[:, 1]
+            if fit_offset:
+                Jk[:, 2 + k] = J[:, 2] * dt0
+            r.append(mdl - a)
+            rows.append(Jk)
+        return np.concatenate(r), np.concatenate(rows)
+
+    return fun_jac
+
+
+def _joint_offsets(x, cov, data, fit_offset):
+    """Per-curve t0 and its standard error from the fitted parameters x."""
+    offsets = [_offset(x, 2 + k, float(t.min()), fit_offset) for k, (_, t, _) in enumerate(data)]
+    t0 = np.array([o[0] for o in offsets])
+    t0_se = np.array([abs(o[1]) for o in offsets]) * (np.sqrt(np.diag(cov)[2:]) if fit_offset else 0.0)
+    return t0, t0_se
+
+
+def _joint_health(res, cov, data, singles, a0, tau, rms_k, R, e0, where):
+    """(status, message) of a joint fit: converged, each load not deeper than the film and its τ
+    sampled, Ẽ and κ identified, and each curve about as well fitted as by its own fit."""
+    m, Fn = len(data), [d[0] for d in data]
+    delta = a0**2 / (2 * R)
+    checks = [_depth_check(float(delta[k]), e0, where[k]) for k in range(m)]
+    checks += [_tau_checks(float(tau[k]), t, where[k]) for k, (_, t, _) in enumerate(data)]
+    checks.append(_identification(cov[:2, :2], ["Ẽ", "κ"]))
+    amax = max(float(np.max(a)) for _, _, a in data)
+    ratios = rms_k / np.maximum([f.rms for f in singles], 1e-9 * amax)
+    worst = int(np.argmax(ratios))
+    checks.append(((5 if ratios[worst] > MAX_JOINT_RMS_RATIO and m > 1 else 0),
+                   dict(Fn=float(Fn[worst]), ratio=float(ratios[worst]))))
+    return _health(res, checks)
 
 
 def fit_joint(curves, *, R, e0, fit_offset: bool = False) -> JointFit:
@@ -336,69 +432,25 @@ def fit_joint(curves, *, R, e0, fit_offset: bool = False) -> JointFit:
     its Ẽ and κ), so the joint fit starts close to its optimum.
     """
     R, e0 = _checks.positive_scalar("R", R), _checks.positive_scalar("e0", e0)
-    if len(curves) == 0:
-        raise ValueError("curves must hold at least one (Fn, t, a) curve, got none")
-    data = []
-    for k, (Fn, t, a) in enumerate(curves):
-        Fn = _checks.positive_scalar(f"curves[{k}] Fn", Fn)
-        t, a = _check_curve(t, a, f"curves[{k}]")
-        data.append((Fn, t, a))
-    loads = [d[0] for d in data]
-    if len(set(loads)) != len(loads):
-        raise ValueError(f"curves must have distinct loads Fn, got {loads!r}")
-    with warnings.catch_warnings():  # the single fits are only starting values here
-        warnings.simplefilter("ignore", DegradedResultWarning)
-        singles = [fit_load(t, a, R=R, e0=e0, Fn=Fn, fit_offset=fit_offset) for Fn, t, a in data]
+    data = _check_curves(curves)
+    singles = _single_fits(data, R, e0, fit_offset)
     E0 = np.exp(np.mean([np.log(f.E_tilde) for f in singles]))
     k0 = np.exp(np.mean([np.log(f.kappa) for f in singles]))
     m = len(data)
-    n_par = 2 + (m if fit_offset else 0)
-    Fn = np.array(loads)
-
-    def scales(p):
-        E, kappa = np.exp(p[0]), np.exp(p[1])
-        sc = static_scales(R, e0, E, kappa, Fn)
-        return sc.a0, sc.tau
-
-    def fun_jac(p):
-        a0, tau = scales(p)
-        r, rows = [], []
-        for k, (_, t, a) in enumerate(data):
-            t0, dt0 = _offset(p, 2 + k, float(t.min()), fit_offset)
-            mdl, J = _model(t, a0[k], tau[k], t0)
-            # ln a0 = −¼ ln Ẽ + c; ln τ = 2 ln a0 − ln κ − ln Ẽ = −3/2 ln Ẽ − ln κ + c
-            Jk = np.zeros((len(t), n_par))
-            Jk[:, 0] = -0.25 * J[:, 0] - 1.5 * J[:, 1]
-            Jk[:, 1] = -J[:, 1]
-            if fit_offset:
-                Jk[:, 2 + k] = J[:, 2] * dt0
-            r.append(mdl - a)
-            rows.append(Jk)
-        return np.concatenate(r), np.concatenate(rows)
-
+    Fn = np.array([d[0] for d in data])
     q0 = [np.log(t.min() - f.t0) for f, (_, t, _) in zip(singles, data)] if fit_offset else []
-    res = _least_squares(fun_jac, np.concatenate([[np.log(E0), np.log(k0)], q0]))
-    cov, dof = _covariance(res, n_par)
+    p0 = np.concatenate([[np.log(E0), np.log(k0)], q0])
+    res = _least_squares(_joint_residuals(data, R, e0, Fn, fit_offset), p0)
+    cov, dof = _covariance(res, 2 + (m if fit_offset else 0))
     E, kappa = float(np.exp(res.x[0])), float(np.exp(res.x[1]))
-    a0, tau = scales(res.x)
+    a0, tau = _joint_scales(res.x, R, e0, Fn)
     var_ln_a0 = cov[0, 0] / 16
     var_ln_tau = 2.25 * cov[0, 0] + cov[1, 1] + 3 * cov[0, 1]
     sizes = np.cumsum([0] + [len(t) for _, t, _ in data])
     rms_k = np.array([np.sqrt(np.mean(res.fun[i:j] ** 2)) for i, j in zip(sizes[:-1], sizes[1:])])
-    offsets = [_offset(res.x, 2 + k, float(t.min()), fit_offset) for k, (_, t, _) in enumerate(data)]
-    t0 = np.array([o[0] for o in offsets])
-    t0_se = np.array([abs(o[1]) for o in offsets]) * (np.sqrt(np.diag(cov)[2:]) if fit_offset else 0.0)
-    delta = a0**2 / (2 * R)
+    t0, t0_se = _joint_offsets(res.x, cov, data, fit_offset)
     where = [f"at Fn = {float(F)!r} N: " for F in Fn]
-    checks = [((4 if delta[k] >= e0 else 0), dict(where=where[k], delta=float(delta[k]), e0=e0)) for k in range(m)]
-    checks += [_tau_checks(float(tau[k]), t, where[k]) for k, (_, t, _) in enumerate(data)]
-    checks.append(_identification(cov[:2, :2], ["Ẽ", "κ"]))
-    amax = max(float(np.max(a)) for _, _, a in data)
-    ratios = rms_k / np.maximum([f.rms for f in singles], 1e-9 * amax)
-    worst = int(np.argmax(ratios))
-    checks.append(((5 if ratios[worst] > MAX_JOINT_RMS_RATIO and m > 1 else 0),
-                   dict(Fn=float(Fn[worst]), ratio=float(ratios[worst]))))
-    status, message = _health(res, checks)
+    status, message = _joint_health(res, cov, data, singles, a0, tau, rms_k, R, e0, where)
     if status == 0:
         rel = np.broadcast_to(np.sqrt(var_ln_tau), (m,))
         for k, (_, t, _) in enumerate(data):

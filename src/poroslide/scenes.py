@@ -117,47 +117,71 @@ def render(contact, *, a0: float, R: float, p0: float, camera: Camera = Camera()
     if not (isinstance(supersample, (int, np.integer)) and supersample >= 1):
         raise ValueError(f"supersample must be an integer >= 1, got {supersample!r}")
     a = contact.abar * a0
-    cavitates = (cavitation_pressure is not None and contact.zeta < 1.0
-                 and _min_pressure(contact) * p0 < -cavitation_pressure)
-    threshold = -cavitation_pressure if cavitates else None
+    threshold = _cavitation_threshold(contact, p0, cavitation_pressure)
 
-    def regions(x, y):
-        """Region of each point: CONTACT, CRESCENT, FREE or CAVITY."""
-        xs, ys = x / a0, y / a0                      # normalized coordinates
-        disk = x * x + y * y < a * a * (1 + 1e-6)    # the contact lies in the circle of the front radius
-        inside = np.zeros(x.shape, dtype=bool)
-        inside[disk] = contains((xs[disk] + 1j * ys[disk]) / contact.abar, contact.zeta)  # σ̄ ≥ 0 there by construction
-        label = np.where(inside, CONTACT, np.where(x * x + y * y < a * a, CRESCENT, FREE))
-        if threshold is not None:
-            # the pressure is only needed in the rear half of the contact, and only if it can cavitate there
-            rear = inside & (x < 0)
-            p = np.zeros_like(x)
-            p[rear] = p0 * contact.pressure(xs[rear], ys[rear])
-            label = np.where(p < threshold, CAVITY, label)
-        return label
-
-    def intensity(label, x, y):
-        gap = np.where(label == CRESCENT, crescent_gap, np.maximum((x * x + y * y - a * a) / (2 * R), 0.0))
-        gap = np.where(label == CONTACT, 0.0, gap)
-        I = np.full(gap.shape, camera.background * camera.contrast)  # rings faded: exactly this value
-        near = gap < FADED_GAP
-        I[near] = fringe_intensity(gap[near], camera)
-        return np.where(label == CAVITY, CAVITY_INTENSITY, I)
+    def shade(x, y):
+        """Region and intensity at the points (x, y)."""
+        label = _regions(x, y, contact, a0, a, p0, threshold)
+        return label, _intensity(label, x, y, a, R, crescent_gap, camera)
 
     x, y = camera.grid()
-    label = regions(x, y)
-    I = intensity(label, x, y)
+    label, I = shade(x, y)
     if supersample > 1:
-        edge = _mixed_neighbourhood(label)
-        offsets = ((np.arange(supersample) + 0.5) / supersample - 0.5) * camera.pixel
-        xs = (x[edge][:, None, None] + offsets[None, :, None]) + 0 * offsets[None, None, :]
-        ys = (y[edge][:, None, None] + offsets[None, None, :]) + 0 * offsets[None, :, None]
-        I[edge] = intensity(regions(xs, ys), xs, ys).mean(axis=(1, 2))
+        _antialias(I, label, x, y, shade, supersample, camera.pixel)
+    image = _expose(I, camera, seed)
+    return Scene(image, camera, a, contact.zeta * a, bool((label == CAVITY).any()))
+
+
+def _cavitation_threshold(contact, p0, cavitation_pressure):
+    """−`cavitation_pressure` [Pa] when the contact's pressure falls below it somewhere, else None."""
+    cavitates = (cavitation_pressure is not None and contact.zeta < 1.0
+                 and _min_pressure(contact) * p0 < -cavitation_pressure)
+    return -cavitation_pressure if cavitates else None
+
+
+def _regions(x, y, contact, a0, a, p0, threshold):
+    """Region of each point (x, y) [m]: CONTACT, CRESCENT, FREE or CAVITY (p < `threshold`, unless None)."""
+    xs, ys = x / a0, y / a0                      # normalized coordinates
+    disk = x * x + y * y < a * a * (1 + 1e-6)    # the contact lies in the circle of the front radius
+    inside = np.zeros(x.shape, dtype=bool)
+    # σ̄ ≥ 0 in the contact by construction
+    inside[disk] = contains((xs[disk] + 1j * ys[disk]) / contact.abar, contact.zeta)
+    label = np.where(inside, CONTACT, np.where(x * x + y * y < a * a, CRESCENT, FREE))
+    if threshold is not None:
+        # the pressure is only needed in the rear half of the contact, and only if it can cavitate there
+        rear = inside & (x < 0)
+        p = np.zeros_like(x)
+        p[rear] = p0 * contact.pressure(xs[rear], ys[rear])
+        label = np.where(p < threshold, CAVITY, label)
+    return label
+
+
+def _intensity(label, x, y, a, R, crescent_gap, camera):
+    """Intensity (fraction of full scale) at the points (x, y) [m] of regions `label`."""
+    gap = np.where(label == CRESCENT, crescent_gap, np.maximum((x * x + y * y - a * a) / (2 * R), 0.0))
+    gap = np.where(label == CONTACT, 0.0, gap)
+    I = np.full(gap.shape, camera.background * camera.contrast)  # rings faded: exactly this value
+    near = gap < FADED_GAP
+    I[near] = fringe_intensity(gap[near], camera)
+    return np.where(label == CAVITY, CAVITY_INTENSITY, I)
+
+
+def _antialias(I, label, x, y, shade, supersample, pixel):
+    """Replace, in place, the intensity I of the pixels that straddle two regions by its mean over
+    supersample × supersample points of the pixel (`shade(x, y)`: region and intensity)."""
+    edge = _mixed_neighbourhood(label)
+    offsets = ((np.arange(supersample) + 0.5) / supersample - 0.5) * pixel
+    xs = (x[edge][:, None, None] + offsets[None, :, None]) + 0 * offsets[None, None, :]
+    ys = (y[edge][:, None, None] + offsets[None, None, :]) + 0 * offsets[None, :, None]
+    I[edge] = shade(xs, ys)[1].mean(axis=(1, 2))
+
+
+def _expose(I, camera, seed):
+    """The 12-bit camera image of intensities I: shot noise, read noise, quantization."""
     rng = np.random.default_rng(seed)
     photons = rng.poisson(np.clip(I, 0, None) * camera.photons_full_scale)
     grey = photons * (FULL_SCALE / camera.photons_full_scale) + camera.read_noise * rng.standard_normal(I.shape)
-    image = np.clip(np.rint(grey), 0, FULL_SCALE).astype(np.uint16)
-    return Scene(image, camera, a, contact.zeta * a, bool((label == CAVITY).any()))
+    return np.clip(np.rint(grey), 0, FULL_SCALE).astype(np.uint16)
 
 
 def _mixed_neighbourhood(label):

@@ -333,6 +333,29 @@ def _warn_degraded(vbar_max, n_above, rel_se, friction, where, stacklevel=3):
                       DegradedResultWarning, stacklevel=stacklevel)
 
 
+def _check_setup(friction, alpha, R, e0):
+    """The friction mode and closure checked; R and e0 as checked positive floats."""
+    _check_mode(friction, alpha)
+    return _checks.positive_scalar("R", R), _checks.positive_scalar("e0", e0)
+
+
+def _solver_summary(out):
+    """The fields of a fit result that report the weighted least-squares solve `out`."""
+    return dict(rms_ab=out["rms_ab"], rms_lnFt=out["rms_lnFt"], dof=out["dof"], success=out["success"],
+                status=out["status"], nfev=out["nfev"], nit=out["nit"])
+
+
+def _load_mapping(a0):
+    """p → (ln v_c, ln a0) and their derivatives in p for one load: p = (ln v_c, ln a0), or (ln v_c,)
+    with a0 given."""
+    def mapping(p, k):
+        if a0 is not None:
+            return p[0], np.log(a0), np.array([1.0]), np.array([0.0])
+        return p[0], p[1], np.array([1.0, 0.0]), np.array([0.0, 1.0])
+
+    return mapping
+
+
 def fit_sliding(v, a, b, *, R, e0, Fn, Ft=None, a0=None, friction: str = "none",
                 alpha: Closure = alpha_zero) -> SlidingFit:
     """Fit v_c (and a0, unless given) to one load's steady sliding data.
@@ -367,43 +390,82 @@ def fit_sliding(v, a, b, *, R, e0, Fn, Ft=None, a0=None, friction: str = "none",
     IdentificationError
         When the data cannot identify v_c (every point at v ≤ v_c, friction not used).
     """
-    _check_mode(friction, alpha)
-    R, e0 = _checks.positive_scalar("R", R), _checks.positive_scalar("e0", e0)
+    R, e0 = _check_setup(friction, alpha, R, e0)
     load = _check_load("data", Fn, v, a, b, Ft, friction)
     a0_fixed = a0 is not None
     if a0_fixed:
         a0 = _checks.positive_scalar("a0", a0)
     lnvc0, lna00 = _grid_start(load, a0, friction)
-
-    def mapping(p, k):
-        if a0_fixed:
-            return p[0], np.log(a0), np.array([1.0]), np.array([0.0])
-        return p[0], p[1], np.array([1.0, 0.0]), np.array([0.0, 1.0])
-
-    prob = _Problem([load], mapping, friction, alpha)
-    out = prob.solve([lnvc0] if a0_fixed else [lnvc0, lna00])
-    p, cov = out["p"], out["cov"]
-    v_c = float(np.exp(p[0]))
-    a0_hat = float(a0 if a0_fixed else np.exp(p[1]))
+    out = _Problem([load], _load_mapping(a0), friction, alpha).solve([lnvc0] if a0_fixed else [lnvc0, lna00])
+    v_c = float(np.exp(out["p"][0]))
+    a0_hat = float(a0 if a0_fixed else np.exp(out["p"][1]))
     n_above = int(np.sum(load.v > v_c))
     if n_above == 0 and friction == "none":
         raise IdentificationError(f"Fn={load.Fn!r} N: no point lies above the fitted v_c = {v_c:.6g} m/s; the contact "
                                   "shape does not identify v_c (use friction='circular' or faster velocities)")
+    return _sliding_result(load, out, v_c, a0_hat, a0_fixed, n_above, R, e0, friction)
+
+
+def _sliding_result(load, out, v_c, a0_hat, a0_fixed, n_above, R, e0, friction):
+    """The `SlidingFit` of one load's solve `out`: Ẽ, κ and the standard errors (delta method in
+    logs); a `DegradedResultWarning` at the caller of `fit_sliding` when the fit is weak."""
+    cov = out["cov"]
     V_vv = cov[0, 0]
     V_aa = 0.0 if a0_fixed else cov[1, 1]
     V_va = 0.0 if a0_fixed else cov[0, 1]
     E, kappa = material_constants(R, e0, load.Fn, a0_hat, a0_hat / v_c)
     se_lnk = float(np.sqrt(V_vv + 25 * V_aa + 10 * V_va))
     vbar_max = float(load.v.max() / v_c)
-    _warn_degraded(vbar_max, n_above, float(np.sqrt(V_vv)), friction, f"fit_sliding at Fn={load.Fn!r} N")
+    _warn_degraded(vbar_max, n_above, float(np.sqrt(V_vv)), friction, f"fit_sliding at Fn={load.Fn!r} N",
+                   stacklevel=4)
     return SlidingFit(
         Fn=load.Fn, v_c=v_c, v_c_se=v_c * float(np.sqrt(V_vv)), a0=a0_hat, a0_se=a0_hat * float(np.sqrt(V_aa)),
         a0_fixed=a0_fixed, corr_vc_a0=float(V_va / np.sqrt(V_vv * V_aa)) if V_aa > 0 else 0.0,
         tau=a0_hat / v_c, E_tilde=float(E), E_tilde_se=float(E) * 4 * float(np.sqrt(V_aa)), kappa=float(kappa),
         kappa_se=float(kappa) * se_lnk, friction=friction, n_points=len(load.v), n_above=n_above,
-        n_friction=out["n_friction"], vbar_max=vbar_max, rms_ab=out["rms_ab"], rms_lnFt=out["rms_lnFt"],
-        dof=out["dof"], success=out["success"], status=out["status"], nfev=out["nfev"], nit=out["nit"],
+        n_friction=out["n_friction"], vbar_max=vbar_max, **_solver_summary(out),
     )
+
+
+def _check_loads(data, friction):
+    """The rows of `fit_sliding_joint` as checked `_Load`s with distinct loads, and the loads Fn."""
+    if len(data) == 0:
+        raise ValueError("data must hold at least one load, got none")
+    loads = []
+    for k, row in enumerate(data):
+        if len(row) not in (4, 5):
+            raise ValueError(f"data[{k}] must be (Fn, v, a, b) or (Fn, v, a, b, Ft), got {len(row)} items")
+        Fn, v, a, b, *rest = row
+        loads.append(_check_load(f"data[{k}]", Fn, v, a, b, rest[0] if rest else None, friction))
+    Fns = np.array([ld.Fn for ld in loads])
+    if len(set(Fns)) != len(Fns):
+        raise ValueError(f"data must have distinct loads Fn, got {Fns.tolist()!r}")
+    return loads, Fns
+
+
+def _joint_start(loads, R, e0, friction):
+    """(ln Ẽ, ln κ): the mean over the loads whose grid start identifies v_c (at least one must)."""
+    starts = []
+    for ld in loads:
+        try:
+            lv, la = _grid_start(ld, None, friction)
+        except IdentificationError:
+            continue
+        E, kappa = material_constants(R, e0, ld.Fn, np.exp(la), np.exp(la - lv))
+        starts.append((np.log(E), np.log(kappa)))
+    if not starts:
+        raise IdentificationError("no load's data identify v_c: every point is at v <= v_c for the best fit")
+    return np.mean(starts, axis=0)
+
+
+def _joint_mapping(c_a0):
+    """p = (ln Ẽ, ln κ) → (ln v_c, ln a0) of load k and their derivatives in p:
+    ln a0 = c_a0[k] − ¼ ln Ẽ, v_c = 4Ẽκ/a0."""
+    def mapping(p, k):
+        la = c_a0[k] - 0.25 * p[0]
+        return np.log(4.0) + p[0] + p[1] - la, la, np.array([1.25, 1.0]), np.array([-0.25, 0.0])
+
+    return mapping
 
 
 def fit_sliding_joint(data, *, R, e0, friction: str = "none", alpha: Closure = alpha_zero) -> SlidingJointFit:
@@ -424,36 +486,11 @@ def fit_sliding_joint(data, *, R, e0, friction: str = "none", alpha: Closure = a
     a0_k = (4 R e0 Fn_k/(π Ẽ))^¼ and v_c,k = 4Ẽκ/a0_k. The start is the
     geometric mean of the per-load fits that identify v_c (at least one must).
     """
-    _check_mode(friction, alpha)
-    R, e0 = _checks.positive_scalar("R", R), _checks.positive_scalar("e0", e0)
-    if len(data) == 0:
-        raise ValueError("data must hold at least one load, got none")
-    loads = []
-    for k, row in enumerate(data):
-        if len(row) not in (4, 5):
-            raise ValueError(f"data[{k}] must be (Fn, v, a, b) or (Fn, v, a, b, Ft), got {len(row)} items")
-        Fn, v, a, b, *rest = row
-        loads.append(_check_load(f"data[{k}]", Fn, v, a, b, rest[0] if rest else None, friction))
-    Fns = np.array([ld.Fn for ld in loads])
-    if len(set(Fns)) != len(Fns):
-        raise ValueError(f"data must have distinct loads Fn, got {Fns.tolist()!r}")
-    starts = []
-    for ld in loads:
-        try:
-            lv, la = _grid_start(ld, None, friction)
-        except IdentificationError:
-            continue
-        E, kappa = material_constants(R, e0, ld.Fn, np.exp(la), np.exp(la - lv))
-        starts.append((np.log(E), np.log(kappa)))
-    if not starts:
-        raise IdentificationError("no load's data identify v_c: every point is at v <= v_c for the best fit")
-    p0 = np.mean(starts, axis=0)
+    R, e0 = _check_setup(friction, alpha, R, e0)
+    loads, Fns = _check_loads(data, friction)
+    p0 = _joint_start(loads, R, e0, friction)
     c_a0 = 0.25 * np.log(4 * R * e0 * Fns / np.pi)
-
-    def mapping(p, k):
-        la = c_a0[k] - 0.25 * p[0]
-        return np.log(4.0) + p[0] + p[1] - la, la, np.array([1.25, 1.0]), np.array([-0.25, 0.0])
-
+    mapping = _joint_mapping(c_a0)
     out = _Problem(loads, mapping, friction, alpha).solve(p0)
     p, cov = out["p"], out["cov"]
     E, kappa = float(np.exp(p[0])), float(np.exp(p[1]))
@@ -471,8 +508,7 @@ def fit_sliding_joint(data, *, R, e0, friction: str = "none", alpha: Closure = a
         E_tilde=E, E_tilde_se=E * float(np.sqrt(cov[0, 0])), kappa=kappa, kappa_se=kappa * float(np.sqrt(cov[1, 1])),
         corr_E_kappa=float(cov[0, 1] / np.sqrt(cov[0, 0] * cov[1, 1])), Fn=Fns, a0=a0,
         a0_se=a0 * np.sqrt(cov[0, 0] / 16), v_c=v_c, v_c_se=v_c * se_lnvc, n_above=n_above, friction=friction,
-        vbar_max=vbar_max, rms_ab=out["rms_ab"], rms_lnFt=out["rms_lnFt"], dof=out["dof"], success=out["success"],
-        status=out["status"], nfev=out["nfev"], nit=out["nit"],
+        vbar_max=vbar_max, **_solver_summary(out),
     )
 
 

@@ -695,25 +695,9 @@ def contact_at_peclet_fem(pe: float, levels: Optional[Sequence[int]] = None,
        as IP and V) with the error estimate of :func:`richardson`.
     """
     t0 = time.process_time()
-
-    def f0(z):
-        try:
-            return _rough_pe(z) - pe
-        except ValueError:          # no P < 0 on the axis: beyond ζ∞
-            return 1e12
-
     if bracket is None:
-        prev = None
-        for z in _ZETA_SCAN:
-            if f0(z) > 0:
-                if prev is None:
-                    raise ValueError(f"Pe = {pe} needs ζ > {z}")
-                bracket = (z, prev)
-                break
-            prev = z
-        else:
-            raise ValueError(f"Pe = {pe} beyond ζ = {_ZETA_SCAN[-1]}")
-    z0 = brentq(f0, *bracket, xtol=1e-7)
+        bracket = _bracket_zeta(pe)
+    z0 = brentq(_rough_misfit, *bracket, args=(pe,), xtol=1e-7)
     setup = make_setup(z0)
     if levels is None:
         levels = auto_levels(setup, max_ndofs)
@@ -724,31 +708,61 @@ def contact_at_peclet_fem(pe: float, levels: Optional[Sequence[int]] = None,
         / (2 * dz)
     z, per = z0, []
     for L in levels:
-        its = []                                   # (ζ, Pe_L, ā_L)
-        zc, step, s = z, 0.0, None
-        for _ in range(6):
-            p, a, s = _pe_at(zc, L, setup)
-            its.append((zc, p, a))
-            if len(its) >= 2 and its[-1][0] != its[-2][0]:
-                slope = (its[-1][1] - its[-2][1]) / (its[-1][0] - its[-2][0])
-            step = -(p - pe) / slope
-            if abs(step) < 1e-10:      # remaining error ~ step × 1e-3
-                break
-            zc = zc + step
-        else:
-            raise RuntimeError(f"secant did not converge on level {L}")
-        zr, _, ar = its[-1]
-        if len(its) >= 2 and its[-1][0] != its[-2][0]:
-            ar += (its[-1][2] - its[-2][2]) / (its[-1][0] - its[-2][0]) * step
-        per.append((L, float(zr + step), float(ar), int(s.ndofs), s.IP, s.V,
-                    len(its)))
-        z = zr + step
+        row, z, slope = _secant_level(pe, z, slope, L, setup)
+        per.append(row)
     zs = [q[1] for q in per]
     As = [q[2] for q in per]
     zr, ze, _ = richardson(zs, exponents)
     ar, ae, _ = richardson(As, exponents)
     return ContactFEM(pe, zr, ar, ze, ae, per[-1][4], per[-1][5], per[-1][3],
                       time.process_time() - t0, tuple(per))
+
+
+def _rough_misfit(z, pe):
+    """Cheap probed Pe(ζ) − pe; 1e12 beyond ζ∞ (no P < 0 on the axis)."""
+    try:
+        return _rough_pe(z) - pe
+    except ValueError:
+        return 1e12
+
+
+def _bracket_zeta(pe):
+    """(ζ_lo, ζ_hi) from the scan of ζ, the rough Pe(ζ) − pe changing sign."""
+    prev = None
+    for z in _ZETA_SCAN:
+        if _rough_misfit(z, pe) > 0:
+            if prev is None:
+                raise ValueError(f"Pe = {pe} needs ζ > {z}")
+            return (z, prev)
+        prev = z
+    raise ValueError(f"Pe = {pe} beyond ζ = {_ZETA_SCAN[-1]}")
+
+
+def _secant_level(pe, z, slope, L, setup):
+    """Root ζ_L of Pe_L(ζ) = pe on level L: secant iterations from ζ = z and
+    the slope dPe/dζ.
+
+    Returns the per-level row (L, ζ_L, ā_L, ndofs, IP, V, iterations), ā_L
+    interpolated to ζ_L from the last two iterates, then ζ_L and the last
+    slope (the next level's start)."""
+    its = []                                   # (ζ, Pe_L, ā_L)
+    zc, step, s = z, 0.0, None
+    for _ in range(6):
+        p, a, s = _pe_at(zc, L, setup)
+        its.append((zc, p, a))
+        if len(its) >= 2 and its[-1][0] != its[-2][0]:
+            slope = (its[-1][1] - its[-2][1]) / (its[-1][0] - its[-2][0])
+        step = -(p - pe) / slope
+        if abs(step) < 1e-10:      # remaining error ~ step × 1e-3
+            break
+        zc = zc + step
+    else:
+        raise RuntimeError(f"secant did not converge on level {L}")
+    zr, _, ar = its[-1]
+    if len(its) >= 2 and its[-1][0] != its[-2][0]:
+        ar += (its[-1][2] - its[-2][2]) / (its[-1][0] - its[-2][0]) * step
+    row = (L, float(zr + step), float(ar), int(s.ndofs), s.IP, s.V, len(its))
+    return row, zr + step, slope
 
 
 # --------------------------------------------------------------------------
