@@ -20,7 +20,8 @@ from poroslide.contact import guide
 from poroslide.contact.branch import PE_ASYMPTOTIC, SLOPE_SAFETY, _asymptotic_result, contact_at_zeta
 from poroslide.contact.lightning import fit_harmonic, pole_offsets
 from poroslide.contact.dissipation import abs_moment_slices
-from poroslide.contact.unit import (RESIDUAL_SAFETY, ROUNDING_V, ContactSolverError, off_axis_minimum, relative_errors)
+from poroslide.contact.unit import (RESIDUAL_SAFETY, ROUNDING_V, ContactSolverError, off_axis_minimum,
+                                    relative_errors)
 from poroslide.sliding import pressure_circular, stress_circular
 
 EPS = np.finfo(float).eps

@@ -4,12 +4,30 @@ import numpy as np
 import pytest
 
 from poroslide import paper
-from poroslide.fitting import MIN_POINTS, fit_joint, fit_load
+from poroslide.fitting import MIN_POINTS, XTOL, fit_joint, fit_load
 from poroslide.indentation import contact_radius, static_scales
 
 PAPER, LOADS = paper.MATERIAL, np.array(paper.LOADS)
 
 R, E0 = PAPER["R"], PAPER["e0"]
+EPS = np.finfo(float).eps
+#: Relative accuracy of the model a(t) = a0 √u(t/τ) as data and as fitted model: depth_fraction's
+#: stated 1e-14 (tested against mpmath), halved by the square root, and the products (≤ 4 ε).
+MODEL_REL = 0.5e-14 + 4 * EPS
+
+
+def recovery_tol(se, fit, n, a_max, p_norm):
+    """Bound on the error of a fitted log-parameter (relative error of the parameter) on noise-free
+    data, from the fit's own standard error `se` (of that log-parameter).
+
+    Least squares moves the parameters by Δθ = −G r(θ*), G = (JᵀJ)⁻¹Jᵀ and r(θ*) the residual
+    at the truth, here the data's and the model's rounding: |r_i| ≤ 2 MODEL_REL a_i. The fit's
+    covariance is σ̂²(JᵀJ)⁻¹ with σ̂² = RSS/dof, so ‖G_i‖ = se_i/σ̂ exactly and
+    |Δθ_i| ≤ (se_i/σ̂) √n 2 MODEL_REL max a. Levenberg–Marquardt stops within XTOL·‖p‖ of the
+    optimum (p the log-parameters)."""
+    assert fit.rms > 0  # noise-free data are not fitted to the last bit at 60 points
+    sigma = fit.rms * np.sqrt(n / fit.dof)
+    return se / sigma * np.sqrt(n) * 2 * MODEL_REL * a_max + XTOL * p_norm
 
 
 def curve(Fn, n=60, t0=0.0, noise=0.0, rng=None, span=(1e-2, 1e2)):
@@ -28,12 +46,14 @@ def test_noise_free_recovery_per_load(Fn, offset):
     t, a, sc = curve(Fn, t0=t0)
     f = fit_load(t, a, R=R, e0=E0, Fn=Fn, fit_offset=offset)
     assert f.success
-    assert f.tau == pytest.approx(float(sc.tau), rel=1e-8)
-    assert f.a0 == pytest.approx(float(sc.a0), rel=1e-8)
-    assert f.E_tilde == pytest.approx(PAPER["E_tilde"], rel=1e-8)
-    assert f.kappa == pytest.approx(PAPER["kappa"], rel=1e-8)
-    if offset:
-        assert f.t0 == pytest.approx(t0, rel=1e-8)
+    q = np.log(t.min() - f.t0)  # the offset's parameter, t0 = min t − e^q
+    p_norm = np.linalg.norm([np.log(f.a0), np.log(f.tau)] + ([q] if offset else []))
+    for value, se, truth in [(f.tau, f.tau_se, float(sc.tau)), (f.a0, f.a0_se, float(sc.a0)),
+                             (f.E_tilde, f.E_tilde_se, PAPER["E_tilde"]),
+                             (f.kappa, f.kappa_se, PAPER["kappa"])]:
+        assert abs(np.log(value / truth)) <= recovery_tol(se / value, f, len(t), a.max(), p_norm)
+    if offset:  # t0 = min t − e^q: its SE and stopping error in seconds
+        assert abs(f.t0 - t0) <= recovery_tol(f.t0_se, f, len(t), a.max(), p_norm * np.exp(q))
 
 
 @pytest.mark.parametrize("offset", [False, True])
@@ -41,15 +61,25 @@ def test_noise_free_recovery_joint(offset):
     t0 = [-0.2, 0.1, -0.5] if offset else [0.0] * 3
     curves = [(Fn, *curve(Fn, t0=s)[:2]) for Fn, s in zip(LOADS, t0)]
     j = fit_joint(curves, R=R, e0=E0, fit_offset=offset)
-    assert j.E_tilde == pytest.approx(PAPER["E_tilde"], rel=1e-8)
-    assert j.kappa == pytest.approx(PAPER["kappa"], rel=1e-8)
-    np.testing.assert_allclose(j.tau, static_scales(Fn=LOADS, **PAPER).tau, rtol=1e-8)
+    n = sum(len(c[1]) for c in curves)
+    a_max = max(float(c[2].max()) for c in curves)
+    qs = [np.log(c[1].min() - t) for c, t in zip(curves, j.t0)]
+    p_norm = np.linalg.norm([np.log(j.E_tilde), np.log(j.kappa)] + (qs if offset else []))
+    tol = lambda se_rel: recovery_tol(se_rel, j, n, a_max, p_norm)  # noqa: E731
+    assert abs(np.log(j.E_tilde / PAPER["E_tilde"])) <= tol(j.E_tilde_se / j.E_tilde)
+    assert abs(np.log(j.kappa / PAPER["kappa"])) <= tol(j.kappa_se / j.kappa)
+    tau = static_scales(Fn=LOADS, **PAPER).tau
+    assert np.all(np.abs(np.log(j.tau / tau)) <= recovery_tol(j.tau_se / j.tau, j, n, a_max, p_norm))
     if offset:
-        np.testing.assert_allclose(j.t0, t0, rtol=1e-8)
+        dt = recovery_tol(j.t0_se, j, n, a_max, p_norm * np.exp(np.array(qs)))
+        assert np.all(np.abs(j.t0 - np.array(t0)) <= dt)
 
 
 def test_standard_errors_are_calibrated():
-    """Over replicates, |estimate − truth| ≤ 1 SE about 68% of the time (binomial 3σ band)."""
+    """Over replicates, |estimate − truth| ≤ 1 SE about 68% of the time (binomial 3σ band).
+
+    Statistical: the draws are seeded, and a kernel's rounding (~1e-15 relative in the estimates
+    and SEs) flips a hit only if |estimate − truth| is within that of the SE."""
     rng = np.random.default_rng(7)
     n_rep, hits_tau, hits_E, hits_Ej, hits_kj = 300, 0, 0, 0, 0
     sc = static_scales(Fn=0.2, **PAPER)
@@ -74,6 +104,7 @@ def test_residual_rms_matches_noise():
     rng = np.random.default_rng(3)
     t, a, _ = curve(0.6, n=200, noise=0.5e-6, rng=rng)
     f = fit_load(t, a, R=R, e0=E0, Fn=0.6)
+    # statistical: the rms of 198 residuals scatters by 1/√(2·198) = 5% relative; 0.15 is 3σ
     assert f.rms == pytest.approx(0.5e-6, rel=0.15)
     assert f.dof == 198
 
@@ -81,7 +112,12 @@ def test_residual_rms_matches_noise():
 def test_joint_fit_reports_per_load_residuals():
     curves = [(Fn, *curve(Fn)[:2]) for Fn in LOADS]
     j = fit_joint(curves, R=R, e0=E0)
-    assert j.rms_per_load.shape == (3,) and (j.rms_per_load < 1e-15).all()
+    # noise-free: the optimum's RSS is at most that at the truth, ≤ n (2 MODEL_REL max a)², so
+    # each load's rms ≤ 2 MODEL_REL max a √(n/n_k)
+    n = sum(len(c[1]) for c in curves)
+    n_k = np.array([len(c[1]) for c in curves])
+    bound = 2 * MODEL_REL * max(float(c[2].max()) for c in curves) * np.sqrt(n / n_k)
+    assert j.rms_per_load.shape == (3,) and (j.rms_per_load <= bound).all()
     assert -1 <= j.corr_E_kappa <= 1
 
 

@@ -9,17 +9,23 @@ from poroslide import friction, sliding
 from poroslide.indentation import static_scales
 
 PAPER = paper.MATERIAL
+EPS = np.finfo(float).eps
 
 
 @pytest.mark.parametrize("pe", [0.01, 0.4, 1.0])
 def test_reduces_to_the_paper_below_pe_1(pe):
+    # closed forms: √(2 J (1+ζ)² ā³/(3π)) with J = π Pe/12 against (√2/3)√Pe, ≤ 12 roundings
     assert friction.friction_ratio_at_peclet(pe) == pytest.approx(sliding.friction_ratio_circular(pe), rel=1e-14)
 
 
 def test_continuous_at_pe_1():
+    """Lipschitz at Pe = 1 with the slope of the disk's law, (√2/6)/√Pe ≈ 0.236 (measured 0.2357 on
+    the branch side up to 1 + 1e-5; 0.25 bounds it), to the result's own error bound."""
     at1 = friction.friction_ratio_at_peclet(1.0)
     for d in [1e-9, 1e-7, 1e-5]:
-        assert friction.friction_ratio_at_peclet(1 + d) == pytest.approx(at1, abs=5 * d + 1e-12)
+        c = poroslide.contact_at_peclet(1 + d)
+        f = friction.friction_ratio(c)
+        assert abs(f - at1) <= 0.25 * d + f * friction.friction_ratio_error(c) + 4 * EPS
 
 
 def test_extension_formula_from_dimensional_energy_balance():
@@ -31,16 +37,22 @@ def test_extension_formula_from_dimensional_energy_balance():
     alpha = friction.alpha_linear(0.002)
     W = p0 * a0**3 * c.J / R  # (1/R) ∫∫ |p x| dA
     G = W / (np.pi * c.abar * a0)
+    # the same J on both sides: closed forms, ≤ 12 roundings (p0 a0³ = 2 Fn a0/π through a0)
     assert G == pytest.approx(friction.energy_release_poro(c, Fn, R), rel=1e-14)
     A = c.area * a0**2
     sigma_n = Fn / A
-    sigma_f2 = G * (E / 3) / e0 - alpha(c.zeta) * sigma_n**2
-    assert np.sqrt(sigma_f2) * A / Fn == pytest.approx(friction.friction_ratio(c, alpha), rel=1e-12)
+    g_term, a_term = G * (E / 3) / e0, alpha(c.zeta) * sigma_n**2
+    sigma_f2 = g_term - a_term
+    # the difference amplifies each side's ≤ 16 ε by (g + a)/(g − a); the square root halves it;
+    # the same for the library's form
+    rel = 16 * EPS * (g_term + a_term) / sigma_f2
+    assert np.sqrt(sigma_f2) * A / Fn == pytest.approx(friction.friction_ratio(c, alpha), rel=rel)
 
 
 def test_G_poro_is_of_order_one_J_per_m2_at_pe_1():
     c = poroslide.contact_at_peclet(1.0)
     G = friction.energy_release_poro(c, 0.2, PAPER["R"])
+    # the disk: closed forms on both sides (J = π/12), a few roundings
     assert G == pytest.approx(sliding.energy_release_poro(0.2, PAPER["R"], 1.0), rel=1e-14)
     assert 0.1 < G < 10
 
@@ -60,5 +72,5 @@ def test_closure_errors_are_configuration_errors():
 def test_alpha_reduces_friction_above_pe_1_only():
     alpha = friction.alpha_linear(0.05)
     c1, c10 = poroslide.contact_at_peclet(0.8), poroslide.contact_at_peclet(10.0)
-    assert friction.friction_ratio(c1, alpha) == friction.friction_ratio(c1)
+    assert friction.friction_ratio(c1, alpha) == friction.friction_ratio(c1)  # exact: α(1) = 0, √(S − 0)
     assert friction.friction_ratio(c10, alpha) < friction.friction_ratio(c10)

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from poroslide import paper
-from poroslide.indentation import depth_fraction
+from poroslide.fitting import XTOL, fit_load
+from poroslide.indentation import contact_radius, depth_fraction, static_scales
 from poroslide.pipeline import hardcases
 
 COLUMNS = ["case", "value", "estimated_error", "success", "outcome"]
@@ -22,7 +23,22 @@ def test_fit_rows_recover_the_material_they_were_given(material):
     exact = rows["fit, noise-free data"]
     assert exact["success"] and set(exact) == set(COLUMNS)
     tau_err, E_err = (float(x.split("=")[1]) for x in exact["value"].split(","))
-    assert abs(tau_err) < 1e-8 and abs(E_err) < 1e-8  # noise-free data: the fit is exact
+    # noise-free data: the fit is exact to its condition times the data's rounding — the bound of
+    # test_fitting.recovery_tol, from the same fit of the same curve (its rms and dof are not in
+    # the row): |Δ ln θ| ≤ (se/σ̂) √n 2 MODEL_REL max a + XTOL ‖p‖; the value is printed to 3 digits
+    sc = static_scales(material["R"], material["e0"], material["E"], material["kappa"], 0.08)
+    t = np.geomspace(0.01 * float(sc.tau), 100 * float(sc.tau), 60)
+    a = contact_radius(t, sc)
+    f = fit_load(t, a, R=material["R"], e0=material["e0"], Fn=0.08)
+    sigma = f.rms * np.sqrt(len(t) / f.dof)
+    model_rel = 0.5e-14 + 4 * np.finfo(float).eps
+
+    def tol(se_rel):
+        stop = XTOL * np.hypot(np.log(f.a0), np.log(f.tau))
+        return 1.005 * (se_rel / sigma * np.sqrt(len(t)) * 2 * model_rel * a.max() + stop)
+
+    assert exact["estimated_error"] == f.tau_se / f.tau  # the same fit
+    assert abs(tau_err) <= tol(f.tau_se / f.tau) and abs(E_err) <= tol(f.E_tilde_se / f.E_tilde)
     noisy = rows["fit, 10% noise on a"]
     assert noisy["success"] and 0 < noisy["estimated_error"] < 0.5
     # four points cannot fix three parameters with a residual: refused with the reader's message
@@ -34,9 +50,14 @@ def test_creep_rows_are_checked_against_mpmath_and_agree():
     rows = hardcases._creep_rows()
     assert len(rows) == 7
     for r in rows:
-        assert r["success"] and r["estimated_error"] < 1e-13, r
+        # the stated accuracy of depth_fraction (1e-14); beyond s ≈ 354 1 − u is subnormal, and
+        # relative to it one spacing (5e-324) is the representation's own error
+        d = float(r["value"].split("=")[2])
+        assert r["success"] and r["estimated_error"] <= 1e-14 + (5e-324 / d if d > 0 else 0.0), r
         s = float(r["case"].split("=")[1])
         u = float(r["value"].split(",")[0].split("=")[1])
+        # u printed to 17 digits (round trip) from the same function at the same s (%g of these
+        # seven values is exact): equal up to the print, at most one rounding
         assert u == pytest.approx(float(depth_fraction(s)), rel=1e-15)
 
 

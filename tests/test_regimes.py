@@ -6,13 +6,42 @@ import pytest
 
 from poroslide.pipeline.regimes import regime_exponents, regime_points, shared_exponent
 
+EPS = np.finfo(float).eps
+
+
+def exact_fit_error(A, b, x):
+    """(bound on ‖Δx‖₂, bound on the SE of x[0]) of least squares A x ≈ b on exact data (zero
+    residual but for rounding), x the computed solution.
+
+    Backward-stable least squares solves a problem with ‖ΔA‖ ≤ m n ε ‖A‖ and ‖Δb‖ ≤ m n ε ‖b‖
+    (Higham, Thm 20.3, constants as stated); the data b = ln y carry their own rounding, ≤ (3 +
+    |b_i|) ε (the power law and the log). To first order Δx = A⁺(Δb + δb − ΔA x), so ‖Δx‖ ≤
+    (m n ε (σ_max ‖x‖ + ‖b‖) + ‖δb‖)/σ_min. The residual of exact data is at most
+    ‖δb‖ + m n ε ‖b‖ + σ_max (‖Δx‖ + m n ε ‖x‖), and SE(x₀) = √((AᵀA)⁻¹₀₀ RSS/(m − n)) with
+    √((AᵀA)⁻¹₀₀) ≤ 1/σ_min."""
+    m, n = A.shape
+    sv = np.linalg.svd(A, compute_uv=False)
+    mn = m * n * EPS
+    db = np.linalg.norm((3 + np.abs(b)) * EPS)
+    dx = (mn * (sv[0] * np.linalg.norm(x) + np.linalg.norm(b)) + db) / sv[-1]
+    resid = db + mn * np.linalg.norm(b) + sv[0] * (dx + mn * np.linalg.norm(x))
+    return dx, resid / (sv[-1] * np.sqrt(m - n))
+
+
+def design(x, groups):
+    """The matrix of `shared_exponent`: ln x and one indicator column per group."""
+    labels, index = np.unique(groups, return_inverse=True)
+    return np.column_stack([np.log(x), np.eye(len(labels))[index]])
+
 
 def test_shared_exponent_is_exact_on_a_power_law_with_per_group_prefactors():
     x = np.tile(np.geomspace(1e-3, 1, 7), 3)
     g = np.repeat([50, 200, 600], 7)
     y = np.array([2.0, 5.0, 11.0])[np.repeat([0, 1, 2], 7)] * x**0.37
     e = shared_exponent(x, y, g)
-    assert e.exponent == pytest.approx(0.37, rel=1e-12) and e.se < 1e-10 and e.n_groups == 3
+    A = design(x, g)
+    dx, se = exact_fit_error(A, np.log(y), np.linalg.lstsq(A, np.log(y), rcond=None)[0])
+    assert abs(e.exponent - 0.37) <= dx and e.se <= se and e.n_groups == 3
 
 
 def test_standard_error_covers_the_truth_at_the_nominal_rate():
@@ -25,7 +54,8 @@ def test_standard_error_covers_the_truth_at_the_nominal_rate():
         e = shared_exponent(x, y, g)
         z.append((e.exponent + 0.6) / e.se)
     z = np.abs(z)
-    assert 0.62 < np.mean(z < 1) < 0.74 and 0.92 < np.mean(z < 2) < 0.98  # t with 20 dof, binomial error
+    # t with 20 dof (0.671, 0.941), binomial 3σ over 400 draws (±0.07, ±0.035): statistical, seeded
+    assert 0.62 < np.mean(z < 1) < 0.74 and 0.92 < np.mean(z < 2) < 0.98
 
 
 def test_regimes_separate_the_rise_the_peak_and_the_fall():
@@ -37,8 +67,12 @@ def test_regimes_separate_the_rise_the_peak_and_the_fall():
     assert set(lab.loc[lab.Pe < 1, "regime"]) == {"rising"}
     assert lab.loc[lab.Ft_mN.idxmax(), "regime"] == "peak"
     out = regime_exponents(df).set_index("regime")
-    assert out.loc["rising", "exponent"] == pytest.approx(0.5, rel=1e-10)
-    assert out.loc["falling", "exponent"] == pytest.approx(-0.5, rel=1e-10)
+    for regime, k in (("rising", 0.5), ("falling", -0.5)):  # exact power laws in each regime
+        g = lab[lab.regime == regime]
+        A = design(g.v_mm_s.to_numpy(), g.load_mN.to_numpy())
+        b = np.log(g.Ft_mN.to_numpy())
+        dx, _ = exact_fit_error(A, b, np.linalg.lstsq(A, b, rcond=None)[0])
+        assert abs(out.loc[regime, "exponent"] - k) <= dx, regime
 
 
 def test_too_few_points_give_nan_not_a_number_from_nothing():
@@ -55,7 +89,20 @@ def test_peak_vertex_finds_the_maximum_of_a_log_parabola_between_the_points():
     v = np.geomspace(1e-3, 1, 10)
     Ft = np.exp(3.0 - 0.4 * (np.log(v) - np.log(0.0137)) ** 2)
     vp, Fp, how = peak_vertex(v, Ft)
-    assert how == "vertex" and vp == pytest.approx(0.0137, rel=1e-10) and Fp == pytest.approx(np.exp(3.0), rel=1e-10)
+    # the parabola through the 5 points around the largest (exact data): its coefficients within
+    # `exact_fit_error` (of np.polyfit's column-scaled Vandermonde), carried to the vertex
+    # u = −c1/(2 c2) and to c0 + c1 u + c2 u² (whose u-derivative vanishes there)
+    lv, lF = np.log(v), np.log(Ft)
+    k = int(np.argmax(lF))
+    A = np.vander(lv[k - 2 : k + 3], 3)
+    scale = np.sqrt((A * A).sum(axis=0))
+    c = np.polyfit(lv[k - 2 : k + 3], lF[k - 2 : k + 3], 2)
+    dy, _ = exact_fit_error(A / scale, lF[k - 2 : k + 3], c * scale)
+    dc2, dc1, dc0 = dy / scale
+    u = -c[1] / (2 * c[0])
+    du = (dc1 + 2 * abs(u) * dc2) / (2 * abs(c[0])) + 4 * EPS * abs(u)
+    dlnF = dc0 + abs(u) * dc1 + u * u * dc2 + 8 * EPS * (abs(c[2]) + abs(c[1] * u) + abs(c[0]) * u * u)
+    assert how == "vertex" and abs(np.log(vp / 0.0137)) <= du and abs(np.log(Fp) - 3.0) <= dlnF
     assert peak_vertex(v, v**0.5)[2] == "none" and np.isnan(peak_vertex(v, v**0.5)[0])
 
 
@@ -69,11 +116,29 @@ def test_friction_guides_meet_at_a_corner_and_recover_the_slopes():
         v = np.geomspace(1e-3, 1, 13)
         ft = np.where(v < vc, c * (v / vc) ** 0.5, c * (v / vc) ** -0.3)
         rows += [dict(load_mN=load, v_mm_s=x, Ft_mN=f, Pe=x / vc) for x, f in zip(v, ft)]
-    g = friction_guides(pd.DataFrame(rows), {50.0: 0.04}).set_index("load_mN")
-    assert g.exponent_rising.iloc[0] == pytest.approx(0.5, abs=1e-10)
-    assert g.exponent_falling.iloc[0] == pytest.approx(-0.3, abs=1e-10)
+    df = pd.DataFrame(rows)
+    g = friction_guides(df, {50.0: 0.04}).set_index("load_mN")
+    # each regime's fit on exact data: slope within `exact_fit_error`; a prefactor ln c = mean(ln
+    # y − k ln x) within |Δk| max|ln x| plus rounding; the corner ln v = ln(c_f/c_r)/(k_r − k_f)
+    pts = regime_points(df)
+    dk, dlnc = {}, {}
+    for regime in ("rising", "falling"):
+        q = pts[pts.regime == regime]
+        A = design(q.v_mm_s.to_numpy(), q.load_mN.to_numpy())
+        b = np.log(q.Ft_mN.to_numpy())
+        dk[regime], _ = exact_fit_error(A, b, np.linalg.lstsq(A, b, rcond=None)[0])
+        lx = np.abs(np.log(q.v_mm_s.to_numpy()))
+        dlnc[regime] = dk[regime] * lx.max() + 4 * EPS * (np.abs(b).max() + lx.max())
+    assert abs(g.exponent_rising.iloc[0] - 0.5) <= dk["rising"]
+    assert abs(g.exponent_falling.iloc[0] + 0.3) <= dk["falling"]
     for load, vc in [(50.0, 0.01), (600.0, 0.005)]:
         r = g.loc[load]
-        assert r.v_corner_mm_s == pytest.approx(vc, rel=1e-8)
-        assert r.prefactor_rising * vc**r.exponent_rising == pytest.approx(r.prefactor_falling * vc**r.exponent_falling)
+        lv = abs(np.log(vc))
+        gap = 0.8 - dk["rising"] - dk["falling"]  # |k_r − k_f| = 0.5 + 0.3, less the slopes' errors
+        at_corner = dlnc["rising"] + dlnc["falling"] + lv * (dk["rising"] + dk["falling"])
+        assert abs(np.log(r.v_corner_mm_s / vc)) <= at_corner / gap + 4 * EPS * lv
+        # continuous at the corner: the two guides' logs at v_c differ by their errors there
+        rising = r.prefactor_rising * vc**r.exponent_rising
+        falling = r.prefactor_falling * vc**r.exponent_falling
+        assert abs(np.log(rising / falling)) <= at_corner + 8 * EPS * lv
     assert g.loc[50.0, "paper_v_peak_mm_s"] == 0.04 and np.isnan(g.loc[600.0, "paper_v_peak_mm_s"])

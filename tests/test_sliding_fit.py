@@ -1,6 +1,8 @@
 """Permeability from sliding: the branch interpolant against the solver, exact recovery on
 noise-free data, calibrated standard errors on noisy data, the consistency z-score, bad input."""
 
+import math
+import types
 import warnings
 
 import numpy as np
@@ -11,23 +13,52 @@ from poroslide.branch_interp import ERROR_BOUND, SHEAR_ERROR_BOUND, VBAR_MAX, br
 from poroslide.contact import contact_at_velocity, contact_at_zeta
 from poroslide.errors import DegradedResultWarning
 from poroslide.fitting import fit_joint
-from poroslide.friction import shear_term
+from poroslide.friction import friction_ratio_error, shear_term
 from poroslide.material import Material
-from poroslide.sliding_fit import (IdentificationError, fit_sliding, fit_sliding_joint, kappa_consistency,
-                                   kappa_from_peak)
+from poroslide.sliding_fit import (XTOL, IdentificationError, fit_sliding, fit_sliding_joint,
+                                   kappa_consistency, kappa_from_peak)
 from poroslide.synthetic import friction_dataset, indentation_dataset
 
 MATERIAL = Material(**paper.MATERIAL)
 LOADS = np.array(paper.LOADS)
 #: a span around v_c (6–13 µm/s at the paper's loads) with points on both sides
 VELOCITIES = np.geomspace(1e-6, 1e-3, 8)
+EPS = np.finfo(float).eps
+#: rtol of the contact solves behind the noise-free data (`clean`)
+DATA_RTOL = 1e-9
 
 
 def assert_branch_close(vbar, c):
+    """The interpolant within its stated bounds of the exact branch, the solve within its own."""
     br = branch()(vbar)
-    assert abs(br.zeta - c.zeta) <= ERROR_BOUND
-    assert abs(br.abar / c.abar - 1) <= ERROR_BOUND
-    assert abs(br.shear / shear_term(c) - 1) <= SHEAR_ERROR_BOUND
+    assert abs(br.zeta - c.zeta) <= ERROR_BOUND + c.zeta * c.errors["zeta"]
+    assert abs(br.abar / c.abar - 1) <= ERROR_BOUND + c.errors["abar"]
+    # S = (Ft/Fn)² at α = 0: twice the relative error of Ft/Fn
+    assert abs(br.shear / shear_term(c) - 1) <= SHEAR_ERROR_BOUND + 2 * friction_ratio_error(c)
+
+
+def recovery_tol(se_rel, fit, v, a, v_c, p_norm, friction_data=None, n_friction=None):
+    """Bound on |ln θ̂ − ln θ| of a fit to noise-free data, from its relative SE `se_rel`.
+
+    Least squares moves the log-parameters by Δθ = −G r(θ*), r(θ*) the whitened residual at the
+    truth; the fit's covariance is (J_wᵀJ_w)⁻¹ in the whitened residuals (geometry divided by s_g,
+    ln Ft by s_F), so ‖G_i‖ = se_i, and s ≥ each group's rms: ‖r(θ*)‖ ≤ ‖δ_ab‖/rms_ab +
+    ‖δ_F‖/rms_lnFt, δ the data–model mismatch at the truth. Radii: at v ≤ v_c (per point) the disk
+    on both sides (rounding, 4 ε a); above, the data's solves (DATA_RTOL in ā and ζ) against the
+    interpolant (ERROR_BOUND): 2 (DATA_RTOL + ERROR_BOUND) a, for a and b. `friction_data`: the
+    bound on |δ ln Ft| per friction point. Levenberg–Marquardt stops within XTOL·‖p‖."""
+    delta = np.where(v <= v_c, 4 * EPS, 2 * (DATA_RTOL + ERROR_BOUND)) * a
+    r = np.sqrt(2 * np.sum(delta**2)) / fit.rms_ab
+    n_F = fit.n_friction if n_friction is None else n_friction
+    if friction_data is not None and n_F:
+        r += np.sqrt(n_F) * friction_data / fit.rms_lnFt
+    return se_rel * r + XTOL * p_norm
+
+
+#: |δ ln Ft| of the friction data against the model: extension, √S from the data's solves
+#: (½·2·DATA_RTOL through J, ā, ζ) against the interpolant's (½ SHEAR_ERROR_BOUND); circular
+#: (v ≤ v_c), the closed form (√2/3)√(v/v_c) on both sides (rounding, 8 ε)
+FRICTION_DELTA = {"none": None, "extension": 0.5 * SHEAR_ERROR_BOUND + 2 * DATA_RTOL, "circular": 8 * EPS}
 
 
 # ---- the interpolant -------------------------------------------------------------------
@@ -53,21 +84,77 @@ def test_interpolant_error_on_random_points():
 
 
 @pytest.mark.slow
-def test_package_data_is_what_the_build_script_makes():
-    fresh = branch_interp.from_dict(branch_interp.build())
+def test_package_data_is_what_the_build_script_makes(monkeypatch):
+    """A fresh build against the shipped series, within the bound that their node values carry.
+
+    Both interpolate node values (w = √(1 − ζ), ln ā at the Lobatto nodes) that are each within
+    their solves' error bounds of the exact branch: the fresh ones within their own `errors` (recorded
+    here), the shipped ones within the shipped max_node_error (a bound on every field of every
+    node). The difference of the interpolants is the interpolant of the node differences β_k:
+    |Δ(u)| ≤ Σ_k |ℓ_k(u)| β_k (ℓ_k the Lagrange basis), plus the rounding of the two fits to their
+    node values and of their evaluation, (n + 1) ε Σ|c| each. ζ = 1 − w²: |Δζ| = (w_a + w_b)|Δw|."""
+    import poroslide.contact as contact_pkg
+
+    solved = []
+
+    def recording(vbar, **kw):
+        c = contact_at_velocity(vbar, **kw)
+        solved.append(c)
+        return c
+
+    monkeypatch.setattr(contact_pkg, "contact_at_velocity", recording)
+    built = branch_interp.build()
+    fresh, shipped = branch_interp.from_dict(built), branch()
+    e_ship = shipped.meta["max_node_error"]
+    n = branch_interp.DEGREE
+    assert len(solved) == n + 1
+    # node differences: the exact point's ζ (and ā) within both solves' bounds
+    zeta_f = np.array([c.zeta for c in solved])
+    w_f = np.sqrt(1 - zeta_f)
+    at_nodes = shipped(np.exp(branch_interp.nodes()))
+    w_s = np.sqrt(1 - at_nodes.zeta)
+    d_zeta = zeta_f * (np.array([c.errors["zeta"] for c in solved]) + e_ship)
+    beta_w = np.where(w_f + w_s > 0, d_zeta / np.maximum(w_f + w_s, 1e-300), 0.0)  # node 0: the disk, exact
+    beta_a = np.array([c.errors["abar"] for c in solved]) + e_ship
+    # Lagrange basis at the Chebyshev–Lobatto nodes x_k = −cos(πk/n) (barycentric weights)
     v = np.geomspace(1.0001, VBAR_MAX, 400)
-    a, b = fresh(v), branch()(v)
-    assert np.max(np.abs(a.zeta - b.zeta)) <= 1e-11
-    assert np.max(np.abs(a.abar / b.abar - 1)) <= 1e-11
+    x = 2 * np.log(v) / branch_interp.U_MAX - 1
+    xk = -np.cos(np.pi * np.arange(n + 1) / n)
+    lam = (-1.0) ** np.arange(n + 1) * np.where((np.arange(n + 1) == 0) | (np.arange(n + 1) == n), 0.5, 1.0)
+    diff = x[:, None] - xk[None, :]
+    hit = diff == 0  # v̄ = VBAR_MAX is the last node
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = lam / diff
+        ell = np.abs(ratio / ratio.sum(axis=1, keepdims=True))
+    on_node = hit.any(axis=1)
+    ell[on_node] = hit[on_node]
+    rounding = lambda c, d: 2 * (n + 1) * EPS * (np.abs(c).sum() + np.abs(d).sum())  # noqa: E731
+    a, b = fresh(v), shipped(v)
+    dw = ell @ beta_w + rounding(fresh.coef_w, shipped.coef_w)
+    bound_zeta = (np.sqrt(1 - a.zeta) + np.sqrt(1 - b.zeta)) * dw + 2 * EPS
+    bound_abar = ell @ beta_a + rounding(fresh.coef_lna, shipped.coef_lna) + 2 * EPS
+    assert np.all(np.abs(a.zeta - b.zeta) <= bound_zeta)
+    assert np.all(np.abs(np.log(a.abar / b.abar)) <= bound_abar)
+    # (measured: bounds 1.3e-10 on ζ and 7e-11 on ln ā for a max_node_error of 1.5e-11, against
+    # differences ≤ 1e-14; the shipped data carry one max_node_error for every node and field, ā's,
+    # which bounds w loosely near v̄ = 1, where w is small)
 
 
 def test_derivatives_are_those_of_the_values():
+    """Central differences in u = ln v̄ with h and 2h: the truncation error of the h-difference is
+    ≈ 1/3 of their difference (bounded by it), the rounding ≤ 2 r |f|/(2h) with r = (n + 1) ε Σ|c|
+    the evaluation's relative rounding (the series are of w, ln ā, ln S; ζ = 1 − w² is of size 1)."""
     br, h = branch(), 1e-5
     u = np.linspace(0.01, np.log(VBAR_MAX) - 0.01, 50)
-    hi, lo, mid = br(np.exp(u + h)), br(np.exp(u - h)), br(np.exp(u))
-    for name in ("abar", "zeta", "shear"):
+    at = lambda d: br(np.exp(u + d))  # noqa: E731
+    hi, lo, mid, hi2, lo2 = at(h), at(-h), at(0.0), at(2 * h), at(-2 * h)
+    for name, coef in (("abar", br.coef_lna), ("zeta", br.coef_w), ("shear", br.coef_lns)):
         fd = (getattr(hi, name) - getattr(lo, name)) / (2 * h)
-        np.testing.assert_allclose(getattr(mid, f"d{name}_du"), fd, rtol=1e-6, atol=1e-9)
+        fd2 = (getattr(hi2, name) - getattr(lo2, name)) / (4 * h)
+        r = (len(coef) + 1) * EPS * np.abs(coef).sum()
+        scale = np.maximum(np.abs(getattr(mid, name)), 1.0 if name == "zeta" else 0.0)
+        tol = np.abs(fd - fd2) + 2 * r * scale / h
+        assert np.all(np.abs(getattr(mid, f"d{name}_du") - fd) <= tol), name
 
 
 def test_disk_below_vc_and_continuous_at_vc():
@@ -75,13 +162,28 @@ def test_disk_below_vc_and_continuous_at_vc():
     below = br(np.array([1e-3, 0.5, 1.0]))
     np.testing.assert_array_equal(below.abar, 1.0)
     np.testing.assert_array_equal(below.zeta, 1.0)
-    np.testing.assert_allclose(below.shear, 2 * np.array([1e-3, 0.5, 1.0]) / 9, rtol=1e-15)  # (√2/3)² Pe
-    above = br(1 + 1e-9)
-    # continuous at v̄ = 1 to the rounding of the series' fit to its node values (≤ 16 ε; 8 ε measured)
-    eps = np.finfo(float).eps
-    assert abs(above.zeta - 1) <= 16 * eps and abs(above.abar - 1) <= 16 * eps
-    assert abs(above.dzeta_du) < 1e-8 and abs(above.dabar_du) < 1e-8
-    assert above.shear == pytest.approx(2 / 9, rel=1e-7)
+    # (√2/3)² Pe, 2 roundings
+    np.testing.assert_allclose(below.shear, 2 * np.array([1e-3, 0.5, 1.0]) / 9, rtol=1e-15)
+    u = 1e-9
+    above = br(np.exp(u))
+    # continuous at v̄ = 1: at u = 0 the series give their fit's miss of the node values (w = 0,
+    # ln ā = 0), computed here exactly (fsum of Σ c_k T_k(−1)), plus the evaluation's rounding
+    # (n + 1) ε Σ|c|; on the branch w ≈ u/2, so ζ moves by u²/4 and ln ā by (2/(3π)) u²/4
+    def at_zero(c):
+        miss = abs(math.fsum(ck * (-1) ** k for k, ck in enumerate(c)))
+        return miss + (len(c) + 1) * EPS * np.abs(c).sum()
+
+    w0 = at_zero(br.coef_w) + u
+    assert abs(above.zeta - 1) <= w0**2 + EPS
+    assert abs(np.log(above.abar)) <= at_zero(br.coef_lna) + u**2 + 2 * EPS
+    # slopes: dζ/du = −2w w' ≈ −u/2, d ln ā/du ≈ −u/(3π) (w' ≈ 1/2), to rounding: |w| ≤ w0 and
+    # |w'|, |d ln ā/du| from their series ≤ their coefficient sums at rounding (Σ|c'|(n + 1) ε)
+    dw = np.polynomial.chebyshev.chebder(br.coef_w) * 2 / br.u_max
+    dlna = np.polynomial.chebyshev.chebder(br.coef_lna) * 2 / br.u_max
+    assert abs(above.dzeta_du) <= 2 * w0 * (0.5 + at_zero(dw) + u) + EPS
+    assert abs(above.dabar_du) <= u / (3 * np.pi) * 2 + at_zero(dlna)
+    # S: continuous at 1 with slope dS/du = S (S = 2v̄/9 below), within the stated bound
+    assert abs(above.shear / (2 / 9) - 1) <= SHEAR_ERROR_BOUND + 2 * u
 
 
 def test_extrapolation_is_flagged():
@@ -112,11 +214,16 @@ def test_noise_free_recovery_per_load(clean, k, friction):
     sc = MATERIAL.scales(Fn)
     f = fit_sliding(v, a, b, Ft=Ft, R=MATERIAL.R, e0=MATERIAL.e0, Fn=Fn, friction=friction)
     assert f.success and f.n_above >= 2, f.message
-    assert f.v_c == pytest.approx(float(sc.v_c), rel=1e-6)
-    assert f.a0 == pytest.approx(float(sc.a0), rel=1e-6)
-    assert f.kappa == pytest.approx(MATERIAL.kappa, rel=1e-6)
-    assert f.E_tilde == pytest.approx(MATERIAL.E_tilde, rel=1e-6)
-    assert f.rms_ab < 1e-9 * float(sc.a0)
+    p_norm = np.hypot(np.log(f.v_c), np.log(f.a0))
+    def tol(se, x):
+        return recovery_tol(se / x, f, v, a, float(sc.v_c), p_norm, FRICTION_DELTA[friction])
+
+    assert abs(np.log(f.v_c / float(sc.v_c))) <= tol(f.v_c_se, f.v_c)
+    assert abs(np.log(f.a0 / float(sc.a0))) <= tol(f.a0_se, f.a0)
+    assert abs(np.log(f.kappa / MATERIAL.kappa)) <= tol(f.kappa_se, f.kappa)
+    assert abs(np.log(f.E_tilde / MATERIAL.E_tilde)) <= tol(f.E_tilde_se, f.E_tilde)
+    # the optimum's residual is at most the mismatch at the truth (recovery_tol's δ)
+    assert f.rms_ab <= 2 * (DATA_RTOL + ERROR_BOUND) * a.max()
 
 
 def test_noise_free_recovery_with_a0_given_and_circular_friction(clean):
@@ -125,8 +232,11 @@ def test_noise_free_recovery_with_a0_given_and_circular_friction(clean):
     f = fit_sliding(v, a, b, Ft=Ft, R=MATERIAL.R, e0=MATERIAL.e0, Fn=Fn, a0=float(sc.a0), friction="circular")
     assert f.success and f.a0_fixed and f.a0 == float(sc.a0) and f.a0_se == 0
     assert f.n_friction == int(np.sum(v <= sc.v_c)) >= 2
-    assert f.v_c == pytest.approx(float(sc.v_c), rel=1e-6)
-    assert f.kappa == pytest.approx(MATERIAL.kappa, rel=1e-6)
+    def tol(se, x):
+        return recovery_tol(se / x, f, v, a, float(sc.v_c), abs(np.log(f.v_c)), FRICTION_DELTA["circular"])
+
+    assert abs(np.log(f.v_c / float(sc.v_c))) <= tol(f.v_c_se, f.v_c)
+    assert abs(np.log(f.kappa / MATERIAL.kappa)) <= tol(f.kappa_se, f.kappa)
 
 
 def test_circular_friction_alone_identifies_vc_below_pe1(clean):
@@ -139,8 +249,12 @@ def test_circular_friction_alone_identifies_vc_below_pe1(clean):
         fit_sliding(v[m], a[m], b[m], R=MATERIAL.R, e0=MATERIAL.e0, Fn=Fn)
     f = fit_sliding(v[m], a[m], b[m], Ft=Ft[m], R=MATERIAL.R, e0=MATERIAL.e0, Fn=Fn, friction="circular")
     assert f.success and f.n_above == 0 and f.n_friction == m.sum()
-    assert f.v_c == pytest.approx(float(sc.v_c), rel=1e-6)
-    assert f.a0 == pytest.approx(float(sc.a0), rel=1e-6)
+    def tol(se, x):
+        p_norm = np.hypot(np.log(f.v_c), np.log(f.a0))
+        return recovery_tol(se / x, f, v[m], a[m], float(sc.v_c), p_norm, FRICTION_DELTA["circular"])
+
+    assert abs(np.log(f.v_c / float(sc.v_c))) <= tol(f.v_c_se, f.v_c)
+    assert abs(np.log(f.a0 / float(sc.a0))) <= tol(f.a0_se, f.a0)
 
 
 def test_noisy_radii_all_below_v_c_do_not_identify_v_c():
@@ -157,12 +271,20 @@ def test_noisy_radii_all_below_v_c_do_not_identify_v_c():
 
 @pytest.mark.parametrize("friction", ["none", "circular"])
 def test_noise_free_recovery_joint(clean, friction):
-    j = fit_sliding_joint([load_data(clean, k) for k in range(len(LOADS))], R=MATERIAL.R, e0=MATERIAL.e0,
-                          friction=friction)
+    data = [load_data(clean, k) for k in range(len(LOADS))]
+    j = fit_sliding_joint(data, R=MATERIAL.R, e0=MATERIAL.e0, friction=friction)
     assert j.success, j.message
-    assert j.kappa == pytest.approx(MATERIAL.kappa, rel=1e-6)
-    assert j.E_tilde == pytest.approx(MATERIAL.E_tilde, rel=1e-6)
-    np.testing.assert_allclose(j.v_c, MATERIAL.scales(LOADS).v_c, rtol=1e-6)
+    v_c = MATERIAL.scales(LOADS).v_c
+    v, a = (np.concatenate([d[i] for d in data]) for i in (1, 2))
+    v_c_of = np.concatenate([np.full(len(d[1]), vc) for d, vc in zip(data, v_c)])
+    n_F = int(np.sum(v <= v_c_of)) if friction == "circular" else 0
+    p_norm = np.linalg.norm([np.log(j.E_tilde), np.log(j.kappa)])
+    def tol(se_rel):
+        return recovery_tol(se_rel, j, v, a, v_c_of, p_norm, FRICTION_DELTA[friction], n_F)
+
+    assert abs(np.log(j.kappa / MATERIAL.kappa)) <= tol(j.kappa_se / j.kappa)
+    assert abs(np.log(j.E_tilde / MATERIAL.E_tilde)) <= tol(j.E_tilde_se / j.E_tilde)
+    assert np.all(np.abs(np.log(j.v_c / v_c)) <= tol(j.v_c_se / j.v_c))
 
 
 # ---- noisy data: standard errors --------------------------------------------------------
@@ -285,10 +407,25 @@ def test_sliding_table_and_comparison(clean):
     assert list(t.columns) == SLIDING_COLUMNS and len(t) == 6
     bad = t[(t.fit == "load") & (t.load_mN == 50)].iloc[0]
     assert not bad.success and bad.status == -1 and "does not identify v_c" in bad.message
+
+    def kappa_tol(row, loads_mN, params):  # recovery_tol from the table's columns (geometry only)
+        g = df[df.load_mN.isin(loads_mN)]
+        v, a = g.v_mm_s.to_numpy() * 1e-3, g.a_um.to_numpy() * 1e-6
+        v_c = MATERIAL.scales(g.load_mN.to_numpy() * 1e-3).v_c
+        fit = types.SimpleNamespace(rms_ab=row.rms_ab_m, n_friction=0)
+        p_norm = np.linalg.norm(np.log(np.asarray(params, float)))
+        return recovery_tol(row.kappa_se_m4_per_N_s / row.kappa_m4_per_N_s, fit, v, a, v_c, p_norm)
+
+    def load_tol(load_mN):
+        row = t[(t.fit == "load") & (t.load_mN == load_mN)].iloc[0]
+        return kappa_tol(row, [load_mN], [row.v_c_m_s, row.a0_m])
+
     good = t[(t.fit == "load") & (t.load_mN == 200)].iloc[0]
-    assert good.kappa_m4_per_N_s == pytest.approx(MATERIAL.kappa, rel=1e-6)
+    assert abs(np.log(good.kappa_m4_per_N_s / MATERIAL.kappa)) <= load_tol(200)
     joint = t[t.fit == "joint"]  # the 50 mN disk still pins a0, hence Ẽ
-    assert joint.success.all() and joint.kappa_m4_per_N_s.iloc[0] == pytest.approx(MATERIAL.kappa, rel=1e-6)
+    j0 = joint.iloc[0]
+    tol_joint = kappa_tol(j0, joint.load_mN, [j0.E_tilde_Pa, j0.kappa_m4_per_N_s])
+    assert joint.success.all() and abs(np.log(j0.kappa_m4_per_N_s / MATERIAL.kappa)) <= tol_joint
     sc = MATERIAL.scales(LOADS)
     per_load = pd.DataFrame(dict(load_mN=LOADS * 1e3, kappa_m4_per_N_s=2 * MATERIAL.kappa,
                                  kappa_se_m4_per_N_s=0.1 * MATERIAL.kappa, E_tilde_Pa=MATERIAL.E_tilde,
@@ -297,10 +434,15 @@ def test_sliding_table_and_comparison(clean):
                     E_tilde_Pa=MATERIAL.E_tilde, E_tilde_se_Pa=1e6)
     c = comparison_table(t, per_load, material)
     k_load = c[(c.fit == "load") & (c.quantity == "kappa_m4_per_N_s")]
-    assert len(k_load) == 2 and np.allclose(k_load.ratio, 0.5, rtol=1e-6)
-    assert np.allclose(k_load.z, np.log(0.5) / 0.05, rtol=1e-4)  # relative SE 0.1κ/2κ; sliding SE ≈ 0 here
+    # ratio = κ_sliding/(2κ), z = ln(ratio)/√(0.05² + se_s²) (relative SE 0.1κ/2κ): off by the
+    # sliding κ's recovery bound (per-load fits, as above), and z by the sliding SE's share
+    tols = np.array([load_tol(m) for m in k_load.load_mN])
+    se_s = k_load.sliding_se / k_load.sliding
+    assert len(k_load) == 2 and np.all(np.abs(np.log(k_load.ratio / 0.5)) <= tols)
+    z0 = np.log(0.5) / 0.05
+    assert np.all(np.abs(k_load.z - z0) <= tols / 0.05 + abs(z0) * (se_s / 0.05) ** 2)
     k_joint = c[(c.fit == "joint") & (c.quantity == "kappa_m4_per_N_s")].iloc[0]
-    assert abs(k_joint.ratio - 1) < 1e-6 and abs(k_joint.z) < 1e-4
+    assert abs(np.log(k_joint.ratio)) <= tol_joint and abs(k_joint.z) <= tol_joint / 0.1  # material SE 0.1κ/κ
 
 
 def test_paper_table_reads_the_peaks_as_vc():
@@ -314,6 +456,7 @@ def test_paper_table_reads_the_peaks_as_vc():
         assert r.kappa_indentation_m4_per_N_s == pytest.approx(r.a0_m**2 / (4 * r.tau_s * r.E_tilde_Pa), rel=1e-12)
     model = t[t.vbar_peak != 1.0].vbar_peak
     assert model.nunique() == 1 and 1.5 < model.iloc[0] < 2.0
-    # the model's friction peak (α = 0) is where Ft/Fn = √S is largest on the branch
+    # the model's friction peak (α = 0) is where Ft/Fn = √S is largest on the branch: the grid's
+    # largest point lies within one grid step (in ln v̄) of the maximum of the same interpolant
     v = np.geomspace(1.0, 10.0, 2001)
-    assert v[np.argmax(branch()(v).shear)] == pytest.approx(model.iloc[0], rel=2e-3)
+    assert abs(np.log(v[np.argmax(branch()(v).shear)] / model.iloc[0])) <= np.log(v[1] / v[0])
