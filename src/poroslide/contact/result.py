@@ -158,7 +158,8 @@ class ContactResult:
             return self.errors.get("pe", 0.0)
         if isinstance(u, ExpansionSolution):  # J = v̄ ā⁶ J_unit, J_unit from the expansion
             return float(u.err_J / u.J + self.errors["vbar"] + 6 * self.errors["abar"])
-        return float(u.err_J / u.J + _J_error_without_quadrature(self))
+        a, b = _J_error_terms(self)
+        return float(u.err_J / u.J + a + b)
 
     def force_balance(self) -> float:
         """∫∫ σ̄ dĀ − π/2: zero up to rounding when the result is consistent."""
@@ -176,16 +177,22 @@ def _disk_result(pe: float) -> ContactResult:
 
 def _J_error_without_quadrature(r: ContactResult) -> float:
     """`ContactResult.J_error` without its quadrature term err_J/J_unit (which needs J itself):
-    what the solve and the root find contribute, so that J meets rtol with the other fields.
+    what the solve and the root find contribute, so that J meets rtol with the other fields."""
+    a, b = _J_error_terms(r)
+    return float(a + b)
 
-    At the exact point of the solve's ζ (no root find), J = V ā⁵ J_unit: e_V + 5 e_ā. At the target
-    Pe (or v̄) of a root find, J = Pe ā⁷ J_unit (or v̄ ā⁶ J_unit), and the root find's |q − q*| enters
-    through d ln J_unit/dq = d ln J/dq − d ln V/dq − 5 d ln ā/dq (the guide's slopes)."""
+
+def _J_error_terms(r: ContactResult) -> tuple[float, float]:
+    """The two terms of J's relative error bound besides its quadrature (`J_error` adds them to
+    err_J/J_unit in this order). At the exact point of the solve's ζ (no root find),
+    J = V ā⁵ J_unit: (e_V, 5 e_ā). At the target Pe (or v̄) of a root find, J = Pe ā⁷ J_unit (or
+    v̄ ā⁶ J_unit), and the root find's |q − q*| enters through
+    d ln J_unit/dq = d ln J/dq − d ln V/dq − 5 d ln ā/dq (the guide's slopes): (7 e_ā, that)."""
     eV, da, _, _ = _unit_errors(r.unit)
     if not r._dq:
-        return float(eV + 5 * da)
+        return eV, 5 * da
     g = _guide_mod.load()
     s_a = g.dlna(r._q)
     dlnJu = g.dlnJ(r._q) - (g.slope(r._q, 0) + 2 * s_a) - 5 * s_a
     p = 7 if r._which == 0 else 6
-    return float(p * da + abs(p * s_a + dlnJu) * r._dq)
+    return p * da, abs(p * s_a + dlnJu) * r._dq
