@@ -32,19 +32,12 @@ axes_json = "results/figures/fig01_setup.axes.json"
 # order of the optical elements are plausible choices, not the paper's.
 
 # %%
-from IPython.display import Markdown
-
-from poroslide.pipeline.summary import data_note
-
-Markdown(data_note())
-
-# %%
 import numpy as np
 from matplotlib import patches
 
-from poroslide.pipeline import figures
+from poroslide.pipeline import nbkit
 
-plt = figures.style()
+plt, _ = nbkit.start()  # nothing to read: the figure is a drawing
 
 GLASS, METAL, DARK, GEL = "#cfe8f3", "#b8b8b8", "#6f6f6f", "#e8a33d"
 WATER, LIGHT = "#9fd3f5", "#f2c200"
@@ -174,9 +167,7 @@ ax.annotate("", xy=(X0 - 0.35, Y_H + 0.6), xytext=(X0 - 0.35, 10.45),
             arrowprops=dict(arrowstyle="-|>", color="#c0392b", lw=2, mutation_scale=14), zorder=6)
 ax.text(X0 - 0.5, 10.0, "$F_n$", color="#c0392b", ha="right", va="center", fontsize=11)
 
-fig.tight_layout()
-figures.save(fig, png, pdf)
-figures.write_extent(fig, axes_json)
+nbkit.finish(fig, png, pdf, axes_json)
 print(f"Not to scale: in this run the film is {e0_m * 1e6:g} µm thick and the probe's radius is {R_m * 1e3:g} mm.")
 
 # %% [markdown]

@@ -32,27 +32,20 @@ axes_json = "results/figures/fig02_friction_velocity.axes.json"
 # v<sup>−0.6</sup>.
 
 # %%
-from IPython.display import Markdown
-
-from poroslide.pipeline.summary import data_note
-
-Markdown(data_note(friction_csv=friction_csv, guides_csv=guides_csv))
-
-# %%
 import numpy as np
-import pandas as pd
 
 from poroslide import paper
-from poroslide.pipeline import figures, tables
+from poroslide.pipeline import figures, nbkit, tables
 
-plt = figures.style()
-df = pd.read_csv(friction_csv)
-guides = pd.read_csv(guides_csv).set_index("load_mN")
+plt, run = nbkit.start(friction_csv=friction_csv, guides_csv=guides_csv)
+df = run.friction
+guides = run.guides.set_index("load_mN")
 palette = figures.load_palette(df.load_mN)
 
 
 def regime_label(regime, text):
-    k, se = guides[f"exponent_{regime}"].iloc[0], guides[f"exponent_{regime}_se"].iloc[0]
+    e = tables.ft_exponent(guides, regime)  # the rule's fit, as the claims table quotes it
+    k, se = e["exponent"], e["se"]
     return f"{text}: {k:+.2f} ± {se:.2f}".replace("-", "−") if np.isfinite(k) else f"{text}: too few points"
 
 
@@ -85,9 +78,7 @@ ax.set_ylim(figures.limits(df.Ft_mN, log=True, include=[0.35 * F_lo, 4.0 * F_hi]
 ax.set_xlabel("$v$ (mm s$^{-1}$)")
 ax.set_ylabel("$F_t$ (mN)")
 ax.legend(loc="lower center", frameon=False, fontsize=8)
-fig.tight_layout()
-figures.save(fig, png, pdf)
-figures.write_extent(fig, axes_json)
+nbkit.finish(fig, png, pdf, axes_json)
 tables.auto(guides.reset_index()[["load_mN", "v_peak_mm_s", "peak_located", "Pe_peak", "paper_v_peak_mm_s",
                                   "Ft_peak_mN", "n_rising", "exponent_rising", "exponent_rising_se", "n_falling",
                                   "exponent_falling", "exponent_falling_se"]], digits=3)

@@ -29,19 +29,12 @@ axes_json = "results/figures/fig03_cavitation.axes.json"
 # not above, the observed onset velocity (numbers at the end).
 
 # %%
-from IPython.display import Markdown
-
-from poroslide.pipeline.summary import data_note
-
-Markdown(data_note(scene_npz=scene_npz))
-
-# %%
 import numpy as np
 
-from poroslide.pipeline import figures
+from poroslide.pipeline import figures, nbkit
 
-plt = figures.style()
-z = np.load(scene_npz)
+plt, run = nbkit.start(scene_npz=scene_npz)
+z = run.scene
 image, pixel = z["image"], float(z["pixel_m"])
 load_mN, v_mm_s = float(z["load_mN"]), float(z["v_mm_s"])
 threshold_MPa, min_p_MPa = float(z["cavitation_MPa"]), float(z["min_pressure_Pa"]) / 1e6
@@ -61,9 +54,7 @@ ax.text(half, 12, "trailing edge", color="white", ha="center", va="top", fontsiz
 ax.text(half, 2 * half - 12, "leading edge", color="white", ha="center", va="bottom", fontsize=8)
 ax.set_title(f"$F_n$ = {load_mN:g} mN, $v$ = {v_mm_s:g} mm s$^{{-1}}$"
              + ("" if len(cav) else " (no cavity)"), fontsize=10)
-fig.tight_layout()
-figures.save(fig, png, pdf)
-_ = figures.write_extent(fig, axes_json)  # (no data points: nothing to show)
+nbkit.finish(fig, png, pdf, axes_json)  # (no data points: the extent record is empty)
 
 # %% [markdown]
 # ## Details

@@ -31,20 +31,13 @@ axes_json = "results/figures/fig04_contact_images.axes.json"
 # paper measures, and can fall below the incompressible-layer bound (dashed circle).
 
 # %%
-from IPython.display import Markdown
-
-from poroslide.pipeline.summary import data_note
-
-Markdown(data_note(scene_low_npz=scene_low_npz, scene_high_npz=scene_high_npz))
-
-# %%
 import numpy as np
 import pandas as pd
 
-from poroslide.pipeline import figures, tables
+from poroslide.pipeline import figures, nbkit, tables
 
-plt = figures.style()
-scenes = [np.load(scene_low_npz), np.load(scene_high_npz)]
+plt, run = nbkit.start(scene_low_npz=scene_low_npz, scene_high_npz=scene_high_npz)
+scenes = [run.scene_low, run.scene_high]
 pixel = float(scenes[0]["pixel_m"])
 half = int(min(scenes[0]["image"].shape[0] // 2, np.ceil(1.5 * float(scenes[0]["a0_m"]) / pixel)))  # crop: 1.5 a0
 bar_um = figures.scale_bar_um(2 * half * pixel)
@@ -69,9 +62,7 @@ for ax, z in zip(axes, scenes):
         r_mid = half - 0.5 * (float(z["a_m"]) + float(z["b_m"])) / pixel
         ax.annotate("", xy=(half + 4, r_mid), xytext=(half + 0.5 * half, r_mid - 0.5 * half),
                     arrowprops=dict(arrowstyle="-|>", color="white", lw=2.2, mutation_scale=16, shrinkB=1))
-fig.tight_layout()
-figures.save(fig, png, pdf)
-_ = figures.write_extent(fig, axes_json)
+nbkit.finish(fig, png, pdf, axes_json)
 
 # %% [markdown]
 # ## Details

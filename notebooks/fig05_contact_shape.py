@@ -34,30 +34,17 @@ axes_json = "results/figures/fig05_contact_shape.axes.json"
 # the paper says its model cannot capture).
 
 # %%
-from IPython.display import Markdown
-
-from poroslide.pipeline.summary import data_note
-
-Markdown(data_note(
-    friction_csv=friction_csv,
-    per_load_csv=per_load_csv,
-    power_laws_csv=power_laws_csv,
-    scene_npz=scene_npz,
-    zeta_trend_csv=zeta_trend_csv,
-))
-
-# %%
 import numpy as np
-import pandas as pd
 
-from poroslide.pipeline import figures, tables
+from poroslide.pipeline import figures, nbkit, tables
 
-plt = figures.style()
-df = pd.read_csv(friction_csv).assign(zeta=lambda d: d.b_um / d.a_um)
-a0_um = pd.read_csv(per_load_csv).set_index("load_mN").a0_m * 1e6
-laws = pd.read_csv(power_laws_csv).set_index("load_mN")
-trend = pd.read_csv(zeta_trend_csv)
-z = np.load(scene_npz)
+plt, run = nbkit.start(friction_csv=friction_csv, per_load_csv=per_load_csv, power_laws_csv=power_laws_csv,
+                       scene_npz=scene_npz, zeta_trend_csv=zeta_trend_csv)
+df = run.friction.assign(zeta=lambda d: d.b_um / d.a_um)
+a0_um = run.per_load.set_index("load_mN").a0_m * 1e6
+laws = run.power_laws.set_index("load_mN")  # each load's largest Fₜ (the arrows)
+trend = run.zeta_trend
+z = run.scene
 image, pixel = z["image"], float(z["pixel_m"])
 palette = figures.load_palette(df.load_mN)
 
@@ -113,8 +100,7 @@ ins.annotate("", xy=(8, 0.25 * half), xytext=(8, 1.0 * half),
 ins.set_xticks([])
 ins.set_yticks([])
 fig.align_ylabels([ax_a, ax_z])
-figures.save(fig, png, pdf)
-figures.write_extent(fig, axes_json)
+nbkit.finish(fig, png, pdf, axes_json, layout=None)  # laid out by its gridspec
 print(f"inset scene: Fn = {float(z['load_mN']):g} mN, v = {float(z['v_mm_s']):g} mm/s, Pe = {float(z['pe']):.3g}; "
       f"measured a = {a_px * pixel * 1e6:.1f} µm, b = {b_px * pixel * 1e6:.1f} µm (true {float(z['a_m']) * 1e6:.1f}, "
       f"{float(z['b_m']) * 1e6:.1f} µm); crescent seen: {bool(z['crescent_measured'])}")

@@ -34,26 +34,18 @@ axes_json = "results/figures/fig06_peclet_collapse.axes.json"
 # measures a minimum and a rise.
 
 # %%
-from IPython.display import Markdown
-
-from poroslide.pipeline.summary import data_note
-
-Markdown(data_note(peclet_csv=peclet_csv, branch_csv=branch_csv, bounds_csv=bounds_csv))
-
-# %%
 import numpy as np
-import pandas as pd
 from matplotlib import ticker
 
 from poroslide import paper
-from poroslide.pipeline import figures, tables
+from poroslide.pipeline import figures, nbkit, tables
 
-plt = figures.style()
-df = pd.read_csv(peclet_csv)
-branch = pd.read_csv(branch_csv)
-branch = branch[branch.success.astype(bool)].sort_values("pe")
-fits = pd.read_csv(power_law_csv)
-bounds = pd.read_csv(bounds_csv).set_index("load_mN")
+plt, run = nbkit.start(peclet_csv=peclet_csv, branch_csv=branch_csv, power_law_csv=power_law_csv,
+                       bounds_csv=bounds_csv)
+df = run.peclet
+branch = run.branch[run.branch.success.astype(bool)].sort_values("pe")
+fits = run.power_law
+bounds = run.bounds.set_index("load_mN")
 palette = figures.load_palette(df.load_mN)
 pe_lim = figures.limits(df.Pe, log=True, pad=0.1)
 shown = branch[(branch.pe >= pe_lim[0]) & (branch.pe <= pe_lim[1])]
@@ -114,9 +106,7 @@ bottom.yaxis.set_minor_formatter(ticker.NullFormatter())
 bottom.set_xlabel("Pe")
 bottom.set_ylabel("$F_t/F_n$")
 bottom.legend(loc="upper left", frameon=False, fontsize=7)
-fig.tight_layout()
-figures.save(fig, png, pdf)
-figures.write_extent(fig, axes_json)
+nbkit.finish(fig, png, pdf, axes_json)
 tables.auto(fits, digits=3)
 
 # %% [markdown]

@@ -37,45 +37,15 @@ axes_json = "results/figures/fig07_contact_simulations.axes.json"
 # out by the larger stresses at Pe = 30: compare the colour bars, not the colours.
 
 # %%
-from IPython.display import Markdown
-
-from poroslide.pipeline.summary import data_note
-
-Markdown(data_note(
-    pe1_grid_csv=pe1_grid_csv,
-    pe1_line_csv=pe1_line_csv,
-    pe1_profile_csv=pe1_profile_csv,
-    pe1_meta_json=pe1_meta_json,
-    pe30_grid_csv=pe30_grid_csv,
-    pe30_line_csv=pe30_line_csv,
-    pe30_profile_csv=pe30_profile_csv,
-    pe30_meta_json=pe30_meta_json,
-))
-
-# %%
-import json
-
 import numpy as np
 import pandas as pd
 
-from poroslide.pipeline import figures, tables
+from poroslide.pipeline import nbkit, tables
 
-plt = figures.style()
-
-
-def load_fields(grid_csv, line_csv, profile_csv, meta_json):
-    grid = pd.read_csv(grid_csv)
-    with open(meta_json) as f:
-        meta = json.load(f)
-    return dict(sigma=grid.pivot(index="y", columns="x", values="sigma"),
-                p=grid.pivot(index="y", columns="x", values="p"),
-                line=pd.read_csv(line_csv), profile=pd.read_csv(profile_csv), meta=meta)
-
-
-cases = {
-    "Pe = 1": load_fields(pe1_grid_csv, pe1_line_csv, pe1_profile_csv, pe1_meta_json),
-    "Pe = 30": load_fields(pe30_grid_csv, pe30_line_csv, pe30_profile_csv, pe30_meta_json),
-}
+plt, run = nbkit.start(pe1_grid_csv=pe1_grid_csv, pe1_line_csv=pe1_line_csv, pe1_profile_csv=pe1_profile_csv,
+                       pe1_meta_json=pe1_meta_json, pe30_grid_csv=pe30_grid_csv, pe30_line_csv=pe30_line_csv,
+                       pe30_profile_csv=pe30_profile_csv, pe30_meta_json=pe30_meta_json)
+cases = {"Pe = 1": run.fields("pe1"), "Pe = 30": run.fields("pe30")}
 colours = {"Pe = 1": "red", "Pe = 30": "blue"}
 
 # %%
@@ -84,11 +54,11 @@ grid_spec = fig.add_gridspec(2, 5, width_ratios=[1, 0.05, 0.3, 1, 0.05], height_
                              hspace=0.3, wspace=0.08)  # map, its colour bar, a gap, map, its colour bar
 for k, (name, c) in enumerate(cases.items()):
     ax = fig.add_subplot(grid_spec[0, 3 * k])
-    s = c["sigma"]
+    s = c.sigma
     x, y = s.columns.to_numpy(), s.index.to_numpy()
     image = ax.pcolormesh(x, y, s.to_numpy(), cmap="viridis", vmin=0, vmax=float(s.to_numpy().max()),
                           shading="nearest", rasterized=True)  # one colour scale per map: 0 to its own maximum
-    line = c["line"]
+    line = c.line
     ax.plot(np.r_[line.x, line.x.iloc[0]], np.r_[line.y, line.y.iloc[0]], "w-", lw=1.5)
     ax.set_aspect("equal")
     ax.set_xlim(x.min(), x.max())
@@ -101,7 +71,7 @@ for k, (name, c) in enumerate(cases.items()):
     colourbar = fig.colorbar(image, cax=fig.add_subplot(grid_spec[0, 3 * k + 1]))
     colourbar.set_label(r"$\bar\sigma$", labelpad=2)
     colourbar.ax.tick_params(labelsize=8)
-    meta = c["meta"]
+    meta = c.meta
     ax.set_title(f"{name}: $\\bar a$ = {meta['abar']:.2f}, $\\zeta$ = {meta['zeta']:.2f}", fontsize=9)
     ax.annotate("", xy=(0.95, -0.88), xytext=(0.35, -0.88),
                 arrowprops=dict(arrowstyle="-|>", color="white", lw=1.5))
@@ -109,7 +79,7 @@ for k, (name, c) in enumerate(cases.items()):
 
 ax = fig.add_subplot(grid_spec[1, :])
 for name, c in cases.items():
-    prof = c["profile"]
+    prof = c.profile
     ax.plot(prof.x, prof.p, "-", color=colours[name], lw=1.5, label=name)
 ax.axhline(0, color="0.5", lw=0.8)
 ax.set_xlim(-1.05, 1.05)
@@ -119,8 +89,7 @@ ax.legend(loc="upper left", frameon=False)
 ax.annotate("", xy=(0.98, 0.55), xytext=(0.83, 0.55), xycoords="axes fraction",
             arrowprops=dict(arrowstyle="-|>", color="k", lw=1.2))
 ax.text(0.905, 0.58, "probe", transform=ax.transAxes, ha="center", va="bottom", fontsize=8)
-figures.save(fig, png, pdf)
-figures.write_extent(fig, axes_json)
+nbkit.finish(fig, png, pdf, axes_json, layout=None)  # laid out by its gridspec
 
 # %% [markdown]
 # ## Details
@@ -138,7 +107,7 @@ figures.write_extent(fig, axes_json)
 # %%
 rows = []
 for name, c in cases.items():
-    prof, meta = c["profile"], c["meta"]
+    prof, meta = c.profile, c.meta
     rows.append(dict(case=name, abar=meta["abar"], zeta=meta["zeta"], p_max=prof.p.max(), p_min=prof.p.min(),
                      x_at_p_max=prof.x[prof.p.idxmax()], lift_over_load=meta.get("lift_over_load"),
                      force_balance=meta.get("force_balance")))

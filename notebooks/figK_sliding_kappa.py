@@ -29,39 +29,23 @@ axes_json = "results/figures/figK_sliding_kappa.axes.json"
 # reading of v<sub>c</sub> = 4Ẽκ/a₀ as a second route to κ.
 #
 # **What differs from the paper:** the paper measures κ only from indentation; the sliding route is
-# this project's (issue 15).
+# this project's.
 
 # %%
-from IPython.display import Markdown
-
-from poroslide.pipeline.summary import data_note
-
-Markdown(data_note(
-    friction_csv=friction_csv,
-    per_load_csv=per_load_csv,
-    material_json=material_json,
-    sliding_csv=sliding_csv,
-    comparison_csv=comparison_csv,
-))
-
-# %%
-import json
-
 import numpy as np
-import pandas as pd
 
 from poroslide.branch_interp import branch
-from poroslide.pipeline import figures, tables
+from poroslide.pipeline import figures, nbkit, tables
 
-plt = figures.style()
-friction = pd.read_csv(friction_csv)
-indent = pd.read_csv(per_load_csv).set_index("load_mN")
-with open(material_json) as f:
-    material = json.load(f)
-sliding = pd.read_csv(sliding_csv)
+plt, run = nbkit.start(friction_csv=friction_csv, per_load_csv=per_load_csv, material_json=material_json,
+                       sliding_csv=sliding_csv, comparison_csv=comparison_csv)
+friction = run.friction
+indent = run.per_load.set_index("load_mN")
+material = run.material
+sliding = run.sliding
 per_load = sliding[(sliding.fit == "load") & sliding.success.astype(bool)].set_index("load_mN")
 joint = sliding[(sliding.fit == "joint") & sliding.success.astype(bool)]
-comparison = pd.read_csv(comparison_csv)
+comparison = run.comparison
 palette = figures.load_palette(friction.load_mN)
 
 # %%
@@ -98,14 +82,12 @@ for load, g in friction.groupby("load_mN"):
 bx.set_xlabel(r"$v/v_c$ (sliding fit)")
 bx.set_ylabel(r"$a/a_0$ (filled), $\zeta = b/a$ (open)")
 bx.legend(frameon=False, fontsize=7)
-fig.tight_layout()
-figures.save(fig, png, pdf)
-figures.write_extent(fig, axes_json)
+nbkit.finish(fig, png, pdf, axes_json)
 
 # %% [markdown]
 # ## Details
 #
-# Not a figure of the paper (issue 15). Left: κ per load from the indentation creep (Appendix A)
+# Not a figure of the paper. Left: κ per load from the indentation creep (Appendix A)
 # and from the steady sliding contact shape, a/a0 = ā(v/v_c) and b/a = ζ(v/v_c) with
 # v_c = 4Ẽκ/a0, with ±1 SE bars; the bands are the joint fits (Ẽ and κ shared by the loads).
 # Right: the collapse of a/a0 and ζ = b/a against v/v_c with each load's sliding v_c and a0,

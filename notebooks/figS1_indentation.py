@@ -30,31 +30,17 @@ axes_json = "results/figures/figS1_indentation.axes.json"
 # paper's three fitted τ do not follow that law (see the report's claims).
 
 # %%
-from IPython.display import Markdown
-
-from poroslide.pipeline.summary import data_note
-
-Markdown(data_note(
-    indentation_csv=indentation_csv,
-    per_load_csv=per_load_csv,
-    material_json=material_json,
-))
-
-# %%
-import json
-
 import numpy as np
 import pandas as pd
 from matplotlib import ticker
 
 from poroslide import indentation, paper
-from poroslide.pipeline import figures, tables
+from poroslide.pipeline import figures, nbkit, tables
 
-plt = figures.style()
-data = pd.read_csv(indentation_csv)
-fits = pd.read_csv(per_load_csv).set_index("load_mN")
-with open(material_json) as f:
-    material = json.load(f)
+plt, run = nbkit.start(indentation_csv=indentation_csv, per_load_csv=per_load_csv, material_json=material_json)
+data = run.indentation
+fits = run.per_load.set_index("load_mN")
+material = run.material
 palette = figures.load_palette(data.load_mN, caption=figures.INDENTATION_CAPTION_COLOURS)
 data["u"] = (data.a_um * 1e-6) ** 2 / (2 * R_m) / data.load_mN.map(fits.delta_inf_m)  # δ/δ∞
 
@@ -76,9 +62,7 @@ ax.set_ylabel(r"$\delta/\delta_\infty$")
 ax.yaxis.set_major_formatter(ticker.FormatStrFormatter("%g"))
 ax.yaxis.set_minor_formatter(ticker.NullFormatter())
 ax.legend(loc="lower right", frameon=False)
-fig.tight_layout()
-figures.save(fig, png, pdf)
-figures.write_extent(fig, axes_json)
+nbkit.finish(fig, png, pdf, axes_json)
 
 # %% [markdown]
 # ## Details

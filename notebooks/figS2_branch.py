@@ -28,21 +28,14 @@ axes_json = "results/figures/figS2_branch.axes.json"
 # the rise of the measured ζ.
 
 # %%
-from IPython.display import Markdown
-
-from poroslide.pipeline.summary import data_note
-
-Markdown(data_note(branch_csv=branch_csv))
-
-# %%
 import numpy as np
 import pandas as pd
 
 from poroslide import paper
-from poroslide.pipeline import figures, tables
+from poroslide.pipeline import figures, nbkit, tables
 
-plt = figures.style()
-branch = pd.read_csv(branch_csv).sort_values("pe")
+plt, run = nbkit.start(branch_csv=branch_csv)
+branch = run.branch.sort_values("pe")
 failed = branch[~branch.success.astype(bool)]
 branch = branch[branch.success.astype(bool)]
 print(f"{len(branch)} solved points, {len(failed)} failed; largest error {branch.error.max():.1e}")
@@ -59,9 +52,7 @@ ax.set_ylim(figures.limits(branch.abar, branch.zeta, include=[paper.ZETA_AT_PE50
 ax.set_xlabel("Pe")
 ax.set_ylabel(r"$a/a_0$, $\zeta$")
 ax.legend(loc="lower left", frameon=False)
-fig.tight_layout()
-figures.save(fig, png, pdf)
-figures.write_extent(fig, axes_json)
+nbkit.finish(fig, png, pdf, axes_json)
 
 # %% [markdown]
 # ## Details

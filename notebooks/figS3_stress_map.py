@@ -30,31 +30,13 @@ axes_json = "results/figures/figS3_stress_map.axes.json"
 # qualitative.
 
 # %%
-from IPython.display import Markdown
-
-from poroslide.pipeline.summary import data_note
-
-Markdown(data_note(
-    grid_csv=grid_csv,
-    line_csv=line_csv,
-    profile_csv=profile_csv,
-    meta_json=meta_json,
-))
-
-# %%
-import json
-
 import numpy as np
-import pandas as pd
 
-from poroslide.pipeline import figures
+from poroslide.pipeline import nbkit
 
-plt = figures.style()
-grid = pd.read_csv(grid_csv)
-sigma = grid.pivot(index="y", columns="x", values="sigma")
-line = pd.read_csv(line_csv)
-with open(meta_json) as f:
-    meta = json.load(f)
+plt, run = nbkit.start(grid_csv=grid_csv, line_csv=line_csv, profile_csv=profile_csv, meta_json=meta_json)
+fields = run.fields()
+grid, sigma, line, meta = fields.grid, fields.sigma, fields.line, fields.meta
 
 # %%
 fig, ax = plt.subplots(figsize=(4.8, 3.9))
@@ -72,9 +54,7 @@ ax.set_ylabel(r"$\bar y$")
 ax.set_title(f"Pe = {meta['pe']:.0f}: $\\bar a$ = {meta['abar']:.3f}, $\\zeta$ = {meta['zeta']:.3f}",
              fontsize=9)
 fig.colorbar(image, ax=ax, label=r"$\bar\sigma$")
-fig.tight_layout()
-figures.save(fig, png, pdf)
-figures.write_extent(fig, axes_json)
+nbkit.finish(fig, png, pdf, axes_json)
 
 # %% [markdown]
 # ## Details

@@ -30,30 +30,14 @@ axes_json = "results/figures/figS4_profiles.axes.json"
 # contact stress; here it is labelled ā² − x̄².
 
 # %%
-from IPython.display import Markdown
-
-from poroslide.pipeline.summary import data_note
-
-Markdown(data_note(
-    grid_csv=grid_csv,
-    line_csv=line_csv,
-    profile_csv=profile_csv,
-    meta_json=meta_json,
-))
-
-# %%
-import json
-
 import numpy as np
 import pandas as pd
 
-from poroslide.pipeline import figures, tables
+from poroslide.pipeline import nbkit, tables
 
-plt = figures.style()
-profile = pd.read_csv(profile_csv)
-line = pd.read_csv(line_csv)
-with open(meta_json) as f:
-    meta = json.load(f)
+plt, run = nbkit.start(grid_csv=grid_csv, line_csv=line_csv, profile_csv=profile_csv, meta_json=meta_json)
+fields = run.fields()
+profile, line, meta = fields.profile, fields.line, fields.meta
 
 # %%
 fig, ax = plt.subplots(figsize=(5.0, 3.8))
@@ -74,9 +58,7 @@ ax.set_xlabel(r"$\bar x$ ($\bar y$ = 0)")
 ax.set_ylabel(r"$\bar\sigma$, $\bar p$, $\bar a^2 - \bar x^2$")
 ax.set_title(f"Pe = {meta['pe']:.0f}", fontsize=9)
 ax.legend(loc="upper left", frameon=False)
-fig.tight_layout()
-figures.save(fig, png, pdf)
-figures.write_extent(fig, axes_json)
+nbkit.finish(fig, png, pdf, axes_json)
 
 # %% [markdown]
 # ## Details

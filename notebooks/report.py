@@ -53,7 +53,7 @@ import pandas as pd
 from IPython.display import Markdown, display
 
 from poroslide import paper
-from poroslide.pipeline import figures, summary, tables
+from poroslide.pipeline import figures, nbkit, summary, tables
 from poroslide.pipeline.claims import VERDICTS
 
 plt = figures.style()
@@ -82,7 +82,7 @@ summary.overview_table(recovered)
 # 4. [Speed against error](#4.-Speed-against-error)
 # 5. [Hard cases](#5.-Hard-cases)
 # 6. [The friction closure α(ζ)](#6.-The-friction-closure-%CE%B1(%CE%B6))
-# 7. [Permeability from sliding](#7.-Permeability-from-sliding-(issue-15))
+# 7. [Permeability from sliding](#7.-Permeability-from-sliding)
 
 # %% [markdown]
 # ## 1. Recovered against true parameters
@@ -294,14 +294,15 @@ tables.for_people(pd.read_csv(hard_cases_csv), {"case": "case", "value": "value 
 
 # %% [markdown]
 # ## 6. The friction closure α(ζ)
-# With α ≡ 0 the extension decays above the peak more slowly than the paper's measured exponent.
-# The α(ζ) that would give exactly that exponent follows from the energy balance,
+# The line below says how this run's extension decays above the peak against the paper's measured
+# exponent, from the sign of the α(ζ) that would give exactly that exponent. That α follows from the energy balance,
 # (Ft/Fn)² = 2J(1+ζ)²ā³/(3π) − α(ζ), with the target Ft/Fn = (Ft/Fn)_peak (v̄/v̄_peak)^k at fixed
 # load (v ∝ v̄), k = `poroslide.paper.FT_EXPONENT_HIGH` (tables `closure.csv`, `closure.json`).
 
 # %%
 closure = pd.read_csv(closure_csv)
 c = json.loads(Path(closure_json).read_text())
+display(Markdown(nbkit.closure_intro(closure, c, truth.get("alpha0", 0.0))))
 fig, ax = plt.subplots(figsize=(5.2, 3.6))
 ax.plot(closure.zeta, closure.alpha, "k-", label=f"α(ζ) giving Ft ∝ v$^{{{paper.FT_EXPONENT_HIGH:g}}}$")
 ax2 = ax.twinx()
@@ -318,18 +319,12 @@ print(f"α = 0 at the model's friction peak, Pe = {c['pe_start']:.2f} (ζ = {c['
       f"and falls to {c['alpha_end']:.3f} at ζ = {c['zeta_end']:.3f}; its share of the shear term "
       f"rises {'monotonically' if c['share_monotone'] else 'non-monotonically'} from 0 to {c['share_end']:.2f}")
 
-# %% [markdown]
-# Reading the numbers above: the α(ζ) that reproduces the paper's −0.6 vanishes at the model's
-# friction peak (ζ just below 1, not exactly at ζ = 1, because the α = 0 model peaks slightly above
-# Pe = 1) and first grows as the contact becomes asymmetric, as the paper expects. It is not
-# monotone, though: at high Pe the whole poroelastic dissipation falls, so the α needed falls too,
-# while its *share* of the energy balance keeps rising toward 1. A constant-slope closure
-# α0(1 − ζ) therefore cannot give a single exponent over the whole branch; with the config key
-# `friction.alpha0` the workflow can explore such closures (σf² < 0 is refused as a
-# configuration error).
+# %%
+# what the closure table shows, in words that follow it (`poroslide.pipeline.nbkit.closure_reading`)
+Markdown(nbkit.closure_reading(closure, c, truth.get("alpha0", 0.0)))
 
 # %% [markdown]
-# ## 7. Permeability from sliding (issue 15)
+# ## 7. Permeability from sliding
 # The steady contact shape gives a second κ, independent of the indentation creep:
 # a/a0 = ā(v/v_c) and b/a = ζ(v/v_c) are pure geometry of the branch, so fitting v_c and a0 per
 # load (`poroslide.sliding_fit`, on a Chebyshev interpolant of the branch) gives
@@ -360,12 +355,7 @@ if len(joint_k):
     print(f"joint κ: sliding {r.sliding:.4g} ± {r.sliding_se:.2g}, indentation {r.indentation:.4g} ± "
           f"{r.indentation_se:.2g} (truth {truth['kappa_m4_per_N_s']:.4g}); ratio {r.ratio:.4f}, z = {r.z:.2f}")
 
-# %% [markdown]
-# Reading the numbers above: with radii drawn as model + Gaussian noise (the replicates) the sliding
-# fit is unbiased and its ±1 SE, ±2 SE intervals cover at the nominal rates. The default run measures
-# a and b on rendered contact images instead, and the rear edge b then carries a systematic error of
-# a fraction of a pixel that the standard errors (from the scatter of the residuals) do not include:
-# the sliding κ comes out low by a few per cent and the z-score against indentation can exceed 2
-# although both datasets come from one material. The consistency test flags measurement bias in b as
-# well as a disagreement of the model. The paper's peaks, read as v_c, give a κ several times the
-# indentation κ: that is the paper's own inconsistency, not a measurement effect.
+# %%
+# what the three tables show, in words that follow them (`poroslide.pipeline.nbkit.sliding_reading`)
+Markdown(nbkit.sliding_reading(sliding_comparison, cov_s, pd.read_csv(sliding_paper_csv),
+                               radii=truth.get("friction_radii", "noise")))

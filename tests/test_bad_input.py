@@ -286,11 +286,11 @@ def test_real_data_config_with_own_material_passes(tmp_path, monkeypatch):
 
 # ---- damaged rule outputs read back by later rules ---------------------------------------------
 
-def fit_outputs(tmp_path):
+def fit_outputs():
     per_load = "load_mN,tau_s,tau_se_s,a0_m,delta_inf_m,E_tilde_Pa,kappa_m4_per_N_s\n" \
                "50,9.1,0.1,0.0001,2e-07,43000000,5.5e-18\n600,40,0.3,0.0002,7e-07,43000000,5.5e-18\n"
-    material = dict(E_tilde_Pa=43e6, E_tilde_se_Pa=1e5, kappa_m4_per_N_s=5.5e-18, kappa_se_m4_per_N_s=1e-20,
-                    success=True, per_load=[dict(load_mN=50.0), dict(load_mN=600.0)])
+    material = dict(R_m=R, e0_m=E0, E_tilde_Pa=43e6, E_tilde_se_Pa=1e5, kappa_m4_per_N_s=5.5e-18,
+                    kappa_se_m4_per_N_s=1e-20, success=True, per_load=[dict(load_mN=50.0), dict(load_mN=600.0)])
     return per_load, json.dumps(material)
 
 
@@ -302,6 +302,10 @@ OUTPUT_CASES = [
     ("material-nan", lambda p, m: (p, m.replace("43000000.0", "NaN")),
      r"material\.json: damaged output of rule fit_indentation \(E_tilde_Pa is nan, not a finite number\)"),
     ("material-not-an-object", lambda p, m: (p, "[1, 2]"), r"material\.json: damaged output .*\(not a JSON object\)"),
+    # written before material.json carried the set-up: stale, not served (R_m, e0_m would be missing)
+    ("material-without-setup", lambda p, m: (p, m.replace('"R_m": 0.0259, ', "")),
+     r"material\.json: damaged or stale output of rule fit_indentation \(no R_m\); delete it and run snakemake "
+     r"again to rebuild it \(rule fit_indentation\)$"),
     ("per-load-empty", lambda p, m: ("", m), r"per_load\.csv: damaged output of rule fit_indentation \(empty, 0 bytes\)"),
     ("per-load-lost-a-row", lambda p, m: ("".join(lines(p)[:2]), m),
      r"per_load\.csv: damaged or stale output of rule fit_indentation \(loads 50, expected 50, 600\); delete it"),
@@ -315,15 +319,16 @@ OUTPUT_CASES = [
 
 @pytest.mark.parametrize("damage, pattern", [c[1:] for c in OUTPUT_CASES], ids=[c[0] for c in OUTPUT_CASES])
 def test_damaged_fit_output_is_not_served(tmp_path, damage, pattern):
-    per_load, material = damage(*fit_outputs(tmp_path))
+    per_load, material = damage(*fit_outputs())
     p, m = write(tmp_path, "per_load.csv", per_load), write(tmp_path, "material.json", material)
     raises_one_line(tmp_path, io.DataError, pattern, io.read_fit, p, m)
 
 
 def test_intact_fit_output_reads_back(tmp_path):
-    per_load, material = fit_outputs(tmp_path)
+    per_load, material = fit_outputs()
     df, mat = io.read_fit(write(tmp_path, "per_load.csv", per_load), write(tmp_path, "material.json", material))
     assert list(df["load_mN"]) == [50, 600] and mat["E_tilde_Pa"] == 43e6
+    assert (mat["R_m"], mat["e0_m"]) == (R, E0)  # the set-up, for the rules after the fit
 
 
 def test_damaged_replicate_rows_name_their_rule(tmp_path):
@@ -466,12 +471,7 @@ def test_the_workflow_has_one_onstart_handler():
     assert "remove_partial_files()" in (ROOT / "workflow/rules" / handlers[0]).read_text()
 
 
-NOTEBOOKS_VIA_SHELL = "NOTEBOOK_SHELL" in (ROOT / "workflow/rules/common.smk").read_text()
-
-
 @pytest.mark.slow
-@pytest.mark.skipif(NOTEBOOKS_VIA_SHELL, reason="the notebook rules still build a shell string (replaced by the "
-                    "Python notebook runner); this test runs once that has landed")
 def test_paths_a_shell_would_mangle_reach_every_figure(other_run):
     """Input names a shell would mangle through a whole real-data build, figure notebooks and report
     included (conftest's `other_run`): every figure is drawn, no injected command ran, no temporary

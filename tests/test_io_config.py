@@ -37,6 +37,38 @@ def test_default_config_is_valid():
     assert validate(copy.deepcopy(DEFAULT), SCHEMA)["synthetic"] is True
 
 
+def test_validation_fills_in_the_schemas_defaults():
+    """An optional key left out reads as its schema default (what its absence means); keys given,
+    and workflow/config.yaml as a whole, are left as they are."""
+    assert validate(copy.deepcopy(DEFAULT), SCHEMA) == DEFAULT
+    cfg = copy.deepcopy(DEFAULT)
+    for key in ("inputs", "cavitation_loads_mN", "sliding"):
+        del cfg[key]
+    del cfg["scenes"]["figures"], cfg["model"]["branch_jobs"], cfg["friction"]["near_vc"]
+    cfg["sliding"] = {"friction": "circular"}
+    validate(cfg, SCHEMA)
+    assert cfg["inputs"] == {"indentation": None, "friction": None}
+    assert cfg["cavitation_loads_mN"] == [] and cfg["model"]["branch_jobs"] == 1
+    assert cfg["sliding"] == {"friction": "circular", "noise_ab_um": [0.5, 2.0]}
+    assert cfg["friction"]["near_vc"] == {"n": 0, "span": 3.0}
+    nulls = {"load_mN": None, "v_mm_s": None}
+    assert cfg["scenes"]["figures"] == {"cavitation": nulls, "contact_low": nulls, "contact_high": nulls,
+                                        "shape_inset": dict(nulls, v_over_vc=20.0)}
+    other = copy.deepcopy(DEFAULT)
+    del other["sliding"]
+    validate(other, SCHEMA)["sliding"]["noise_ab_um"].append(9.0)  # each config gets its own copy
+    assert validate(with_change("sliding", DELETE), SCHEMA)["sliding"]["noise_ab_um"] == [0.5, 2.0]
+
+
+def test_setup_from_config_is_r_and_e0():
+    from poroslide.pipeline.config import setup_from_config
+
+    cfg = validate(copy.deepcopy(DEFAULT), SCHEMA)
+    assert setup_from_config(cfg) == {"R_m": 25.9e-3, "e0_m": 3.1e-6}
+    assert setup_from_config(cfg, truth=True) == {"R_m": 25.9e-3, "e0_m": 3.1e-6, "E_tilde_Pa": 43.0e6,
+                                                  "kappa_m4_per_N_s": 5.5e-18}
+
+
 CONFIG_CASES = [
     ("material.R_m", -1.0, r"^config: material\.R_m must be > 0, got -1\.0$"),
     ("material.R_m", 0.0, r"^config: material\.R_m must be > 0, got 0\.0$"),

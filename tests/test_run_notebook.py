@@ -93,3 +93,35 @@ def test_the_workflow_runs_every_notebook_through_the_runner():
     # the runner script is thin: it only passes the rule's named inputs, outputs and params
     script = (root / "workflow" / "scripts" / "run_notebook.py").read_text()
     assert "run_notebook(snakemake.input.notebook" in script and "import subprocess" not in script
+
+
+def test_set_up_parameters_come_from_the_fits_material_json(tmp_path):
+    """Notebooks that take R_m, e0_m get them from material.json (the one file with the set-up)."""
+    from poroslide.pipeline.io import DataError
+    from poroslide.pipeline.notebook import setup_parameters
+
+    material = dict(R_m=0.01, e0_m=5e-6, E_tilde_Pa=1.5e7, E_tilde_se_Pa=1e5, kappa_m4_per_N_s=1e-16,
+                    kappa_se_m4_per_N_s=1e-18)
+    path = tmp_path / "material.json"
+    path.write_text(json.dumps(material))
+    assert setup_parameters(path, ["R_m", "e0_m"]) == {"R_m": 0.01, "e0_m": 5e-6}
+    assert setup_parameters(path, ["R_m"]) == {"R_m": 0.01}
+    del material["e0_m"]
+    path.write_text(json.dumps(material))
+    with pytest.raises(DataError, match=r"material\.json: damaged or stale output of rule fit_indentation \(no e0_m\)"):
+        setup_parameters(path, ["R_m"])
+
+
+def test_registry_rejects_unknown_sections_and_set_up_keys(tmp_path):
+    from poroslide.pipeline.notebook import read_registry
+
+    path = tmp_path / "notebooks.yaml"
+    path.write_text("a:\n  inputs: {x_csv: results/x.csv}\nb:\n")
+    assert read_registry(path) == {"a": {"inputs": {"x_csv": "results/x.csv"}, "setup": [], "config": {}},
+                                   "b": {"inputs": {}, "setup": [], "config": {}}}
+    path.write_text("a:\n  input: {x_csv: results/x.csv}\n")
+    with pytest.raises(ValueError, match=r"notebooks\.yaml: a: unknown section\(s\) input; allowed: inputs, setup, config"):
+        read_registry(path)
+    path.write_text("a:\n  setup: [R_m, E_tilde_Pa]\n")
+    with pytest.raises(ValueError, match=r"a: setup holds \['E_tilde_Pa'\]"):
+        read_registry(path)

@@ -24,6 +24,7 @@ def test_number_round_trips_to_the_digits_asked():
     rng = np.random.default_rng(1)
     for x in 10.0 ** rng.uniform(-20, 20, 200) * rng.choice([-1, 1], 200):
         s = number(x, 4).replace("−", "-").replace(" × 10", "e").translate(str.maketrans("⁻⁰¹²³⁴⁵⁶⁷⁸⁹", "-0123456789"))
+        # 4 significant digits: half a unit of the 4th, 5e-4 of a mantissa in [1, 10), at most
         assert float(s) == pytest.approx(x, rel=5e-4)
 
 
@@ -78,3 +79,52 @@ def test_whole_numbers_are_shown_as_integers_unless_digits_are_given():
     df = pd.DataFrame({"load_mN": [50.0, 600.0], "n": [6, 6], "x": [2.0, 3.0]})
     doc = soup(for_people(df, {"load_mN": "load (mN)", "n": "replicates", "x": "x"}, digits={"x": 3}).to_html())
     assert [td.get_text() for td in doc.select("tbody td")][:3] == ["50", "6", "2.00"]
+
+
+# --- the one estimate of the Fₜ(v) exponents, read from the rule's table ------------------------
+
+def _noisy_friction(seed=3, k_rise=0.5, k_fall=-0.3):
+    """Friction data with a broken power law per load and 3 % noise, with Pe = v/v_c."""
+    rng = np.random.default_rng(seed)
+    rows = []
+    for load, vc, c in [(50.0, 0.01, 20.0), (200.0, 0.007, 80.0), (600.0, 0.005, 300.0)]:
+        v = np.geomspace(1e-3, 1, 13)
+        ft = np.where(v < vc, c * (v / vc) ** k_rise, c * (v / vc) ** k_fall) * np.exp(0.03 * rng.standard_normal(13))
+        rows += [dict(load_mN=load, v_mm_s=x, Ft_mN=f, Pe=x / vc) for x, f in zip(v, ft)]
+    return pd.DataFrame(rows)
+
+
+def test_ft_exponent_is_the_rules_fit_whether_read_back_from_csv_or_not(tmp_path):
+    """`ft_exponent` quotes the shared-slope fit of `regimes.friction_guides` (what the rule writes),
+    the same through the CSV the rule writes, with the points of the regime counted over the loads."""
+    from poroslide.pipeline import io
+    from poroslide.pipeline.regimes import friction_guides, regime_points, shared_exponent
+    from poroslide.pipeline.tables import ft_exponent
+
+    df = _noisy_friction()
+    guides = friction_guides(df)
+    io.write_csv(guides, tmp_path / "guides.csv")
+    back = pd.read_csv(tmp_path / "guides.csv")
+    pts = regime_points(df)
+    for regime in ("rising", "falling"):
+        q = pts[pts.regime == regime]
+        e = shared_exponent(q.v_mm_s, q.Ft_mN, q.load_mN)
+        got = ft_exponent(guides, regime)
+        assert (got["exponent"], got["se"], got["n"], got["n_loads"]) == (e.exponent, e.se, e.n_points, 3)
+        again = ft_exponent(back.set_index("load_mN"), regime)  # the CSV keeps 10 significant digits
+        assert again["exponent"] == pytest.approx(e.exponent, rel=1e-9) and again["se"] == pytest.approx(e.se, rel=1e-9)
+        assert again["n"] == e.n_points
+
+
+def test_ft_exponent_refuses_slopes_that_are_not_shared_and_gives_nan_without_a_fit():
+    from poroslide.pipeline.tables import ft_exponent
+
+    guides = pd.DataFrame(dict(load_mN=[50.0, 200.0], n_rising=[4, 5], exponent_rising=[0.5, 0.51],
+                               exponent_rising_se=[0.01, 0.01], n_falling=[1, 2], exponent_falling=[np.nan, np.nan],
+                               exponent_falling_se=[np.nan, np.nan]))
+    with pytest.raises(ValueError, match="not one slope shared"):
+        ft_exponent(guides, "rising")
+    none = ft_exponent(guides, "falling")
+    assert np.isnan(none["exponent"]) and np.isnan(none["se"]) and none["n"] == 3 and none["n_loads"] == 0
+    with pytest.raises(ValueError, match="regime is one of"):
+        ft_exponent(guides, "peak")

@@ -87,6 +87,7 @@ def test_recovered_parameters_are_close_to_the_truth(small_build):
     for k in ("E_tilde_Pa", "kappa_m4_per_N_s"):
         se = mat[k.replace("_Pa", "_se_Pa").replace("_m4", "_se_m4")]
         assert abs(mat[k] - truth[k]) < 5 * se, k
+    assert (mat["R_m"], mat["e0_m"]) == (truth["R_m"], truth["e0_m"])  # the set-up, for the rules after the fit
     pe = pd.read_csv(small_build.path / "results/peclet.csv")
     friction = pd.read_csv(small_build.path / "data_synthetic/friction.csv")
     assert set(pe.columns) >= {"Pe", "a_over_a0", "Ft_over_Fn"} and len(pe) == len(friction) > 0

@@ -1,5 +1,7 @@
 # poroslide workflow configuration: the paper's experiment (SI units unless the key says otherwise).
-# Validated against workflow/schemas/config.schema.yaml before any job runs.
+# Validated against workflow/schemas/config.schema.yaml before any job runs; a key left out of your own
+# config file takes the value set here (Snakemake merges it over this file), an optional key absent here
+# too the schema's default.
 
 synthetic: true            # false: analyse your own CSVs given under `inputs`
 seed: 20180720             # one seed for all synthetic draws (same config -> byte-identical data)
@@ -46,7 +48,7 @@ replicates:               # calibration study of the fits (report): fresh data p
   seeds_per_job: 50        # seeds per job (one cluster job each): job start-up stays under ~10 % of its time
   noise_a_um: [0.5, 2.0]   # noise levels on the contact radius
 
-sliding:                  # permeability from sliding (issue 15): v_c per load, Ẽ and κ from the contact shape
+sliding:                  # permeability from sliding: v_c per load, Ẽ and κ from the contact shape
   friction: none           # none (a, b only) | circular (+ paper's Ft/Fn at v <= v_c) | extension (+ this project's Pe > 1 friction)
   noise_ab_um: [0.5, 2.0]  # noise levels on a and b of the calibration replicates (replicates.n each)
 

@@ -5,50 +5,81 @@ import sys
 import warnings
 from pathlib import Path
 
-from poroslide.pipeline.config import ConfigError, validate
+SRC = Path(workflow.basedir) / "src"
+# PYTHONPATH: the jobs' Python processes (the scripts of workflow/scripts/ and the kernels that run
+# the notebooks) import poroslide from this checkout's src/. Under --use-conda their environment
+# (workflow/envs/poroslide.yaml) does not install it, and where it is installed (e.g. an editable
+# install of another checkout) they must still run this checkout's code. They inherit the variable
+# (a SLURM job's own reading of this Snakefile sets it again). sys.path: this Snakefile's imports
+# below (the validation) come from the same src/.
+os.environ.update(PYTHONPATH=str(SRC))
+if str(SRC) not in sys.path:
+    sys.path.insert(0, str(SRC))
+
+from poroslide.pipeline.config import ConfigError, setup_from_config, validate
 from poroslide.pipeline.figures import INDENTATION_CAPTION_COLOURS, describe_palette, load_palette
-from poroslide.pipeline.io import DataError, DataWarning, partial_files, read_fit, read_inputs
+from poroslide.pipeline.io import (DataError, DataWarning, partial_files, read_fit, read_friction,
+                                   read_indentation, read_inputs)
+from poroslide.pipeline.notebook import read_registry
 from poroslide.pipeline.scene_choice import ROLES as SCENE_ROLES
 
 # small solves: threaded BLAS only adds contention (see README, Tests and benchmarks)
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-# jobs import this checkout's poroslide, installed or not (e.g. under --use-conda)
-os.environ.update(PYTHONPATH=str(Path(workflow.basedir) / "src"))
 
 try:
-    # the user's own settings (--configfile files, --config), without workflow/config.yaml's defaults
+    # the user's own settings (--configfile files, --config), without workflow/config.yaml's defaults;
+    # fills in the schema's defaults, so that every key below is read as config[...]
     validate(config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml",
              user=workflow.config_settings.overwrite_config)
 except ConfigError as err:
     sys.exit(str(err))
 
 SYNTHETIC = config["synthetic"]
-if SYNTHETIC:
-    DATA = {k: f"data_synthetic/{k}.csv" for k in ("indentation", "friction")}
-    _loads = None
-    LOADS = {k: sorted(config["loads_mN"]) for k in DATA}
-else:
-    DATA = {k: config["inputs"][k] for k in ("indentation", "friction")}
+DATA = ({k: f"data_synthetic/{k}.csv" for k in ("indentation", "friction")} if SYNTHETIC else
+        {k: config["inputs"][k] for k in ("indentation", "friction")})
+# the loads of each dataset (for the figure captions): the config's, or read from the user's files
+_LOADS = {k: sorted(config["loads_mN"]) for k in DATA} if SYNTHETIC else {}
+
+# Files are read here only to validate them, and only in the process that plans the run (not in
+# each job's, e.g. under SLURM, where a job re-reads this Snakefile): the user's input files in
+# real-data mode, against the config's set-up, and the fit's outputs if they exist.
+if workflow.is_main_process and not SYNTHETIC:
     with warnings.catch_warnings(record=True) as _caught:
         warnings.simplefilter("always", DataWarning)
+        _setup = setup_from_config(config)
         try:
-            _inputs = read_inputs(DATA["indentation"], DATA["friction"], R=config["material"]["R_m"],
-                                  e0=config["material"]["e0_m"])
-            _loads = _inputs[0]["load_mN"]
-            LOADS = {k: sorted(set(d["load_mN"])) for k, d in zip(("indentation", "friction"), _inputs)}
+            _inputs = read_inputs(DATA["indentation"], DATA["friction"], R=_setup["R_m"], e0=_setup["e0_m"])
         except DataError as err:
             sys.exit(f"input error: {err}")
-    if workflow.is_main_process:
-        for _w in _caught:
-            print(f"input warning: {_w.message}", file=sys.stderr)
+    for _w in _caught:
+        print(f"input warning: {_w.message}", file=sys.stderr)
+    _LOADS = {k: sorted(set(d["load_mN"])) for k, d in zip(("indentation", "friction"), _inputs)}
 
 # the fit's outputs are read by later rules: a damaged one (truncated, edited) stops the run here
 # with the file to delete, instead of being served as up to date (its mtime may still look fine)
-if all(Path(f).exists() for f in ("results/fit/per_load.csv", "results/fit/material.json")):
+if workflow.is_main_process and all(Path(f).exists() for f in ("results/fit/per_load.csv",
+                                                               "results/fit/material.json")):
     try:
         read_fit("results/fit/per_load.csv", "results/fit/material.json")
     except DataError as err:
         sys.exit(f"output error: {err}")
+
+
+def data_loads(kind):
+    """The loads [mN] of the run's dataset `kind` (indentation or friction). In real-data mode a
+    job's process (which skips the validation above) reads them from the file when asked."""
+    if kind not in _LOADS:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", DataWarning)  # reported once, by the validation
+            reader = read_indentation if kind == "indentation" else read_friction
+            _LOADS[kind] = sorted(set(reader(DATA[kind])["load_mN"]))
+    return _LOADS[kind]
+
+
+def legend(kind):
+    """The colours of the loads in words, for the report captions (the notebooks draw the same palette)."""
+    caption = {"caption": INDENTATION_CAPTION_COLOURS} if kind == "indentation" else {}
+    return describe_palette(load_palette(data_loads(kind), **caption))
 
 
 def remove_partial_files():
@@ -60,64 +91,40 @@ def remove_partial_files():
 
 
 FIELD_PE = [f"{pe:g}" for pe in config["model"]["field_pe"]]
-# permeability from sliding (issue 15); the section is optional
-SLIDING = {"friction": "none", "noise_ab_um": [0.5, 2.0], **config.get("sliding", {})}
 
-# notebook name -> {papermill parameter: input path}; outputs png/pdf are added by notebook_parameters
-FIT = {"per_load_csv": "results/fit/per_load.csv", "material_json": "results/fit/material.json"}
-
-
-def _fields(pe, prefix=""):
-    d = f"results/model/fields_pe{pe:g}"
-    return {f"{prefix}{t}_{ext}": f"{d}/{t}.{ext}" for t, ext in
-            (("grid", "csv"), ("line", "csv"), ("profile", "csv"), ("meta", "json"))}
-
-
-SCENES = {role: f"results/scenes/{role}.npz" for role in SCENE_ROLES}
 TABLES = {"friction_power_laws_csv": "results/tables/friction_power_laws.csv",
           "friction_guides_csv": "results/tables/friction_guides.csv",
           "incompressible_bounds_csv": "results/tables/incompressible_bounds.csv",
           "zeta_trend_csv": "results/tables/zeta_trend.csv",
           "peclet_power_law_csv": "results/tables/peclet_power_law.csv"}
 
-NOTEBOOKS = {
-    "fig01_setup": {},
-    "fig02_friction_velocity": {"friction_csv": DATA["friction"],
-                                "guides_csv": TABLES["friction_guides_csv"]},
-    "fig03_cavitation": {"scene_npz": SCENES["cavitation"]},
-    "fig04_contact_images": {"scene_low_npz": SCENES["contact_low"], "scene_high_npz": SCENES["contact_high"]},
-    "fig05_contact_shape": {"friction_csv": DATA["friction"], "per_load_csv": FIT["per_load_csv"],
-                            "power_laws_csv": TABLES["friction_power_laws_csv"], "scene_npz": SCENES["shape_inset"],
-                            "zeta_trend_csv": TABLES["zeta_trend_csv"]},
-    "fig06_peclet_collapse": {"peclet_csv": "results/peclet.csv", "branch_csv": "results/model/branch.csv",
-                              "power_law_csv": TABLES["peclet_power_law_csv"],
-                              "bounds_csv": TABLES["incompressible_bounds_csv"]},
-    "fig07_contact_simulations": {**_fields(1.0, "pe1_"), **_fields(30.0, "pe30_")},
-    "figS1_indentation": {"indentation_csv": DATA["indentation"], **FIT},
-    "figS2_branch": {"branch_csv": "results/model/branch.csv"},
-    "figS3_stress_map": _fields(30.0),
-    "figS4_profiles": _fields(30.0),
-    "figK_sliding_kappa": {"friction_csv": DATA["friction"], **FIT, "sliding_csv": "results/fit/sliding.csv", "comparison_csv": "results/fit/sliding_vs_indentation.csv"},
-}
+# the figure notebooks and what each is passed (papermill parameters): data, workflow/notebooks.yaml
+NOTEBOOKS = read_registry(Path(workflow.basedir) / "workflow" / "notebooks.yaml")
 
-# notebook name -> {papermill parameter: set-up value from the config} (not files: no rule input)
-_material = {"R_m": config["material"]["R_m"], "e0_m": config["material"]["e0_m"]}
-NOTEBOOK_VALUES = {
-    "fig01_setup": _material,
-    "fig06_peclet_collapse": {"alpha0": config["friction"]["alpha0"], "synthetic": config["synthetic"]},
-    "figS1_indentation": {"R_m": config["material"]["R_m"]},
-}
 
-# the colours of the loads in words, for the report captions (the notebooks draw the same palette)
-LEGEND = {"friction": describe_palette(load_palette(LOADS["friction"])),
-          "indentation": describe_palette(load_palette(LOADS["indentation"], caption=INDENTATION_CAPTION_COLOURS))}
+def _registry_path(path):
+    """A registry input: "{indentation}" and "{friction}" stand for the run's datasets."""
+    return DATA[path[1:-1]] if path in ("{indentation}", "{friction}") else path
+
+
+def _config_value(key):
+    value = config
+    for part in key.split("."):
+        value = value[part]
+    return value
+
+
+#: notebook name -> {papermill parameter: input file}
+NOTEBOOK_INPUTS = {name: {param: _registry_path(f) for param, f in nb["inputs"].items()}
+                   for name, nb in NOTEBOOKS.items()}
 
 
 def notebook_parameters(name, output):
-    """The papermill parameters of a figure notebook: its inputs and the figure files it writes
-    (a dict, run by workflow/scripts/run_notebook.py: no shell ever sees these values)."""
-    return dict(NOTEBOOKS[name], **NOTEBOOK_VALUES.get(name, {}), png=output.png, pdf=output.pdf,
-                axes_json=output.axes)
+    """The papermill parameters of a figure notebook: its inputs, its config values and the figure
+    files it writes (a dict, run by workflow/scripts/run_notebook.py: no shell ever sees these values;
+    that script adds the set-up values, read from material.json when the job runs)."""
+    values = {param: _config_value(key) for param, key in NOTEBOOKS[name]["config"].items()}
+    return dict(NOTEBOOK_INPUTS[name], **values, png=output.png, pdf=output.pdf, axes_json=output.axes)
 
 
 BENCHMARKS = ["creep", "fits", "contact", "baselines", "fem", "sliding_fit"]

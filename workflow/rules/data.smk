@@ -8,7 +8,7 @@ rule generate_synthetic:
         truth="data_synthetic/truth.json",
     params:
         seed=config["seed"],
-        material=config["material"],
+        material=setup_from_config(config, truth=True),  # the set-up and the true Ẽ, κ
         loads_mN=config["loads_mN"],
         velocities_mm_s=config["velocities_mm_s"],
         indentation=config["indentation"],

@@ -1,4 +1,6 @@
-# Indentation fits: tau, delta_inf per load; E_tilde and kappa jointly.
+# Indentation fits: tau, delta_inf per load; E_tilde and kappa jointly. The fit takes the set-up
+# (R_m, e0_m) from the config and writes it into material.json with its result: the rules after it
+# read it from there.
 
 
 rule fit_indentation:
@@ -8,8 +10,7 @@ rule fit_indentation:
         per_load="results/fit/per_load.csv",
         material="results/fit/material.json",
     params:
-        R_m=config["material"]["R_m"],
-        e0_m=config["material"]["e0_m"],
+        setup=setup_from_config(config),
         fit_offset=config["indentation"]["fit_offset"],
     conda:
         "../envs/poroslide.yaml"
@@ -21,7 +22,7 @@ rule fit_indentation:
         "../scripts/fit_indentation.py"
 
 
-# Permeability from sliding (issue 15): v_c, a0 per load and Ẽ, κ jointly from the steady contact shape
+# Permeability from sliding: v_c, a0 per load and Ẽ, κ jointly from the steady contact shape
 # (a, b) of the friction data, and their comparison with the indentation fit.
 rule fit_sliding:
     input:
@@ -32,9 +33,7 @@ rule fit_sliding:
         sliding="results/fit/sliding.csv",
         comparison="results/fit/sliding_vs_indentation.csv",
     params:
-        R_m=config["material"]["R_m"],
-        e0_m=config["material"]["e0_m"],
-        mode=SLIDING["friction"],
+        mode=config["sliding"]["friction"],
         alpha0=config["friction"]["alpha0"],
     conda:
         "../envs/poroslide.yaml"

@@ -4,7 +4,7 @@
 # The branch's points in model.branch_jobs jobs (default 1: one job takes ~3 s): each traces the
 # branch (~0.9 s) and computes lift, J and friction for its slice of the points; the parts are then
 # joined. More jobs help only where cores are many and the branch long (a cluster, n_branch ≫ 200).
-BRANCH_JOBS = config["model"].get("branch_jobs", 1)
+BRANCH_JOBS = config["model"]["branch_jobs"]
 
 
 rule solve_branch_part:

@@ -10,7 +10,7 @@ rule fit_replicate:
         first=r"\d+",
         last=r"\d+",
     params:
-        material=config["material"],
+        material=setup_from_config(config, truth=True),
         loads_mN=config["loads_mN"],
         indentation=config["indentation"],
         noise_a_um=config["replicates"]["noise_a_um"],

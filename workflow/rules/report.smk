@@ -15,8 +15,6 @@ rule figure_tables:
         incompressible_bounds=TABLES["incompressible_bounds_csv"],
         zeta_trend=TABLES["zeta_trend_csv"],
     params:
-        R_m=config["material"]["R_m"],
-        e0_m=config["material"]["e0_m"],
         # how well a and b are measured: the pixel of the images, or 3 sigma of the synthetic noise on them
         radius_resolution_um=(3 * config["friction"]["noise_ab_um"] if config["synthetic"]
                               and config["friction"]["radii"] == "noise" else config["scenes"]["pixel_um"]),
@@ -38,6 +36,7 @@ rule report_tables:
         material=rules.fit_indentation.output.material,
         peclet=rules.compute_peclet.output.peclet,
         branch=rules.solve_branch.output.branch,
+        sliding_paper=rules.sliding_paper.output.table,
         coverage=rules.collect_replicates.output.coverage,
         baselines="results/benchmarks/baselines.csv",
         contact_bench="results/benchmarks/contact.csv",

@@ -1,6 +1,7 @@
 # Contact images rendered from the model for the figures (paper Figs. 3, 4 and the inset of 5),
-# with the fitted material (so that real-data runs, which have no truth, render them too), at
-# loads and velocities chosen from the data unless the config's scenes.figures fixes them.
+# with the set-up and the fitted material, both from material.json (so that real-data runs, which
+# have no truth, render them too), at loads and velocities chosen from the data unless the config's
+# scenes.figures fixes them.
 
 
 rule choose_scenes:
@@ -10,10 +11,8 @@ rule choose_scenes:
     output:
         choice="results/scenes/choice.json",
     params:
-        R_m=config["material"]["R_m"],
-        e0_m=config["material"]["e0_m"],
-        figures=config["scenes"].get("figures", {}),
-        cavitation_loads_mN=config.get("cavitation_loads_mN", []),
+        figures=config["scenes"]["figures"],
+        cavitation_loads_mN=config["cavitation_loads_mN"],
         cavitation_MPa=config["scenes"]["cavitation_MPa"],
         rtol=config["model"]["rtol"],
     conda:
@@ -35,8 +34,6 @@ rule render_scene:
     wildcard_constraints:
         role="|".join(SCENE_ROLES),
     params:
-        R_m=config["material"]["R_m"],
-        e0_m=config["material"]["e0_m"],
         scenes=config["scenes"],
         rtol=config["model"]["rtol"],
         seed=config["seed"],

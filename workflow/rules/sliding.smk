@@ -1,4 +1,4 @@
-# Permeability from sliding (issue 15): the paper's friction peaks read as v_c, and the calibration
+# Permeability from sliding: the paper's friction peaks read as v_c, and the calibration
 # of the sliding fit (coverage of v_c and κ over replicate noisy copies of one clean dataset).
 
 
@@ -20,13 +20,13 @@ rule sliding_replicates:
         replicates="results/sliding/replicates.csv",
         coverage="results/sliding/coverage.csv",
     params:
-        material=config["material"],
+        material=setup_from_config(config, truth=True),
         loads_mN=config["loads_mN"],
         velocities_mm_s=config["velocities_mm_s"],
         n=config["replicates"]["n"],
-        noise_ab_um=SLIDING["noise_ab_um"],
+        noise_ab_um=config["sliding"]["noise_ab_um"],
         noise_Ft_rel=config["friction"]["noise_Ft_rel"],
-        mode=SLIDING["friction"],
+        mode=config["sliding"]["friction"],
         alpha0=config["friction"]["alpha0"],
         friction=config["friction"],
         rtol=config["model"]["rtol"],

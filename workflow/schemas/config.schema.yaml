@@ -1,10 +1,13 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >-
   poroslide workflow configuration. Types are strict: integer means a YAML integer (200, not 200.0),
-  number a YAML float or integer (write 5.0e-6: YAML reads 5e-6 as text).
+  number a YAML float or integer (write 5.0e-6: YAML reads 5e-6 as text). An optional key's
+  `default` is what its absence means: poroslide.pipeline.config.validate fills it in, so the
+  workflow reads every key directly (workflow/config.yaml sets most of them anyway).
 type: object
 additionalProperties: false
-required: [synthetic, seed, material, loads_mN, velocities_mm_s, indentation, friction, scenes, model, benchmarks]
+required: [synthetic, seed, material, loads_mN, velocities_mm_s, indentation, friction, scenes, model, replicates,
+           benchmarks]
 definitions:
   positive: {type: number, exclusiveMinimum: 0}
   nonnegative: {type: number, minimum: 0}
@@ -14,8 +17,8 @@ definitions:
     type: object
     additionalProperties: false
     properties:
-      load_mN: {$ref: "#/definitions/positive_or_null"}
-      v_mm_s: {$ref: "#/definitions/positive_or_null"}
+      load_mN: {$ref: "#/definitions/positive_or_null", default: null}
+      v_mm_s: {$ref: "#/definitions/positive_or_null", default: null}
 properties:
   synthetic: {type: boolean}
   seed: {type: integer, minimum: 0}
@@ -23,9 +26,10 @@ properties:
     description: real-data mode only (synthetic false); beyond the schema, see poroslide.pipeline.config.validate
     type: object
     additionalProperties: false
+    default: {}
     properties:
-      indentation: {type: [string, "null"]}
-      friction: {type: [string, "null"]}
+      indentation: {type: [string, "null"], default: null}
+      friction: {type: [string, "null"], default: null}
   material:
     description: >-
       SI units; plausible magnitudes checked in poroslide.pipeline.config.PLAUSIBLE. With synthetic
@@ -44,7 +48,9 @@ properties:
     uniqueItems: true
     items: {$ref: "#/definitions/positive"}
   cavitation_loads_mN:
+    description: the loads of the cavitation scene of Fig. 3 (its largest); empty, the largest data load
     type: array
+    default: []
     uniqueItems: true
     items: {$ref: "#/definitions/positive"}
   velocities_mm_s:
@@ -73,8 +79,10 @@ properties:
       noise_ab_um: {$ref: "#/definitions/nonnegative"}
       alpha0: {$ref: "#/definitions/nonnegative"}
       near_vc:
+        description: synthetic only; n more velocities per load log-spaced over [v_c/span, v_c span] (n 0, none)
         type: object
         additionalProperties: false
+        default: {n: 0, span: 3.0}
         required: [n, span]
         properties:
           n: {type: integer, minimum: 0}
@@ -108,10 +116,12 @@ properties:
   sliding:
     type: object
     additionalProperties: false
+    default: {}
     properties:
-      friction: {enum: [none, circular, extension]}
+      friction: {enum: [none, circular, extension], default: none}
       noise_ab_um:
         type: array
+        default: [0.5, 2.0]
         minItems: 1
         uniqueItems: true
         items: {$ref: "#/definitions/positive"}
@@ -124,19 +134,22 @@ properties:
       cavitation_MPa: {$ref: "#/definitions/positive"}
       crescent_gap_nm: {$ref: "#/definitions/positive"}
       figures:
+        description: the scenes of Figs. 3, 4 and the inset of 5; a null load or velocity is chosen from the data
         type: object
         additionalProperties: false
+        default: {}
         properties:
-          cavitation: {$ref: "#/definitions/scene"}
-          contact_low: {$ref: "#/definitions/scene"}
-          contact_high: {$ref: "#/definitions/scene"}
+          cavitation: {$ref: "#/definitions/scene", default: {}}
+          contact_low: {$ref: "#/definitions/scene", default: {}}
+          contact_high: {$ref: "#/definitions/scene", default: {}}
           shape_inset:
             type: object
             additionalProperties: false
+            default: {}
             properties:
-              load_mN: {$ref: "#/definitions/positive_or_null"}
-              v_mm_s: {$ref: "#/definitions/positive_or_null"}
-              v_over_vc: {$ref: "#/definitions/positive"}
+              load_mN: {$ref: "#/definitions/positive_or_null", default: null}
+              v_mm_s: {$ref: "#/definitions/positive_or_null", default: null}
+              v_over_vc: {$ref: "#/definitions/positive", default: 20.0}
   benchmarks:
     type: object
     additionalProperties: false

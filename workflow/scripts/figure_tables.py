@@ -1,5 +1,6 @@
 """Rule figure_tables: the power laws the figures draw (Fig. 2 guides and peaks, Fig. 5 arrows; Fig. 6 fit below
-Pe = 1) and the incompressible-layer bound on a/a0 per data load (Fig. 6; fitted Ẽ)."""
+Pe = 1) and the incompressible-layer bound on a/a0 per data load (Fig. 6; the set-up and the fitted Ẽ from
+material.json)."""
 import sys
 
 import pandas as pd
@@ -18,8 +19,8 @@ paper_peaks = {round(F * 1e3, 9): v * 1e3 for F, v in zip(paper.LOADS, paper.V_P
 guides = friction_guides(peclet, paper_peaks)
 io.write_csv(guides, snakemake.output.friction_guides)
 pe = peclet_power_law(peclet)
-fit = io.read_result_json(snakemake.input.material, keys=io.FIT_MATERIAL_KEYS, rule="fit_indentation")
-bounds = incompressible_bounds(snakemake.params.R_m, snakemake.params.e0_m, fit["E_tilde_Pa"], sorted(peclet.load_mN.unique()))
+fit = io.read_material(snakemake.input.material)
+bounds = incompressible_bounds(fit["R_m"], fit["e0_m"], fit["E_tilde_Pa"], sorted(peclet.load_mN.unique()))
 io.write_csv(bounds, snakemake.output.incompressible_bounds)
 trend = zeta_trend(pd.read_csv(snakemake.input.friction), snakemake.params.radius_resolution_um)
 io.write_csv(trend, snakemake.output.zeta_trend)

@@ -1,4 +1,5 @@
-"""Rule fit_indentation: per-load and joint fits of the indentation curves.
+"""Rule fit_indentation: per-load and joint fits of the indentation curves, with the config's set-up
+(params.setup: R_m, e0_m), which material.json carries on to the rules after the fit.
 
 A fit that ran but is not usable (success false: τ outside the sampled times, parameters
 not identified, ...) stops the rule with its reason, before anything is written.
@@ -13,7 +14,7 @@ sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 warnings.simplefilter("always")  # degraded fits: one line each in the log
 p = snakemake.params
 df = io.read_indentation(snakemake.input.indentation)
-per_load, material = fit_indentation_table(df, R=p.R_m, e0=p.e0_m, fit_offset=p.fit_offset)
+per_load, material = fit_indentation_table(df, R=p.setup["R_m"], e0=p.setup["e0_m"], fit_offset=p.fit_offset)
 print(per_load.to_string())
 print(material)
 failed = [f"load_mN={io.fmt(r.load_mN)}: {r.message}" for r in per_load.itertuples() if not r.success]

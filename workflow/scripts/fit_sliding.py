@@ -1,4 +1,5 @@
-"""Rule fit_sliding: v_c, a0 per load and Ẽ, κ jointly from the contact shape; comparison with indentation."""
+"""Rule fit_sliding: v_c, a0 per load and Ẽ, κ jointly from the contact shape; comparison with indentation
+(the set-up from material.json)."""
 import sys
 
 from poroslide.friction import alpha_linear
@@ -8,8 +9,9 @@ from poroslide.pipeline.sliding import comparison_table, fit_sliding_table
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 p = snakemake.params
 friction = io.read_friction(snakemake.input.friction)
-table = fit_sliding_table(friction, R=p.R_m, e0=p.e0_m, mode=p.mode, alpha=alpha_linear(p.alpha0))
 per_load, material = io.read_fit(snakemake.input.per_load, snakemake.input.material)
+table = fit_sliding_table(friction, R=material["R_m"], e0=material["e0_m"], mode=p.mode,
+                          alpha=alpha_linear(p.alpha0))
 comparison = comparison_table(table, per_load, material)
 io.write_csv(table, snakemake.output.sliding)
 io.write_csv(comparison, snakemake.output.comparison)

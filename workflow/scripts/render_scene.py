@@ -1,4 +1,5 @@
-"""Rule render_scene: the contact image of one figure scene (load, velocity from choose_scenes; fitted material)."""
+"""Rule render_scene: the contact image of one figure scene (load, velocity from choose_scenes; the set-up and
+the fitted material from material.json), from one solve of its contact."""
 import json
 import sys
 from pathlib import Path
@@ -7,16 +8,15 @@ import poroslide
 from poroslide.incompressible import bound_ratio
 from poroslide.material import Material
 from poroslide.pipeline import io
-from poroslide.pipeline.scene_choice import trailing_min_pressure
+from poroslide.pipeline.scene_choice import min_pressure
 from poroslide.scenes import Camera, measure, render
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 p = snakemake.params
-fit = io.read_result_json(snakemake.input.material, keys=io.FIT_MATERIAL_KEYS, rule="fit_indentation")
 choices = json.loads(Path(snakemake.input.choice).read_text())
 choice = choices[snakemake.wildcards.role]
 suction = choices["cavitation_suction"] if snakemake.wildcards.role == "cavitation" else None
-material = Material.from_config(dict(R_m=p.R_m, e0_m=p.e0_m, **fit))
+material = Material.from_config(io.read_material(snakemake.input.material))
 load_mN, v_mm_s = choice["load_mN"], choice["v_mm_s"]
 sc = material.scales(load_mN * 1e-3)
 contact = poroslide.contact_at_velocity(v_mm_s * 1e-3 / float(sc.v_c), rtol=p.rtol)
@@ -25,7 +25,7 @@ scene = render(contact, a0=float(sc.a0), R=material.R, p0=float(sc.p0), camera=c
                crescent_gap=p.scenes["crescent_gap_nm"] * 1e-9, cavitation_pressure=p.scenes["cavitation_MPa"] * 1e6,
                seed=p.seed)
 meas = measure(scene.image, camera.pixel, material.R)
-min_p = trailing_min_pressure(material, load_mN, v_mm_s, rtol=p.rtol)
+min_p = min_pressure(contact, sc.p0)
 abar_incompressible = float(bound_ratio(material.R, material.e0, material.E_tilde, load_mN * 1e-3)[0])
 io.write_npz(snakemake.output.scene, image=scene.image, pixel_m=camera.pixel, a_m=scene.a, b_m=scene.b,
              a_measured_m=meas.a, b_measured_m=meas.b, crescent_measured=meas.crescent, cavity=scene.cavity,

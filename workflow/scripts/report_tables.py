@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 
 from poroslide.pipeline import io, report
-from poroslide.pipeline.claims import claims_table
+from poroslide.pipeline.claims import claims_from_files
 from poroslide.pipeline.hardcases import hard_cases
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
@@ -18,10 +18,12 @@ per_load, friction = pd.read_csv(i.per_load), io.read_friction(i.friction)
 branch, peclet = pd.read_csv(i.branch), pd.read_csv(i.peclet)
 middle_load_N = float(np.median(snakemake.params.loads_mN)) * 1e-3
 tables = {
-    "hard_cases": hard_cases(R=m["R_m"], e0=m["e0_m"], E_tilde=m["E_tilde_Pa"], kappa=m["kappa_m4_per_N_s"],
+    # the set-up from the fit's material.json; Ẽ and κ the truth (params.material)
+    "hard_cases": hard_cases(R=fit["R_m"], e0=fit["e0_m"], E_tilde=m["E_tilde_Pa"], kappa=m["kappa_m4_per_N_s"],
                              Fn=middle_load_N),
-    "claims": claims_table(truth=truth, per_load=per_load, material_fit=fit, friction=friction, branch=branch,
-                           peak=report.friction_peak(pd.read_csv(i.contact_bench))),
+    "claims": claims_from_files(truth=i.truth, per_load=i.per_load, material=i.material, friction=i.friction,
+                                peclet=i.peclet, branch=i.branch, sliding_paper=i.sliding_paper,
+                                contact_bench=i.contact_bench),
     "coverage": report.coverage_summary(pd.read_csv(i.coverage)),
     "recovered": report.recovered_table(truth, per_load, fit),
     "peclet_check": report.peclet_check(peclet, truth),

@@ -29,8 +29,10 @@ def fit_indentation_table(df: pd.DataFrame, *, R: float, e0: float, fit_offset: 
         E_tilde_Pa, E_tilde_se_Pa, kappa_m4_per_N_s, kappa_se_m4_per_N_s, rms_a_m, dof,
         success, status, message (the fit's health, `poroslide.fitting.STATUS`).
     material : dict
-        The joint fit: E_tilde_Pa, E_tilde_se_Pa, kappa_m4_per_N_s, kappa_se_m4_per_N_s,
-        corr_E_kappa, and diagnostics (rms_a_m, dof, nfev, status, message, per-load τ).
+        The set-up the fit used, R_m = `R` and e0_m = `e0` [m], and the joint fit: E_tilde_Pa,
+        E_tilde_se_Pa, kappa_m4_per_N_s, kappa_se_m4_per_N_s, corr_E_kappa, and diagnostics
+        (rms_a_m, dof, nfev, status, message, per-load τ). The workflow writes it as
+        results/fit/material.json, the one file the rules after the fit read the set-up from.
     """
     curves, rows = [], []
     for load, g in df.groupby("load_mN", sort=True):
@@ -45,6 +47,7 @@ def fit_indentation_table(df: pd.DataFrame, *, R: float, e0: float, fit_offset: 
                          status=f.status, message=f.message))
     j = fit_joint(curves, R=R, e0=e0, fit_offset=fit_offset)
     material = dict(
+        R_m=float(R), e0_m=float(e0),  # the set-up, for the rules after the fit
         E_tilde_Pa=j.E_tilde, E_tilde_se_Pa=j.E_tilde_se, kappa_m4_per_N_s=j.kappa, kappa_se_m4_per_N_s=j.kappa_se,
         corr_E_kappa=j.corr_E_kappa, rms_a_m=j.rms, dof=j.dof, nfev=j.nfev, status=j.status, message=j.message,
         success=j.success, fit_offset=fit_offset,

@@ -18,10 +18,20 @@ and ``--config`` values) and `validate` requires ``material.R_m`` and
 ``material.e0_m`` among them; ``inputs`` given while ``synthetic`` is true is an
 error (a real-data config that forgot ``synthetic: false`` would otherwise analyse
 synthetic data).
+
+Defaults live in the schema (``default``): `validate` fills them into the configuration, so
+the workflow reads every key as ``config[...]``, present or not in the user's files.
+
+The set-up of the experiment (the sphere radius R and the film thickness e0) reaches the
+rules in one form: `setup_from_config` for what runs before the indentation fit (the
+validation of the input files, the fit itself, the synthetic data and replicate studies); the
+fit writes it into ``results/fit/material.json`` with its result, and every rule after it reads
+it from there (`poroslide.pipeline.io.read_material`).
 """
 
 from __future__ import annotations
 
+import copy
 from pathlib import Path
 
 import numpy as np
@@ -94,8 +104,40 @@ def _schema_message(err) -> str:
     return f"config: {where}: {err.message}"
 
 
+#: The set-up of the experiment [m] (config section ``material``), known before any fit.
+SETUP_KEYS = ("R_m", "e0_m")
+#: What synthetic data are drawn with besides the set-up: the true material (config ``material``).
+TRUTH_KEYS = ("E_tilde_Pa", "kappa_m4_per_N_s")
+
+
+def setup_from_config(config: dict, *, truth: bool = False) -> dict:
+    """The set-up {R_m, e0_m} [m] from a validated config, for what runs before the indentation fit
+    writes it into ``material.json``; with `truth`, also the synthetic material's Ẽ and κ (the keys
+    of `poroslide.material.Material.from_config`)."""
+    keys = SETUP_KEYS + (TRUTH_KEYS if truth else ())
+    return {k: config["material"][k] for k in keys}
+
+
+def _with_defaults(validator_class):
+    """`validator_class` that also fills in each absent property's schema ``default`` (a copy)
+    before it validates the properties, nested ones included."""
+    import jsonschema
+
+    properties = validator_class.VALIDATORS["properties"]
+
+    def fill_then_validate(validator, props, instance, schema):
+        if validator.is_type(instance, "object"):
+            for name, sub in props.items():
+                if "default" in sub and name not in instance:
+                    instance[name] = copy.deepcopy(sub["default"])
+        yield from properties(validator, props, instance, schema)
+
+    return jsonschema.validators.extend(validator_class, {"properties": fill_then_validate})
+
+
 def validate(config: dict, schema_path, user: dict | None = None) -> dict:
-    """Check `config` against the schema and the rules below; return it unchanged.
+    """Check `config` against the schema and the rules below; fill in the schema's defaults
+    (in place) and return it.
 
     `user` holds the settings the user wrote (``--configfile`` files and ``--config``
     merged, without the workflow's defaults); None means `config` is all the user's.
@@ -113,7 +155,7 @@ def validate(config: dict, schema_path, user: dict | None = None) -> dict:
     schema = yaml.safe_load(Path(schema_path).read_text())
     base = jsonschema.Draft202012Validator
     strict = jsonschema.validators.extend(base, type_checker=base.TYPE_CHECKER.redefine("integer", _integer))
-    validator = strict(schema)
+    validator = _with_defaults(strict)(schema)
     errors = sorted(validator.iter_errors(config), key=lambda e: (len(e.absolute_path), list(map(str, e.absolute_path))))
     if errors:
         raise ConfigError(_schema_message(errors[0]))
@@ -128,8 +170,8 @@ def validate(config: dict, schema_path, user: dict | None = None) -> dict:
     if (np.diff(v) <= 0).any():
         raise ConfigError(f"config: velocities_mm_s must be strictly increasing, got {config['velocities_mm_s']!r}")
     _check_magnitudes(config)
-    inputs = config.get("inputs") or {}
-    given = [k for k in ("indentation", "friction") if inputs.get(k)]
+    inputs = config["inputs"]
+    given = [k for k in ("indentation", "friction") if inputs[k]]
     if config["synthetic"] and given:
         raise ConfigError(f"config: inputs.{given[0]} is given but synthetic is true: add synthetic: false to analyse "
                           f"your files (or remove inputs to run on synthetic data)")
@@ -143,7 +185,7 @@ def validate(config: dict, schema_path, user: dict | None = None) -> dict:
             raise ConfigError(f"config: material.{key} must be given in your config file when synthetic is false (the "
                               f"default, {config['material'][key]!r} m, is the paper's set-up, not yours)")
     for key in ("indentation", "friction"):
-        p = inputs.get(key)
+        p = inputs[key]
         if not p:
             raise ConfigError(f"config: inputs.{key} must name a CSV file when synthetic is false")
         if not Path(p).exists():
@@ -155,7 +197,7 @@ def validate(config: dict, schema_path, user: dict | None = None) -> dict:
 
 def _check_magnitudes(config):
     for (section, key), (lo, hi, unit, why) in PLAUSIBLE.items():
-        x = config.get(section, {}).get(key)
+        x = config[section].get(key)  # E_tilde_Pa, kappa_m4_per_N_s: only in synthetic mode
         if x is not None and not lo <= x <= hi:
             raise ConfigError(f"config: {section}.{key} = {x!r} {unit} is outside the plausible range [{lo:g}, {hi:g}] "
                               f"{unit}: {why}")
@@ -169,7 +211,7 @@ def _check_synthetic_material(config):
     from ..material import Material
 
     m = Material.from_config(config["material"])
-    loads = np.asarray(config["loads_mN"] + config.get("cavitation_loads_mN", []), float)
+    loads = np.asarray(config["loads_mN"] + config["cavitation_loads_mN"], float)
     sc = m.scales(loads * 1e-3)
     k = int(np.argmax(loads))
     if sc.delta_inf[k] >= m.e0:

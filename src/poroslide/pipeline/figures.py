@@ -3,7 +3,9 @@
 Colours and axes follow the data: `load_palette` gives each load of a run its colour (the paper's
 caption colours only when the loads are the paper's, `poroslide.paper.LOADS`), `limits` gives axes
 that contain the data, and `write_extent` records, per axes, its limits and the range of the data
-points drawn in it (the workflow test checks that no point falls outside).
+points drawn in it (the workflow test checks that no point falls outside). The notebooks reach
+`style`, `save` and `write_extent` through their shared preamble and finish, `nbkit.start` and
+`nbkit.finish`.
 
 matplotlib is imported inside the functions, so the library itself does not depend on it.
 """

@@ -24,6 +24,11 @@ Rule outputs that other rules read (the fit's ``per_load.csv`` and
 and `read_result_json`, which check their schema and finiteness; a truncated or
 damaged output stops the run with a `DataError` that names the file to delete
 and the rule that rebuilds it, instead of being served as valid.
+
+The fit's ``material.json`` is also the one source of the set-up for the rules after
+the fit: it carries R_m and e0_m (`SETUP_KEYS`, the config's, with which it fitted) beside
+the fitted Ẽ and κ, so that `read_material` gives all four
+(`poroslide.material.Material.from_config` reads them).
 """
 
 from __future__ import annotations
@@ -290,7 +295,9 @@ def read_result_json(path, *, keys, rule) -> dict:
     if not isinstance(obj, dict):
         raise DataError(f"{path}: damaged output of rule {rule} (not a JSON object); {_rebuild(path, rule)}")
     for k in keys:
-        v = obj.get(k)
+        if k not in obj:
+            raise DataError(f"{path}: damaged or stale output of rule {rule} (no {k}); {_rebuild(path, rule)}")
+        v = obj[k]
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
             raise DataError(f"{path}: damaged output of rule {rule} ({k} is {v!r}, not a finite number); "
                             f"{_rebuild(path, rule)}")
@@ -324,10 +331,18 @@ def read_result_csv(path, *, columns, rule) -> pd.DataFrame:
     return df
 
 
-#: What the fit writes and the rules after it read.
-FIT_MATERIAL_KEYS = ("E_tilde_Pa", "E_tilde_se_Pa", "kappa_m4_per_N_s", "kappa_se_m4_per_N_s")
+#: The set-up [m] in the fit's material.json: the sphere radius and the film thickness the fit used.
+SETUP_KEYS = ("R_m", "e0_m")
+#: What the fit writes in material.json and the rules after it read: the set-up and the joint fit.
+FIT_MATERIAL_KEYS = SETUP_KEYS + ("E_tilde_Pa", "E_tilde_se_Pa", "kappa_m4_per_N_s", "kappa_se_m4_per_N_s")
 FIT_PER_LOAD_COLUMNS = ("load_mN", "tau_s", "tau_se_s", "a0_m", "delta_inf_m", "E_tilde_Pa", "kappa_m4_per_N_s")
 REPLICATE_COLUMNS = ("estimate", "se", "truth", "seed", "noise_a_um")
+
+
+def read_material(path) -> dict:
+    """The fit's material.json, checked (`FIT_MATERIAL_KEYS`): the set-up R_m, e0_m and the joint fit
+    (Ẽ, κ, their errors, diagnostics); `poroslide.material.Material.from_config` takes it as it is."""
+    return read_result_json(path, keys=FIT_MATERIAL_KEYS, rule="fit_indentation")
 
 
 def read_fit(per_load_path, material_path, loads_mN=None):
@@ -335,7 +350,7 @@ def read_fit(per_load_path, material_path, loads_mN=None):
     data when `loads_mN` is given): (per_load DataFrame, material dict)."""
     rule = "fit_indentation"
     per_load = read_result_csv(per_load_path, columns=FIT_PER_LOAD_COLUMNS, rule=rule)
-    material = read_result_json(material_path, keys=FIT_MATERIAL_KEYS, rule=rule)
+    material = read_material(material_path)
     fitted = sorted(per_load["load_mN"])
     joint = sorted(float(r["load_mN"]) for r in material.get("per_load", []) if isinstance(r, dict) and "load_mN" in r)
     expected = sorted(set(loads_mN)) if loads_mN is not None else joint

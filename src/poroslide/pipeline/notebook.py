@@ -15,6 +15,9 @@ The HTML is a report, not a dump of cells (nbconvert's own mechanisms only):
 - the page loads no script at all: the ``lab`` template's require.js, MathJax and mermaid
   loaders are left out (`TEMPLATE`), its CSS is inlined and figures are embedded as data URIs.
   The notebooks write their text in Unicode (Ẽ, κ, v⁻⁰·⁶), so there is no math to typeset.
+
+What the workflow passes each figure notebook is data, ``workflow/notebooks.yaml``, read by
+`read_registry` (the rules and the tests read the same file).
 """
 
 from __future__ import annotations
@@ -25,7 +28,7 @@ import sys
 from contextlib import contextmanager
 from pathlib import Path
 
-from .io import atomic_path
+from .io import SETUP_KEYS, atomic_path, read_material
 
 #: Cells removed from the HTML (they stay in the executed notebook).
 HIDDEN_TAGS = ("parameters", "injected-parameters", "remove-cell")
@@ -38,8 +41,46 @@ TEMPLATE = """{%- extends 'lab/index.html.j2' -%}
 """
 
 
+#: The sections of a notebook's entry in the registry (workflow/notebooks.yaml).
+REGISTRY_SECTIONS = ("inputs", "setup", "config")
+
+
 class NotebookError(RuntimeError):
     """A notebook failed to run (the message names it and the failing cell's error)."""
+
+
+def read_registry(path) -> dict[str, dict]:
+    """The figure notebooks' registry (``workflow/notebooks.yaml``): notebook name → {inputs:
+    {papermill parameter: file}, setup: [papermill parameter read from the fit's material.json],
+    config: {papermill parameter: dotted config key}}, each section present (empty if not given).
+
+    Raises ValueError naming the file and notebook for an unknown section or a set-up parameter
+    that material.json does not hold (`poroslide.pipeline.io.SETUP_KEYS`).
+    """
+    import yaml
+
+    raw = yaml.safe_load(Path(path).read_text(encoding="utf-8")) or {}
+    registry = {}
+    for name, entry in raw.items():
+        entry = entry or {}
+        unknown = sorted(set(entry) - set(REGISTRY_SECTIONS))
+        if unknown:
+            raise ValueError(f"{path}: {name}: unknown section(s) {', '.join(unknown)}; allowed: "
+                             f"{', '.join(REGISTRY_SECTIONS)}")
+        setup = list(entry.get("setup") or [])
+        if not set(setup) <= set(SETUP_KEYS):
+            raise ValueError(f"{path}: {name}: setup holds {sorted(set(setup) - set(SETUP_KEYS))}; material.json "
+                             f"holds the set-up {', '.join(SETUP_KEYS)}")
+        registry[name] = dict(inputs=dict(entry.get("inputs") or {}), setup=setup,
+                              config=dict(entry.get("config") or {}))
+    return registry
+
+
+def setup_parameters(material_json, names) -> dict:
+    """The papermill parameters `names` (of `SETUP_KEYS`) with their values from the fit's
+    material.json (checked by `poroslide.pipeline.io.read_material`)."""
+    material = read_material(material_json)
+    return {name: material[name] for name in names}
 
 
 def html_exporter():

@@ -160,3 +160,31 @@ def auto(df, digits: int = 4, **kwargs):
     if not isinstance(df.index, pd.RangeIndex):
         df = df.reset_index()
     return for_people(df, {c: header(c) for c in df.columns}, digits=digits, **kwargs)
+
+
+#: The regimes of Fₜ(v) whose exponent the rule `figure_tables` fits (`poroslide.pipeline.regimes`).
+REGIMES = ("rising", "falling")
+
+
+def ft_exponent(guides, regime: str) -> dict:
+    """The exponent k of Fₜ ∝ v^k over one friction regime ("rising": the points at Pe < 1;
+    "falling": the points past each load's largest Fₜ), its standard error and the number of
+    points, read from the table the rule `figure_tables` wrote (results/tables/friction_guides.csv,
+    a DataFrame with one row per load, its index or a column ``load_mN``).
+
+    This is the one estimate of these exponents (`regimes.friction_guides`: one slope shared by
+    the loads and a prefactor per load, least squares in ln–ln, SE from the residual scatter);
+    Fig. 2 and the claims quote it from here rather than refit. NaN (and the points counted)
+    where the regime has too few points for the fit."""
+    if regime not in REGIMES:
+        raise ValueError(f"ft_exponent: regime is one of {', '.join(REGIMES)}, not {regime!r}")
+    k = np.asarray(guides[f"exponent_{regime}"], float)
+    se = np.asarray(guides[f"exponent_{regime}_se"], float)
+    n = np.asarray(guides[f"n_{regime}"], float)
+    fitted = np.isfinite(k)
+    if fitted.any() and (np.ptp(k[fitted]) > 0 or np.ptp(se[fitted]) > 0):
+        raise ValueError(f"ft_exponent: the {regime} exponent is not one slope shared by the loads: {k[fitted]}")
+    return dict(exponent=float(k[fitted][0]) if fitted.any() else np.nan,
+                se=float(se[fitted][0]) if fitted.any() else np.nan,
+                n=int(n[fitted].sum()) if fitted.any() else int(np.nansum(n)),
+                n_loads=int(fitted.sum()))

@@ -1,0 +1,87 @@
+"""`Run`: one run's products as the workflow wrote them (truth, fits, friction data, Péclet table, branch,
+the paper's peaks read as v_c, the benchmark's friction peak) and the quantities several claims share."""
+
+from __future__ import annotations
+
+import json
+from functools import cached_property
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ...indentation import static_scales
+from .. import io
+from ..regimes import regime_points
+from ..report import friction_peak, friction_power_laws
+from .compute import PAPER_LOADS_MN
+from .verdicts import fmt
+
+
+class Run:
+    """The products of one run that the claims read, as the workflow wrote them (none is recomputed from
+    the others); the quantities several claims share (regimes, power laws, extremes) are derived from
+    them on first use.
+
+    `loads` are the run's own loads [mN] (of its indentation fits); `pe` is the Péclet table
+    (results/peclet.csv), `sliding_paper` the paper's friction peaks read as v_c
+    (results/fit/sliding_paper.csv), `peak` the benchmark's friction maximum (or None)."""
+
+    def __init__(self, *, truth: dict, per_load: pd.DataFrame, material_fit: dict, friction: pd.DataFrame,
+                 peclet: pd.DataFrame, branch: pd.DataFrame, sliding_paper: pd.DataFrame,
+                 peak: dict | None = None):
+        self.truth, self.fit, self.friction, self.pe = truth, material_fit, friction, peclet
+        self.per_load = per_load.sort_values("load_mN")
+        self.sliding_paper, self.peak = sliding_paper, peak
+        self.R, self.e0 = truth["R_m"], truth["e0_m"]
+        self.E, self.kappa = truth["E_tilde_Pa"], truth["kappa_m4_per_N_s"]
+        alpha0 = float(truth.get("alpha0", 0.0))
+        # the synthetic data's closure and the branch's
+        self.closure = "α ≡ 0" if alpha0 == 0 else f"α = {alpha0:g}(1 − ζ)"
+        self.loads = np.sort(self.per_load.load_mN.to_numpy(float))
+        self.load_names = fmt(self.loads, "mN", digits=None)
+        self.branch = branch[branch.success.astype(bool)].sort_values("pe").reset_index(drop=True)
+
+    @classmethod
+    def from_files(cls, *, truth, per_load, material, friction, peclet, branch, sliding_paper,
+                   contact_bench=None) -> "Run":
+        """The run whose products are at these paths (contact_bench: the benchmark table with the friction
+        peak, or None)."""
+        peak = None if contact_bench is None else friction_peak(pd.read_csv(contact_bench))
+        return cls(truth=json.loads(Path(truth).read_text()), per_load=pd.read_csv(per_load),
+                   material_fit=json.loads(Path(material).read_text()), friction=io.read_friction(friction),
+                   peclet=pd.read_csv(peclet), branch=pd.read_csv(branch),
+                   sliding_paper=pd.read_csv(sliding_paper), peak=peak)
+
+    def scales(self, Fn):
+        """The static scales of the run's set-up (the truth's R, e0, Ẽ, κ) at load(s) Fn [N]."""
+        return static_scales(self.R, self.e0, self.E, self.kappa, Fn)
+
+    def loads_note(self, template: str = " at {}") -> str:
+        """The run's loads in `template` when they are not the paper's (values per load then need their
+        loads named), else nothing."""
+        same = len(self.loads) == len(PAPER_LOADS_MN) and np.allclose(self.loads, PAPER_LOADS_MN, rtol=1e-12)
+        return "" if same else template.format(self.load_names)
+
+    @cached_property
+    def regimes(self) -> pd.DataFrame:
+        return regime_points(self.pe)
+
+    @cached_property
+    def laws(self) -> pd.DataFrame:
+        return friction_power_laws(self.friction)
+
+    @cached_property
+    def pe_top(self) -> float:
+        return float(self.pe.Pe.max())
+
+    @cached_property
+    def vbar_peak(self) -> float:
+        """v/v_c of the branch's friction maximum."""
+        return float(self.branch.vbar.iloc[int(np.argmax(self.branch.Ft_over_Fn.to_numpy()))])
+
+    @cached_property
+    def vbar_top(self) -> float:
+        """The largest v/v_c of the friction data (v_c of the truth at each datum's load)."""
+        return float(max(v * 1e-3 / float(self.scales(L * 1e-3).v_c)
+                         for L, v in zip(self.friction.load_mN, self.friction.v_mm_s)))
