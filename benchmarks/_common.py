@@ -10,7 +10,7 @@ import time
 import numpy as np
 import pandas as pd
 
-from poroslide.pipeline import io
+from poroslide.pipeline.workflow import io
 
 
 def best_time(fn, *, repeat: int = 5, min_total: float = 0.05) -> float:

@@ -28,7 +28,7 @@ from pathlib import Path
 import pandas as pd
 
 from _common import parser, write_csv
-from poroslide.pipeline.workflow_cost import dry_run_jobs, job_times, path_text
+from poroslide.pipeline.workflow.jobs import dry_run_jobs, job_times, path_text
 
 ROOT = Path(__file__).resolve().parents[1]
 ENV = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", MPLBACKEND="Agg")

@@ -35,7 +35,7 @@ axes_json = "results/figures/fig01_setup.axes.json"
 import numpy as np
 from matplotlib import patches
 
-from poroslide.pipeline import nbkit
+from poroslide.pipeline.figures import nbkit
 
 plt, _ = nbkit.start()  # nothing to read: the figure is a drawing
 

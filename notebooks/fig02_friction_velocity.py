@@ -35,7 +35,8 @@ axes_json = "results/figures/fig02_friction_velocity.axes.json"
 import numpy as np
 
 from poroslide import paper
-from poroslide.pipeline import figures, nbkit, tables
+from poroslide.pipeline import figures
+from poroslide.pipeline.figures import nbkit, tables
 
 plt, run = nbkit.start(friction_csv=friction_csv, guides_csv=guides_csv)
 df = run.friction
@@ -97,13 +98,13 @@ tables.auto(guides.reset_index()[["load_mN", "v_peak_mm_s", "peak_located", "Pe_
 # **Peaks (arrows).** Each load's peak is the vertex of a parabola in (ln v, ln Fₜ) through its largest
 # Fₜ and two neighbours on each side (`peak_located` = vertex; the largest point where the parabola has
 # no maximum among them; none where the largest Fₜ is at an end of the range), computed by the rule
-# `figure_tables` (`poroslide.pipeline.regimes.peak_vertex`). The table gives Pe at the peak (with the
+# `figure_tables` (`poroslide.pipeline.derived.regimes.peak_vertex`). The table gives Pe at the peak (with the
 # fitted τ and the measured a) and the paper's reading of its Fig. 2 where the load is one of the
 # paper's. In this project's model the friction peak lies above v<sub>c</sub>, at the Pe of the table, not at
 # Pe = 1, and it rests on this project's extension of the model above Pe = 1.
 #
 # **Guides (dotted).** The rising regime is the points at Pe < 1, the falling regime the points past each
-# load's largest Fₜ (`poroslide.pipeline.regimes`); each regime's slope is fitted over its own points,
+# load's largest Fₜ (`poroslide.pipeline.derived.regimes`); each regime's slope is fitted over its own points,
 # one slope shared by the loads with one prefactor per load, with its standard error (box, top left).
 # The two guides of a load are one broken line meeting at the corner where they cross, so that no guide
 # starts above or below the other. The points between the two regimes (Pe ≥ 1 up to the largest Fₜ) are in

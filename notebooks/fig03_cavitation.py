@@ -31,7 +31,9 @@ axes_json = "results/figures/fig03_cavitation.axes.json"
 # %%
 import numpy as np
 
-from poroslide.pipeline import figures, nbkit
+from poroslide.pipeline import figures
+
+from poroslide.pipeline.figures import nbkit
 
 plt, run = nbkit.start(scene_npz=scene_npz)
 z = run.scene

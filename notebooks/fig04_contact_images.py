@@ -34,7 +34,9 @@ axes_json = "results/figures/fig04_contact_images.axes.json"
 import numpy as np
 import pandas as pd
 
-from poroslide.pipeline import figures, nbkit, tables
+from poroslide.pipeline import figures
+
+from poroslide.pipeline.figures import nbkit, tables
 
 plt, run = nbkit.start(scene_low_npz=scene_low_npz, scene_high_npz=scene_high_npz)
 scenes = [run.scene_low, run.scene_high]

@@ -36,7 +36,9 @@ axes_json = "results/figures/fig05_contact_shape.axes.json"
 # %%
 import numpy as np
 
-from poroslide.pipeline import figures, nbkit, tables
+from poroslide.pipeline import figures
+
+from poroslide.pipeline.figures import nbkit, tables
 
 plt, run = nbkit.start(friction_csv=friction_csv, per_load_csv=per_load_csv, power_laws_csv=power_laws_csv,
                        scene_npz=scene_npz, zeta_trend_csv=zeta_trend_csv)

@@ -38,7 +38,8 @@ import numpy as np
 from matplotlib import ticker
 
 from poroslide import paper
-from poroslide.pipeline import figures, nbkit, tables
+from poroslide.pipeline import figures
+from poroslide.pipeline.figures import nbkit, tables
 
 plt, run = nbkit.start(peclet_csv=peclet_csv, branch_csv=branch_csv, power_law_csv=power_law_csv,
                        bounds_csv=bounds_csv)

@@ -40,7 +40,7 @@ axes_json = "results/figures/fig07_contact_simulations.axes.json"
 import numpy as np
 import pandas as pd
 
-from poroslide.pipeline import nbkit, tables
+from poroslide.pipeline.figures import nbkit, tables
 
 plt, run = nbkit.start(pe1_grid_csv=pe1_grid_csv, pe1_line_csv=pe1_line_csv, pe1_profile_csv=pe1_profile_csv,
                        pe1_meta_json=pe1_meta_json, pe30_grid_csv=pe30_grid_csv, pe30_line_csv=pe30_line_csv,

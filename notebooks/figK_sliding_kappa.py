@@ -35,7 +35,8 @@ axes_json = "results/figures/figK_sliding_kappa.axes.json"
 import numpy as np
 
 from poroslide.branch_interp import branch
-from poroslide.pipeline import figures, nbkit, tables
+from poroslide.pipeline import figures
+from poroslide.pipeline.figures import nbkit, tables
 
 plt, run = nbkit.start(friction_csv=friction_csv, per_load_csv=per_load_csv, material_json=material_json,
                        sliding_csv=sliding_csv, comparison_csv=comparison_csv)

@@ -35,7 +35,8 @@ import pandas as pd
 from matplotlib import ticker
 
 from poroslide import indentation, paper
-from poroslide.pipeline import figures, nbkit, tables
+from poroslide.pipeline import figures
+from poroslide.pipeline.figures import nbkit, tables
 
 plt, run = nbkit.start(indentation_csv=indentation_csv, per_load_csv=per_load_csv, material_json=material_json)
 data = run.indentation

@@ -32,7 +32,8 @@ import numpy as np
 import pandas as pd
 
 from poroslide import paper
-from poroslide.pipeline import figures, nbkit, tables
+from poroslide.pipeline import figures
+from poroslide.pipeline.figures import nbkit, tables
 
 plt, run = nbkit.start(branch_csv=branch_csv)
 branch = run.branch.sort_values("pe")

@@ -32,7 +32,7 @@ axes_json = "results/figures/figS3_stress_map.axes.json"
 # %%
 import numpy as np
 
-from poroslide.pipeline import nbkit
+from poroslide.pipeline.figures import nbkit
 
 plt, run = nbkit.start(grid_csv=grid_csv, line_csv=line_csv, profile_csv=profile_csv, meta_json=meta_json)
 fields = run.fields()

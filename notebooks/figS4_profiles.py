@@ -33,7 +33,7 @@ axes_json = "results/figures/figS4_profiles.axes.json"
 import numpy as np
 import pandas as pd
 
-from poroslide.pipeline import nbkit, tables
+from poroslide.pipeline.figures import nbkit, tables
 
 plt, run = nbkit.start(grid_csv=grid_csv, line_csv=line_csv, profile_csv=profile_csv, meta_json=meta_json)
 fields = run.fields()

@@ -53,7 +53,9 @@ import pandas as pd
 from IPython.display import Markdown, display
 
 from poroslide import paper
-from poroslide.pipeline import figures, nbkit, summary, tables
+from poroslide.pipeline import figures
+from poroslide.pipeline.figures import nbkit, tables
+from poroslide.pipeline.report import summary
 from poroslide.pipeline.claims import VERDICTS
 
 plt = figures.style()
@@ -320,7 +322,7 @@ print(f"α = 0 at the model's friction peak, Pe = {c['pe_start']:.2f} (ζ = {c['
       f"rises {'monotonically' if c['share_monotone'] else 'non-monotonically'} from 0 to {c['share_end']:.2f}")
 
 # %%
-# what the closure table shows, in words that follow it (`poroslide.pipeline.nbkit.closure_reading`)
+# what the closure table shows, in words that follow it (`poroslide.pipeline.figures.nbkit.closure_reading`)
 Markdown(nbkit.closure_reading(closure, c, truth.get("alpha0", 0.0)))
 
 # %% [markdown]
@@ -356,6 +358,6 @@ if len(joint_k):
           f"{r.indentation_se:.2g} (truth {truth['kappa_m4_per_N_s']:.4g}); ratio {r.ratio:.4f}, z = {r.z:.2f}")
 
 # %%
-# what the three tables show, in words that follow them (`poroslide.pipeline.nbkit.sliding_reading`)
+# what the three tables show, in words that follow them (`poroslide.pipeline.figures.nbkit.sliding_reading`)
 Markdown(nbkit.sliding_reading(sliding_comparison, cov_s, pd.read_csv(sliding_paper_csv),
                                radii=truth.get("friction_radii", "noise")))

@@ -2,7 +2,7 @@
 
 Every case asserts the exception (or, end to end, the exit status), its one-line message and that
 no file was written. The unit cases run the validators the workflow runs before any job
-(`poroslide.pipeline.io`, `poroslide.pipeline.config`); the slow cases run snakemake in a scratch
+(`poroslide.pipeline.workflow.io`, `poroslide.pipeline.workflow.config`); the slow cases run snakemake in a scratch
 copy of the repository on the configs in tests/configs/ (shared helpers from test_workflow).
 """
 
@@ -15,8 +15,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from poroslide.pipeline import io
-from poroslide.pipeline.config import ConfigError, validate
+from poroslide.pipeline.workflow import io
+from poroslide.pipeline.workflow.config import ConfigError, validate
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIGS = ROOT / "tests" / "configs"

@@ -14,11 +14,11 @@ from poroslide.contact import contact_at_velocity
 from poroslide.friction import friction_ratio
 from poroslide.material import Material
 from poroslide.pipeline import claims as claims_mod
-from poroslide.pipeline.analysis import peclet_table
+from poroslide.pipeline.derived.analysis import peclet_table
 from poroslide.pipeline.claims import REGISTRY, VERDICTS, Claim, Result, Run, claims_table
-from poroslide.pipeline.report import friction_power_laws
-from poroslide.pipeline.sliding import paper_table
-from poroslide.pipeline.summary import claims_counts
+from poroslide.pipeline.derived.report_tables import friction_power_laws
+from poroslide.pipeline.derived.sliding import paper_table
+from poroslide.pipeline.report.summary import claims_counts
 
 VELOCITIES_MM_S = np.array([0.001, 0.003, 0.01, 0.03, 0.1, 0.3, 1.0])
 EXPONENTS = (0.5, -0.3)  # of the hand-made friction data below and above their peak at VELOCITIES_MM_S[3]
@@ -342,7 +342,7 @@ def test_friction_power_laws_recover_an_exact_power_law():
 
 
 def test_friction_peak_reads_the_benchmarks_peak_row():
-    from poroslide.pipeline.report import friction_peak
+    from poroslide.pipeline.derived.report_tables import friction_peak
 
     bench = pd.DataFrame(dict(table=["unit", "peak", "peak"], pe=[2.0, 1.7, 1.73205], pe_minus_sqrt3=[np.nan, -0.03, -1e-6]))
     assert friction_peak(bench)["pe"] == 1.73205 and friction_peak(bench[bench.table == "unit"]) is None

@@ -17,7 +17,7 @@ from hypothesis import strategies as st  # noqa: E402
 from poroslide import paper  # noqa: E402
 from poroslide.material import Material  # noqa: E402
 from poroslide.pipeline import figures  # noqa: E402
-from poroslide.pipeline.scene_choice import choose_scenes, trailing_min_pressure  # noqa: E402
+from poroslide.pipeline.derived.scene_choice import choose_scenes, trailing_min_pressure  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIGS = ROOT / "tests" / "configs"

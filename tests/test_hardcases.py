@@ -6,7 +6,7 @@ import pytest
 from poroslide import paper
 from poroslide.fitting import XTOL, fit_load
 from poroslide.indentation import contact_radius, depth_fraction, static_scales
-from poroslide.pipeline import hardcases
+from poroslide.pipeline.report import hardcases
 
 COLUMNS = ["case", "value", "estimated_error", "success", "outcome"]
 OTHER = dict(R=10e-3, e0=5e-6, E=15e6, kappa=1e-16)

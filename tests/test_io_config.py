@@ -9,8 +9,8 @@ import pandas as pd
 import pytest
 import yaml
 
-from poroslide.pipeline import io
-from poroslide.pipeline.config import ConfigError, validate
+from poroslide.pipeline.workflow import io
+from poroslide.pipeline.workflow.config import ConfigError, validate
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
@@ -61,7 +61,7 @@ def test_validation_fills_in_the_schemas_defaults():
 
 
 def test_setup_from_config_is_r_and_e0():
-    from poroslide.pipeline.config import setup_from_config
+    from poroslide.pipeline.workflow.config import setup_from_config
 
     cfg = validate(copy.deepcopy(DEFAULT), SCHEMA)
     assert setup_from_config(cfg) == {"R_m": 25.9e-3, "e0_m": 3.1e-6}

@@ -35,7 +35,7 @@ def test_physics_modules_import_without_pandas_and_matplotlib():
 
 
 def test_the_blocker_really_blocks():
-    out = subprocess.run([sys.executable, "-c", BLOCK, "poroslide.pipeline.io"], capture_output=True, text=True)
+    out = subprocess.run([sys.executable, "-c", BLOCK, "poroslide.pipeline.workflow.io"], capture_output=True, text=True)
     assert out.returncode != 0 and "blocked" in out.stderr
 
 

@@ -38,7 +38,7 @@ def test_papermill_lists_the_parameters(path, tmp_path):
 def test_workflow_passes_exactly_the_notebook_parameters():
     """The registry the rules read (workflow/notebooks.yaml) names every figure notebook and passes
     each exactly the parameters of its parameters cell (png, pdf, axes_json: the rule's outputs)."""
-    from poroslide.pipeline.notebook import read_registry
+    from poroslide.pipeline.workflow.notebook import read_registry
 
     registry = read_registry(ROOT / "workflow" / "notebooks.yaml")
     figures = [p for p in SOURCES if p.stem != "report"]
@@ -97,7 +97,7 @@ def test_inputs_are_read_by_kind_once_and_fields_come_as_one_set(tmp_path):
     import numpy as np
     import pandas as pd
 
-    from poroslide.pipeline import nbkit
+    from poroslide.pipeline.figures import nbkit
 
     grid = pd.DataFrame(dict(x=[0.0, 1.0, 0.0, 1.0], y=[0.0, 0.0, 1.0, 1.0], sigma=[1.0, 2.0, 3.0, 4.0],
                              p=[0.1, 0.2, 0.3, 0.4]))
@@ -122,7 +122,7 @@ def test_inputs_are_read_by_kind_once_and_fields_come_as_one_set(tmp_path):
 def test_finish_saves_the_same_bytes_twice_and_records_the_extent(tmp_path):
     import json
 
-    from poroslide.pipeline import nbkit
+    from poroslide.pipeline.figures import nbkit
 
     plt, _ = nbkit.start()
     out = []
@@ -155,7 +155,7 @@ def _closure(alpha, share, pe_start=1.74, zeta_start=0.95):
 
 
 def test_closure_reading_follows_the_table_both_ways():
-    from poroslide.pipeline import nbkit
+    from poroslide.pipeline.figures import nbkit
 
     # this run's shape: α rises from 0, peaks and falls while its share rises to 0.95
     rise_fall = _closure([0, 0.05, 0.11, 0.06, 0.007], [0, 0.3, 0.6, 0.85, 0.95])
@@ -197,7 +197,7 @@ def _sliding(ratio_joint, z_joint, ratios_load, z_load, cov95=0.95, bias=0.0, pa
 
 
 def test_sliding_reading_follows_the_tables_both_ways():
-    from poroslide.pipeline import nbkit
+    from poroslide.pipeline.figures import nbkit
 
     # this run's numbers: sliding κ low by 1.7 %, z −4.3, one coverage outside 3 SE, the paper's κ 1.8–5.1×
     text = nbkit.sliding_reading(*_sliding(0.9831, -4.33, (0.9774, 0.9826, 0.9852), (-2.39, -2.20, -2.94),

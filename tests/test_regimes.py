@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from poroslide.pipeline.regimes import regime_exponents, regime_points, shared_exponent
+from poroslide.pipeline.derived.regimes import regime_exponents, regime_points, shared_exponent
 
 EPS = np.finfo(float).eps
 
@@ -84,7 +84,7 @@ def test_too_few_points_give_nan_not_a_number_from_nothing():
 
 
 def test_peak_vertex_finds_the_maximum_of_a_log_parabola_between_the_points():
-    from poroslide.pipeline.regimes import peak_vertex
+    from poroslide.pipeline.derived.regimes import peak_vertex
 
     v = np.geomspace(1e-3, 1, 10)
     Ft = np.exp(3.0 - 0.4 * (np.log(v) - np.log(0.0137)) ** 2)
@@ -109,7 +109,7 @@ def test_peak_vertex_finds_the_maximum_of_a_log_parabola_between_the_points():
 def test_friction_guides_meet_at_a_corner_and_recover_the_slopes():
     """A broken power law (0.5 below, −0.3 above the corner): shared slopes, prefactors per load and the
     corner are recovered exactly, and the two guides of a load are continuous there."""
-    from poroslide.pipeline.regimes import friction_guides
+    from poroslide.pipeline.derived.regimes import friction_guides
 
     rows = []
     for load, vc, c in [(50.0, 0.01, 20.0), (600.0, 0.005, 300.0)]:

@@ -1,4 +1,4 @@
-"""The notebook runner (poroslide.pipeline.notebook): one process, parameters as a dict, no shell.
+"""The notebook runner (poroslide.pipeline.workflow.notebook): one process, parameters as a dict, no shell.
 
 Paths and values hold what a shell or a format string would act on (spaces, quotes, $(…), ;,
 braces, backslashes, non-ASCII): they must reach the notebook verbatim, and nothing may run.
@@ -13,7 +13,7 @@ import nbformat
 import pytest
 
 from htmlcheck import embedded_images, problems, soup
-from poroslide.pipeline.notebook import NotebookError, run_notebook
+from poroslide.pipeline.workflow.notebook import NotebookError, run_notebook
 
 TINY = Path(__file__).parent / "data" / "tiny_notebook.py"
 HOSTILE = "dir with space 'q' \"dq\" $(touch INJECTED) ; touch INJECTED2 ; {pm} `touch INJECTED3` é€"
@@ -97,8 +97,8 @@ def test_the_workflow_runs_every_notebook_through_the_runner():
 
 def test_set_up_parameters_come_from_the_fits_material_json(tmp_path):
     """Notebooks that take R_m, e0_m get them from material.json (the one file with the set-up)."""
-    from poroslide.pipeline.io import DataError
-    from poroslide.pipeline.notebook import setup_parameters
+    from poroslide.pipeline.workflow.io import DataError
+    from poroslide.pipeline.workflow.notebook import setup_parameters
 
     material = dict(R_m=0.01, e0_m=5e-6, E_tilde_Pa=1.5e7, E_tilde_se_Pa=1e5, kappa_m4_per_N_s=1e-16,
                     kappa_se_m4_per_N_s=1e-18)
@@ -113,7 +113,7 @@ def test_set_up_parameters_come_from_the_fits_material_json(tmp_path):
 
 
 def test_registry_rejects_unknown_sections_and_set_up_keys(tmp_path):
-    from poroslide.pipeline.notebook import read_registry
+    from poroslide.pipeline.workflow.notebook import read_registry
 
     path = tmp_path / "notebooks.yaml"
     path.write_text("a:\n  inputs: {x_csv: results/x.csv}\nb:\n")

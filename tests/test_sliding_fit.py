@@ -394,11 +394,11 @@ def test_joint_bad_input(clean):
         fit_sliding_joint([], R=MATERIAL.R, e0=MATERIAL.e0)
 
 
-# ---- the workflow's tables (poroslide.pipeline.sliding) -------------------------------
+# ---- the workflow's tables (poroslide.pipeline.derived.sliding) -------------------------------
 
 def test_sliding_table_and_comparison(clean):
     pd = pytest.importorskip("pandas")
-    from poroslide.pipeline.sliding import SLIDING_COLUMNS, comparison_table, fit_sliding_table
+    from poroslide.pipeline.derived.sliding import SLIDING_COLUMNS, comparison_table, fit_sliding_table
 
     df = pd.DataFrame(clean)
     slow = df[(df.load_mN == 50) & (df.v_mm_s * 1e-3 <= float(MATERIAL.scales(0.05).v_c))]  # 50 mN: all below v_c
@@ -447,7 +447,7 @@ def test_sliding_table_and_comparison(clean):
 
 def test_paper_table_reads_the_peaks_as_vc():
     pytest.importorskip("pandas")
-    from poroslide.pipeline.sliding import paper_table
+    from poroslide.pipeline.derived.sliding import paper_table
 
     t = paper_table()
     assert len(t) == 2 * len(paper.LOADS)

@@ -1,11 +1,11 @@
-"""The report's first screen (poroslide.pipeline.summary) on small tables of the report's schemas."""
+"""The report's first screen (poroslide.pipeline.report.summary) on small tables of the report's schemas."""
 
 import numpy as np
 import pandas as pd
 import pytest
 
 from htmlcheck import problems, soup
-from poroslide.pipeline import summary
+from poroslide.pipeline.report import summary
 
 
 @pytest.fixture

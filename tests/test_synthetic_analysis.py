@@ -10,7 +10,8 @@ from poroslide.contact.branch import SLOPE_SAFETY
 from poroslide.contact import guide
 from poroslide.fitting import XTOL
 from poroslide.material import Material
-from poroslide.pipeline import analysis, io
+from poroslide.pipeline.derived import analysis
+from poroslide.pipeline.workflow import io
 from poroslide.friction import friction_ratio, friction_ratio_error
 
 MAT = Material(paper.R, paper.E0, paper.E_TILDE, paper.KAPPA)

@@ -1,4 +1,4 @@
-"""Tables for people (poroslide.pipeline.tables): digits, units, no index, no nan, text wrapped."""
+"""Tables for people (poroslide.pipeline.figures.tables): digits, units, no index, no nan, text wrapped."""
 
 import math
 
@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 from htmlcheck import problems, soup
-from poroslide.pipeline.tables import for_people, number
+from poroslide.pipeline.figures.tables import for_people, number
 
 
 @pytest.mark.parametrize("x,digits,signed,text", [
@@ -61,13 +61,13 @@ def test_scale_shows_a_column_in_the_headers_unit():
                                          ("Ft_over_Fn", "Fₜ/Fₙ"), ("exponent_below", "exponent below"),
                                          ("delta_inf_m", "δ∞ (m)"), ("load_mN", "load (mN)")])
 def test_header_from_column_names(column, text):
-    from poroslide.pipeline.tables import header
+    from poroslide.pipeline.figures.tables import header
 
     assert header(column) == text
 
 
 def test_auto_keeps_a_named_index_as_a_column():
-    from poroslide.pipeline.tables import auto
+    from poroslide.pipeline.figures.tables import auto
 
     df = pd.DataFrame({"load_mN": [50.0, 600.0], "tau_s": [11.5, 39.9]}).set_index("load_mN")
     doc = soup(auto(df).to_html())
@@ -97,9 +97,9 @@ def _noisy_friction(seed=3, k_rise=0.5, k_fall=-0.3):
 def test_ft_exponent_is_the_rules_fit_whether_read_back_from_csv_or_not(tmp_path):
     """`ft_exponent` quotes the shared-slope fit of `regimes.friction_guides` (what the rule writes),
     the same through the CSV the rule writes, with the points of the regime counted over the loads."""
-    from poroslide.pipeline import io
-    from poroslide.pipeline.regimes import friction_guides, regime_points, shared_exponent
-    from poroslide.pipeline.tables import ft_exponent
+    from poroslide.pipeline.workflow import io
+    from poroslide.pipeline.derived.regimes import friction_guides, regime_points, shared_exponent
+    from poroslide.pipeline.figures.tables import ft_exponent
 
     df = _noisy_friction()
     guides = friction_guides(df)
@@ -117,7 +117,7 @@ def test_ft_exponent_is_the_rules_fit_whether_read_back_from_csv_or_not(tmp_path
 
 
 def test_ft_exponent_refuses_slopes_that_are_not_shared_and_gives_nan_without_a_fit():
-    from poroslide.pipeline.tables import ft_exponent
+    from poroslide.pipeline.figures.tables import ft_exponent
 
     guides = pd.DataFrame(dict(load_mN=[50.0, 200.0], n_rising=[4, 5], exponent_rising=[0.5, 0.51],
                                exponent_rising_se=[0.01, 0.01], n_falling=[1, 2], exponent_falling=[np.nan, np.nan],

@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from poroslide.pipeline.workflow_cost import critical_path, job_times, path_text, planned_jobs
+from poroslide.pipeline.workflow.jobs import critical_path, job_times, path_text, planned_jobs
 
 DRY_RUN = """
 Building DAG of jobs...

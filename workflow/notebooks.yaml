@@ -1,6 +1,6 @@
 # The figure notebooks (notebooks/<name>.py, one rule render_<name> each in workflow/rules/notebooks.smk)
 # and what the workflow passes each of them, by papermill parameter. Read by
-# poroslide.pipeline.notebook.read_registry, for the rules and for tests/test_notebooks.py (which checks
+# poroslide.pipeline.workflow.notebook.read_registry, for the rules and for tests/test_notebooks.py (which checks
 # that these are exactly the parameters of each notebook's parameters cell).
 #
 #   inputs: parameter -> file the notebook reads (a rule input). "{indentation}" and "{friction}" stand

@@ -16,12 +16,12 @@ os.environ.update(PYTHONPATH=str(SRC))
 if str(SRC) not in sys.path:
     sys.path.insert(0, str(SRC))
 
-from poroslide.pipeline.config import ConfigError, setup_from_config, validate
+from poroslide.pipeline.workflow.config import ConfigError, setup_from_config, validate
 from poroslide.pipeline.figures import INDENTATION_CAPTION_COLOURS, describe_palette, load_palette
-from poroslide.pipeline.io import (DataError, DataWarning, partial_files, read_fit, read_friction,
+from poroslide.pipeline.workflow.io import (DataError, DataWarning, partial_files, read_fit, read_friction,
                                    read_indentation, read_inputs)
-from poroslide.pipeline.notebook import read_registry
-from poroslide.pipeline.scene_choice import ROLES as SCENE_ROLES
+from poroslide.pipeline.workflow.notebook import read_registry
+from poroslide.pipeline.derived.scene_choice import ROLES as SCENE_ROLES
 
 # small solves: threaded BLAS only adds contention (see README, Tests and benchmarks)
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")

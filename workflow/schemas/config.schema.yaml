@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >-
   poroslide workflow configuration. Types are strict: integer means a YAML integer (200, not 200.0),
   number a YAML float or integer (write 5.0e-6: YAML reads 5e-6 as text). An optional key's
-  `default` is what its absence means: poroslide.pipeline.config.validate fills it in, so the
+  `default` is what its absence means: poroslide.pipeline.workflow.config.validate fills it in, so the
   workflow reads every key directly (workflow/config.yaml sets most of them anyway).
 type: object
 additionalProperties: false
@@ -23,7 +23,7 @@ properties:
   synthetic: {type: boolean}
   seed: {type: integer, minimum: 0}
   inputs:
-    description: real-data mode only (synthetic false); beyond the schema, see poroslide.pipeline.config.validate
+    description: real-data mode only (synthetic false); beyond the schema, see poroslide.pipeline.workflow.config.validate
     type: object
     additionalProperties: false
     default: {}
@@ -32,7 +32,7 @@ properties:
       friction: {type: [string, "null"], default: null}
   material:
     description: >-
-      SI units; plausible magnitudes checked in poroslide.pipeline.config.PLAUSIBLE. With synthetic
+      SI units; plausible magnitudes checked in poroslide.pipeline.workflow.config.PLAUSIBLE. With synthetic
       false, R_m and e0_m must come from the user's own config file, not these defaults.
     type: object
     additionalProperties: false

@@ -4,8 +4,8 @@ import json
 import sys
 
 from poroslide.material import Material
-from poroslide.pipeline import io
-from poroslide.pipeline.scene_choice import choose_scenes
+from poroslide.pipeline.workflow import io
+from poroslide.pipeline.derived.scene_choice import choose_scenes
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 p = snakemake.params

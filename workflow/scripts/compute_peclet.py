@@ -1,8 +1,8 @@
 """Rule compute_peclet: Pe, a/a0, zeta and Ft/Fn of every friction datum."""
 import sys
 
-from poroslide.pipeline import io
-from poroslide.pipeline.analysis import peclet_table
+from poroslide.pipeline.workflow import io
+from poroslide.pipeline.derived.analysis import peclet_table
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 per_load, _ = io.read_fit(snakemake.input.per_load, snakemake.input.material)

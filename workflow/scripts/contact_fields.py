@@ -1,8 +1,8 @@
 """Rule contact_fields: stress and pressure maps, contact line and profiles at one Pe."""
 import sys
 
-from poroslide.pipeline import io
-from poroslide.pipeline.analysis import field_tables
+from poroslide.pipeline.workflow import io
+from poroslide.pipeline.derived.analysis import field_tables
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 grid, line, profile, meta = field_tables(float(snakemake.wildcards.pe), n_grid=snakemake.params.n_grid,

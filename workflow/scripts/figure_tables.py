@@ -6,10 +6,10 @@ import sys
 import pandas as pd
 
 from poroslide import paper
-from poroslide.pipeline import io
-from poroslide.pipeline.regimes import friction_guides
-from poroslide.pipeline.report import incompressible_bounds, zeta_trend
-from poroslide.pipeline.report import friction_power_laws, peclet_power_law
+from poroslide.pipeline.workflow import io
+from poroslide.pipeline.derived.regimes import friction_guides
+from poroslide.pipeline.derived.report_tables import incompressible_bounds, zeta_trend
+from poroslide.pipeline.derived.report_tables import friction_power_laws, peclet_power_law
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 laws = friction_power_laws(io.read_friction(snakemake.input.friction))

@@ -7,8 +7,8 @@ not identified, ...) stops the rule with its reason, before anything is written.
 import sys
 import warnings
 
-from poroslide.pipeline import io
-from poroslide.pipeline.analysis import fit_indentation_table
+from poroslide.pipeline.workflow import io
+from poroslide.pipeline.derived.analysis import fit_indentation_table
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 warnings.simplefilter("always")  # degraded fits: one line each in the log

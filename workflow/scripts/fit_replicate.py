@@ -4,7 +4,7 @@ import sys
 import numpy as np
 
 from poroslide.material import Material
-from poroslide.pipeline.analysis import replicate_chunk, write_replicate_rows
+from poroslide.pipeline.derived.analysis import replicate_chunk, write_replicate_rows
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 p = snakemake.params

@@ -3,8 +3,8 @@
 import sys
 
 from poroslide.friction import alpha_linear
-from poroslide.pipeline import io
-from poroslide.pipeline.sliding import comparison_table, fit_sliding_table
+from poroslide.pipeline.workflow import io
+from poroslide.pipeline.derived.sliding import comparison_table, fit_sliding_table
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 p = snakemake.params

@@ -1,8 +1,8 @@
 """Rule sliding_paper: the paper's friction peaks read as v_c, the implied κ and its ratio to the indentation κ."""
 import sys
 
-from poroslide.pipeline import io
-from poroslide.pipeline.sliding import paper_table
+from poroslide.pipeline.workflow import io
+from poroslide.pipeline.derived.sliding import paper_table
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 table = paper_table()

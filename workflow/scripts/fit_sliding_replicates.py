@@ -6,8 +6,8 @@ import pandas as pd
 
 from poroslide.friction import alpha_linear
 from poroslide.material import Material
-from poroslide.pipeline import io
-from poroslide.pipeline.sliding import coverage, replicate_rows
+from poroslide.pipeline.workflow import io
+from poroslide.pipeline.derived.sliding import coverage, replicate_rows
 from poroslide.synthetic import friction_dataset, near_vc_setting
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")

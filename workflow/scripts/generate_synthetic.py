@@ -5,7 +5,7 @@ import numpy as np
 
 from poroslide import synthetic
 from poroslide.material import Material
-from poroslide.pipeline import io
+from poroslide.pipeline.workflow import io
 from poroslide.friction import alpha_linear
 from poroslide.scenes import Camera
 

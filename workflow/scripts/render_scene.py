@@ -7,8 +7,8 @@ from pathlib import Path
 import poroslide
 from poroslide.incompressible import bound_ratio
 from poroslide.material import Material
-from poroslide.pipeline import io
-from poroslide.pipeline.scene_choice import min_pressure
+from poroslide.pipeline.workflow import io
+from poroslide.pipeline.derived.scene_choice import min_pressure
 from poroslide.scenes import Camera, measure, render
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")

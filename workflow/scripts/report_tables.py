@@ -6,9 +6,11 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from poroslide.pipeline import io, report
+from poroslide.pipeline.workflow import io
+
+from poroslide.pipeline.derived import report_tables as report
 from poroslide.pipeline.claims import claims_from_files
-from poroslide.pipeline.hardcases import hard_cases
+from poroslide.pipeline.report.hardcases import hard_cases
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 i, o, m = snakemake.input, snakemake.output, snakemake.params.material

@@ -1,11 +1,11 @@
 """Rule rule_times: every job of the DAG with its time and memory from the Snakemake benchmark
-files, and the critical path through it (`poroslide.pipeline.workflow_cost`). The jobs this
+files, and the critical path through it (`poroslide.pipeline.workflow.jobs`). The jobs this
 rule does not wait for (the report's own) have no time in it."""
 import sys
 from pathlib import Path
 
-from poroslide.pipeline import io
-from poroslide.pipeline.workflow_cost import dry_run_jobs, job_times, path_text
+from poroslide.pipeline.workflow import io
+from poroslide.pipeline.workflow.jobs import dry_run_jobs, job_times, path_text
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 p = snakemake.params

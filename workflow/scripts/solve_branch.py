@@ -1,7 +1,7 @@
 """Rule solve_branch: the computed contact branch and friction prediction over Pe, from its parts."""
 import sys
 
-from poroslide.pipeline.analysis import merge_branch_parts
+from poroslide.pipeline.derived.analysis import merge_branch_parts
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 table = merge_branch_parts(snakemake.input.parts, snakemake.output.branch)

@@ -2,7 +2,7 @@
 import sys
 
 from poroslide.friction import alpha_linear
-from poroslide.pipeline.analysis import branch_table, write_branch
+from poroslide.pipeline.derived.analysis import branch_table, write_branch
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 p = snakemake.params

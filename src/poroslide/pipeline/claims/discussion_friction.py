@@ -9,7 +9,7 @@ from ... import paper
 from ...friction import energy_release_poro
 from ...indentation import static_scales
 from ...sliding import friction_ratio_circular
-from ..report import closure_table
+from poroslide.pipeline.derived.report_tables import closure_table
 from .compute import PAPER_LOADS_MN, below_pe1_intercepts, contact_pe, noise, shared_slope
 from .registry import claim
 from .verdicts import about, extension, fmt, identity, judged, misprint_unless

@@ -11,9 +11,9 @@ import numpy as np
 import pandas as pd
 
 from ...indentation import static_scales
-from .. import io
-from ..regimes import regime_points
-from ..report import friction_peak, friction_power_laws
+from poroslide.pipeline.workflow import io
+from poroslide.pipeline.derived.regimes import regime_points
+from poroslide.pipeline.derived.report_tables import friction_peak, friction_power_laws
 from .compute import PAPER_LOADS_MN
 from .verdicts import fmt
 

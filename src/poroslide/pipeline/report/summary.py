@@ -11,7 +11,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from .tables import for_people, number
+from poroslide.pipeline.figures.tables import for_people, number
 
 #: Reader's names of the fitted parameters (column names of the fit tables).
 NAMES = {"E_tilde_Pa": "Ẽ", "kappa_m4_per_N_s": "κ", "tau_s": "τ", "delta_inf_m": "δ∞", "a0_m": "a₀", "t0_s": "t₀",
@@ -66,7 +66,7 @@ def claims_counts(claims: pd.DataFrame) -> str:
     """How many of the paper's claims got each verdict of the vocabulary `claims.VERDICTS`.
 
     Raises ValueError naming the row when a verdict is not in the vocabulary."""
-    from .claims import VERDICTS
+    from poroslide.pipeline.claims import VERDICTS
 
     unknown = claims.index[~claims.verdict.isin(list(VERDICTS))]
     if len(unknown):
@@ -141,7 +141,7 @@ INPUT_KINDS = {
     "friction_csv": "friction data (Fₜ, a, b per load and velocity)",
     "indentation_csv": "indentation data (a(t) per load)",
     "per_load_csv": "per-load indentation fits",
-    "material_json": "joint fit of Ẽ and κ",
+    "material_json": "joint fit of Ẽ and κ, with the set-up R, e0",
     "peclet_csv": "Péclet table (friction data with Pe = τv/a)",
     "branch_csv": "the model's branch ā(Pe), ζ(Pe)",
     "power_laws_csv": "power laws fitted to Fₜ(v)",

@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..contact import ContactSolverError, contact_at_peclet, contact_at_zeta, trace_branch, zeta_limit
-from ..fitting import fit_load
-from .. import paper
-from ..indentation import contact_radius, depth_deficit, depth_fraction, static_scales
+from poroslide.contact import ContactSolverError, contact_at_peclet, contact_at_zeta, trace_branch, zeta_limit
+from poroslide.fitting import fit_load
+from poroslide import paper
+from poroslide.indentation import contact_radius, depth_deficit, depth_fraction, static_scales
 
 
 def _contact_rows():

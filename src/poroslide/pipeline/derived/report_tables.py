@@ -12,12 +12,12 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .. import paper
-from ..friction import alpha_for_exponent
-from ..incompressible import bound_ratio
-from ..indentation import static_scales
-from .analysis import peclet_table
-from .io import FRICTION_COLUMNS
+from poroslide import paper
+from poroslide.friction import alpha_for_exponent
+from poroslide.incompressible import bound_ratio
+from poroslide.indentation import static_scales
+from poroslide.pipeline.derived.analysis import peclet_table
+from poroslide.pipeline.workflow.io import FRICTION_COLUMNS
 
 NOMINAL = {"68": 0.6827, "95": 0.9545}
 

@@ -1,4 +1,4 @@
-"""Tables of the permeability-from-sliding study (issue 15): per-load and joint sliding fits, their
+"""Tables of the permeability-from-sliding study: per-load and joint sliding fits, their
 comparison with the indentation fit, the paper's friction peaks read as v_c, and the calibration
 replicates. Columns carry their units; the fits are `poroslide.sliding_fit`.
 """
@@ -8,10 +8,10 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .. import paper
-from ..friction import Closure, alpha_zero
-from ..indentation import static_scales
-from ..sliding_fit import FRICTION, IdentificationError, fit_sliding, fit_sliding_joint, friction_peak_vbar, \
+from poroslide import paper
+from poroslide.friction import Closure, alpha_zero
+from poroslide.indentation import static_scales
+from poroslide.sliding_fit import FRICTION, IdentificationError, fit_sliding, fit_sliding_joint, friction_peak_vbar, \
     kappa_consistency
 
 #: Columns of results/fit/sliding.csv.
@@ -151,7 +151,7 @@ def replicate_rows(clean: pd.DataFrame, material, *, seed: int, noise_ab_m: floa
 
 def coverage(replicates: pd.DataFrame) -> pd.DataFrame:
     """`analysis.coverage_table` over the sliding replicates, per quantity, load and noise level on a, b."""
-    from .analysis import coverage_table
+    from poroslide.pipeline.derived.analysis import coverage_table
 
     t = coverage_table(replicates.rename(columns={"noise_ab_um": "noise_a_um"}))
     return t.rename(columns={"noise_a_um": "noise_ab_um"})

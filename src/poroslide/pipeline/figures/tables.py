@@ -162,7 +162,7 @@ def auto(df, digits: int = 4, **kwargs):
     return for_people(df, {c: header(c) for c in df.columns}, digits=digits, **kwargs)
 
 
-#: The regimes of Fₜ(v) whose exponent the rule `figure_tables` fits (`poroslide.pipeline.regimes`).
+#: The regimes of Fₜ(v) whose exponent the rule `figure_tables` fits (`poroslide.pipeline.derived.regimes`).
 REGIMES = ("rising", "falling")
 
 

@@ -44,7 +44,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..errors import PoroslideWarning
+from poroslide.errors import PoroslideWarning
 
 INDENTATION_COLUMNS = ("load_mN", "t_s", "a_um")
 FRICTION_COLUMNS = ("load_mN", "v_mm_s", "Ft_mN", "a_um", "b_um")

@@ -26,9 +26,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .. import paper
-from . import figures
-from .summary import NAMES, data_note
+from poroslide import paper
+from poroslide.pipeline import figures
+from poroslide.pipeline.report.summary import NAMES, data_note
 
 #: Parameter-name suffixes of the notebooks' inputs and how each kind is read.
 READERS = {"_csv": pd.read_csv, "_json": lambda p: json.loads(Path(p).read_text(encoding="utf-8")),

@@ -1,7 +1,7 @@
 """The workflow's analysis steps on tables: fits, Péclet numbers, the model branch and fields.
 
 Each function takes and returns pandas tables or plain dicts in the units of
-the dataset schemas (`poroslide.pipeline.io`), so the workflow scripts only read, call
+the dataset schemas (`poroslide.pipeline.workflow.io`), so the workflow scripts only read, call
 and write.
 """
 
@@ -12,11 +12,11 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..contact import ContactSolverError, contact_at_peclet, trace_branch
-from ..fitting import fit_joint, fit_load
-from ..friction import Closure, alpha_zero, friction_ratio, friction_ratio_error
-from ..sliding import peclet
-from . import io
+from poroslide.contact import ContactSolverError, contact_at_peclet, trace_branch
+from poroslide.fitting import fit_joint, fit_load
+from poroslide.friction import Closure, alpha_zero, friction_ratio, friction_ratio_error
+from poroslide.sliding import peclet
+from poroslide.pipeline.workflow import io
 
 
 def fit_indentation_table(df: pd.DataFrame, *, R: float, e0: float, fit_offset: bool = False):
@@ -149,7 +149,7 @@ def replicate_fits(material, loads_N, times_s, *, seed: int, noise_a_m: float, f
     Returns rows (one per fitted quantity: tau per load, E_tilde and kappa per load and joint) with
     estimate, standard error and truth, for the calibration study of the report.
     """
-    from ..synthetic import indentation_dataset
+    from poroslide.synthetic import indentation_dataset
 
     df = pd.DataFrame(indentation_dataset(material, loads_N, times_s, noise_a_m=noise_a_m, seed=seed))
     per_load, joint = fit_indentation_table(df, R=material.R, e0=material.e0, fit_offset=fit_offset)

@@ -26,7 +26,7 @@ The set-up of the experiment (the sphere radius R and the film thickness e0) rea
 rules in one form: `setup_from_config` for what runs before the indentation fit (the
 validation of the input files, the fit itself, the synthetic data and replicate studies); the
 fit writes it into ``results/fit/material.json`` with its result, and every rule after it reads
-it from there (`poroslide.pipeline.io.read_material`).
+it from there (`poroslide.pipeline.workflow.io.read_material`).
 """
 
 from __future__ import annotations
@@ -208,7 +208,7 @@ def _check_magnitudes(config):
 
 def _check_synthetic_material(config):
     """The synthetic truth must satisfy the model's own assumptions at every load: δ∞ < e0, a0 ≪ R."""
-    from ..material import Material
+    from poroslide.material import Material
 
     m = Material.from_config(config["material"])
     loads = np.asarray(config["loads_mN"] + config["cavitation_loads_mN"], float)

@@ -1,4 +1,4 @@
-"""Shared look, colours, axes and deterministic output of the figures (used by the notebooks).
+"""The figures: shared look, colours, axes and deterministic output; the notebooks' kit (`nbkit`, `tables`).
 
 Colours and axes follow the data: `load_palette` gives each load of a run its colour (the paper's
 caption colours only when the loads are the paper's, `poroslide.paper.LOADS`), `limits` gives axes
@@ -17,8 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import paper
-from .io import atomic_path
+from poroslide import paper
+from poroslide.pipeline.workflow.io import atomic_path
 
 #: The paper's caption colours, in the order of its loads (ascending): Figs. 2, 5, 6 and Fig. S1.
 CAPTION_COLOURS = ("red", "blue", "black")

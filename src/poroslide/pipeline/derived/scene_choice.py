@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..material import Material
+from poroslide.material import Material
 
 ROLES = ("cavitation", "contact_low", "contact_high", "shape_inset")
 
@@ -24,7 +24,7 @@ ROLES = ("cavitation", "contact_low", "contact_high", "shape_inset")
 def min_pressure(contact, p0: float) -> float:
     """The lowest pore pressure [Pa] of a solved contact (a ContactResult) whose pressure scale is
     `p0` [Pa], on the trailing axis."""
-    from ..scenes import _min_pressure  # here, not at import: the Snakefile reads ROLES
+    from poroslide.scenes import _min_pressure  # here, not at import: the Snakefile reads ROLES
 
     return float(p0) * _min_pressure(contact)
 
@@ -32,7 +32,7 @@ def min_pressure(contact, p0: float) -> float:
 def trailing_min_pressure(material: Material, load_mN: float, v_mm_s: float, *, rtol: float = 1e-10) -> float:
     """The lowest pore pressure [Pa] of the steady contact at a load and velocity, on the trailing axis
     (one solve; `min_pressure` for a contact already solved)."""
-    from ..contact import contact_at_velocity  # here, not at import: the Snakefile reads ROLES
+    from poroslide.contact import contact_at_velocity  # here, not at import: the Snakefile reads ROLES
 
     sc = material.scales(load_mN * 1e-3)
     return min_pressure(contact_at_velocity(v_mm_s * 1e-3 / float(sc.v_c), rtol=rtol), sc.p0)

@@ -1,0 +1,1 @@
+"""The report's own tables: its first screen (verdicts and summary) and the solver's hard cases."""
