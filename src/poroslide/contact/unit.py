@@ -78,8 +78,19 @@ class ContactSolverError(RuntimeError):
     """The unit problem has no admissible contact (for example ζ ≤ ζ∞)."""
 
 
+class _DiskPressure:
+    """P = x(1 − |s|²), the disk's pressure, for the solutions that use it (`DiskSolution`, and
+    `ExpansionSolution` to O(ε))."""
+
+    def P(self, z):
+        return disk_part(np.asarray(z, dtype=complex))
+
+    def grad_P(self, z):
+        return disk_part_grad(np.asarray(z, dtype=complex))
+
+
 @dataclass(frozen=True, eq=False)
-class DiskSolution:
+class DiskSolution(_DiskPressure):
     """ζ = 1: P = x(1 − |s|²) exactly; V = 1 (the circular contact at Pe = 1)."""
 
     zeta: float = 1.0
@@ -93,15 +104,9 @@ class DiskSolution:
     J: float = np.pi / 12.0
     err_J: float = 0.0
 
-    def P(self, z):
-        return disk_part(np.asarray(z, dtype=complex))
-
-    def grad_P(self, z):
-        return disk_part_grad(np.asarray(z, dtype=complex))
-
 
 @dataclass(frozen=True, eq=False)
-class ExpansionSolution:
+class ExpansionSolution(_DiskPressure):
     """1 − ζ = ε next to the disk (Pe − 1 below `branch.PE_ASYMPTOTIC`): the expansion about the
     disk in w = √ε (`branch._asymptotic_at_w`; coefficients fitted to the solver in `guide`).
 
@@ -120,12 +125,6 @@ class ExpansionSolution:
     err_J: float
     x_min: float = -1.0
     residual: float = 0.0
-
-    def P(self, z):
-        return disk_part(np.asarray(z, dtype=complex))
-
-    def grad_P(self, z):
-        return disk_part_grad(np.asarray(z, dtype=complex))
 
 
 @dataclass(frozen=True, eq=False)

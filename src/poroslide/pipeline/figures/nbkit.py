@@ -324,15 +324,19 @@ def sliding_reading(comparison: pd.DataFrame, coverage: pd.DataFrame, paper_tabl
                    else "draws a and b as model + noise too")
             text.append(f"This run {how}: {size}, and it agrees with the indentation κ within {Z_AGREE:g} SE "
                         f"({zs}).")
-    plo, phi = f["paper_ratio"]
-    if np.isfinite(plo):
-        span = f"{plo:.1f} to {phi:.1f} times" if f"{plo:.1f}" != f"{phi:.1f}" else f"{plo:.1f} times"
-        said = f"The paper's peaks, read as v_c, give a κ {span} the indentation κ"
-        if plo > PAPER_FACTOR or phi < 1 / PAPER_FACTOR:
-            text.append(f"{said}: that is the paper's own inconsistency, not a measurement effect.")
-        elif plo >= 1 / PAPER_FACTOR and phi <= PAPER_FACTOR:
-            text.append(f"{said}, within a factor {PAPER_FACTOR:g} of it.")
-        else:
-            text.append(f"{said}: within a factor {PAPER_FACTOR:g} of it for some readings of the peaks, "
-                        "not for others.")
+    text += _paper_peaks_reading(*f["paper_ratio"])
     return " ".join(text)
+
+
+def _paper_peaks_reading(plo: float, phi: float) -> list[str]:
+    """The sentence on the paper's peaks read as v_c (κ from them over the indentation κ, lowest
+    and highest), or none where there is no ratio."""
+    if not np.isfinite(plo):
+        return []
+    span = f"{plo:.1f} to {phi:.1f} times" if f"{plo:.1f}" != f"{phi:.1f}" else f"{plo:.1f} times"
+    said = f"The paper's peaks, read as v_c, give a κ {span} the indentation κ"
+    if plo > PAPER_FACTOR or phi < 1 / PAPER_FACTOR:
+        return [f"{said}: that is the paper's own inconsistency, not a measurement effect."]
+    if plo >= 1 / PAPER_FACTOR and phi <= PAPER_FACTOR:
+        return [f"{said}, within a factor {PAPER_FACTOR:g} of it."]
+    return [f"{said}: within a factor {PAPER_FACTOR:g} of it for some readings of the peaks, not for others."]

@@ -110,8 +110,14 @@ def for_people(df, columns: Mapping[str, str], *, digits: int | Mapping[str, obj
             long_columns.append(columns[c])
         formats[columns[c]] = _formatter(spec, c in set(signed), missing_of(c))
     shown = shown.rename(columns=dict(columns))
-    styler = shown.style.format(formats).hide(axis="index")
-    numeric = [h for h in shown.columns if h not in text_columns]
+    return _aligned(shown.style.format(formats).hide(axis="index"), shown.columns, text_columns, long_columns,
+                    caption)
+
+
+def _aligned(styler, headers, text_columns, long_columns, caption):
+    """`for_people`'s alignment: numbers right in tabular figures, short text left on one line,
+    long text wrapped in a readable measure; the table's header and cell styles and caption."""
+    numeric = [h for h in headers if h not in text_columns]
     styler = styler.set_properties(subset=numeric, **{"text-align": "right", "white-space": "nowrap",
                                                       "font-variant-numeric": "tabular-nums"})
     short = [h for h in text_columns if h not in long_columns]
