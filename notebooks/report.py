@@ -54,7 +54,7 @@ from IPython.display import Markdown, display
 
 from poroslide import paper
 from poroslide.pipeline import figures
-from poroslide.pipeline.figures import nbkit, tables
+from poroslide.pipeline.figures import datanote, nbkit, tables
 from poroslide.pipeline.report import summary
 from poroslide.pipeline.claims import VERDICTS
 
@@ -116,7 +116,7 @@ coverage = pd.read_csv(coverage_csv)
 fig, axs = plt.subplots(1, 2, figsize=(9, max(3.6, 0.9 + 0.24 * len(coverage))), sharey=False)
 for ax, tag in zip(axs, ("68", "95")):
     nominal = coverage[f"nominal_{tag}"].iloc[0]
-    labels = [f"{summary.NAMES.get(p, p)} {l}, σa = {n:g} µm" for p, l, n in zip(coverage.parameter, coverage.load, coverage.noise_a_um)]
+    labels = [f"{datanote.NAMES.get(p, p)} {l}, σa = {n:g} µm" for p, l, n in zip(coverage.parameter, coverage.load, coverage.noise_a_um)]
     y = np.arange(len(coverage))
     ax.errorbar(coverage[f"coverage_{tag}"], y, xerr=coverage[f"coverage_{tag}_se"], fmt="o", ms=3, color="k")
     ax.axvline(nominal, color="r", lw=1)
@@ -126,7 +126,7 @@ fig.tight_layout()
 figures.save(fig, coverage_png)
 n_bad = int(coverage.off_68.sum() + coverage.off_95.sum())
 print(f"{n_bad} of {2 * len(coverage)} coverages differ from nominal by more than 3 binomial SE")
-display(tables.auto(coverage.replace({"parameter": summary.NAMES}), digits=3))
+display(tables.auto(coverage.replace({"parameter": datanote.NAMES}), digits=3))
 
 # %% [markdown]
 # ## 3. The paper's claims
@@ -342,7 +342,7 @@ tables.auto(sliding_comparison, digits=3)
 # %%
 cov_s = pd.read_csv(sliding_coverage_csv)
 tables.auto(cov_s[["quantity", "load_mN", "noise_ab_um", "n", "bias_rel", "spread_rel", "mean_se_rel", "coverage_68",
-                   "coverage_68_se", "coverage_95", "coverage_95_se"]].replace({"quantity": summary.NAMES}),
+                   "coverage_68_se", "coverage_95", "coverage_95_se"]].replace({"quantity": datanote.NAMES}),
             digits=3, missing={"load_mN": "joint"})
 
 # %%

@@ -5,6 +5,7 @@ import pandas as pd
 import pytest
 
 from htmlcheck import problems, soup
+from poroslide.pipeline.figures import datanote
 from poroslide.pipeline.report import summary
 
 
@@ -77,7 +78,7 @@ def test_data_note_says_synthetic_with_the_truth(tmp_path, monkeypatch):
     (tmp_path / "data_synthetic" / "truth.json").write_text(json.dumps(dict(
         seed=7, R_m=0.02, e0_m=3e-6, E_tilde_Pa=40e6, kappa_m4_per_N_s=5e-18, friction_radii="noise",
         loads=[{"load_mN": 50.0}, {"load_mN": 600.0}], noise={"indentation_a_um": 0.5, "friction_Ft_rel": 0.03})))
-    text = summary.data_note(friction_csv="data_synthetic/friction.csv", grid_csv="results/model/fields_pe30/grid.csv")
+    text = datanote.data_note(friction_csv="data_synthetic/friction.csv", grid_csv="results/model/fields_pe30/grid.csv")
     assert "**synthetic**" in text and "seed 7" in text and "R = 20.0 mm" in text and "loads 50, 600 mN" in text
     assert "model fields (dimensionless): ` results/model/fields_pe30/grid.csv `" in text
     assert "user's files" not in text
@@ -87,7 +88,7 @@ def test_data_note_names_the_users_files_and_cannot_inject_html(tmp_path):
     from nbconvert.filters.markdown_mistune import markdown2html_mistune
 
     name = str(tmp_path / "my `data` <img src=x onerror=alert(1)>.csv")
-    text = summary.data_note(friction_csv=name)
+    text = datanote.data_note(friction_csv=name)
     assert "**the user's files**" in text and "synthetic" not in text
     html = markdown2html_mistune(text)
     assert "<img" not in html and "&lt;img" in html

@@ -3,7 +3,7 @@
 A figure notebook is its parameters, its figure and its text; the rest is here.
 
 - `start(**inputs)` — the preamble: shows the data note (what the figure is computed from,
-  `summary.data_note`), applies the project's look (`figures.style`) and returns pyplot with the
+  `datanote.data_note`), applies the project's look (`figures.style`) and returns pyplot with the
   inputs, read by their kind on first use (`Inputs`: ``friction_csv`` → ``.friction``, a DataFrame).
 - `Inputs.fields(prefix)` — one set of model fields written by the rule `contact_fields`
   (``grid.csv``, ``line.csv``, ``profile.csv``, ``meta.json``), as Figs. 7, S3 and S4 draw them.
@@ -28,7 +28,7 @@ import pandas as pd
 
 from poroslide import paper
 from poroslide.pipeline import figures
-from poroslide.pipeline.report.summary import NAMES, data_note
+from poroslide.pipeline.figures.datanote import NAMES, data_note
 
 #: Parameter-name suffixes of the notebooks' inputs and how each kind is read.
 READERS = {"_csv": pd.read_csv, "_json": lambda p: json.loads(Path(p).read_text(encoding="utf-8")),
