@@ -15,8 +15,9 @@ from poroslide.friction import friction_ratio
 from poroslide.material import Material
 from poroslide.pipeline import claims as claims_mod
 from poroslide.pipeline.derived.analysis import peclet_table
+from poroslide.pipeline.derived.regimes import friction_guides
 from poroslide.pipeline.claims import REGISTRY, VERDICTS, Claim, Result, Run, claims_table
-from poroslide.pipeline.derived.report_tables import friction_power_laws
+from poroslide.pipeline.derived.report_tables import friction_power_laws, peclet_power_law
 from poroslide.pipeline.derived.sliding import paper_table
 from poroslide.pipeline.report.summary import claims_counts
 
@@ -66,6 +67,10 @@ def _run(inputs, **changes) -> Run:
     """The run of these products; the Péclet table from its friction data and fits unless one is given."""
     d = dict(inputs, **changes)
     d.setdefault("peclet", peclet_table(d["friction"], d["per_load"]))
+    # the power laws as the rule figure_tables writes them, with the data's stated noise as SE floor
+    noise = d["truth"].get("noise", {}).get("friction_Ft_rel", 0.0)
+    d.setdefault("guides", friction_guides(d["peclet"], noise=noise))
+    d.setdefault("pe_law", peclet_power_law(d["peclet"], noise=noise))
     return Run(**d)
 
 

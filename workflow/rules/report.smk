@@ -18,6 +18,8 @@ rule figure_tables:
         # how well a and b are measured: the pixel of the images, or 3 sigma of the synthetic noise on them
         radius_resolution_um=(3 * config["friction"]["noise_ab_um"] if config["synthetic"]
                               and config["friction"]["radii"] == "noise" else config["scenes"]["pixel_um"]),
+        # the floor on the power laws' SEs: the stated noise of synthetic Ft (unknown for the user's data)
+        ft_noise=config["friction"]["noise_Ft_rel"] if config["synthetic"] else 0.0,
     conda:
         "../envs/poroslide.yaml"
     log:
@@ -37,6 +39,8 @@ rule report_tables:
         peclet=rules.compute_peclet.output.peclet,
         branch=rules.solve_branch.output.branch,
         sliding_paper=rules.sliding_paper.output.table,
+        guides=rules.figure_tables.output.friction_guides,
+        pe_law=rules.figure_tables.output.peclet_power_law,
         coverage=rules.collect_replicates.output.coverage,
         baselines="results/benchmarks/baselines.csv",
         contact_bench="results/benchmarks/contact.csv",

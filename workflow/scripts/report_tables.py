@@ -25,7 +25,7 @@ tables = {
                              Fn=middle_load_N),
     "claims": claims_from_files(truth=i.truth, per_load=i.per_load, material=i.material, friction=i.friction,
                                 peclet=i.peclet, branch=i.branch, sliding_paper=i.sliding_paper,
-                                contact_bench=i.contact_bench),
+                                guides=i.guides, pe_law=i.pe_law, contact_bench=i.contact_bench),
     "coverage": report.coverage_summary(pd.read_csv(i.coverage)),
     "recovered": report.recovered_table(truth, per_load, fit),
     "peclet_check": report.peclet_check(peclet, truth),

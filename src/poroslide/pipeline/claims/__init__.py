@@ -36,9 +36,9 @@ def claims_table(run: Run) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=COLUMNS)
 
 
-def claims_from_files(*, truth, per_load, material, friction, peclet, branch, sliding_paper,
+def claims_from_files(*, truth, per_load, material, friction, peclet, branch, sliding_paper, guides, pe_law,
                       contact_bench=None) -> pd.DataFrame:
     """The claims table of the run whose products are at these paths (`Run.from_files`)."""
     return claims_table(Run.from_files(truth=truth, per_load=per_load, material=material, friction=friction,
                                        peclet=peclet, branch=branch, sliding_paper=sliding_paper,
-                                       contact_bench=contact_bench))
+                                       guides=guides, pe_law=pe_law, contact_bench=contact_bench))

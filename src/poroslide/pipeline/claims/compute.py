@@ -10,6 +10,8 @@ import numpy as np
 from ... import paper
 from ...contact import contact_at_peclet, contact_at_velocity
 from ...scenes import _min_pressure
+from poroslide.pipeline.derived.regimes import shared_fit
+from poroslide.pipeline.figures.tables import ft_exponent
 
 #: Viscosity of water [Pa s] (EHL lift).
 ETA_WATER = 1.0e-3
@@ -56,36 +58,26 @@ def noise(run) -> float:
 
 
 def shared_slope(x, y, groups, noise: float = 0.0):
-    """log y = c_g + k log x: k, its SE, per group (c_g, SE of c_g), and the number of points; NaNs (and no
-    groups) when the points are not more than the parameters.
-
-    The SEs use the larger of the residual variance and noise² (the stated relative noise of y):
-    with few points per load the residuals alone can understate the scatter several-fold."""
-    x, y, groups = np.log(np.asarray(x, float)), np.log(np.asarray(y, float)), np.asarray(groups)
-    labels, index = np.unique(groups, return_inverse=True)
-    A = np.column_stack([x, np.eye(len(labels))[index]])
-    n, p = A.shape
-    if n <= p:
-        return np.nan, np.nan, {}, n
-    coef, *_ = np.linalg.lstsq(A, y, rcond=None)
-    resid = y - A @ coef
-    se = np.sqrt(np.diag(np.linalg.inv(A.T @ A) * max((resid @ resid) / (n - p), noise**2)))
-    intercepts = {g: (float(coef[1 + i]), float(se[1 + i])) for i, g in enumerate(labels)}
-    return float(coef[0]), float(se[0]), intercepts, n
+    """`regimes.shared_fit` (k, SE, intercepts, points), NaNs and no intercepts when it cannot be
+    fitted (too few points)."""
+    try:
+        return shared_fit(x, y, groups, noise)
+    except ValueError:
+        return np.nan, np.nan, {}, len(np.asarray(x))
 
 
 def regime_exponent(run, regime: str):
-    """(exponent, SE, points) of Ft(v) over one regime of `regimes.regime_points` ('rising': Pe < 1,
-    'falling': past each load's maximum), one slope and an intercept per load, SE with the noise floor."""
-    g = run.regimes[run.regimes.regime == regime]
-    k, se, _, n = shared_slope(g.v_mm_s, g.Ft_mN, g.load_mN, noise(run))
-    return k, se, n
+    """(exponent, SE, points) of Ft(v) over one regime ('rising': Pe < 1, 'falling': past each load's
+    maximum), as the rule `figure_tables` wrote it (results/tables/friction_guides.csv; Fig. 2 quotes
+    the same row)."""
+    e = ft_exponent(run.guides, regime)
+    return e["exponent"], e["se"], e["n"]
 
 
-def below_pe1_intercepts(run, with_noise: bool = True):
+def below_pe1_intercepts(run):
     """`shared_slope` of Ft/Fn on Pe over the data at Pe < 1."""
     low = run.pe[run.pe.Pe < 1]
-    return shared_slope(low.Pe, low.Ft_over_Fn, low.load_mN, noise(run) if with_noise else 0.0)
+    return shared_slope(low.Pe, low.Ft_over_Fn, low.load_mN, noise(run))
 
 
 def interpolated_spread(pe, column) -> float:

@@ -93,7 +93,8 @@ def friction_ratio_at_pe1(run):
 @claim("discussion.friction_pe_exponent", "Discussion ¶6 (Fig. 6 bottom)",
        "Ft/Fn ∝ Pe^0.5 fits the data reasonably well", f"exponent {paper.FRICTION_PE_EXPONENT:g}")
 def friction_pe_exponent(run):
-    k, se, _, n = below_pe1_intercepts(run)
+    law = run.pe_law.loc["all"]
+    k, se, n = float(law.exponent), float(law.exponent_se), int(law.n_points)
     return judged(
         abs(k - paper.FRICTION_PE_EXPONENT) <= 3 * se,
         f"{k:.3f} ± {se:.3f} (synthetic data at Pe < 1, {n} points); 0.5 (model)",
@@ -111,7 +112,7 @@ def exponents_consistent(run):
     low = run.pe[run.pe.Pe < 1]
     pv, pv_se, _, _ = shared_slope(low.v_mm_s, low.Pe, low.load_mN)
     fv = shared_slope(low.v_mm_s, low.Ft_mN, low.load_mN)[0]
-    fp = below_pe1_intercepts(run, with_noise=False)[0]
+    fp = float(run.pe_law.loc["all"].exponent)
     k_pe, k_low = paper.FRICTION_PE_EXPONENT, paper.FT_EXPONENT_LOW
     ok = abs(pv * k_pe - k_low) <= paper.FT_EXPONENT_SE + 3 * pv_se
     return judged(

@@ -25,14 +25,18 @@ class Run:
 
     `loads` are the run's own loads [mN] (of its indentation fits); `pe` is the Péclet table
     (results/peclet.csv), `sliding_paper` the paper's friction peaks read as v_c
-    (results/fit/sliding_paper.csv), `peak` the benchmark's friction maximum (or None)."""
+    (results/fit/sliding_paper.csv), `guides` the power laws of Ft(v) per regime
+    (results/tables/friction_guides.csv), `pe_law` the power law of Ft/Fn(Pe) below Pe = 1
+    (results/tables/peclet_power_law.csv, row "all" over the loads), `peak` the benchmark's friction
+    maximum (or None)."""
 
     def __init__(self, *, truth: dict, per_load: pd.DataFrame, material_fit: dict, friction: pd.DataFrame,
                  peclet: pd.DataFrame, branch: pd.DataFrame, sliding_paper: pd.DataFrame,
-                 peak: dict | None = None):
+                 guides: pd.DataFrame, pe_law: pd.DataFrame, peak: dict | None = None):
         self.truth, self.fit, self.friction, self.pe = truth, material_fit, friction, peclet
         self.per_load = per_load.sort_values("load_mN")
-        self.sliding_paper, self.peak = sliding_paper, peak
+        self.sliding_paper, self.guides, self.peak = sliding_paper, guides, peak
+        self.pe_law = pe_law.set_index(pe_law.load_mN.astype(str))
         self.R, self.e0 = truth["R_m"], truth["e0_m"]
         self.E, self.kappa = truth["E_tilde_Pa"], truth["kappa_m4_per_N_s"]
         alpha0 = float(truth.get("alpha0", 0.0))
@@ -43,7 +47,7 @@ class Run:
         self.branch = branch[branch.success.astype(bool)].sort_values("pe").reset_index(drop=True)
 
     @classmethod
-    def from_files(cls, *, truth, per_load, material, friction, peclet, branch, sliding_paper,
+    def from_files(cls, *, truth, per_load, material, friction, peclet, branch, sliding_paper, guides, pe_law,
                    contact_bench=None) -> "Run":
         """The run whose products are at these paths (contact_bench: the benchmark table with the friction
         peak, or None)."""
@@ -51,7 +55,8 @@ class Run:
         return cls(truth=json.loads(Path(truth).read_text()), per_load=pd.read_csv(per_load),
                    material_fit=json.loads(Path(material).read_text()), friction=io.read_friction(friction),
                    peclet=pd.read_csv(peclet), branch=pd.read_csv(branch),
-                   sliding_paper=pd.read_csv(sliding_paper), peak=peak)
+                   sliding_paper=pd.read_csv(sliding_paper), guides=pd.read_csv(guides),
+                   pe_law=pd.read_csv(pe_law, dtype={"load_mN": str}), peak=peak)
 
     def scales(self, Fn):
         """The static scales of the run's set-up (the truth's R, e0, Ẽ, κ) at load(s) Fn [N]."""

@@ -4,8 +4,8 @@ The paper reads two exponents off Fig. 2: +0.25 below the friction peak and −0
 fit that spans the peak mixes the regimes, so here the rising regime is the points at Pe < 1
 (where the model gives Ft ∝ √Pe exactly) and the falling regime the points past each load's
 friction maximum (the peak point itself excluded). The exponent is fitted jointly over the loads
-(one slope, an intercept per load) by least squares in log–log, with its standard error from the
-residual scatter.
+(one slope, an intercept per load) by least squares in log–log (`shared_fit`), with its standard
+error from the residual scatter or the data's stated noise, whichever is larger.
 """
 
 from __future__ import annotations
@@ -26,10 +26,14 @@ class Exponent:
     n_groups: int
 
 
-def shared_exponent(x, y, groups) -> Exponent:
-    """One slope k and an intercept per group: log y = c_g + k log x; SE from the residuals.
+def shared_fit(x, y, groups, noise: float = 0.0):
+    """log y = c_g + k log x, one slope k and an intercept c_g per group, by least squares:
+    (k, its SE, {group: (c_g, SE of c_g)}, number of points). The SEs use the larger of the
+    residual variance and noise² (`noise`: the stated relative noise of y, 0 when not known): with
+    few points per group the residuals alone can understate the scatter several-fold.
 
-    Raises ValueError when there are not more points than parameters."""
+    The one estimator of the project's power laws (Figs. 2 and 6, the claims). Raises ValueError
+    when x or y is not positive or there are not more points than parameters."""
     x, y, groups = np.asarray(x, float), np.asarray(y, float), np.asarray(groups)
     if (x <= 0).any() or (y <= 0).any():
         raise ValueError("power-law fit needs x > 0 and y > 0")
@@ -40,8 +44,15 @@ def shared_exponent(x, y, groups) -> Exponent:
         raise ValueError(f"power-law fit needs more than {p} points, got {n}")
     coef, *_ = np.linalg.lstsq(A, np.log(y), rcond=None)
     resid = np.log(y) - A @ coef
-    cov = np.linalg.inv(A.T @ A) * (resid @ resid) / (n - p)
-    return Exponent(float(coef[0]), float(np.sqrt(cov[0, 0])), n, len(labels))
+    se = np.sqrt(np.diag(np.linalg.inv(A.T @ A) * max((resid @ resid) / (n - p), noise**2)))
+    intercepts = {g: (float(coef[1 + i]), float(se[1 + i])) for i, g in enumerate(labels)}
+    return float(coef[0]), float(se[0]), intercepts, n
+
+
+def shared_exponent(x, y, groups, noise: float = 0.0) -> Exponent:
+    """`shared_fit`'s slope as an `Exponent`."""
+    k, se, intercepts, n = shared_fit(x, y, groups, noise)
+    return Exponent(k, se, n, len(intercepts))
 
 
 def regime_points(peclet: pd.DataFrame) -> pd.DataFrame:
@@ -70,9 +81,9 @@ def regime_exponents(peclet: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def shared_power_law(x, y, groups) -> tuple[Exponent, dict]:
+def shared_power_law(x, y, groups, noise: float = 0.0) -> tuple[Exponent, dict]:
     """`shared_exponent` and each group's prefactor c_g (y = c_g x^k), as {group: c_g}."""
-    e = shared_exponent(x, y, groups)
+    e = shared_exponent(x, y, groups, noise)
     x, y, groups = np.asarray(x, float), np.asarray(y, float), np.asarray(groups)
     prefactors = {g: float(np.exp(np.mean(np.log(y[groups == g]) - e.exponent * np.log(x[groups == g]))))
                   for g in np.unique(groups)}
@@ -97,7 +108,7 @@ def peak_vertex(v, Ft, half_width: int = 2) -> tuple[float, float, str]:
     return float(np.exp(lv[k])), float(np.exp(lF[k])), "largest point"
 
 
-def friction_guides(peclet: pd.DataFrame, paper_peaks: dict | None = None) -> pd.DataFrame:
+def friction_guides(peclet: pd.DataFrame, paper_peaks: dict | None = None, noise: float = 0.0) -> pd.DataFrame:
     """Per load, the guides of Fig. 2 and its friction peak.
 
     Guides: Ft = c v^k per regime (`regime_points`: rising Pe < 1, falling past the maximum), the
@@ -106,13 +117,14 @@ def friction_guides(peclet: pd.DataFrame, paper_peaks: dict | None = None) -> pd
     velocity to the corner where the two meet (v_corner), the falling one from there to the fastest
     (a missing regime: the other guide over the load's whole range). Peak: `peak_vertex`, with Pe
     there interpolated in ln–ln along the load's points; `paper_peaks` {load_mN: v_peak_mm_s}, the
-    paper's reading, where the load is one of the paper's."""
+    paper's reading, where the load is one of the paper's; `noise` the data's stated relative
+    noise of Ft (`shared_fit`: a floor on the SEs; 0 for the user's data)."""
     pts = regime_points(peclet)
     fits = {}
     for regime in ("rising", "falling"):
         g = pts[pts["regime"] == regime]
         try:
-            fits[regime] = shared_power_law(g["v_mm_s"], g["Ft_mN"], g["load_mN"])
+            fits[regime] = shared_power_law(g["v_mm_s"], g["Ft_mN"], g["load_mN"], noise)
         except ValueError:
             fits[regime] = None
     rows = []

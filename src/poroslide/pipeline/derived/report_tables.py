@@ -17,6 +17,7 @@ from poroslide.friction import alpha_for_exponent
 from poroslide.incompressible import bound_ratio
 from poroslide.indentation import static_scales
 from poroslide.pipeline.derived.analysis import peclet_table
+from poroslide.pipeline.derived.regimes import shared_fit
 from poroslide.pipeline.workflow.io import FRICTION_COLUMNS
 
 NOMINAL = {"68": 0.6827, "95": 0.9545}
@@ -48,20 +49,36 @@ def friction_power_laws(friction: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def peclet_power_law(peclet: pd.DataFrame, pe_max: float = 1.0) -> pd.DataFrame:
-    """Ft/Fn = c Pe^k fitted below `pe_max` per load and pooled ("all"), with the slope's standard
-    error (NaN with 3 points or fewer), and each load's friction peak (Pe, Ft/Fn)."""
+def peclet_power_law(peclet: pd.DataFrame, pe_max: float = 1.0, noise: float = 0.0) -> pd.DataFrame:
+    """Ft/Fn = c Pe^k fitted below `pe_max` per load and over all loads ("all": one slope shared by
+    the loads, an intercept per load, SE with the floor of the data's stated relative noise `noise`,
+    `regimes.shared_fit`, the estimate the claims quote; its prefactor the geometric mean of the
+    loads'), with the slope's standard error (NaN with 3 points or fewer per load), and each load's
+    friction peak (Pe, Ft/Fn)."""
     rows = []
     below = peclet[peclet.Pe < pe_max]
     for load, g in [(f"{L:g}", h) for L, h in below.groupby("load_mN")] + [("all", below)]:
-        k, c = power_law(g.Pe, g.Ft_over_Fn) if len(g) >= 2 else (np.nan, np.nan)
-        k_se = (np.sqrt(np.polyfit(np.log(g.Pe), np.log(g.Ft_over_Fn), 1, cov=True)[1][0, 0])
-                if len(g) > 3 else np.nan)
+        if load == "all":
+            k, k_se, c = _shared_law(g, noise)
+        else:
+            k, c = power_law(g.Pe, g.Ft_over_Fn) if len(g) >= 2 else (np.nan, np.nan)
+            k_se = (np.sqrt(np.polyfit(np.log(g.Pe), np.log(g.Ft_over_Fn), 1, cov=True)[1][0, 0])
+                    if len(g) > 3 else np.nan)
         peak = (peclet if load == "all" else peclet[peclet.load_mN == float(load)])
         p = peak.loc[peak.Ft_over_Fn.idxmax()]
         rows.append(dict(load_mN=load, n_points=len(g), Pe_min=g.Pe.min(), Pe_max=g.Pe.max(), exponent=k,
                          exponent_se=k_se, prefactor=c, Pe_at_peak=p.Pe, peak_Ft_over_Fn=p.Ft_over_Fn))
     return pd.DataFrame(rows)
+
+
+def _shared_law(g: pd.DataFrame, noise: float) -> tuple[float, float, float]:
+    """(k, SE, prefactor) of Ft/Fn = c_L Pe^k over all loads of g (`regimes.shared_fit`; the
+    prefactor the geometric mean of the c_L); NaNs when there are too few points."""
+    try:
+        k, se, intercepts, _ = shared_fit(g.Pe, g.Ft_over_Fn, g.load_mN, noise)
+    except ValueError:
+        return np.nan, np.nan, np.nan
+    return k, se, float(np.exp(np.mean([c for c, _ in intercepts.values()])))
 
 
 def zeta_trend(friction: pd.DataFrame, resolution_um: float) -> pd.DataFrame:
