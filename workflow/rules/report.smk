@@ -47,9 +47,6 @@ rule report_tables:
     output:
         **{t: f"results/report/{t}.csv" for t in REPORT_TABLES},
         closure_json="results/report/closure.json",
-    params:
-        material=config["material"],
-        loads_mN=config["loads_mN"],
     conda:
         "../envs/poroslide.yaml"
     log:

@@ -100,18 +100,18 @@ class Guide:
     c_pe: float
     c_v: float
     #: higher terms of the expansion about the disk (`expansion_coefficients`)
-    c_pe3: float = 0.0
-    c_v3: float = 0.0
-    J_eps: float = -3.0 * np.pi / 16.0
-    J_eps2: float = 0.0
-    IP_eps2: float = 0.0
-    #: error bounds of x, dx/dq, y, dy/dq, ln ā at the nodes (`ERROR_COLUMNS`, absolute)
-    x_err: np.ndarray | None = None
-    dx_dq_err: np.ndarray | None = None
-    y_err: np.ndarray | None = None
-    dy_dq_err: np.ndarray | None = None
-    lna_err: np.ndarray | None = None
-    lnJ_err: np.ndarray | None = None
+    c_pe3: float
+    c_v3: float
+    J_eps: float
+    J_eps2: float
+    IP_eps2: float
+    #: error bounds of x, dx/dq, y, dy/dq, ln ā and ln J at the nodes (`ERROR_COLUMNS`, absolute)
+    x_err: np.ndarray
+    dx_dq_err: np.ndarray
+    y_err: np.ndarray
+    dy_dq_err: np.ndarray
+    lna_err: np.ndarray
+    lnJ_err: np.ndarray
 
     @property
     def w_inf(self) -> float:
@@ -219,14 +219,11 @@ def _not_a_knot_slopes(x: np.ndarray, y: np.ndarray) -> np.ndarray:
 
 
 def _from_dict(d: dict) -> Guide:
-    cols = {k: np.asarray(d[k], dtype=float) for k in COLUMNS + ERROR_COLUMNS if k in d}
+    cols = {k: np.asarray(d[k], dtype=float) for k in COLUMNS + ERROR_COLUMNS}
     for v in cols.values():
         v.setflags(write=False)
-    coefs = {k: float(d[k]) for k in EXPANSION_KEYS if k in d}
+    coefs = {k: float(d[k]) for k in EXPANSION_KEYS}
     return Guide(zeta_inf=float(d["zeta_inf"]), zeta_inf_check=dict(d["zeta_inf_check"]), **coefs, **cols)
-
-
-EXPANSION_KEYS = ("c_pe", "c_v", "c_pe3", "c_v3", "J_eps", "J_eps2", "IP_eps2")
 
 
 @lru_cache(maxsize=1)
@@ -270,6 +267,8 @@ COLUMNS = ("q", "x", "dx_dq", "y", "dy_dq", "lna", "dlna_dq", "lnJ")
 #: slopes from the stencil's (the derivative weights sum to 1.5/FD_STEP in absolute value), ln J
 #: from err_J/J_unit + e_V + 5 e_ā.
 ERROR_COLUMNS = ("x_err", "dx_dq_err", "y_err", "dy_dq_err", "lna_err", "lnJ_err")
+#: The expansion about the disk stored with the table (`expansion_coefficients`).
+EXPANSION_KEYS = ("c_pe", "c_v", "c_pe3", "c_v3", "J_eps", "J_eps2", "IP_eps2")
 
 
 def _value_errors(sol) -> np.ndarray:
@@ -336,7 +335,7 @@ def expansion_coefficients(resolution: Resolution = GUIDE_RESOLUTION) -> dict:
     for w in np.geomspace(*EXPANSION_W):
         zeta = 1.0 - float(w) ** 2
         sol = solve_unit(zeta, resolution)
-        abar, pe, vbar = branch_values(sol)
+        _, pe, vbar = branch_values(sol)
         rows.append([math.sqrt(1.0 - zeta), pe, vbar, sol.J, sol.IP])
     w, pe, vbar, J, IP = np.array(rows).T
     eps = w * w

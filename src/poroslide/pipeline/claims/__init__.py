@@ -1,4 +1,4 @@
-"""The paper's claims checked on a run: the registry, the table builder and `claims_from_files`."""
+"""The paper's claims checked on a run: the registry, `Run` (the run's products) and the table builder."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ from .run import Run
 from .verdicts import EXTENSION, NOT_CHECKABLE, VERDICTS, Result
 
 __all__ = ["COLUMNS", "EXTENSION", "NOT_CHECKABLE", "REGISTRY", "SECTIONS", "VERDICTS", "Claim", "Result",
-           "Run", "claim", "claims", "claims_from_files", "claims_table"]
+           "Run", "claim", "claims", "claims_table"]
 
 #: The modules of the paper's sections, in the table's order (within one, the order its claims are defined).
 SECTIONS = ("experimental", "friction", "shape", "model", "discussion_contact", "discussion_friction",
@@ -35,10 +35,3 @@ def claims_table(run: Run) -> pd.DataFrame:
     rows = [row for c in claims() if (row := c.row(run)) is not None]
     return pd.DataFrame(rows, columns=COLUMNS)
 
-
-def claims_from_files(*, truth, per_load, material, friction, peclet, branch, sliding_paper, guides, pe_law,
-                      contact_bench=None) -> pd.DataFrame:
-    """The claims table of the run whose products are at these paths (`Run.from_files`)."""
-    return claims_table(Run.from_files(truth=truth, per_load=per_load, material=material, friction=friction,
-                                       peclet=peclet, branch=branch, sliding_paper=sliding_paper,
-                                       guides=guides, pe_law=pe_law, contact_bench=contact_bench))

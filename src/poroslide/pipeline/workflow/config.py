@@ -36,6 +36,8 @@ from pathlib import Path
 
 import numpy as np
 
+from poroslide.pipeline.workflow.io import SETUP_KEYS  # the set-up [m], config section ``material``
+
 
 class ConfigError(ValueError):
     """The workflow configuration is invalid."""
@@ -104,8 +106,6 @@ def _schema_message(err) -> str:
     return f"config: {where}: {err.message}"
 
 
-#: The set-up of the experiment [m] (config section ``material``), known before any fit.
-SETUP_KEYS = ("R_m", "e0_m")
 #: What synthetic data are drawn with besides the set-up: the true material (config ``material``).
 TRUTH_KEYS = ("E_tilde_Pa", "kappa_m4_per_N_s")
 
