@@ -1,7 +1,11 @@
 # poroslide: the end-to-end replication of Delavoipière et al. (Langmuir 2018).
 # Wiring only: configuration, its validation (workflow/rules/common.smk), one .smk per stage.
+# Runs from any directory: `snakemake -s <clone>/Snakefile -d <dir> --configfile mine.yaml` writes
+# every output under <dir>; the workflow's own files are found from this file's folder.
 
-configfile: "workflow/config.yaml"
+import os
+
+configfile: os.path.join(workflow.basedir, "workflow", "config.yaml")
 
 
 include: "workflow/rules/common.smk"

@@ -111,7 +111,9 @@ def other_run(tmp_path_factory):
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.move(cwd / "data_synthetic" / f"{kind}.csv", target)
     (cwd / "data_synthetic" / "truth.json").unlink()
-    configs = ["tests/configs/other_setup.yaml", "tests/configs/other_setup_real.yaml"]
+    # a copy in the run's folder: relative inputs are read from the folder of the config file that names them
+    shutil.copy(ROOT / "tests/configs/other_setup_real.yaml", cwd / "other_setup_real.yaml")
+    configs = ["tests/configs/other_setup.yaml", "other_setup_real.yaml"]
     _snakemake(cwd, "-j2", "--configfile", *configs)
     _snakemake(cwd, "--report", "report.html", "--configfile", *configs)
     return cwd, config

@@ -95,6 +95,13 @@ def table(inputs):
     return claims_table(_run(inputs)).set_index("id")
 
 
+def _check(inputs, claim_id, **changes):
+    """The claim's check itself on the changed run, past its `needs` (a check of its logic on another gel)."""
+    from poroslide.pipeline.claims.verdicts import checked
+
+    return checked(REGISTRY[claim_id].check(_run(inputs, **changes)), claim_id)
+
+
 def _again(inputs, claim_id, **changes):
     """The row of one claim on changed products."""
     return claims_table(_run(inputs, **changes)).set_index("id").loc[claim_id]
@@ -118,20 +125,30 @@ def test_every_claim_has_a_unique_id_and_a_section():
 
 def test_the_table_has_one_row_per_claim_in_the_registrys_order(inputs, table):
     assert list(table.columns) == claims_mod.COLUMNS[1:]
-    expected = [c.id for c in claims_mod.claims() if c.id != "discussion.extension_peak_at_sqrt3"]
-    assert list(table.index) == expected  # no benchmark peak given: its claim has no row
-    peak = dict(pe=1.7320498, zeta=0.95, FtFn=0.53, pe_minus_sqrt3=-1e-6)
-    with_peak = claims_table(_run(inputs, peak=peak))
-    assert list(with_peak.id) == [c.id for c in claims_mod.claims()]
-    assert with_peak.columns[0] == "id"
+    assert list(table.index) == [c.id for c in claims_mod.claims()]
+    # no benchmark peak given: its claim is not checkable, and says what it needs
+    row = table.loc["discussion.extension_peak_at_sqrt3"]
+    assert row.verdict == claims_mod.NOT_CHECKABLE and "benchmarks.run: true" in row.why
+    peak = dict(pe=1.7320498, zeta=0.95, FtFn=0.53, pe_minus_sqrt3=-1e-6, pe_spread=1e-9, param=2)
+    with_peak = claims_table(_run(inputs, peak=peak)).set_index("id")
+    assert list(with_peak.index) == [c.id for c in claims_mod.claims()]
+    assert with_peak.loc["discussion.extension_peak_at_sqrt3"].verdict == claims_mod.EXTENSION
 
 
 def test_other_loads_and_set_up_build_the_table(branch):
-    """Three loads that are not the paper's, another R, e0, Ẽ, κ: every claim gives a row; the paper's
-    per-load values stay at the paper's loads and the run's values name the run's loads."""
+    """Three loads that are not the paper's, another R, e0, Ẽ, κ: every claim gives a row; the claims that
+    compare a number of the paper's own experiment are not checkable (with the run's set-up named), the
+    others are decided on the run's loads."""
     inputs = _inputs(Material(**OTHER_MATERIAL), np.asarray(OTHER_LOADS_MN) * 1e-3, branch, paper_table())
     t = claims_table(_run(inputs)).set_index("id")
-    assert len(t) == len(REGISTRY) - 1 and set(t.verdict) <= set(VERDICTS)
+    assert len(t) == len(REGISTRY) and set(t.verdict) <= set(VERDICTS)
+    own = [c.id for c in claims_mod.claims() if {"paper_setup", "paper_material"} & set(c.needs)]
+    assert len(own) >= 5
+    for claim_id in own:
+        assert t.loc[claim_id].verdict == claims_mod.NOT_CHECKABLE, claim_id
+        assert "30, 100, 400 mN" in t.loc[claim_id].why and t.loc[claim_id].computed_value == "—", claim_id
+    decided = t[t.verdict != claims_mod.NOT_CHECKABLE]
+    assert len(decided) >= len(REGISTRY) - len(own) - 2
     assert "30, 100, 400 mN" in t.loc["discussion.incompressible_lower_bound"].computed_value
     assert "at 30, 100, 400 mN" in t.loc["appendix.tau_per_load"].computed_value
     assert t.loc["friction.critical_velocity"].claim.endswith("for 50, 200, 600 mN")
@@ -154,15 +171,15 @@ def test_a_workflow_run_with_other_loads_writes_the_claims_table(tmp_path):
 
     config = yaml.safe_load((ROOT / "tests/configs/other_setup.yaml").read_text())
     config.update(loads_mN=list(OTHER_LOADS_MN), velocities_mm_s=[0.002, 0.01, 0.05, 0.2, 1.0],
-                  benchmarks=dict(enabled=True, quick=True, full=False),
+                  benchmarks=dict(run=True, quick=True, full=False),
                   replicates=dict(n=2, seeds_per_job=2, noise_a_um=[0.5]),
                   sliding=dict(friction="none", noise_ab_um=[0.5]))
     wf = Workflow.scratch(tmp_path, config)
     wf.run("-j2", "results/report/claims.csv")
     t = pd.read_csv(wf.path / "results/report/claims.csv").set_index("id")
-    every = [c.id for c in claims_mod.claims()]
-    assert list(t.index) in (every, [i for i in every if i != "discussion.extension_peak_at_sqrt3"])
+    assert list(t.index) == [c.id for c in claims_mod.claims()]
     assert set(t.verdict) <= set(VERDICTS)
+    assert t.loc["friction.critical_velocity"].verdict == claims_mod.NOT_CHECKABLE
     assert "30, 100, 400 mN" in t.loc["discussion.incompressible_lower_bound"].computed_value
     assert t.loc["appendix.tau_per_load"].verdict == "input recovered"
     assert t.loc["friction.critical_velocity"].claim.endswith("for 50, 200, 600 mN")
@@ -171,7 +188,9 @@ def test_a_workflow_run_with_other_loads_writes_the_claims_table(tmp_path):
 def test_every_verdict_is_a_term_of_the_vocabulary(table):
     assert table.index.is_unique and table.claim.is_unique and len(table) >= 45
     assert set(table.verdict) <= set(VERDICTS)
-    assert set(table.verdict) == set(VERDICTS) - {claims_mod.NOT_CHECKABLE}  # each term is used on full data
+    # each term is used on full data; only the claim that needs the (absent) benchmark is not checkable
+    assert set(table.verdict) == set(VERDICTS)
+    assert list(table.index[table.verdict == claims_mod.NOT_CHECKABLE]) == ["discussion.extension_peak_at_sqrt3"]
     for col in ("section", "paper_value", "computed_value", "why", "check"):
         assert (table[col].str.len() > 0).all(), col
     assert all(len(d) > 40 for d in VERDICTS.values())
@@ -288,7 +307,8 @@ def test_cavitation_verdict_follows_where_the_suction_peaks(inputs, table):
     row = table.loc["friction.cavitation_onset"]
     assert row.verdict == "differs" and "strongest suction" in row.computed_value
     leaky = dict(inputs["truth"], kappa_m4_per_N_s=100 * inputs["truth"]["kappa_m4_per_N_s"])  # v_c × 100
-    assert _again(inputs, "friction.cavitation_onset", truth=leaky).verdict == "reproduced"
+    assert _again(inputs, "friction.cavitation_onset", truth=leaky).verdict == claims_mod.NOT_CHECKABLE  # another gel
+    assert _check(inputs, "friction.cavitation_onset", truth=leaky).verdict == "reproduced"
 
 
 def test_friction_peak_rows_depend_on_the_extension(inputs, table):
@@ -298,7 +318,7 @@ def test_friction_peak_rows_depend_on_the_extension(inputs, table):
     assert "close to 1" in row.why
     far = b.assign(Ft_over_Fn=0.5 * np.exp(-np.log(b.pe / 40.0) ** 2))
     assert "far from 1" in _again(inputs, "discussion.friction_peak_near_pe1", branch=far).why
-    assert "discussion.extension_peak_at_sqrt3" not in table.index  # no benchmark row given: no claim
+    assert table.loc["discussion.extension_peak_at_sqrt3"].verdict == claims_mod.NOT_CHECKABLE  # no benchmark
     peak = dict(pe=1.7320498, zeta=0.95039, FtFn=0.529625, pe_minus_sqrt3=-1.0e-6, pe_spread=1.3e-11, param=4)
     row = _again(inputs, "discussion.extension_peak_at_sqrt3", peak=peak)
     assert row.verdict == claims_mod.EXTENSION and row.why.startswith("Pe* is not √3") and "−1e-06" in row.computed_value
@@ -322,8 +342,9 @@ def test_incompressible_bound_rows_follow_the_set_up(inputs, table):
     bound, _ = incompressible.bound_ratio(t["R_m"], t["e0_m"], t["E_tilde_Pa"], np.asarray(paper.LOADS))
     assert ", ".join(f"{b:.3g}" for b in bound) in row.computed_value and row.verdict == "partly reproduced"
     stiff = dict(t, E_tilde_Pa=2 * t["E_tilde_Pa"])
-    row2 = _again(inputs, "discussion.incompressible_bound", truth=stiff)
-    assert ", ".join(f"{b * 2 ** (1 / 12):.3g}" for b in bound) in row2.computed_value
+    assert _again(inputs, "discussion.incompressible_bound", truth=stiff).verdict == claims_mod.NOT_CHECKABLE
+    row2 = _check(inputs, "discussion.incompressible_bound", truth=stiff)
+    assert ", ".join(f"{b * 2 ** (1 / 12):.3g}" for b in bound) in row2.computed
     # the model's 1 mm/s contacts
     assert table.loc["discussion.incompressible_lower_bound"].verdict == "differs"
 

@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from poroslide.pipeline.workflow import io
-from poroslide.pipeline.workflow.config import ConfigError, validate
+from poroslide.pipeline.workflow.config import ConfigError, input_dirs, validate
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
@@ -39,8 +39,11 @@ def test_default_config_is_valid():
 
 def test_validation_fills_in_the_schemas_defaults():
     """An optional key left out reads as its schema default (what its absence means); keys given,
-    and workflow/config.yaml as a whole, are left as they are."""
-    assert validate(copy.deepcopy(DEFAULT), SCHEMA) == DEFAULT
+    and workflow/config.yaml as a whole, are left as they are (but for benchmarks.run, null: synthetic
+    mode only, which becomes true)."""
+    expected = copy.deepcopy(DEFAULT)
+    expected["benchmarks"]["run"] = True
+    assert validate(copy.deepcopy(DEFAULT), SCHEMA) == expected
     cfg = copy.deepcopy(DEFAULT)
     for key in ("inputs", "cavitation_loads_mN", "sliding"):
         del cfg[key]
@@ -208,3 +211,70 @@ def test_conda_env_pins_match_environment_txt():
     env = yaml.safe_load((ROOT / "workflow" / "envs" / "poroslide.yaml").read_text())
     pip = next(d for d in env["dependencies"] if isinstance(d, dict))["pip"]
     assert sorted(pip) == sorted(pins)
+
+
+def _real_data_user(tmp_path, **extra):
+    """A real-data config written by a user, its CSVs beside it in `tmp_path`/data."""
+    (tmp_path / "data").mkdir(exist_ok=True)
+    for kind in ("indentation", "friction"):
+        (tmp_path / "data" / f"{kind}.csv").write_text("x\n")
+    return dict(synthetic=False, material=dict(R_m=5e-3, e0_m=8e-6),
+                inputs=dict(indentation="indentation.csv", friction="friction.csv"), **extra)
+
+
+def _merged(user):
+    cfg = copy.deepcopy(DEFAULT)
+    for k, v in user.items():
+        cfg[k] = dict(cfg[k], **v) if isinstance(v, dict) and isinstance(cfg.get(k), dict) else v
+    return cfg
+
+
+@pytest.mark.parametrize("user, run, cavitation", [
+    ({}, True, [700, 1000]),                               # the default run: the paper's Fig. 3 loads
+    ({"loads_mN": [30.0, 100.0]}, True, []),              # own loads: the largest data load
+    ({"loads_mN": [30.0], "cavitation_loads_mN": [90.0]}, True, [90.0]),
+    ({"benchmarks": {"run": False, "quick": False, "full": False}}, False, [700, 1000]),
+])
+def test_run_dependent_defaults_in_synthetic_mode(user, run, cavitation):
+    cfg = validate(_merged(user), SCHEMA, user=user)
+    assert cfg["benchmarks"]["run"] is run and cfg["cavitation_loads_mN"] == cavitation
+
+
+def test_real_data_runs_skip_benchmarks_and_the_papers_cavitation_loads_unless_asked(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    user = _real_data_user(tmp_path)
+    dirs = {"indentation": tmp_path / "data", "friction": tmp_path / "data"}
+    cfg = validate(_merged(user), SCHEMA, user=user, input_dirs=dirs)
+    assert cfg["benchmarks"]["run"] is False and cfg["cavitation_loads_mN"] == []
+    asked = dict(user, benchmarks={"run": True, "quick": True, "full": False}, cavitation_loads_mN=[50.0])
+    cfg = validate(_merged(asked), SCHEMA, user=asked, input_dirs=dirs)
+    assert cfg["benchmarks"]["run"] is True and cfg["cavitation_loads_mN"] == [50.0]
+
+
+def test_the_old_benchmarks_key_names_its_new_name():
+    user = {"benchmarks": {"enabled": False}}
+    with pytest.raises(ConfigError, match=r"^config: benchmarks\.enabled has been renamed: write benchmarks\.run "):
+        validate(_merged(user), SCHEMA, user=user)
+
+
+def test_relative_inputs_are_read_from_the_config_files_folder(tmp_path, monkeypatch):
+    """The last config file that sets inputs.<kind> gives its folder; inside the working directory the
+    path stays relative (messages show the user's names), outside it becomes absolute; --config values
+    are read from the working directory."""
+    user = _real_data_user(tmp_path)
+    first, mine = tmp_path / "first.yaml", tmp_path / "data" / "mine.yaml"
+    first.write_text(yaml.safe_dump({"inputs": {"friction": "elsewhere.csv"}}))
+    mine.write_text(yaml.safe_dump(user))
+    dirs = input_dirs([first, mine])
+    assert dirs == {"indentation": tmp_path / "data", "friction": tmp_path / "data"}
+    assert input_dirs([mine], {"inputs": {"friction": "f.csv"}}) == {"indentation": tmp_path / "data"}
+    monkeypatch.chdir(tmp_path)
+    cfg = validate(_merged(user), SCHEMA, user=user, input_dirs=dirs)
+    assert cfg["inputs"] == {"indentation": "data/indentation.csv", "friction": "data/friction.csv"}
+    (tmp_path / "run").mkdir()
+    monkeypatch.chdir(tmp_path / "run")
+    cfg = validate(_merged(user), SCHEMA, user=user, input_dirs=dirs)
+    assert cfg["inputs"]["friction"] == str(tmp_path / "data" / "friction.csv")
+    with pytest.raises(ConfigError, match=r"inputs\.indentation: file not found: .*indentation\.csv \(a relative "
+                                          r"path is read from the folder of the config file that gives it"):
+        validate(_merged(user), SCHEMA, user=user, input_dirs={"indentation": tmp_path, "friction": tmp_path})

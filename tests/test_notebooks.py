@@ -10,6 +10,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 SOURCES = sorted((ROOT / "notebooks").glob("*.py"))
+#: the two reports (synthetic mode: notebooks/report.py; real-data mode: notebooks/report_data.py); the rest are figures
+REPORTS = ("report", "report_data")
 
 
 def parameters(path):
@@ -41,7 +43,7 @@ def test_workflow_passes_exactly_the_notebook_parameters():
     from poroslide.pipeline.workflow.notebook import read_registry
 
     registry = read_registry(ROOT / "workflow" / "notebooks.yaml")
-    figures = [p for p in SOURCES if p.stem != "report"]
+    figures = [p for p in SOURCES if p.stem not in REPORTS]
     assert sorted(registry) == sorted(p.stem for p in figures)
     for path in figures:
         nb = registry[path.stem]
@@ -54,7 +56,7 @@ def test_workflow_passes_exactly_the_notebook_parameters():
 
 # --- notebook content: each figure notebook is its figure; the report's readings follow its tables ------------------
 
-FIGURES = [p for p in SOURCES if p.stem != "report"]
+FIGURES = [p for p in SOURCES if p.stem not in REPORTS]
 
 
 def code(path):

@@ -17,7 +17,9 @@ material:                  # R and e0 are always needed; E_tilde and kappa are t
   kappa_m4_per_N_s: 5.5e-18  # permeability / viscosity
 
 loads_mN: [50, 200, 600]   # friction and indentation loads
-cavitation_loads_mN: [700, 1000]   # loads for the cavitation scene of Fig. 3 (its largest; empty: the largest data load)
+cavitation_loads_mN: [700, 1000]   # loads for the cavitation scene of Fig. 3 (its largest; empty: the largest data load).
+                                   # Used only with the loads above: set your own loads_mN, or synthetic: false, and it is
+                                   # empty unless your config sets it
 velocities_mm_s: [0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0]
 
 indentation:
@@ -63,6 +65,6 @@ scenes:
     shape_inset: {load_mN: null, v_mm_s: null, v_over_vc: 20.0}  # largest data load, velocity nearest v_over_vc v_c
 
 benchmarks:
-  enabled: true            # false: skip the speed-against-error tables
+  run: null                # true: always; false: never; null: in synthetic mode only (real-data runs skip them)
   quick: false             # true: fewest cases (smoke test)
   full: false              # true: every case; false: the cases behind the report's statements (~20 s)

@@ -11,5 +11,5 @@ velocities_mm_s: [0.0005, 0.001, 0.002, 0.005, 0.01, 0.02]
 indentation: {t_min_s: 0.02, t_max_s: 500.0, n_times: 25, noise_a_um: 0.5, loading_offset_s: 0.0, fit_offset: false}
 friction: {noise_Ft_rel: 0.03, radii: scenes, noise_ab_um: 1.0, alpha0: 0.0, near_vc: {n: 0, span: 2.0}}  # no velocity near v_c: all Pe < 1
 model: {pe_max: 100.0, n_branch: 8, field_pe: [1.0, 30.0], field_grid: 21, rtol: 1.0e-10}
-benchmarks: {enabled: false, quick: true}
+benchmarks: {run: false, quick: true}
 replicates: {n: 2, noise_a_um: [0.5]}

@@ -19,7 +19,7 @@ model:
   field_grid: 25
   rtol: 1.0e-10
 benchmarks:
-  enabled: true
+  run: true
   quick: true
   full: false
 replicates:

@@ -5,7 +5,8 @@ import sys
 import warnings
 from pathlib import Path
 
-SRC = Path(workflow.basedir) / "src"
+BASE = Path(workflow.basedir)  # the clone: the workflow's own files (outputs go to the working directory)
+SRC = BASE / "src"
 # PYTHONPATH: the jobs' Python processes (the scripts of workflow/scripts/ and the kernels that run
 # the notebooks) import poroslide from this checkout's src/. Under --use-conda their environment
 # (workflow/envs/poroslide.yaml) does not install it, and where it is installed (e.g. an editable
@@ -16,7 +17,7 @@ os.environ.update(PYTHONPATH=str(SRC))
 if str(SRC) not in sys.path:
     sys.path.insert(0, str(SRC))
 
-from poroslide.pipeline.workflow.config import ConfigError, setup_from_config, validate
+from poroslide.pipeline.workflow.config import ConfigError, input_dirs, setup_from_config, validate
 from poroslide.pipeline.figures import INDENTATION_CAPTION_COLOURS, describe_palette, load_palette
 from poroslide.pipeline.workflow.io import (DataError, DataWarning, partial_files, read_fit, read_friction,
                                    read_indentation, read_inputs)
@@ -30,7 +31,8 @@ try:
     # the user's own settings (--configfile files, --config), without workflow/config.yaml's defaults;
     # fills in the schema's defaults, so that every key below is read as config[...]
     validate(config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml",
-             user=workflow.config_settings.overwrite_config)
+             user=workflow.config_settings.overwrite_config,
+             input_dirs=input_dirs(workflow.config_settings.configfiles or [], workflow.config_settings.config))
 except ConfigError as err:
     sys.exit(str(err))
 
@@ -151,6 +153,21 @@ REPORT_INPUTS = {
 }
 
 
+#: the real-data report's inputs (notebooks/report_data.py parameters)
+DATA_REPORT_INPUTS = {
+    "indentation_csv": DATA["indentation"],
+    "friction_csv": DATA["friction"],
+    "material_json": "results/fit/material.json",
+    "per_load_csv": "results/fit/per_load.csv",
+    "peclet_csv": "results/peclet.csv",
+    "branch_csv": "results/model/branch.csv",
+    "sliding_csv": "results/fit/sliding.csv",
+    "sliding_comparison_csv": "results/fit/sliding_vs_indentation.csv",
+    "bounds_csv": TABLES["incompressible_bounds_csv"],
+    "warnings_csv": "results/report/warnings.csv",
+}
+
+
 def all_outputs(report=True):
     out = [
         "results/fit/per_load.csv",
@@ -159,16 +176,18 @@ def all_outputs(report=True):
         "results/model/branch.csv",
         "results/fit/sliding.csv",
         "results/fit/sliding_vs_indentation.csv",
-        "results/fit/sliding_paper.csv",
     ]
     out += expand("results/model/fields_pe{pe}/{table}.csv", pe=FIELD_PE, table=["grid", "line", "profile"])
     out += expand("results/notebooks/{name}.html", name=NOTEBOOKS)
     out += list(TABLES.values())
-    if SYNTHETIC:  # the calibration study and the report need the truth
+    if SYNTHETIC:  # the calibration studies and the paper's peaks read as v_c belong to the replication
+        out.append("results/fit/sliding_paper.csv")
         out.append("results/replicates/coverage.csv")
         out.append("results/sliding/coverage.csv")
-        if report and config["benchmarks"]["enabled"]:
+        if report and config["benchmarks"]["run"]:
             out.append("results/report/report.html")
-    if config["benchmarks"]["enabled"]:
+    elif report:  # the report on the user's data
+        out.append("results/report/report.html")
+    if config["benchmarks"]["run"]:
         out += expand("results/benchmarks/{name}.csv", name=BENCHMARKS)
     return out

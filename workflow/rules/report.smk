@@ -1,6 +1,10 @@
 # The tables of the figures (both modes) and of the report: recovered against true parameters,
 # calibration, the paper's claims, speed against error, hard cases, the friction closure, rule
-# times (the report needs the truth: synthetic mode only). The notebooks only load and plot them.
+# times (that report needs the truth: synthetic mode only). The notebooks only load and plot them.
+# In real-data mode the report is another notebook (notebooks/report_data.py) on the user's data:
+# the set-up and files as given, fits, residuals, Péclet table, the two κ routes, what the data
+# cannot decide and every warning of the run (rule run_warnings). Either way the run's last line
+# says where the report is.
 
 
 rule figure_tables:
@@ -78,26 +82,89 @@ rule rule_times:
         "../scripts/rule_times.py"
 
 
-rule render_report:
-    input:
-        notebook="notebooks/report.py",
-        data=list(REPORT_INPUTS.values()),
-    output:
-        ipynb="results/report/report.ipynb",
-        html="results/report/report.html",
-        work_precision=report("results/report/work_precision.png", caption="../report/work_precision.rst",
-                              category="Report"),
-        coverage_png=report("results/report/coverage.png", caption="../report/coverage.rst", category="Report"),
-        closure_png=report("results/report/closure.png", caption="../report/closure.rst", category="Report"),
-    params:
-        parameters=lambda wc, output: dict(
-            REPORT_INPUTS, work_precision_png=output.work_precision, coverage_png=output.coverage_png,
-            closure_png=output.closure_png),
-    conda:
-        "../envs/poroslide.yaml"
-    log:
-        "logs/report/render_report.log",
-    benchmark:
-        "results/benchmarks/report_render.tsv"
-    script:
-        "../scripts/run_notebook.py"
+if SYNTHETIC:
+
+    rule render_report:
+        input:
+            notebook=str(BASE / "notebooks" / "report.py"),
+            data=list(REPORT_INPUTS.values()),
+        output:
+            ipynb="results/report/report.ipynb",
+            html="results/report/report.html",
+            work_precision=report("results/report/work_precision.png", caption="../report/work_precision.rst",
+                                  category="Report"),
+            coverage_png=report("results/report/coverage.png", caption="../report/coverage.rst", category="Report"),
+            closure_png=report("results/report/closure.png", caption="../report/closure.rst", category="Report"),
+        params:
+            parameters=lambda wc, output: dict(
+                REPORT_INPUTS, work_precision_png=output.work_precision, coverage_png=output.coverage_png,
+                closure_png=output.closure_png),
+        conda:
+            "../envs/poroslide.yaml"
+        log:
+            "logs/report/render_report.log",
+        benchmark:
+            "results/benchmarks/report_render.tsv"
+        script:
+            "../scripts/run_notebook.py"
+
+
+if not SYNTHETIC:
+
+    rule run_warnings:
+        input:
+            indentation=DATA["indentation"],
+            friction=DATA["friction"],
+            material=rules.fit_indentation.output.material,
+            # every other job first, so that their logs are complete
+            upstream=[f for f in all_outputs(report=False) if not f.startswith("results/report/")],
+        output:
+            table="results/report/warnings.csv",
+        params:
+            logs="logs",
+        conda:
+            "../envs/poroslide.yaml"
+        log:
+            "logs/report/run_warnings.log",
+        benchmark:
+            "results/benchmarks/rules/run_warnings.tsv"
+        script:
+            "../scripts/run_warnings.py"
+
+    rule render_data_report:
+        input:
+            notebook=str(BASE / "notebooks" / "report_data.py"),
+            data=list(DATA_REPORT_INPUTS.values()),
+            figures=expand("results/notebooks/{name}.html", name=NOTEBOOKS),
+        output:
+            ipynb="results/report/report.ipynb",
+            html="results/report/report.html",
+            residuals=report("results/report/residuals.png", caption="../report/residuals.rst", category="Report"),
+        params:
+            parameters=lambda wc, input, output: dict(
+                DATA_REPORT_INPUTS, residuals_png=output.residuals, figure_pages=list(input.figures)),
+        conda:
+            "../envs/poroslide.yaml"
+        log:
+            "logs/report/render_data_report.log",
+        benchmark:
+            "results/benchmarks/rules/render_data_report.tsv"
+        script:
+            "../scripts/run_notebook.py"
+
+
+def _where_the_answer_is(_report, _pages):
+    if _report.exists():
+        print(f"poroslide: the report is {_report}", file=sys.stderr)
+    elif _pages.is_dir():
+        print(f"poroslide: no report in this run (benchmarks.run: false); the figures are in {_pages}",
+              file=sys.stderr)
+
+
+onsuccess:
+    # the run's last line says where the answer is: printed at exit, after Snakemake's own closing lines
+    import atexit
+
+    # (the paths resolved now: Snakemake returns to the directory it was started from before it exits)
+    atexit.register(_where_the_answer_is, Path("results/report/report.html").resolve(),
+                    Path("results/notebooks").resolve())

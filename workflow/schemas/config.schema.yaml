@@ -48,7 +48,10 @@ properties:
     uniqueItems: true
     items: {$ref: "#/definitions/positive"}
   cavitation_loads_mN:
-    description: the loads of the cavitation scene of Fig. 3 (its largest); empty, the largest data load
+    description: >-
+      the loads of the cavitation scene of Fig. 3 (its largest); empty, the largest data load. workflow/config.yaml's
+      value (the paper's) applies only to runs on its own loads: a run whose loads_mN the user sets, or a real-data
+      run, takes empty unless the user's config sets this key
     type: array
     default: []
     uniqueItems: true
@@ -153,8 +156,11 @@ properties:
   benchmarks:
     type: object
     additionalProperties: false
-    required: [enabled, quick, full]
+    required: [quick, full]
     properties:
-      enabled: {type: boolean}
+      run:
+        description: true, always; false, never; null (default), in synthetic mode only (real-data runs skip them)
+        type: [boolean, "null"]
+        default: null
       quick: {type: boolean}
       full: {type: boolean}

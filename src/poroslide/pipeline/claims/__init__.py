@@ -31,7 +31,7 @@ def claims() -> list[Claim]:
 
 def claims_table(run: Run) -> pd.DataFrame:
     """One row per claim (id, section, statement, paper's value, computed value, verdict, why, check), in
-    the table's order; a claim whose check needs a product the run lacks gives no row."""
-    rows = [row for c in claims() if (row := c.row(run)) is not None]
+    the table's order; a claim the run's data cannot decide is marked `NOT_CHECKABLE`, with the reason."""
+    rows = [c.row(run) for c in claims()]
     return pd.DataFrame(rows, columns=COLUMNS)
 

@@ -87,7 +87,7 @@ def zeta_at_pe50(run):
 @claim("discussion.minimum_measured_zeta", "Discussion ¶2",
        "the minimum measured ζ (about 0.7) is consistent with the model "
        f"(ζ = {paper.ZETA_AT_PE50:g} at Pe = 50)",
-       f"ζ_min ≈ {paper.ZETA_MIN_MEASURED:g}")
+       f"ζ_min ≈ {paper.ZETA_MIN_MEASURED:g}", needs=('pe_above_1',))
 def minimum_measured_zeta(run):
     zeta_top = contact_pe(min(run.pe_top, 1e12)).zeta if run.pe_top > 1 else 1.0
     return judged(
@@ -118,7 +118,7 @@ def _bound(run, loads_mN):
 
 @claim("discussion.incompressible_bound", "Discussion ¶3",
        f"incompressible-layer a/a0 at {fmt(PAPER_LOADS_MN, 'mN', None)} (Perriot's layered model)",
-       fmt(A_INCOMPRESSIBLE))
+       fmt(A_INCOMPRESSIBLE), needs=('paper_material',))
 def incompressible_bound(run):
     """The bound at the paper's loads against the paper's values, and its load exponent against theirs."""
     loads, bound, target = np.array(PAPER_LOADS_MN), _bound(run, PAPER_LOADS_MN), A_INCOMPRESSIBLE
@@ -142,7 +142,7 @@ def incompressible_bound(run):
 
 @claim("discussion.incompressible_lower_bound", "Discussion ¶3",
        "the incompressible a/a0 lies below the a/a0 measured at the highest Pe, so it is a lower bound",
-       "a/a0(highest Pe) > a/a0(incompressible)")
+       "a/a0(highest Pe) > a/a0(incompressible)", needs=('pe_above_1',))
 def incompressible_lower_bound(run):
     """Per run load: the model's ā at the data's fastest velocity and the measured a/a0, against the bound."""
     abar, measured = [], []

@@ -36,7 +36,7 @@ def g_poro(run):
 
 
 @claim("discussion.g_poro_above_pe1", "Discussion ¶4",
-       "for Pe > 1 the dissipated energy has the same order of magnitude", "same order as at Pe = 1")
+       "for Pe > 1 the dissipated energy has the same order of magnitude", "same order as at Pe = 1", needs=('pe_above_1',))
 def g_poro_above_pe1(run):
     """G_poro(Pe)/G_poro(1) = (J/ā)/(π/12) along the branch from Pe = 1 to the data's largest Pe."""
     b = run.branch[(run.branch.pe >= 1) & (run.branch.pe <= max(run.pe_top, 1.0))]
@@ -91,7 +91,7 @@ def friction_ratio_at_pe1(run):
 
 
 @claim("discussion.friction_pe_exponent", "Discussion ¶6 (Fig. 6 bottom)",
-       "Ft/Fn ∝ Pe^0.5 fits the data reasonably well", f"exponent {paper.FRICTION_PE_EXPONENT:g}")
+       "Ft/Fn ∝ Pe^0.5 fits the data reasonably well", f"exponent {paper.FRICTION_PE_EXPONENT:g}", needs=('pe_below_1',))
 def friction_pe_exponent(run):
     law = run.pe_law.loc["all"]
     k, se, n = float(law.exponent), float(law.exponent_se), int(law.n_points)
@@ -105,7 +105,7 @@ def friction_pe_exponent(run):
 
 @claim("discussion.exponents_consistent", "Results ¶1 (Fig. 2) with Discussion ¶6 (Fig. 6)",
        "Ft ∝ v^0.25 below v_c and Ft/Fn ∝ Pe^0.5, while a = a0 so that Pe ∝ v",
-       f"{paper.FT_EXPONENT_LOW:g} and {paper.FRICTION_PE_EXPONENT:g}")
+       f"{paper.FT_EXPONENT_LOW:g} and {paper.FRICTION_PE_EXPONENT:g}", needs=('pe_below_1',))
 def exponents_consistent(run):
     """At Pe < 1: d log Pe/d log v, and the exponents of Ft(v) and Ft/Fn(Pe) (one slope, an intercept per
     load)."""
@@ -149,7 +149,7 @@ def peclet_span(run):
 
 @claim("discussion.lowest_load_discrepancy", "Discussion ¶6",
        f"discrepancy at the lowest load ({min(PAPER_LOADS_MN):g} mN) from the Pe^0.5 law",
-       f"the {min(PAPER_LOADS_MN):g} mN points deviate")
+       f"the {min(PAPER_LOADS_MN):g} mN points deviate", needs=('several_loads', 'pe_below_1'))
 def lowest_load_discrepancy(run):
     """The lowest data load's intercept of the shared Pe-law (Pe < 1) against the mean of the others', in
     SE."""
@@ -170,7 +170,7 @@ def lowest_load_discrepancy(run):
 
 
 @claim("discussion.friction_peak_near_pe1", "Abstract; Results ¶8 (Fig. 6)",
-       "the friction peak is at Pe close to 1", "Pe ≈ 1")
+       "the friction peak is at Pe close to 1", "Pe ≈ 1", needs=('peak_inside',))
 def friction_peak_near_pe1(run):
     b = run.branch
     pe_peak = float(b.pe.iloc[int(np.argmax(b.Ft_over_Fn.to_numpy()))])
@@ -185,7 +185,7 @@ def friction_peak_near_pe1(run):
 @claim("discussion.extension_peak_at_sqrt3", "(not in the paper)",
        "the friction peak of this project's extension (α ≡ 0) at Pe* = √3?", "(not in the paper)")
 def extension_peak_at_sqrt3(run):
-    """The benchmark's precise maximum (bench_contact.py, table "peak"); no row without it."""
+    """The benchmark's precise maximum (bench_contact.py, table "peak"); not checkable without it."""
     peak = run.peak
     if peak is None:
         return None
@@ -223,7 +223,7 @@ def closure_alpha_shape(run):
         "report.closure_table on the computed branch (α = (Ft/Fn)²_α=0 − target²)")
 
 
-@claim("discussion.stress_ratio", "Discussion ¶7", "σn ≫ σf in the experiments", "σn/σf ≫ 1")
+@claim("discussion.stress_ratio", "Discussion ¶7", "σn ≫ σf in the experiments", "σn/σf ≫ 1", needs=('peak_inside',))
 def stress_ratio(run):
     """σn/σf = Fn/Ft over the data, at Pe > 1, at each load's peak, and at Pe = 1 from Eq. friction:force."""
     r = 1 / run.pe.Ft_over_Fn
@@ -243,7 +243,7 @@ def stress_ratio(run):
 
 
 @claim("discussion.friction_stress_falls", "Discussion ¶7",
-       "the frictional stress decreases with increasing velocity when Pe > 1", "σf falls with v at Pe > 1")
+       "the frictional stress decreases with increasing velocity when Pe > 1", "σf falls with v at Pe > 1", needs=('peak_inside',))
 def friction_stress_falls(run):
     """Exponent of σf = Ft/A (A = πa(a + b)/2) on v over the falling regime."""
     g = run.regimes[run.regimes.regime == "falling"]

@@ -21,7 +21,7 @@ def swollen_thickness(run):
 
 @claim("experimental.water_content", "Experimental: friction set-up ¶2",
        "the water content φ stays above the glass-transition threshold during sliding",
-       f"φ > {paper.WATER_CONTENT_GLASS:g}")
+       f"φ > {paper.WATER_CONTENT_GLASS:g}", needs=('paper_setup',))
 def water_content(run):
     """Lowest water volume fraction φ = 1 − (e0/S)/(e0 − δ) per data load (δ = a²/2R of the largest measured
     a) and at the largest cavitation load's static δ∞ (the most compressed film)."""

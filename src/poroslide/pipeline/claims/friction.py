@@ -44,7 +44,7 @@ def variation_over_velocities(run):
 @claim("friction.critical_velocity", "Results ¶1 (Fig. 2, 4)",
        "critical velocity v_c (friction peak), slightly decreasing with load, for "
        + fmt(PAPER_LOADS_MN, "mN", None),
-       fmt(PAPER_VC_MM_S, "mm/s"))
+       fmt(PAPER_VC_MM_S, "mm/s"), needs=('paper_material',))
 def critical_velocity(run):
     """The model's v_c with the run's material at the paper's loads; the data's peaks at the run's loads."""
     vc_model = np.asarray(run.scales(np.array(PAPER_LOADS_MN) * 1e-3).v_c) * 1e3
@@ -64,7 +64,7 @@ def critical_velocity(run):
 
 
 @claim("friction.exponent_below_vc", "Results ¶1 (Fig. 2)", "exponent of Ft(v) below v_c",
-       f"{paper.FT_EXPONENT_LOW:g} ± {paper.FT_EXPONENT_SE:g}")
+       f"{paper.FT_EXPONENT_LOW:g} ± {paper.FT_EXPONENT_SE:g}", needs=('pe_below_1',))
 def exponent_below_vc(run):
     k, se, n = regime_exponent(run, "rising")
     ok = abs(k - paper.FT_EXPONENT_LOW) <= paper.FT_EXPONENT_SE + 3 * se
@@ -77,7 +77,7 @@ def exponent_below_vc(run):
 
 
 @claim("friction.exponent_above_vc", "Results ¶1 (Fig. 2)", "exponent of Ft(v) above v_c",
-       f"{paper.FT_EXPONENT_HIGH:g} ± {paper.FT_EXPONENT_SE:g}")
+       f"{paper.FT_EXPONENT_HIGH:g} ± {paper.FT_EXPONENT_SE:g}", needs=('pe_above_1',))
 def exponent_above_vc(run):
     k, se, n = regime_exponent(run, "falling")
     ok = abs(k - paper.FT_EXPONENT_HIGH) <= paper.FT_EXPONENT_SE + 3 * se
@@ -159,7 +159,7 @@ def _cavitation(run) -> list[dict]:
 @claim("friction.cavitation_onset", "Results ¶3 (Fig. 3)",
        "cavitation at the rear above a threshold velocity",
        "Fn ≳ 700 mN; above "
-       + " and ".join(f"{v:g} mm/s ({L:g} mN)" for L, v in zip(CAVITATION_LOADS_MN, CAVITATION_V_MM_S)))
+       + " and ".join(f"{v:g} mm/s ({L:g} mN)" for L, v in zip(CAVITATION_LOADS_MN, CAVITATION_V_MM_S)), needs=('paper_material',))
 def cavitation_onset(run):
     cav = _cavitation(run)
     below = all(c["v_strongest"] < c["v_onset"] for c in cav)

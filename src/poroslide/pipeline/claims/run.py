@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ... import paper
 from ...indentation import static_scales
 from poroslide.pipeline.workflow import io
 from poroslide.pipeline.derived.regimes import regime_points
@@ -57,6 +58,44 @@ class Run:
                    peclet=pd.read_csv(peclet), branch=pd.read_csv(branch),
                    sliding_paper=pd.read_csv(sliding_paper), guides=pd.read_csv(guides),
                    pe_law=pd.read_csv(pe_law, dtype={"load_mN": str}), peak=peak)
+
+    def same_as_paper(self, keys=("R_m", "e0_m")) -> bool:
+        """Whether the run's set-up (these keys of the truth) and loads are the paper's (to 1e-9)."""
+        ours = {"R_m": "R", "e0_m": "e0", "E_tilde_Pa": "E_tilde", "kappa_m4_per_N_s": "kappa"}
+        same = all(np.isclose(self.truth[k], paper.MATERIAL[ours[k]], rtol=1e-9, atol=0) for k in keys)
+        return same and len(self.loads) == len(PAPER_LOADS_MN) and np.allclose(self.loads, PAPER_LOADS_MN, rtol=1e-9)
+
+    def lacks(self, need: str) -> str | None:
+        """Why the run cannot decide a claim that needs `need`, or None when it can:
+        "paper_setup" (the paper's R, e0 and loads: the claim compares a number of the paper's own
+        experiment), "paper_material" (that and the paper's Ẽ, κ), "pe_below_1" (3 friction data at
+        Pe < 1), "pe_above_1" (3 at Pe > 1), "peak_inside" (a friction maximum inside each load's
+        velocities), "several_loads" (2 loads or more); "product:<claim id>" (a product the run may
+        lack)."""
+        setup = (f"R = {self.R * 1e3:.3g} mm, e0 = {self.e0 * 1e6:.3g} µm, Ẽ = {self.E / 1e6:.3g} MPa, "
+                 f"κ = {self.kappa:.2g} m⁴ N⁻¹ s⁻¹ at {self.load_names}")
+        pe = self.pe.Pe.to_numpy(float)
+        if need in ("paper_setup", "paper_material"):
+            keys = ("R_m", "e0_m") + (("E_tilde_Pa", "kappa_m4_per_N_s") if need == "paper_material" else ())
+            return None if self.same_as_paper(keys) else (
+                f"the paper's value is for its own {'set-up' if need == 'paper_setup' else 'gel and set-up'}; "
+                f"this run's is another ({setup})")
+        if need in ("pe_below_1", "pe_above_1"):
+            below = need == "pe_below_1"
+            n = int(np.sum(pe < 1) if below else np.sum(pe > 1))
+            return None if n >= 3 else (f"{n} friction datum(s) at Pe {'<' if below else '>'} 1 (the data span "
+                                        f"Pe {pe.min():.3g}–{pe.max():.3g}); the check needs 3")
+        if need == "peak_inside":
+            edge = [f"{L:g} mN" for L, inside in zip(self.laws.load_mN, self.laws.peak_inside) if not inside]
+            return None if not edge else (f"Ft is largest at the end of the velocities at {', '.join(edge)}: no "
+                                          f"friction peak inside the data")
+        if need == "several_loads":
+            return None if len(self.loads) >= 2 else f"one load ({self.load_names}): the check compares loads"
+        if need == "product:discussion.extension_peak_at_sqrt3":
+            return "needs the contact benchmark's friction maximum (benchmarks.run: true)" if self.peak is None else None
+        if need.startswith("product:"):
+            return None
+        raise ValueError(f"claims: unknown need {need!r}")
 
     def scales(self, Fn):
         """The static scales of the run's set-up (the truth's R, e0, Ẽ, κ) at load(s) Fn [N]."""

@@ -20,7 +20,7 @@ from .verdicts import DISK_TOL, extension, fmt, judged
 
 @claim("shape.disk_below_pe1", "Abstract; Results ¶6 (Fig. 5); Results ¶8 (Fig. 6); Discussion ¶1",
        "below Pe = 1 (v < v_c) the contact is the static disk; above, it shrinks and turns asymmetric",
-       "a = a0, ζ ≈ 1 for Pe < 1; a and ζ decrease for Pe > 1")
+       "a = a0, ζ ≈ 1 for Pe < 1; a and ζ decrease for Pe > 1", needs=('pe_below_1', 'pe_above_1'))
 def disk_below_pe1(run, pe_split: float = 1.2):
     """The model just below and above Pe = 1, and the data at Pe < 1 and Pe > pe_split."""
     below, above, pe_above = contact_pe(0.99), contact_pe(1.1), 1.1
@@ -42,7 +42,7 @@ def disk_below_pe1(run, pe_split: float = 1.2):
 @claim("shape.fig4_contacts", "Results ¶4 (Fig. 4)",
        f"at {max(PAPER_LOADS_MN):g} mN the contact at the slowest velocity is the static "
        "circle, at the fastest it is smaller and lost at the trailing edge",
-       "circular at 10⁻³ mm/s < v_c; smaller, trailing edge lost at 1 mm/s > v_c")
+       "circular at 10⁻³ mm/s < v_c; smaller, trailing edge lost at 1 mm/s > v_c", needs=('pe_below_1', 'pe_above_1'))
 def fig4_contacts(run):
     """The run's largest load at its slowest and fastest velocity."""
     top = run.pe[run.pe.load_mN == run.pe.load_mN.max()].sort_values("v_mm_s")
@@ -61,7 +61,7 @@ def fig4_contacts(run):
 
 
 @claim("shape.zeta_minimum_then_rise", "Results ¶6 (Fig. 5)",
-       "ζ first decreases, then increases at the highest velocities", "ζ has a minimum, then rises")
+       "ζ first decreases, then increases at the highest velocities", "ζ has a minimum, then rises", needs=('pe_above_1',))
 def zeta_minimum_then_rise(run):
     """Per load, ζ at the highest velocity minus its minimum, against the noise of ζ (its scatter at
     Pe < 1, where it is 1); whether the branch's ζ is monotone."""
@@ -82,7 +82,7 @@ def zeta_minimum_then_rise(run):
 
 @claim("shape.area_and_friction_fall", "Results ¶7",
        "above the threshold velocity both the contact area and Ft decrease",
-       "a and Ft fall together above v_c")
+       "a and Ft fall together above v_c", needs=('peak_inside',))
 def area_and_friction_fall(run):
     """Velocity steps past each load's friction maximum where a, and where Ft, decrease."""
     n = na = nf = 0
@@ -99,7 +99,7 @@ def area_and_friction_fall(run):
 
 
 @claim("shape.ehl_lift", "Results ¶7 (EHL)", f"EHL lift force (h0 = {paper.EHL_GAP * 1e9:g} nm)",
-       f"order {paper.EHL_LIFT:.0e} N, {paper.EHL_ORDERS_BELOW_FN} orders below Fn")
+       f"order {paper.EHL_LIFT:.0e} N, {paper.EHL_ORDERS_BELOW_FN} orders below Fn", needs=('paper_setup',))
 def ehl_lift(run):
     """F_l ≈ η²v²/(2μ+λ) e0R²/h0³ at the data's fastest v, with the paper's μ, λ and with μ, λ from Ẽ."""
     v = float(run.friction.v_mm_s.max()) * 1e-3
@@ -136,7 +136,7 @@ def _collapse(run) -> dict:
 
 
 @claim("shape.master_curves", "Results ¶8 (Fig. 6); Discussion ¶6",
-       "a/a0 and Ft/Fn of all loads collapse on master curves in Pe", "one curve for all loads")
+       "a/a0 and Ft/Fn of all loads collapse on master curves in Pe", "one curve for all loads", needs=('several_loads',))
 def master_curves(run):
     col = _collapse(run)
     return judged(

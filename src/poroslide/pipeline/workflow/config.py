@@ -19,6 +19,17 @@ and ``--config`` values) and `validate` requires ``material.R_m`` and
 error (a real-data config that forgot ``synthetic: false`` would otherwise analyse
 synthetic data).
 
+Relative ``inputs`` paths are read from the folder of the config file that names them (the last
+``--configfile`` that sets the key, as Snakemake merges later files over earlier ones), so that a
+config file and its data can live anywhere and the workflow can run from any directory
+(``snakemake -s <clone>/Snakefile -d <dir> --configfile mine.yaml``); paths given with ``--config``
+are read from the working directory. `input_dirs` finds these folders and `validate` resolves them.
+
+Two defaults depend on the run: ``benchmarks.run: null`` becomes true in synthetic mode and false in
+real-data mode, and ``cavitation_loads_mN`` of ``workflow/config.yaml`` (the paper's Fig. 3 loads)
+applies only to runs on that file's loads: a run whose ``loads_mN`` the user sets, or a real-data
+run, takes the empty list (the largest data load) unless the user sets it too.
+
 Defaults live in the schema (``default``): `validate` fills them into the configuration, so
 the workflow reads every key as ``config[...]``, present or not in the user's files.
 
@@ -78,11 +89,18 @@ def _field(path) -> str:
     return ".".join(str(p) for p in path) or "(top level)"
 
 
+#: (section, old key) -> what replaced it, for the message of a config written for an earlier version.
+RENAMED = {("benchmarks", "enabled"): "benchmarks.run (true: always; false: never; null: synthetic mode only)"}
+
+
 def _schema_message(err) -> str:
     where = _field(err.absolute_path)
     v = err.validator
     if v == "additionalProperties":
         extra = sorted(set(err.instance) - set(err.schema.get("properties", {})))
+        renamed = [RENAMED[(where, k)] for k in extra if (where, k) in RENAMED]
+        if renamed:
+            return f"config: {where}.{extra[0]} has been renamed: write {renamed[0]}"
         return f"config: unknown key(s) {', '.join(map(repr, extra))} in {where}; allowed: {', '.join(err.schema['properties'])}"
     if v == "required":
         return f"config: {where}: {err.message}"
@@ -135,12 +153,58 @@ def _with_defaults(validator_class):
     return jsonschema.validators.extend(validator_class, {"properties": fill_then_validate})
 
 
-def validate(config: dict, schema_path, user: dict | None = None) -> dict:
+def input_dirs(configfiles, overrides: dict | None = None) -> dict:
+    """{kind: folder} for each ``inputs.<kind>`` set by a config file: the folder of the last of
+    `configfiles` (the ``--configfile`` paths, in order) that sets it; a kind set in `overrides`
+    (``--config``) is left out (read from the working directory). Unreadable files are skipped
+    (Snakemake has read them already and reports its own errors)."""
+    import yaml
+
+    dirs = {}
+    for f in configfiles:
+        try:
+            data = yaml.safe_load(Path(f).read_text())
+        except (OSError, yaml.YAMLError):
+            continue
+        inputs = data.get("inputs") if isinstance(data, dict) else None
+        for kind in ("indentation", "friction"):
+            if isinstance(inputs, dict) and inputs.get(kind):
+                dirs[kind] = Path(f).resolve().parent
+    given = (overrides or {}).get("inputs")
+    for kind in (given if isinstance(given, dict) else {}):
+        dirs.pop(kind, None)
+    return dirs
+
+
+def _resolve_inputs(config: dict, dirs: dict) -> None:
+    """Relative ``inputs`` paths read from the folder in `dirs` (in place); a path that ends up inside
+    the working directory is written relative to it (messages then show the names the user knows)."""
+    cwd = Path.cwd().resolve()
+    for kind, base in dirs.items():
+        p = config["inputs"].get(kind)
+        if not p or Path(p).is_absolute():
+            continue
+        full = (Path(base) / p).resolve()
+        config["inputs"][kind] = str(full.relative_to(cwd)) if full.is_relative_to(cwd) else str(full)
+
+
+def _run_defaults(config: dict, user: dict) -> None:
+    """The defaults that depend on the run (module docstring): benchmarks.run, cavitation_loads_mN."""
+    if config["benchmarks"]["run"] is None:
+        config["benchmarks"]["run"] = bool(config["synthetic"])
+    own_loads = "loads_mN" in user or not config["synthetic"]
+    if own_loads and "cavitation_loads_mN" not in user:
+        config["cavitation_loads_mN"] = []
+
+
+def validate(config: dict, schema_path, user: dict | None = None, input_dirs: dict | None = None) -> dict:
     """Check `config` against the schema and the rules below; fill in the schema's defaults
     (in place) and return it.
 
     `user` holds the settings the user wrote (``--configfile`` files and ``--config``
     merged, without the workflow's defaults); None means `config` is all the user's.
+    `input_dirs` ({kind: folder}, from `input_dirs`) are the folders relative ``inputs`` paths
+    are read from; absent kinds are read from the working directory.
 
     Rules beyond the schema: t_min_s < t_max_s; Ẽ and κ given in synthetic mode;
     velocities strictly increasing; magnitudes within `PLAUSIBLE` (the message names the
@@ -159,6 +223,8 @@ def validate(config: dict, schema_path, user: dict | None = None) -> dict:
     errors = sorted(validator.iter_errors(config), key=lambda e: (len(e.absolute_path), list(map(str, e.absolute_path))))
     if errors:
         raise ConfigError(_schema_message(errors[0]))
+    _run_defaults(config, config if user is None else user)
+    _resolve_inputs(config, input_dirs or {})
     ind = config["indentation"]
     if ind["t_min_s"] >= ind["t_max_s"]:
         raise ConfigError(f"config: indentation.t_min_s must be < indentation.t_max_s, got {ind['t_min_s']!r} >= {ind['t_max_s']!r}")
@@ -189,7 +255,9 @@ def validate(config: dict, schema_path, user: dict | None = None) -> dict:
         if not p:
             raise ConfigError(f"config: inputs.{key} must name a CSV file when synthetic is false")
         if not Path(p).exists():
-            raise ConfigError(f"config: inputs.{key}: file not found: {p}")
+            where = (f" (a relative path is read from the folder of the config file that gives it, "
+                     f"{input_dirs[key]})" if input_dirs and key in input_dirs else "")
+            raise ConfigError(f"config: inputs.{key}: file not found: {p}{where}")
         if not Path(p).is_file():
             raise ConfigError(f"config: inputs.{key}: is a directory, not a CSV file: {p}")
     return config
