@@ -161,3 +161,28 @@ def test_real_data_mode_rejects_a_malformed_csv_before_running(small_build, smal
     assert p.returncode != 0
     assert f"input error: {bad}: line 4, column Ft_mN: 'oops' is not a finite number" in p.stderr
     assert not (wf.path / "results").exists()
+
+
+def test_runs_from_any_directory_with_outputs_in_the_chosen_folder(small_build, small_config, tmp_path):
+    """`snakemake -s <clone>/Snakefile -d <dir> --configfile <elsewhere>/mine.yaml`, started from a third
+    folder: the config's relative inputs are read from its own folder, every output lands under <dir>,
+    nothing in the clone or the starting folder; the results equal the clone's own run's."""
+    clone = small_build.copy(tmp_path)  # a clone with the small build's data (the inputs below)
+    mine = tmp_path / "lab" / "mine.yaml"
+    (mine.parent / "data").mkdir(parents=True)
+    for kind in ("indentation", "friction"):
+        (mine.parent / "data" / f"{kind}.csv").write_bytes((clone.path / f"data_synthetic/{kind}.csv").read_bytes())
+    cfg = dict(small_config, synthetic=False, material=own_material(small_build),
+               inputs={"indentation": "data/indentation.csv", "friction": "data/friction.csv"})
+    mine.write_text(__import__("yaml").safe_dump(cfg))
+    start, out = tmp_path / "elsewhere", tmp_path / "my results"
+    start.mkdir()
+    before = sorted(p.relative_to(clone.path) for p in clone.path.rglob("*"))
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
+    p = subprocess.run([*Workflow.SNAKEMAKE, "-s", str(clone.path / "Snakefile"), "-d", str(out), "-j2",
+                        "--configfile", str(mine), "--", "results/peclet.csv"],
+                       cwd=start, env=env, capture_output=True, text=True, timeout=900)
+    assert p.returncode == 0, p.stderr[-3000:]
+    assert (out / "results/peclet.csv").read_bytes() == (small_build.path / "results/peclet.csv").read_bytes()
+    assert list(start.iterdir()) == []
+    assert sorted(p.relative_to(clone.path) for p in clone.path.rglob("*")) == before

@@ -57,6 +57,15 @@ if workflow.is_main_process and not SYNTHETIC:
         print(f"input warning: {_w.message}", file=sys.stderr)
     _LOADS = {k: sorted(set(d["load_mN"])) for k, d in zip(("indentation", "friction"), _inputs)}
 
+# a real-data run in a folder that holds a synthetic run's products: those are not about the user's data
+#: what only a synthetic run writes (the truth, the calibration studies, the paper's peaks, the report's tables)
+SYNTHETIC_ONLY = ["data_synthetic/truth.json", "results/fit/sliding_paper.csv", "results/replicates",
+                  "results/sliding/coverage.csv", "results/report/claims.csv", "results/report/recovered.csv"]
+if workflow.is_main_process and not SYNTHETIC and any(Path(f).exists() for f in SYNTHETIC_ONLY):
+    print("note: this folder also holds a synthetic run's products (" + ", ".join(
+        f for f in SYNTHETIC_ONLY if Path(f).exists()) + "): they are not about your data; run yours in its own "
+        "folder (snakemake -d <folder>) to keep them apart", file=sys.stderr)
+
 # the fit's outputs are read by later rules: a damaged one (truncated, edited) stops the run here
 # with the file to delete, instead of being served as up to date (its mtime may still look fine)
 if workflow.is_main_process and all(Path(f).exists() for f in ("results/fit/per_load.csv",
@@ -191,3 +200,13 @@ def all_outputs(report=True):
     if config["benchmarks"]["run"]:
         out += expand("results/benchmarks/{name}.csv", name=BENCHMARKS)
     return out
+
+
+def where_the_answer_is(report_html, pages):
+    """The run's last line (report.smk's onsuccess registers it to print at exit): the report's path."""
+    if report_html.exists():
+        print(f"poroslide: the report is {report_html}", file=sys.stderr)
+    elif pages.is_dir():
+        print(f"poroslide: no report in this run (benchmarks.run: false); the figures are in {pages}",
+              file=sys.stderr)
+

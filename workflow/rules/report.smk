@@ -153,18 +153,10 @@ if not SYNTHETIC:
             "../scripts/run_notebook.py"
 
 
-def _where_the_answer_is(_report, _pages):
-    if _report.exists():
-        print(f"poroslide: the report is {_report}", file=sys.stderr)
-    elif _pages.is_dir():
-        print(f"poroslide: no report in this run (benchmarks.run: false); the figures are in {_pages}",
-              file=sys.stderr)
-
-
 onsuccess:
     # the run's last line says where the answer is: printed at exit, after Snakemake's own closing lines
     import atexit
 
     # (the paths resolved now: Snakemake returns to the directory it was started from before it exits)
-    atexit.register(_where_the_answer_is, Path("results/report/report.html").resolve(),
+    atexit.register(where_the_answer_is, Path("results/report/report.html").resolve(),
                     Path("results/notebooks").resolve())
