@@ -10,6 +10,7 @@
 
 # %% tags=["parameters"]
 scene_npz = "results/scenes/cavitation.npz"
+friction_csv = "data_synthetic/friction.csv"
 png = "results/figures/fig03_cavitation.png"
 pdf = "results/figures/fig03_cavitation.pdf"
 axes_json = "results/figures/fig03_cavitation.axes.json"
@@ -24,19 +25,20 @@ axes_json = "results/figures/fig03_cavitation.axes.json"
 # N and 0.05 mm s⁻¹, the substrate moving from bottom to top.
 #
 # **What differs from the paper:** the image is a rendering of the model's contact, not a photograph,
-# and the cavity is drawn where the computed pore pressure is below a threshold. The model does not
-# reproduce the paper's onset: its suction is strongest near v<sub>c</sub>, so it would cavitate below,
-# not above, the observed onset velocity (numbers at the end).
+# at a load the run chooses (the page says whether the data have it), and the cavity is drawn where the
+# computed pore pressure is below a threshold. The model's suction weakens at fast sliding, so it does
+# not give the paper's onset velocity (numbers at the end).
 
 # %%
 import numpy as np
 
 from poroslide.pipeline import figures
 
-from poroslide.pipeline.figures import nbkit
+from poroslide.pipeline.figures import nbkit, tables
 
-plt, run = nbkit.start(scene_npz=scene_npz)
+plt, run = nbkit.start(scene_npz=scene_npz, friction_csv=friction_csv)
 z = run.scene
+data_loads = sorted(run.friction.load_mN.unique())
 image, pixel = z["image"], float(z["pixel_m"])
 load_mN, v_mm_s = float(z["load_mN"]), float(z["v_mm_s"])
 threshold_MPa, min_p_MPa = float(z["cavitation_MPa"]), float(z["min_pressure_Pa"]) / 1e6
@@ -54,9 +56,15 @@ if len(cav):
                 arrowprops=dict(arrowstyle="-|>", color="white", lw=1.5, shrinkA=2, shrinkB=2))
 ax.text(half, 12, "trailing edge", color="white", ha="center", va="top", fontsize=8)
 ax.text(half, 2 * half - 12, "leading edge", color="white", ha="center", va="bottom", fontsize=8)
-ax.set_title(f"$F_n$ = {load_mN:g} mN, $v$ = {v_mm_s:g} mm s$^{{-1}}$"
+ax.set_title(f"$F_n$ = {load_mN:g} mN, $v$ = {tables.number(v_mm_s, 3)} mm s$^{{-1}}$"
              + ("" if len(cav) else " (no cavity)"), fontsize=10)
 nbkit.finish(fig, png, pdf, axes_json)  # (no data points: the extent record is empty)
+in_data = any(abs(load_mN - L) <= 1e-9 * L for L in data_loads)
+nbkit.say(f"The scene's load, {load_mN:g} mN, "
+          + ("is one of the data's loads" if in_data else "is **not** one of the data's loads")
+          + f" ({tables.join_words([f'{L:g}' for L in data_loads])} mN): "
+          + ("the model's contact there is the one the friction data were measured on." if in_data else
+             "the scene extrapolates the fitted material to a load the data do not have."))
 
 # %% [markdown]
 # ## Details
@@ -69,9 +77,10 @@ nbkit.finish(fig, png, pdf, axes_json)  # (no data points: the extent record is 
 # the fitted material by `poroslide.scenes` (600 × 600 px, 12 bit, white-light Newton rings outside
 # the contact, the lost-contact crescent at the trailing edge, camera noise). Its load and velocity
 # (title) are chosen by the rule `choose_scenes` from the run (the largest of
-# `cavitation_loads_mN`, at the fastest data velocity whose trailing pore pressure is below the
-# cavitation threshold `scenes.cavitation_MPa`), unless the config's `scenes.figures.cavitation`
-# fixes them. A cavity (bright vapour pocket) is drawn where the pore pressure of the computed
+# `cavitation_loads_mN`, or the data's largest load when that list is empty, at the fastest data
+# velocity whose trailing pore pressure is below the cavitation threshold `scenes.cavitation_MPa`),
+# unless the config's `scenes.figures.cavitation` fixes them; the line under the figure says whether
+# that load is one of the data's. A cavity (bright vapour pocket) is drawn where the pore pressure of the computed
 # steady contact is below minus that threshold. Grey levels 0–4095, cropped, with a scale bar; the
 # arrow gives the substrate's motion (bottom to top), so the trailing edge is at the top.
 
@@ -82,7 +91,8 @@ nbkit.finish(fig, png, pdf, axes_json)  # (no data points: the extent record is 
 
 # %%
 print(f"scene: {z['chosen']}")
-print(f"Pe = {float(z['pe']):.3g} (v/v_c = {v_mm_s / float(z['v_c_mm_s']):.3g}), a/a0 = {float(z['abar']):.3f}, "
+print(f"Pe = {tables.number(float(z['pe']), 3)} (v/v_c = {tables.number(v_mm_s / float(z['v_c_mm_s']), 3)}), "
+      f"a/a0 = {float(z['abar']):.3f}, "
       f"zeta = {float(z['zeta']):.3f}")
 print(f"min p = {min_p_MPa:.2f} MPa on the trailing axis, threshold -{threshold_MPa:g} MPa: "
       f"cavity {'drawn' if bool(z['cavity']) else 'not drawn'}")
@@ -107,25 +117,37 @@ if "suction_v_mm_s" in z.files:
     v_c = float(z["v_c_mm_s"])
     k = int(np.argmin(p_s))
     below = v_s[p_s < -threshold_MPa]
-    print(f"at {load_mN:g} mN (v_c = {v_c:.3g} mm/s): lowest trailing pore pressure {p_s[k]:.2f} MPa, "
-          f"at v = {v_s[k]:.3g} mm/s (v/v_c = {v_s[k] / v_c:.3g})")
-    print(f"it weakens to {p_s[-1]:.2f} MPa at the fastest data velocity, {v_s[-1]:.3g} mm/s")
-    if len(below):
-        print(f"below the threshold (-{threshold_MPa:g} MPa) from {below.min():.3g} to {below.max():.3g} mm/s "
-              f"(v/v_c = {below.min() / v_c:.3g} to {below.max() / v_c:.3g}):")
-        print("the model would cavitate over that range, and not at faster sliding")
+    num = lambda v: tables.number(v, 3)  # noqa: E731
+    print(f"at {load_mN:g} mN (v_c = {num(v_c)} mm/s): lowest trailing pore pressure {p_s[k]:.2f} MPa, "
+          f"at v = {num(v_s[k])} mm/s (v/v_c = {num(v_s[k] / v_c)})")
+    print(f"it is {p_s[-1]:.2f} MPa at the fastest data velocity, {num(v_s[-1])} mm/s")
+    if len(below) > 1:
+        print(f"below the threshold (-{threshold_MPa:g} MPa) at {len(below)} data velocities, from {num(below.min())} "
+              f"to {num(below.max())} mm/s (v/v_c = {num(below.min() / v_c)} to {num(below.max() / v_c)})")
+    elif len(below) == 1:
+        print(f"below the threshold (-{threshold_MPa:g} MPa) at one data velocity only, {num(below[0])} mm/s "
+              f"(v/v_c = {num(below[0] / v_c)})")
     else:
         print(f"never below the threshold (-{threshold_MPa:g} MPa) at the data velocities: no cavity in the model")
+    if len(below):
+        faster = v_s > below.max()
+        nbkit.say("The model cavitates at " + ("these velocities" if len(below) > 1 else "this velocity")
+                  + (", and not at the faster data velocities, where its suction has weakened above the threshold: "
+                     "cavitation *below* a velocity, where the paper sees it only *above* an onset velocity."
+                     if faster.any() else ", up to the fastest data velocity: the data do not reach the velocity where "
+                     "the model's suction weakens above the threshold."))
+    else:
+        nbkit.say("The model's suction stays above the threshold at every data velocity of this load: no cavity, "
+                  "where the paper sees one at 700 mN and 1 N above an onset velocity.")
 
 # %% [markdown]
 # The default threshold (`scenes.cavitation_MPa`) was chosen so that the paper's 1 N,
-# 0.05 mm s⁻¹ scene cavitates and its 600 mN scenes never do. With it the model cavitates over the
-# range printed above: from a little above v<sub>c</sub>, around the velocity of its strongest suction,
-# up to a velocity beyond which the suction has weakened below the threshold. The paper's cavities
-# instead appear above an onset velocity and persist at faster sliding. The scene drawn is the fastest
-# cavitating data velocity, not an onset. On a softer gel or at velocities
-# below v<sub>c</sub> the pressure may stay above the threshold: the title then says "no cavity".
-# The cavity's shape is a rendering choice (a bright region below the threshold, its edge anti-aliased
-# like the crescent's), not a model of bubble growth. Where the cavity sits on the sliding axis,
-# `measure` takes its bright edge as the rear contact edge, so the *measured* b of a cavitating image is
-# shorter than the true one; cavitating scenes are not used for the friction dataset.
+# 0.05 mm s⁻¹ scene cavitates and its 600 mN scenes never do. In the model the suction at the trailing
+# edge is strongest near its lowest pressure (printed above) and weakens at faster sliding, so a
+# pressure threshold gives cavitation over a band of velocities, not above an onset as in the paper.
+# The scene drawn is the fastest cavitating data velocity, not an onset; where the pressure stays
+# above the threshold the title says "no cavity". The cavity's shape is a rendering choice (a bright
+# region below the threshold, its edge anti-aliased like the crescent's), not a model of bubble
+# growth. Where the cavity sits on the sliding axis, `measure` takes its bright edge as the rear
+# contact edge, so the *measured* b of a cavitating image is shorter than the true one; cavitating
+# scenes are not used for the friction dataset.

@@ -11,6 +11,7 @@
 # %% tags=["parameters"]
 scene_low_npz = "results/scenes/contact_low.npz"
 scene_high_npz = "results/scenes/contact_high.npz"
+e0_m = 3e-6  # film thickness [m] (the workflow passes the fit's, material.json)
 png = "results/figures/fig04_contact_images.png"
 pdf = "results/figures/fig04_contact_images.pdf"
 axes_json = "results/figures/fig04_contact_images.axes.json"
@@ -28,14 +29,15 @@ axes_json = "results/figures/fig04_contact_images.axes.json"
 #
 # **What differs from the paper:** the images are renderings of the model's contacts, not RICM
 # photographs; far above v<sub>c</sub> the model's contact is smaller and more asymmetric than the
-# paper measures, and can fall below the incompressible-layer bound (dashed circle).
+# paper measures, and can fall below the incompressible-layer bound (dashed circle, drawn only where
+# the contact is wide enough against the film for that bound to hold; the page says).
 
 # %%
 import numpy as np
 import pandas as pd
 
+from poroslide import incompressible
 from poroslide.pipeline import figures
-
 from poroslide.pipeline.figures import nbkit, tables
 
 plt, run = nbkit.start(scene_low_npz=scene_low_npz, scene_high_npz=scene_high_npz)
@@ -50,12 +52,13 @@ for ax, z in zip(axes, scenes):
     image, pixel = z["image"], float(z["pixel_m"])
     figures.show_scene(ax, image, pixel, half=half, bar_um=bar_um, fontsize=8, arrow_lw=1.8,
                        arrow=((0.07 * 2 * half, 0.23 * 2 * half), (0.07 * 2 * half, 0.77 * 2 * half)))
-    ax.set_title(f"$F_n$ = {float(z['load_mN']):g} mN, $v$ = {float(z['v_mm_s']):g} mm s$^{{-1}}$", fontsize=10)
+    ax.set_title(f"$F_n$ = {float(z['load_mN']):g} mN, "
+                 f"$v$ = {tables.number(float(z['v_mm_s']), 3)} mm s$^{{-1}}$", fontsize=10)
     ax.text(half, 10, "trailing edge", color="white", ha="center", va="top", fontsize=7)
     ax.text(half, 2 * half - 10, "leading edge", color="white", ha="center", va="bottom", fontsize=7)
-    bound = float(z["abar_incompressible"])
-    if float(z["abar"]) < bound:  # the contact is smaller than an incompressible layer's: draw that bound
-        r_bound = bound * float(z["a0_m"]) / pixel
+    bound, a0 = float(z["abar_incompressible"]), float(z["a0_m"])
+    if incompressible.is_valid(bound * a0, e0_m) and float(z["abar"]) < bound:  # a smaller contact: draw it
+        r_bound = bound * a0 / pixel
         ax.add_patch(plt.Circle((half - 0.5, half - 0.5), r_bound, fill=False, ls="--", lw=1.0, color="#ffd24d"))
         ax.text(half - 0.5 + 0.72 * r_bound, half - 0.5 + 0.72 * r_bound, f"incompressible\nbound a/a$_0$ = {bound:.2f}",
                 color="#ffd24d", fontsize=6.5, ha="left", va="top")
@@ -65,6 +68,21 @@ for ax, z in zip(axes, scenes):
         ax.annotate("", xy=(half + 4, r_mid), xytext=(half + 0.5 * half, r_mid - 0.5 * half),
                     arrowprops=dict(arrowstyle="-|>", color="white", lw=2.2, mutation_scale=16, shrinkB=1))
 nbkit.finish(fig, png, pdf, axes_json)
+z = scenes[-1]
+bound, a0 = float(z["abar_incompressible"]), float(z["a0_m"])
+width = bound * a0 / e0_m
+if not incompressible.is_valid(bound * a0, e0_m):
+    nbkit.say(f"The incompressible-layer bound is not drawn: at {float(z['load_mN']):g} mN its "
+              f"thin-layer contact is only {width:.1f} film thicknesses wide (a/e₀), below the "
+              f"{incompressible.VALID_A_OVER_E0:g} where that formula is within {100 * incompressible.TOLERANCE:g} % "
+              f"of the finite layer's (`poroslide.incompressible`), so its a/a₀ = {bound:.2f} is no bound here.")
+elif float(z["abar"]) >= bound:
+    nbkit.say(f"The incompressible-layer bound (a/a₀ = {bound:.2f}) is not drawn: the fast contact, "
+              f"a/a₀ = {float(z['abar']):.2f}, stays above it.")
+else:
+    nbkit.say(f"The fast contact, a/a₀ = {float(z['abar']):.2f}, is smaller than the incompressible-layer bound "
+              f"a/a₀ = {bound:.2f} (dashed circle; a/e₀ = {width:.1f}, in its range of validity): this model, "
+              "which has no incompressible limit, shrinks the contact further than an undrained film could.")
 
 # %% [markdown]
 # ## Details
@@ -84,12 +102,14 @@ nbkit.finish(fig, png, pdf, axes_json)
 # at the top of the image (the trailing edge). The table gives the true a, b, ζ = b/a of
 # each scene and those measured back on the image by `poroslide.scenes.measure`.
 #
-# The dashed yellow circle, drawn only where the contact is smaller, is the paper's lower bound on
-# the contact: the contact of the same film if it were an incompressible elastic layer (no time to
-# drain), a/a₀ from `poroslide.incompressible` (thin bonded layer, no shear at the sphere, the paper's
-# ν = 0.45, the fitted Ẽ; table column a_over_a0_incompressible). The paper computes its bound with
-# Perriot's layered model and finds that the measured contacts stay above it; this model's contact
-# falls below it at the fastest velocities, since it has no incompressible limit.
+# The dashed yellow circle, drawn only where the contact is smaller and the bound valid, is the paper's
+# lower bound on the contact: the contact of the same film if it were an incompressible elastic layer
+# (no time to drain), a/a₀ from `poroslide.incompressible` (thin bonded layer, no shear at the sphere,
+# the paper's ν = 0.45, the fitted Ẽ; table column a_over_a0_incompressible). That thin-layer formula
+# holds for contacts much wider than the film: measured against both contacts solved for a film of
+# finite thickness, it is within 10 % for a/e₀ ≥ 20 and far off below (at a/e₀ < 9.4 it exceeds 1),
+# so it is drawn only there (column a incompressible/e0). The paper computes its bound with Perriot's layered
+# model and finds that the measured contacts stay above it; this model has no incompressible limit.
 
 # %%
 table = pd.DataFrame([{
@@ -99,6 +119,7 @@ table = pd.DataFrame([{
     "zeta_true": float(z["b_m"]) / float(z["a_m"]),
     "zeta_measured": float(z["b_measured_m"]) / float(z["a_measured_m"]),
     "a_over_a0": float(z["abar"]), "a_over_a0_incompressible": float(z["abar_incompressible"]),
+    "a_incompressible_over_e0": float(z["abar_incompressible"]) * float(z["a0_m"]) / e0_m,
 } for z in scenes])
 tables.auto(table, digits=3)
 

@@ -100,9 +100,9 @@ nbkit.finish(fig, png, pdf, axes_json, layout=None)  # laid out by its gridspec
 # along the sliding direction in the contact mid-plane for Pe = 1 (red) and Pe = 30 (blue).*
 #
 # Here the maps are the workflow's model fields: the normalized contact stress
-# σ̄ = σ/(2Fₙ/π a₀²) on a grid in x̄ = x/a₀, ȳ = y/a₀ (one colour
-# scale for both), the computed contact line in white, and the normalized pore pressure
-# p̄ along ȳ = 0. The probe moves toward +x̄ (left to right).
+# σ̄ = σ/(2Fₙ/π a₀²) on a grid in x̄ = x/a₀, ȳ = y/a₀ (each map
+# on its own colour scale, 0 to its maximum), the computed contact line in white, and the
+# normalized pore pressure p̄ along ȳ = 0. The probe moves toward +x̄ (left to right).
 
 # %%
 rows = []
@@ -115,14 +115,13 @@ summary = pd.DataFrame(rows)
 tables.auto(summary, digits=3)
 
 # %% [markdown]
-# **Comparison with the paper.** As the paper describes, the contact at Pe = 1 is the circle
-# ā = 1 with an antisymmetric pore pressure (p̄ = Pe x̄(1−r̄²),
-# extremes ±0.385, zero net lift), and at Pe = 30 it is asymmetric and smaller
-# (ā = 0.70, ζ = 0.60: circular front, elliptical rear). Its pore pressure is strongly
-# skewed toward the leading edge (maximum 3.1 at x̄ ≈ 0.38, a small suction of −0.40 at the
-# rear), so the pore pressure carries about 78 % of the load (table above, `lift_over_load`, from the
-# rule `contact_fields`). The stress integral reproduces the imposed load to rounding
-# (`force_balance` = ∫∫σ̄ dĀ − π/2). The paper
-# prints no values for this figure, so the comparison is qualitative. Each map has its own colour scale
-# (0 to its own maximum σ̄, on its colour bar): with one shared scale the Pe = 1 map, whose stresses are
-# a few times smaller than at Pe = 30, would look faint.
+# **Comparison with the paper.** As the paper describes, the contact at Pe = 1 is the circle ā = 1
+# with an antisymmetric pore pressure (p̄ = Pe x̄(1−r̄²), extremes ±0.385, zero net lift), and at
+# Pe = 30 it is asymmetric and smaller (ā and ζ in the titles and the table: circular front,
+# elliptical rear). Its pore pressure is strongly skewed toward the leading edge (table: p̄ max and
+# where, and the small suction p̄ min at the rear), so the pore pressure carries a large share of the
+# load (table, `lift_over_load`, from the rule `contact_fields`). The stress integral reproduces the
+# imposed load to rounding (`force_balance` = ∫∫σ̄ dĀ − π/2). The paper prints no values for this
+# figure, so the comparison is qualitative. Each map has its own colour scale (0 to its own maximum
+# σ̄, on its colour bar): with one shared scale the Pe = 1 map, whose stresses are a few times smaller
+# than at Pe = 30, would look faint.

@@ -56,8 +56,10 @@ x = np.arange(len(loads))
 ax.errorbar(x - 0.08, indent.loc[loads, "kappa_m4_per_N_s"], indent.loc[loads, "kappa_se_m4_per_N_s"], fmt="o",
             color="k", mfc="white", capsize=3, label="indentation (per load)")
 got = [load for load in loads if load in per_load.index]
-ax.errorbar(x[[loads.index(load) for load in got]] + 0.08, per_load.loc[got, "kappa_m4_per_N_s"],
-            per_load.loc[got, "kappa_se_m4_per_N_s"], fmt="s", color="tab:blue", capsize=3, label="sliding (per load)")
+if got:  # only the loads whose sliding fit identified v_c
+    ax.errorbar(x[[loads.index(load) for load in got]] + 0.08, per_load.loc[got, "kappa_m4_per_N_s"],
+                per_load.loc[got, "kappa_se_m4_per_N_s"], fmt="s", color="tab:blue", capsize=3,
+                label="sliding (per load)")
 for value, se, colour, label in [(material["kappa_m4_per_N_s"], material["kappa_se_m4_per_N_s"], "0.4",
                                   "indentation, joint"),
                                  *([(joint.kappa_m4_per_N_s.iloc[0], joint.kappa_se_m4_per_N_s.iloc[0], "tab:blue",
@@ -80,10 +82,29 @@ for load, g in friction.groupby("load_mN"):
     colour = figures.load_colour(load, palette)
     bx.semilogx(v, g.a_um * 1e-6 / f.a0_m, "o", color=colour, ms=4, label=f"$a/a_0$, {load:g} mN")
     bx.semilogx(v, g.b_um / g.a_um, "^", color=colour, mfc="white", ms=4)
+if not got:
+    bx.text(0.04, 0.06, "no load's sliding fit identifies $v_c$:\nno data to place on this axis",
+            transform=bx.transAxes, ha="left", va="bottom", fontsize=8, color="0.3")  # below the model's curves
 bx.set_xlabel(r"$v/v_c$ (sliding fit)")
 bx.set_ylabel(r"$a/a_0$ (filled), $\zeta = b/a$ (open)")
 bx.legend(frameon=False, fontsize=7)
 nbkit.finish(fig, png, pdf, axes_json)
+missing = [load for load in loads if load not in got]
+if missing:  # why, from the data: the fastest velocity of each such load against its indentation v_c
+    fast = friction.groupby("load_mN").v_mm_s.max()
+    v_c = 4 * indent.E_tilde_Pa * indent.kappa_m4_per_N_s / indent.a0_m * 1e3  # mm/s
+    slow = [load for load in missing if fast[load] <= v_c[load]]
+    text = (f"No sliding κ at {tables.join_words([f'{L:g} mN' for L in missing])}: the sliding fit does not identify "
+            f"v<sub>c</sub> there (results/fit/sliding.csv).")
+    if slow:
+        values = lambda x: tables.join_words([tables.number(x[L], 3) for L in slow]) if x[slow].nunique() > 1 \
+            else f"{tables.number(x[slow[0]], 3)} at each"  # noqa: E731
+        text += (" " + ("At every such load" if len(slow) == len(missing) else
+                        f"At {tables.join_words([f'{L:g}' for L in slow])} mN")
+                 + f" the fastest velocity of the data ({values(fast)} mm/s) is at or below the indentation fit's "
+                 f"v<sub>c</sub> = 4Ẽκ/a₀ ({values(v_c)} mm/s): the contact stays the static disk, whose shape does "
+                 "not depend on v<sub>c</sub>.")
+    nbkit.say(text)
 
 # %% [markdown]
 # ## Details
@@ -95,4 +116,7 @@ nbkit.finish(fig, png, pdf, axes_json)
 # on the model's branch.
 
 # %%
-tables.auto(comparison, digits=4)
+if len(comparison):
+    tables.auto(comparison, digits=4)
+else:
+    nbkit.say("No comparison of the two routes: no sliding fit of these data identified v<sub>c</sub>.")

@@ -88,8 +88,8 @@ table["paper_tau_s"] = [paper_tau_s.get(round(L, 9), np.nan) for L in table.inde
 tables.auto(table.reset_index(), digits=4, missing={"paper_tau_s": "— (not a paper load)"})
 
 # %%
-print(f"joint fit: E_tilde = {material['E_tilde_Pa'] / 1e6:.2f} ± {material['E_tilde_se_Pa'] / 1e6:.2f} MPa, "
-      f"kappa = {material['kappa_m4_per_N_s']:.3e} ± {material['kappa_se_m4_per_N_s']:.1e} m^4 N^-1 s^-1 "
+print(f"joint fit: E_tilde = {tables.with_se(material['E_tilde_Pa'] / 1e6, material['E_tilde_se_Pa'] / 1e6)} MPa, "
+      f"kappa = {tables.with_se(material['kappa_m4_per_N_s'], material['kappa_se_m4_per_N_s'])} m^4 N^-1 s^-1 "
       f"(paper: {paper.E_TILDE / 1e6:g} ± {paper.E_TILDE_SE / 1e6:g} MPa, {paper.KAPPA_RANGE[0]:.0e} to "
       f"{paper.KAPPA_RANGE[1]:.0e})")
 taus = fits.tau_s.to_numpy()

@@ -68,9 +68,9 @@ nbkit.finish(fig, png, pdf, axes_json)
 # dotted line). The open square is the paper's check value ζ = 0.56 at Pe = 50.
 
 # %%
-targets = [1, 2, 5, 10, 30, 50, 100, 300, 1000]
-rows = [branch.iloc[(np.log(branch.pe) - np.log(t)).abs().argmin()] for t in targets]
-tables.auto(pd.DataFrame(rows)[["pe", "abar", "zeta", "vbar", "error"]].reset_index(drop=True))
+targets = [t for t in (1, 2, 5, 10, 30, 50, 100, 300, 1000) if t < 0.9 * branch.pe.max()] + [branch.pe.max()]
+rows = sorted({int((np.log(branch.pe) - np.log(t)).abs().argmin()) for t in targets})  # each point once, up to the end
+tables.auto(branch.iloc[rows][["pe", "abar", "zeta", "vbar", "error"]].reset_index(drop=True))
 
 # %%
 log_pe = np.log(branch.pe)
@@ -79,9 +79,9 @@ print(f"Pe = 50: zeta = {zeta50:.3f} (paper {paper.ZETA_AT_PE50:g}), a/a0 = {aba
 
 # %% [markdown]
 # **Comparison with the paper.** Both curves start from 1 at Pe = 1 and decrease monotonically, ζ
-# faster than a/a₀ at first, as in the paper's figure. The paper's one quoted value is matched:
-# ζ = 0.563 at Pe = 50 (paper: 0.56), where a/a₀ = 0.650. Going further than the paper quotes, the
-# branch gives a/a₀ = 0.82, 0.58, 0.40 and ζ = 0.70, 0.53, 0.45 at Pe = 10, 100, 1000; ζ levels off
-# toward its limit while a/a₀ keeps falling, and the curves cross near Pe ≈ 330. The foundation
-# model has no incompressible limit, so it cannot reproduce the paper's bound
-# a/a₀ ≈ 0.50–0.60 or the rise of the measured ζ at high velocity.
+# faster than a/a₀ at first, as in the paper's figure. The paper's one quoted value, ζ = 0.56 at
+# Pe = 50, is checked against the branch above. Going further than the paper quotes, the table gives
+# a/a₀ and ζ up to the branch's largest Pe; ζ levels off toward its limit while a/a₀ keeps falling,
+# so the two curves cross where the branch reaches far enough (near Pe ≈ 330). The foundation model
+# has no incompressible limit, so it cannot reproduce the paper's bound a/a₀ ≈ 0.50–0.60 or the rise
+# of the measured ζ at high velocity.

@@ -77,10 +77,10 @@ print(f"rear semi-axis zeta*abar = {meta['zeta'] * meta['abar']:.3f}; "
 
 # %% [markdown]
 # **Comparison with the paper.** The map has the paper's features: a smaller, asymmetric contact
-# (ā = 0.703, rear semi-axis ζā = 0.420) and stress piled up toward the leading
-# edge, with a maximum of 3.49 at x̄ ≈ 0.37. The white line is where p̄ = 0, imposed as
-# the pore-pressure boundary condition. σ̄ goes to zero continuously on the circular front,
-# but on the elliptical rear it jumps to the network stress ā² − r̄² (0.32 on the axis).
-# The dark band just inside the rear edge (near x̄ ≈ −0.31) is where σ̄ touches zero, which is
-# this project's condition that fixes ζ (MODEL §3). The paper prints no values for this figure,
-# so the comparison is qualitative.
+# (ā and the rear semi-axis ζā printed above) and stress piled up toward the leading edge (its
+# largest value on the grid printed above). The white line is where p̄ = 0, imposed as the
+# pore-pressure boundary condition. σ̄ goes to zero continuously on the circular front, but on the
+# elliptical rear it jumps to the network stress ā² − r̄² (ā²(1 − ζ²) on the axis). The dark band just
+# inside the rear edge is where σ̄ touches zero, which is this project's condition that fixes ζ
+# (MODEL §3; Fig. S4 gives where). The paper prints no values for this figure, so the comparison is
+# qualitative.

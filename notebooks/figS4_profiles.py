@@ -86,14 +86,13 @@ print(f"contact along y = 0: x from {inside.x.min():.4f} to {inside.x.max():.4f}
 tables.auto(pd.DataFrame(rows), digits=3)
 
 # %% [markdown]
-# **Comparison with the paper.** The three profiles have the paper's structure: the network stress is
-# the parabola ā² − x̄² (maximum ā² = 0.494), the pore pressure is large and
-# positive toward the leading edge (maximum 3.14 at x̄ ≈ 0.38) with a small suction at the rear
-# (−0.40 at x̄ ≈ −0.30), and their sum σ̄ (maximum 3.49 at x̄ ≈ 0.36) vanishes
-# at the front edge x̄ = ā = 0.703. It jumps to 0.32 at the rear edge
-# x̄ = −ζā = −0.420 and touches zero at x̄ ≈ −0.31, the condition that fixes ζ
-# in this project's solution. The identity σ̄ = ā² − x̄² + p̄ holds to 1e-9.
-# The paper prints no values for this figure, so the comparison is qualitative.
+# **Comparison with the paper.** The three profiles have the paper's structure (table: each profile's
+# maximum and minimum and where): the network stress is the parabola ā² − x̄² (maximum ā²), the pore
+# pressure is large and positive toward the leading edge with a small suction at the rear, and their
+# sum σ̄ vanishes at the front edge x̄ = ā. It jumps to ā²(1 − ζ²) at the rear edge x̄ = −ζā and touches
+# zero just inside it (printed at the end), the condition that fixes ζ in this project's solution. The
+# identity σ̄ = ā² − x̄² + p̄ holds to the residual printed above. The paper prints no values for this
+# figure, so the comparison is qualitative.
 
 # %% [markdown]
 # **Why σ̄ jumps at the rear edge.** On the whole contact line the pore pressure is zero (p̄ = 0 is

@@ -81,6 +81,56 @@ def test_extent_counts_points_outside_and_ignores_curves_and_annotations():
     assert inset["n_points"] == 1 and inset["n_outside"] == 0 and inset["colours"] == ["#ff0000"]
 
 
+def test_legend_overlaps_counts_the_points_under_a_legend_and_place_legends_clears_them():
+    """A legend put over a cloud of points hides some (counted at their display position); moved by
+    `place_legends` it hides none, and the extent record says so."""
+    fig, ax = plt.subplots(figsize=(4, 3))
+    x = np.linspace(0.05, 0.95, 10)
+    ax.plot(*np.meshgrid(x, x[5:]), "o", color="tab:blue")  # the top half of the axes full of points
+    ax.plot([], [], "o", label="a fairly long legend entry")
+    ax.set_xlim(0, 1), ax.set_ylim(0, 1)
+    ax.legend(loc="upper right")
+    fig.tight_layout()
+    hidden = figures.legend_overlaps(fig, ax)
+    assert hidden > 0
+    # by hand: the points whose display position is inside the legend's box
+    renderer = fig.canvas.get_renderer()
+    box = ax.get_legend().get_window_extent(renderer)
+    xy = ax.transData.transform(np.column_stack([g.ravel() for g in np.meshgrid(x, x[5:])]))
+    assert hidden == int(np.sum([box.contains(*p) for p in xy]))
+    assert figures.place_legends(fig, fig.tight_layout) == 0
+    assert figures.extent(fig)[0]["legend_overlaps"] == 0
+    plt.close(fig)
+
+
+def test_place_legends_goes_outside_when_no_corner_is_free():
+    fig, ax = plt.subplots(figsize=(3, 3))
+    g = np.linspace(0.02, 0.98, 25)
+    ax.plot(*np.meshgrid(g, g), "o", ms=2, color="k")  # points everywhere
+    ax.plot([], [], "o", label="entry")
+    ax.set_xlim(0, 1), ax.set_ylim(0, 1)
+    ax.legend()
+    assert figures.place_legends(fig, fig.tight_layout) == 0
+    box, frame = ax.get_legend().get_window_extent(fig.canvas.get_renderer()), ax.get_window_extent()
+    assert box.y0 >= frame.y1 or box.x0 >= frame.x1  # outside the axes: above (tried first) or right of them
+    plt.close(fig)
+
+
+def test_log_ticks_label_one_two_five_on_a_short_span():
+    fig, ax = plt.subplots()
+    ax.loglog([2e-4, 5e-3], [1, 10], "o")
+    ax.set_xlim(1.6e-4, 6.2e-3)
+    figures.log_ticks(ax.xaxis)
+    fig.canvas.draw()
+    lo, hi = ax.get_xlim()
+    labelled = [t.get_position()[0] for t in ax.xaxis.get_ticklabels()
+                if t.get_text() and lo <= t.get_position()[0] <= hi]
+    expected = [m * 10.0**e for e in range(-4, -2) for m in (1, 2, 5) if lo <= m * 10.0**e <= hi]
+    np.testing.assert_allclose(sorted(labelled), expected, rtol=1e-12)  # tick positions: a rounding or two
+    assert not [t for t in ax.xaxis.get_ticklabels(minor=True) if t.get_text()]
+    plt.close(fig)
+
+
 @given(st.floats(1e-5, 1e-1))
 def test_scale_bar_is_round_and_fits(width):
     bar = figures.scale_bar_um(width)
@@ -186,3 +236,26 @@ def test_scenes_and_captions_follow_the_run(other_run):
     assert not any(f"{L} (red)" in report or f"{L} mN (black)" in report for L in paper_loads)
     assert f"{paper.E_TILDE / 1e6:g} MPa" not in report
     assert f"= {config['material']['R_m'] * 1000} mm" in report
+    # Fig. 3 says, in its caption and on its page, whether its scene's load is one of the data's
+    scene_load = float(np.load(cwd / "results/scenes/cavitation.npz")["load_mN"])
+    said = "is one of the data's loads" if scene_load in set(friction.load_mN) else "is not one of the data's loads"
+    assert f"That load, {scene_load:g} mN, {said}" in report
+    page = (cwd / "results/notebooks/fig03_cavitation.html").read_text()
+    assert f"The scene's load, {scene_load:g} mN, " in page
+    assert said.replace("is not", "is <strong>not</strong>") in page
+
+
+@pytest.mark.slow
+def test_no_legend_hides_a_data_point_and_bounds_are_drawn_only_where_valid(other_run):
+    cwd, _ = other_run
+    for name in NOTEBOOKS:
+        for ax in json.loads((cwd / f"results/figures/{name}.axes.json").read_text()):
+            assert ax["legend_overlaps"] == 0, (name, ax)
+    from poroslide import incompressible
+
+    bounds = pd.read_csv(cwd / "results/tables/incompressible_bounds.csv")
+    assert (bounds.valid == (bounds.a_over_e0 >= incompressible.VALID_A_OVER_E0)).all()
+    assert (bounds.thin_error[bounds.valid] <= incompressible.TOLERANCE).all()
+    text = (cwd / "results/notebooks/fig06_peclet_collapse.html").read_text()
+    if not bounds.valid.all():
+        assert "Not drawn: the bound of" in text

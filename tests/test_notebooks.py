@@ -221,3 +221,16 @@ def test_sliding_reading_follows_the_tables_both_ways():
     assert "0.9 to 1.2 times the indentation κ, within a factor 1.5 of it" in text and "inconsistency" not in text
     mixed = nbkit.sliding_reading(*_sliding(1.004, 0.8, (1.01, 0.998, 1.003), (1.1, -0.3, 0.5), paper_ratios=(1.2, 3)))
     assert "within a factor 1.5 of it for some readings of the peaks, not for others" in mixed
+
+
+def test_finish_returns_nothing_a_page_would_print(tmp_path):
+    """`nbkit.finish` is a cell's last expression in every figure notebook: it returns None, so the
+    page shows the figure and no repr of the axes record (a list of dicts, or [] for a map)."""
+    from poroslide.pipeline.figures import nbkit
+
+    plt, _ = nbkit.start()
+    fig, ax = plt.subplots(figsize=(2, 2))
+    ax.plot([1, 2], [1, 2], "o", label="x")
+    ax.legend()
+    assert nbkit.finish(fig, tmp_path / "f.png", axes_json=tmp_path / "f.json") is None
+    plt.close(fig)

@@ -142,3 +142,60 @@ def test_friction_guides_meet_at_a_corner_and_recover_the_slopes():
         falling = r.prefactor_falling * vc**r.exponent_falling
         assert abs(np.log(rising / falling)) <= at_corner + 8 * EPS * lv
     assert g.loc[50.0, "paper_v_peak_mm_s"] == 0.04 and np.isnan(g.loc[600.0, "paper_v_peak_mm_s"])
+
+
+def test_guides_give_each_regimes_span_and_the_peak_with_a_there():
+    """The spans are those of the labelled points; a at the peak is a's ln–ln interpolation at v_peak
+    (a linear in ln v here, so the interpolation is exact but for rounding, ≤ 8 ε of ln a)."""
+    from poroslide.pipeline.derived.regimes import friction_guides
+
+    v = np.geomspace(1e-3, 1, 13)
+    vc = 0.01
+    ft = np.where(v < vc, 20 * (v / vc) ** 0.5, 20 * (v / vc) ** -0.3)
+    a = 100 * v**-0.01
+    df = pd.DataFrame(dict(load_mN=50.0, v_mm_s=v, Ft_mN=ft, Pe=v / vc, a_um=a))
+    g = friction_guides(df).iloc[0]
+    pts = regime_points(df)
+    for regime in ("rising", "falling"):
+        q = pts[pts.regime == regime]
+        assert (g[f"v_min_{regime}_mm_s"], g[f"v_max_{regime}_mm_s"]) == (q.v_mm_s.min(), q.v_mm_s.max())
+        assert (g[f"Pe_min_{regime}"], g[f"Pe_max_{regime}"]) == (q.Pe.min(), q.Pe.max())
+    assert np.log(g.a_peak_um) == pytest.approx(np.log(100 * g.v_peak_mm_s**-0.01), abs=8 * EPS * np.log(100))
+    # no falling regime when the force rises to the fastest velocity: NaN spans, no peak
+    rising = friction_guides(df.assign(Ft_mN=20 * v**0.5, Pe=v / 10)).iloc[0]
+    assert np.isnan(rising.v_min_falling_mm_s) and np.isnan(rising.v_peak_mm_s) and np.isnan(rising.a_peak_um)
+
+
+def test_peak_inside_only_where_the_maximum_is_not_at_an_end():
+    from poroslide.pipeline.derived.regimes import peak_inside
+
+    x = np.array([0.1, 1.0, 10.0, 100.0])
+    assert peak_inside(x, [1, 3, 2, 1]) and peak_inside(x[::-1], [1, 3, 2, 1])
+    assert not peak_inside(x, [1, 2, 3, 4]) and not peak_inside(x, [4, 3, 2, 1]) and not peak_inside(x[:2], [1, 2])
+
+
+def test_interior_peaks_mark_a_peak_at_the_end_of_the_data():
+    from poroslide.pipeline.derived.analysis import interior_peaks
+
+    pe = np.array([0.1, 0.5, 2.0, 8.0])
+    peclet = pd.concat([pd.DataFrame(dict(load_mN=50.0, Pe=pe, Ft_over_Fn=[0.1, 0.3, 0.5, 0.4])),
+                        pd.DataFrame(dict(load_mN=600.0, Pe=pe, Ft_over_Fn=[0.1, 0.2, 0.3, 0.35]))])
+    law = pd.DataFrame(dict(load_mN=["50", "600", "all"]))
+    assert interior_peaks(law, peclet).peak_inside.tolist() == [True, False, True]  # "all": 50 mN has the top
+
+
+def test_zeta_falls_only_beyond_the_resolution():
+    """ζ = 1 within (1 + ζ)·resolution/a at every velocity neither falls nor rises; a drop beyond it falls."""
+    from poroslide.pipeline.derived.analysis import zeta_falls
+    from poroslide.pipeline.derived.report_tables import zeta_trend
+
+    v = np.array([0.001, 0.01, 0.1, 1.0])
+    a = np.full(4, 100.0)
+    flat = pd.DataFrame(dict(load_mN=30.0, v_mm_s=v, a_um=a, b_um=a - [0.0, 1.0, 0.5, 1.5], Ft_mN=1.0))
+    drop = pd.DataFrame(dict(load_mN=400.0, v_mm_s=v, a_um=a, b_um=[100.0, 99.0, 80.0, 60.0], Ft_mN=1.0))
+    friction = pd.concat([flat, drop])
+    t = zeta_falls(zeta_trend(friction, 2.0), friction, 2.0).set_index("load_mN")
+    # resolution at ζ ≈ 0.985, a = 100 µm, 2 µm pixels: 0.0397; the flat load drops by 0.015 only
+    assert not t.falls[30.0] and t.monotone[30.0] and t.falls[400.0] and t.monotone[400.0]
+    assert t.largest_fall[400.0] == pytest.approx(0.4, rel=4 * EPS) and t.fall_resolution[400.0] == pytest.approx(
+        1.6 * 2.0 / 100.0, rel=4 * EPS)

@@ -89,10 +89,10 @@ def test_log_warnings_are_gathered_once_without_the_tools_notices(tmp_path):
 @pytest.mark.parametrize("x, se, text", [
     (43.0459e6, 62601.6, "43.046 ± 0.063 MPa"),
     (0.512, 0.0018, "0.5120 ± 0.0018"),
-    (5.4914e-18, 2.01e-20, "5.491 × 10⁻¹⁸ ± 2.0 × 10⁻²⁰"),
-    (2.0, 0.0, "2.000"),
+    (5.4914e-18, 2.01e-20, "(5.491 ± 0.020) × 10⁻¹⁸"),
+    (2.0, 0.0, "2.00"),
 ])
-def test_values_with_se_never_round_the_se_away(x, se, text):
+def test_values_with_se_carry_the_unit_and_never_round_the_se_away(x, se, text):
     unit, scale = ("MPa", 1e-6) if "MPa" in text else ("", 1.0)
     assert data.value_with_se(x, se, unit, scale) == text
 

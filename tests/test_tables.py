@@ -128,3 +128,33 @@ def test_ft_exponent_refuses_slopes_that_are_not_shared_and_gives_nan_without_a_
     assert np.isnan(none["exponent"]) and np.isnan(none["se"]) and none["n"] == 3 and none["n_loads"] == 0
     with pytest.raises(ValueError, match="regime is one of"):
         ft_exponent(guides, "peak")
+
+
+@pytest.mark.parametrize("x,se,signed,text", [
+    (0.4971234, 0.0018, False, "0.4971 ± 0.0018"), (0.25, 0.05, False, "0.250 ± 0.050"),
+    (-0.6, 0.05, False, "−0.600 ± 0.050"), (0.497, 0.0018, True, "+0.4970 ± 0.0018"),
+    (43.1e6, 62600, False, "(4.3100 ± 0.0063) × 10⁷"), (5.49e-18, 2.01e-20, False, "(5.490 ± 0.020) × 10⁻¹⁸"),
+    (4560.0, 123.0, False, "4560 ± 120"), (0.5, 0.00996, False, "0.500 ± 0.010"), (-1e-4, 0.05, False, "0.000 ± 0.050"),
+    (1.0, math.nan, False, "1.00"), (math.nan, 0.1, False, "—"),
+])
+def test_value_with_its_standard_error(x, se, signed, text):
+    """The SE to two significant digits, never rounded to zero (0.0018, not ± 0.00); the value to its place."""
+    from poroslide.pipeline.figures.tables import with_se
+
+    assert with_se(x, se, signed=signed) == text
+
+
+def test_value_with_se_keeps_two_digits_of_any_se():
+    from poroslide.pipeline.figures.tables import with_se
+
+    rng = np.random.default_rng(3)
+    for x, se in zip(rng.normal(0, 1, 100), 10.0 ** rng.uniform(-6, 0, 100)):
+        text = with_se(x, se).split(" ± ")[1].rstrip(")").split(" ")[0]
+        digits = text.replace(".", "").lstrip("0")
+        assert len(digits) == 2 and float(text) == pytest.approx(se, rel=0.05 + 1e-12)  # half a unit of the 2nd digit
+
+
+def test_words_join_like_a_sentence():
+    from poroslide.pipeline.figures.tables import join_words
+
+    assert [join_words(x) for x in ([], ["a"], ["a", "b"], ["a", "b", "c"])] == ["", "a", "a and b", "a, b and c"]

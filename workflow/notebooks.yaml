@@ -19,23 +19,29 @@ fig02_friction_velocity:
   inputs:
     friction_csv: "{friction}"
     guides_csv: results/tables/friction_guides.csv
+  config:
+    synthetic: synthetic
 
 fig03_cavitation:
   inputs:
     scene_npz: results/scenes/cavitation.npz
+    friction_csv: "{friction}"
 
 fig04_contact_images:
   inputs:
     scene_low_npz: results/scenes/contact_low.npz
     scene_high_npz: results/scenes/contact_high.npz
+  setup: [e0_m]
 
 fig05_contact_shape:
   inputs:
     friction_csv: "{friction}"
     per_load_csv: results/fit/per_load.csv
-    power_laws_csv: results/tables/friction_power_laws.csv
+    guides_csv: results/tables/friction_guides.csv
     scene_npz: results/scenes/shape_inset.npz
     zeta_trend_csv: results/tables/zeta_trend.csv
+  config:
+    synthetic: synthetic
 
 fig06_peclet_collapse:
   inputs:
@@ -43,6 +49,7 @@ fig06_peclet_collapse:
     branch_csv: results/model/branch.csv
     power_law_csv: results/tables/peclet_power_law.csv
     bounds_csv: results/tables/incompressible_bounds.csv
+    guides_csv: results/tables/friction_guides.csv
   config:
     alpha0: friction.alpha0
     synthetic: synthetic

@@ -228,3 +228,55 @@ def coverage_table(replicates: pd.DataFrame) -> pd.DataFrame:
             row[f"coverage_{tag}_se"] = float(np.sqrt(nominal * (1 - nominal) / n))
         out.append(row)
     return pd.DataFrame(out)
+
+
+# ---- the figures' tables: what the data show, so that a figure says only that ----------------------------
+
+def incompressible_validity(bounds: pd.DataFrame, R: float, e0: float, E_tilde: float) -> pd.DataFrame:
+    """The incompressible-layer bounds of `report_tables.incompressible_bounds` (load_mN, a_over_a0,
+    a_um) with their range of validity: a_over_e0 (the thin-layer contact over the film thickness),
+    `valid` (a/e0 ≥ `incompressible.VALID_A_OVER_E0`, where the thin-layer limit is within
+    `incompressible.TOLERANCE` of the finite layer), and the measurement behind it at each load:
+    a_over_a0_finite (`incompressible.finite_ratio`, both contacts solved for the finite layer) and
+    thin_error, the thin-layer value's relative excess over it (NaN for contacts wider than
+    `incompressible.FINITE_MAX_A_OVER_E0`, where that excess is below 3 %)."""
+    from poroslide import incompressible
+
+    out = bounds.copy()
+    out["a_over_e0"] = out.a_um * 1e-6 / e0
+    out["valid"] = incompressible.is_valid(out.a_um.to_numpy() * 1e-6, e0)
+    out["a_over_a0_finite"] = [incompressible.finite_ratio(R, e0, E_tilde, L * 1e-3, nu=incompressible.VALID_NU)
+                               if x <= incompressible.FINITE_MAX_A_OVER_E0 else np.nan  # wider: thin is within 3 %
+                               for L, x in zip(out.load_mN, out.a_over_e0)]
+    out["thin_error"] = out.a_over_a0 / out.a_over_a0_finite - 1
+    return out
+
+
+def zeta_falls(trend: pd.DataFrame, friction: pd.DataFrame, resolution_um: float) -> pd.DataFrame:
+    """`report_tables.zeta_trend` with, per load, whether ζ = b/a falls at all in the data: the
+    largest fall of ζ below its value at the slowest velocity (largest_fall) against the resolution
+    of ζ there, (1 + ζ) · resolution_um / a (`falls`: beyond it). A ζ that stays at 1 within the
+    resolution neither falls nor rises: the contacts stayed symmetric."""
+    rows = []
+    for load, g in friction.groupby("load_mN"):
+        g = g.sort_values("v_mm_s")
+        zeta = (g.b_um / g.a_um).to_numpy()
+        k = int(np.argmin(zeta))
+        tol = (1 + zeta[k]) * resolution_um / float(g.a_um.iloc[k])
+        rows.append(dict(load_mN=float(load), largest_fall=float(zeta[0] - zeta[k]),
+                         fall_resolution=float(tol), falls=bool(zeta[0] - zeta[k] > tol)))
+    return trend.merge(pd.DataFrame(rows), on="load_mN", how="left")
+
+
+def interior_peaks(pe_law: pd.DataFrame, peclet: pd.DataFrame) -> pd.DataFrame:
+    """`report_tables.peclet_power_law` with `peak_inside` per row: whether its friction peak (the
+    largest Ft/Fn, at Pe_at_peak) lies inside its load's span of Pe (`regimes.peak_inside`), not at
+    the end of the data; the row "all" asks it of the load that has the largest Ft/Fn."""
+    from poroslide.pipeline.derived.regimes import peak_inside
+
+    inside = {f"{L:g}": peak_inside(g.Pe, g.Ft_over_Fn) for L, g in peclet.groupby("load_mN")}
+    top = float(peclet.load_mN.to_numpy()[np.argmax(peclet.Ft_over_Fn.to_numpy())])
+    inside["all"] = inside[f"{top:g}"]
+    out = pe_law.copy()
+    out["peak_inside"] = [inside.get(str(L), False) for L in out.load_mN]
+    return out

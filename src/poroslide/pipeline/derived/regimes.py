@@ -115,10 +115,12 @@ def friction_guides(peclet: pd.DataFrame, paper_peaks: dict | None = None, noise
     slope k shared by the loads with its SE (`shared_exponent`), the prefactor per load. The two
     guides of a load are drawn as one continuous broken line: the rising one from the slowest
     velocity to the corner where the two meet (v_corner), the falling one from there to the fastest
-    (a missing regime: the other guide over the load's whole range). Peak: `peak_vertex`, with Pe
-    there interpolated in ln–ln along the load's points; `paper_peaks` {load_mN: v_peak_mm_s}, the
-    paper's reading, where the load is one of the paper's; `noise` the data's stated relative
-    noise of Ft (`shared_fit`: a floor on the SEs; 0 for the user's data)."""
+    (a missing regime: the other guide over the load's whole range), and each regime's span of v and
+    Pe (`_regime_spans`: where the paper's guide to it can be drawn). Peak: `peak_vertex`, with Pe
+    and a there interpolated in ln–ln along the load's points (the one v_c of Figs. 2 and 5);
+    `paper_peaks` {load_mN: v_peak_mm_s}, the paper's reading, where the load is one of the paper's;
+    `noise` the data's stated relative noise of Ft (`shared_fit`: a floor on the SEs; 0 for the
+    user's data)."""
     pts = regime_points(peclet)
     fits = {}
     for regime in ("rising", "falling"):
@@ -143,9 +145,39 @@ def friction_guides(peclet: pd.DataFrame, paper_peaks: dict | None = None, noise
         if not np.isfinite(corner):
             corner = v1 if np.isfinite(kr) else v0
         row.update(v_start_mm_s=v0, v_corner_mm_s=float(np.clip(corner, v0, v1)), v_end_mm_s=v1)
-        vp, Fp, how = peak_vertex(g["v_mm_s"], g["Ft_mN"])
-        pe = np.exp(np.interp(np.log(vp), np.log(g["v_mm_s"]), np.log(g["Pe"]))) if np.isfinite(vp) else np.nan
-        row.update(v_peak_mm_s=vp, Ft_peak_mN=Fp, peak_located=how, Pe_peak=float(pe),
-                   paper_v_peak_mm_s=(paper_peaks or {}).get(float(load), np.nan))
+        row.update(_regime_spans(g), **_peak(g), paper_v_peak_mm_s=(paper_peaks or {}).get(float(load), np.nan))
         rows.append(row)
     return pd.DataFrame(rows)
+
+
+def _along(g: pd.DataFrame, v: float, column: str) -> float:
+    """`column` of one load's points (sorted by v) at velocity v, interpolated in ln–ln."""
+    return float(np.exp(np.interp(np.log(v), np.log(g["v_mm_s"]), np.log(g[column]))))
+
+
+def _peak(g: pd.DataFrame) -> dict:
+    """One load's friction peak (`peak_vertex`) with Pe and the contact radius a there (interpolated
+    in ln–ln along the load's points, as far as the table has them); NaN where there is none."""
+    vp, Fp, how = peak_vertex(g["v_mm_s"], g["Ft_mN"])
+    at = lambda col: _along(g, vp, col) if np.isfinite(vp) and col in g else np.nan  # noqa: E731
+    return dict(v_peak_mm_s=vp, Ft_peak_mN=Fp, peak_located=how, Pe_peak=at("Pe"), a_peak_um=at("a_um"))
+
+
+def _regime_spans(g: pd.DataFrame) -> dict:
+    """The velocity and Pe span of one load's points in each regime (NaN where it has none): where a
+    guide to that regime can be drawn over the data."""
+    out = {}
+    for regime in ("rising", "falling"):
+        r = g[g["regime"] == regime]
+        for col, name in (("v_mm_s", "v"), ("Pe", "Pe")):
+            unit = "_mm_s" if name == "v" else ""
+            out[f"{name}_min_{regime}{unit}"] = float(r[col].min()) if len(r) else np.nan
+            out[f"{name}_max_{regime}{unit}"] = float(r[col].max()) if len(r) else np.nan
+    return out
+
+
+def peak_inside(x, y) -> bool:
+    """Whether the largest y lies strictly inside the span of x: a maximum the data show, not the
+    end of their range (where y may keep rising beyond it)."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    return bool(len(x) > 2 and x.min() < x[int(np.argmax(y))] < x.max())

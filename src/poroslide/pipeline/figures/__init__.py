@@ -130,6 +130,27 @@ def limits(*values, log: bool = False, pad: float = 0.06, include=(), min_span: 
     return (float(10**lo), float(10**hi)) if log else (float(lo), float(hi))
 
 
+def log_ticks(axis, max_decades: float = 2.5) -> None:
+    """On a log `axis` (``ax.xaxis``, ``ax.yaxis``) spanning at most `max_decades`, labelled ticks at
+    1, 2 and 5 × 10ᵏ (2, 3, 5 and 7 too under one decade) and no minor labels: matplotlib would
+    otherwise label every minor tick of a short span, and the labels overlap. Call after the limits."""
+    from matplotlib import ticker
+
+    lo, hi = sorted(axis.get_view_interval())
+    if axis.get_scale() != "log" or lo <= 0 or np.log10(hi / lo) > max_decades:
+        return
+    subs = (1.0, 2.0, 5.0) if np.log10(hi / lo) > 1 else (1.0, 2.0, 3.0, 5.0, 7.0)
+    axis.set_major_locator(ticker.LogLocator(subs=subs))
+    def label(x, _):
+        e = int(np.floor(np.log10(x) + 1e-9))
+        m = round(x / 10.0**e, 6)
+        return f"$10^{{{e}}}$" if m == 1 else f"${m:g}\\times10^{{{e}}}$"
+
+    axis.set_major_formatter(ticker.FuncFormatter(label))
+    axis.set_minor_locator(ticker.LogLocator(subs=np.arange(2.0, 10.0)))
+    axis.set_minor_formatter(ticker.NullFormatter())
+
+
 def scale_bar_um(width_m: float, fraction: float = 0.3) -> float:
     """A round scale-bar length [µm] (1, 2 or 5 × 10^k) of at most `fraction` of a field `width_m` wide."""
     target = fraction * width_m * 1e6
@@ -162,18 +183,100 @@ def _points(ax):
     return x[keep], y[keep], sorted(colours)
 
 
-def extent(fig) -> list[dict]:
-    """Per axes of `fig` (insets included; axes without data points left out): its limits, scales,
-    the number, range and colours of the data points drawn in it, and how many fall outside the limits."""
-    out = []
-    stack = list(fig.axes)
-    seen = set()
+def _all_axes(fig) -> list:
+    """Every axes of `fig`, insets (child axes) included, each once, in drawing order."""
+    out, stack, seen = [], list(fig.axes), set()
     while stack:
         ax = stack.pop(0)
-        if id(ax) in seen:
+        if id(ax) not in seen:
+            seen.add(id(ax))
+            out.append(ax)
+            stack += list(getattr(ax, "child_axes", []))
+    return out
+
+
+def _legends(fig) -> list:
+    """(legend, its axes or None for a figure legend) of every legend drawn in `fig`."""
+    return [(ax.get_legend(), ax) for ax in _all_axes(fig) if ax.get_legend() is not None] + \
+        [(leg, None) for leg in fig.legends]
+
+
+def _renderer(fig):
+    fig.canvas.draw()
+    return fig.canvas.get_renderer()
+
+
+def legend_overlaps(fig, ax, renderer=None) -> int:
+    """How many data points of `ax` (markers and scatter offsets, `_points`) fall, at their display
+    position, inside the bounding box of a legend of `fig` (any axes' or the figure's): points hidden
+    under a legend. Draws the figure first unless a `renderer` of its last draw is given."""
+    renderer = renderer or _renderer(fig)
+    x, y, _ = _points(ax)
+    if x.size == 0:
+        return 0
+    xy = ax.transData.transform(np.column_stack([x, y]))
+    hidden = np.zeros(len(xy), bool)
+    for leg, _ in _legends(fig):
+        if leg.get_visible():
+            b = leg.get_window_extent(renderer)
+            hidden |= (xy[:, 0] >= b.x0) & (xy[:, 0] <= b.x1) & (xy[:, 1] >= b.y0) & (xy[:, 1] <= b.y1)
+    return int(hidden.sum())
+
+
+#: Where `place_legends` tries a legend that hides data points, in order, before putting it outside.
+LEGEND_LOCATIONS = ("best", "upper right", "upper left", "lower left", "lower right", "center right",
+                    "center left", "upper center", "lower center")
+
+
+def _placements(ax, leg):
+    """The places `place_legends` tries, in order: (loc, bbox_to_anchor in axes fraction or None,
+    columns): every corner in one column, then in two, then above the axes in up to three columns,
+    then right of it in one."""
+    n = len(leg.get_texts())
+    inside = [(loc, None, cols) for cols in sorted({1, min(2, n)}) for loc in LEGEND_LOCATIONS]
+    return inside + [("lower center", (0.5, 1.01), min(3, n)), ("upper left", (1.02, 1.0), 1)]
+
+
+def place_legends(fig, relayout=lambda: None) -> int:
+    """Move every axes legend that hides data points (`legend_overlaps`) to the first place of
+    `_placements` where no point of the figure is hidden: a corner inside its axes (one column, then
+    two), else above the axes, else right of it; `relayout` (e.g. ``fig.tight_layout``) runs after each
+    move. Returns the points still hidden (0 unless the figure has no room anywhere)."""
+    def hidden():
+        renderer = _renderer(fig)
+        return sum(legend_overlaps(fig, ax, renderer) for ax in _all_axes(fig))
+
+    count = hidden()
+    for leg, ax in _legends(fig):
+        if count == 0:
+            break
+        if ax is None:
             continue
-        seen.add(id(ax))
-        stack += list(getattr(ax, "child_axes", []))
+        for loc, anchor, cols in _placements(ax, leg):
+            leg = _relegend(ax, leg, loc, anchor, cols)
+            relayout()
+            count = hidden()
+            if count == 0:
+                break
+    return count
+
+
+def _relegend(ax, leg, loc, anchor, cols):
+    """`leg` drawn again in `ax` at `loc` (anchored at `anchor`, axes fraction) in `cols` columns, with
+    its entries, frame and font size: a legend's columns are laid out once, when it is made."""
+    texts = leg.get_texts()
+    return ax.legend(handles=list(leg.legend_handles), labels=[t.get_text() for t in texts], loc=loc,
+                     bbox_to_anchor=anchor, ncols=cols, frameon=leg.get_frame_on(),
+                     fontsize=texts[0].get_fontsize() if texts else None)
+
+
+def extent(fig) -> list[dict]:
+    """Per axes of `fig` (insets included; axes without data points left out): its limits, scales,
+    the number, range and colours of the data points drawn in it, how many fall outside the limits,
+    and how many are hidden under a legend (`legend_overlaps`, at the figure's last layout)."""
+    out = []
+    renderer = _renderer(fig)
+    for ax in _all_axes(fig):
         x, y, colours = _points(ax)
         if x.size == 0:
             continue
@@ -183,7 +286,8 @@ def extent(fig) -> list[dict]:
         out.append(dict(label=ax.get_label() or ax.get_title() or f"axes {len(out)}", xscale=ax.get_xscale(),
                         yscale=ax.get_yscale(), xlim=[float(x0), float(x1)], ylim=[float(y0), float(y1)],
                         n_points=int(x.size), x_range=[float(x.min()), float(x.max())],
-                        y_range=[float(y.min()), float(y.max())], n_outside=int(outside.sum()), colours=colours))
+                        y_range=[float(y.min()), float(y.max())], n_outside=int(outside.sum()), colours=colours,
+                        legend_overlaps=legend_overlaps(fig, ax, renderer)))
     return out
 
 

@@ -7,9 +7,11 @@ A figure notebook is its parameters, its figure and its text; the rest is here.
   inputs, read by their kind on first use (`Inputs`: ``friction_csv`` → ``.friction``, a DataFrame).
 - `Inputs.fields(prefix)` — one set of model fields written by the rule `contact_fields`
   (``grid.csv``, ``line.csv``, ``profile.csv``, ``meta.json``), as Figs. 7, S3 and S4 draw them.
-- `finish(fig, png, pdf, axes_json)` — the finish: the layout, the PNG and PDF written
-  deterministically (`figures.save`, which also shows the PNG in the notebook) and the record of
-  each axes' limits and data points (`figures.write_extent`, checked by the workflow test).
+- `finish(fig, png, pdf, axes_json)` — the finish: the layout, the legends moved off the data
+  (`figures.place_legends`), the PNG and PDF written deterministically (`figures.save`, which also
+  shows the PNG in the notebook) and the record of each axes' limits, data points and points under a
+  legend (`figures.write_extent`, checked by the workflow test).
+- `say(text)` — a computed sentence shown as Markdown on the page.
 
 The report's sentences about the run's numbers are computed here from the tables the rules wrote
 (`closure_intro`, `closure_reading`, `sliding_reading`), so that each says what the data show,
@@ -124,15 +126,24 @@ def start(**inputs):
 
 def finish(fig, png, pdf=None, axes_json=None, *, layout: str | None = "tight") -> None:
     """The finish of a figure notebook: `layout` ("tight": ``fig.tight_layout()``; None: the
-    notebook laid the figure out itself), then the PNG (and PDF) saved deterministically and
-    shown, and each axes' limits and data points recorded in `axes_json`."""
-    if layout == "tight":
-        fig.tight_layout()
-    elif layout is not None:
+    notebook laid the figure out itself), every legend moved off the data points it would hide
+    (`figures.place_legends`), then the PNG (and PDF) saved deterministically and shown, and each
+    axes' limits, data points and points under a legend recorded in `axes_json`. Returns None (the
+    last expression of a cell: nothing is printed)."""
+    if layout not in ("tight", None):
         raise ValueError(f"finish: layout is 'tight' or None, not {layout!r}")
+    relayout = fig.tight_layout if layout == "tight" else (lambda: None)
+    relayout()
+    figures.place_legends(fig, relayout)
     figures.save(fig, png, pdf)
     if axes_json is not None:
         figures.write_extent(fig, axes_json)
+
+
+def say(text: str) -> None:
+    """Show `text` (Markdown) on the page: a sentence computed from the data, where a markdown cell
+    could only state it unconditionally."""
+    _show_markdown(text)
 
 
 # ---- the report's readings ---------------------------------------------------------------------------

@@ -41,6 +41,36 @@ def number(x, digits: int = 3, signed: bool = False, missing: str = "—") -> st
     return sign + text
 
 
+def with_se(x, se, digits: int = 2, signed: bool = False, missing: str = "—") -> str:
+    """`x` ± its standard error `se`: the SE to `digits` significant digits, `x` to the same decimal
+    place: ``0.4971 ± 0.0018``, ``−0.600 ± 0.050``, ``(4.3100 ± 0.0063) × 10⁷`` (the power of ten of
+    the larger outside 10^LOW..10^HIGH, shared). An SE that is NaN, None or not positive gives `number(x)`; an x
+    that is NaN or None gives `missing`."""
+    if x is None or not math.isfinite(float(x)):
+        return missing
+    x = float(x)
+    if se is None or not math.isfinite(float(se)) or float(se) <= 0:
+        return number(x, 3, signed, missing)
+    se = float(se)
+    p = math.floor(math.log10(max(abs(x), se)))
+    p = 0 if LOW <= p < HIGH else p
+    xs, ss = x / 10.0**p, se / 10.0**p
+    e = math.floor(math.log10(ss))
+    if round(ss, digits - 1 - e) >= 10.0 ** (e + 1):  # 0.00996 to 2 digits is 0.010
+        e += 1
+    d = digits - 1 - e
+    fmt = (lambda v: f"{abs(v):.{d}f}") if d >= 0 else (lambda v: f"{round(abs(v), d):.0f}")
+    sign = "−" if xs < 0 and float(fmt(xs)) != 0 else ("+" if signed else "")
+    text = f"{sign}{fmt(xs)} ± {fmt(ss)}"
+    return text if p == 0 else f"({text}) × 10{str(p).translate(_SUPERSCRIPT)}"
+
+
+def join_words(items, last: str = "and") -> str:
+    """Items in a sentence: "a", "a and b", "a, b and c"."""
+    items = [str(i) for i in items]
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + f" {last} " + items[-1] if items else ""
+
+
 def _formatter(spec, signed: bool, missing: str):
     """A cell formatter from a column's spec: significant digits (int), "int", "text" or a callable."""
     if callable(spec):

@@ -30,14 +30,11 @@ _TOOL_NOISE = ("[IPKernelApp]",)
 
 
 def value_with_se(x: float, se: float, unit: str = "", scale: float = 1.0) -> str:
-    """"x ± se unit": the SE to 2 significant digits, x to the SE's last decimal place (never "± 0.00")."""
-    from ..figures.tables import number
+    """"x ± se unit" of `figures.tables.with_se` (the SE to 2 significant digits, never "± 0.00"), in the
+    unit that `scale` converts to."""
+    from ..figures.tables import with_se
 
-    x, se = x * scale, se * scale
-    if not (np.isfinite(se) and se > 0 and np.isfinite(x) and x != 0):
-        return number(x, 4) + (f" {unit}" if unit else "")
-    digits = max(1, int(np.floor(np.log10(abs(x))) - np.floor(np.log10(se))) + 2)
-    return f"{number(x, digits)} ± {number(se, 2)}" + (f" {unit}" if unit else "")
+    return with_se(x * scale, se * scale) + (f" {unit}" if unit else "")
 
 
 def sha256(path) -> str:
