@@ -347,6 +347,12 @@ def test_incompressible_bound_rows_follow_the_set_up(inputs, table):
     assert ", ".join(f"{b * 2 ** (1 / 12):.3g}" for b in bound) in row2.computed
     # the model's 1 mm/s contacts
     assert table.loc["discussion.incompressible_lower_bound"].verdict == "differs"
+    # with the finite-layer bound of rule figure_tables (here: values within the paper's last digit of its own)
+    finite = pd.DataFrame(dict(load_mN=1e3 * np.asarray(paper.LOADS),
+                               a_over_a0_finite=np.asarray(paper.A_OVER_A0_INCOMPRESSIBLE) + 0.003))
+    row3 = _again(inputs, "discussion.incompressible_bound", bounds=finite)
+    assert row3.verdict == "reproduced" and row3.computed_value.startswith("finite bonded layer")
+    assert ", ".join(f"{b:.3g}" for b in bound) in row3.computed_value  # the thin-layer limit beside it
 
 
 def test_misprints_are_found_by_computation(table):

@@ -45,6 +45,7 @@ rule report_tables:
         sliding_paper=rules.sliding_paper.output.table,
         guides=rules.figure_tables.output.friction_guides,
         pe_law=rules.figure_tables.output.peclet_power_law,
+        bounds=rules.figure_tables.output.incompressible_bounds,
         coverage=rules.collect_replicates.output.coverage,
         baselines="results/benchmarks/baselines.csv",
         contact_bench="results/benchmarks/contact.csv",

@@ -15,7 +15,7 @@ i, o = snakemake.input, snakemake.output
 # the run's products, each read once (the claims and the tables below share them)
 run = Run.from_files(truth=i.truth, per_load=i.per_load, material=i.material, friction=i.friction, peclet=i.peclet,
                      branch=i.branch, sliding_paper=i.sliding_paper, guides=i.guides, pe_law=i.pe_law,
-                     contact_bench=i.contact_bench)
+                     contact_bench=i.contact_bench, bounds=i.bounds)
 branch = pd.read_csv(i.branch)  # every point: `run.branch` keeps the successful ones, the closure needs all
 tables = {
     # the set-up from the fit's material.json; Ẽ and κ the truth; the data's middle load

@@ -120,24 +120,33 @@ def _bound(run, loads_mN):
        f"incompressible-layer a/a0 at {fmt(PAPER_LOADS_MN, 'mN', None)} (Perriot's layered model)",
        fmt(A_INCOMPRESSIBLE), needs=('paper_material',))
 def incompressible_bound(run):
-    """The bound at the paper's loads against the paper's values, and its load exponent against theirs."""
-    loads, bound, target = np.array(PAPER_LOADS_MN), _bound(run, PAPER_LOADS_MN), A_INCOMPRESSIBLE
+    """The bound at the paper's loads against the paper's values, and its load exponent against theirs: the
+    finite bonded layer's (Perriot's method, as the paper computes it; results/tables/incompressible_bounds.csv)
+    where the run has that table, and the thin-layer limit beside it."""
+    loads, thin, target = np.array(PAPER_LOADS_MN), _bound(run, PAPER_LOADS_MN), A_INCOMPRESSIBLE
+    finite = None
+    if run.bounds is not None and "a_over_a0_finite" in run.bounds:
+        finite = np.interp(loads, run.bounds.load_mN, run.bounds.a_over_a0_finite)
+    bound = thin if finite is None or not np.isfinite(finite).all() else finite
     tol = float(np.min(np.abs(np.diff(target)))) / 2  # the paper's values are multiples of their spacing
     slope, slope_paper = (np.polyfit(np.log(loads), np.log(y), 1)[0] for y in (bound, target))
     slope_tol = 2 * tol / target.min() / np.log(loads.max() / loads.min())
     values_ok, slope_ok = bool((np.abs(bound - target) <= tol).all()), abs(slope - slope_paper) <= slope_tol
     rel = 100 * (bound / target - 1)
+    what = ("finite bonded layer (Perriot's method)" if bound is not thin else "thin bonded incompressible layer")
     return Result(
-        f"thin bonded incompressible layer (ν = {paper.NU:g}, no shear at the sphere): {fmt(bound)}; load "
-        f"exponent {slope:.3f} (paper's values: {slope_paper:.3f})",
+        f"{what}, ν = {paper.NU:g}, no shear at the sphere: {fmt(bound)}; load exponent {slope:.3f} (paper's "
+        f"values: {slope_paper:.3f})" + ("" if bound is thin else f"; thin-layer limit {fmt(thin)}"),
         graded(values_ok and slope_ok, slope_ok or values_ok),
         (f"the load dependence agrees (within ±{slope_tol:.3f})" if slope_ok
          else "the load dependence differs")
         + "; the values "
         + ("agree" if values_ok else f"are {rel.min():.0f}–{rel.max():.0f} % above Perriot's "
            "(the thin-layer limit drops finite-thickness terms)")
-        + f" (tolerance ±{tol:.3g}, half the spacing of the paper's values)",
-        "poroslide.incompressible.bound_ratio (closed form checked against an obstacle-problem solution)")
+        + f" (tolerance ±{tol:.3g}, half the spacing of the paper's values)"
+        + ("" if bound is thin else f"; the thin-layer limit is {100 * (thin / target - 1).min():.0f}–"
+           f"{100 * (thin / target - 1).max():.0f} % above them"),
+        "poroslide.incompressible.finite_ratio (rule figure_tables) and bound_ratio, the thin-layer closed form")
 
 
 @claim("discussion.incompressible_lower_bound", "Discussion ¶3",

@@ -29,14 +29,17 @@ class Run:
     (results/fit/sliding_paper.csv), `guides` the power laws of Ft(v) per regime
     (results/tables/friction_guides.csv), `pe_law` the power law of Ft/Fn(Pe) below Pe = 1
     (results/tables/peclet_power_law.csv, row "all" over the loads), `peak` the benchmark's friction
-    maximum (or None)."""
+    maximum (or None), `bounds` the incompressible-layer bound per load, thin-layer and finite-layer
+    (results/tables/incompressible_bounds.csv, or None)."""
 
     def __init__(self, *, truth: dict, per_load: pd.DataFrame, material_fit: dict, friction: pd.DataFrame,
                  peclet: pd.DataFrame, branch: pd.DataFrame, sliding_paper: pd.DataFrame,
-                 guides: pd.DataFrame, pe_law: pd.DataFrame, peak: dict | None = None):
+                 guides: pd.DataFrame, pe_law: pd.DataFrame, peak: dict | None = None,
+                 bounds: pd.DataFrame | None = None):
         self.truth, self.fit, self.friction, self.pe = truth, material_fit, friction, peclet
         self.per_load = per_load.sort_values("load_mN")
         self.sliding_paper, self.guides, self.peak = sliding_paper, guides, peak
+        self.bounds = None if bounds is None else bounds.sort_values("load_mN").reset_index(drop=True)
         self.pe_law = pe_law.set_index(pe_law.load_mN.astype(str))
         self.R, self.e0 = truth["R_m"], truth["e0_m"]
         self.E, self.kappa = truth["E_tilde_Pa"], truth["kappa_m4_per_N_s"]
@@ -49,7 +52,7 @@ class Run:
 
     @classmethod
     def from_files(cls, *, truth, per_load, material, friction, peclet, branch, sliding_paper, guides, pe_law,
-                   contact_bench=None) -> "Run":
+                   contact_bench=None, bounds=None) -> "Run":
         """The run whose products are at these paths (contact_bench: the benchmark table with the friction
         peak, or None)."""
         peak = None if contact_bench is None else friction_peak(pd.read_csv(contact_bench))
@@ -57,7 +60,8 @@ class Run:
                    material_fit=json.loads(Path(material).read_text()), friction=io.read_friction(friction),
                    peclet=pd.read_csv(peclet), branch=pd.read_csv(branch),
                    sliding_paper=pd.read_csv(sliding_paper), guides=pd.read_csv(guides),
-                   pe_law=pd.read_csv(pe_law, dtype={"load_mN": str}), peak=peak)
+                   pe_law=pd.read_csv(pe_law, dtype={"load_mN": str}), peak=peak,
+                   bounds=None if bounds is None else pd.read_csv(bounds))
 
     def same_as_paper(self, keys=("R_m", "e0_m")) -> bool:
         """Whether the run's set-up (these keys of the truth) and loads are the paper's (to 1e-9)."""
