@@ -69,7 +69,13 @@ lines = [f"- **Set-up** (your config): sphere radius R = {material['R_m'] * 1e3:
          f"{pm(material['E_tilde_Pa'], material['E_tilde_se_Pa'], 'MPa', 1e-6)}, κ = "
          f"{pm(material['kappa_m4_per_N_s'], material['kappa_se_m4_per_N_s'], 'm⁴ N⁻¹ s⁻¹')}; "
          + (material["message"] if material["success"] else f"did not converge ({material['message']})") + "."]
-if len(joint) and np.isfinite(joint.z.iloc[0]):
+pe = peclet.Pe
+if len(joint) and np.isfinite(joint.z.iloc[0]) and not (pe > 1).any():
+    lines.append(f"- **κ from sliding**: {pm(joint.sliding.iloc[0], joint.sliding_se.iloc[0])} m⁴ N⁻¹ s⁻¹ "
+                 f"(z = {float(joint.z.iloc[0]):+.2f} against the indentation's), but no friction datum lies above "
+                 f"Pe = 1 by the indentation fit: the contact should keep its static shape, and this v_c rests on "
+                 f"small deviations of the measured a, b from the disk. These data do not identify κ from sliding.")
+elif len(joint) and np.isfinite(joint.z.iloc[0]):
     z = float(joint.z.iloc[0])
     verdict = "consistent" if abs(z) <= 2 else "not consistent"
     lines.append(f"- **κ from sliding** (v_c from the contact shape): "
@@ -77,7 +83,6 @@ if len(joint) and np.isfinite(joint.z.iloc[0]):
                  f"indentation's at z = {z:+.2f} (|z| ≤ 2 counts as consistent).")
 else:
     lines.append("- **κ from sliding**: not identified on these data (see below).")
-pe = peclet.Pe
 lines.append(f"- **Péclet numbers** of the friction data: {pe.min():.3g} to {pe.max():.3g}; "
              f"{int((pe > 1).sum())} of {len(pe)} data above Pe = 1.")
 lines.append(f"- **Warnings of the run:** {len(run_warnings) or 'none'}; **what the data cannot decide:** "

@@ -221,6 +221,15 @@ def test_sliding_reading_follows_the_tables_both_ways():
     assert "0.9 to 1.2 times the indentation κ, within a factor 1.5 of it" in text and "inconsistency" not in text
     mixed = nbkit.sliding_reading(*_sliding(1.004, 0.8, (1.01, 0.998, 1.003), (1.1, -0.3, 0.5), paper_ratios=(1.2, 3)))
     assert "within a factor 1.5 of it for some readings of the peaks, not for others" in mixed
+    # data all below v_c: no sliding fit, no replicate identified anything; no vacuous "unbiased"
+    import pandas as pd
+
+    from poroslide.pipeline.derived.analysis import coverage_table
+
+    comparison, _, paper = _sliding(1.0, 0.0, (1.0, 1.0, 1.0), (0.0, 0.0, 0.0))
+    empty = coverage_table(pd.DataFrame())
+    none = nbkit.sliding_reading(comparison.iloc[0:0], empty, paper)
+    assert "identifies no v_c" in none and "unbiased" not in none and "cover" not in none
 
 
 def test_finish_returns_nothing_a_page_would_print(tmp_path):

@@ -66,6 +66,8 @@ def test_undecided_names_what_the_data_lack_with_their_own_numbers():
                            _per_load())
     assert any("every datum below Pe = 1" in s and "0.01–0.5" in s for s in below)
     assert any("κ from sliding" in s and "all v <= v_c" in s for s in below)
+    spurious = data.undecided(_peclet([0.01, 0.1, 0.5]), _sliding(), _per_load())
+    assert any("returned a v_c although no datum lies above Pe = 1" in s for s in spurious)
     one = data.undecided(_peclet([0.1, 0.5, 0.7, 2.0, 3.0, 4.0], loads=(80.0,)), _sliding(), _per_load((80.0,)))
     assert one == ["Whether τ and v_c scale with the load as one material predicts: one load (80 mN) in the "
                    "friction data."]

@@ -208,11 +208,19 @@ def collect_replicates(paths, replicates_out, coverage_out) -> pd.DataFrame:
 REPLICATE_FLOAT_FORMAT = "%.12g"
 
 
+#: Columns of a coverage table (`coverage_table`).
+COVERAGE_COLUMNS = ["quantity", "load_mN", "noise_a_um", "n", "truth", "bias_rel", "bias_rel_se", "spread_rel",
+                    "mean_se_rel", "z_mean", "z_std", "coverage_68", "coverage_68_se", "coverage_95", "coverage_95_se"]
+
+
 def coverage_table(replicates: pd.DataFrame) -> pd.DataFrame:
     """Bias, spread and interval coverage (68%, 95%) with binomial standard errors, per quantity,
-    load (NaN: joint fit) and noise level, from the rows of `replicate_fits`."""
+    load (NaN: joint fit) and noise level, from the rows of `replicate_fits`; no rows (no replicate
+    identified anything, e.g. sliding data all below v_c) give the empty table with its columns."""
     out = []
     keys = ["quantity", "load_mN", "noise_a_um"]
+    if replicates.empty:
+        return pd.DataFrame(columns=COVERAGE_COLUMNS)
     for key, g in replicates.groupby(keys, dropna=False):
         z = (g.estimate - g.truth) / g.se
         n = len(g)
@@ -227,7 +235,7 @@ def coverage_table(replicates: pd.DataFrame) -> pd.DataFrame:
             row[f"coverage_{tag}"] = cov
             row[f"coverage_{tag}_se"] = float(np.sqrt(nominal * (1 - nominal) / n))
         out.append(row)
-    return pd.DataFrame(out)
+    return pd.DataFrame(out, columns=COVERAGE_COLUMNS)
 
 
 # ---- the figures' tables: what the data show, so that a figure says only that ----------------------------

@@ -294,6 +294,12 @@ def sliding_reading(comparison: pd.DataFrame, coverage: pd.DataFrame, paper_tabl
     paper's indentation κ. `radii` is how this run's a and b were obtained (truth.json
     ``friction_radii``: "scenes", measured on rendered images, or "noise", model + noise)."""
     f = sliding_facts(comparison, coverage, paper_table)
+    if f["n_bias"] == 0:  # no replicate identified v_c: the run's data cannot give the second κ
+        text = ["Reading the numbers above: on this run's velocities the sliding fit identifies no v_c, neither in "
+                "the run's data" + ("" if comparison.empty else " (only in part)") + " nor in its replicates: the "
+                "contact keeps its static shape at every velocity (the fastest is at or below v_c), so the contact "
+                "shape gives no second κ and there is nothing to calibrate; faster sliding would."]
+        return " ".join(text + _paper_peaks_reading(*f["paper_ratio"]))
     if f["n_biased"] == 0:
         bias = f"is unbiased (every bias within {N_SE:g} SE)"
     else:

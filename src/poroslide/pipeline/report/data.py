@@ -141,7 +141,11 @@ def undecided(peclet: pd.DataFrame, sliding: pd.DataFrame, per_load: pd.DataFram
         out.append(f"Whether τ and v_c scale with the load as one material predicts: one load "
                    f"({loads[0]:g} mN) in the friction data.")
     joint = sliding[sliding.fit == "joint"]
-    if len(joint) == 0 or not bool(joint.success.iloc[0]):
+    if n_above == 0 and len(joint) and bool(joint.success.iloc[0]):
+        out.append("κ from sliding: the sliding fit returned a v_c although no datum lies above Pe = 1 by the "
+                   "indentation fit; with the contact at its static shape it rests on small deviations of the "
+                   "measured a, b from the disk, not on the shrinking contact.")
+    elif len(joint) == 0 or not bool(joint.success.iloc[0]):
         why = "" if len(joint) == 0 else f" ({joint.message.iloc[0]})"
         out.append(f"κ from sliding (v_c from the contact shape): not identified on these data{why}.")
     bad = per_load[~per_load.success.astype(bool)]
