@@ -39,7 +39,7 @@ def style():
     plt.rcParams.update({
         "figure.dpi": 100, "savefig.dpi": 200, "font.size": 10, "axes.labelsize": 10,
         "legend.fontsize": 8, "axes.spines.top": True, "svg.hashsalt": "poroslide",
-        "pdf.fonttype": 42, "image.interpolation": "nearest",
+        "pdf.fonttype": 3, "image.interpolation": "nearest",  # Type 3: a third of the PDF time of Type 42
     })
     return plt
 
@@ -240,10 +240,15 @@ def _placements(ax, leg):
 def place_legends(fig, relayout=lambda: None) -> int:
     """Move every axes legend that hides data points (`legend_overlaps`) to the first place of
     `_placements` where no point of the figure is hidden: a corner inside its axes (one column, then
-    two), else above the axes, else right of it; `relayout` (e.g. ``fig.tight_layout``) runs after each
-    move. Returns the points still hidden (0 unless the figure has no room anywhere)."""
+    two), else above the axes, else right of it; `relayout` (e.g. ``fig.tight_layout``) runs after a
+    move outside the axes. Returns the points still hidden (0 unless the figure has no room anywhere).
+
+    The figure is drawn once, and again only after a move outside the axes: a legend inside its axes
+    does not move the axes (nor the points), and its box at a new place comes from the renderer of that
+    draw (`Legend.get_window_extent` lays the legend out itself)."""
+    renderer = _renderer(fig)
+
     def hidden():
-        renderer = _renderer(fig)
         return sum(legend_overlaps(fig, ax, renderer) for ax in _all_axes(fig))
 
     count = hidden()
@@ -254,7 +259,9 @@ def place_legends(fig, relayout=lambda: None) -> int:
             continue
         for loc, anchor, cols in _placements(ax, leg):
             leg = _relegend(ax, leg, loc, anchor, cols)
-            relayout()
+            if anchor is not None:  # outside the axes: the layout, and so every point, moves
+                relayout()
+                renderer = _renderer(fig)
             count = hidden()
             if count == 0:
                 break
