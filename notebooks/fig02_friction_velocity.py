@@ -138,11 +138,13 @@ tables.auto(guides.reset_index()[["load_mN", "v_peak_mm_s", "peak_located", "Pe_
 
 # %%
 if synthetic:
-    nbkit.say("These data are synthetic: each load is sampled at the configured velocities and at "
-              "`friction.near_vc` more velocities around its own v<sub>c</sub>, so that a peak lies between close "
-              "points. They follow this project's model, whose law below v<sub>c</sub> is Fₜ ∝ √Pe ∝ v<sup>1/2</sup> "
-              "(paper's Eq. for Fₜ) where the paper measures 0.25; above the peak they follow this project's "
-              "extension (α ≡ 0), not the paper's −0.6. The report compares both.")
+    falling = len(regime_points("falling")) > 0  # data past a friction peak
+    nbkit.say("These data are synthetic: drawn from this project's model at the configured velocities (and, with "
+              "`friction.near_vc`, at more velocities around each load's v<sub>c</sub>). Below v<sub>c</sub> the "
+              "model's law is Fₜ ∝ √Pe ∝ v<sup>1/2</sup> (paper's Eq. for Fₜ) where the paper measures 0.25"
+              + ("; past the peak the data follow this project's extension (α ≡ 0), not the paper's −0.6. "
+                 if falling else "; no datum lies past a friction peak here, so the Pe > 1 law is not shown. ")
+              + "The report compares both.")
 else:
     nbkit.say("These are the user's data: the fitted slopes (box) are theirs, to compare with the model's 1/2 "
               "below v<sub>c</sub> and the paper's measured 0.25 and −0.6.")

@@ -23,8 +23,8 @@ axes_json = "results/figures/fig05_contact_shape.axes.json"
 # # Figure 5: contact shape against sliding velocity
 #
 # **What it shows.** The contact radius a (top) and the asymmetry ζ = b/a (bottom) against the sliding
-# velocity for each load, with the static radii a₀ and the friction peaks; the inset shows how a and b
-# are measured on an image.
+# velocity for each load, with the static radii a₀ and arrows at the friction peaks (where the data have
+# one); the inset shows how a and b are measured on an image.
 #
 # **The paper's caption**, in a sentence: contact radius and asymmetry factor against velocity for
 # three loads; arrows at v<sub>c</sub>, open symbols the static radii, dotted lines guides for the
@@ -152,10 +152,20 @@ tables.for_people(shape.reset_index(), {"load_mN": "load (mN)", "a0_um": "a₀ (
 # incompressible). The figure's note says what these data show, from the table below (rule
 # `figure_tables`): per load, the largest rise and the largest fall of ζ between velocities against the
 # resolution of ζ there ((1 + ζ) times the radius resolution over a: the image pixel, or 3σ of the
-# synthetic noise on a and b). The arrows sit at the peaks Fig. 2 locates between the points. In the
-# inset the segments start at the image centre, where the scene puts the sphere's apex.
+# synthetic noise on a and b). In the inset the segments start at the image centre, where the scene puts
+# the sphere's apex.
 
 # %%
+with_peak = [L for L in shape.index if np.isfinite(shape.loc[L, "v_peak_mm_s"])]
+if with_peak:
+    nbkit.say(f"The arrows sit at the friction peaks Fig. 2 locates between the points, at "
+              f"{tables.join_words([f'{L:g}' for L in with_peak])} mN"
+              + ("." if len(with_peak) == len(shape) else
+                 f"; at {tables.join_words([f'{L:g}' for L in shape.index if L not in with_peak])} mN the largest Fₜ "
+                 "is at an end of the velocities: no peak, no arrow."))
+else:
+    nbkit.say("No arrow: at no load has Fₜ a maximum inside the velocities of the data (the largest force is at "
+              "an end of the range), so the data locate no friction peak.")
 if rises.any():
     nbkit.say(f"In these data ζ rises beyond the resolution at {loads_of(rises)} mN, which the model cannot do: "
               "the data are not the model's here.")

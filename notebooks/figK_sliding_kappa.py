@@ -105,6 +105,17 @@ if missing:  # why, from the data: the fastest velocity of each such load agains
                  f"v<sub>c</sub> = 4Ẽκ/a₀ ({values(v_c)} mm/s): the contact stays the static disk, whose shape does "
                  "not depend on v<sub>c</sub>.")
     nbkit.say(text)
+# the loads whose sliding fit returned a v_c although every datum is at or below the indentation's v_c
+v_c_ind = 4 * indent.E_tilde_Pa * indent.kappa_m4_per_N_s / indent.a0_m * 1e3  # mm/s
+fastest = friction.groupby("load_mN").v_mm_s.max()
+static = [load for load in got if fastest[load] <= v_c_ind[load]]
+if static:
+    nbkit.say(f"Caution at {tables.join_words([f'{L:g} mN' for L in static])}: the sliding fit returned a "
+              f"v<sub>c</sub>, but every velocity of the data is at or below the indentation fit's v<sub>c</sub> "
+              f"(fastest {tables.join_words([tables.number(fastest[L], 3) for L in static])} mm/s against "
+              f"{tables.join_words([tables.number(v_c_ind[L], 3) for L in static])} mm/s): the contact should keep "
+              "its static shape there, so that sliding κ rests on small deviations of the measured a, b from the "
+              "disk, not on a shrinking contact, and does not measure κ.")
 
 # %% [markdown]
 # ## Details

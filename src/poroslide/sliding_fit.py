@@ -310,7 +310,7 @@ def _grid_start(load: _Load, a0, friction):
     if flat:
         if friction == "none":
             raise IdentificationError(
-                f"Fn={load.Fn!r} N: the contact shape does not identify v_c: the best fit puts every point at "
+                f"Fn={load.Fn:.6g} N: the contact shape does not identify v_c: the best fit puts every point at "
                 f"v <= v_c (max v = {vmax:.6g} m/s), or improves on the static disk by less than the noise "
                 f"(Δrss/σ² ≤ {IDENTIFY_CHI2:g}); add faster velocities or use friction='circular'")
         # friction carries v_c: Ft/Fn = (√2/3) √(v/v_c) at v ≤ v_c
@@ -401,7 +401,7 @@ def fit_sliding(v, a, b, *, R, e0, Fn, Ft=None, a0=None, friction: str = "none",
     a0_hat = float(a0 if a0_fixed else np.exp(out["p"][1]))
     n_above = int(np.sum(load.v > v_c))
     if n_above == 0 and friction == "none":
-        raise IdentificationError(f"Fn={load.Fn!r} N: no point lies above the fitted v_c = {v_c:.6g} m/s; the contact "
+        raise IdentificationError(f"Fn={load.Fn:.6g} N: no point lies above the fitted v_c = {v_c:.6g} m/s; the contact "
                                   "shape does not identify v_c (use friction='circular' or faster velocities)")
     return _sliding_result(load, out, v_c, a0_hat, a0_fixed, n_above, R, e0, friction)
 
@@ -416,7 +416,7 @@ def _sliding_result(load, out, v_c, a0_hat, a0_fixed, n_above, R, e0, friction):
     E, kappa = material_constants(R, e0, load.Fn, a0_hat, a0_hat / v_c)
     se_lnk = float(np.sqrt(V_vv + 25 * V_aa + 10 * V_va))
     vbar_max = float(load.v.max() / v_c)
-    _warn_degraded(vbar_max, n_above, float(np.sqrt(V_vv)), friction, f"fit_sliding at Fn={load.Fn!r} N",
+    _warn_degraded(vbar_max, n_above, float(np.sqrt(V_vv)), friction, f"fit_sliding at Fn={load.Fn:.6g} N",
                    stacklevel=4)
     return SlidingFit(
         Fn=load.Fn, v_c=v_c, v_c_se=v_c * float(np.sqrt(V_vv)), a0=a0_hat, a0_se=a0_hat * float(np.sqrt(V_aa)),
