@@ -244,7 +244,13 @@ def validate(config: dict, schema_path, user: dict | None = None, input_dirs: di
     if config["synthetic"]:
         _check_synthetic_material(config)
         return config
-    user = config if user is None else user
+    _check_real_data(config, config if user is None else user, input_dirs)
+    return config
+
+
+def _check_real_data(config, user, input_dirs):
+    """Real-data mode: the set-up from the user's own files, and both input files present."""
+    inputs = config["inputs"]
     mine = user.get("material") if isinstance(user.get("material"), dict) else {}
     for key in ("R_m", "e0_m"):
         if key not in mine:
@@ -260,7 +266,6 @@ def validate(config: dict, schema_path, user: dict | None = None, input_dirs: di
             raise ConfigError(f"config: inputs.{key}: file not found: {p}{where}")
         if not Path(p).is_file():
             raise ConfigError(f"config: inputs.{key}: is a directory, not a CSV file: {p}")
-    return config
 
 
 def _check_magnitudes(config):
