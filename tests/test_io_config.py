@@ -122,7 +122,8 @@ def test_real_data_mode_needs_existing_inputs(tmp_path):
 # ---- CSV files ---------------------------------------------------------------------------
 
 GOOD_INDENTATION = "load_mN,t_s,a_um\n" + "".join(f"{L},{t},{50 + t}\n" for L in (50, 200) for t in range(1, 7))
-GOOD_FRICTION = "load_mN,v_mm_s,Ft_mN,a_um,b_um\n50,0.001,8.0,104.0,104.0\n200,0.01,100.0,146.0,140.0\n"
+GOOD_FRICTION = ("load_mN,v_mm_s,Ft_mN,a_um,b_um\n50,0.001,8.0,104.0,104.0\n50,0.01,9.0,103.0,102.0\n"
+                 "50,0.1,7.0,90.0,70.0\n200,0.01,100.0,146.0,140.0\n200,0.1,90.0,139.0,120.0\n200,1,60.0,120.0,80.0\n")
 
 
 def write(tmp_path, name, text):
@@ -135,7 +136,7 @@ def test_good_files_read_back(tmp_path):
     df = io.read_indentation(write(tmp_path, "i.csv", GOOD_INDENTATION))
     assert list(df.columns) == ["load_mN", "t_s", "a_um"] and len(df) == 12
     fr = io.read_friction(write(tmp_path, "f.csv", GOOD_FRICTION))
-    assert fr["Ft_mN"].tolist() == [8.0, 100.0]
+    assert fr["Ft_mN"].tolist() == [8.0, 9.0, 7.0, 100.0, 90.0, 60.0]
 
 
 CSV_CASES = [
@@ -150,7 +151,7 @@ CSV_CASES = [
     ("indentation", "load_mN,t_s,a_um\n", r"i\.csv: no data rows"),
     ("friction", GOOD_FRICTION.replace("Ft_mN,", ""), r"f\.csv: missing column\(s\) Ft_mN"),
     ("friction", GOOD_FRICTION.replace("0.001", "0"), r"f\.csv: line 2, column v_mm_s: 0 must be > 0"),
-    ("friction", GOOD_FRICTION.replace("140.0", "x"), r"f\.csv: line 3, column b_um: 'x' is not a finite number"),
+    ("friction", GOOD_FRICTION.replace("140.0", "x"), r"f\.csv: line 5, column b_um: 'x' is not a finite number$"),
 ]
 
 

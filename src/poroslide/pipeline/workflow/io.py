@@ -37,6 +37,7 @@ import csv
 import json
 import math
 import os
+import re
 import tempfile
 from contextlib import contextmanager
 from pathlib import Path
@@ -50,6 +51,10 @@ INDENTATION_COLUMNS = ("load_mN", "t_s", "a_um")
 FRICTION_COLUMNS = ("load_mN", "v_mm_s", "Ft_mN", "a_um", "b_um")
 #: Fewest indentation points per load (the fit has up to 3 parameters).
 MIN_POINTS_PER_LOAD = 5
+#: Fewest distinct velocities per friction load (the sliding fit's `poroslide.sliding_fit.MIN_POINTS`).
+MIN_VELOCITIES_PER_LOAD = 3
+#: Loads within this relative distance of each other look like one nominal load measured per row.
+SAME_NOMINAL_LOAD = 0.02
 #: column -> (error below, error above, likely mistake below, likely mistake above, warn below, warn above).
 #: Values outside [error below, error above] raise `DataError`; outside the warning range, `DataWarning`.
 LIMITS = {
@@ -69,6 +74,13 @@ ZETA_TOLERANCE = 0.1
 MAX_A_OVER_R = 0.1
 #: a sliding contact radius above this × the indentation plateau at its load is unusual (a warning).
 MAX_SLIDING_A_OVER_A0 = 1.2
+#: a/R below this: the contact is implausibly small against the sphere (R in mm, or a in m?).
+MIN_A_OVER_R = 1e-4
+#: Ft/Fn below this on every row: friction 1000× below hydrogel films' (Ft in N?).
+MIN_FRICTION_RATIO = 1e-3
+#: A data cell: a decimal number (digits with at most one point, an optional exponent). Python's
+#: float() also takes digit-group underscores ('6_1.2' is 61.2), 'nan' and 'infinity': not data.
+_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
 
 
 class DataError(ValueError):
@@ -88,7 +100,25 @@ def fmt(x) -> str:
 def _warn(message):
     import warnings
 
-    warnings.warn(message, DataWarning, stacklevel=3)
+    # attributed to this module's own frame (stacklevel 2): the caller's frame may have no module
+    # name (Snakemake runs the Snakefile with __name__ = None), and Python then drops the warning
+    warnings.warn(message, DataWarning, stacklevel=2)
+
+
+def _cell_hint(text: str, record) -> str:
+    """Why a cell is not a number, for the usual spreadsheet and instrument formats (`record`: its row)."""
+    if not any(_NUMBER.fullmatch(c) for c in record):
+        return " (a row of text: a units row, a second header or a summary line? mark it with # to skip it)"
+    t = text.strip()
+    if re.fullmatch(r"[+-]?\d+,\d+(?:[eE][+-]?\d+)?", t):
+        return f" (a decimal comma? write {t.replace(',', '.')})"
+    if re.fullmatch(r"[+-]?\d{1,3}(?:[ _\u00a0\u202f.,']\d{3})+(?:[.,]\d+)?", t):
+        return " (digit-group separators? write the number without them, e.g. 1000.5)"
+    if t[:1] in "\u2212\u2013":
+        return " (a typographic minus sign: write -)"
+    if t.lower() in ("nan", "inf", "-inf", "+inf", "infinity", "-infinity"):
+        return ""
+    return ""
 
 
 def _lines(path: Path, text: str):
@@ -155,12 +185,9 @@ def _read(path, columns) -> tuple[pd.DataFrame, np.ndarray]:
         if len(rec) != len(header):
             raise DataError(f"{path}: line {n}: {len(rec)} field(s), the header (line {records[0][0]}) has {len(header)}")
         for j, (k, c) in enumerate(zip(index, columns)):
-            try:
-                x = float(rec[k])
-            except ValueError:
-                x = math.nan
+            x = float(rec[k]) if _NUMBER.fullmatch(rec[k]) else math.nan
             if not math.isfinite(x):
-                raise DataError(f"{path}: line {n}, column {c}: {rec[k]!r} is not a finite number")
+                raise DataError(f"{path}: line {n}, column {c}: {rec[k]!r} is not a finite number{_cell_hint(rec[k], rec)}")
             values[i, j] = x
     return pd.DataFrame(values, columns=list(columns)), lines
 
@@ -200,9 +227,12 @@ def _check_duplicates(df, lines, path, key):
                         f"row would be fitted as an independent measurement: remove it")
     shared = df.duplicated(subset=list(key), keep=False).to_numpy()
     if shared.any():
-        i = np.flatnonzero(shared)[:2]
-        _warn(f"{path}: lines {lines[i[0]]} and {lines[i[1]]} share {', '.join(f'{c}={fmt(df[c].iloc[i[0]])}' for c in key)} "
-              f"with different values; repeated measurements are fitted as independent data")
+        first = int(np.flatnonzero(shared)[0])
+        keys = df[list(key)].to_numpy()
+        pair = np.flatnonzero((keys == keys[first]).all(axis=1))[:2]
+        _warn(f"{path}: lines {lines[pair[0]]} and {lines[pair[1]]} share "
+              f"{', '.join(f'{c}={fmt(df[c].iloc[first])}' for c in key)} with different values; repeated "
+              f"measurements are fitted as independent data")
 
 
 def read_indentation(path) -> pd.DataFrame:
@@ -215,13 +245,70 @@ def read_indentation(path) -> pd.DataFrame:
     few = counts[counts < MIN_POINTS_PER_LOAD]
     if len(few):
         load = few.index[0]
-        raise DataError(f"{path}: load_mN={fmt(load)} has {few.iloc[0]} point(s); at least {MIN_POINTS_PER_LOAD} are needed")
+        raise DataError(f"{path}: load_mN={fmt(load)} has {few.iloc[0]} point(s); at least {MIN_POINTS_PER_LOAD} are "
+                        f"needed{_per_row_loads_hint(counts.index.to_numpy(), load)}")
+    _check_creep(df, lines, path)
+    _check_restarts(df, lines, path)
     return df
 
 
-def read_friction(path) -> pd.DataFrame:
+def _check_restarts(df, lines, path):
+    """A curve whose times fall back in file order (0.1, …, 1200, 0.1, …) holds two runs: a warning."""
+    for load, g in df.groupby("load_mN", sort=True):
+        t = g["t_s"].to_numpy()
+        back = np.flatnonzero(np.diff(t) < 0)
+        if len(back) == 1 and t[back[0] + 1] <= t[: back[0] + 1].min() * 10:
+            at = g.index[back[0] + 1]
+            _warn(f"{path}: line {lines[at]}: t_s restarts at {fmt(t[back[0] + 1])} at load_mN={fmt(load)} (after "
+                  f"{fmt(t[back[0]])} on line {lines[at - 1] if at > 0 else '?'}): two runs at one load? they are fitted "
+                  f"as one curve; give each run its own file or keep one")
+
+
+def _per_row_loads_hint(loads, load) -> str:
+    """A hint when `load` has neighbours within `SAME_NOMINAL_LOAD`: loads measured on each row."""
+    near = loads[np.abs(loads / load - 1) <= SAME_NOMINAL_LOAD]
+    if len(near) < 2:
+        return ""
+    return (f"; rows are grouped into curves by their exact load_mN, and {len(near)} distinct loads lie within "
+            f"{SAME_NOMINAL_LOAD:.0%} of it ({fmt(near.min())} to {fmt(near.max())}): loads measured on each row? "
+            f"write the curve's nominal load on each of its rows")
+
+
+def _check_creep(df, lines, path):
+    """Under a constant load the contact grows with time (creep): a constant a(t) is not a creep curve,
+    and one that falls clearly (beyond its scatter) is reversed or not at constant load."""
+    for load, g in df.groupby("load_mN", sort=True):
+        order = np.argsort(g["t_s"].to_numpy(), kind="stable")
+        a = g["a_um"].to_numpy()[order]
+        rows = np.asarray(lines)[g.index.to_numpy()[order]]
+        if np.ptp(a) == 0:
+            raise DataError(f"{path}: load_mN={fmt(load)}: a_um is {fmt(a[0])} on every row (lines {rows.min()}–"
+                            f"{rows.max()}): a constant a(t) holds no creep to fit; is a_um the measured radius?")
+        k = max(len(a) // 3, 1)
+        first, last = a[:k].mean(), a[-k:].mean()
+        scatter = np.std(np.diff(a)) / np.sqrt(2) if len(a) > 2 else 0.0
+        if last < first - 3 * scatter * np.sqrt(2 / k):
+            raise DataError(f"{path}: load_mN={fmt(load)}: a_um falls with t_s (mean {first:.4g} µm over its first "
+                            f"{k} times, {last:.4g} over its last {k}; lines {rows[0]} to {rows[-1]}): under a constant "
+                            f"load the contact grows; are t_s and a_um swapped, or is t_s not the time since loading?")
+
+
+def _check_velocities(df, path):
+    """At least `MIN_VELOCITIES_PER_LOAD` distinct velocities at each load."""
+    velocities = df.groupby("load_mN")["v_mm_s"].nunique()
+    few = velocities[velocities < MIN_VELOCITIES_PER_LOAD]
+    if len(few):
+        load = few.index[0]
+        raise DataError(f"{path}: load_mN={fmt(load)} has {few.iloc[0]} velocit{'y' if few.iloc[0] == 1 else 'ies'}; "
+                        f"the sliding fit needs at least {MIN_VELOCITIES_PER_LOAD} per load"
+                        f"{_per_row_loads_hint(velocities.index.to_numpy(), load)}")
+
+
+def read_friction(path, *, plausible: bool = True, per_load: bool = True) -> pd.DataFrame:
     """Read and validate a friction CSV (see module docstring): also ζ = b/a ≤ 1 (up to
-    `ZETA_TOLERANCE`) and Ft < Fn on every row."""
+    `ZETA_TOLERANCE`), Ft < Fn on every row, and Ft/Fn not below `MIN_FRICTION_RATIO` on every
+    row (with `plausible` false, only a warning); with `per_load`, at least
+    `MIN_VELOCITIES_PER_LOAD` velocities at each load (`read_inputs` checks them after the loads)."""
     df, lines = _read(path, FRICTION_COLUMNS)
     _check_values(df, lines, path)
     _check_duplicates(df, lines, path, ("load_mN", "v_mm_s"))
@@ -232,33 +319,55 @@ def read_friction(path) -> pd.DataFrame:
         raise DataError(f"{path}: line {lines[i]}, columns b_um, a_um: ζ = b/a = {zeta[i]:.4g} > 1: the contact radius "
                         f"along the sliding (b) cannot exceed the one across it (a) beyond noise; columns swapped?")
     mu = (df["Ft_mN"] / df["load_mN"]).to_numpy()
+    if (mu < MIN_FRICTION_RATIO).all():
+        i = int(np.argmax(mu))
+        _implausible(plausible, f"{path}: line {lines[i]}, column Ft_mN: every Ft/Fn is below {MIN_FRICTION_RATIO:g} "
+                     f"(largest {mu[i]:.3g}), far below a hydrogel film's friction: Ft_mN in N? Ft_mN is in mN "
+                     f"(0.02 N is 20)")
     if (mu >= 1).any():
         i = int(np.flatnonzero(mu >= 1)[0])
         raise DataError(f"{path}: line {lines[i]}, column Ft_mN: {fmt(df['Ft_mN'].iloc[i])} is not below the load "
                         f"load_mN = {fmt(df['load_mN'].iloc[i])} (Ft/Fn = {mu[i]:.3g}): are both in mN?")
+    if per_load:
+        _check_velocities(df, path)
     return df
 
 
-def read_inputs(indentation_path, friction_path, *, R: float, e0: float):
+def _implausible(plausible: bool, message: str) -> None:
+    """A value outside what a hydrogel film gives: an error, or with `plausible` false (the config's
+    ``check_plausibility: false``, the range intended) a warning."""
+    if plausible:
+        raise DataError(f"{message}; if this range is intended, set check_plausibility: false")
+    _warn(message)
+
+
+def read_inputs(indentation_path, friction_path, *, R: float, e0: float, plausible: bool = True):
     """Both datasets of a real-data run, validated on their own and against the set-up.
 
     Beyond the readers: every friction load has an indentation curve (loads compared
-    exactly), the contact is small against the sphere (a/R ≤ `MAX_A_OVER_R`), and the
+    exactly), the contact is small against the sphere (`MIN_A_OVER_R` ≤ a/R ≤ `MAX_A_OVER_R`; the
+    lower bound only warns with `plausible` false), and the
     depth a²/(2R) of the largest radius of each indentation curve is below the film
     thickness e0 (δ∞ < e0), with R and e0 [m] from the config. Returns (indentation, friction).
     """
-    ind, fr = read_indentation(indentation_path), read_friction(friction_path)
+    ind = read_indentation(indentation_path)
+    fr = read_friction(friction_path, plausible=plausible, per_load=False)
     missing = sorted(set(fr["load_mN"]) - set(ind["load_mN"]))
     if missing:
         have = ", ".join(fmt(x) for x in sorted(set(ind["load_mN"])))
         raise DataError(f"{friction_path}: load_mN={fmt(missing[0])} has no indentation curve in {indentation_path} "
                         f"(its loads: {have})")
+    _check_velocities(fr, friction_path)
     for path, df in ((indentation_path, ind), (friction_path, fr)):
         a = df["a_um"].max() * 1e-6
         if a / R > MAX_A_OVER_R:
             raise DataError(f"{path}: column a_um: {fmt(a * 1e6)} µm is not small against the sphere radius "
                             f"material.R_m = {fmt(R)} m (a/R = {a / R:.3g} > {MAX_A_OVER_R:g}); R_m is in metres, "
                             f"a_um in µm")
+        if a / R < MIN_A_OVER_R:
+            _implausible(plausible, f"{path}: column a_um: the largest radius, {fmt(a * 1e6)} µm, is only "
+                         f"{a / R:.3g} of the sphere radius material.R_m = {fmt(R)} m (below {MIN_A_OVER_R:g}): R_m "
+                         f"in mm? R_m is in metres (25 mm is 25.0e-3), a_um in µm")
     plateau = ind.groupby("load_mN")["a_um"].max()
     ratio = (fr["a_um"] / plateau.loc[fr["load_mN"]].to_numpy()).to_numpy()
     if (ratio > MAX_SLIDING_A_OVER_A0).any():
