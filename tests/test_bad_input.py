@@ -248,7 +248,7 @@ CONFIG_CASES = [
      r"^config: material\.e0_m must be a number, got the text '5e-6' \(YAML .*: write 5\.0e-6\)$"),
     ("E-43.0e6-as-text", {"material": {"E_tilde_Pa": "43.0e6"}}, r"must be a number, got the text '43\.0e6' .*write 43\.0e\+6\)$"),
     ("R-in-mm", bad_config("radius_in_mm.yaml"),
-     r"^config: material\.R_m = 25\.9 m is outside the plausible range \[0\.0001, 10\] m: R_m is the sphere radius in metres"),
+     r"^config: material\.R_m = 25\.9 m is outside the plausible range \[0\.0001, 1\] m: R_m is the sphere radius in metres"),
     ("e0-in-um", bad_config("thickness_in_um.yaml"),
      r"^config: material\.e0_m = 3\.1 m is outside the plausible range \[1e-08, 0\.001\] m: e0_m is the film thickness in metres"),
     ("E-in-MPa", {"material": {"E_tilde_Pa": 43.0}}, r"^config: material\.E_tilde_Pa = 43\.0 Pa is outside the plausible range"),

@@ -211,4 +211,4 @@ def test_fit_that_cannot_start_raises_fit_error():
 
 
 def test_every_status_has_a_message():
-    assert sorted(STATUS) == [0, 1, 2, 3, 4, 5]
+    assert sorted(STATUS) == [0, 1, 2, 3, 4, 5, 6, 7]

@@ -5,6 +5,7 @@
 
 synthetic: true            # false: analyse your own CSVs given under `inputs`
 seed: 20180720             # one seed for all synthetic draws (same config -> byte-identical data)
+check_plausibility: true   # false: values no hydrogel film gives (likely unit mistakes) only warn
 
 inputs:                    # real-data mode only (synthetic: false); schemas in data_synthetic/README.md
   indentation: null

@@ -30,6 +30,12 @@ optimizer) raises `FitError`; a fit that ran but is not usable returns
 - (joint fit) the loads do not share one material (status 5): a curve's rms
   residual under the joint Ẽ, κ exceeds ``MAX_JOINT_RMS_RATIO`` times that of its
   own fit (a0 ∝ Fn^¼ is violated: a load in another unit, a mislabelled curve).
+- a fitted value outside what a hydrogel film gives (status 6): Ẽ, κ, δ∞/e0 or
+  a0/R outside `PLAUSIBLE`, with the likely unit mistake; ``check_plausible=False``
+  accepts any range;
+- (joint fit) status 5 where the curve at fault is one that its own fit does not
+  fit either (status 7): its rms is ``MAX_OWN_RMS_RATIO`` times the other loads'
+  (two runs mixed at one load).
 
 A usable fit whose τ lies within a factor ``TAU_MARGIN`` of an end of the
 sampled times, or whose relative standard error of τ exceeds
@@ -64,6 +70,18 @@ TAU_MARGIN = 3.0
 #: joint fit: a curve's rms under the shared material above this × its own fit's rms fails.
 MAX_JOINT_RMS_RATIO = 3.0
 
+#: What a hydrogel film gives: quantity -> (lowest, highest, unit, the likely mistake outside). A fit
+#: outside fails with status 6 unless ``check_plausible=False`` (the range intended).
+PLAUSIBLE = {
+    "Ẽ": (1e3, 1e9, "Pa", "is Fn in N (100 mN is 0.1) and are R, e0 and a in metres?"),
+    "κ": (1e-23, 1e-11, "m⁴/(N s)", "is t in seconds and are R, e0 and a in metres?"),
+    "δ∞/e0": (1e-4, 1.0, "", "is e0 in metres (3 µm is 3e-6) and is R in metres?"),
+    "a0/R": (1e-4, 0.1, "", "is R in metres (25 mm is 0.025) and is a in metres?"),
+}
+#: joint fit: a curve whose own fit's rms is above this × the median of the other curves' is not one
+#: creep curve (two runs mixed, a load that changed): it is named as the curve to check (status 7).
+MAX_OWN_RMS_RATIO = 3.0
+
 #: status code -> message template (``success`` is True for status 0 only).
 STATUS = {
     0: "converged: τ inside the sampled times, parameters identified ({optimizer})",
@@ -76,6 +94,11 @@ STATUS = {
     5: "the loads do not share one material: at Fn = {Fn!r} N the rms residual under the joint Ẽ, κ is "
        "{ratio:.3g} × that of the load's own fit (a0 ∝ Fn^(1/4) violated: a load in another unit or a "
        "mislabelled curve?)",
+    6: "{where}{name} = {value:.3g}{unit} is outside what a hydrogel film gives, [{lo:g}, {hi:g}]: {hint} (if "
+       "this range is intended, fit with check_plausible=False; in the workflow, check_plausibility: false)",
+    7: "the loads do not share one material, and the curve at Fn = {Fn!r} N is not one creep curve: its own fit's "
+       "rms residual is {ratio:.3g} × the median of the other loads' (two runs at one load mixed, or a load "
+       "that changed during the run?)",
 }
 
 
@@ -250,6 +273,16 @@ def _material(R, e0, Fn, a0, tau):
     return a0**2 / (2 * R), float(E), float(kappa)
 
 
+def _plausible_check(values, where="", check=True):
+    """(6, details) for the first of `values` ({name in `PLAUSIBLE`: value}) outside its range, else (0, {})."""
+    for name, x in values.items():
+        lo, hi, unit, hint = PLAUSIBLE[name]
+        if check and not lo <= x <= hi:
+            return 6, dict(where=where, name=name, value=float(x), unit=f" {unit}" if unit else "", lo=lo, hi=hi,
+                           hint=hint)
+    return 0, {}
+
+
 def _depth_check(delta, e0, where=""):
     """(4, details) when δ∞ reaches the film thickness e0, else (0, details)."""
     return (4 if delta >= e0 else 0), dict(where=where, delta=delta, e0=e0)
@@ -271,7 +304,8 @@ def _load_residuals(t, a, fit_offset):
     return fun_jac
 
 
-def fit_load(t, a, *, R, e0, Fn, fit_offset: bool = False, a0_guess=None, tau_guess=None) -> LoadFit:
+def fit_load(t, a, *, R, e0, Fn, fit_offset: bool = False, a0_guess=None, tau_guess=None,
+             check_plausible: bool = True) -> LoadFit:
     """Fit τ, a0 (δ∞) and optionally t0 to one indentation curve a(t).
 
     Parameters
@@ -282,6 +316,9 @@ def fit_load(t, a, *, R, e0, Fn, fit_offset: bool = False, a0_guess=None, tau_gu
         Sphere radius [m], film thickness [m], load [N], all > 0.
     fit_offset : bool
         Also fit a loading-time offset t0 (< min t).
+    check_plausible : bool
+        Fail (status 6) when Ẽ, κ, δ∞/e0 or a0/R lie outside `PLAUSIBLE` (a unit mistake);
+        False accepts any range.
 
     Returns
     -------
@@ -306,7 +343,8 @@ def fit_load(t, a, *, R, e0, Fn, fit_offset: bool = False, a0_guess=None, tau_gu
     # delta method in logs: ln δ∞ = 2 ln a0 − ln 2R; ln Ẽ = −4 ln a0 + const;
     # ln κ = 2 ln a0 − ln τ − ln Ẽ = 6 ln a0 − ln τ + const
     var_ln_kappa = 36 * cov[0, 0] + cov[1, 1] - 12 * cov[0, 1]
-    status, message = _load_health(res, cov, t, tau, delta_inf, e0)
+    status, message = _load_health(res, cov, t, tau, delta_inf, e0, _plausible_check(
+        {"Ẽ": E, "κ": kappa, "δ∞/e0": delta_inf / e0, "a0/R": a0 / R}, check=check_plausible))
     if status == 0:
         _degraded(tau, float(se_ln_tau), t, "", stacklevel=2)
     return LoadFit(
@@ -319,12 +357,14 @@ def fit_load(t, a, *, R, e0, Fn, fit_offset: bool = False, a0_guess=None, tau_gu
     )
 
 
-def _load_health(res, cov, t, tau, delta_inf, e0):
-    """(status, message) of a one-load fit: converged, not deeper than the film, τ sampled, identified."""
+def _load_health(res, cov, t, tau, delta_inf, e0, plausible=(0, {})):
+    """(status, message) of a one-load fit: converged, not deeper than the film, τ sampled, identified,
+    and (`plausible`, from `_plausible_check`) within what a hydrogel film gives."""
     return _health(res, [
         _depth_check(delta_inf, e0),
         _tau_checks(tau, t),
         _identification(cov[:2, :2], ["a0", "τ"]),
+        plausible,
     ])
 
 
@@ -357,7 +397,7 @@ def _single_fits(data, R, e0, fit_offset):
     """`fit_load` of each curve, its degraded-result warnings silenced (starting values only)."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DegradedResultWarning)
-        return [fit_load(t, a, R=R, e0=e0, Fn=Fn, fit_offset=fit_offset) for Fn, t, a in data]
+        return [fit_load(t, a, R=R, e0=e0, Fn=Fn, fit_offset=fit_offset, check_plausible=False) for Fn, t, a in data]
 
 
 def _joint_scales(p, R, e0, Fn):
@@ -398,23 +438,43 @@ def _joint_offsets(x, cov, data, fit_offset):
     return t0, t0_se
 
 
-def _joint_health(res, cov, data, singles, a0, tau, rms_k, R, e0, where):
+def _joint_health(res, cov, data, singles, a0, tau, rms_k, R, e0, where, material, check_plausible=True):
     """(status, message) of a joint fit: converged, each load not deeper than the film and its τ
-    sampled, Ẽ and κ identified, and each curve about as well fitted as by its own fit."""
+    sampled, Ẽ and κ identified, each curve about as well fitted as by its own fit, and (with
+    `check_plausible`) the material (Ẽ, κ) and each load's δ∞/e0, a0/R within `PLAUSIBLE`."""
     m, Fn = len(data), [d[0] for d in data]
     delta = a0**2 / (2 * R)
     checks = [_depth_check(float(delta[k]), e0, where[k]) for k in range(m)]
     checks += [_tau_checks(float(tau[k]), t, where[k]) for k, (_, t, _) in enumerate(data)]
     checks.append(_identification(cov[:2, :2], ["Ẽ", "κ"]))
-    amax = max(float(np.max(a)) for _, _, a in data)
-    ratios = rms_k / np.maximum([f.rms for f in singles], 1e-9 * amax)
-    worst = int(np.argmax(ratios))
-    checks.append(((5 if ratios[worst] > MAX_JOINT_RMS_RATIO and m > 1 else 0),
-                   dict(Fn=float(Fn[worst]), ratio=float(ratios[worst]))))
+    checks.append(_shared_material_check(singles, rms_k, data, Fn))
+    checks.append(_plausible_check(dict(zip(("Ẽ", "κ"), material)), check=check_plausible))
+    checks += [_plausible_check({"δ∞/e0": float(delta[k]) / e0, "a0/R": float(a0[k]) / R}, where[k], check_plausible)
+               for k in range(m)]
     return _health(res, checks)
 
 
-def fit_joint(curves, *, R, e0, fit_offset: bool = False) -> JointFit:
+def _shared_material_check(singles, rms_k, data, Fn):
+    """(5 or 7, details) when a curve is fitted much worse under the joint material than by its own fit,
+    naming the curve at fault: one whose own fit is much worse than the others' (status 7), else the
+    one whose rms grew most (status 5); (0, {}) when every curve shares the material."""
+    m = len(data)
+    amax = max(float(np.max(a)) for _, _, a in data)
+    own = np.maximum([f.rms for f in singles], 1e-9 * amax)
+    ratios = rms_k / own
+    worst = int(np.argmax(ratios))
+    if not (ratios[worst] > MAX_JOINT_RMS_RATIO and m > 1):
+        return 0, {}
+    if m > 2:
+        others = [float(np.median(np.delete(own, k))) for k in range(m)]
+        own_ratio = own / np.array(others)
+        bad = int(np.argmax(own_ratio))
+        if own_ratio[bad] > MAX_OWN_RMS_RATIO:
+            return 7, dict(Fn=float(Fn[bad]), ratio=float(own_ratio[bad]))
+    return 5, dict(Fn=float(Fn[worst]), ratio=float(ratios[worst]))
+
+
+def fit_joint(curves, *, R, e0, fit_offset: bool = False, check_plausible: bool = True) -> JointFit:
     """Fit Ẽ and κ shared across loads to several indentation curves.
 
     Parameters
@@ -425,6 +485,8 @@ def fit_joint(curves, *, R, e0, fit_offset: bool = False) -> JointFit:
         Sphere radius and film thickness [m].
     fit_offset : bool
         Fit one loading-time offset per curve.
+    check_plausible : bool
+        Fail (status 6) when Ẽ, κ or a load's δ∞/e0, a0/R lie outside `PLAUSIBLE`.
 
     Notes
     -----
@@ -450,7 +512,8 @@ def fit_joint(curves, *, R, e0, fit_offset: bool = False) -> JointFit:
     rms_k = np.array([np.sqrt(np.mean(res.fun[i:j] ** 2)) for i, j in zip(sizes[:-1], sizes[1:])])
     t0, t0_se = _joint_offsets(res.x, cov, data, fit_offset)
     where = [f"at Fn = {float(F)!r} N: " for F in Fn]
-    status, message = _joint_health(res, cov, data, singles, a0, tau, rms_k, R, e0, where)
+    status, message = _joint_health(res, cov, data, singles, a0, tau, rms_k, R, e0, where, (E, kappa),
+                                    check_plausible)
     if status == 0:
         rel = np.broadcast_to(np.sqrt(var_ln_tau), (m,))
         for k, (_, t, _) in enumerate(data):

@@ -17,7 +17,7 @@ os.environ.update(PYTHONPATH=str(SRC))
 if str(SRC) not in sys.path:
     sys.path.insert(0, str(SRC))
 
-from poroslide.pipeline.workflow.config import ConfigError, input_dirs, setup_from_config, validate
+from poroslide.pipeline.workflow.config import ConfigError, check_files, input_dirs, setup_from_config, validate
 from poroslide.pipeline.figures import INDENTATION_CAPTION_COLOURS, describe_palette, load_palette
 from poroslide.pipeline.workflow.io import (DataError, DataWarning, partial_files, read_fit, read_friction,
                                    read_indentation, read_inputs)
@@ -28,6 +28,8 @@ from poroslide.pipeline.derived.scene_choice import ROLES as SCENE_ROLES
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 try:
+    # what Snakemake read without a word: a key given twice (YAML keeps the last)
+    check_files([BASE / "workflow" / "config.yaml", *(workflow.config_settings.configfiles or [])])
     # the user's own settings (--configfile files, --config), without workflow/config.yaml's defaults;
     # fills in the schema's defaults, so that every key below is read as config[...]
     validate(config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml",
@@ -50,7 +52,8 @@ if workflow.is_main_process and not SYNTHETIC:
         warnings.simplefilter("always", DataWarning)
         _setup = setup_from_config(config)
         try:
-            _inputs = read_inputs(DATA["indentation"], DATA["friction"], R=_setup["R_m"], e0=_setup["e0_m"])
+            _inputs = read_inputs(DATA["indentation"], DATA["friction"], R=_setup["R_m"], e0=_setup["e0_m"],
+                                  plausible=config["check_plausibility"])
         except DataError as err:
             sys.exit(f"input error: {err}")
     for _w in _caught:

@@ -12,6 +12,7 @@ rule fit_indentation:
     params:
         setup=setup_from_config(config),
         fit_offset=config["indentation"]["fit_offset"],
+        check_plausible=config["check_plausibility"],
     conda:
         "../envs/poroslide.yaml"
     log:

@@ -8,6 +8,8 @@ rule compute_peclet:
         material=rules.fit_indentation.output.material,
     output:
         peclet="results/peclet.csv",
+    params:
+        plausible=config["check_plausibility"],
     conda:
         "../envs/poroslide.yaml"
     log:

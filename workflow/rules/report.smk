@@ -123,6 +123,7 @@ if not SYNTHETIC:
             table="results/report/warnings.csv",
         params:
             logs="logs",
+            plausible=config["check_plausibility"],
         conda:
             "../envs/poroslide.yaml"
         log:

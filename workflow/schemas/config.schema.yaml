@@ -21,6 +21,13 @@ definitions:
       v_mm_s: {$ref: "#/definitions/positive_or_null", default: null}
 properties:
   synthetic: {type: boolean}
+  check_plausibility:
+    description: >-
+      true: values that a hydrogel film would not give (data: Ft/Fn, a/R; fits: Ẽ, κ, δ∞/e0, a0/R; the friction
+      data's ζ at the fitted Péclet numbers) stop the run with the likely unit mistake; false: they only warn
+      (the range is intended)
+    type: boolean
+    default: true
   seed: {type: integer, minimum: 0}
   inputs:
     description: real-data mode only (synthetic false); beyond the schema, see poroslide.pipeline.workflow.config.validate
@@ -57,8 +64,9 @@ properties:
     uniqueItems: true
     items: {$ref: "#/definitions/positive"}
   velocities_mm_s:
+    description: the synthetic friction velocities; the sliding fit needs at least 3 per load
     type: array
-    minItems: 2
+    minItems: 3
     uniqueItems: true
     items: {$ref: "#/definitions/positive"}
   indentation:

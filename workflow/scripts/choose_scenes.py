@@ -6,8 +6,9 @@ import sys
 from poroslide.material import Material
 from poroslide.pipeline.workflow import io
 from poroslide.pipeline.derived.scene_choice import choose_scenes
+from poroslide.pipeline.workflow import joblog
 
-sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+joblog.to_log(snakemake.log[0])
 p = snakemake.params
 material = Material.from_config(io.read_material(snakemake.input.material))
 choice = choose_scenes(io.read_friction(snakemake.input.friction), material, settings=p.figures,

@@ -2,7 +2,8 @@
 import sys
 
 from poroslide.pipeline.derived.analysis import collect_replicates
+from poroslide.pipeline.workflow import joblog
 
-sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+joblog.to_log(snakemake.log[0])
 table = collect_replicates(snakemake.input.rows, snakemake.output.replicates, snakemake.output.coverage)
 print(table.to_string())

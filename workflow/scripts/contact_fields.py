@@ -3,8 +3,9 @@ import sys
 
 from poroslide.pipeline.workflow import io
 from poroslide.pipeline.derived.analysis import field_tables
+from poroslide.pipeline.workflow import joblog
 
-sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+joblog.to_log(snakemake.log[0])
 grid, line, profile, meta = field_tables(float(snakemake.wildcards.pe), n_grid=snakemake.params.n_grid,
                                          rtol=snakemake.params.rtol)
 io.write_csv(grid, snakemake.output.grid)

@@ -12,8 +12,9 @@ from poroslide.pipeline.derived.analysis import incompressible_validity, interio
 from poroslide.pipeline.derived.regimes import friction_guides
 from poroslide.pipeline.derived.report_tables import incompressible_bounds, zeta_trend
 from poroslide.pipeline.derived.report_tables import friction_power_laws, peclet_power_law
+from poroslide.pipeline.workflow import joblog
 
-sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+joblog.to_log(snakemake.log[0])
 friction = io.read_friction(snakemake.input.friction)
 laws = friction_power_laws(friction)
 io.write_csv(laws, snakemake.output.friction_power_laws)

@@ -9,12 +9,14 @@ import warnings
 
 from poroslide.pipeline.workflow import io
 from poroslide.pipeline.derived.analysis import fit_indentation_table
+from poroslide.pipeline.workflow import joblog
 
-sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+joblog.to_log(snakemake.log[0])
 warnings.simplefilter("always")  # degraded fits: one line each in the log
 p = snakemake.params
 df = io.read_indentation(snakemake.input.indentation)
-per_load, material = fit_indentation_table(df, R=p.setup["R_m"], e0=p.setup["e0_m"], fit_offset=p.fit_offset)
+per_load, material = fit_indentation_table(df, R=p.setup["R_m"], e0=p.setup["e0_m"], fit_offset=p.fit_offset,
+                                             check_plausible=p.check_plausible)
 print(per_load.to_string())
 print(material)
 failed = [f"load_mN={io.fmt(r.load_mN)}: {r.message}" for r in per_load.itertuples() if not r.success]

@@ -5,8 +5,9 @@ import numpy as np
 
 from poroslide.material import Material
 from poroslide.pipeline.derived.analysis import replicate_chunk, write_replicate_rows
+from poroslide.pipeline.workflow import joblog
 
-sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+joblog.to_log(snakemake.log[0])
 p = snakemake.params
 material = Material.from_config(p.material)
 ind = p.indentation

@@ -5,8 +5,9 @@ import sys
 from poroslide.friction import alpha_linear
 from poroslide.pipeline.workflow import io
 from poroslide.pipeline.derived.sliding import comparison_table, fit_sliding_table
+from poroslide.pipeline.workflow import joblog
 
-sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+joblog.to_log(snakemake.log[0])
 p = snakemake.params
 friction = io.read_friction(snakemake.input.friction)
 per_load, material = io.read_fit(snakemake.input.per_load, snakemake.input.material)

@@ -3,8 +3,9 @@ import sys
 
 from poroslide.pipeline.workflow import io
 from poroslide.pipeline.derived.sliding import paper_table
+from poroslide.pipeline.workflow import joblog
 
-sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+joblog.to_log(snakemake.log[0])
 table = paper_table()
 io.write_csv(table, snakemake.output.table)
 print(table.to_string())

@@ -9,8 +9,9 @@ from poroslide.material import Material
 from poroslide.pipeline.workflow import io
 from poroslide.pipeline.derived.sliding import coverage, replicate_rows
 from poroslide.synthetic import friction_dataset, near_vc_setting
+from poroslide.pipeline.workflow import joblog
 
-sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+joblog.to_log(snakemake.log[0])
 p = snakemake.params
 material = Material.from_config(p.material)
 alpha = alpha_linear(p.alpha0)

@@ -8,8 +8,9 @@ from poroslide.material import Material
 from poroslide.pipeline.workflow import io
 from poroslide.friction import alpha_linear
 from poroslide.scenes import Camera
+from poroslide.pipeline.workflow import joblog
 
-sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+joblog.to_log(snakemake.log[0])
 p = snakemake.params
 m = p.material
 material = Material.from_config(m)

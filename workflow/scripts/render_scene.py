@@ -10,8 +10,9 @@ from poroslide.material import Material
 from poroslide.pipeline.workflow import io
 from poroslide.pipeline.derived.scene_choice import min_pressure
 from poroslide.scenes import Camera, measure, render
+from poroslide.pipeline.workflow import joblog
 
-sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+joblog.to_log(snakemake.log[0])
 p = snakemake.params
 choices = json.loads(Path(snakemake.input.choice).read_text())
 choice = choices[snakemake.wildcards.role]

@@ -9,8 +9,9 @@ from poroslide.pipeline.workflow import io
 from poroslide.pipeline.derived import report_tables as report
 from poroslide.pipeline.claims import Run, claims_table
 from poroslide.pipeline.report.hardcases import hard_cases
+from poroslide.pipeline.workflow import joblog
 
-sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+joblog.to_log(snakemake.log[0])
 i, o = snakemake.input, snakemake.output
 # the run's products, each read once (the claims and the tables below share them)
 run = Run.from_files(truth=i.truth, per_load=i.per_load, material=i.material, friction=i.friction, peclet=i.peclet,

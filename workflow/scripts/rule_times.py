@@ -6,8 +6,9 @@ from pathlib import Path
 
 from poroslide.pipeline.workflow import io
 from poroslide.pipeline.workflow.jobs import dry_run_jobs, job_times, path_text
+from poroslide.pipeline.workflow import joblog
 
-sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+joblog.to_log(snakemake.log[0])
 p = snakemake.params
 jobs = job_times(dry_run_jobs(Path.cwd(), snakefile=p.snakefile, configfiles=p.configfiles, config=p.overrides),
                  Path.cwd(), measured=snakemake.input.upstream)

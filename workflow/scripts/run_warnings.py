@@ -5,5 +5,5 @@ from poroslide.pipeline.workflow.io import read_material, write_csv
 
 setup = read_material(snakemake.input.material)
 table = run_warnings(snakemake.input.indentation, snakemake.input.friction, snakemake.params.logs,
-                     R=setup["R_m"], e0=setup["e0_m"])
+                     R=setup["R_m"], e0=setup["e0_m"], plausible=snakemake.params.plausible)
 write_csv(table, snakemake.output.table)

@@ -2,8 +2,9 @@
 import sys
 
 from poroslide.pipeline.derived.analysis import merge_branch_parts
+from poroslide.pipeline.workflow import joblog
 
-sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+joblog.to_log(snakemake.log[0])
 table = merge_branch_parts(snakemake.input.parts, snakemake.output.branch)
 if not table["success"].all():
     raise RuntimeError(f"{(~table['success']).sum()} branch points did not reach rtol={snakemake.params.rtol}")

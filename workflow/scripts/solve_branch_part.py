@@ -3,8 +3,9 @@ import sys
 
 from poroslide.friction import alpha_linear
 from poroslide.pipeline.derived.analysis import branch_table, write_branch
+from poroslide.pipeline.workflow import joblog
 
-sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+joblog.to_log(snakemake.log[0])
 p = snakemake.params
 part, parts = int(snakemake.wildcards.part), int(snakemake.wildcards.parts)
 table = branch_table(pe_max=p.pe_max, n=p.n, alpha=alpha_linear(p.alpha0), rtol=p.rtol, part=part, parts=parts)

@@ -19,7 +19,8 @@ from poroslide.sliding import peclet
 from poroslide.pipeline.workflow import io
 
 
-def fit_indentation_table(df: pd.DataFrame, *, R: float, e0: float, fit_offset: bool = False):
+def fit_indentation_table(df: pd.DataFrame, *, R: float, e0: float, fit_offset: bool = False,
+                          check_plausible: bool = True):
     """Per-load and joint fits of an indentation table (load_mN, t_s, a_um).
 
     Returns
@@ -38,14 +39,14 @@ def fit_indentation_table(df: pd.DataFrame, *, R: float, e0: float, fit_offset: 
     for load, g in df.groupby("load_mN", sort=True):
         Fn = load * 1e-3
         t, a = g["t_s"].to_numpy(), g["a_um"].to_numpy() * 1e-6
-        f = fit_load(t, a, R=R, e0=e0, Fn=Fn, fit_offset=fit_offset)
+        f = fit_load(t, a, R=R, e0=e0, Fn=Fn, fit_offset=fit_offset, check_plausible=check_plausible)
         curves.append((Fn, t, a))
         rows.append(dict(load_mN=load, tau_s=f.tau, tau_se_s=f.tau_se, delta_inf_m=f.delta_inf,
                          delta_inf_se_m=f.delta_inf_se, a0_m=f.a0, a0_se_m=f.a0_se, t0_s=f.t0,
                          E_tilde_Pa=f.E_tilde, E_tilde_se_Pa=f.E_tilde_se, kappa_m4_per_N_s=f.kappa,
                          kappa_se_m4_per_N_s=f.kappa_se, rms_a_m=f.rms, dof=f.dof, success=f.success,
                          status=f.status, message=f.message))
-    j = fit_joint(curves, R=R, e0=e0, fit_offset=fit_offset)
+    j = fit_joint(curves, R=R, e0=e0, fit_offset=fit_offset, check_plausible=check_plausible)
     material = dict(
         R_m=float(R), e0_m=float(e0),  # the set-up, for the rules after the fit
         E_tilde_Pa=j.E_tilde, E_tilde_se_Pa=j.E_tilde_se, kappa_m4_per_N_s=j.kappa, kappa_se_m4_per_N_s=j.kappa_se,
@@ -75,7 +76,39 @@ def peclet_table(friction: pd.DataFrame, per_load: pd.DataFrame) -> pd.DataFrame
     out["a_over_a0"] = out["a_um"] / out["a0_um"]
     out["zeta"] = out["b_um"] / out["a_um"]
     out["Ft_over_Fn"] = out["Ft_mN"] / out["load_mN"]
+    out.attrs["lines"] = friction.attrs.get("lines")
     return out
+
+
+#: v̄ = v τ/a0 beyond which the model's ζ is below 0.5 (`poroslide.branch_interp`): a round contact there
+#: (ζ ≥ `ROUND_ZETA`) on every such row is a velocity or time unit mistake, not a material.
+FAST_VBAR, ROUND_ZETA = 100.0, 0.9
+#: v̄ below which the model's contact is the disk (ζ = 1): a crescent there (ζ ≤ `CRESCENT_ZETA`) on a
+#: quarter of the rows is a unit mistake the other way.
+SLOW_VBAR, CRESCENT_ZETA = 0.01, 0.8
+
+
+def peclet_mismatch(table: pd.DataFrame, path) -> str | None:
+    """Why the friction data's contact shape cannot be at the velocities the indentation fit puts them
+    (`peclet_table` rows; v̄ = Pe a/a0 = v/v_c): a message naming the likely unit mistake, or None."""
+    vbar = (table["Pe"] * table["a_over_a0"]).to_numpy()
+    zeta = table["zeta"].to_numpy()
+    lines = table.attrs.get("lines")
+    where = (lambda rows: f"lines {lines[rows[0]]}–{lines[rows[-1]]}" if lines else f"{len(rows)} rows")
+    fast = np.flatnonzero(vbar >= FAST_VBAR)
+    if len(fast) >= 2 and (zeta[fast] >= ROUND_ZETA).all():
+        return (f"{path}: {where(fast)}: at v/v_c from {vbar[fast].min():.3g} to {vbar[fast].max():.3g} (v_c = a0/τ "
+                f"from the indentation fit) the contact stays round (ζ = b/a ≥ {ROUND_ZETA:g} on all {len(fast)}), "
+                f"where the model's ζ is below 0.5: is v_mm_s in mm/s (not µm/s) and t_s of the indentation file in "
+                f"seconds (not ms)?")
+    slow = np.flatnonzero(vbar <= SLOW_VBAR)
+    crescent = slow[zeta[slow] <= CRESCENT_ZETA]
+    if len(crescent) >= 2 and len(crescent) >= len(table) / 4:
+        return (f"{path}: {where(crescent)}: at v/v_c from {vbar[crescent].min():.3g} to {vbar[crescent].max():.3g} "
+                f"(v_c = a0/τ from the indentation fit) the contact is a crescent (ζ = b/a ≤ {CRESCENT_ZETA:g} on "
+                f"{len(crescent)} rows), where the model's contact is a disk (ζ = 1): is v_mm_s in mm/s (not m/s) "
+                f"and t_s in seconds (not minutes)?")
+    return None
 
 
 def branch_table(*, pe_max: float, n: int, alpha: Closure = alpha_zero, rtol: float = 1e-10, part: int = 0,

@@ -59,11 +59,12 @@ def input_files(indentation_path, friction_path) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def input_warnings(indentation_path, friction_path, *, R: float, e0: float) -> list[dict]:
-    """The warnings of the input checks (the same `read_inputs` the workflow runs before any job)."""
+def input_warnings(indentation_path, friction_path, *, R: float, e0: float, plausible: bool = True) -> list[dict]:
+    """The warnings of the input checks (the same `read_inputs` the workflow runs before any job;
+    `plausible`: the config's check_plausibility)."""
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        io.read_inputs(indentation_path, friction_path, R=R, e0=e0)
+        io.read_inputs(indentation_path, friction_path, R=R, e0=e0, plausible=plausible)
     return [dict(source="input files", category=type(w.message).__name__, message=str(w.message)) for w in caught]
 
 
@@ -83,9 +84,10 @@ def log_warnings(log_dir) -> list[dict]:
     return out
 
 
-def run_warnings(indentation_path, friction_path, log_dir, *, R: float, e0: float) -> pd.DataFrame:
+def run_warnings(indentation_path, friction_path, log_dir, *, R: float, e0: float,
+                 plausible: bool = True) -> pd.DataFrame:
     """Every warning of the run: the input checks' and the jobs' (columns source, category, message)."""
-    rows = input_warnings(indentation_path, friction_path, R=R, e0=e0) + log_warnings(log_dir)
+    rows = input_warnings(indentation_path, friction_path, R=R, e0=e0, plausible=plausible) + log_warnings(log_dir)
     return pd.DataFrame(rows, columns=["source", "category", "message"])
 
 

@@ -56,7 +56,7 @@ class ConfigError(ValueError):
 
 #: field -> (lowest, highest plausible value, unit, what a value outside likely means).
 PLAUSIBLE = {
-    ("material", "R_m"): (1e-4, 10.0, "m", "R_m is the sphere radius in metres (25 mm is 25.0e-3)"),
+    ("material", "R_m"): (1e-4, 1.0, "m", "R_m is the sphere radius in metres (25 mm is 25.0e-3)"),
     ("material", "e0_m"): (1e-8, 1e-3, "m", "e0_m is the film thickness in metres (3 µm is 3.0e-6)"),
     ("material", "E_tilde_Pa"): (1e3, 1e10, "Pa", "E_tilde_Pa is in Pa (40 MPa is 40.0e+6)"),
     ("material", "kappa_m4_per_N_s"): (1e-24, 1e-10, "m^4/(N s)", "kappa is permeability/viscosity in m^4/(N s)"),
@@ -79,6 +79,57 @@ def _yaml_number(text: str) -> str:
     if exponent and exponent[0] not in "+-":
         exponent = "+" + exponent
     return mantissa + (f"e{exponent}" if exponent else "")
+
+
+def load_yaml(path) -> object:
+    """A YAML config file, read as Snakemake reads it, but with a `ConfigError` naming the file and line
+    for what Snakemake would take silently (a key given twice: YAML keeps the last) or report without a
+    line (a syntax error, a tab in the indentation)."""
+    import yaml
+
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ConfigError(f"config: {path}: file not found") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ConfigError(f"config: {path}: not readable ({exc})") from None
+
+    class Loader(yaml.SafeLoader):
+        pass
+
+    def mapping(loader, node, deep=False):
+        seen = {}
+        for key_node, _ in node.value:
+            key = loader.construct_object(key_node, deep=deep)
+            line = key_node.start_mark.line + 1
+            if key in seen:
+                raise ConfigError(f"config: {path}: line {line}: key {key!r} is given twice (first on line {seen[key]}); "
+                                  f"YAML would keep the last silently: remove one (to override the defaults, give each "
+                                  f"key once; the defaults of workflow/config.yaml apply to what you leave out)")
+            seen[key] = line
+        return loader.construct_mapping(node, deep=deep)
+
+    Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, mapping)
+    for n, line in enumerate(text.splitlines(), start=1):
+        if "\t" in line[: len(line) - len(line.lstrip())]:
+            raise ConfigError(f"config: {path}: line {n}: a tab in the indentation; YAML indents with spaces only")
+    try:
+        return yaml.load(text, Loader=Loader)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        what = " ".join(str(x) for x in (exc.problem, exc.context) if x)
+        raise ConfigError(f"config: {path}: line {mark.line + 1}, column {mark.column + 1}: not valid YAML ({what})") from None
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"config: {path}: not valid YAML ({str(exc).splitlines()[0]})") from None
+
+
+def check_files(configfiles) -> None:
+    """Each ``--configfile`` read by `load_yaml` (its errors are the `ConfigError` s), and a mapping."""
+    for f in configfiles:
+        data = load_yaml(f)
+        if data is not None and not isinstance(data, dict):
+            raise ConfigError(f"config: {f}: the file must hold keys (key: value lines), got a {type(data).__name__}")
 
 
 def _integer(checker, instance):
@@ -180,6 +231,10 @@ def _resolve_inputs(config: dict, dirs: dict) -> None:
     """Relative ``inputs`` paths read from the folder in `dirs` (in place); a path that ends up inside
     the working directory is written relative to it (messages then show the names the user knows)."""
     cwd = Path.cwd().resolve()
+    for kind in ("indentation", "friction"):
+        p = config["inputs"].get(kind)
+        if p and p.startswith("~"):
+            config["inputs"][kind] = str(Path(p).expanduser())
     for kind, base in dirs.items():
         p = config["inputs"].get(kind)
         if not p or Path(p).is_absolute():
@@ -263,9 +318,14 @@ def _check_real_data(config, user, input_dirs):
         if not Path(p).exists():
             where = (f" (a relative path is read from the folder of the config file that gives it, "
                      f"{input_dirs[key]})" if input_dirs and key in input_dirs else "")
+            if "$" in p:
+                where += " (environment variables such as $HOME are not expanded: write the path itself)"
             raise ConfigError(f"config: inputs.{key}: file not found: {p}{where}")
         if not Path(p).is_file():
             raise ConfigError(f"config: inputs.{key}: is a directory, not a CSV file: {p}")
+    if "loads_mN" in user:
+        raise ConfigError("config: loads_mN is given but synthetic is false: a real-data run analyses the loads of "
+                          "your files (to leave a load out, remove its rows from both files); remove loads_mN")
 
 
 def _check_magnitudes(config):

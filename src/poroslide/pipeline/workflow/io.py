@@ -304,10 +304,9 @@ def _check_velocities(df, path):
                         f"{_per_row_loads_hint(velocities.index.to_numpy(), load)}")
 
 
-def read_friction(path, *, plausible: bool = True, per_load: bool = True) -> pd.DataFrame:
+def read_friction(path, *, per_load: bool = True) -> pd.DataFrame:
     """Read and validate a friction CSV (see module docstring): also ζ = b/a ≤ 1 (up to
-    `ZETA_TOLERANCE`), Ft < Fn on every row, and Ft/Fn not below `MIN_FRICTION_RATIO` on every
-    row (with `plausible` false, only a warning); with `per_load`, at least
+    `ZETA_TOLERANCE`) and Ft < Fn on every row; with `per_load`, at least
     `MIN_VELOCITIES_PER_LOAD` velocities at each load (`read_inputs` checks them after the loads)."""
     df, lines = _read(path, FRICTION_COLUMNS)
     _check_values(df, lines, path)
@@ -319,11 +318,6 @@ def read_friction(path, *, plausible: bool = True, per_load: bool = True) -> pd.
         raise DataError(f"{path}: line {lines[i]}, columns b_um, a_um: ζ = b/a = {zeta[i]:.4g} > 1: the contact radius "
                         f"along the sliding (b) cannot exceed the one across it (a) beyond noise; columns swapped?")
     mu = (df["Ft_mN"] / df["load_mN"]).to_numpy()
-    if (mu < MIN_FRICTION_RATIO).all():
-        i = int(np.argmax(mu))
-        _implausible(plausible, f"{path}: line {lines[i]}, column Ft_mN: every Ft/Fn is below {MIN_FRICTION_RATIO:g} "
-                     f"(largest {mu[i]:.3g}), far below a hydrogel film's friction: Ft_mN in N? Ft_mN is in mN "
-                     f"(0.02 N is 20)")
     if (mu >= 1).any():
         i = int(np.flatnonzero(mu >= 1)[0])
         raise DataError(f"{path}: line {lines[i]}, column Ft_mN: {fmt(df['Ft_mN'].iloc[i])} is not below the load "
@@ -346,12 +340,19 @@ def read_inputs(indentation_path, friction_path, *, R: float, e0: float, plausib
 
     Beyond the readers: every friction load has an indentation curve (loads compared
     exactly), the contact is small against the sphere (`MIN_A_OVER_R` ≤ a/R ≤ `MAX_A_OVER_R`; the
-    lower bound only warns with `plausible` false), and the
+    lower bound only warns with `plausible` false), Ft/Fn not below `MIN_FRICTION_RATIO` on every
+    row (also a warning only with `plausible` false), and the
     depth a²/(2R) of the largest radius of each indentation curve is below the film
     thickness e0 (δ∞ < e0), with R and e0 [m] from the config. Returns (indentation, friction).
     """
     ind = read_indentation(indentation_path)
-    fr = read_friction(friction_path, plausible=plausible, per_load=False)
+    fr = read_friction(friction_path, per_load=False)
+    mu = (fr["Ft_mN"] / fr["load_mN"]).to_numpy()
+    if (mu < MIN_FRICTION_RATIO).all():
+        i = int(np.argmax(mu))
+        _implausible(plausible, f"{friction_path}: line {fr.attrs['lines'][i]}, column Ft_mN: every Ft/Fn is below "
+                     f"{MIN_FRICTION_RATIO:g} (largest {mu[i]:.3g}), far below a hydrogel film's friction: Ft_mN in N? "
+                     f"Ft_mN is in mN (0.02 N is 20)")
     missing = sorted(set(fr["load_mN"]) - set(ind["load_mN"]))
     if missing:
         have = ", ".join(fmt(x) for x in sorted(set(ind["load_mN"])))
