@@ -132,7 +132,7 @@ CSV_CASES = [
      r"i\.csv: lines 3 and 26 are the same row \(load_mN=50, t_s=0\.2552766096, a_um=65\.99083035\); a duplicated row "
      r"would be fitted as an independent measurement: remove it"),
     ("duplicated-file", "friction", FRI + "".join(lines(FRI)[1:]), r"f\.csv: lines 2 and 10 are the same row"),
-    ("not-utf8", "indentation", IND.encode() + b"50,9\xff,60\n", r"i\.csv: not a readable CSV file \(not UTF-8 text"),
+    ("not-utf8", "indentation", IND.encode() + b"50,9\xff,60\n", r"i\.csv: line 26: not a readable CSV file \(not UTF-8 text"),
     ("unterminated-quote", "indentation", IND + '50,"3000.5,80\n', r"i\.csv: line 26: not a readable CSV line"),
     # line numbers count blank lines, comment lines and multi-line quoted cells as the file has them
     ("line-after-blank-lines", "indentation", set_cell(insert(insert(IND, 3, "\n"), 3, "\n"), 9, "a_um", "x"),

@@ -20,7 +20,7 @@ if str(SRC) not in sys.path:
 from poroslide.pipeline.workflow.config import ConfigError, check_files, input_dirs, setup_from_config, validate
 from poroslide.pipeline.figures import INDENTATION_CAPTION_COLOURS, describe_palette, load_palette
 from poroslide.pipeline.workflow.io import (DataError, DataWarning, partial_files, read_fit, read_friction,
-                                   read_indentation, read_inputs)
+                                   read_indentation, read_inputs, sha256)
 from poroslide.pipeline.workflow.notebook import read_registry
 from poroslide.pipeline.derived.scene_choice import ROLES as SCENE_ROLES
 
@@ -77,6 +77,19 @@ if workflow.is_main_process and all(Path(f).exists() for f in ("results/fit/per_
         read_fit("results/fit/per_load.csv", "results/fit/material.json")
     except DataError as err:
         sys.exit(f"output error: {err}")
+
+
+def data_digest(*kinds):
+    """{kind: SHA-256} of the user's data files `kinds`, a parameter of each rule that reads them: Snakemake
+    reruns a job whose parameters changed, so a file replaced by another of older mtime (cp -p, rsync -a)
+    is analysed again, not served from the old results. Empty in synthetic mode (the workflow writes
+    those files itself)."""
+    if SYNTHETIC:
+        return {}
+    return {k: _DIGESTS.setdefault(k, sha256(DATA[k])) for k in kinds}
+
+
+_DIGESTS = {}
 
 
 def data_loads(kind):
@@ -190,16 +203,18 @@ def all_outputs(report=True):
         "results/fit/sliding_vs_indentation.csv",
     ]
     out += expand("results/model/fields_pe{pe}/{table}.csv", pe=FIELD_PE, table=["grid", "line", "profile"])
-    out += expand("results/notebooks/{name}.html", name=NOTEBOOKS)
+    # every file a notebook writes (a deleted figure is rebuilt, not only a deleted page)
+    out += expand("results/notebooks/{name}.{ext}", name=NOTEBOOKS, ext=["html", "ipynb"])
+    out += expand("results/figures/{name}.{ext}", name=NOTEBOOKS, ext=["png", "pdf", "axes.json"])
     out += list(TABLES.values())
     if SYNTHETIC:  # the calibration studies and the paper's peaks read as v_c belong to the replication
         out.append("results/fit/sliding_paper.csv")
-        out.append("results/replicates/coverage.csv")
-        out.append("results/sliding/coverage.csv")
-        if report and config["benchmarks"]["run"]:
-            out.append("results/report/report.html")
+        out += ["results/replicates/coverage.csv", "results/replicates/all.csv"]
+        out += ["results/sliding/coverage.csv", "results/sliding/replicates.csv"]
+        if report and config["benchmarks"]["run"]:  # the report and its figures (rule all is read last)
+            out += list(rules.render_report.output)
     elif report:  # the report on the user's data
-        out.append("results/report/report.html")
+        out += list(rules.render_data_report.output)
     if config["benchmarks"]["run"]:
         out += expand("results/benchmarks/{name}.csv", name=BENCHMARKS)
     return out

@@ -10,6 +10,8 @@ rule fit_indentation:
         per_load="results/fit/per_load.csv",
         material="results/fit/material.json",
     params:
+        # the content of the data files: a file replaced by another with an older time stamp reruns
+        data_sha256=data_digest('indentation'),
         setup=setup_from_config(config),
         fit_offset=config["indentation"]["fit_offset"],
         check_plausible=config["check_plausibility"],
@@ -34,6 +36,8 @@ rule fit_sliding:
         sliding="results/fit/sliding.csv",
         comparison="results/fit/sliding_vs_indentation.csv",
     params:
+        # the content of the data files: a file replaced by another with an older time stamp reruns
+        data_sha256=data_digest('friction'),
         mode=config["sliding"]["friction"],
         alpha0=config["friction"]["alpha0"],
     conda:

@@ -22,6 +22,7 @@ for _nb, _entry in NOTEBOOKS.items():
             pdf=f"results/figures/{_nb}.pdf",
             axes=f"results/figures/{_nb}.axes.json",
         params:
+            data_sha256=data_digest(*(k for k in DATA if DATA[k] in NOTEBOOK_INPUTS[_nb].values())),
             parameters=lambda wc, output, nb=_nb: notebook_parameters(nb, output),
             setup=_entry["setup"],
             # for the caption; a function, so that only this job's process reads the data's loads

@@ -9,6 +9,8 @@ rule compute_peclet:
     output:
         peclet="results/peclet.csv",
     params:
+        # the content of the data files: a file replaced by another with an older time stamp reruns
+        data_sha256=data_digest('friction'),
         plausible=config["check_plausibility"],
     conda:
         "../envs/poroslide.yaml"

@@ -19,6 +19,8 @@ rule figure_tables:
         incompressible_bounds=TABLES["incompressible_bounds_csv"],
         zeta_trend=TABLES["zeta_trend_csv"],
     params:
+        # the content of the data files: a file replaced by another with an older time stamp reruns
+        data_sha256=data_digest('friction'),
         # how well a and b are measured: the pixel of the images, or 3 sigma of the synthetic noise on them
         radius_resolution_um=(3 * config["friction"]["noise_ab_um"] if config["synthetic"]
                               and config["friction"]["radii"] == "noise" else config["scenes"]["pixel_um"]),
@@ -122,6 +124,8 @@ if not SYNTHETIC:
         output:
             table="results/report/warnings.csv",
         params:
+            # the content of the data files: a file replaced by another with an older time stamp reruns
+            data_sha256=data_digest('friction', 'indentation'),
             logs="logs",
             plausible=config["check_plausibility"],
         conda:
@@ -143,6 +147,7 @@ if not SYNTHETIC:
             html="results/report/report.html",
             residuals=report("results/report/residuals.png", caption="../report/residuals.rst", category="Report"),
         params:
+            data_sha256=data_digest("friction", "indentation"),
             parameters=lambda wc, input, output: dict(
                 DATA_REPORT_INPUTS, residuals_png=output.residuals, figure_pages=list(input.figures)),
         conda:

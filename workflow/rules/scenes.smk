@@ -11,6 +11,8 @@ rule choose_scenes:
     output:
         choice="results/scenes/choice.json",
     params:
+        # the content of the data files: a file replaced by another with an older time stamp reruns
+        data_sha256=data_digest('friction'),
         figures=config["scenes"]["figures"],
         cavitation_loads_mN=config["cavitation_loads_mN"],
         cavitation_MPa=config["scenes"]["cavitation_MPa"],

@@ -81,11 +81,12 @@ def peclet_table(friction: pd.DataFrame, per_load: pd.DataFrame) -> pd.DataFrame
 
 
 #: v̄ = v τ/a0 beyond which the model's ζ is below 0.5 (`poroslide.branch_interp`): a round contact there
-#: (ζ ≥ `ROUND_ZETA`) on every such row is a velocity or time unit mistake, not a material.
+#: (ζ ≥ `ROUND_ZETA`) on two rows or more is a velocity or time unit mistake (×1000), not a material; a
+#: κ from indentation 30 × off the sliding one would still put such rows below 0.9.
 FAST_VBAR, ROUND_ZETA = 100.0, 0.9
-#: v̄ below which the model's contact is the disk (ζ = 1): a crescent there (ζ ≤ `CRESCENT_ZETA`) on a
-#: quarter of the rows is a unit mistake the other way.
-SLOW_VBAR, CRESCENT_ZETA = 0.01, 0.8
+#: v̄ below which the model's contact is the disk (ζ = 1): a crescent there (ζ ≤ `CRESCENT_ZETA`) on two
+#: rows or more is a unit mistake the other way.
+SLOW_VBAR, CRESCENT_ZETA = 0.1, 0.8
 
 
 def peclet_mismatch(table: pd.DataFrame, path) -> str | None:
@@ -94,20 +95,23 @@ def peclet_mismatch(table: pd.DataFrame, path) -> str | None:
     vbar = (table["Pe"] * table["a_over_a0"]).to_numpy()
     zeta = table["zeta"].to_numpy()
     lines = table.attrs.get("lines")
-    where = (lambda rows: f"lines {lines[rows[0]]}–{lines[rows[-1]]}" if lines else f"{len(rows)} rows")
-    fast = np.flatnonzero(vbar >= FAST_VBAR)
-    if len(fast) >= 2 and (zeta[fast] >= ROUND_ZETA).all():
-        return (f"{path}: {where(fast)}: at v/v_c from {vbar[fast].min():.3g} to {vbar[fast].max():.3g} (v_c = a0/τ "
-                f"from the indentation fit) the contact stays round (ζ = b/a ≥ {ROUND_ZETA:g} on all {len(fast)}), "
-                f"where the model's ζ is below 0.5: is v_mm_s in mm/s (not µm/s) and t_s of the indentation file in "
-                f"seconds (not ms)?")
-    slow = np.flatnonzero(vbar <= SLOW_VBAR)
-    crescent = slow[zeta[slow] <= CRESCENT_ZETA]
-    if len(crescent) >= 2 and len(crescent) >= len(table) / 4:
-        return (f"{path}: {where(crescent)}: at v/v_c from {vbar[crescent].min():.3g} to {vbar[crescent].max():.3g} "
-                f"(v_c = a0/τ from the indentation fit) the contact is a crescent (ζ = b/a ≤ {CRESCENT_ZETA:g} on "
-                f"{len(crescent)} rows), where the model's contact is a disk (ζ = 1): is v_mm_s in mm/s (not m/s) "
-                f"and t_s in seconds (not minutes)?")
+
+    def where(rows):
+        return f"lines {', '.join(str(lines[r]) for r in rows[:4])}{', …' if len(rows) > 4 else ''}" if lines else \
+            f"{len(rows)} rows"
+
+    round_fast = np.flatnonzero((vbar >= FAST_VBAR) & (zeta >= ROUND_ZETA))
+    if len(round_fast) >= 2:
+        v = vbar[round_fast]
+        return (f"{path}: {where(round_fast)}: at v/v_c = {v.min():.3g} to {v.max():.3g} (v_c = a0/τ from the "
+                f"indentation fit) the contact is round (ζ = b/a ≥ {ROUND_ZETA:g}), where the model's ζ is below "
+                f"0.5: is v_mm_s in mm/s (not µm/s), and t_s of the indentation file in seconds (not ms)?")
+    crescent_slow = np.flatnonzero((vbar <= SLOW_VBAR) & (zeta <= CRESCENT_ZETA))
+    if len(crescent_slow) >= 2:
+        v = vbar[crescent_slow]
+        return (f"{path}: {where(crescent_slow)}: at v/v_c = {v.min():.3g} to {v.max():.3g} (v_c = a0/τ from the "
+                f"indentation fit) the contact is a crescent (ζ = b/a ≤ {CRESCENT_ZETA:g}), where the model's "
+                f"contact is the disk (ζ = 1): is v_mm_s in mm/s (not m/s), and t_s in seconds (not minutes)?")
     return None
 
 

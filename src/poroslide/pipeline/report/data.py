@@ -9,7 +9,6 @@ warning of the run (the input checks, re-run here, and the Python warnings in th
 
 from __future__ import annotations
 
-import hashlib
 import re
 import warnings
 from pathlib import Path
@@ -19,6 +18,7 @@ import pandas as pd
 
 from ...indentation import contact_radius, static_scales
 from ..workflow import io
+from ..workflow.io import sha256
 
 #: The columns of the user's files and their units (data_synthetic/README.md).
 UNITS = {"indentation": {"load_mN": "mN", "t_s": "s", "a_um": "µm"},
@@ -35,14 +35,6 @@ def value_with_se(x: float, se: float, unit: str = "", scale: float = 1.0) -> st
     from ..figures.tables import with_se
 
     return with_se(x * scale, se * scale) + (f" {unit}" if unit else "")
-
-
-def sha256(path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 16), b""):
-            h.update(block)
-    return h.hexdigest()
 
 
 def input_files(indentation_path, friction_path) -> pd.DataFrame:

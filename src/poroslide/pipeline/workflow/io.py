@@ -11,13 +11,32 @@ Every reader check raises `DataError` (a ValueError) with a one-line message
 naming the file, the line of the file (the header is line 1; blank lines,
 ``#`` comment lines and multi-line quoted cells are counted as they are in the
 file) and the column, before anything is computed from the file. The checks, in
-order: the file (exists, is a file, not empty, UTF-8 text), the header (the
-columns found are quoted, and a file separated by another delimiter is named),
-the cells (one finite number each), the values (> 0, within `LIMITS`, whose
-messages name the likely unit mistake), duplicated rows, and the physics of the
-set-up (`read_inputs`: ζ = b/a ≤ 1, Ft < Fn, a ≪ R, a²/(2R) < e0, friction loads
-that have an indentation curve). Values that are legal but unusual issue a
-`DataWarning` instead.
+order:
+
+- the file: exists, is a file, not empty, UTF-8 text (UTF-16 and Windows-1252 named, with
+  the line of the first bad byte), no NUL bytes (a file not fully written);
+- the header: the columns found are quoted, with the likely cause: a preamble above the header
+  (its line named), columns named another way (``a [µm]``, ``a_µm``: the rename), the other
+  file's columns (inputs swapped), another delimiter (with decimal commas named);
+- a units row right under the header is read as a comment when it gives each column's own unit
+  (``mN,s,µm``), an error when it gives another (``ms`` under ``t_s``);
+- the cells: a decimal number each (`_NUMBER`; no digit-group underscores or separators, decimal
+  commas, typographic minus signs, 'nan' or 'inf': each named), as many fields as the header
+  (empty trailing ones dropped; a cut last line and decimal commas named);
+- the values: > 0, within `LIMITS` (messages name the likely unit mistake), duplicated rows;
+- the curves: distinct loads within `SAME_NOMINAL_LOAD` (loads measured on each row), at least
+  `MIN_POINTS_PER_LOAD` indentation points and `MIN_VELOCITIES_PER_LOAD` friction velocities per
+  load, a(t) not constant, not falling, without a sharp fall (`SHARP_FALL`: a run appended, a cut
+  value), a larger contact at a larger load (a load in N);
+- the physics of the set-up (`read_inputs`): friction loads that have an indentation curve (the
+  nearest named), ζ = b/a ≤ 1, Ft < Fn, a ≪ R, a²/(2R) < e0, and two plausibility checks that a
+  config can relax (``check_plausibility: false``): Ft/Fn not below `MIN_FRICTION_RATIO` on every
+  row, a/R not below `MIN_A_OVER_R`.
+
+Values that are legal but unusual issue a `DataWarning` instead: outside the warning range of
+`LIMITS`, rows sharing a load and time (or velocity), times restarting within a load (two runs),
+one load's first time `FIRST_TIME_RATIO` × the others' (in ms?), a sliding radius above the
+indentation plateau.
 
 Rule outputs that other rules read (the fit's ``per_load.csv`` and
 ``material.json``, the replicate rows) are read back through `read_result_csv`
@@ -34,6 +53,7 @@ the fitted Ẽ and κ, so that `read_material` gives all four
 from __future__ import annotations
 
 import csv
+import hashlib
 import json
 import math
 import os
@@ -63,7 +83,7 @@ LIMITS = {
     "b_um": (1.0, 1e5, "in metres or mm? b_um is in µm", "in nm? b_um is in µm (larger than 10 cm here)", 10.0, 1e4),
     "t_s": (0.0, 1e6, "", "in ms? t_s is the time since loading in seconds (longer than 11 days here)", 0.0, 1e5),
     "load_mN": (0.0, 1e6, "", "in µN? load_mN is in mN (more than 1 kN here)", 1.0, 1e5),
-    "v_mm_s": (0.0, 1e4, "", "in µm/s? v_mm_s is in mm/s (faster than 10 m/s here)", 0.0, 1e3),
+    "v_mm_s": (0.0, 1e4, "", "in µm/s? v_mm_s is in mm/s (faster than 10 m/s here)", 0.0, 1e2),
     "Ft_mN": (0.0, 1e6, "", "in µN? Ft_mN is in mN (more than 1 kN here)", 0.0, 1e5),
 }
 #: Smallest load [mN] of a dataset whose loads all lie below it: such a dataset has its loads in N.
@@ -108,14 +128,16 @@ def _warn(message):
 def _cell_hint(text: str, record) -> str:
     """Why a cell is not a number, for the usual spreadsheet and instrument formats (`record`: its row)."""
     if not any(_NUMBER.fullmatch(c) for c in record):
-        return " (a row of text: a units row, a second header or a summary line? mark it with # to skip it)"
+        return " (a row of text: a units row, a second header or a summary line? delete it or start it with #)"
+    if not _NUMBER.fullmatch(record[0]) and all(_NUMBER.fullmatch(c) or not c for c in record[1:]):
+        return " (a summary line, such as a mean? delete it or start it with #)"
     t = text.strip()
     if re.fullmatch(r"[+-]?\d+,\d+(?:[eE][+-]?\d+)?", t):
         return f" (a decimal comma? write {t.replace(',', '.')})"
     if re.fullmatch(r"[+-]?\d{1,3}(?:[ _\u00a0\u202f.,']\d{3})+(?:[.,]\d+)?", t):
         return " (digit-group separators? write the number without them, e.g. 1000.5)"
-    if t[:1] in "\u2212\u2013":
-        return " (a typographic minus sign: write -)"
+    if "\u2212" in t or "\u2013" in t:
+        return " (a typographic minus sign (U+2212 or U+2013): write -)"
     if t.lower() in ("nan", "inf", "-inf", "+inf", "infinity", "-infinity"):
         return ""
     return ""
@@ -146,11 +168,97 @@ def _lines(path: Path, text: str):
     return records
 
 
-def _delimiter_hint(header) -> str:
+def _delimiter_hint(header, text="") -> str:
     if len(header) == 1:
         for d, name in ((";", "semicolons"), ("\t", "tabs"), ("|", "'|'"), (" ", "spaces")):
             if d in header[0].strip():
-                return f" (the header is one column: the file looks separated by {name}; it must be comma-separated)"
+                commas = (" with decimal commas (a spreadsheet in a locale that writes 0,5: save it with "
+                          "decimal points, or replace each , by . and then each ; by ,)"
+                          if d != "," and re.search(r"\d,\d", text) else "")
+                return (f" (the header is one column: the file looks separated by {name}{commas}; it must be "
+                        f"comma-separated)")
+    return ""
+
+
+#: the unit each column's name carries, for a units row under the header (``mN,s,µm``)
+_UNITS = {"load_mN": "mn", "t_s": "s", "a_um": "um", "b_um": "um", "v_mm_s": "mm/s", "Ft_mN": "mn"}
+
+
+def _unit(text: str) -> str:
+    """A unit as written in a cell or header, normalised: lower case, no brackets or spaces, µ/μ as u."""
+    return re.sub(r"[\[\]() ]", "", text.strip().lower().replace("\u00b5", "u").replace("\u03bc", "u"))
+
+
+def _column_name(text: str) -> str:
+    """A header cell such as 'a [µm]', 'a_µm', 'Load (mN)' written as the schema's names are."""
+    t = _unit(text.replace("[", "_").replace("(", "_"))
+    return re.sub(r"_+", "_", t.replace("/", "_"))
+
+
+def _header_hint(header, columns, records) -> str:
+    """Why the header lacks `columns`: a preamble above it, columns named another way, or the other file."""
+    for n, rec in records[1:50]:
+        if all(c in rec for c in columns):
+            return (f" (the header is on line {n}: lines above it, an instrument's preamble, must be deleted or "
+                    f"start with #)")
+    named = {_column_name(h): h for h in header}
+    renames = [f"{named[c.lower()]!r} to {c}" for c in columns if c not in header and c.lower() in named]
+    if renames:
+        return f" (rename {', '.join(renames)}: write the header as {','.join(columns)})"
+    other = FRICTION_COLUMNS if tuple(columns) == INDENTATION_COLUMNS else INDENTATION_COLUMNS
+    if all(c in header for c in other):
+        kind = "friction" if other == FRICTION_COLUMNS else "indentation"
+        return f" (it has the columns of the {kind} file: are inputs.indentation and inputs.friction swapped?)"
+    return ""
+
+
+NEWLINE = b"\n"
+
+
+def _decode(path: Path, raw: bytes) -> str:
+    if raw[:2] in (b"\xff\xfe", b"\xfe\xff"):
+        raise DataError(f"{path}: not a readable CSV file (UTF-16 text: save it as UTF-8, e.g. 'CSV UTF-8')")
+    nul = raw.find(b"\x00")
+    if nul >= 0:
+        line = raw[:nul].count(NEWLINE) + 1
+        raise DataError(f"{path}: line {line}: NUL bytes: the file was not fully written "
+                        f"(a crash while saving?); write it again")
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = raw[: exc.start].count(NEWLINE) + 1
+        byte = raw[exc.start]
+        try:
+            shown = f" ({bytes([byte]).decode('cp1252')!r} in Windows-1252)"
+        except UnicodeDecodeError:
+            shown = ""
+        raise DataError(f"{path}: line {line}: not a readable CSV file (not UTF-8 text: byte 0x{byte:02x} at byte "
+                        f"{exc.start}{shown}; saved as Windows-1252/ANSI? save it as 'CSV UTF-8')") from None
+
+
+def _units_row(path, n, rec, header, columns) -> bool:
+    """True when the row under the header holds the units of the column names (read as a comment);
+    `DataError` when it holds a unit other than its column's."""
+    if any(_NUMBER.fullmatch(c) for c in rec) or len(rec) > len(header):
+        return False
+    cells = dict(zip(header, rec))
+    units = {c: _unit(cells.get(c, "")) for c in columns}
+    if not all(re.fullmatch(r"[a-z/]{1,5}", u or "") for u in units.values()):
+        return False
+    for c, u in units.items():
+        if u != _UNITS[c]:
+            raise DataError(f"{path}: line {n}, column {c}: the units row gives {cells[c].strip()!r}, but {c} is in "
+                            f"{_UNITS[c].replace('u', 'µ').replace('mn', 'mN')}: convert the column (the values "
+                            f"are read as written)")
+    return True
+
+
+def _row_hint(rec, header, n, last, cut) -> str:
+    """Why a row has another number of fields than the header."""
+    if cut and n == last:
+        return " (the last line, without an end of line: the file was cut?)"
+    if len(rec) > len(header) and all(re.fullmatch(r"\d+", c) for c in rec):
+        return " (decimal commas in a comma-separated file? write 0.5, not 0,5)"
     return ""
 
 
@@ -163,33 +271,41 @@ def _read(path, columns) -> tuple[pd.DataFrame, np.ndarray]:
         raise DataError(f"{path}: is a directory, not a CSV file")
     if path.stat().st_size == 0:
         raise DataError(f"{path}: file is empty (0 bytes); expected a header line {','.join(columns)} and data rows")
-    try:
-        text = path.read_bytes().decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        raise DataError(f"{path}: not a readable CSV file (not UTF-8 text: {exc.reason} at byte {exc.start})") from None
+    text = _decode(path, path.read_bytes())
     records = _lines(path, text)
     if not records:
         raise DataError(f"{path}: no header line; expected {','.join(columns)}")
     (_, header), rows = records[0], records[1:]
     missing = [c for c in columns if c not in header]
     if missing:
-        found = ", ".join(repr(h) for h in header)
-        raise DataError(f"{path}: missing column(s) {', '.join(missing)}; found {found}{_delimiter_hint(header)}; "
+        found = ", ".join(repr(h[:40]) for h in header[:20])
+        hint = _header_hint(header, columns, records) or _delimiter_hint(header, text)
+        raise DataError(f"{path}: missing column(s) {', '.join(missing)}; found {found}{hint}; "
                         f"required: {', '.join(columns)}")
+    if rows and _units_row(path, rows[0][0], rows[0][1], header, columns):
+        rows = rows[1:]
     if not rows:
         raise DataError(f"{path}: no data rows")
     index = [header.index(c) for c in columns]
     lines = np.array([n for n, _ in rows])
     values = np.empty((len(rows), len(columns)))
+    last, cut = rows[-1][0], not text.endswith(("\n", "\r"))
     for i, (n, rec) in enumerate(rows):
+        while len(rec) > len(header) and rec[-1] == "":
+            rec = rec[:-1]  # empty cells beyond the header's width (a spreadsheet's formatted columns)
         if len(rec) != len(header):
-            raise DataError(f"{path}: line {n}: {len(rec)} field(s), the header (line {records[0][0]}) has {len(header)}")
+            raise DataError(f"{path}: line {n}: {len(rec)} field(s), the header (line {records[0][0]}) has "
+                            f"{len(header)}{_row_hint(rec, header, n, last, cut)}")
         for j, (k, c) in enumerate(zip(index, columns)):
             x = float(rec[k]) if _NUMBER.fullmatch(rec[k]) else math.nan
             if not math.isfinite(x):
-                raise DataError(f"{path}: line {n}, column {c}: {rec[k]!r} is not a finite number{_cell_hint(rec[k], rec)}")
+                hint = _cell_hint(rec[k], rec) or _row_hint(rec, header, n, last, cut)
+                raise DataError(f"{path}: line {n}, column {c}: {rec[k]!r} is not a finite number{hint}")
             values[i, j] = x
-    return pd.DataFrame(values, columns=list(columns)), lines
+    df = pd.DataFrame(values, columns=list(columns))
+    if cut:
+        df.attrs["cut_line"] = int(last)
+    return df, lines
 
 
 def _check_values(df, lines, path):
@@ -204,11 +320,12 @@ def _check_values(df, lines, path):
             if bad.any():
                 i = int(np.flatnonzero(bad)[0])
                 raise DataError(f"{path}: line {lines[i]}, column {c}: {fmt(v[i])} is outside [{fmt(lo)}, {fmt(hi)}]: {why}")
-        for bad, side in ((v < warn_lo, "below"), (v > warn_hi, "above")):
+        for bad, side, why in ((v < warn_lo, "below", why_lo), (v > warn_hi, "above", why_hi)):
             if bad.any():
                 i = int(np.flatnonzero(bad)[0])
+                likely = f": {why.split('(')[0].strip()}" if why else ""
                 _warn(f"{path}: line {lines[i]}, column {c}: {fmt(v[i])} is unusual ({side} "
-                      f"{fmt(warn_lo if side == 'below' else warn_hi)}); check its unit")
+                      f"{fmt(warn_lo if side == 'below' else warn_hi)}); check its unit{likely}")
     loads = df["load_mN"].to_numpy()
     if loads.max() < LOADS_IN_NEWTON_BELOW_MN:
         i = int(np.argmax(loads))
@@ -241,6 +358,7 @@ def read_indentation(path) -> pd.DataFrame:
     _check_values(df, lines, path)
     _check_duplicates(df, lines, path, ("load_mN", "t_s"))
     df.attrs["lines"] = tuple(int(n) for n in lines)
+    _check_nominal_loads(df, lines, path)
     counts = df.groupby("load_mN").size()
     few = counts[counts < MIN_POINTS_PER_LOAD]
     if len(few):
@@ -249,7 +367,39 @@ def read_indentation(path) -> pd.DataFrame:
                         f"needed{_per_row_loads_hint(counts.index.to_numpy(), load)}")
     _check_creep(df, lines, path)
     _check_restarts(df, lines, path)
+    _check_across_loads(df, lines, path)
     return df
+
+
+#: a fall of a(t) between two consecutive times larger than this fraction of the curve's range and
+#: of its largest radius is not noise: a second run appended, or a value cut short.
+SHARP_FALL = (0.3, 0.05)
+#: one load's first time this many times the other loads' (median): its times in another unit.
+FIRST_TIME_RATIO = 100.0
+
+
+def _check_across_loads(df, lines, path):
+    """What the loads say about each other: the contact grows with the load (a0 ∝ Fn^¼: a load
+    10 × smaller with a larger largest radius is in another unit), and the first times are alike (one
+    curve's 100 × later than the others' is in ms: a warning)."""
+    g = df.groupby("load_mN", sort=True)
+    amax, tmin = g["a_um"].max(), g["t_s"].min()
+    loads = amax.index.to_numpy()
+    for i, small in enumerate(loads):
+        for big in loads[i + 1:]:
+            if big >= 10 * small and amax[small] > 1.2 * amax[big]:
+                row = int(np.flatnonzero(df["load_mN"].to_numpy() == small)[0])
+                raise DataError(f"{path}: line {lines[row]}, column load_mN: load_mN={fmt(small)} has a larger contact "
+                                f"({fmt(amax[small])} µm) than load_mN={fmt(big)} ({fmt(amax[big])} µm), but the contact "
+                                f"grows with the load: in N? load_mN is in mN (0.6 N is 600)")
+    if len(loads) > 1:
+        for load in loads:
+            others = float(np.median(tmin.drop(load)))
+            if tmin[load] >= FIRST_TIME_RATIO * others:
+                row = int(np.flatnonzero(df["load_mN"].to_numpy() == load)[0])
+                _warn(f"{path}: line {lines[row]}, column t_s: the first time of load_mN={fmt(load)}, "
+                      f"{fmt(tmin[load])}, is {tmin[load] / others:.3g} × the other loads' ({fmt(others)}): in ms? "
+                      f"t_s is in seconds")
 
 
 def _check_restarts(df, lines, path):
@@ -262,6 +412,21 @@ def _check_restarts(df, lines, path):
             _warn(f"{path}: line {lines[at]}: t_s restarts at {fmt(t[back[0] + 1])} at load_mN={fmt(load)} (after "
                   f"{fmt(t[back[0]])} on line {lines[at - 1] if at > 0 else '?'}): two runs at one load? they are fitted "
                   f"as one curve; give each run its own file or keep one")
+
+
+def _check_nominal_loads(df, lines, path):
+    """Distinct loads within `SAME_NOMINAL_LOAD` of each other are one load measured on each row."""
+    loads = np.unique(df["load_mN"].to_numpy())
+    close = np.flatnonzero(loads[1:] / loads[:-1] - 1 <= SAME_NOMINAL_LOAD)
+    if len(close):
+        load = loads[close[0]]
+        near = loads[(loads >= load) & (loads <= load * (1 + SAME_NOMINAL_LOAD) ** 4)]
+        near = near[np.concatenate([[True], near[1:] / near[:-1] - 1 <= SAME_NOMINAL_LOAD])]
+        rows = np.flatnonzero(np.isin(df["load_mN"].to_numpy(), near))
+        raise DataError(f"{path}: lines {lines[rows[0]]} to {lines[rows[-1]]}, column load_mN: {len(near)} distinct "
+                        f"loads lie within {SAME_NOMINAL_LOAD:.0%} of each other ({fmt(near.min())} to "
+                        f"{fmt(near.max())}): loads measured on each row? rows are grouped into curves by their exact "
+                        f"load: write the curve's nominal load on each of its rows")
 
 
 def _per_row_loads_hint(loads, load) -> str:
@@ -291,6 +456,15 @@ def _check_creep(df, lines, path):
             raise DataError(f"{path}: load_mN={fmt(load)}: a_um falls with t_s (mean {first:.4g} µm over its first "
                             f"{k} times, {last:.4g} over its last {k}; lines {rows[0]} to {rows[-1]}): under a constant "
                             f"load the contact grows; are t_s and a_um swapped, or is t_s not the time since loading?")
+        drops = -np.diff(a)
+        j = int(np.argmax(drops)) if len(drops) else 0
+        if len(drops) and drops[j] > SHARP_FALL[0] * np.ptp(a) and drops[j] > SHARP_FALL[1] * a.max():
+            cut = " (the last line, without an end of line: the file was cut?)" if rows[j + 1] == df.attrs.get(
+                "cut_line") else ""
+            raise DataError(f"{path}: line {rows[j + 1]}, column a_um: at load_mN={fmt(load)} a_um drops from "
+                            f"{fmt(a[j])} to {fmt(a[j + 1])} µm (t_s {fmt(g['t_s'].to_numpy()[order][j + 1])}){cut}: "
+                            f"under a constant load the contact grows; a second run appended with the clock not reset "
+                            f"(t_s restarts at each loading), or a value cut short?")
 
 
 def _check_velocities(df, path):
@@ -323,6 +497,7 @@ def read_friction(path, *, per_load: bool = True) -> pd.DataFrame:
         raise DataError(f"{path}: line {lines[i]}, column Ft_mN: {fmt(df['Ft_mN'].iloc[i])} is not below the load "
                         f"load_mN = {fmt(df['load_mN'].iloc[i])} (Ft/Fn = {mu[i]:.3g}): are both in mN?")
     if per_load:
+        _check_nominal_loads(df, lines, path)
         _check_velocities(df, path)
     return df
 
@@ -356,8 +531,14 @@ def read_inputs(indentation_path, friction_path, *, R: float, e0: float, plausib
     missing = sorted(set(fr["load_mN"]) - set(ind["load_mN"]))
     if missing:
         have = ", ".join(fmt(x) for x in sorted(set(ind["load_mN"])))
+        loads = np.array(sorted(set(ind["load_mN"])))
+        nearest = loads[np.argmin(np.abs(np.log(loads / missing[0])))]
+        off = abs(missing[0] / nearest - 1)
+        hint = (f"; the nearest is {fmt(nearest)} ({off:.2g} away): write the same nominal load in both files"
+                if off <= 0.1 else "")
         raise DataError(f"{friction_path}: load_mN={fmt(missing[0])} has no indentation curve in {indentation_path} "
-                        f"(its loads: {have})")
+                        f"(its loads: {have}){hint}")
+    _check_nominal_loads(fr, np.asarray(fr.attrs["lines"]), friction_path)
     _check_velocities(fr, friction_path)
     for path, df in ((indentation_path, ind), (friction_path, fr)):
         a = df["a_um"].max() * 1e-6
@@ -383,6 +564,15 @@ def read_inputs(indentation_path, friction_path, *, R: float, e0: float, plausib
                         f"largest a_um is not below the film thickness material.e0_m = {fmt(e0)} m: check the units of "
                         f"material.R_m, material.e0_m (metres) and a_um (µm)")
     return ind, fr
+
+
+def sha256(path) -> str:
+    """The SHA-256 of a file's bytes (hex): what decides whether an input file changed."""
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 16), b""):
+            h.update(block)
+    return h.hexdigest()
 
 
 # ---- rule outputs read back by other rules ---------------------------------------------------
