@@ -62,6 +62,35 @@ def test_second_run_has_nothing_to_do(small_build):
     assert "Nothing to be done" in p.stdout + p.stderr
 
 
+def test_every_output_is_a_target_or_read_by_another_job(small_build, other_run):
+    """No output that only a job's side effect makes: a deleted one would never be rebuilt (rule all
+    asks for it, or a job that reads it does), in synthetic and in real-data mode."""
+    from poroslide.pipeline.workflow.jobs import planned_jobs
+
+    real, _ = other_run
+    runs = [(small_build.path, small_build.command("-n", "--forceall")[3:]),
+            (real, ["-n", "--forceall", "--configfile", "tests/configs/other_setup.yaml", "other_setup_real.yaml"])]
+    for folder, args in runs:
+        p = subprocess.run(Workflow.SNAKEMAKE + args, cwd=folder, capture_output=True, text=True, timeout=600,
+                           env=dict(os.environ, OPENBLAS_NUM_THREADS="1"))
+        jobs = planned_jobs(p.stdout + p.stderr)
+        assert len(jobs) > 20, p.stderr[-2000:]
+        read = set().union(*(j["input"] for j in jobs))
+        assert [(j["rule"], o) for j in jobs for o in j["output"] if o not in read] == [], folder
+
+
+@pytest.mark.parametrize("deleted", ["results/figures/figS1_indentation.png", "results/figures/fig02_friction_velocity.pdf",
+                                     "results/figures/fig05_contact_shape.axes.json", "results/report/coverage.png"])
+def test_a_deleted_figure_is_rebuilt(small_build, tmp_path, deleted):
+    wf = small_build.copy(tmp_path)
+    (wf.path / deleted).unlink()
+    plan = wf.run("-n")
+    assert "Missing output files" in plan.stdout and deleted in plan.stdout, plan.stdout[-2000:]
+    wf.run("-j2")
+    assert (wf.path / deleted).is_file()
+    assert "Nothing to be done" in wf.run("-n").stdout + wf.run("-n").stderr
+
+
 def test_figures_are_deterministic(small_build, tmp_path):
     wf = small_build.copy(tmp_path)
     names = ("fig02_friction_velocity", "figS2_branch")

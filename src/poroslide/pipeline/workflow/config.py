@@ -353,3 +353,44 @@ def _check_synthetic_material(config):
     if sc.a0[k] > MAX_A0_OVER_R * m.R:
         raise ConfigError(f"config: material: at {loads[k]:g} mN the contact radius a0 = {float(sc.a0[k]):.3g} m is not "
                           f"small against R_m = {m.R!r} m (a0/R > {MAX_A0_OVER_R:g}); check the units of the material")
+
+
+def _merge(base: dict, over: dict) -> dict:
+    """`over` merged into `base` (in place) as Snakemake merges config files: nested keys one by one."""
+    for k, v in over.items():
+        if isinstance(v, dict) and isinstance(base.get(k), dict):
+            _merge(base[k], v)
+        else:
+            base[k] = v
+    return base
+
+
+def main(argv=None) -> int:
+    """``python -m poroslide.pipeline.workflow.config mine.yaml [...]``: check config files as the workflow
+    will, before Snakemake reads them, with the file and line of what Snakemake reports without one (a
+    YAML syntax error, a tab) or not at all (a key given twice). Prints one line; exit status 1 on an
+    error."""
+    import argparse
+
+    root = Path(__file__).resolve().parents[4]
+    parser = argparse.ArgumentParser(prog="python -m poroslide.pipeline.workflow.config", description=main.__doc__)
+    parser.add_argument("configfiles", nargs="+", help="the files given to snakemake --configfile, in order")
+    args = parser.parse_args(argv)
+    try:
+        files = [root / "workflow" / "config.yaml", *args.configfiles]
+        check_files(files)
+        user = {}
+        for f in args.configfiles:
+            _merge(user, load_yaml(f) or {})
+        config = _merge(copy.deepcopy(load_yaml(files[0])), copy.deepcopy(user))
+        validate(config, root / "workflow" / "schemas" / "config.schema.yaml", user=user,
+                 input_dirs=input_dirs(args.configfiles))
+    except ConfigError as err:
+        print(err)
+        return 1
+    print(f"config: {', '.join(args.configfiles)}: valid ({'synthetic' if config['synthetic'] else 'real-data'} mode)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -136,6 +136,8 @@ def _cell_hint(text: str, record) -> str:
         return f" (a decimal comma? write {t.replace(',', '.')})"
     if re.fullmatch(r"[+-]?\d{1,3}(?:[ _\u00a0\u202f.,']\d{3})+(?:[.,]\d+)?", t):
         return " (digit-group separators? write the number without them, e.g. 1000.5)"
+    if "_" in t and _NUMBER.fullmatch(t.replace("_", "")):
+        return f" (a digit-group underscore: write {t.replace('_', '')} if that is the number)"
     if "\u2212" in t or "\u2013" in t:
         return " (a typographic minus sign (U+2212 or U+2013): write -)"
     if t.lower() in ("nan", "inf", "-inf", "+inf", "infinity", "-infinity"):

@@ -1,0 +1,5 @@
+synthetic: false
+inputs: {indentation: indentation.csv, friction: friction.csv
+material:
+  R_m: 12.7e-3
+  e0_m: 5.0e-6
