@@ -25,7 +25,7 @@ import yaml
 from poroslide.fitting import fit_joint, fit_load
 from poroslide.pipeline.derived.analysis import fit_indentation_table, peclet_mismatch, peclet_table
 from poroslide.pipeline.workflow import io
-from poroslide.pipeline.workflow.config import ConfigError, check_files, input_dirs, validate
+from poroslide.pipeline.workflow.config import ConfigError, check_data_loads, check_files, input_dirs, validate
 
 ROOT = Path(__file__).resolve().parents[1]
 MISTAKES = ROOT / "tests" / "data" / "mistakes"
@@ -250,12 +250,17 @@ def test_two_runs_at_one_load_are_named_by_their_lines_and_load(tmp_path):
 
 # ---- 10. messages that say what to do ----------------------------------------------------------------
 
-def test_loads_mN_in_real_data_mode_is_refused(tmp_path):
+def test_loads_mN_in_real_data_mode_must_be_the_files_loads(tmp_path):
+    """A subset would be silently ignored (every load of the files is analysed): refused; the files'
+    own loads (a config shared with synthetic runs) are fine."""
     run = folder(tmp_path, "loads-in-real-mode")
     user = yaml.safe_load((run / "config.yaml").read_text())
+    config = validate(merged(user), SCHEMA, user=user, input_dirs=input_dirs([run / "config.yaml"]))
     with pytest.raises(ConfigError) as err:
-        validate(merged(user), SCHEMA, user=user, input_dirs=input_dirs([run / "config.yaml"]))
-    one_line(err, r"^config: loads_mN is given but synthetic is false: a real-data run analyses the loads of your files")
+        check_data_loads(config, user, [30.0, 120.0, 480.0])
+    one_line(err, r"^config: loads_mN = \[30, 120\] but the loads of inputs\.indentation are 30, 120, 480: a real-data "
+                  r"run analyses every load of your files")
+    check_data_loads(config, dict(user, loads_mN=[480, 30, 120]), [30.0, 120.0, 480.0])
 
 
 def test_a_tilde_in_inputs_is_the_home_folder(tmp_path, monkeypatch):
@@ -347,7 +352,7 @@ def written(run):
     ("Ft-in-N", r"^input error: .*friction\.csv: line \d+, column Ft_mN: every Ft/Fn is below 0\.001"),
     ("material-pasted-twice", r"^config: .*config\.yaml: line 8: key 'material' is given twice"),
     ("user-then-default-copy", r"^config: .*config\.yaml: line 12: key 'synthetic' is given twice"),
-    ("loads-in-real-mode", r"^config: loads_mN is given but synthetic is false"),
+    ("loads-in-real-mode", r"^config: loads_mN = \[30, 120\] but the loads of inputs\.indentation are 30, 120, 480"),
 ])
 def test_the_workflow_stops_before_any_job(tmp_path, name, pattern):
     run = folder(tmp_path, name)

@@ -17,7 +17,8 @@ os.environ.update(PYTHONPATH=str(SRC))
 if str(SRC) not in sys.path:
     sys.path.insert(0, str(SRC))
 
-from poroslide.pipeline.workflow.config import ConfigError, check_files, input_dirs, setup_from_config, validate
+from poroslide.pipeline.workflow.config import (ConfigError, check_data_loads, check_files, input_dirs,
+                                                setup_from_config, validate)
 from poroslide.pipeline.figures import INDENTATION_CAPTION_COLOURS, describe_palette, load_palette
 from poroslide.pipeline.workflow.io import (DataError, DataWarning, partial_files, read_fit, read_friction,
                                    read_indentation, read_inputs, sha256)
@@ -59,6 +60,10 @@ if workflow.is_main_process and not SYNTHETIC:
     for _w in _caught:
         print(f"input warning: {_w.message}", file=sys.stderr)
     _LOADS = {k: sorted(set(d["load_mN"])) for k, d in zip(("indentation", "friction"), _inputs)}
+    try:
+        check_data_loads(config, workflow.config_settings.overwrite_config, _LOADS["indentation"])
+    except ConfigError as err:
+        sys.exit(str(err))
 
 # a real-data run in a folder that holds a synthetic run's products: those are not about the user's data
 #: what only a synthetic run writes (the truth, the calibration studies, the paper's peaks, the report's tables)

@@ -30,6 +30,15 @@ real-data mode, and ``cavitation_loads_mN`` of ``workflow/config.yaml`` (the pap
 applies only to runs on that file's loads: a run whose ``loads_mN`` the user sets, or a real-data
 run, takes the empty list (the largest data load) unless the user sets it too.
 
+The config files themselves are read again by `load_yaml` (`check_files`), because Snakemake's YAML
+reader keeps the last of a key given twice without a word (a block pasted below the user's, a copy of
+``workflow/config.yaml`` appended to one's own) and names no line for a syntax error or a tab:
+each is a `ConfigError` with the file and line. ``python -m poroslide.pipeline.workflow.config
+mine.yaml`` runs these checks and `validate` before Snakemake reads the file. In real-data mode a
+``loads_mN`` of the user's must be the files' loads (`check_data_loads`): every load of the files is
+analysed, and a subset would be ignored. ``check_plausibility: false`` turns the plausibility stops of
+the data, the fit and the Péclet table into warnings.
+
 Defaults live in the schema (``default``): `validate` fills them into the configuration, so
 the workflow reads every key as ``config[...]``, present or not in the user's files.
 
@@ -323,9 +332,19 @@ def _check_real_data(config, user, input_dirs):
             raise ConfigError(f"config: inputs.{key}: file not found: {p}{where}")
         if not Path(p).is_file():
             raise ConfigError(f"config: inputs.{key}: is a directory, not a CSV file: {p}")
-    if "loads_mN" in user:
-        raise ConfigError("config: loads_mN is given but synthetic is false: a real-data run analyses the loads of "
-                          "your files (to leave a load out, remove its rows from both files); remove loads_mN")
+
+
+def check_data_loads(config: dict, user: dict, loads_mN) -> None:
+    """Real-data mode analyses every load of the files (`loads_mN`, the indentation file's): a
+    ``loads_mN`` the user gives must be those loads (a config shared with synthetic runs), not a subset
+    that would be silently ignored."""
+    if config["synthetic"] or "loads_mN" not in user:
+        return
+    given, have = sorted(set(map(float, user["loads_mN"]))), sorted(set(map(float, loads_mN)))
+    if len(given) != len(have) or not np.allclose(given, have, rtol=1e-9, atol=0):
+        raise ConfigError(f"config: loads_mN = {user['loads_mN']!r} but the loads of inputs.indentation are "
+                          f"{', '.join(f'{x:g}' for x in have)}: a real-data run analyses every load of your files (to "
+                          f"leave one out, remove its rows from both files); remove loads_mN or give the files' loads")
 
 
 def _check_magnitudes(config):
