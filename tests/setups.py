@@ -589,7 +589,7 @@ def check_paper_literals(r: Run) -> list[str]:
         own_loads = {round(float(x), 6) for x in r.setup.loads_mN}
         for rows in page.tables:
             for head, cells in _columns(rows):
-                if "mN" not in head or "paper" in head.lower() or not re.search(r"load|F", head):
+                if "mN" not in head or "paper" in head.lower() or not re.search(r"load|\bFn?\b|\bF_?n\b", head, re.I):
                     continue
                 bad = sorted({x for x in map(_number, cells) if x is not None and round(x) in PAPER_LOADS_MN
                               and round(x, 6) not in own_loads})

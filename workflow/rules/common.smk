@@ -85,10 +85,10 @@ if workflow.is_main_process and all(Path(f).exists() for f in ("results/fit/per_
 
 
 def data_digest(*kinds):
-    """{kind: SHA-256} of the user's data files `kinds`, a parameter of each rule that reads them: Snakemake
-    reruns a job whose parameters changed, so a file replaced by another of older mtime (cp -p, rsync -a)
-    is analysed again, not served from the old results. Empty in synthetic mode (the workflow writes
-    those files itself)."""
+    """{kind: SHA-256} of the user's data files `kinds`, a parameter of the rules that read them.
+    Snakemake reruns a job whose parameters changed, so a file replaced by another of older mtime
+    (cp -p, rsync -a) is analysed again, not served from the old results. Empty in synthetic mode
+    (the workflow writes those files itself)."""
     if SYNTHETIC:
         return {}
     return {k: _DIGESTS.setdefault(k, sha256(DATA[k])) for k in kinds}
