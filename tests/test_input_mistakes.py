@@ -353,6 +353,11 @@ def written(run):
     ("material-pasted-twice", r"^config: .*config\.yaml: line 8: key 'material' is given twice"),
     ("user-then-default-copy", r"^config: .*config\.yaml: line 12: key 'synthetic' is given twice"),
     ("loads-in-real-mode", r"^config: loads_mN = \[30, 120\] but the loads of inputs\.indentation are 30, 120, 480"),
+    ("R-in-mm", r"^config: material\.R_m = 12\.7 m is outside the plausible range"),
+    ("one-row-friction", r"^input error: .*friction\.csv: load_mN=30 has 1 velocity"),
+    ("decreasing-a", r"^input error: .*indentation\.csv: load_mN=120: a_um falls with t_s"),
+    ("digit-group-underscore", r"^input error: .*indentation\.csv: line 7, column t_s: '1_0\.36532188' is not a finite"),
+    ("per-row-loads", r"^input error: .*indentation\.csv: lines 2 to 15, column load_mN: 14 distinct loads"),
 ])
 def test_the_workflow_stops_before_any_job(tmp_path, name, pattern):
     run = folder(tmp_path, name)
@@ -405,3 +410,25 @@ def test_a_replaced_input_with_an_older_time_stamp_is_analysed_again(tmp_path):
     assert (run / "results" / "peclet.csv").read_text() != before
     assert np.allclose(after["Ft_mN"], fr["Ft_mN"], rtol=1e-9)
     assert "Nothing to be done" in snakemake(run, "results/peclet.csv", "-n").stdout
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case, message", [
+    ("malformed-config", "Config file is not valid JSON or YAML"),
+    ("tab-in-config", "Config file is not valid JSON or YAML"),
+    ("missing-config", "No such file or directory: 'absent.yaml'"),
+    ("target-after-configfile", "No such file or directory: 'results/peclet.csv'"),
+])
+def test_what_snakemake_reports_itself_is_as_the_readme_says(tmp_path, case, message):
+    """Snakemake reads --configfile before the workflow: these end in its own messages, which the
+    README's troubleshooting names (and the config checker gives the line of the first two)."""
+    run = folder(tmp_path, case if (MISTAKES / case).is_dir() else "clean")
+    args = {"missing-config": ["--configfile", "absent.yaml"],
+            "target-after-configfile": ["--configfile", "config.yaml", "results/peclet.csv"]}.get(
+        case, ["--configfile", "config.yaml"])
+    p = subprocess.run([sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-j2", *args], cwd=run,
+                       capture_output=True, text=True, timeout=600, env=dict(os.environ, OPENBLAS_NUM_THREADS="1"))
+    assert p.returncode != 0 and message in p.stderr, p.stderr[-2000:]
+    readme = (ROOT / "README.md").read_text()
+    assert message.split(": '")[0].split(" '")[0] in readme.replace("\n", " ")
+    assert written(run) == []
