@@ -769,12 +769,22 @@ def _claim_range(sentence, block, d) -> list[str]:
             if m.group(1) == m.group(3) and (m.group(2) or "") == (m.group(4) or "")]
 
 
+def _clauses(sentence):
+    """(start, end) of the clauses of `sentence`, split at 'whereas', 'while' and ';'."""
+    cuts = [0] + [m.end() for m in re.finditer(r" whereas | while |;", sentence)] + [len(sentence) + 1]
+    return list(zip(cuts[:-1], cuts[1:]))
+
+
 def _claim_zeta(sentence, block, d) -> list[str]:
     m = _ZETA_MONOTONE.search(sentence)
-    if not m or (_ABOUT_MODEL.search(sentence) and not _ABOUT_DATA.search(sentence)):
+    if not m:
         return []
-    if _ABOUT_PAPER.search(re.split(r" whereas | while ", sentence)[0]) or \
-            re.search(r"\bnot\b|\bonly when\b|\bif\b", sentence[:m.end()]):
+    # the clause that says it ("the model's ζ decreases …, whereas …; … these data show"): about the model?
+    clause = next(c for c in _clauses(sentence) if c[0] <= m.start() < c[1])
+    said = sentence[clause[0]:clause[1]]
+    if _ABOUT_MODEL.search(said) and not _ABOUT_DATA.search(said):
+        return []
+    if _ABOUT_PAPER.search(said) or re.search(r"\bnot\b|\bonly when\b|\bif\b", sentence[clause[0]:m.end()]):
         return []
     sign = +1 if m.group(2) in ("rises", "increases") else -1
     bad = {L: _largest_step(g.zeta, sign, d.tol[L]) for L, g in d.by_load.items()}
