@@ -221,7 +221,7 @@ def test_inputs_inconsistent_with_each_other_or_the_setup(tmp_path, ind, fri, R_
 def test_sliding_radius_larger_than_the_indentation_plateau_warns(tmp_path):
     i, f = write(tmp_path, "i.csv", IND), write(tmp_path, "f.csv", scale_column(scale_column(FRI, "a_um", 1.5), "b_um", 1.5))
     with pytest.warns(io.DataWarning, match=r"f\.csv: line \d+, column a_um: .* is 1\.\d+ × the largest indentation "
-                      r"radius at load_mN=\d+ .*are both files in µm\?$"):
+                      r"radius at load_mN=\d+ .*are both files in µm, and radii \(not diameters\)\?$"):
         io.read_inputs(i, f, R=R, e0=E0)
 
 

@@ -84,8 +84,9 @@ def test_the_clean_case_passes_every_check(tmp_path):
 
 def test_a_warning_survives_a_caller_without_a_module_name(tmp_path):
     """Snakemake runs the Snakefile with __name__ = None; a warning attributed to such a frame is
-    dropped by Python. Friction radii given as diameters must still be reported."""
-    run = folder(tmp_path, "radii-as-diameters")
+    dropped by Python. Friction radii 1.3 × the indentation plateau (another calibration) must still be
+    reported."""
+    run = folder(tmp_path, "radii-other-calibration")
     code = compile("read_inputs(ind, fr, R=R, e0=E0)", "Snakefile", "exec")
     namespace = {"__name__": None, "read_inputs": io.read_inputs, "ind": run / "indentation.csv",
                  "fr": run / "friction.csv", "R": R, "E0": E0}
@@ -93,8 +94,18 @@ def test_a_warning_survives_a_caller_without_a_module_name(tmp_path):
         warnings.simplefilter("always", io.DataWarning)
         exec(code, namespace)
     messages = [str(w.message) for w in caught if issubclass(w.category, io.DataWarning)]
-    assert any(re.search(r"friction\.csv: line \d+, column a_um: .* is 2(\.0\d)? × the largest indentation radius .* "
-                         r"are both files in µm\?", m) for m in messages), messages
+    assert any(re.search(r"friction\.csv: line \d+, column a_um: .* is 1\.3\d* × the largest indentation radius .* "
+                         r"are both files in µm, and radii \(not diameters\)\?$", m) for m in messages), messages
+
+
+def test_radii_given_as_diameters_stop_unless_intended(tmp_path):
+    run = folder(tmp_path, "radii-as-diameters")
+    with pytest.raises(io.DataError) as err:
+        read(run)
+    one_line(err, r"friction\.csv: line \d+, column a_um: .* is 2\.0\d × the largest indentation radius .* radii "
+                  r"\(not diameters\)\?; if this range is intended, set check_plausibility: false$")
+    with pytest.warns(io.DataWarning, match=r"is 2\.0\d × the largest indentation radius"):
+        read(run, plausible=False)
 
 
 # ---- 3. friction data that the sliding fit cannot use ---------------------------------------------
@@ -354,6 +365,7 @@ def written(run):
     ("user-then-default-copy", r"^config: .*config\.yaml: line 12: key 'synthetic' is given twice"),
     ("loads-in-real-mode", r"^config: loads_mN = \[30, 120\] but the loads of inputs\.indentation are 30, 120, 480"),
     ("R-in-mm", r"^config: material\.R_m = 12\.7 m is outside the plausible range"),
+    ("radii-as-diameters", r"^input error: .*friction\.csv: line \d+, column a_um: .* radii \(not diameters\)\?"),
     ("one-row-friction", r"^input error: .*friction\.csv: load_mN=30 has 1 velocity"),
     ("decreasing-a", r"^input error: .*indentation\.csv: load_mN=120: a_um falls with t_s"),
     ("digit-group-underscore", r"^input error: .*indentation\.csv: line 7, column t_s: '1_0\.36532188' is not a finite"),
@@ -369,10 +381,10 @@ def test_the_workflow_stops_before_any_job(tmp_path, name, pattern):
 
 @pytest.mark.slow
 def test_the_workflow_prints_the_input_warning(tmp_path):
-    run = folder(tmp_path, "radii-as-diameters")
+    run = folder(tmp_path, "radii-other-calibration")
     p = snakemake(run, "-n")
     assert p.returncode == 0, p.stderr[-2000:]
-    assert re.search(r"^input warning: .*friction\.csv: line \d+, column a_um: .* are both files in µm\?$", p.stderr,
+    assert re.search(r"^input warning: .*friction\.csv: line \d+, column a_um: .* radii \(not diameters\)\?$", p.stderr,
                      re.M), p.stderr[-2000:]
     assert written(run) == []
 

@@ -35,8 +35,9 @@ order:
 
 Values that are legal but unusual issue a `DataWarning` instead: outside the warning range of
 `LIMITS`, rows sharing a load and time (or velocity), times restarting within a load (two runs),
-one load's first time `FIRST_TIME_RATIO` × the others' (in ms?), a sliding radius above the
-indentation plateau.
+one load's first time `FIRST_TIME_RATIO` × the others' (in ms?), a sliding radius above
+`MAX_SLIDING_A_OVER_A0` × the indentation plateau (above `IMPOSSIBLE_SLIDING_A_OVER_A0` ×: an error, radii given as
+diameters, that ``check_plausibility: false`` turns into a warning).
 
 Rule outputs that other rules read (the fit's ``per_load.csv`` and
 ``material.json``, the replicate rows) are read back through `read_result_csv`
@@ -94,6 +95,9 @@ ZETA_TOLERANCE = 0.1
 MAX_A_OVER_R = 0.1
 #: a sliding contact radius above this × the indentation plateau at its load is unusual (a warning).
 MAX_SLIDING_A_OVER_A0 = 1.2
+#: above this, beyond noise and calibration (the model's sliding contact is never larger than a0): an error
+#: (diameters for radii, another unit), unless check_plausibility is false.
+IMPOSSIBLE_SLIDING_A_OVER_A0 = 1.8
 #: a/R below this: the contact is implausibly small against the sphere (R in mm, or a in m?).
 MIN_A_OVER_R = 1e-4
 #: Ft/Fn below this on every row: friction 1000× below hydrogel films' (Ft in N?).
@@ -556,8 +560,13 @@ def read_inputs(indentation_path, friction_path, *, R: float, e0: float, plausib
     ratio = (fr["a_um"] / plateau.loc[fr["load_mN"]].to_numpy()).to_numpy()
     if (ratio > MAX_SLIDING_A_OVER_A0).any():
         i = int(np.argmax(ratio))
-        _warn(f"{friction_path}: line {fr.attrs['lines'][i]}, column a_um: {fmt(fr['a_um'].iloc[i])} is {ratio[i]:.3g} × the largest indentation "
-              f"radius at load_mN={fmt(fr['load_mN'].iloc[i])} (sliding shrinks the contact): are both files in µm?")
+        message = (f"{friction_path}: line {fr.attrs['lines'][i]}, column a_um: {fmt(fr['a_um'].iloc[i])} is "
+                   f"{ratio[i]:.3g} × the largest indentation radius at load_mN={fmt(fr['load_mN'].iloc[i])} (sliding "
+                   f"shrinks the contact): are both files in µm, and radii (not diameters)?")
+        if ratio[i] > IMPOSSIBLE_SLIDING_A_OVER_A0:
+            _implausible(plausible, message)
+        else:
+            _warn(message)
     depth = plateau**2 * 1e-12 / (2 * R)
     deep = depth[depth >= e0]
     if len(deep):
