@@ -23,7 +23,7 @@ properties:
   synthetic: {type: boolean}
   check_plausibility:
     description: >-
-      true: values that a hydrogel film would not give (data: Ft/Fn, a/R; fits: Ẽ, κ, δ∞/e0, a0/R; the friction
+      true: values that a hydrogel film would not give (data: Ft/Fn, a/R, friction radii against the plateau; fits: Ẽ, κ, δ∞/e0, a0/R; the friction
       data's ζ at the fitted Péclet numbers) stop the run with the likely unit mistake; false: they only warn
       (the range is intended)
     type: boolean
