@@ -122,3 +122,27 @@ def test_anti_aliased_rear_edge_is_measured_within_one_pixel(Fn, vbar):
         assert abs(m.a - s.a) < s.camera.pixel and abs(m.b - s.b) < s.camera.pixel, ((m.a - s.a) / s.camera.pixel,
                                                                                        (m.b - s.b) / s.camera.pixel)
         assert m.crescent
+
+
+@pytest.mark.parametrize("R, pixel_um, a_px, zeta", [
+    (49e-3, 2.0, 31, 0.98),   # a large sphere: the ring shift 2R h½ (px²) exceeds a²; b came out 0
+    (49e-3, 2.0, 31, 0.9),
+    (25.9e-3, 1.0, 40, 0.85),  # a 6 px crescent taken for a ring edge: b came out 34 px short
+    (25.9e-3, 1.0, 40, 0.97),
+    (25.9e-3, 2.0, 20, 0.85),
+])
+def test_a_crescent_inside_the_front_circle_is_not_taken_for_a_ring_edge(R, pixel_um, a_px, zeta):
+    """The rear crossing of a crescent lies inside the front circle (rb < a); a ring edge lies at
+    √(a² + 2R h½/pixel²) > a. The crossing is classed by the nearer of the two, so that a narrow
+    crescent on a small contact or under a large sphere is measured as the step it is."""
+    from poroslide.contact.branch import contact_at_zeta
+
+    pixel = pixel_um * 1e-6
+    c = contact_at_zeta(zeta)
+    a0 = a_px * pixel / float(c.abar)
+    scene = render(c, a0=a0, R=R, p0=1e5, camera=Camera(pixel=pixel, photons_full_scale=1e15, read_noise=0.0))
+    m = measure(scene.image, pixel, R)
+    if (1 - zeta) * a_px >= 2:  # a crescent of 2 px or more is seen as one (a sub-pixel one reads b ≈ a)
+        assert m.crescent
+    assert abs(m.b - scene.b) < 1.0 * pixel, (m.b - scene.b) / pixel
+    assert abs(m.a - scene.a) < 0.5 * pixel

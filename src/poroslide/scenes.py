@@ -270,7 +270,9 @@ def measure(image, pixel: float, R: float) -> Measurement:
         raise ValueError("image: no rear contact edge found along the sliding axis")
     rb = float(rb[0])
     ring_rb = np.sqrt(max(rb * rb - ring_shift, 0.0))
-    crescent = rb < a_px - 0.5 * (np.sqrt(a_px**2 + ring_shift) - a_px)
+    # a crescent's step lies inside the front circle (rb < a), a ring edge at √(a² + shift) > a: the nearer
+    # of the two decides (a threshold below a took narrow crescents, and any under a large sphere, for rings)
+    crescent = rb < a_px + 0.5 * (np.sqrt(a_px**2 + ring_shift) - a_px)
     b_px = rb if crescent else ring_rb
     return Measurement(a=a_px * pixel, b=b_px * pixel, zeta=b_px / a_px, n_edge_points=int(lead.sum()),
                        crescent=bool(crescent))
