@@ -16,7 +16,7 @@ import pytest
 import yaml
 
 from poroslide.pipeline.workflow import io
-from poroslide.pipeline.workflow.config import ConfigError, validate
+from poroslide.pipeline.workflow.config import ConfigError, merge, validate
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIGS = ROOT / "tests" / "configs"
@@ -76,14 +76,7 @@ def raises_one_line(tmp_path, exc_type, pattern, fn, *args, **kwargs):
 
 def merged(user):
     """workflow/config.yaml with `user` merged over it, as Snakemake merges --configfile."""
-    def update(d, u):
-        for k, v in u.items():
-            if isinstance(v, dict) and isinstance(d.get(k), dict):
-                update(d[k], v)
-            else:
-                d[k] = v
-        return d
-    return update(copy.deepcopy(DEFAULT), copy.deepcopy(user))
+    return merge(copy.deepcopy(DEFAULT), copy.deepcopy(user))
 
 
 # ---- CSV files on their own --------------------------------------------------------------------

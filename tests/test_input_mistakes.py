@@ -8,6 +8,7 @@ one line that says what is wrong, and that nothing was written. The unit cases c
 workflow runs; the slow ones run snakemake on the case's folder (``-s <clone>/Snakefile -d <folder>``).
 """
 
+import copy
 import os
 import re
 import shutil
@@ -25,7 +26,8 @@ import yaml
 from poroslide.fitting import fit_joint, fit_load
 from poroslide.pipeline.derived.analysis import fit_indentation_table, peclet_mismatch, peclet_table
 from poroslide.pipeline.workflow import io
-from poroslide.pipeline.workflow.config import ConfigError, check_data_loads, check_files, input_dirs, validate
+from poroslide.pipeline.workflow.config import (ConfigError, check_data_loads, check_files, input_dirs, merge,
+                                                validate)
 
 ROOT = Path(__file__).resolve().parents[1]
 MISTAKES = ROOT / "tests" / "data" / "mistakes"
@@ -61,12 +63,8 @@ def read(run, **kwargs):
 
 
 def merged(user):
-    def update(d, u):
-        for k, v in u.items():
-            update(d[k], v) if isinstance(v, dict) and isinstance(d.get(k), dict) else d.__setitem__(k, v)
-        return d
-    import copy
-    return update(copy.deepcopy(DEFAULT), copy.deepcopy(user))
+    """workflow/config.yaml with `user` merged over it, as Snakemake merges --configfile."""
+    return merge(copy.deepcopy(DEFAULT), copy.deepcopy(user))
 
 
 def test_the_clean_case_passes_every_check(tmp_path):
@@ -96,16 +94,6 @@ def test_a_warning_survives_a_caller_without_a_module_name(tmp_path):
     messages = [str(w.message) for w in caught if issubclass(w.category, io.DataWarning)]
     assert any(re.search(r"friction\.csv: line \d+, column a_um: .* is 1\.3\d* × the largest indentation radius .* "
                          r"are both files in µm, and radii \(not diameters\)\?$", m) for m in messages), messages
-
-
-def test_radii_given_as_diameters_stop_unless_intended(tmp_path):
-    run = folder(tmp_path, "radii-as-diameters")
-    with pytest.raises(io.DataError) as err:
-        read(run)
-    one_line(err, r"friction\.csv: line \d+, column a_um: .* is 2\.0\d × the largest indentation radius .* radii "
-                  r"\(not diameters\)\?; if this range is intended, set check_plausibility: false$")
-    with pytest.warns(io.DataWarning, match=r"is 2\.0\d × the largest indentation radius"):
-        read(run, plausible=False)
 
 
 # ---- 3. friction data that the sliding fit cannot use ---------------------------------------------
@@ -157,13 +145,21 @@ def test_the_workflow_defaults_have_no_key_twice():
 
 # ---- 5. unit mistakes that magnitudes show --------------------------------------------------------
 
-def test_friction_in_newton_stops_unless_intended(tmp_path):
-    run = folder(tmp_path, "Ft-in-N")
+@pytest.mark.parametrize("name, pattern, warning", [
+    ("Ft-in-N", r"friction\.csv: line \d+, column Ft_mN: every Ft/Fn is below 0\.001 .*Ft_mN in N\?.*"
+                r"check_plausibility: false$", r"every Ft/Fn is below 0\.001"),
+    ("radii-as-diameters", r"friction\.csv: line \d+, column a_um: .* is 2\.0\d × the largest indentation radius .* "
+                           r"radii \(not diameters\)\?; if this range is intended, set check_plausibility: false$",
+     r"is 2\.0\d × the largest indentation radius"),
+])
+def test_an_implausible_magnitude_stops_unless_intended(tmp_path, name, pattern, warning):
+    """Friction in N, radii given as diameters: a stop with the likely mistake; check_plausibility: false
+    (the range intended) turns it into a warning."""
+    run = folder(tmp_path, name)
     with pytest.raises(io.DataError) as err:
         read(run)
-    one_line(err, r"friction\.csv: line \d+, column Ft_mN: every Ft/Fn is below 0\.001 .*Ft_mN in N\?.*"
-                  r"check_plausibility: false$")
-    with pytest.warns(io.DataWarning, match=r"every Ft/Fn is below 0\.001"):
+    one_line(err, pattern)
+    with pytest.warns(io.DataWarning, match=warning):
         read(run, plausible=False)
 
 

@@ -21,8 +21,8 @@ from ..workflow import io
 from ..workflow.io import sha256
 
 #: The columns of the user's files and their units (data_synthetic/README.md).
-UNITS = {"indentation": {"load_mN": "mN", "t_s": "s", "a_um": "µm"},
-         "friction": {"load_mN": "mN", "v_mm_s": "mm/s", "Ft_mN": "mN", "a_um": "µm", "b_um": "µm"}}
+UNITS = {kind: {c: io.UNITS[c] for c in columns}
+         for kind, columns in (("indentation", io.INDENTATION_COLUMNS), ("friction", io.FRICTION_COLUMNS))}
 #: A Python warning as the jobs' logs print it: "<file>:<line>: <Category>Warning: <message>".
 _WARNING = re.compile(r"^(?P<where>\S+?):(?P<line>\d+): (?P<category>\w*Warning): (?P<message>.*)$")
 #: Log lines of the tools, not of the analysis (the notebook kernel's transport notice).

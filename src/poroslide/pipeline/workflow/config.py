@@ -374,11 +374,11 @@ def _check_synthetic_material(config):
                           f"small against R_m = {m.R!r} m (a0/R > {MAX_A0_OVER_R:g}); check the units of the material")
 
 
-def _merge(base: dict, over: dict) -> dict:
+def merge(base: dict, over: dict) -> dict:
     """`over` merged into `base` (in place) as Snakemake merges config files: nested keys one by one."""
     for k, v in over.items():
         if isinstance(v, dict) and isinstance(base.get(k), dict):
-            _merge(base[k], v)
+            merge(base[k], v)
         else:
             base[k] = v
     return base
@@ -400,8 +400,8 @@ def main(argv=None) -> int:
         check_files(files)
         user = {}
         for f in args.configfiles:
-            _merge(user, load_yaml(f) or {})
-        config = _merge(copy.deepcopy(load_yaml(files[0])), copy.deepcopy(user))
+            merge(user, load_yaml(f) or {})
+        config = merge(copy.deepcopy(load_yaml(files[0])), copy.deepcopy(user))
         validate(config, root / "workflow" / "schemas" / "config.schema.yaml", user=user,
                  input_dirs=input_dirs(args.configfiles))
     except ConfigError as err:

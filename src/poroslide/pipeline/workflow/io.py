@@ -70,6 +70,8 @@ from poroslide.errors import PoroslideWarning
 
 INDENTATION_COLUMNS = ("load_mN", "t_s", "a_um")
 FRICTION_COLUMNS = ("load_mN", "v_mm_s", "Ft_mN", "a_um", "b_um")
+#: The unit each column's name carries (a units row under the header gives them: ``mN,s,µm``).
+UNITS = {"load_mN": "mN", "t_s": "s", "a_um": "µm", "b_um": "µm", "v_mm_s": "mm/s", "Ft_mN": "mN"}
 #: Fewest indentation points per load (the fit has up to 3 parameters).
 MIN_POINTS_PER_LOAD = 5
 #: Fewest distinct velocities per friction load (the sliding fit's `poroslide.sliding_fit.MIN_POINTS`).
@@ -144,8 +146,6 @@ def _cell_hint(text: str, record) -> str:
         return f" (a digit-group underscore: write {t.replace('_', '')} if that is the number)"
     if "\u2212" in t or "\u2013" in t:
         return " (a typographic minus sign (U+2212 or U+2013): write -)"
-    if t.lower() in ("nan", "inf", "-inf", "+inf", "infinity", "-infinity"):
-        return ""
     return ""
 
 
@@ -186,8 +186,6 @@ def _delimiter_hint(header, text="") -> str:
     return ""
 
 
-#: the unit each column's name carries, for a units row under the header (``mN,s,µm``)
-_UNITS = {"load_mN": "mn", "t_s": "s", "a_um": "um", "b_um": "um", "v_mm_s": "mm/s", "Ft_mN": "mn"}
 
 
 def _unit(text: str) -> str:
@@ -252,10 +250,9 @@ def _units_row(path, n, rec, header, columns) -> bool:
     if not all(re.fullmatch(r"[a-z/]{1,5}", u or "") for u in units.values()):
         return False
     for c, u in units.items():
-        if u != _UNITS[c]:
+        if u != _unit(UNITS[c]):
             raise DataError(f"{path}: line {n}, column {c}: the units row gives {cells[c].strip()!r}, but {c} is in "
-                            f"{_UNITS[c].replace('u', 'µ').replace('mn', 'mN')}: convert the column (the values "
-                            f"are read as written)")
+                            f"{UNITS[c]}: convert the column (the values are read as written)")
     return True
 
 
@@ -370,7 +367,7 @@ def read_indentation(path) -> pd.DataFrame:
     if len(few):
         load = few.index[0]
         raise DataError(f"{path}: load_mN={fmt(load)} has {few.iloc[0]} point(s); at least {MIN_POINTS_PER_LOAD} are "
-                        f"needed{_per_row_loads_hint(counts.index.to_numpy(), load)}")
+                        f"needed")
     _check_creep(df, lines, path)
     _check_restarts(df, lines, path)
     _check_across_loads(df, lines, path)
@@ -414,10 +411,10 @@ def _check_restarts(df, lines, path):
         t = g["t_s"].to_numpy()
         back = np.flatnonzero(np.diff(t) < 0)
         if len(back) == 1 and t[back[0] + 1] <= t[: back[0] + 1].min() * 10:
-            at = g.index[back[0] + 1]
+            before, at = g.index[back[0]], g.index[back[0] + 1]
             _warn(f"{path}: line {lines[at]}: t_s restarts at {fmt(t[back[0] + 1])} at load_mN={fmt(load)} (after "
-                  f"{fmt(t[back[0]])} on line {lines[at - 1] if at > 0 else '?'}): two runs at one load? they are fitted "
-                  f"as one curve; give each run its own file or keep one")
+                  f"{fmt(t[back[0]])} on line {lines[before]}): two runs at one load? they are fitted as one curve; "
+                  f"give each run its own file or keep one")
 
 
 def _check_nominal_loads(df, lines, path):
@@ -425,24 +422,15 @@ def _check_nominal_loads(df, lines, path):
     loads = np.unique(df["load_mN"].to_numpy())
     close = np.flatnonzero(loads[1:] / loads[:-1] - 1 <= SAME_NOMINAL_LOAD)
     if len(close):
-        load = loads[close[0]]
-        near = loads[(loads >= load) & (loads <= load * (1 + SAME_NOMINAL_LOAD) ** 4)]
-        near = near[np.concatenate([[True], near[1:] / near[:-1] - 1 <= SAME_NOMINAL_LOAD])]
+        end = close[0] + 1  # the run of loads, each within SAME_NOMINAL_LOAD of the one before
+        while end + 1 < len(loads) and loads[end + 1] / loads[end] - 1 <= SAME_NOMINAL_LOAD:
+            end += 1
+        near = loads[close[0]:end + 1]
         rows = np.flatnonzero(np.isin(df["load_mN"].to_numpy(), near))
         raise DataError(f"{path}: lines {lines[rows[0]]} to {lines[rows[-1]]}, column load_mN: {len(near)} distinct "
                         f"loads lie within {SAME_NOMINAL_LOAD:.0%} of each other ({fmt(near.min())} to "
                         f"{fmt(near.max())}): loads measured on each row? rows are grouped into curves by their exact "
                         f"load: write the curve's nominal load on each of its rows")
-
-
-def _per_row_loads_hint(loads, load) -> str:
-    """A hint when `load` has neighbours within `SAME_NOMINAL_LOAD`: loads measured on each row."""
-    near = loads[np.abs(loads / load - 1) <= SAME_NOMINAL_LOAD]
-    if len(near) < 2:
-        return ""
-    return (f"; rows are grouped into curves by their exact load_mN, and {len(near)} distinct loads lie within "
-            f"{SAME_NOMINAL_LOAD:.0%} of it ({fmt(near.min())} to {fmt(near.max())}): loads measured on each row? "
-            f"write the curve's nominal load on each of its rows")
 
 
 def _check_creep(df, lines, path):
@@ -480,8 +468,7 @@ def _check_velocities(df, path):
     if len(few):
         load = few.index[0]
         raise DataError(f"{path}: load_mN={fmt(load)} has {few.iloc[0]} velocit{'y' if few.iloc[0] == 1 else 'ies'}; "
-                        f"the sliding fit needs at least {MIN_VELOCITIES_PER_LOAD} per load"
-                        f"{_per_row_loads_hint(velocities.index.to_numpy(), load)}")
+                        f"the sliding fit needs at least {MIN_VELOCITIES_PER_LOAD} per load")
 
 
 def read_friction(path, *, per_load: bool = True) -> pd.DataFrame:
