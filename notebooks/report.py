@@ -35,6 +35,7 @@ bench_baselines_csv = "results/benchmarks/baselines.csv"
 bench_fem_csv = "results/benchmarks/fem.csv"
 bench_fits_csv = "results/benchmarks/fits.csv"
 bench_sliding_fit_csv = "results/benchmarks/sliding_fit.csv"
+bench_radii_csv = "results/benchmarks/radii.csv"
 work_precision_png = "results/report/work_precision.png"
 coverage_png = "results/report/coverage.png"
 closure_png = "results/report/closure.png"
@@ -263,6 +264,37 @@ tables.for_people(fits, {"method": "method", "case": "data", "param": "velocitie
                   missing={"err_vc": "—", "err_kappa": "—"})
 
 # %% [markdown]
+# The sliding fit's radii are measured on contact images (`poroslide.scenes.measure`, a fit of the
+# image's forward model). Its accuracy over a grid of rear aspect ratios ζ, front radii a (pixels),
+# pixel sizes and cameras (noise-free: rounding only; the default camera over several noise draws),
+# with the crescent's grey fitted on each image or given (calibrated on resolved crescents, as the
+# synthetic friction data do): the largest |mean error| of a and of b on resolved crescents, the
+# largest error of a resolved b on crescents 1-3 px wide, the share of crescents unresolved (b then
+# a bound), and the time per image. Every case is in results/benchmarks/radii.csv.
+
+# %%
+radii = pd.read_csv(bench_radii_csv)
+ok = radii[(radii.size_rule != "fixed") & radii.skipped.isna() & (radii.n_ok > 0)]
+narrow = ok.crescent_px.between(1.0, 3.0)
+rows = []
+for (cam, grey), g in ok.groupby(["camera", "crescent_grey"]):
+    n = narrow.loc[g.index]
+    rows.append({"camera": cam, "crescent grey": grey, "cases": len(g), "images": int(g.n_ok.sum()),
+                 "max |bias a| (px)": g.bias_a_px.abs().max(),
+                 "max |bias b| resolved (px)": g.loc[g.crescent_px >= 1.0, "bias_b_resolved_px"].abs().max(),
+                 "max |err b| 1-3 px, resolved (px)": g.loc[n, "max_abs_err_b_resolved_px"].max(),
+                 "unresolved, 1-3 px": 1 - g.loc[n, "resolved_fraction"].mean(),
+                 "unresolved, < 1 px": 1 - g.loc[g.crescent_px < 1.0, "resolved_fraction"].mean(),
+                 "render (s/image)": g.time_render_s.median(), "measure (s/image)": g.time_measure_s.median()})
+radii_summary = pd.DataFrame(rows)
+print(f"{len(ok)} cases: ζ {ok.zeta.min():.3g} to {ok.zeta.max():.3g}, a {ok.a_px.min():g} to {ok.a_px.max():g} px, "
+      f"pixels {', '.join(f'{p:g}' for p in sorted(ok.pixel_um.unique()))} µm, R "
+      f"{', '.join(f'{r * 1e3:g}' for r in sorted(ok.R_m.unique()))} mm; images whose fringes reach the border "
+      f"(outside the measurement's conditions): {int((radii.size_rule == 'fixed').sum())} cases, "
+      f"{int(radii.error.notna().sum())} refused with their reason")
+tables.auto(radii_summary, digits=3)
+
+# %% [markdown]
 # The workflow's own cost. Every job of the DAG with its wall time in this run (Snakemake
 # `benchmark:` files; rule `rule_times`), and the critical path: the chain of dependent jobs with
 # the largest total time, which no number of cores can shorten. The report's own two rules run
@@ -332,8 +364,10 @@ Markdown(nbkit.closure_reading(closure, c, truth.get("alpha0", 0.0)))
 # load (`poroslide.sliding_fit`, on a Chebyshev interpolant of the branch) gives
 # Ẽ = 4Re0Fn/(πa0⁴) and κ = v_c a0/(4Ẽ); the joint fit shares Ẽ and κ across loads. The table
 # compares the two routes (ratio sliding/indentation, z-score of the difference of the logarithms),
-# then the coverage of the sliding fit over replicate noisy copies of one clean dataset at two noise
-# levels on a and b, then the paper's own friction peaks read as v_c (ratio = v_peak τ/a0).
+# then the coverage of the sliding fit over replicate datasets: noisy copies of one clean dataset
+# (radii = model + Gaussian noise, σ as listed) and datasets whose radii are measured on rendered
+# contact images (`poroslide.scenes.measure`, each image's standard errors weighting the fit) at the
+# listed camera noise levels; then the paper's own friction peaks read as v_c (ratio = v_peak τ/a0).
 
 # %%
 sliding_comparison = pd.read_csv(sliding_comparison_csv)
@@ -341,8 +375,8 @@ tables.auto(sliding_comparison, digits=3)
 
 # %%
 cov_s = pd.read_csv(sliding_coverage_csv)
-tables.auto(cov_s[["quantity", "load_mN", "noise_ab_um", "n", "bias_rel", "spread_rel", "mean_se_rel", "coverage_68",
-                   "coverage_68_se", "coverage_95", "coverage_95_se"]].replace({"quantity": datanote.NAMES}),
+tables.auto(cov_s[["quantity", "load_mN", "radii", "noise", "n", "bias_rel", "spread_rel", "mean_se_rel", "z_std",
+                   "coverage_68", "coverage_68_se", "coverage_95", "coverage_95_se"]].replace({"quantity": datanote.NAMES}),
             digits=3, missing={"load_mN": "joint"})
 
 # %%

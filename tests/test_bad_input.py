@@ -484,3 +484,43 @@ def test_paths_a_shell_would_mangle_reach_every_figure(other_run):
                             ("figS1_indentation", "indentation_csv", "indentation")):
         notebook = json.loads((cwd / f"results/notebooks/{name}.ipynb").read_text())
         assert notebook["metadata"]["papermill"]["parameters"][key] == names[kind]
+
+
+# ---- the radii's standard errors (optional friction columns) -----------------------------------
+
+def _with_se(text, a_se="0.05", b_se="0.06", corr=None, line=None, value=None):
+    """The friction file with columns a_se_um, b_se_um (and ab_corr), `value` in `line`'s first new cell."""
+    out = []
+    for n, row in enumerate(text.splitlines(), start=1):
+        if n == 1:
+            extra = ["a_se_um", "b_se_um"] + (["ab_corr"] if corr is not None else [])
+            extra = [c for c in extra if (c != "a_se_um" or a_se is not None) and (c != "b_se_um" or b_se is not None)]
+        else:
+            extra = [a_se, b_se] + ([corr] if corr is not None else [])
+            extra = [c for c in extra if c is not None]
+            if n == line:
+                extra[0] = value
+        out.append(",".join([row] + extra))
+    return "\n".join(out) + "\n"
+
+
+def test_radius_standard_errors_are_read_with_their_checks(tmp_path):
+    """a_se_um, b_se_um (and ab_corr) are optional: read when given, both or neither, > 0, below the
+    radius, a correlation within [-1, 1]; the sliding table then weights by them."""
+    df = io.read_friction(write(tmp_path, "ok.csv", _with_se(FRI, corr="0.4")))
+    assert list(df.columns[-3:]) == ["a_se_um", "b_se_um", "ab_corr"] and (df.ab_corr == 0.4).all()
+    assert "a_se_um" not in io.read_friction(write(tmp_path, "plain.csv", FRI)).columns
+    d = tmp_path / "bad"
+    d.mkdir()
+    raises_one_line(d, io.DataError, r"column a_se_um without b_se_um: give the standard errors of both",
+                    io.read_friction, write(tmp_path, "one.csv", _with_se(FRI, b_se=None)))
+    raises_one_line(d, io.DataError, r"line 3, column a_se_um: -0\.1 must be > 0",
+                    io.read_friction, write(tmp_path, "neg.csv", _with_se(FRI, line=3, value="-0.1")))
+    raises_one_line(d, io.DataError, r"line 2, column a_se_um: .* is not below a_um = .*is a_se_um in µm\?",
+                    io.read_friction, write(tmp_path, "big.csv", _with_se(FRI, line=2, value="5e4")))
+    raises_one_line(d, io.DataError, r"column ab_corr: 1\.5 is outside \[-1, 1\]",
+                    io.read_friction, write(tmp_path, "corr.csv", _with_se(FRI, corr="1.5")))
+    from poroslide.pipeline.derived.sliding import fit_sliding_table
+
+    table = fit_sliding_table(df, R=R, e0=E0)
+    assert table[table.success.astype(bool)].radius_se.astype(bool).all()

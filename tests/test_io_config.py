@@ -52,7 +52,9 @@ def test_validation_fills_in_the_schemas_defaults():
     validate(cfg, SCHEMA)
     assert cfg["inputs"] == {"indentation": None, "friction": None}
     assert cfg["cavitation_loads_mN"] == [] and cfg["model"]["branch_jobs"] == 1
-    assert cfg["sliding"] == {"friction": "circular", "noise_ab_um": [0.5, 2.0]}
+    assert cfg["sliding"] == {"friction": "circular", "noise_ab_um": [0.5, 2.0],
+                              "images": {"n": 40, "cameras": [{"photons_full_scale": 2.0e4, "read_noise": 4.0},
+                                                              {"photons_full_scale": 2.0e3, "read_noise": 12.0}]}}
     assert cfg["friction"]["near_vc"] == {"n": 0, "span": 3.0}
     nulls = {"load_mN": None, "v_mm_s": None}
     assert cfg["scenes"]["figures"] == {"cavitation": nulls, "contact_low": nulls, "contact_high": nulls,

@@ -182,17 +182,22 @@ def test_closure_reading_follows_the_table_both_ways():
         *_closure([0, 0.05, 0.1, 0.05, 0.01], [0, 0.3, 0.6, 0.8, 0.95], pe_start=1.0, zeta_start=1.0))
 
 
-def _sliding(ratio_joint, z_joint, ratios_load, z_load, cov95=0.95, bias=0.0, paper_ratios=(1.8, 5.1)):
+def _sliding(ratio_joint, z_joint, ratios_load, z_load, cov95=0.95, bias=0.0, paper_ratios=(1.8, 5.1),
+             share_se=0.001):
     import pandas as pd
 
     comparison = pd.DataFrame(
         [dict(fit="load", load_mN=L, quantity="kappa_m4_per_N_s", ratio=r, z=z)
          for L, r, z in zip((50.0, 200.0, 600.0), ratios_load, z_load)]
-        + [dict(fit="joint", load_mN=float("nan"), quantity="kappa_m4_per_N_s", ratio=ratio_joint, z=z_joint),
+        + [dict(fit="joint", load_mN=float("nan"), quantity="kappa_m4_per_N_s", ratio=ratio_joint, z=z_joint,
+                sliding=5.5e-18 * ratio_joint, sliding_se=5.5e-18 * ratio_joint * share_se, indentation=5.5e-18,
+                indentation_se=5.5e-18 * 0.004),
            dict(fit="joint", load_mN=float("nan"), quantity="E_tilde_Pa", ratio=1.003, z=1.9)])
-    coverage = pd.DataFrame([dict(quantity=q, load_mN=200.0, noise_ab_um=n, bias_rel=bias, bias_rel_se=0.001,
-                                  coverage_68=0.68, coverage_68_se=0.033, coverage_95=0.95, coverage_95_se=0.0147)
-                             for q in ("kappa_m4_per_N_s", "v_c_m_s") for n in (0.5, 2.0)])
+    coverage = pd.DataFrame([dict(quantity=q, load_mN=200.0, radii=n.split(",")[0], noise=n, bias_rel=bias,
+                                  bias_rel_se=0.001, coverage_68=0.68, coverage_68_se=0.033, coverage_95=0.95,
+                                  coverage_95_se=0.0147)
+                             for q in ("kappa_m4_per_N_s", "v_c_m_s")
+                             for n in ("model + noise, σ = 0.5 µm", "images, 20000 photons, read noise 4")])
     coverage.loc[0, "coverage_95"] = cov95  # κ at 200 mN with 0.5 µm noise
     paper = pd.DataFrame(dict(ratio=list(paper_ratios)))
     return comparison, coverage, paper
@@ -201,23 +206,31 @@ def _sliding(ratio_joint, z_joint, ratios_load, z_load, cov95=0.95, bias=0.0, pa
 def test_sliding_reading_follows_the_tables_both_ways():
     from poroslide.pipeline.figures import nbkit
 
-    # this run's numbers: sliding κ low by 1.7 %, z −4.3, one coverage outside 3 SE, the paper's κ 1.8–5.1×
+    # sliding κ low by 1.7 %, z −4.3, one coverage outside 3 SE, the paper's κ 1.8–5.1×
     text = nbkit.sliding_reading(*_sliding(0.9831, -4.33, (0.9774, 0.9826, 0.9852), (-2.39, -2.20, -2.94),
                                            cov95=0.905), radii="scenes")
-    assert "is unbiased (every bias within 3 SE)" in text
-    assert "in 7 of 8 cases" in text and "κ at 200 mN with 0.5 µm noise, ±2 SE: 0.905 against 0.954" in text
+    assert "with radii drawn as model + Gaussian noise the sliding fit is unbiased (every bias within 3 SE)" in text
+    assert "in 3 of 4 cases" in text
+    assert "κ at 200 mN, model + noise, σ = 0.5 µm, ±2 SE: 0.905 against 0.954" in text
+    assert ("with radii measured on rendered contact images (1 camera noise level, each image's standard errors "
+            "in the fit) the sliding fit is unbiased") in text
     assert "measures a and b on rendered contact images" in text
     assert "low by 1.7 % in the joint fit and by 1.5 % to 2.3 % per load" in text
-    assert "exceeds 2 (z = −4.3 for the joint κ, −2.9 to −2.2 per load)" in text
+    assert "exceeds 2 (z = −4.3 for the joint κ, −2.9 to −2.2 per load)" in text and "not consistent" in text
+    # the measurement's share: sliding SE 0.1 % against indentation 0.4 %: 1/17 of the variance
+    assert "makes 5.9 % of the variance of the difference" in text and "indentation fit dominates" in text
     assert "1.8 to 5.1 times the indentation κ: that is the paper's own inconsistency" in text
     # the other way round: agreement, nominal coverage, a bias, radii from noise, the paper's κ close to indentation
     text = nbkit.sliding_reading(*_sliding(1.004, 0.8, (1.01, 0.998, 1.003), (1.1, -0.3, 0.5), bias=0.01,
-                                           paper_ratios=(0.9, 1.2)), radii="noise")
-    assert "is biased in 4 of 4 cases" in text and "κ at 200 mN with 2 µm noise, +1.0 %" in text
+                                           paper_ratios=(0.9, 1.2), share_se=0.008), radii="noise")
+    assert "is biased in 2 of 2 cases" in text and "κ at 200 mN, images, 20000 photons, read noise 4, +1.0 %" in text
     assert "cover at the nominal rates (within 3 binomial SE)" in text
-    assert "This run draws a and b as model + noise too: the sliding κ comes out high by 0.4 % in the joint fit, " \
-        "and it agrees with the indentation κ within 2 SE (z = 0.8 for the joint κ, −0.3 to 1.1 per load)" in text
-    assert "exceeds" not in text and "systematic error" not in text
+    assert "This run draws a and b as model + noise: the sliding κ comes out high by 0.4 % in the joint fit, " \
+        "and it is consistent with the indentation κ within 2 SE (z = 0.8 for the joint κ, −0.3 to 1.1 per load)" in text
+    assert "makes 80.0 % of the variance" in text and "contact-shape measurement dominates" in text
+    tiny = nbkit.sliding_reading(*_sliding(1.004, 0.8, (1.01, 0.998, 1.003), (1.1, -0.3, 0.5), share_se=1e-5))
+    assert "makes less than 0.1 % of the variance" in tiny
+    assert "exceeds" not in text and "not consistent" not in text
     assert "0.9 to 1.2 times the indentation κ, within a factor 1.5 of it" in text and "inconsistency" not in text
     mixed = nbkit.sliding_reading(*_sliding(1.004, 0.8, (1.01, 0.998, 1.003), (1.1, -0.3, 0.5), paper_ratios=(1.2, 3)))
     assert "within a factor 1.5 of it for some readings of the peaks, not for others" in mixed

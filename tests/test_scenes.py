@@ -21,14 +21,14 @@ def scene(Fn, v, seed=0, cav=None, camera=Camera()):
 
 @pytest.mark.parametrize("Fn", [0.05, 0.2, 0.6])
 @pytest.mark.parametrize("v", [1e-6, 2e-5, 1e-4, 1e-3])
-def test_measurement_recovers_a_and_b_within_one_pixel(Fn, v):
+def test_measurement_recovers_a_and_b_within_a_twentieth_of_a_pixel(Fn, v):
     for seed in range(3):
         c, s = scene(Fn, v, seed)
         m = measure(s.image, s.camera.pixel, R)
         px = s.camera.pixel
-        assert abs(m.a - s.a) < px, (m.a - s.a) / px
-        assert abs(m.b - s.b) < px, (m.b - s.b) / px
-        assert m.crescent == (c.zeta < 0.999)
+        assert abs(m.a - s.a) < 0.05 * px, (m.a - s.a) / px
+        assert abs(m.b - s.b) < (0.05 * px if m.b_resolved else m.a - m.b_min), (m.b - s.b) / px
+        assert m.crescent == ((s.a - s.b) / px > 1.5) or not m.b_resolved
 
 
 def test_image_format_and_determinism():
@@ -83,44 +83,182 @@ def test_cavity_appears_only_below_the_threshold():
 
 def test_measure_rejects_an_image_without_contact():
     flat = np.full((600, 600), 1500, dtype=np.uint16)
-    with pytest.raises(ValueError, match="no dark contact region"):
+    with pytest.raises(ValueError, match=r"no dark contact region .*does not stand out of the noise"):
         measure(flat, 2e-6, R)
     with pytest.raises(ValueError, match=r"^pixel must be finite and > 0"):
         measure(scene(0.2, 1e-6)[1].image, -1.0, R)
 
 
-def test_supersampled_edge_pixels_are_the_mean_over_the_pixel():
-    """Where the anti-aliased image differs from the pixel-centre one (the crescent's and the cavity's
-    edges), each pixel equals the block mean of a 4× finer pixel-centre image: the 4 × 4 subsamples
-    of a pixel are the centres of the finer pixels. Noise-free camera (12-bit rounding only)."""
-    quiet = dict(photons_full_scale=1e12, read_noise=0.0)
-    coarse, fine = Camera(size=150, pixel=8e-6, **quiet), Camera(size=600, pixel=2e-6, **quiet)
-    sc = static_scales(Fn=1.0, **PAPER)
-    c = poroslide.contact_at_velocity(5e-5 / float(sc.v_c))  # paper Fig. 3: crescent and cavity
-    shot = lambda cam, k: render(c, a0=float(sc.a0), R=R, p0=float(sc.p0), camera=cam,  # noqa: E731
-                                 cavitation_pressure=6.0e6, supersample=k)
-    img, centre = shot(coarse, 4).image.astype(float), shot(coarse, 1).image.astype(float)
-    block = shot(fine, 1).image.astype(float).reshape(150, 4, 150, 4).mean(axis=(1, 3))
-    edge = np.abs(img - centre) > 2  # (elsewhere they differ by the rounding of the noise only)
-    assert shot(coarse, 4).cavity and edge.sum() > 50
-    assert np.abs(img - block)[edge].max() <= 1.0
-    assert np.abs(centre - block)[edge].mean() > 100 * max(np.abs(img - block)[edge].mean(), 0.01)
-    # intermediate greys between the dark contact and the crescent: the edge is no longer a stair
-    crescent_grey = 4095 * float(fringe_intensity(60e-9))
-    assert ((img > 0.2 * crescent_grey) & (img < 0.8 * crescent_grey) & edge).sum() > 10
+def test_pixel_areas_are_exact():
+    """The closed-form areas of a unit pixel inside a disk, and of the crescent (inside the circle,
+    x < 0, outside the half-ellipse), against 400 × 400 points per pixel (their own error ≤ ~1/400 of
+    the edge length), and the crescent's total area against π a (a − b)/2 to rounding."""
+    from poroslide.scenes import _disk_in_rect, crescent_area
+
+    rng = np.random.default_rng(11)
+    t = (np.arange(400) + 0.5) / 400 - 0.5
+    for rho in (0.7, 3.3, 41.0):
+        X, Y = rng.uniform(-rho - 1, rho + 1, (2, 60))
+        exact = _disk_in_rect(X - 0.5, X + 0.5, Y - 0.5, Y + 0.5, rho)
+        brute = [((x + t[:, None]) ** 2 + (y + t[None, :]) ** 2 < rho * rho).mean() for x, y in zip(X, Y)]
+        assert np.abs(exact - brute).max() < 4e-3
+    a, b = 30.3, 22.7
+    X, Y = np.meshgrid(np.arange(-35, 5) + 0.5, np.arange(-35, 35) + 0.5, indexing="ij")
+    A = crescent_area(X, Y, a, b)
+    assert A.sum() == pytest.approx(np.pi * a * (a - b) / 2, rel=1e-11)
+    k = (A > 0) & (A < 1)  # pixels an edge crosses
+    s = (np.arange(100) + 0.5) / 100 - 0.5
+    xs, ys = X[k][:, None, None] + s[:, None], Y[k][:, None, None] + s[None, :]
+    inside = (xs**2 + ys**2 < a * a) & (xs < 0) & ((xs / b) ** 2 + (ys / a) ** 2 > 1)
+    assert np.abs(A[k] - inside.mean(axis=(1, 2))).max() < 0.02
+
+
+def test_fringe_quadrature_is_converged():
+    """`fringe_orders` gives the fringes' pixel means to 5e-5 of the far-field grey against 40 × 40
+    Gauss points, at the contact edge (the kink of the gap) and away from it, for pixels of 0.5-2 µm
+    and spheres of 5-50 mm."""
+    from poroslide.scenes import _fringe_mean, fringe_orders
+
+    for a, R, pixel in [(300, 25.9e-3, 1e-6), (20, 25.9e-3, 2e-6), (150, 5e-3, 1e-6), (60, 50e-3, 2e-6),
+                        (200, 25.9e-3, 0.5e-6), (100, 25.9e-3, 2e-6), (50, 5e-3, 2e-6)]:
+        q = pixel**2 / (2 * R)
+        X, Y = np.meshgrid(np.arange(a - 3, a + 60) + 0.37, np.arange(-40, 40, 3) + 0.21, indexing="ij")
+        X, Y = X.ravel(), Y.ravel()
+        ref = _fringe_mean(X, Y, a, q, 40)[0]
+        n = fringe_orders(np.hypot(X, Y), a, q)
+        got = np.empty_like(ref)
+        for k in np.unique(n):
+            sel = n == k
+            got[sel] = _fringe_mean(X[sel], Y[sel], a, q, int(k))[0]
+        assert np.abs(got - ref).max() < 5e-5, (a, R, pixel)
+
+
+def test_rendered_pixels_are_the_pixel_means_of_the_scene():
+    """A noise-free rendered image against the scene sampled at 48 × 48 points per pixel (regions by
+    point, fringes by point): each pixel agrees to the brute force's own error, and the rear edge on the
+    sliding axis (its crescent's integrated grey over its grey) sits where the brute force puts it
+    to 0.02 px."""
+    from poroslide.contact.branch import contact_at_zeta
+    from poroslide.scenes import _fringe, mean_intensity
+
+    c = contact_at_zeta(0.8)
+    pixel, R, size = 4e-6, 25.9e-3, 96
+    a_px = 31.37
+    cam = Camera(size=size, pixel=pixel, photons_full_scale=1e15, read_noise=0.0)
+    q = pixel**2 / (2 * R)
+    g = float(_fringe(60e-9))
+    centres = np.arange(size) - (size - 1) / 2
+    rows = np.arange(int(size / 2 - a_px - 4), size // 2)  # the rear half of the sliding axis
+    X, Y = np.meshgrid(centres[rows], centres[size // 2 - 3: size // 2 + 3], indexing="ij")
+    exact = mean_intensity(X, Y, a_px, c.zeta * a_px, q, g)
+    s = (np.arange(48) + 0.5) / 48 - 0.5
+    x, y = X[..., None, None] + s[:, None], Y[..., None, None] + s[None, :]
+    r2 = x * x + y * y
+    contact = (r2 < a_px**2) & ((x >= 0) | ((x / (c.zeta * a_px)) ** 2 + (y / a_px) ** 2 <= 1))
+    crescent = (r2 < a_px**2) & ~contact
+    point = np.where(crescent, g, np.where(contact, 0.0, _fringe(np.maximum((r2 - a_px**2) * q, 0.0))))
+    brute = point.mean(axis=(-1, -2))
+    assert np.abs(exact - brute).max() < 2.5 * g / 48  # a straight edge through a pixel: ≤ 1/48 per sample row
+    inner = X[:, 0] > -c.zeta * a_px - 2  # contact to crescent: the rows about the rear edge
+    edge_exact = exact[inner].sum(axis=0) / g
+    edge_brute = brute[inner].sum(axis=0) / g
+    assert np.abs(edge_exact - edge_brute).max() < 0.02
+    img = render(c, a0=a_px * pixel / float(c.abar), R=R, p0=1e5, camera=cam).image.astype(float)
+    grey = 4095 * cam.background * cam.contrast
+    assert np.abs(img[rows][:, size // 2 - 3: size // 2 + 3] - grey * exact).max() <= 0.5 + 1e-9  # rounding only
+
+
+QUIET = dict(photons_full_scale=1e15, read_noise=0.0)
+
+
+def _zeta_scene(zeta, a_px, pixel, camera_kw, seed=0, R=R):
+    from poroslide.contact.branch import contact_at_zeta
+
+    c = poroslide.contact_at_velocity(0.5) if zeta >= 1 else contact_at_zeta(zeta)
+    size = 600 if a_px < 200 else 800
+    cam = Camera(size=size, pixel=pixel, **camera_kw)
+    return render(c, a0=a_px * pixel / float(c.abar), R=R, p0=1e5, camera=cam, seed=seed)
+
+
+@pytest.mark.parametrize("zeta, a_px, pixel_um", [
+    (1.0, 50, 2.0), (0.99, 150, 2.0), (0.9, 100, 2.0), (0.7, 200, 1.0), (0.5, 150, 4.0), (0.46, 25, 2.0),
+    (0.93, 20, 2.0), (0.8, 60, 0.5), (0.6, 250, 1.0),
+])
+def test_measure_is_unbiased_on_noise_free_images(zeta, a_px, pixel_um):
+    """|a − a_true| and |b − b_true| ≤ 0.05 px (resolved crescents) on noise-free images: the fit of
+    the image's forward model has no bias of its own."""
+    pixel = pixel_um * 1e-6
+    s = _zeta_scene(zeta, a_px, pixel, QUIET)
+    m = measure(s.image, pixel, R, crescent_grey=None)
+    assert m.converged and abs(m.a - s.a) / pixel <= 0.05
+    if m.b_resolved:
+        assert abs(m.b - s.b) / pixel <= 0.05
+    if (s.a - s.b) / pixel >= 1.5:  # a crescent wider than a pixel row shows its own grey
+        assert m.b_resolved and m.crescent
+
+
+@pytest.mark.parametrize("zeta, a_px", [(0.95, 20), (0.97, 50), (0.98, 100), (0.96, 40), (0.985, 100), (0.99, 150)])
+def test_narrow_crescents_are_measured_or_flagged(zeta, a_px):
+    """Crescents 1-3 px wide on the axis: b within 0.3 px when resolved; unresolved, its bound
+    [b_min, a] holds the truth. With the crescent's grey given (calibrated on wide crescents), b is
+    resolved within 0.3 px. Default camera, 3 seeds."""
+    from poroslide.scenes import _fringe
+
+    pixel = 2e-6
+    for seed in range(3):
+        s = _zeta_scene(zeta, a_px, pixel, {}, seed=seed)
+        m = measure(s.image, pixel, R)
+        if m.b_resolved:
+            assert abs(m.b - s.b) / pixel < 0.3, ((m.b - s.b) / pixel, m)
+        else:
+            assert m.b_min - 2 * m.a_se <= s.b <= m.a + 2 * m.a_se
+        g = measure(s.image, pixel, R, crescent_grey=float(_fringe(60e-9)))
+        assert g.b_resolved and abs(g.b - s.b) / pixel < 0.3
+
+
+def test_standard_errors_follow_the_scatter():
+    """Over 24 noise draws of one scene, at the default and a dim camera: the mean error is within 4
+    of its SEs (|bias| ≤ 0.01 px), and the spread of the errors matches the reported standard errors
+    within 35 %."""
+    from poroslide.contact.branch import contact_at_zeta
+    from poroslide.scenes import _fringe, expose, intensity
+
+    c = contact_at_zeta(0.8)
+    pixel = 2e-6
+    for kw in ({}, dict(photons_full_scale=2e3, read_noise=12.0)):
+        cam = Camera(pixel=pixel, **kw)
+        clean = intensity(c, a0=80 * pixel / float(c.abar), R=R, p0=1e5, camera=cam)
+        m = [(measure(expose(*clean, cam, seed).image, pixel, R, crescent_grey=float(_fringe(60e-9))))
+             for seed in range(24)]
+        for got, true, se in (([x.a for x in m], clean[1], [x.a_se for x in m]),
+                              ([x.b for x in m], clean[2], [x.b_se for x in m])):
+            err = (np.array(got) - true) / pixel
+            se = np.array(se) / pixel
+            assert abs(err.mean()) <= max(4 * err.std(ddof=1) / np.sqrt(len(err)), 0.01)
+            assert 0.65 < err.std(ddof=1) / se.mean() < 1.35, (err.std(ddof=1), se.mean())
+
+
+def test_a_dim_low_contrast_contact_is_measured_not_refused():
+    """200 photons at full scale and read noise 40: the border's noise is a tenth of the contrast;
+    the contact is plain to the eye, and measured with a larger standard error."""
+    pixel = 2e-6
+    s = _zeta_scene(0.8, 80, pixel, dict(photons_full_scale=200, read_noise=40.0), seed=3)
+    m = measure(s.image, pixel, R)
+    quiet = measure(_zeta_scene(0.8, 80, pixel, {}, seed=3).image, pixel, R)
+    assert abs(m.a - s.a) < 4 * m.a_se + 0.05 * pixel and m.a_se > 3 * quiet.a_se
 
 
 @pytest.mark.parametrize("Fn", [0.05, 0.6])
 @pytest.mark.parametrize("vbar", [3**0.5, 3.0, 30.0])
-def test_anti_aliased_rear_edge_is_measured_within_one_pixel(Fn, vbar):
+def test_rear_edge_near_the_friction_peak_is_measured_within_a_twentieth_of_a_pixel(Fn, vbar):
     """Near the friction peak (the data's extra velocities, v/v_c = √3, 3) and far above it."""
     sc = static_scales(Fn=Fn, **PAPER)
     c = poroslide.contact_at_velocity(vbar)
     for seed in range(2):
         s = render(c, a0=float(sc.a0), R=R, p0=float(sc.p0), seed=seed)
         m = measure(s.image, s.camera.pixel, R)
-        assert abs(m.a - s.a) < s.camera.pixel and abs(m.b - s.b) < s.camera.pixel, ((m.a - s.a) / s.camera.pixel,
-                                                                                       (m.b - s.b) / s.camera.pixel)
+        assert abs(m.a - s.a) < 0.05 * s.camera.pixel and abs(m.b - s.b) < 0.05 * s.camera.pixel, (
+            (m.a - s.a) / s.camera.pixel, (m.b - s.b) / s.camera.pixel)
         assert m.crescent
 
 
@@ -142,7 +280,10 @@ def test_a_crescent_inside_the_front_circle_is_not_taken_for_a_ring_edge(R, pixe
     a0 = a_px * pixel / float(c.abar)
     scene = render(c, a0=a0, R=R, p0=1e5, camera=Camera(pixel=pixel, photons_full_scale=1e15, read_noise=0.0))
     m = measure(scene.image, pixel, R)
-    if (1 - zeta) * a_px >= 2:  # a crescent of 2 px or more is seen as one (a sub-pixel one reads b ≈ a)
-        assert m.crescent
-    assert abs(m.b - scene.b) < 1.0 * pixel, (m.b - scene.b) / pixel
-    assert abs(m.a - scene.a) < 0.5 * pixel
+    if (1 - zeta) * a_px >= 2:  # a crescent of 2 px or more is seen as one
+        assert m.crescent and m.b_resolved
+    if m.b_resolved:
+        assert abs(m.b - scene.b) < 0.05 * pixel, (m.b - scene.b) / pixel
+    else:
+        assert m.b_min <= scene.b <= m.a
+    assert abs(m.a - scene.a) < 0.05 * pixel

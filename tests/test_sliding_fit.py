@@ -460,3 +460,69 @@ def test_paper_table_reads_the_peaks_as_vc():
     # largest point lies within one grid step (in ln v̄) of the maximum of the same interpolant
     v = np.geomspace(1.0, 10.0, 2001)
     assert abs(np.log(v[np.argmax(branch()(v).shear)] / model.iloc[0])) <= np.log(v[1] / v[0])
+
+
+# ---- the radii's own standard errors ------------------------------------------------------
+
+def test_given_standard_errors_weight_the_fit_and_set_its_scale(clean):
+    """With a_se, b_se given the fit is weighted least squares with known variances: scaling every SE by
+    2 leaves the estimates and doubles their SEs (a fitted common σ would absorb the scale), and
+    chi2_ab is the reduced χ² against them (1/4 with SEs twice the noise)."""
+    rng = np.random.default_rng(3)
+    Fn, v, a, b, Ft = noisy(clean, 1, rng, 0.5e-6)
+    se = np.full(len(v), 0.5e-6)
+    one = fit_sliding(v, a, b, R=MATERIAL.R, e0=MATERIAL.e0, Fn=Fn, a_se=se, b_se=se)
+    two = fit_sliding(v, a, b, R=MATERIAL.R, e0=MATERIAL.e0, Fn=Fn, a_se=2 * se, b_se=2 * se)
+    free = fit_sliding(v, a, b, R=MATERIAL.R, e0=MATERIAL.e0, Fn=Fn)
+    assert one.radius_se and not free.radius_se
+    assert two.v_c == pytest.approx(one.v_c, rel=1e-9) and two.a0 == pytest.approx(one.a0, rel=1e-9)
+    assert two.v_c_se == pytest.approx(2 * one.v_c_se, rel=1e-6) and two.kappa_se == pytest.approx(2 * one.kappa_se,
+                                                                                                    rel=1e-6)
+    assert two.chi2_ab == pytest.approx(one.chi2_ab / 4, rel=1e-9)
+    # equal SEs: the same estimates as the unweighted fit; its SEs are those scaled by √chi2
+    assert one.v_c == pytest.approx(free.v_c, rel=1e-7)
+    assert free.v_c_se == pytest.approx(one.v_c_se * np.sqrt(one.chi2_ab), rel=1e-3)
+
+
+@pytest.mark.slow
+def test_correlated_radius_errors_are_calibrated(clean):
+    """Radii with per-point SEs (varying by 4×) and a-b error correlation ρ = 0.8, as an image gives
+    them: given ab_corr the ±1 SE, ±2 SE intervals of the joint κ and Ẽ cover at the nominal rates
+    over 200 replicates; ignoring ρ they do not for Ẽ (a0 rests on a and b together)."""
+    rng = np.random.default_rng(23)
+    rho, n_rep = 0.8, 200
+    z = {"kappa": [], "E": [], "E_no_rho": []}
+    for _ in range(n_rep):
+        data, radius_se, radius_se0 = [], [], []
+        for k in range(len(LOADS)):
+            Fn, v, a, b, Ft = load_data(clean, k)
+            s = np.geomspace(0.2e-6, 0.8e-6, len(v))
+            e1, e2 = rng.standard_normal((2, len(v)))
+            da, db = s * e1, s * (rho * e1 + np.sqrt(1 - rho**2) * e2)
+            data.append((Fn, v, a + da, b + db))
+            radius_se.append((s, s, np.full(len(v), rho)))
+            radius_se0.append((s, s))
+        j = fit_sliding_joint(data, R=MATERIAL.R, e0=MATERIAL.e0, radius_se=radius_se)
+        j0 = fit_sliding_joint(data, R=MATERIAL.R, e0=MATERIAL.e0, radius_se=radius_se0)
+        z["kappa"].append(np.log(j.kappa / MATERIAL.kappa) / (j.kappa_se / j.kappa))
+        z["E"].append(np.log(j.E_tilde / MATERIAL.E_tilde) / (j.E_tilde_se / j.E_tilde))
+        z["E_no_rho"].append(np.log(j0.E_tilde / MATERIAL.E_tilde) / (j0.E_tilde_se / j0.E_tilde))
+    for key in ("kappa", "E"):
+        zz = np.abs(z[key])
+        assert within_binomial(np.sum(zz <= 1), n_rep, 0.6827), (key, np.mean(zz <= 1))
+        assert within_binomial(np.sum(zz <= 2), n_rep, 0.9545), (key, np.mean(zz <= 2))
+    assert not within_binomial(np.sum(np.abs(z["E_no_rho"]) <= 1), n_rep, 0.6827)
+
+
+def test_standard_error_arguments_are_checked(clean):
+    Fn, v, a, b, Ft = load_data(clean, 1)
+    se = np.full(len(v), 1e-7)
+    with pytest.raises(ValueError, match="give both a_se and b_se"):
+        fit_sliding(v, a, b, R=MATERIAL.R, e0=MATERIAL.e0, Fn=Fn, a_se=se)
+    with pytest.raises(ValueError, match="ab_corr needs a_se and b_se"):
+        fit_sliding(v, a, b, R=MATERIAL.R, e0=MATERIAL.e0, Fn=Fn, ab_corr=np.zeros(len(v)))
+    with pytest.raises(ValueError, match=r"ab_corr must lie in \[-1, 1\]"):
+        fit_sliding(v, a, b, R=MATERIAL.R, e0=MATERIAL.e0, Fn=Fn, a_se=se, b_se=se, ab_corr=np.full(len(v), 1.5))
+    data = [load_data(clean, k, with_friction=False) for k in range(len(LOADS))]
+    with pytest.raises(ValueError, match="one \\(a_se, b_se\\) per load"):
+        fit_sliding_joint(data, R=MATERIAL.R, e0=MATERIAL.e0, radius_se=[(se, se)])

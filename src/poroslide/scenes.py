@@ -16,9 +16,11 @@ Only what the image needs is modelled:
   thickness `crescent_gap`, hence a grey band;
 - where the pore pressure p = p0 p̄ falls below −`cavitation_pressure`, a
   cavity (bright, the strong reflection of a vapour pocket);
-- a pixel records the mean intensity over its area where it straddles two of
-  these regions (4 × 4 supersampling of those pixels only), so the crescent's
-  and the cavity's edges are anti-aliased as a camera's are;
+- a pixel records the mean intensity over its area, as a camera's does: the
+  areas of the contact and the crescent in each pixel are exact (closed forms
+  for a rectangle cut by a circle and by a half-ellipse), the fringes are
+  integrated by Gauss-Legendre quadrature (`fringe_orders`: converged to 5e-5
+  of the far-field grey), the cavity's edge by supersampling;
 - camera noise: shot noise of `photons_full_scale` photons at full scale,
   Gaussian read noise, and 12-bit quantization.
 
@@ -27,12 +29,17 @@ the sphere's leading edge (model x > 0) is at the bottom of the image: model
 +x is image row +; model +y is image column +.
 
 `measure` recovers a (across the sliding direction) and b (from the front arc's
-centre to the rear edge along it; ζ = b/a) from an image, as the experiment does.
+centre to the rear edge along it; ζ = b/a) from an image by fitting this
+forward model to the pixels of the leading edge and of the rear edge on the
+axis (weighted Gauss-Newton, with the image's own noise model), with a
+standard error for each radius; a crescent too narrow to show its grey is
+flagged unresolved (b then a bound), unless that grey is given.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -52,7 +59,7 @@ CONTACT, CRESCENT, FREE, CAVITY = 0, 1, 2, 3
 CAVITY_INTENSITY = 0.95
 #: Beyond this gap the fringe term e^{−(h/h_c)²} < 1e-21 and the intensity is the far-field grey
 #: background·contrast to the last bit (`render` evaluates the fringes only nearer).
-FADED_GAP = 7 * COHERENCE
+FADED_GAP = 5 * COHERENCE
 
 
 @dataclass(frozen=True)
@@ -95,6 +102,11 @@ def render(contact, *, a0: float, R: float, p0: float, camera: Camera = Camera()
            cavitation_pressure: float | None = None, seed: int = 0, supersample: int = SUPERSAMPLE) -> Scene:
     """Render the steady contact `contact` (a ContactResult) at scale a0 [m], sphere R [m].
 
+    Each pixel records the mean intensity over its area (`mean_intensity`): the areas of the
+    contact and of the crescent in the pixel are exact (closed forms for a rectangle cut by the
+    circle and the half-ellipse of the domain), the free gap's fringes are integrated by
+    Gauss-Legendre quadrature. Then the camera's noise (`Camera`).
+
     Parameters
     ----------
     a0, R, p0 : float
@@ -106,30 +118,165 @@ def render(contact, *, a0: float, R: float, p0: float, camera: Camera = Camera()
     seed : int
         Camera noise seed.
     supersample : int
-        A pixel records the mean intensity over its area: where its 3 × 3 neighbourhood spans
-        more than one region (contact, crescent, cavity, free gap), the intensity is averaged over
-        supersample × supersample points of the pixel (anti-aliased edges of the crescent and the
-        cavity); elsewhere the pixel centre's value is used. 1: pixel centres only.
+        The cavity's area in a pixel that its edge crosses is the fraction of supersample ×
+        supersample points of the pixel where p < −cavitation_pressure (the cavity is drawn, not
+        measured). 1: pixel centres only.
     """
+    I, a, b, cavity = intensity(contact, a0=a0, R=R, p0=p0, camera=camera, crescent_gap=crescent_gap,
+                                cavitation_pressure=cavitation_pressure, supersample=supersample)
+    return expose(I, a, b, cavity, camera, seed)
+
+
+def intensity(contact, *, a0: float, R: float, p0: float, camera: Camera = Camera(), crescent_gap: float = 60e-9,
+              cavitation_pressure: float | None = None, supersample: int = SUPERSAMPLE):
+    """The noise-free image of `render` (intensity, fraction of full scale, per pixel) and the truth
+    (a, b [m], cavity): `expose` draws the camera's noise on it, e.g. for many noise draws of one scene."""
     a0 = _checks.positive_scalar("a0", a0)
     R = _checks.positive_scalar("R", R)
     p0 = _checks.positive_scalar("p0", p0)
+    crescent_gap = _checks.positive_scalar("crescent_gap", crescent_gap)
     if not (isinstance(supersample, (int, np.integer)) and supersample >= 1):
         raise ValueError(f"supersample must be an integer >= 1, got {supersample!r}")
     a = contact.abar * a0
+    b = contact.zeta * a
+    px = camera.pixel
+    grey = camera.background * camera.contrast
+    I = grey * mean_intensity(*_pixel_centres(camera), a / px, b / px, px * px / (2 * R),
+                              float(_fringe(crescent_gap)))
     threshold = _cavitation_threshold(contact, p0, cavitation_pressure)
+    cavity = False
+    if threshold is not None:
+        frac = _cavity_fraction(camera, contact, a0, a, p0, threshold, supersample)
+        I = I + CAVITY_INTENSITY * frac  # the cavity lies inside the contact, whose own intensity is 0
+        cavity = bool((frac > 0).any())
+    return I, float(a), float(b), cavity
 
-    def shade(x, y):
-        """Region and intensity at the points (x, y)."""
-        label = _regions(x, y, contact, a0, a, p0, threshold)
-        return label, _intensity(label, x, y, a, R, crescent_gap, camera)
 
-    x, y = camera.grid()
-    label, I = shade(x, y)
-    if supersample > 1:
-        _antialias(I, label, x, y, shade, supersample, camera.pixel)
-    image = _expose(I, camera, seed)
-    return Scene(image, camera, a, contact.zeta * a, bool((label == CAVITY).any()))
+def expose(I, a: float, b: float, cavity: bool, camera: Camera = Camera(), seed: int = 0) -> Scene:
+    """The `Scene` of the noise-free image I (`intensity`) taken with `camera`'s noise, seed `seed`."""
+    return Scene(_expose(I, camera, seed), camera, a, b, cavity)
+
+
+def _pixel_centres(camera: Camera):
+    """Pixel centres (row ↔ x, column ↔ y) in pixels from the sphere's axis (the image centre)."""
+    c = np.arange(camera.size) - (camera.size - 1) / 2
+    return np.meshgrid(c, c, indexing="ij")
+
+
+def _fringe(h):
+    """Normalized white-light intensity of a water gap h [m]: 0 at contact, 1 in the far field."""
+    h = np.asarray(h, dtype=float)
+    return 1 - np.exp(-((h / COHERENCE) ** 2)) * np.cos(4 * np.pi * N_WATER * h / LAMBDA0)
+
+
+def _fringe_slope(h):
+    """d_fringe/dh [1/m]."""
+    e = np.exp(-((h / COHERENCE) ** 2))
+    k = 4 * np.pi * N_WATER / LAMBDA0
+    return e * (2 * h / COHERENCE**2 * np.cos(k * h) + k * np.sin(k * h))
+
+
+@lru_cache(maxsize=None)
+def _gauss(n: int):
+    """Gauss-Legendre nodes on [−½, ½] and weights summing to 1."""
+    t, w = np.polynomial.legendre.leggauss(n)
+    return t / 2, w / 2
+
+
+def fringe_orders(r, a: float, q: float):
+    """Gauss-Legendre points per pixel side for the fringes of pixels centred at distance r [px] from
+    the axis: 2 (exact for cubics) plus one per half radian of fringe phase across a pixel, and more
+    where the circle r = a (the kink of the gap) can cross the pixel. Measured against 40 × 40
+    points: ≤ 5e-5 of the far-field grey (0.08 grey levels) for pixels of 0.5-2 µm under R ≥ 5 mm
+    (tests/test_scenes.py)."""
+    phase = 8 * np.pi * N_WATER / LAMBDA0 * q * np.maximum(r, a)  # fringe phase change per pixel
+    n = 2 + np.floor(2 * phase)
+    n = np.where(np.abs(r - a) < 1.5, 6 + np.floor(3 * phase), n)
+    return np.minimum(n, 16).astype(int)
+
+
+def _disk_below(u, v, rho):
+    """Area of the disk |z| < ρ (centred at 0) ∩ {x < u, y < v} (closed form; ρ may be an array)."""
+    rr = rho * rho
+
+    def S(x):  # ∫_{−ρ}^{x} √(ρ² − x²) dx, x ∈ [−ρ, ρ]
+        return 0.5 * (x * np.sqrt(np.maximum(rr - x * x, 0.0)) + rr * (np.arcsin(np.clip(x / rho, -1.0, 1.0))
+                                                                       + 0.5 * np.pi))
+
+    u = np.clip(u, -rho, rho)
+    w = np.sqrt(np.maximum(rr - v * v, 0.0))
+    m = np.clip(u, -w, w)
+    sg = np.sign(v)
+    return S(u) * (1 + sg) + v * (m + w) - sg * (S(m) - S(-w))
+
+
+def _disk_in_rect(x0, x1, y0, y1, rho):
+    """Area of the disk |z| < ρ inside the rectangles [x0, x1] × [y0, y1] (x1 ≥ x0, y1 ≥ y0)."""
+    return (_disk_below(x1, y1, rho) - _disk_below(x0, y1, rho)
+            - _disk_below(x1, y0, rho) + _disk_below(x0, y0, rho))
+
+
+def crescent_area(X, Y, a, b):
+    """Area of the lost-contact crescent (inside the circle of radius a, x < 0, outside the half-ellipse
+    of semi-axes b along x and a along y) in the unit pixels centred at (X, Y); all in pixels
+    (a, b may be arrays broadcasting with X, Y)."""
+    X, Y, a, b = np.broadcast_arrays(*(np.asarray(v, float) for v in (X, Y, a, b)))
+    x0, x1 = X - 0.5, np.minimum(X + 0.5, 0.0)
+    x0 = np.minimum(x0, x1)
+    y0, y1 = Y - 0.5, Y + 0.5
+    s = a / b
+    # the circle and the ellipse (x scaled by a/b: the same circle) in one evaluation
+    def two(u, v):
+        return np.concatenate([u.ravel(), v.ravel()])
+
+    both = _disk_in_rect(two(x0, x0 * s), two(x1, x1 * s), two(y0, y0), two(y1, y1), two(a, a))
+    n = X.size
+    disk, ellipse = both[:n].reshape(X.shape), both[n:].reshape(X.shape) / s
+    return np.clip(disk - ellipse, 0.0, 1.0)
+
+
+def mean_intensity(X, Y, a: float, b: float, q: float, crescent_grey: float, *, order=None):
+    """Mean normalized intensity (0 in contact, 1 in the far field) over the unit pixels centred at
+    (X, Y) [pixels from the sphere's axis; X along the sliding direction]: the crescent's grey times
+    its (exact) area in the pixel, plus the fringes of the free gap h = (r² − a²) q outside the
+    circle r = a [q = pixel²/(2R), m per pixel²], integrated by Gauss-Legendre quadrature.
+
+    `order`: points per pixel side for the fringes, one per pixel (default: `fringe_orders`)."""
+    X, Y = np.broadcast_arrays(np.asarray(X, float), np.asarray(Y, float))
+    out = np.zeros(X.shape)
+    r = np.hypot(X, Y)
+    # fringes: outside the circle, and nearer than the faded gap (beyond: exactly 1)
+    faded = (np.maximum(r - 0.75, 0.0) ** 2 - a * a) * q > FADED_GAP
+    out[faded] = 1.0
+    ring = (r + 0.75 > a) & ~faded
+    if order is None:
+        order = fringe_orders(r, a, q)
+    order = np.broadcast_to(order, X.shape)
+    for n in np.unique(order[ring]):
+        k = ring & (order == n)
+        out[k] = _fringe_mean(X[k], Y[k], a, q, int(n))[0]
+    near = (r - 0.75 < a) & (X - 0.5 < 0) & (r + 0.75 > b)
+    if crescent_grey and b < a:
+        out[near] += crescent_grey * crescent_area(X[near], Y[near], a, b)
+    return out
+
+
+def _fringe_mean(X, Y, a, q, n, grad: bool = False):
+    """Mean over each pixel of the free gap's fringes (and, with grad, its derivatives in the pixel's
+    centre coordinates X, Y and in a): n × n Gauss-Legendre points."""
+    t, w = _gauss(n)
+    x = X[:, None, None] + t[None, :, None]
+    y = Y[:, None, None] + t[None, None, :]
+    W = w[:, None] * w[None, :]
+    h = (x * x + y * y - a * a) * q
+    free = h > 0
+    h = np.where(free, h, 0.0)
+    F = np.einsum("kij,ij->k", _fringe(h), W)
+    if not grad:
+        return (F,)
+    dF = np.where(free, _fringe_slope(h), 0.0) * 2 * q
+    return (F, np.einsum("kij,ij->k", dF * x, W), np.einsum("kij,ij->k", dF * y, W),
+            -a * np.einsum("kij,ij->k", dF, W))
 
 
 def _cavitation_threshold(contact, p0, cavitation_pressure):
@@ -139,41 +286,28 @@ def _cavitation_threshold(contact, p0, cavitation_pressure):
     return -cavitation_pressure if cavitates else None
 
 
-def _regions(x, y, contact, a0, a, p0, threshold):
-    """Region of each point (x, y) [m]: CONTACT, CRESCENT, FREE or CAVITY (p < `threshold`, unless None)."""
-    xs, ys = x / a0, y / a0                      # normalized coordinates
-    disk = x * x + y * y < a * a * (1 + 1e-6)    # the contact lies in the circle of the front radius
-    inside = np.zeros(x.shape, dtype=bool)
-    # σ̄ ≥ 0 in the contact by construction
-    inside[disk] = contains((xs[disk] + 1j * ys[disk]) / contact.abar, contact.zeta)
-    label = np.where(inside, CONTACT, np.where(x * x + y * y < a * a, CRESCENT, FREE))
-    if threshold is not None:
-        # the pressure is only needed in the rear half of the contact, and only if it can cavitate there
-        rear = inside & (x < 0)
-        p = np.zeros_like(x)
-        p[rear] = p0 * contact.pressure(xs[rear], ys[rear])
-        label = np.where(p < threshold, CAVITY, label)
-    return label
+def _cavity_fraction(camera, contact, a0, a, p0, threshold, supersample):
+    """Fraction of each pixel's area in the cavity (inside the contact where p < threshold [Pa])."""
+    x, y = camera.grid()
+    cav = _in_cavity(x, y, contact, a0, a, p0, threshold)
+    frac = cav.astype(float)
+    if supersample > 1:
+        edge = _mixed_neighbourhood(cav)
+        offsets = ((np.arange(supersample) + 0.5) / supersample - 0.5) * camera.pixel
+        xs = x[edge][:, None, None] + offsets[None, :, None] + 0 * offsets[None, None, :]
+        ys = y[edge][:, None, None] + offsets[None, None, :] + 0 * offsets[None, :, None]
+        frac[edge] = _in_cavity(xs, ys, contact, a0, a, p0, threshold).mean(axis=(1, 2))
+    return frac
 
 
-def _intensity(label, x, y, a, R, crescent_gap, camera):
-    """Intensity (fraction of full scale) at the points (x, y) [m] of regions `label`."""
-    gap = np.where(label == CRESCENT, crescent_gap, np.maximum((x * x + y * y - a * a) / (2 * R), 0.0))
-    gap = np.where(label == CONTACT, 0.0, gap)
-    I = np.full(gap.shape, camera.background * camera.contrast)  # rings faded: exactly this value
-    near = gap < FADED_GAP
-    I[near] = fringe_intensity(gap[near], camera)
-    return np.where(label == CAVITY, CAVITY_INTENSITY, I)
-
-
-def _antialias(I, label, x, y, shade, supersample, pixel):
-    """Replace, in place, the intensity I of the pixels that straddle two regions by its mean over
-    supersample × supersample points of the pixel (`shade(x, y)`: region and intensity)."""
-    edge = _mixed_neighbourhood(label)
-    offsets = ((np.arange(supersample) + 0.5) / supersample - 0.5) * pixel
-    xs = (x[edge][:, None, None] + offsets[None, :, None]) + 0 * offsets[None, None, :]
-    ys = (y[edge][:, None, None] + offsets[None, None, :]) + 0 * offsets[None, :, None]
-    I[edge] = shade(xs, ys)[1].mean(axis=(1, 2))
+def _in_cavity(x, y, contact, a0, a, p0, threshold):
+    """True at the points (x, y) [m] of the contact's rear half where p < threshold."""
+    xs, ys = x / a0, y / a0
+    rear = (x < 0) & (x * x + y * y < a * a)
+    rear[rear] = contains((xs[rear] + 1j * ys[rear]) / contact.abar, contact.zeta)
+    out = np.zeros(x.shape, dtype=bool)
+    out[rear] = p0 * contact.pressure(xs[rear], ys[rear]) < threshold
+    return out
 
 
 def _expose(I, camera, seed):
@@ -200,60 +334,200 @@ def _min_pressure(contact) -> float:
 
 @dataclass(frozen=True)
 class Measurement:
-    """a, b [m] measured on an image, ζ = b/a, and how: edge points used, crescent seen."""
+    """a, b [m] measured on an image, ζ = b/a, their standard errors, and how the fit went.
+
+    `b_resolved` False: the crescent's width a − b is not determined to `MAX_CRESCENT_SE_PX` (a
+    crescent within one pixel row shows only its grey × width, unless `crescent_grey` is given to
+    `measure`); the image then says only b_min ≤ b ≤ a, and `b`, `b_se` are the middle and the
+    standard deviation of that interval (a uniform distribution on it). `crescent`: a resolved
+    crescent, wider than 3 standard errors; `crescent_width` = a − b as fitted [m];
+    `crescent_grey`: its grey (G_c − D)/S, fitted or given (nan: no crescent to fit it on).
+    `ab_corr`: the correlation of the errors of a and b (both rest on the fitted centre and a).
+    `chi2` is the reduced χ² of the fit (≈ 1 when the image is the model plus its noise; below 1
+    with the camera's rounding and clipping); the standard errors are scaled by √max(1, chi2).
+    `params` and `noise` are the fitted model and its noise model (`measure`'s `start`).
+    """
 
     a: float
     b: float
     zeta: float
-    n_edge_points: int
+    a_se: float
+    b_se: float
+    ab_corr: float
+    b_resolved: bool
+    b_min: float
     crescent: bool
+    crescent_width: float
+    crescent_grey: float
+    n_pixels: int
+    chi2: float
+    converged: bool
+    nit: int
+    #: the fitted model (centre row, column, a [px], D, S [grey], b [px], g) and its noise (v0, k)
+    params: tuple = ()
+    noise: tuple = ()
+
+
+#: A crescent whose width's standard error exceeds this [px] is unresolved (b reported as a bound)
+MAX_CRESCENT_SE_PX = 0.1
+#: With its grey fitted, a crescent narrower than this [px] is unresolved (its width and grey are
+#: all but one product), and an unresolved crescent's bound is at least UNRESOLVED_PX wide.
+MIN_CRESCENT_PX, UNRESOLVED_PX = 1.0, 1.5
+#: A fitted crescent grey below this (of the far field's) is no crescent: the fringe law gives it for
+#: water gaps under 10 nm, which the camera cannot tell from contact. The fringe law's greys are below 2.
+MIN_CRESCENT_GREY, MAX_CRESCENT_GREY = 0.05, 2.0
+#: b stays within [MIN_ZETA a, a] in the fit (the model's ζ∞ ≈ 0.39 lies above; at this bound, no crescent is seen).
+MIN_ZETA = 0.25
+#: A fit whose reduced χ² on the leading edge exceeds this is not a measurement of the image: `measure`
+#: raises (on the rear edge a crescent within a pixel row may not be fitted: it is then unresolved).
+MAX_CHI2 = 10.0
+#: Bound on the bias of `measure`'s a and b [px], added in quadrature to the images' standard errors
+#: where the radii enter a fit (`synthetic.friction_dataset`): the largest |bias| of
+#: benchmarks/bench_radii.py on noise-free images (0.0004 px over its grid; with the default camera the
+#: largest |mean error| over four noise draws, 0.003 px, is within that scatter). The sliding fit's
+#: calibration on measured radii (rule sliding_image_replicates) finds no excess scatter beyond it.
+SYSTEMATIC_PX = 0.0004
+#: Gauss-Newton iterations of `measure` at most, and the step [px] below which it has converged.
+MAX_ITER = 40
+STEP_TOL = 1e-5
 
 
 def _half_gap() -> float:
     """The gap h at which the normalized fringe intensity first reaches half the far-field grey."""
     h = np.linspace(0, LAMBDA0 / (4 * N_WATER), 20001)
-    f = 1 - np.exp(-((h / COHERENCE) ** 2)) * np.cos(4 * np.pi * N_WATER * h / LAMBDA0)
-    return float(np.interp(0.5, f, h))
+    return float(np.interp(0.5, _fringe(h), h))
 
 
-def measure(image, pixel: float, R: float) -> Measurement:
-    """Measure a and b on a contact image, as in the experiment (paper, Fig. 5 inset).
+def measure(image, pixel: float, R: float, *, crescent_grey: float | None = None,
+            start: Measurement | None = None) -> Measurement:
+    """Measure a and b on a contact image by fitting the image's forward model to it.
 
-    The dark level D is read at the image centre (in contact) and the far-field
-    grey G on the image border (rings faded); edges are where the (3 × 3
-    smoothed) intensity first crosses D + (G − D)/2 along rays from the centre,
-    located with subpixel interpolation. At a Newton-ring edge that crossing
-    lies where the gap is h½ (`_half_gap`, from the white-light fringe law), so
-    the contact radius is r = √(r½² − 2 R h½). A least-squares circle through
-    the corrected edge points of the leading half (image bottom) gives the front
-    arc's centre and a. Along the sliding axis, upward from that centre, the rear
-    edge is either a ring edge (corrected the same way) or, inside the circle,
-    the step to the lost-contact crescent (used as it is); b is its distance to
-    the centre.
+    The model of a pixel is D + S · `mean_intensity`: a dark contact (D), the free gap's fringes
+    (the white-light fringe law, gap (r² − a²)/2R outside the circle of radius a), the
+    lost-contact crescent of grey S·g between the rear half-ellipse (semi-axes b, a) and that
+    circle, each integrated over the pixel's area as the camera does. Its seven parameters (centre
+    row and column, a, D, S, b, g) are fitted by weighted Gauss-Newton to the pixels of the leading
+    edge (the half-ring of the front arc, out past the first bright fringe) and of a window about
+    the rear edge on the sliding axis, with the variance of a pixel grey − D + S·m modelled as
+    v0 + k·(m S) (read and shot noise, v0 and k from the contact's and the border's scatter).
+    The start is the classical reading: the half-level crossings along rays from the image centre,
+    corrected by the fringe law (r² = r½² − 2R h½), a circle through the leading half, the rear
+    crossing on the axis.
+
+    Standard errors are the fit's, (JᵀWJ)⁻¹ scaled by max(1, reduced χ²), so they follow the image's
+    noise and size. An unresolved crescent: see `Measurement`.
 
     Parameters
     ----------
     image : 2-D array
+        Grey levels; the contact near the centre, the far field (rings faded) on the border.
     pixel : float
         Pixel size [m].
     R : float
         Sphere radius [m].
+    crescent_grey : float, optional
+        The crescent's grey, (G_c − D)/S (a property of the set-up, its water gap; e.g. the median
+        `Measurement` of resolved crescents, `crescent_grey` of the fit). Given, a crescent within
+        one pixel row is measured from its integrated grey; None: fitted, and such a crescent is
+        unresolved.
+    start : Measurement, optional
+        A measurement of this same image (e.g. with the crescent's grey fitted): its fit is the start
+        and its windows and noise model are kept (a second pass with `crescent_grey` costs a few
+        iterations).
+
+    Raises
+    ------
+    ValueError
+        When no dark contact stands out of the border's noise, or its edges are not found.
     """
     img = _checks.real_array("image", image, ndim=2).astype(float)
     pixel = _checks.positive_scalar("pixel", pixel)
     R = _checks.positive_scalar("R", R)
+    q = pixel * pixel / (2 * R)
+    if start is None:
+        rough, p0 = _rough(img, 2 * R * _half_gap() / pixel**2), None
+    else:
+        xc, yc, a, D, S, _, g = start.params
+        b = start.b / pixel  # the reported b: a fitted one, or, unresolved, the middle of its bound
+        p0 = (xc, yc, a, D, S, b, g)
+        rough = _Rough(xc, yc, a, b, D, D + S, start.noise[0], start.noise[0] + start.noise[1] * S)
+    front, rear = _fit_windows(img.shape, rough, q)
+    p, cov, chi2, chi2_front, converged, nit = _fit(img, front, rear, rough, q, crescent_grey, p0)
+    xc, yc, a, D, S, b, g = p
+    at_floor = b <= MIN_ZETA * a * (1 + 1e-9)
+    if not chi2_front <= MAX_CHI2 or (at_floor and crescent_grey is not None):
+        n = img.shape[0]
+        gap = ((0.5 * n) ** 2 - a * a) * q  # the free gap at the middle of the border
+        why = (f"the fringes reach the border (gap there {gap * 1e6:.2g} µm, under two coherence lengths, "
+               f"{2 * COHERENCE * 1e6:.2g} µm: a larger field of view is needed)" if gap < 2 * COHERENCE else
+               "the image is not a contact of this model (or R, pixel are not those of the image)")
+        raise ValueError(f"image: the forward model does not fit the image (reduced χ² {chi2_front:.3g} on the "
+                         f"leading edge, b {b:.3g} px): "
+                         f"{why}")
+    se = np.sqrt(np.maximum(np.diag(cov), 0.0))
+    w, w_se = a - b, float(np.sqrt(max(cov[2, 2] + cov[5, 5] - 2 * cov[2, 5], 0.0)))
+    if crescent_grey is None and (g < MIN_CRESCENT_GREY or g >= MAX_CRESCENT_GREY or b >= a or at_floor
+                                  or w < MIN_CRESCENT_PX):
+        # no crescent grey seen, or the crescent is too narrow to show its own: within a pixel row its
+        # width and grey are one product (and near it all but so), so it cannot be told from none
+        w_se = np.inf
+    resolved = bool(np.isfinite(w_se) and w_se <= MAX_CRESCENT_SE_PX and se[5] > 0)
+    if resolved:
+        b_px, b_se, b_min = b, float(se[5]), b
+        ab_cov = float(cov[2, 5])
+        if w < 1e-3:  # b at its bound a (a disk): its error is a's and the width's, not the one-sided part
+            b_se = float(np.hypot(se[2], w_se))
+            ab_cov = float(se[2] ** 2)
+    else:  # within one pixel row (w_se inf: only its grey × width is seen), or barely determined
+        width = max(UNRESOLVED_PX, w + 2 * w_se) if np.isfinite(w_se) else UNRESOLVED_PX
+        b_min = a - width
+        b_px, b_se = a - 0.5 * width, float(np.sqrt(se[2] ** 2 + width**2 / 12))
+        ab_cov = float(se[2] ** 2)  # b = a − width/2
+    ab_corr = float(np.clip(ab_cov / (se[2] * b_se), -1.0, 1.0)) if se[2] > 0 and b_se > 0 else 0.0
+    grey = float(g) if b < a and crescent_grey is None else (float("nan") if crescent_grey is None
+                                                              else float(crescent_grey))
+    return Measurement(a=a * pixel, b=b_px * pixel, zeta=b_px / a, a_se=float(se[2]) * pixel, b_se=b_se * pixel,
+                       ab_corr=ab_corr, b_resolved=resolved, b_min=b_min * pixel,
+                       crescent=bool(resolved and w > 3 * w_se),
+                       crescent_width=w * pixel, crescent_grey=grey, n_pixels=int(front[0].size + rear[0].size),
+                       chi2=chi2, converged=converged, nit=nit, params=tuple(float(x) for x in p),
+                       noise=(rough.var_dark, max(rough.var_far - rough.var_dark, 0.0) / max(rough.G - rough.D, 1.0)))
+
+
+@dataclass(frozen=True)
+class _Rough:
+    """The classical reading of an image (`measure`'s start), in pixels; dark and far-field greys,
+    their variances."""
+
+    xc: float
+    yc: float
+    a: float
+    rb: float
+    D: float
+    G: float
+    var_dark: float
+    var_far: float
+
+
+def _rough(img, ring_shift) -> _Rough:
+    """Half-level crossings along rays from the centre, corrected by the fringe law (`ring_shift` =
+    r½² − r² in px² at a ring edge), a circle through the leading half, the rear crossing on the axis."""
     n = img.shape[0]
     smooth = _box3(img)
     c = (n - 1) / 2
-    D = float(np.median(img[int(c) - 3:int(c) + 4, int(c) - 3:int(c) + 4]))
-    border = np.concatenate([img[:5].ravel(), img[-5:].ravel(), img[:, :5].ravel(), img[:, -5:].ravel()])
-    G = float(np.median(border))
-    if not G - D > 10 * (np.std(border) + 1):
-        raise ValueError("image: no dark contact region at the image centre")
+    centre = img[int(c) - 3:int(c) + 4, int(c) - 3:int(c) + 4]
+    D = float(np.median(centre))
+    strips = (img[:5], img[-5:], img[:, :5].T, img[:, -5:].T)
+    border = np.concatenate([s.ravel() for s in strips])
+    G = float(np.median(border))  # the far-field grey (the median of any rings left there)
+    # the noise from differences of neighbours (rings not yet faded on the border vary slowly)
+    var_far = _robust_var(np.concatenate([np.diff(s, axis=1).ravel() for s in strips])) / 2
+    if not G - D > 5 * np.sqrt(var_far + 1):
+        raise ValueError(f"image: no dark contact region at the image centre (centre grey {D:.0f}, border grey "
+                         f"{G:.0f} ± {np.sqrt(var_far):.0f}: the contact does not stand out of the noise)")
     T = D + 0.5 * (G - D)
-    ring_shift = 2 * R * _half_gap() / pixel**2  # r½² − r² in pixel² at a ring edge
     step = 0.25
-    angles = np.linspace(0, 2 * np.pi, 720, endpoint=False)
+    angles = np.linspace(0, 2 * np.pi, 360, endpoint=False)
     s = np.arange(0, c - 1, step)
     prof = _ray_profiles(smooth, c, angles, s, T)
     r_half, ok = _first_crossing(prof, s, T)
@@ -268,14 +542,151 @@ def measure(image, pixel: float, R: float) -> Measurement:
     rb, found = _first_crossing(line[None, :], ss, T)
     if not found[0]:
         raise ValueError("image: no rear contact edge found along the sliding axis")
-    rb = float(rb[0])
-    ring_rb = np.sqrt(max(rb * rb - ring_shift, 0.0))
-    # a crescent's step lies inside the front circle (rb < a), a ring edge at √(a² + shift) > a: the nearer
-    # of the two decides (a threshold below a took narrow crescents, and any under a large sphere, for rings)
-    crescent = rb < a_px + 0.5 * (np.sqrt(a_px**2 + ring_shift) - a_px)
-    b_px = rb if crescent else ring_rb
-    return Measurement(a=a_px * pixel, b=b_px * pixel, zeta=b_px / a_px, n_edge_points=int(lead.sum()),
-                       crescent=bool(crescent))
+    half = max(3, int(0.35 * a_px))
+    dark = img[max(int(xc) - half, 0):int(xc) + half + 1, max(int(yc) - half, 0):int(yc) + half + 1].ravel()
+    var_dark = _dark_var(dark)
+    return _Rough(float(xc), float(yc), float(a_px), float(rb[0]), D, G, var_dark, var_far)
+
+
+def _dark_var(v):
+    """Read-noise variance of the contact's pixels: their robust variance, or, when the camera clips
+    them at 0 (median within 3 σ of 0), that of a zero-mean Gaussian clipped at 0, 2 E[v²];
+    at least the quantization's 1/12."""
+    var = _robust_var(v)
+    if np.median(v) < 3 * np.sqrt(var) + 1:
+        var = 2 * float(np.mean(v * v))
+    return max(var, 1 / 12)
+
+
+def _robust_var(v):
+    """Variance of v from its median absolute deviation (robust to a few stray pixels)."""
+    return float((1.4826 * np.median(np.abs(v - np.median(v)))) ** 2)
+
+
+def _fit_windows(shape, rough: _Rough, q):
+    """(rows, cols) of the front and rear pixels of the fit: the leading half-ring out past the first
+    bright fringe (cos θ > 0.2, away from the junctions), and about the rear edge on the axis."""
+    h_out = 1.25 * LAMBDA0 / (4 * N_WATER)  # just past the first bright fringe
+    r_out = np.sqrt(rough.a**2 + h_out / q) + 1.5
+    lo_r, lo_c = max(int(rough.xc - r_out), 0), max(int(rough.yc - r_out), 0)
+    i, j = np.mgrid[lo_r:min(int(rough.xc + r_out) + 2, shape[0]), lo_c:min(int(rough.yc + r_out) + 2, shape[1])]
+    X, Y = i - rough.xc, j - rough.yc
+    r = np.hypot(X, Y)
+    front = (r > rough.a - 2.5) & (r < r_out) & (X > 0.2 * r)
+    half = max(2.0, min(6.0, 0.25 * rough.a))
+    inner = min(rough.rb, rough.a) - 6.0
+    rear = (np.abs(Y) <= half) & (X < -inner) & (X > -(rough.a + 3.5))
+    for name, m in (("front", front), ("rear", rear)):
+        if m.sum() < 10:
+            raise ValueError(f"image: the contact's {name} edge lies outside the image")
+    return (i[front], j[front]), (i[rear], j[rear])
+
+
+def _fit(img, front, rear, rough: _Rough, q, crescent_grey=None, p0=None):
+    """Weighted Gauss-Newton (Levenberg-damped) of the parameters (xc, yc, a, D, S, b, g);
+    g fixed at `crescent_grey` when given. Returns (p, cov, reduced χ², that of the leading edge's
+    pixels, converged, nit): cov has inf on the diagonal of a parameter the image does not determine."""
+    from scipy.special import ndtr
+
+    data = np.concatenate([img[front], img[rear]])
+    rows = np.concatenate([front[0], rear[0]]).astype(float)
+    cols = np.concatenate([front[1], rear[1]]).astype(float)
+    n_front = front[0].size
+    r0 = np.hypot(rows - rough.xc, cols - rough.yc)
+    order = fringe_orders(r0, rough.a, q)
+    levels = np.unique(order)
+    S0 = max(rough.G - rough.D, 1.0)
+    b0 = min(rough.rb, rough.a - 0.05)
+    g_fixed = crescent_grey is not None
+    g0 = float(crescent_grey) if g_fixed else max((float(np.max(img[rear])) - rough.D) / S0, 0.2)
+    p = np.array([rough.xc, rough.yc, rough.a, rough.D, S0, b0, g0] if p0 is None else p0, dtype=float)
+    if g_fixed:
+        p[6] = g0
+    var0 = rough.var_dark
+    sigma0 = np.sqrt(var0)
+    gain = max(rough.var_far - var0, 0.0) / S0
+    rr = slice(n_front, None)
+
+    def evaluate(p):
+        """Expected grey of each pixel and its Jacobian: D + S·m, clipped at 0 as the camera's
+        read noise is (E max(Y, 0) for Y ~ N(D + S m, v0))."""
+        xc, yc, a, D, S, b, g = p
+        X, Y = rows - xc, cols - yc
+        m = np.zeros(len(data))
+        J = np.zeros((len(data), 7))
+        for n in levels:
+            k = order == n
+            F = _fringe_mean(X[k], Y[k], a, q, int(n), grad=True)
+            m[k] = F[0]
+            J[k, 0], J[k, 1], J[k, 2] = -S * F[1], -S * F[2], S * F[3]
+        if b <= a:
+            # the area and its central differences in (xc, yc, a, b) in one evaluation (one-sided in b at b = a)
+            eps = 1e-4
+            e = np.zeros((9, 4))
+            for k in range(4):
+                e[1 + 2 * k, k], e[2 + 2 * k, k] = eps, -eps
+            e[7, 3] = min(eps, a - b)  # b + ε ≤ a
+            A9 = crescent_area(X[rr][None, :] - e[:, :1], Y[rr][None, :] - e[:, 1:2], a + e[:, 2:3], b + e[:, 3:4])
+            A = A9[0]
+            m[rr] += g * A
+            for col, k in ((0, 0), (1, 1), (2, 2), (5, 3)):
+                J[rr, col] += S * g * (A9[1 + 2 * k] - A9[2 + 2 * k]) / (e[1 + 2 * k, k] - e[2 + 2 * k, k])
+            if not g_fixed:
+                J[rr, 6] = S * A
+        J[:, 3] = 1.0
+        J[:, 4] = m
+        lin = D + S * m
+        t = lin / sigma0
+        pred = sigma0 * (t * ndtr(t) + np.exp(-0.5 * t * t) / np.sqrt(2 * np.pi))
+        return pred, J * ndtr(t)[:, None], lin
+
+    def weights(lin, D):
+        return 1.0 / (var0 + gain * np.maximum(lin - D, 0.0))
+
+    pred, J, lin = evaluate(p)
+    wgt = weights(lin, p[3])
+    chi = float(np.sum(wgt * (data - pred) ** 2))
+    lam, converged, nit = 1e-3, False, 0
+    for nit in range(1, MAX_ITER + 1):
+        A = J.T @ (J * wgt[:, None])
+        rhs = J.T @ (wgt * (data - pred))
+        fixed = np.diag(A) == 0  # no crescent in the window (b = a), or g given: b and g not fitted
+        A[fixed, fixed], rhs[fixed] = 1.0, 0.0
+        while True:
+            step = np.linalg.solve(A + lam * np.diag(np.diag(A)), rhs)
+            trial = p + step
+            trial[5] = min(max(trial[5], MIN_ZETA * trial[2]), trial[2])  # ζ∞ a < b ≤ a (a crescent of the model)
+            trial[6] = min(max(trial[6], 0.0), MAX_CRESCENT_GREY)
+            t_pred, t_J, t_lin = evaluate(trial)
+            c_new = float(np.sum(wgt * (data - t_pred) ** 2))
+            if c_new <= chi or lam > 1e8:
+                break
+            lam *= 10
+        moved = float(np.max(np.abs((trial - p)[[0, 1, 2, 5]])))
+        if c_new <= chi:
+            p, pred, J, lin = trial, t_pred, t_J, t_lin
+            wgt = weights(lin, p[3])
+            chi = float(np.sum(wgt * (data - pred) ** 2))
+            lam = max(lam / 10, 1e-9)
+        if moved < STEP_TOL or lam > 1e8:
+            converged = moved < STEP_TOL or lam > 1e8 and moved < 1e-3
+            break
+    A = J.T @ (J * wgt[:, None])
+    fixed = np.diag(A) == 0
+    A[fixed, fixed] = 1.0
+    dof = len(data) - 7 + int(fixed.sum())
+    chi2 = chi / dof
+    res = wgt * (data - pred) ** 2
+    chi2_front = float(np.sum(res[:n_front]) / max(n_front - 5, 1))
+    d = np.sqrt(np.diag(A))
+    vals, vecs = np.linalg.eigh(A / np.outer(d, d))
+    keep = vals > 1e-9 * vals.max()
+    cov = (vecs[:, keep] / vals[keep]) @ vecs[:, keep].T / np.outer(d, d) * max(1.0, chi2)
+    cov[fixed, :] = cov[:, fixed] = 0.0
+    for v in vecs[:, ~keep].T:  # a direction the image does not determine (a crescent's width and grey
+        und = np.abs(v) > 0.1    # when it lies within one pixel row): its parameters' variances are inf
+        cov[und, und] = np.inf
+    return p, cov, chi2, chi2_front, converged, nit
 
 
 def _ray_profiles(img, c, angles, s, T, block: int = 64):

@@ -7,8 +7,10 @@ the sliding direction are
 
 with ā and ζ the geometry of the steady branch (MODEL §2–3; no friction law
 involved), evaluated through the Chebyshev interpolant of `branch_interp`
-(error ≤ 1e-10). Residuals are taken in a and b, the measured quantities, with
-one common variance. Friction is optional (`friction=`):
+(error ≤ 1e-10). Residuals are taken in a and b, the measured quantities: weighted by
+each radius's own standard error when the data give them (`a_se`, `b_se`: e.g. from
+`scenes.measure`, image by image), else with one common variance fitted to the
+residuals. Friction is optional (`friction=`):
 
 - ``"none"`` (default): geometry only;
 - ``"circular"``: also ln Ft = ln(Fn (√2/3) √v̄) (paper, Pe ≤ 1) at the
@@ -17,8 +19,10 @@ one common variance. Friction is optional (`friction=`):
   project's friction extension above Pe = 1 (MODEL §4), not the paper's.
 
 Each residual group (geometry, friction) has its own variance, estimated from
-its residuals (feasible weighted least squares, iterated). Standard errors are
-the linearized ones, (JᵀWJ)⁻¹ with W = 1/s²_group; derived quantities use the
+its residuals (feasible weighted least squares, iterated), except the geometry
+group when the radii's standard errors are given: their variances are then
+known, and `chi2_ab` (the group's reduced χ²) checks them. Standard errors are
+the linearized ones, (JᵀWJ)⁻¹ with W = 1/s²; derived quantities use the
 delta method in logarithms. Per load, Ẽ = 4 R e0 Fn/(π a0⁴) and
 κ = v_c a0/(4Ẽ); `fit_sliding_joint` fits ln Ẽ and ln κ shared by all loads.
 
@@ -104,6 +108,8 @@ class SlidingFit:
     vbar_max: float
     rms_ab: float
     rms_lnFt: float
+    chi2_ab: float
+    radius_se: bool
     dof: int
     success: bool
     status: int
@@ -134,6 +140,8 @@ class SlidingJointFit:
     vbar_max: float
     rms_ab: float
     rms_lnFt: float
+    chi2_ab: float
+    radius_se: bool
     dof: int
     success: bool
     status: int
@@ -152,9 +160,32 @@ class _Load:
     a: np.ndarray
     b: np.ndarray
     lnFt: np.ndarray | None
+    sig: np.ndarray | None = None  # standard errors of (a, b), concatenated; None: one fitted variance
+    rho: np.ndarray | None = None  # correlation of the errors of a and b at each point (with sig)
+
+    def whiten(self, r, J):
+        """Residuals (a then b) and their Jacobian in units of the given errors, decorrelated: a/σa,
+        then (b/σb − ρ a/σa)/√(1 − ρ²)."""
+        n = len(self.v)
+        ua, ub = r[:n] / self.sig[:n], r[n:] / self.sig[n:]
+        Ja, Jb = J[:n] / self.sig[:n, None], J[n:] / self.sig[n:, None]
+        c = np.sqrt(1 - self.rho**2)
+        return (np.concatenate([ua, (ub - self.rho * ua) / c]),
+                np.concatenate([Ja, (Jb - self.rho[:, None] * Ja) / c[:, None]]))
+
+    def unwhiten(self, u):
+        """The raw residuals (a then b) of whitened ones."""
+        n = len(self.v)
+        ua = u[:n]
+        ub = u[n:] * np.sqrt(1 - self.rho**2) + self.rho * ua
+        return np.concatenate([ua * self.sig[:n], ub * self.sig[n:]])
 
 
-def _check_load(name, Fn, v, a, b, Ft, friction) -> _Load:
+#: |ρ| of the a-b error correlation is capped at this (a disk's b and a rest on the same ring edge).
+MAX_AB_CORR = 0.999
+
+
+def _check_load(name, Fn, v, a, b, Ft, friction, a_se=None, b_se=None, ab_corr=None) -> _Load:
     Fn = _checks.positive_scalar(f"{name} Fn", Fn)
     v = _checks.positive(f"{name} v", v, ndim=1)
     a = _checks.positive(f"{name} a", a, ndim=1)
@@ -162,13 +193,31 @@ def _check_load(name, Fn, v, a, b, Ft, friction) -> _Load:
     _checks.same_shape(v=v, a=a, b=b)
     if len(v) < MIN_POINTS:
         raise ValueError(f"{name} needs at least {MIN_POINTS} points, got {len(v)}")
+    if (a_se is None) != (b_se is None):
+        raise ValueError(f"{name}: give both a_se and b_se (the radii's standard errors), or neither")
+    sig = None
+    if a_se is not None:
+        a_se = _checks.positive(f"{name} a_se", a_se, ndim=1)
+        b_se = _checks.positive(f"{name} b_se", b_se, ndim=1)
+        _checks.same_shape(v=v, a_se=a_se, b_se=b_se)
+        sig = np.concatenate([a_se, b_se])
+        rho = np.zeros(len(v)) if ab_corr is None else _checks.real_array(f"{name} ab_corr", ab_corr, ndim=1)
+        _checks.same_shape(v=v, ab_corr=rho)
+        if (np.abs(rho) > 1).any():
+            raise ValueError(f"{name} ab_corr must lie in [-1, 1], got {float(rho[np.abs(rho) > 1][0])!r}")
+        rho = np.clip(rho, -MAX_AB_CORR, MAX_AB_CORR)
+    elif ab_corr is not None:
+        raise ValueError(f"{name}: ab_corr needs a_se and b_se")
+    else:
+        rho = None
+    lnFt = None
     if friction != "none":
         if Ft is None:
             raise ValueError(f"{name} Ft is required with friction={friction!r}")
         Ft = _checks.positive(f"{name} Ft", Ft, ndim=1)
         _checks.same_shape(v=v, Ft=Ft)
-        return _Load(Fn, v, a, b, np.log(Ft))
-    return _Load(Fn, v, a, b, None)
+        lnFt = np.log(Ft)
+    return _Load(Fn, v, a, b, lnFt, sig, rho)
 
 
 def _check_mode(friction, alpha):
@@ -223,6 +272,11 @@ class _Problem:
 
     def __init__(self, loads, mapping, friction, alpha):
         self.loads, self.mapping, self.friction, self.alpha = loads, mapping, friction, alpha
+        given = [ld.sig is not None for ld in loads]
+        if any(given) and not all(given):
+            raise ValueError("give the radii's standard errors (a_se, b_se) for every load or for none")
+        #: the geometry group's residuals are in units of the radii's standard errors (variance 1)
+        self.known = all(given)
 
     def select(self, p):
         lv = [self.mapping(p, k)[0] for k in range(len(self.loads))]
@@ -234,6 +288,8 @@ class _Problem:
         for k, ld in enumerate(self.loads):
             lv, la, dlv, dla = self.mapping(p, k)
             r_g, J_g, r_F, J_F, _ = _groups(ld, lv, la, self.friction, self.alpha, select[k] if select else None)
+            if self.known:
+                r_g, J_g = ld.whiten(r_g, J_g)
             out[0].append(r_g)
             out[1].append(np.outer(J_g[:, 0], dlv) + np.outer(J_g[:, 1], dla))
             out[2].append(r_F)
@@ -244,7 +300,8 @@ class _Problem:
         p, n_par = np.asarray(p0, float), len(p0)
         nfev = nit = 0
         sel = self.select(p) if self.friction == "circular" else None
-        s_g = max(float(np.median(np.concatenate([ld.a for ld in self.loads]))) * 1e-2, 1e-300)
+        s_g = 1.0 if self.known else max(float(np.median(np.concatenate([ld.a for ld in self.loads]))) * 1e-2,
+                                         1e-300)
         s_F = 0.05
         settled = False
         for _ in range(MAX_OUTER):
@@ -261,7 +318,7 @@ class _Problem:
             # group variances: RSS over the group's share of the degrees of freedom
             new_g = np.sqrt(float(r_g @ r_g) / max(n_g - n_par * n_g / n, 1e-12)) if dof > 0 else s_g
             new_F = np.sqrt(float(r_F @ r_F) / max(n_F - n_par * n_F / n, 1e-12)) if n_F and dof > 0 else s_F
-            new_g, new_F = max(new_g, 1e-300), max(new_F, 1e-300)
+            new_g, new_F = (1.0 if self.known else max(new_g, 1e-300)), max(new_F, 1e-300)
             new_sel = self.select(p) if self.friction == "circular" else None
             same_sel = sel is None or all(np.array_equal(x, y) for x, y in zip(sel, new_sel))
             stable = abs(new_g / s_g - 1) < 1e-3 and (n_F == 0 or abs(new_F / s_F - 1) < 1e-3)
@@ -282,8 +339,17 @@ class _Problem:
         status = int(res.status) if settled else 5
         if status < 0:
             status = 0
+        if self.known:
+            cut = np.cumsum([2 * len(ld.v) for ld in self.loads])[:-1]
+            raw = np.concatenate([ld.unwhiten(u) for ld, u in zip(self.loads, np.split(r_g, cut))])
+        else:
+            raw = r_g
+        # the geometry group's reduced χ²: against the given SEs, or 1 by construction with a fitted variance
+        n_g = len(r_g)
+        chi2_ab = float(r_g @ r_g) / max(n_g - n_par * n_g / max(len(r_g) + len(r_F), 1), 1e-12) / s_g**2
         return dict(p=p, cov=cov, dof=dof, status=status, success=1 <= status <= 4, nfev=nfev, nit=nit,
-                    rms_ab=float(np.sqrt(np.mean(r_g**2))), rms_lnFt=float(np.sqrt(np.mean(r_F**2))) if len(r_F) else
+                    chi2_ab=chi2_ab, radius_se=self.known,
+                    rms_ab=float(np.sqrt(np.mean(raw**2))), rms_lnFt=float(np.sqrt(np.mean(r_F**2))) if len(r_F) else
                     float("nan"), n_friction=len(r_F))
 
 
@@ -296,11 +362,13 @@ def _grid_start(load: _Load, a0, friction):
     lv = np.linspace(np.log(vmin / VBAR_MAX), np.log(vmax) + 0.5, N_GRID)
     br = branch()(load.v[None, :] / np.exp(lv)[:, None])
     A, B = br.abar, br.abar * br.zeta
+    n = len(load.v)
+    wa, wb = (np.ones(n), np.ones(n)) if load.sig is None else (load.sig[:n] ** -2, load.sig[n:] ** -2)
     if a0 is None:
-        a0s = (np.sum(load.a * A + load.b * B, axis=1) / np.sum(A * A + B * B, axis=1))
+        a0s = (np.sum(wa * load.a * A + wb * load.b * B, axis=1) / np.sum(wa * A * A + wb * B * B, axis=1))
     else:
         a0s = np.full(len(lv), a0)
-    rss = np.sum((a0s[:, None] * A - load.a) ** 2 + (a0s[:, None] * B - load.b) ** 2, axis=1)
+    rss = np.sum(wa * (a0s[:, None] * A - load.a) ** 2 + wb * (a0s[:, None] * B - load.b) ** 2, axis=1)
     k = int(np.argmin(rss))
     # the disk (v_c above every point, the grid's last node) against the best fit: an F-type test with
     # the residual variance of the best fit; below IDENTIFY_CHI2 the shape change is noise
@@ -341,7 +409,8 @@ def _check_setup(friction, alpha, R, e0):
 
 def _solver_summary(out):
     """The fields of a fit result that report the weighted least-squares solve `out`."""
-    return dict(rms_ab=out["rms_ab"], rms_lnFt=out["rms_lnFt"], dof=out["dof"], success=out["success"],
+    return dict(rms_ab=out["rms_ab"], rms_lnFt=out["rms_lnFt"], chi2_ab=out["chi2_ab"], radius_se=out["radius_se"],
+                dof=out["dof"], success=out["success"],
                 status=out["status"], nfev=out["nfev"], nit=out["nit"])
 
 
@@ -357,7 +426,7 @@ def _load_mapping(a0):
 
 
 def fit_sliding(v, a, b, *, R, e0, Fn, Ft=None, a0=None, friction: str = "none",
-                alpha: Closure = alpha_zero) -> SlidingFit:
+                alpha: Closure = alpha_zero, a_se=None, b_se=None, ab_corr=None) -> SlidingFit:
     """Fit v_c (and a0, unless given) to one load's steady sliding data.
 
     Parameters
@@ -376,6 +445,12 @@ def fit_sliding(v, a, b, *, R, e0, Fn, Ft=None, a0=None, friction: str = "none",
         "extension" is this project's, not the paper's.
     alpha : callable
         Closure α(ζ) of the friction extension (only with "extension").
+    a_se, b_se : array_like, shape (n,), optional
+        Standard errors of a and b [m] (both or neither): the radii's residuals are weighted by
+        them and their variance is not fitted; `chi2_ab` of the result checks them.
+    ab_corr : array_like, shape (n,), optional
+        With a_se, b_se: the correlation of the errors of a and b at each point (e.g.
+        `scenes.Measurement.ab_corr`: both rest on one image's fitted centre and a); default 0.
 
     Returns
     -------
@@ -391,7 +466,7 @@ def fit_sliding(v, a, b, *, R, e0, Fn, Ft=None, a0=None, friction: str = "none",
         When the data cannot identify v_c (every point at v ≤ v_c, friction not used).
     """
     R, e0 = _check_setup(friction, alpha, R, e0)
-    load = _check_load("data", Fn, v, a, b, Ft, friction)
+    load = _check_load("data", Fn, v, a, b, Ft, friction, a_se, b_se, ab_corr)
     a0_fixed = a0 is not None
     if a0_fixed:
         a0 = _checks.positive_scalar("a0", a0)
@@ -427,16 +502,21 @@ def _sliding_result(load, out, v_c, a0_hat, a0_fixed, n_above, R, e0, friction):
     )
 
 
-def _check_loads(data, friction):
+def _check_loads(data, friction, radius_se=None):
     """The rows of `fit_sliding_joint` as checked `_Load`s with distinct loads, and the loads Fn."""
     if len(data) == 0:
         raise ValueError("data must hold at least one load, got none")
+    if radius_se is not None and len(radius_se) != len(data):
+        raise ValueError(f"radius_se must have one (a_se, b_se) per load of data ({len(data)}), got {len(radius_se)}")
     loads = []
     for k, row in enumerate(data):
         if len(row) not in (4, 5):
             raise ValueError(f"data[{k}] must be (Fn, v, a, b) or (Fn, v, a, b, Ft), got {len(row)} items")
         Fn, v, a, b, *rest = row
-        loads.append(_check_load(f"data[{k}]", Fn, v, a, b, rest[0] if rest else None, friction))
+        se = (None, None) if radius_se is None else radius_se[k]
+        if len(se) not in (2, 3):
+            raise ValueError(f"radius_se[{k}] must be (a_se, b_se) or (a_se, b_se, ab_corr), got {len(se)} items")
+        loads.append(_check_load(f"data[{k}]", Fn, v, a, b, rest[0] if rest else None, friction, *se))
     Fns = np.array([ld.Fn for ld in loads])
     if len(set(Fns)) != len(Fns):
         raise ValueError(f"data must have distinct loads Fn, got {Fns.tolist()!r}")
@@ -468,7 +548,8 @@ def _joint_mapping(c_a0):
     return mapping
 
 
-def fit_sliding_joint(data, *, R, e0, friction: str = "none", alpha: Closure = alpha_zero) -> SlidingJointFit:
+def fit_sliding_joint(data, *, R, e0, friction: str = "none", alpha: Closure = alpha_zero,
+                      radius_se=None) -> SlidingJointFit:
     """Fit Ẽ and κ shared by all loads to their sliding data.
 
     Parameters
@@ -480,6 +561,8 @@ def fit_sliding_joint(data, *, R, e0, friction: str = "none", alpha: Closure = a
         Sphere radius and film thickness [m].
     friction, alpha
         As in `fit_sliding`.
+    radius_se : sequence of (a_se, b_se) or (a_se, b_se, ab_corr), optional
+        Per load, the standard errors of its radii [m] and their correlation (as in `fit_sliding`).
 
     Notes
     -----
@@ -487,7 +570,7 @@ def fit_sliding_joint(data, *, R, e0, friction: str = "none", alpha: Closure = a
     geometric mean of the per-load fits that identify v_c (at least one must).
     """
     R, e0 = _check_setup(friction, alpha, R, e0)
-    loads, Fns = _check_loads(data, friction)
+    loads, Fns = _check_loads(data, friction, radius_se)
     p0 = _joint_start(loads, R, e0, friction)
     c_a0 = 0.25 * np.log(4 * R * e0 * Fns / np.pi)
     mapping = _joint_mapping(c_a0)

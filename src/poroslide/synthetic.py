@@ -27,7 +27,7 @@ from .contact import contact_at_velocity
 from .friction import Closure, alpha_zero, friction_ratio
 from .indentation import contact_radius
 from .material import Material
-from .scenes import Camera, measure, render
+from .scenes import SYSTEMATIC_PX, Camera, expose, intensity, measure
 
 #: A dataset: column name → 1-D array, every column the same length (a table
 #: without pandas; ``pandas.DataFrame(columns)`` turns it into one).
@@ -83,13 +83,16 @@ def near_vc_setting(friction_config: dict) -> tuple[int, float]:
 
 def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_rel: float, noise_ab_m: float = 0.0,
                      seed: int, alpha: Closure = alpha_zero, rtol: float = 1e-10, radii: str = "scenes",
-                     camera: Camera = Camera(), near_vc: tuple[int, float] = (0, 3.0)) -> Columns:
+                     camera: Camera = Camera(), near_vc: tuple[int, float] = (0, 3.0),
+                     images: dict | None = None) -> Columns:
     """Rows (load_mN, v_mm_s, Ft_mN, a_um, b_um) from the steady contact at each load and velocity.
 
-    `radii`: "scenes" (measured on rendered images; `noise_ab_m` unused) or
-    "noise" (model radii plus N(0, noise_ab_m²)). `near_vc` = (n, span): each load also gets
+    `radii`: "scenes" (measured on rendered images, `scenes.measure`, with their standard errors in
+    a_se_um, b_se_um; `noise_ab_m` unused) or "noise" (model radii plus N(0, noise_ab_m²)). `near_vc` = (n, span): each load also gets
     n velocities log-spaced over [v_c/span, v_c·span] around its own v_c (`velocities_near_vc`),
-    so that its friction peak is sampled.
+    so that its friction peak is sampled. `images`: a dict kept across calls (same material, loads,
+    velocities and camera geometry) that holds each scene's noise-free image, so that replicate
+    datasets draw only the camera noise (`scenes.expose`) and their measurement.
     """
     if radii not in ("scenes", "noise"):
         raise ValueError(f"radii must be 'scenes' or 'noise', got {radii!r}")
@@ -99,7 +102,7 @@ def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_re
     sig_F = float(_checks.nonnegative("noise_Ft_rel", noise_Ft_rel, ndim=0))
     sig_ab = float(_checks.nonnegative("noise_ab_m", noise_ab_m, ndim=0))
     rng = np.random.default_rng([int(seed), 2])
-    rows = []
+    rows, scenes = [], []
     for Fn in loads:
         sc = material.scales(Fn)
         for vi in velocities_near_vc(v, float(sc.v_c), n=n_near, span=span):
@@ -109,16 +112,51 @@ def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_re
             a, b = c.abar * float(sc.a0), c.zeta * c.abar * float(sc.a0)
             Ft = Fn * friction_ratio(c, alpha)
             na, nb, nF = rng.standard_normal(3)
+            row = {"load_mN": Fn * 1e3, "v_mm_s": vi * 1e3, "Ft_mN": Ft * np.exp(sig_F * nF) * 1e3}
             if radii == "scenes":
                 image_seed = int(rng.integers(2**63))
-                scene = render(c, a0=float(sc.a0), R=material.R, p0=float(sc.p0), camera=camera, seed=image_seed)
-                m = measure(scene.image, camera.pixel, material.R)
-                a_m, b_m = m.a, m.b
+                key = (float(Fn), float(vi), camera.size, camera.pixel, camera.background, camera.contrast)
+                if images is None or key not in images:
+                    clean = intensity(c, a0=float(sc.a0), R=material.R, p0=float(sc.p0), camera=camera)
+                    if images is not None:
+                        images[key] = clean
+                else:
+                    clean = images[key]
+                scene = expose(*clean, camera, image_seed)
+                scenes.append((row, scene.image, measure(scene.image, camera.pixel, material.R)))
             else:
-                a_m, b_m = a + sig_ab * na, b + sig_ab * nb
-            rows.append({"load_mN": Fn * 1e3, "v_mm_s": vi * 1e3, "Ft_mN": Ft * np.exp(sig_F * nF) * 1e3,
-                         "a_um": a_m * 1e6, "b_um": b_m * 1e6})
-    return {k: np.array([r[k] for r in rows], dtype=float) for k in ("load_mN", "v_mm_s", "Ft_mN", "a_um", "b_um")}
+                row.update(a_um=(a + sig_ab * na) * 1e6, b_um=(b + sig_ab * nb) * 1e6)
+            rows.append(row)
+    if scenes:
+        _radii_from_images(scenes, camera, material.R)
+    columns = ("load_mN", "v_mm_s", "Ft_mN", "a_um", "b_um") + (RADIUS_SE_COLUMNS if scenes else ())
+    return {k: np.array([r[k] for r in rows], dtype=float) for k in columns}
+
+
+#: Columns of the radii's standard errors [µm] and the correlation of their errors in a friction dataset
+#: measured on images.
+RADIUS_SE_COLUMNS = ("a_se_um", "b_se_um", "ab_corr")
+
+
+def crescent_grey_of(measurements) -> float | None:
+    """The crescents' grey of a set of images: the median over the resolved crescents at least
+    3 px wide (their grey is a property of the set-up, the crescent's water gap), None without any."""
+    greys = [m.crescent_grey for m, px in measurements if m.crescent and m.crescent_width >= 3 * px]
+    return float(np.median(greys)) if greys else None
+
+
+def _radii_from_images(scenes, camera: Camera, R: float) -> None:
+    """Set a_um, b_um and their standard errors in each (row, image, measurement) of `scenes`. The
+    crescents too narrow to show their own grey (b unresolved) are measured again with the grey of
+    the resolved ones (`crescent_grey_of`), as an experimentalist calibrates it; the standard errors
+    include `scenes.SYSTEMATIC_PX` in quadrature."""
+    grey = crescent_grey_of([(m, camera.pixel) for _, _, m in scenes])
+    sys_m = SYSTEMATIC_PX * camera.pixel
+    for row, image, m in scenes:
+        if not m.b_resolved and grey is not None:
+            m = measure(image, camera.pixel, R, crescent_grey=grey, start=m)
+        row.update(a_um=m.a * 1e6, b_um=m.b * 1e6, a_se_um=float(np.hypot(m.a_se, sys_m)) * 1e6,
+                   b_se_um=float(np.hypot(m.b_se, sys_m)) * 1e6, ab_corr=m.ab_corr)
 
 
 def truth(material: Material, loads_N) -> dict:

@@ -136,6 +136,23 @@ properties:
         minItems: 1
         uniqueItems: true
         items: {$ref: "#/definitions/positive"}
+      images:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          n: {type: integer, minimum: 2, default: 40}
+          cameras:
+            type: array
+            minItems: 1
+            default: [{photons_full_scale: 2.0e+4, read_noise: 4.0}, {photons_full_scale: 2.0e+3, read_noise: 12.0}]
+            items:
+              type: object
+              additionalProperties: false
+              required: [photons_full_scale, read_noise]
+              properties:
+                photons_full_scale: {$ref: "#/definitions/positive"}
+                read_noise: {$ref: "#/definitions/nonnegative"}
   scenes:
     type: object
     additionalProperties: false

@@ -1,4 +1,5 @@
-"""Rule sliding_replicates: coverage of the sliding fit's v_c and κ over noisy copies of one clean dataset."""
+"""Rule sliding_replicates: coverage of the sliding fit's v_c and κ over noisy copies of one clean dataset (radii =
+model + noise), and over the replicates whose radii were measured on images (rule sliding_image_replicates)."""
 import sys
 
 import numpy as np
@@ -24,7 +25,7 @@ for k, noise in enumerate(p.noise_ab_um):
     for seed in range(p.n):
         rows += replicate_rows(clean, material, seed=seed * 1000 + k, noise_ab_m=noise * 1e-6,
                                noise_Ft_rel=p.noise_Ft_rel, mode=p.mode, alpha=alpha)
-rows = pd.DataFrame(rows)
+rows = pd.concat([pd.DataFrame(rows)] + [pd.read_csv(f) for f in snakemake.input.images], ignore_index=True)
 table = coverage(rows)
 io.write_csv(rows, snakemake.output.replicates, float_format="%.12g")
 io.write_csv(table, snakemake.output.coverage)

@@ -11,21 +11,28 @@ import pandas as pd
 from poroslide import paper
 from poroslide.friction import Closure, alpha_zero
 from poroslide.indentation import static_scales
+from poroslide.pipeline.workflow.io import RADIUS_SE_COLUMNS
 from poroslide.sliding_fit import FRICTION, IdentificationError, fit_sliding, fit_sliding_joint, friction_peak_vbar, \
     kappa_consistency
 
 #: Columns of results/fit/sliding.csv.
 SLIDING_COLUMNS = ["fit", "load_mN", "v_c_m_s", "v_c_se_m_s", "a0_m", "a0_se_m", "E_tilde_Pa", "E_tilde_se_Pa",
                    "kappa_m4_per_N_s", "kappa_se_m4_per_N_s", "tau_s", "n_points", "n_above", "n_friction",
-                   "vbar_max", "rms_ab_m", "dof", "friction", "success", "status", "message"]
+                   "vbar_max", "rms_ab_m", "chi2_ab", "radius_se", "dof", "friction", "success", "status", "message"]
 
 
 def _loads(friction: pd.DataFrame, mode: str):
-    out = []
+    """Per load, (Fn, v, a, b[, Ft]) in SI, and the radii's standard errors and correlation (a_se, b_se [m],
+    ab_corr) when the table has them (else None; ab_corr None when absent)."""
+    out, se = [], []
+    given = all(c in friction.columns for c in RADIUS_SE_COLUMNS[:2])
     for load, g in friction.groupby("load_mN", sort=True):
         row = (load * 1e-3, g["v_mm_s"].to_numpy() * 1e-3, g["a_um"].to_numpy() * 1e-6, g["b_um"].to_numpy() * 1e-6)
         out.append(row + ((g["Ft_mN"].to_numpy() * 1e-3,) if mode != "none" else ()))
-    return out
+        if given:
+            corr = g["ab_corr"].to_numpy() if "ab_corr" in g.columns else None
+            se.append((g["a_se_um"].to_numpy() * 1e-6, g["b_se_um"].to_numpy() * 1e-6, corr))
+    return out, (se if given else None)
 
 
 def _not_identified(fit, load_mN, mode, err):
@@ -38,20 +45,23 @@ def fit_sliding_table(friction: pd.DataFrame, *, R: float, e0: float, mode: str 
     friction table (load_mN, v_mm_s, Ft_mN, a_um, b_um). A load whose data cannot identify v_c gets a row with
     success False, status −1 and the reason, not an exception."""
     rows = []
-    data = _loads(friction, mode)
-    for Fn, v, a, b, *Ft in data:
+    data, radius_se = _loads(friction, mode)
+    for k, (Fn, v, a, b, *Ft) in enumerate(data):
+        a_se, b_se, ab_corr = (None, None, None) if radius_se is None else radius_se[k]
         try:
-            f = fit_sliding(v, a, b, Ft=Ft[0] if Ft else None, R=R, e0=e0, Fn=Fn, friction=mode, alpha=alpha)
+            f = fit_sliding(v, a, b, Ft=Ft[0] if Ft else None, R=R, e0=e0, Fn=Fn, friction=mode, alpha=alpha,
+                            a_se=a_se, b_se=b_se, ab_corr=ab_corr)
         except IdentificationError as err:
             rows.append(_not_identified("load", Fn * 1e3, mode, err))
             continue
         rows.append(dict(fit="load", load_mN=Fn * 1e3, v_c_m_s=f.v_c, v_c_se_m_s=f.v_c_se, a0_m=f.a0, a0_se_m=f.a0_se,
                          E_tilde_Pa=f.E_tilde, E_tilde_se_Pa=f.E_tilde_se, kappa_m4_per_N_s=f.kappa,
                          kappa_se_m4_per_N_s=f.kappa_se, tau_s=f.tau, n_points=f.n_points, n_above=f.n_above,
-                         n_friction=f.n_friction, vbar_max=f.vbar_max, rms_ab_m=f.rms_ab, dof=f.dof, friction=mode,
+                         n_friction=f.n_friction, vbar_max=f.vbar_max, rms_ab_m=f.rms_ab, chi2_ab=f.chi2_ab,
+                         radius_se=f.radius_se, dof=f.dof, friction=mode,
                          success=f.success, status=f.status, message=f.message))
     try:
-        j = fit_sliding_joint(data, R=R, e0=e0, friction=mode, alpha=alpha)
+        j = fit_sliding_joint(data, R=R, e0=e0, friction=mode, alpha=alpha, radius_se=radius_se)
     except IdentificationError as err:
         rows += [_not_identified("joint", d[0] * 1e3, mode, err) for d in data]
     else:
@@ -60,7 +70,8 @@ def fit_sliding_table(friction: pd.DataFrame, *, R: float, e0: float, mode: str 
                              a0_se_m=j.a0_se[k], E_tilde_Pa=j.E_tilde, E_tilde_se_Pa=j.E_tilde_se,
                              kappa_m4_per_N_s=j.kappa, kappa_se_m4_per_N_s=j.kappa_se, tau_s=j.a0[k] / j.v_c[k],
                              n_points=len(d[1]), n_above=int(j.n_above[k]), n_friction=np.nan, vbar_max=j.vbar_max,
-                             rms_ab_m=j.rms_ab, dof=j.dof, friction=mode, success=j.success, status=j.status,
+                             rms_ab_m=j.rms_ab, chi2_ab=j.chi2_ab, radius_se=j.radius_se, dof=j.dof,
+                             friction=mode, success=j.success, status=j.status,
                              message=j.message))
     return pd.DataFrame(rows, columns=SLIDING_COLUMNS)
 
@@ -116,6 +127,23 @@ def paper_table() -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def image_replicate_rows(material, loads_N, velocities_m_s, *, camera, seed: int, noise_Ft_rel: float = 0.0,
+                         near_vc=(0, 3.0), rtol: float = 1e-10, mode: str = "none", alpha: Closure = alpha_zero,
+                         images: dict | None = None) -> list[dict]:
+    """One replicate of the sliding calibration on radii measured on images: a friction dataset whose a and b
+    are measured on contact images rendered with `camera`'s noise (seed `seed`; `synthetic.friction_dataset`,
+    `images` its cache of noise-free images), then the per-load and joint fits weighted by the images'
+    standard errors. Rows as `replicate_rows`, with the camera's photons and read noise."""
+    from poroslide.synthetic import friction_dataset
+
+    df = pd.DataFrame(friction_dataset(material, loads_N, velocities_m_s, noise_Ft_rel=noise_Ft_rel, seed=seed,
+                                       alpha=alpha, rtol=rtol, radii="scenes", camera=camera, near_vc=near_vc,
+                                       images=images))
+    extra = dict(radii="images", photons_full_scale=camera.photons_full_scale, read_noise=camera.read_noise,
+                 unresolved=int(np.sum(df["b_se_um"] > 0.25 * camera.pixel * 1e6)))
+    return [dict(r, **extra) for r in _fit_rows(df, material, seed=seed, noise_ab_m=np.nan, mode=mode, alpha=alpha)]
+
+
 def replicate_rows(clean: pd.DataFrame, material, *, seed: int, noise_ab_m: float, noise_Ft_rel: float = 0.0,
                    mode: str = "none", alpha: Closure = alpha_zero) -> list[dict]:
     """One replicate of the sliding calibration: Gaussian noise (σ = noise_ab_m) on the clean radii, log-normal
@@ -129,6 +157,12 @@ def replicate_rows(clean: pd.DataFrame, material, *, seed: int, noise_ab_m: floa
     df["a_um"] = df["a_um"] + noise_ab_m * 1e6 * rng.standard_normal(n)
     df["b_um"] = df["b_um"] + noise_ab_m * 1e6 * rng.standard_normal(n)
     df["Ft_mN"] = df["Ft_mN"] * np.exp(noise_Ft_rel * rng.standard_normal(n))
+    return [dict(r, radii="model + noise") for r in _fit_rows(df, material, seed=seed, noise_ab_m=noise_ab_m,
+                                                               mode=mode, alpha=alpha)]
+
+
+def _fit_rows(df, material, *, seed, noise_ab_m, mode, alpha):
+    """The per-load and joint sliding fits of the friction table `df` as replicate rows against the truth."""
     t = fit_sliding_table(df, R=material.R, e0=material.e0, mode=mode, alpha=alpha)
     t = t[t.success.astype(bool)]
     rows = []
@@ -149,9 +183,20 @@ def replicate_rows(clean: pd.DataFrame, material, *, seed: int, noise_ab_m: floa
     return [dict(r, seed=seed, noise_ab_um=noise_ab_m * 1e6, friction=mode) for r in rows]
 
 
+def noise_label(row) -> str:
+    """How a replicate's radii were drawn, for the coverage table: model + noise of σ, or measured on images
+    from a camera of so many photons and read noise."""
+    if row.get("radii") == "images":
+        return f"images, {row['photons_full_scale']:g} photons, read noise {row['read_noise']:g}"
+    return f"model + noise, σ = {row['noise_ab_um']:g} µm"
+
+
 def coverage(replicates: pd.DataFrame) -> pd.DataFrame:
-    """`analysis.coverage_table` over the sliding replicates, per quantity, load and noise level on a, b."""
+    """`analysis.coverage_table` over the sliding replicates, per quantity, load and noise: `noise` says how the
+    radii were drawn (`noise_label`), `radii` whether model + noise or measured on images."""
     from poroslide.pipeline.derived.analysis import coverage_table
 
-    t = coverage_table(replicates.rename(columns={"noise_ab_um": "noise_a_um"}))
-    return t.rename(columns={"noise_a_um": "noise_ab_um"})
+    labelled = replicates.assign(noise_a_um=[noise_label(r) for r in replicates.to_dict("records")])
+    t = coverage_table(labelled).rename(columns={"noise_a_um": "noise"})
+    t.insert(t.columns.get_loc("noise"), "radii", [str(x).split(",")[0] for x in t["noise"]])
+    return t

@@ -256,50 +256,51 @@ def _span(values) -> tuple[float, float]:
 
 def sliding_facts(comparison: pd.DataFrame, coverage: pd.DataFrame, paper_table: pd.DataFrame) -> dict:
     """What the permeability-from-sliding tables show: the replicate study's biases and coverages
-    (results/sliding/coverage.csv) against `N_SE` of their SEs, the κ of the sliding fit against the
-    indentation κ (results/fit/sliding_vs_indentation.csv: ratio and z, joint and per load), and
-    the κ of the paper's peaks read as v_c against its indentation κ (results/fit/sliding_paper.csv)."""
-    biased = coverage[(coverage.bias_rel.abs() > N_SE * coverage.bias_rel_se)]
-    off = []
-    for tag, nominal in NOMINAL.items():
-        bad = coverage[(coverage[f"coverage_{tag}"] - nominal).abs() > N_SE * coverage[f"coverage_{tag}_se"]]
-        off += [dict(row, tag=tag, nominal=nominal, observed=row[f"coverage_{tag}"])
-                for row in bad.to_dict("records")]
+    (results/sliding/coverage.csv; per kind of radii, `radii`: "model + noise" or "images") against
+    `N_SE` of their SEs, the κ of the sliding fit against the indentation κ
+    (results/fit/sliding_vs_indentation.csv: ratio, z, the two SEs; joint and per load), and the κ
+    of the paper's peaks read as v_c against its indentation κ (results/fit/sliding_paper.csv)."""
+    coverage = coverage if "radii" in coverage.columns else coverage.assign(radii="model + noise")
+    kinds = {}
+    for kind, cov in coverage.groupby("radii", sort=False):
+        biased = cov[(cov.bias_rel.abs() > N_SE * cov.bias_rel_se)]
+        off = []
+        for tag, nominal in NOMINAL.items():
+            bad = cov[(cov[f"coverage_{tag}"] - nominal).abs() > N_SE * cov[f"coverage_{tag}_se"]]
+            off += [dict(row, tag=tag, nominal=nominal, observed=row[f"coverage_{tag}"])
+                    for row in bad.to_dict("records")]
+        kinds[kind] = dict(n_bias=len(cov), n_biased=len(biased), biased=biased.to_dict("records"),
+                           n_coverages=len(NOMINAL) * len(cov), off=off, n_noise=cov["noise"].nunique()
+                           if "noise" in cov.columns else cov["noise_ab_um"].nunique())
     kappa = comparison[comparison.quantity == "kappa_m4_per_N_s"]
     joint, per_load = kappa[kappa.fit == "joint"], kappa[kappa.fit == "load"]
-    ratios = paper_table.ratio
+    share = np.nan
+    if len(joint) and {"sliding_se", "sliding", "indentation_se", "indentation"} <= set(joint.columns):
+        j = joint.iloc[0]
+        v_s, v_i = (j.sliding_se / j.sliding) ** 2, (j.indentation_se / j.indentation) ** 2
+        share = float(v_s / (v_s + v_i)) if v_s + v_i > 0 else np.nan
     return dict(
-        n_bias=len(coverage), n_biased=len(biased), biased=biased.to_dict("records"),
-        n_coverages=len(NOMINAL) * len(coverage), off=off,
+        kinds=kinds, n_bias=int(sum(k["n_bias"] for k in kinds.values())),
         joint_ratio=float(joint.ratio.iloc[0]) if len(joint) else np.nan,
         joint_z=float(joint.z.iloc[0]) if len(joint) else np.nan,
+        sliding_share=share,
         load_ratio=_span(per_load.ratio),
         load_z=_span(per_load.z),
         z_max=float(kappa.z.abs().max()) if len(kappa) else np.nan,
-        paper_ratio=_span(ratios),
+        paper_ratio=_span(paper_table.ratio),
     )
 
 
 def _case(row: dict) -> str:
     name = NAMES.get(row["quantity"], row["quantity"])
     what = f"joint {name}" if pd.isna(row.get("load_mN")) else f"{name} at {row['load_mN']:g} mN"
+    if "noise" in row and isinstance(row["noise"], str):
+        return f"{what}, {row['noise']}"
     return f"{what} with {row['noise_ab_um']:g} µm noise"
 
 
-def sliding_reading(comparison: pd.DataFrame, coverage: pd.DataFrame, paper_table: pd.DataFrame,
-                    radii: str = "scenes") -> str:
-    """The reading of the permeability-from-sliding section, from its tables: whether the replicate
-    study finds the sliding fit unbiased and its intervals at nominal coverage, how the run's sliding
-    κ compares with the indentation κ, and how the paper's peaks read as v_c compare with the
-    paper's indentation κ. `radii` is how this run's a and b were obtained (truth.json
-    ``friction_radii``: "scenes", measured on rendered images, or "noise", model + noise)."""
-    f = sliding_facts(comparison, coverage, paper_table)
-    if f["n_bias"] == 0:  # no replicate identified v_c: the run's data cannot give the second κ
-        text = ["Reading the numbers above: on this run's velocities the sliding fit identifies no v_c, neither in "
-                "the run's data" + ("" if comparison.empty else " (only in part)") + " nor in its replicates: the "
-                "contact keeps its static shape at every velocity (the fastest is at or below v_c), so the contact "
-                "shape gives no second κ and there is nothing to calibrate; faster sliding would."]
-        return " ".join(text + _paper_peaks_reading(*f["paper_ratio"]))
+def _calibration(kind: str, f: dict) -> str:
+    """One kind of radii's replicate study in words: bias and coverage."""
     if f["n_biased"] == 0:
         bias = f"is unbiased (every bias within {N_SE:g} SE)"
     else:
@@ -313,8 +314,29 @@ def sliding_reading(comparison: pd.DataFrame, coverage: pd.DataFrame, paper_tabl
                  f"(within {N_SE:g} binomial SE; outside: "
                  + "; ".join(f"{_case(r)}, ±{1 if r['tag'] == '68' else 2} SE: {r['observed']:.3f} "
                              f"against {r['nominal']:.3f}" for r in f["off"]) + ")")
-    text = [f"Reading the numbers above: with radii drawn as model + Gaussian noise (the replicates) the sliding "
-            f"fit {bias} and {cover}."]
+    how = ("with radii drawn as model + Gaussian noise" if kind == "model + noise" else
+           f"with radii measured on rendered contact images ({f['n_noise']} camera noise level"
+           f"{'s' if f['n_noise'] != 1 else ''}, each image's standard errors in the fit)")
+    return f"{how} the sliding fit {bias} and {cover}"
+
+
+def sliding_reading(comparison: pd.DataFrame, coverage: pd.DataFrame, paper_table: pd.DataFrame,
+                    radii: str = "scenes") -> str:
+    """The reading of the permeability-from-sliding section, from its tables: whether the replicate
+    studies find the sliding fit unbiased and its intervals at nominal coverage, whether the run's
+    sliding κ is consistent with the indentation κ (z, and the sliding measurement's share of the
+    uncertainty of the difference), and how the paper's peaks read as v_c compare with the
+    paper's indentation κ. `radii` is how this run's a and b were obtained (truth.json
+    ``friction_radii``: "scenes", measured on rendered images, or "noise", model + noise)."""
+    f = sliding_facts(comparison, coverage, paper_table)
+    if f["n_bias"] == 0:  # no replicate identified v_c: the run's data cannot give the second κ
+        text = ["Reading the numbers above: on this run's velocities the sliding fit identifies no v_c, neither in "
+                "the run's data" + ("" if comparison.empty else " (only in part)") + " nor in its replicates: the "
+                "contact keeps its static shape at every velocity (the fastest is at or below v_c), so the contact "
+                "shape gives no second κ and there is nothing to calibrate; faster sliding would."]
+        return " ".join(text + _paper_peaks_reading(*f["paper_ratio"]))
+    studies = [_calibration(kind, k) for kind, k in f["kinds"].items()]
+    text = ["Reading the numbers above: " + "; ".join(studies) + "."]
     r, z = f["joint_ratio"], f["joint_z"]
     lo, hi = f["load_ratio"]
     if np.isfinite(r):
@@ -326,21 +348,23 @@ def sliding_reading(comparison: pd.DataFrame, coverage: pd.DataFrame, paper_tabl
         size = f"the sliding κ comes out {side} by {_percent(abs(r - 1))} in the joint fit{per_load}"
         zl, zh = f["load_z"]
         zs = _minus(f"z = {z:.1f} for the joint κ" + (f", {zl:.1f} to {zh:.1f} per load" if np.isfinite(zl) else ""))
+        how = ("measures a and b on rendered contact images" if radii == "scenes"
+               else "draws a and b as model + noise")
         if f["z_max"] > Z_AGREE:
-            found = (f"{size}, and the z-score against indentation exceeds {Z_AGREE:g} ({zs}) although both "
-                     "datasets come from one material")
-            if radii == "scenes":
-                text.append("This run measures a and b on rendered contact images instead, and the rear edge b "
-                            "then carries a systematic error of a fraction of a pixel that the standard errors "
-                            f"(from the scatter of the residuals) do not include: {found}.")
-            else:
-                text.append(f"This run draws a and b as model + noise too, yet {found}.")
-            text.append("The consistency test flags measurement bias in b as well as a disagreement of the model.")
+            text.append(f"This run {how}: {size}, and the z-score against indentation exceeds {Z_AGREE:g} ({zs}) "
+                        "although both datasets come from one material: the two routes are not consistent "
+                        "within their standard errors, which flags a bias in the measured radii or a disagreement "
+                        "of the model.")
         else:
-            how = ("measures a and b on rendered contact images instead" if radii == "scenes"
-                   else "draws a and b as model + noise too")
-            text.append(f"This run {how}: {size}, and it agrees with the indentation κ within {Z_AGREE:g} SE "
+            text.append(f"This run {how}: {size}, and it is consistent with the indentation κ within {Z_AGREE:g} SE "
                         f"({zs}).")
+        share = f["sliding_share"]
+        if np.isfinite(share):
+            part = _percent(share) if share >= 0.001 else "less than 0.1 %"
+            text.append(f"The sliding κ's standard error makes {part} of the variance of the difference "
+                        f"(the indentation κ's the rest): the "
+                        + ("contact-shape measurement dominates the uncertainty." if share > 0.5 else
+                           "indentation fit dominates the uncertainty."))
     text += _paper_peaks_reading(*f["paper_ratio"])
     return " ".join(text)
 

@@ -70,8 +70,13 @@ from poroslide.errors import PoroslideWarning
 
 INDENTATION_COLUMNS = ("load_mN", "t_s", "a_um")
 FRICTION_COLUMNS = ("load_mN", "v_mm_s", "Ft_mN", "a_um", "b_um")
+#: Optional friction columns: the standard errors of a and b (both or neither; e.g. from fitting each
+#: image), and with them the correlation of their errors, ab_corr (default 0). Given, the sliding fit
+#: weights the radii by them instead of fitting one common variance.
+RADIUS_SE_COLUMNS = ("a_se_um", "b_se_um", "ab_corr")
 #: The unit each column's name carries (a units row under the header gives them: ``mN,s,µm``).
-UNITS = {"load_mN": "mN", "t_s": "s", "a_um": "µm", "b_um": "µm", "v_mm_s": "mm/s", "Ft_mN": "mN"}
+UNITS = {"load_mN": "mN", "t_s": "s", "a_um": "µm", "b_um": "µm", "v_mm_s": "mm/s", "Ft_mN": "mN",
+         "a_se_um": "µm", "b_se_um": "µm", "ab_corr": "1"}
 #: Fewest indentation points per load (the fit has up to 3 parameters).
 MIN_POINTS_PER_LOAD = 5
 #: Fewest distinct velocities per friction load (the sliding fit's `poroslide.sliding_fit.MIN_POINTS`).
@@ -88,6 +93,8 @@ LIMITS = {
     "load_mN": (0.0, 1e6, "", "in µN? load_mN is in mN (more than 1 kN here)", 1.0, 1e5),
     "v_mm_s": (0.0, 1e4, "", "in µm/s? v_mm_s is in mm/s (faster than 10 m/s here)", 0.0, 1e2),
     "Ft_mN": (0.0, 1e6, "", "in µN? Ft_mN is in mN (more than 1 kN here)", 0.0, 1e5),
+    "a_se_um": (0.0, 1e5, "", "in nm? a_se_um is in µm", 0.0, 1e4),
+    "b_se_um": (0.0, 1e5, "", "in nm? b_se_um is in µm", 0.0, 1e4),
 }
 #: Smallest load [mN] of a dataset whose loads all lie below it: such a dataset has its loads in N.
 LOADS_IN_NEWTON_BELOW_MN = 1.0
@@ -265,8 +272,9 @@ def _row_hint(rec, header, n, last, cut) -> str:
     return ""
 
 
-def _read(path, columns) -> tuple[pd.DataFrame, np.ndarray]:
-    """The `columns` of a CSV file as floats, and the file line of each row."""
+def _read(path, columns, optional=()) -> tuple[pd.DataFrame, np.ndarray]:
+    """The `columns` of a CSV file as floats (and those of `optional` that its header has), and the file
+    line of each row."""
     path = Path(path)
     if not path.exists():
         raise DataError(f"{path}: file not found")
@@ -285,6 +293,7 @@ def _read(path, columns) -> tuple[pd.DataFrame, np.ndarray]:
         hint = _header_hint(header, columns, records) or _delimiter_hint(header, text)
         raise DataError(f"{path}: missing column(s) {', '.join(missing)}; found {found}{hint}; "
                         f"required: {', '.join(columns)}")
+    columns = tuple(columns) + tuple(c for c in optional if c in header)
     if rows and _units_row(path, rows[0][0], rows[0][1], header, columns):
         rows = rows[1:]
     if not rows:
@@ -475,8 +484,28 @@ def read_friction(path, *, per_load: bool = True) -> pd.DataFrame:
     """Read and validate a friction CSV (see module docstring): also ζ = b/a ≤ 1 (up to
     `ZETA_TOLERANCE`) and Ft < Fn on every row; with `per_load`, at least
     `MIN_VELOCITIES_PER_LOAD` velocities at each load (`read_inputs` checks them after the loads)."""
-    df, lines = _read(path, FRICTION_COLUMNS)
+    df, lines = _read(path, FRICTION_COLUMNS, RADIUS_SE_COLUMNS)
+    given = [c for c in RADIUS_SE_COLUMNS[:2] if c in df.columns]
+    if len(given) == 1:
+        other = next(c for c in RADIUS_SE_COLUMNS[:2] if c not in given)
+        raise DataError(f"{path}: column {given[0]} without {other}: give the standard errors of both radii, or "
+                        f"neither (the sliding fit then fits one common variance)")
+    if "ab_corr" in df.columns and not given:
+        raise DataError(f"{path}: column ab_corr without a_se_um and b_se_um: the correlation of the radii's errors "
+                        f"needs their standard errors")
+    corr = df.pop("ab_corr") if "ab_corr" in df.columns else None
     _check_values(df, lines, path)
+    if corr is not None:
+        bad = np.flatnonzero((corr.abs() > 1).to_numpy())
+        if bad.size:
+            raise DataError(f"{path}: line {lines[bad[0]]}, column ab_corr: {fmt(corr.iloc[bad[0]])} is outside "
+                            f"[-1, 1] (a correlation)")
+        df["ab_corr"] = corr
+    for se, r in zip(RADIUS_SE_COLUMNS, ("a_um", "b_um")):
+        if se in df.columns and (df[se] >= df[r]).any():
+            i = int(np.flatnonzero((df[se] >= df[r]).to_numpy())[0])
+            raise DataError(f"{path}: line {lines[i]}, column {se}: {fmt(df[se].iloc[i])} is not below {r} = "
+                            f"{fmt(df[r].iloc[i])}: a standard error as large as the radius; is {se} in µm?")
     _check_duplicates(df, lines, path, ("load_mN", "v_mm_s"))
     df.attrs["lines"] = tuple(int(n) for n in lines)
     zeta = (df["b_um"] / df["a_um"]).to_numpy()
