@@ -177,7 +177,8 @@ class SetUp:
             "model": {"pe_max": 100.0, "n_branch": 8, "field_pe": [1.0, 30.0], "field_grid": 21,
                       "rtol": 1.0e-10},
             "replicates": {"n": 2, "seeds_per_job": 2, "noise_a_um": [0.5]},
-            "sliding": {"friction": "none", "noise_ab_um": [0.5]},
+            "sliding": {"friction": "none", "noise_ab_um": [0.5],
+                        "images": {"n": 2, "cameras": [{"photons_full_scale": 2.0e4, "read_noise": 4.0}]}},
             "benchmarks": {benchmarks_key: False, "quick": True, "full": False},
         }
 

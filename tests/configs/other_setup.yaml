@@ -13,3 +13,4 @@ friction: {noise_Ft_rel: 0.03, radii: scenes, noise_ab_um: 1.0, alpha0: 0.0, nea
 model: {pe_max: 100.0, n_branch: 8, field_pe: [1.0, 30.0], field_grid: 21, rtol: 1.0e-10}
 benchmarks: {run: false, quick: true}
 replicates: {n: 2, noise_a_um: [0.5]}
+sliding: {images: {n: 2, cameras: [{photons_full_scale: 2.0e+4, read_noise: 4.0}]}}

@@ -29,3 +29,4 @@ replicates:
 sliding:
   friction: none
   noise_ab_um: [0.5]
+  images: {n: 2, cameras: [{photons_full_scale: 2.0e+4, read_noise: 4.0}]}
