@@ -195,10 +195,21 @@ if len(comparison):
 else:
     print("no sliding fit on these data")
 failed = sliding[~sliding.success.astype(bool)]
-Markdown("Every sliding fit converged." if failed.empty else
-         "Sliding fits that did not identify v_c: " + "; ".join(
-             f"{r.fit} {'' if pd.isna(r.load_mN) else f'{r.load_mN:g} mN '}({r.message})"
-             for _, r in failed.iterrows()) + ".")
+fitted = sliding[sliding.success.astype(bool)]
+if fitted.empty:
+    weights = ""
+elif fitted.radius_se.astype(bool).all():
+    chi2 = fitted.chi2_ab
+    weights = (" Each radius is weighted by its own standard error (columns a_se_um, b_se_um of the friction "
+               f"file); against them the radii's reduced χ² is {chi2.min():.2f} to {chi2.max():.2f} over the fits "
+               "(about 1 when the standard errors are the radii's real scatter).")
+else:
+    weights = (" The friction file gives no standard errors of the radii (columns a_se_um, b_se_um), so one common "
+               "variance of a and b is fitted to the residuals of each fit.")
+Markdown(("Every sliding fit converged." if failed.empty else
+          "Sliding fits that did not identify v_c: " + "; ".join(
+              f"{r.fit} {'' if pd.isna(r.load_mN) else f'{r.load_mN:g} mN '}({r.message})"
+              for _, r in failed.iterrows()) + ".") + weights)
 
 # %% [markdown]
 # ## 6. What these data cannot decide
