@@ -37,7 +37,6 @@ def _kappas(name, seed=20180720):
     fr = pd.DataFrame(synthetic.friction_dataset(material, loads, v, noise_Ft_rel=0.03, seed=seed, camera=camera,
                                                  near_vc=(3, 2.0)))
     a0_px = [float(material.scales(F).a0) / camera.pixel for F in loads]
-    times = np.geomspace(0.1, 3000.0, 60)
     tau_max = max(float(material.scales(F).tau) for F in loads)
     times = np.geomspace(min(0.1, tau_max / 100), max(3000.0, 100 * tau_max), 60)
     ind = synthetic.indentation_dataset(material, loads, times, noise_a_m=0.5e-6, seed=seed)

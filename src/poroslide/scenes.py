@@ -52,13 +52,12 @@ BANDWIDTH = 70e-9
 N_WATER = 1.333
 COHERENCE = LAMBDA0**2 / (2 * np.pi * N_WATER * BANDWIDTH)
 FULL_SCALE = 4095  # 12 bit
-#: Points per pixel side where a pixel straddles two regions (`render`: anti-aliased edges).
+#: Points per pixel side where the cavity's edge crosses a pixel (`render`: its area there).
 SUPERSAMPLE = 4
-#: Regions of the image plane (`render`), and the intensity of a cavity (a bright vapour pocket).
-CONTACT, CRESCENT, FREE, CAVITY = 0, 1, 2, 3
+#: The intensity of a cavity (a bright vapour pocket), fraction of full scale.
 CAVITY_INTENSITY = 0.95
-#: Beyond this gap the fringe term e^{−(h/h_c)²} < 1e-21 and the intensity is the far-field grey
-#: background·contrast to the last bit (`render` evaluates the fringes only nearer).
+#: Beyond this gap the fringe term e^{−(h/h_c)²} < 1.4e-11 and the intensity is the far-field grey
+#: background·contrast to 1e-7 grey levels (`render` evaluates the fringes only nearer).
 FADED_GAP = 5 * COHERENCE
 
 
@@ -376,7 +375,8 @@ MIN_CRESCENT_PX, UNRESOLVED_PX = 1.0, 1.5
 #: A fitted crescent grey below this (of the far field's) is no crescent: the fringe law gives it for
 #: water gaps under 10 nm, which the camera cannot tell from contact. The fringe law's greys are below 2.
 MIN_CRESCENT_GREY, MAX_CRESCENT_GREY = 0.05, 2.0
-#: b stays within [MIN_ZETA a, a] in the fit (the model's ζ∞ ≈ 0.39 lies above; at this bound, no crescent is seen).
+#: b stays within [MIN_ZETA a, a] in the fit (the model's ζ∞ ≈ 0.39 lies above; at this bound no
+#: crescent is seen).
 MIN_ZETA = 0.25
 #: A fit whose reduced χ² on the leading edge exceeds this is not a measurement of the image: `measure`
 #: raises (on the rear edge a crescent within a pixel row may not be fitted: it is then unresolved).
@@ -408,8 +408,9 @@ def measure(image, pixel: float, R: float, *, crescent_grey: float | None = None
     circle, each integrated over the pixel's area as the camera does. Its seven parameters (centre
     row and column, a, D, S, b, g) are fitted by weighted Gauss-Newton to the pixels of the leading
     edge (the half-ring of the front arc, out past the first bright fringe) and of a window about
-    the rear edge on the sliding axis, with the variance of a pixel grey − D + S·m modelled as
-    v0 + k·(m S) (read and shot noise, v0 and k from the contact's and the border's scatter).
+    the rear edge on the sliding axis, each pixel weighted by its variance v0 + k·S·m (read and
+    shot noise: v0 from the contact's scatter, k from the border's), the camera's clipping at 0
+    included in the expected grey.
     The start is the classical reading: the half-level crossings along rays from the image centre,
     corrected by the fringe law (r² = r½² − 2R h½), a circle through the leading half, the rear
     crossing on the axis.
@@ -426,10 +427,10 @@ def measure(image, pixel: float, R: float, *, crescent_grey: float | None = None
     R : float
         Sphere radius [m].
     crescent_grey : float, optional
-        The crescent's grey, (G_c − D)/S (a property of the set-up, its water gap; e.g. the median
-        `Measurement` of resolved crescents, `crescent_grey` of the fit). Given, a crescent within
-        one pixel row is measured from its integrated grey; None: fitted, and such a crescent is
-        unresolved.
+        The crescent's grey, (G_c − D)/S: a property of the set-up (its water gap), e.g. the median
+        `Measurement.crescent_grey` of the resolved crescents of other images
+        (`synthetic.crescent_grey_of`). Given, a crescent within one pixel row is measured from its
+        integrated grey; None: fitted, and a crescent narrower than `MIN_CRESCENT_PX` is unresolved.
     start : Measurement, optional
         A measurement of this same image (e.g. with the crescent's grey fitted): its fit is the start
         and its windows and noise model are kept (a second pass with `crescent_grey` costs a few
@@ -438,7 +439,9 @@ def measure(image, pixel: float, R: float, *, crescent_grey: float | None = None
     Raises
     ------
     ValueError
-        When no dark contact stands out of the border's noise, or its edges are not found.
+        When no dark contact stands out of the border's noise, its edges are not found, or the
+        forward model does not fit the leading edge (reduced χ² above `MAX_CHI2`; e.g. fringes
+        that reach the border, where the far-field grey and the noise are read).
     """
     img = _checks.real_array("image", image, ndim=2).astype(float)
     pixel = _checks.positive_scalar("pixel", pixel)

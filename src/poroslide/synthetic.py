@@ -87,10 +87,11 @@ def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_re
                      images: dict | None = None) -> Columns:
     """Rows (load_mN, v_mm_s, Ft_mN, a_um, b_um) from the steady contact at each load and velocity.
 
-    `radii`: "scenes" (measured on rendered images, `scenes.measure`, with their standard errors in
-    a_se_um, b_se_um; `noise_ab_m` unused) or "noise" (model radii plus N(0, noise_ab_m²)). `near_vc` = (n, span): each load also gets
-    n velocities log-spaced over [v_c/span, v_c·span] around its own v_c (`velocities_near_vc`),
-    so that its friction peak is sampled. `images`: a dict kept across calls (same material, loads,
+    `radii`: "scenes" (measured on rendered images, `scenes.measure`, with their standard errors and
+    correlation in a_se_um, b_se_um, ab_corr; `noise_ab_m` unused) or "noise" (model radii plus
+    N(0, noise_ab_m²)). `near_vc` = (n, span): each load also gets n velocities log-spaced over
+    [v_c/span, v_c·span] around its own v_c (`velocities_near_vc`), so that its friction peak is
+    sampled. `images`: a dict kept across calls (same material, loads,
     velocities and camera geometry) that holds each scene's noise-free image, so that replicate
     datasets draw only the camera noise (`scenes.expose`) and their measurement.
     """
