@@ -136,6 +136,7 @@ def test_ft_exponent_refuses_slopes_that_are_not_shared_and_gives_nan_without_a_
     (43.1e6, 62600, False, "(4.3100 ± 0.0063) × 10⁷"), (5.49e-18, 2.01e-20, False, "(5.490 ± 0.020) × 10⁻¹⁸"),
     (4560.0, 123.0, False, "4560 ± 120"), (0.5, 0.00996, False, "0.500 ± 0.010"), (-1e-4, 0.05, False, "0.000 ± 0.050"),
     (1.0, math.nan, False, "1.00"), (math.nan, 0.1, False, "—"),
+    (2.099884e-17, 8.8e-22, False, "(2.09988 ± 0.00009) × 10⁻¹⁷"), (5.5e-18, 1e-26, False, "(5.50000 ± <0.00001) × 10⁻¹⁸"),
 ])
 def test_value_with_its_standard_error(x, se, signed, text):
     """The SE to two significant digits, never rounded to zero (0.0018, not ± 0.00); the value to its place."""
@@ -145,13 +146,21 @@ def test_value_with_its_standard_error(x, se, signed, text):
 
 
 def test_value_with_se_keeps_two_digits_of_any_se():
-    from poroslide.pipeline.figures.tables import with_se
+    """Two significant digits of the SE, unless the value would then show more than `MAX_DIGITS`:
+    the value then has exactly `MAX_DIGITS`, the SE that decimal place (or '<' one unit of it)."""
+    from poroslide.pipeline.figures.tables import MAX_DIGITS, with_se
 
     rng = np.random.default_rng(3)
-    for x, se in zip(rng.normal(0, 1, 100), 10.0 ** rng.uniform(-6, 0, 100)):
-        text = with_se(x, se).split(" ± ")[1].rstrip(")").split(" ")[0]
-        digits = text.replace(".", "").lstrip("0")
-        assert len(digits) == 2 and float(text) == pytest.approx(se, rel=0.05 + 1e-12)  # half a unit of the 2nd digit
+    for x, se in zip(rng.normal(0, 1, 200), 10.0 ** rng.uniform(-9, 0, 200)):
+        value, text = with_se(x, se).strip("()").split(" × ")[0].split(" ± ")
+        value_digits = value.lstrip("−+").replace(".", "").lstrip("0")
+        digits = text.lstrip("<").replace(".", "").lstrip("0")
+        assert len(value_digits) <= MAX_DIGITS
+        if len(value_digits) < MAX_DIGITS or (len(digits) == 2 and not text.startswith("<")):
+            assert len(digits) == 2 and float(text) == pytest.approx(se, rel=0.05 + 1e-12)  # half a unit
+        else:  # the SE to the value's last decimal place, never shown as zero
+            place = 10.0 ** -(len(value.split(".")[1]) if "." in value else 0)
+            assert (text.startswith("<") and se < 0.5 * place) or abs(float(text) - se) <= 0.5 * place
 
 
 def test_words_join_like_a_sentence():

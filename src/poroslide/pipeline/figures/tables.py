@@ -41,10 +41,15 @@ def number(x, digits: int = 3, signed: bool = False, missing: str = "—") -> st
     return sign + text
 
 
+#: Significant digits of a value shown with its SE at most (more would be noise to a reader).
+MAX_DIGITS = 6
+
+
 def with_se(x, se, digits: int = 2, signed: bool = False, missing: str = "—") -> str:
     """`x` ± its standard error `se`: the SE to `digits` significant digits, `x` to the same decimal
     place: ``0.4971 ± 0.0018``, ``−0.600 ± 0.050``, ``(4.3100 ± 0.0063) × 10⁷`` (the power of ten of
-    the larger outside 10^LOW..10^HIGH, shared). An SE that is NaN, None or not positive gives `number(x)`; an x
+    the larger outside 10^LOW..10^HIGH, shared); `x` to at most `MAX_DIGITS` significant digits, the
+    SE then to that decimal place (``(2.09988 ± 0.00009) × 10⁻¹⁷``, or ``± <0.00001`` below it). An SE that is NaN, None or not positive gives `number(x)`; an x
     that is NaN or None gives `missing`."""
     if x is None or not math.isfinite(float(x)):
         return missing
@@ -59,9 +64,12 @@ def with_se(x, se, digits: int = 2, signed: bool = False, missing: str = "—") 
     if round(ss, digits - 1 - e) >= 10.0 ** (e + 1):  # 0.00996 to 2 digits is 0.010
         e += 1
     d = digits - 1 - e
+    if xs != 0:  # x to at most MAX_DIGITS significant digits (a very precise x: the SE to fewer digits)
+        d = min(d, MAX_DIGITS - 1 - math.floor(math.log10(abs(xs))))
     fmt = (lambda v: f"{abs(v):.{d}f}") if d >= 0 else (lambda v: f"{round(abs(v), d):.0f}")
     sign = "−" if xs < 0 and float(fmt(xs)) != 0 else ("+" if signed else "")
-    text = f"{sign}{fmt(xs)} ± {fmt(ss)}"
+    shown = fmt(ss) if float(fmt(ss)) > 0 else "<" + (f"{10.0 ** -d:.{d}f}" if d > 0 else f"{10.0 ** -d:.0f}")
+    text = f"{sign}{fmt(xs)} ± {shown}"
     return text if p == 0 else f"({text}) × 10{str(p).translate(_SUPERSCRIPT)}"
 
 
