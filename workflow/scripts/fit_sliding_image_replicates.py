@@ -6,7 +6,7 @@ import pandas as pd
 
 from poroslide.friction import alpha_linear
 from poroslide.material import Material
-from poroslide.pipeline.derived.sliding import image_replicate_rows
+from poroslide.pipeline.derived.sliding import IMAGE_REPLICATE_COLUMNS, image_replicate_rows
 from poroslide.pipeline.workflow import io, joblog
 from poroslide.scenes import Camera
 from poroslide.synthetic import near_vc_setting
@@ -24,6 +24,8 @@ for k in range(p.n):
                                  seed=int(np.random.SeedSequence([int(p.seed), 7, k]).generate_state(1)[0]),
                                  noise_Ft_rel=p.noise_Ft_rel, near_vc=near_vc_setting(p.friction), rtol=p.rtol,
                                  mode=p.mode, alpha=alpha_linear(p.alpha0), images=images)
-rows = pd.DataFrame(rows)
+# no replicate identified v_c (every velocity at or below it): the table has its columns and no rows
+rows = pd.DataFrame(rows, columns=IMAGE_REPLICATE_COLUMNS)
 io.write_csv(rows, snakemake.output.rows, float_format="%.12g")
-print(rows.groupby(["quantity", "load_mN"], dropna=False).size().to_string())
+print(rows.groupby(["quantity", "load_mN"], dropna=False).size().to_string() if len(rows) else
+      "no replicate identified v_c")

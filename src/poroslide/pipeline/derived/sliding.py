@@ -127,6 +127,11 @@ def paper_table() -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+#: Columns of the rows of `image_replicate_rows` (results/sliding/image_replicates_camera*.csv).
+IMAGE_REPLICATE_COLUMNS = ["quantity", "load_mN", "estimate", "se", "truth", "seed", "noise_ab_um", "friction", "radii",
+                           "photons_full_scale", "read_noise", "unresolved"]
+
+
 def image_replicate_rows(material, loads_N, velocities_m_s, *, camera, seed: int, noise_Ft_rel: float = 0.0,
                          near_vc=(0, 3.0), rtol: float = 1e-10, mode: str = "none", alpha: Closure = alpha_zero,
                          images: dict | None = None) -> list[dict]:
