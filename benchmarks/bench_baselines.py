@@ -28,7 +28,7 @@ def main():
         for N in Ns:
             sol = solve_unit_series(z, N)
             rows.append(dict(table="unit", method="plain series", param=N, zeta=z,
-                             time_s=best_time(lambda: solve_unit_series(z, N), repeat=3),
+                             time_s=best_time(lambda z=z, N=N: solve_unit_series(z, N), repeat=3),
                              err_V=rel(sol.V, ref.V), err_IP=rel(sol.IP, ref.IP), residual=sol.residual))
     # steps of the paper's procedure per v̄ (its cost grows as 1/step and with v̄: 0.3–45 s per call)
     all_steps = [4e-3, 2e-3, 1e-3, 5e-4, 2.5e-4]
@@ -37,14 +37,15 @@ def main():
     for vb in steps:
         ref = contact_at_velocity(vb, rtol=1e-13)
         for d in steps[vb]:
-            t, r = timed(lambda: paper_procedure(vb, dzeta=d, dabar=d, n_terms=20))
+            t, r = timed(lambda vb=vb, d=d: paper_procedure(vb, dzeta=d, dabar=d, n_terms=20))
             rows.append(dict(table="velocity", method="paper procedure (N=20)", param=d, vbar=vb, time_s=t,
                              err_abar=rel(r.abar, ref.abar), err_zeta=rel(r.zeta, ref.zeta), n_solves=r.nfev,
                              success=r.success))
         for rtol in [1e-3, 1e-6, 1e-10]:
             r = contact_at_velocity(vb, rtol=rtol)
             rows.append(dict(table="velocity", method="lightning", param=rtol, vbar=vb,
-                             time_s=best_time(lambda: contact_at_velocity(vb, rtol=rtol), repeat=3),
+                             time_s=best_time(lambda vb=vb, rtol=rtol: contact_at_velocity(vb, rtol=rtol),
+                                              repeat=3),
                              err_abar=rel(r.abar, ref.abar), err_zeta=rel(r.zeta, ref.zeta), n_solves=r.nfev,
                              success=r.success))
     write_csv(pd.DataFrame(rows), args.out)

@@ -53,7 +53,8 @@ CASES = {
                    wp_pes=WP_PES, wp_rtols=[1e-6, 1e-10], wp_repeat=3,
                    friction_pes=[2.0, 1e3], peak_fits=[(2e-3, 6, 13), (1e-3, 6, 13)]),
     "full": dict(speed_rounds=2, speed_repeat=9, branch_n=200, branch_repeat=3, branch_envs=("default", "1"),
-                 unit_zetas=[0.95, 0.9, 0.7, 0.56, 0.45, 0.42], unit_ns=list(range(8, 49, 4)), unit_min_total=0.05,
+                 unit_zetas=[0.95, 0.9, 0.7, 0.56, 0.45, 0.42], unit_ns=list(range(8, 49, 4)),
+                 unit_min_total=0.05,
                  wp_pes=WP_PES, wp_rtols=[1e-4, 1e-6, 1e-8, 1e-10, 1e-12], wp_repeat=7,
                  friction_pes=[1.1, 2.0, 10.0, 30.0, 1e3, 1e4],
                  peak_fits=[(4e-3, 8, 17), (2e-3, 6, 13), (1e-3, 6, 13), (2e-3, 8, 21)]),
@@ -84,11 +85,12 @@ def probe(case_set: str) -> dict:
     points = {}
     for pe in SPEED_PES:
         r = contact_at_peclet(pe)
-        points[str(pe)] = dict(ms=1e3 * median_time(lambda: contact_at_peclet(pe), c["speed_repeat"]),
+        points[str(pe)] = dict(ms=1e3 * median_time(lambda pe=pe: contact_at_peclet(pe), c["speed_repeat"]),
                                nfev=r.nfev, nit=r.nit)
     n = c["branch_n"]
     env = os.environ.get("OPENBLAS_NUM_THREADS", "default")
-    branch = median_time(lambda: trace_branch(1e3, n), c["branch_repeat"]) if env in c["branch_envs"] else float("nan")
+    branch = (median_time(lambda: trace_branch(1e3, n), c["branch_repeat"]) if env in c["branch_envs"]
+              else float("nan"))
     return dict(import_s=t_import, first_s=first, later_s=later, points=points, branch_s=branch, branch_n=n)
 
 
@@ -109,12 +111,15 @@ def speed_rows(case_set: str) -> list[dict]:
         runs["default"].append(run_probe(None, case_set))
         runs["1"].append(run_probe("1", case_set))
     rows = []
-    med = lambda env, f: float(np.median([f(r) for r in runs[env]]))
+
+    def med(env, f):
+        return float(np.median([f(r) for r in runs[env]]))
+
     for pe in SPEED_PES:
         k = str(pe)
         rows.append(dict(table="speed", method="lightning", param=1e-10, pe=pe,
-                         ms_default=med("default", lambda r: r["points"][k]["ms"]),
-                         ms_single=med("1", lambda r: r["points"][k]["ms"]),
+                         ms_default=med("default", lambda r, k=k: r["points"][k]["ms"]),
+                         ms_single=med("1", lambda r, k=k: r["points"][k]["ms"]),
                          nfev=runs["1"][0]["points"][k]["nfev"], nit=runs["1"][0]["points"][k]["nit"]))
     rows.append(dict(table="speed", method="first_call", param=1e-10, pe=50.0,
                      ms_default=1e3 * med("default", lambda r: r["first_s"]),
@@ -141,9 +146,11 @@ def unit_rows(case_set: str) -> list[dict]:
         ref = solve_unit(z, Resolution(56, 56))
         for n in ns:
             sol = solve_unit(z, Resolution(n, n))
-            t = best_time(lambda: solve_unit(z, Resolution(n, n)), repeat=3, min_total=c["unit_min_total"])
+            t = best_time(lambda z=z, n=n: solve_unit(z, Resolution(n, n)), repeat=3,
+                          min_total=c["unit_min_total"])
             rows.append(dict(table="unit", method="lightning", param=n, zeta=z, pe=branch_values(ref)[1],
-                             time_s=t, err_V=rel(sol.V, ref.V), err_IP=rel(sol.IP, ref.IP), residual=sol.residual))
+                             time_s=t, err_V=rel(sol.V, ref.V), err_IP=rel(sol.IP, ref.IP),
+                             residual=sol.residual))
     return rows
 
 
@@ -157,7 +164,7 @@ def peclet_rows(case_set: str) -> list[dict]:
         ref = contact_at_peclet(pe, rtol=1e-13)
         for rtol in rtols:
             r = contact_at_peclet(pe, rtol=rtol)
-            t = median_time(lambda: contact_at_peclet(pe, rtol=rtol), c["wp_repeat"])
+            t = median_time(lambda pe=pe, rtol=rtol: contact_at_peclet(pe, rtol=rtol), c["wp_repeat"])
             true = max(rel(getattr(r, f), getattr(ref, f)) for f in FIELDS)
             rows.append(dict(table="peclet", method="lightning", param=rtol, zeta=r.zeta, pe=pe, time_s=t,
                              err_true=true, err_abar=rel(r.abar, ref.abar), err_zeta=rel(r.zeta, ref.zeta),
@@ -177,7 +184,8 @@ def friction_rows(case_set: str) -> list[dict]:
         J_ref = ref.vbar * ref.abar**6 * abs_moment_slices(ref.unit, n=24, n_samples=60)
         f_ref = np.sqrt(2 * J_ref * (1 + ref.zeta) ** 2 * ref.abar**3 / (3 * np.pi))
         rows.append(dict(table="friction", method="lightning", param=1e-10, pe=pe,
-                         err_J=rel(r.J, J_ref), est_J=r.J_error, err_lift=rel(r.lift, ref.lift), est_lift=r.lift_error,
+                         err_J=rel(r.J, J_ref), est_J=r.J_error, err_lift=rel(r.lift, ref.lift),
+                         est_lift=r.lift_error,
                          err_FtFn=rel(friction_ratio(r), f_ref), est_FtFn=friction_ratio_error(r)))
     return rows
 
@@ -187,7 +195,9 @@ def peak_rows(case_set: str) -> list[dict]:
     from poroslide.contact import contact_at_zeta
     from poroslide.friction import shear_term
 
-    S = lambda z: shear_term(contact_at_zeta(float(z), rtol=1e-13))
+    def S(z):
+        return shear_term(contact_at_zeta(float(z), rtol=1e-13))
+
     # coarse: the maximum lies near ζ = 0.9504 (Pe ≈ 1.732)
     zs = np.linspace(0.93, 0.97, 9)
     z0 = zs[int(np.argmax([S(z) for z in zs]))]

@@ -17,7 +17,8 @@ from poroslide.indentation import depth_deficit, depth_fraction
 
 def reference(s):
     with mp.workdps(50):
-        x = mp.findroot(lambda x: x - mp.tanh(x) - mp.mpf(s), mp.cbrt(3 * mp.mpf(s)) if s < 1 else mp.mpf(s) + 1)
+        x = mp.findroot(lambda x: x - mp.tanh(x) - mp.mpf(s),
+                        mp.cbrt(3 * mp.mpf(s)) if s < 1 else mp.mpf(s) + 1)
         return float(mp.tanh(x)), float(2 / (1 + mp.exp(2 * x)))
 
 
@@ -25,7 +26,10 @@ def brentq_u(s):
     """The obvious alternative: brentq on artanh(u) − u − s over (0, 1)."""
     if s == 0:
         return 0.0
-    f = lambda u: np.arctanh(u) - u - s
+
+    def f(u):
+        return np.arctanh(u) - u - s
+
     hi = 1 - 1e-16
     if f(hi) < 0:
         return hi
@@ -35,7 +39,8 @@ def brentq_u(s):
 def main():
     args = parser(__doc__, "results/benchmarks/creep.csv").parse_args()
     n = pick(args, quick=40, report=100, full=200)
-    ranges = {"1e-12..1e-3": (1e-12, 1e-3), "1e-3..1": (1e-3, 1.0), "1..30": (1.0, 30.0), "30..300": (30.0, 300.0)}
+    ranges = {"1e-12..1e-3": (1e-12, 1e-3), "1e-3..1": (1e-3, 1.0), "1..30": (1.0, 30.0),
+              "30..300": (30.0, 300.0)}
     rows = []
     for name, (lo, hi) in ranges.items():
         s = np.geomspace(lo, hi, n)
@@ -44,9 +49,9 @@ def main():
         u_b = np.array([brentq_u(x) for x in s])
         d_b = 1 - u_b
         for method, u, d, fn in [
-            ("poroslide (vectorized)", u_p, d_p, lambda: depth_fraction(s)),
-            ("poroslide (one call per point)", u_p, d_p, lambda: [depth_fraction(x) for x in s]),
-            ("scipy brentq", u_b, d_b, lambda: [brentq_u(x) for x in s]),
+            ("poroslide (vectorized)", u_p, d_p, lambda s=s: depth_fraction(s)),
+            ("poroslide (one call per point)", u_p, d_p, lambda s=s: [depth_fraction(x) for x in s]),
+            ("scipy brentq", u_b, d_b, lambda s=s: [brentq_u(x) for x in s]),
         ]:
             t = best_time(fn, repeat=3)
             rows.append(dict(method=method, s_range=name, n_points=n, time_per_point_s=t / n,

@@ -1,6 +1,6 @@
 """scikit-fem P1 and P2 on D(ζ) against the lightning solver: work against precision.
 
-P2: the test oracle's solver (poroslide_oracle.fem_contact: curved quadratic
+P2: the test oracle's solver (tests/poroslide_oracle/fem_contact.py: curved quadratic
 mesh, mean-value point evaluation) at uniform levels. P1: linear elements on
 the straight-sided version of the same meshes, V from interpolated point values
 along the axis. Errors of IP and V against lightning at n = 56 (itself checked
@@ -9,7 +9,9 @@ against the extrapolated P2 oracle in tests/test_fem_oracle.py).
 
 from __future__ import annotations
 
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -19,7 +21,9 @@ from scipy.optimize import minimize_scalar
 from _common import parser, pick, rel, write_csv
 from poroslide.contact import Resolution, solve_unit
 
-from poroslide_oracle.fem_contact import physical_mesh, solve_unit_fem
+# The FEM oracle is test code, not part of the installed package: import it from the repository's tests/.
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from poroslide_oracle.fem_contact import physical_mesh, solve_unit_fem  # noqa: E402  (after the path)
 
 
 def p1_solve(zeta, level):

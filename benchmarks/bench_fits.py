@@ -41,16 +41,16 @@ def main():
         tau = float(sc.tau)
         f = fit_load(t, a, R=R, e0=E0, Fn=0.2)
         rows.append(dict(method="fit_load (analytic Jacobian)", param=n, time_s=best_time(
-            lambda: fit_load(t, a, R=R, e0=E0, Fn=0.2), repeat=3), err_tau=rel(f.tau, tau),
+            lambda t=t, a=a: fit_load(t, a, R=R, e0=E0, Fn=0.2), repeat=3), err_tau=rel(f.tau, tau),
             err_E=rel(f.E_tilde, E), err_kappa=rel(f.kappa, KAPPA), nfev=f.nfev))
         tau_fd = finite_difference_fit(t, a, float(a.max()) * 1.02, f.tau * 1.3)
         rows.append(dict(method="least_squares, finite-difference Jacobian", param=n, time_s=best_time(
-            lambda: finite_difference_fit(t, a, float(a.max()) * 1.02, f.tau * 1.3), repeat=3),
+            lambda t=t, a=a, f=f: finite_difference_fit(t, a, float(a.max()) * 1.02, f.tau * 1.3), repeat=3),
             err_tau=rel(tau_fd, tau)))
         curves = [(Fn, *curve(Fn, n)[:2]) for Fn in (0.05, 0.2, 0.6)]
         j = fit_joint(curves, R=R, e0=E0)
         rows.append(dict(method="fit_joint (3 loads)", param=n, time_s=best_time(
-            lambda: fit_joint(curves, R=R, e0=E0), repeat=3), err_E=rel(j.E_tilde, E),
+            lambda curves=curves: fit_joint(curves, R=R, e0=E0), repeat=3), err_E=rel(j.E_tilde, E),
             err_kappa=rel(j.kappa, KAPPA), err_tau=rel(j.tau[1], tau), nfev=j.nfev))
     write_csv(pd.DataFrame(rows), args.out)
 

@@ -44,9 +44,9 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-from _common import parser, pick, write_csv
 
 import poroslide
+from _common import parser, pick, write_csv
 from poroslide import scenes
 from poroslide.contact.branch import contact_at_zeta, zeta_limit
 from poroslide.contact.unit import ContactSolverError
@@ -109,9 +109,11 @@ def cases(args):
     quick = (grid([z_low, 0.95, 1.0], [20, 100], [2], [R_PAPER], ["noise-free"])
              + grid([0.97], [50], [2], [R_PAPER], ["default"])
              + grid([0.9], [300], [0.5], [R_PAPER], ["noise-free"]))  # skipped: too large an image
-    report = (grid(zetas, [20, 100], [2], [R_PAPER]) + grid([0.9, 0.95, 0.97, 0.99, 1.0], [50], [2], [R_PAPER])
+    report = (grid(zetas, [20, 100], [2], [R_PAPER])
+              + grid([0.9, 0.95, 0.97, 0.99, 1.0], [50], [2], [R_PAPER])
               + grid([0.97, 1.0], [300], [2], [R_PAPER]) + narrow + grid([0.9], [30], [1, 4], [R_PAPER])
-              + grid([0.97], [30], [0.5, 1, 4], [R_PAPER]) + grid([0.97], [300], [4], [R_PAPER]) + small_field)
+              + grid([0.97], [30], [0.5, 1, 4], [R_PAPER]) + grid([0.97], [300], [4], [R_PAPER])
+              + small_field)
     full = (grid(zetas + [0.96, 0.98], [20, 30, 50, 100, 200, 300], [0.5, 1, 2, 4], [R_PAPER])
             + grid([z_low, 0.9, 0.97, 1.0], [20, 100, 300], [0.5, 1, 2, 4], [5e-3, 50e-3]) + small_field)
     out = pick(args, quick=quick, report=report, full=full)
@@ -206,8 +208,9 @@ def _worst(df, col, label, n=3):
     d = d.reindex(d[col].abs().sort_values(ascending=False).index).head(n)
     for _, r in d.iterrows():
         print(f"    {label} {r[col]:+.4f} px: zeta={r.zeta:g} a_px={r.a_px:g} pixel_um={r.pixel_um:g} "
-              f"R_m={r.R_m:g} camera={r.camera} crescent_grey={r.crescent_grey} crescent_px={r.crescent_px:.3f} "
-              f"resolved={r.resolved_fraction:.2f} worst_seed_b={r.worst_seed_b:g}")
+              f"R_m={r.R_m:g} camera={r.camera} crescent_grey={r.crescent_grey} "
+              f"crescent_px={r.crescent_px:.3f} resolved={r.resolved_fraction:.2f} "
+              f"worst_seed_b={r.worst_seed_b:g}")
 
 
 def summary(df: pd.DataFrame, elapsed: float) -> None:
@@ -217,12 +220,13 @@ def summary(df: pd.DataFrame, elapsed: float) -> None:
         wide = d[d.crescent_px >= 1]
         narrow = d[(d.crescent_px >= 1) & (d.crescent_px <= 3)]
         print(f"  {cam}, crescent grey {mode}: {len(d)} cases, {int(d.n_ok.sum())} images measured")
-        print(f"    max |bias a| {d.bias_a_px.abs().max():.4f} px; max |bias b| on resolved crescents >= 1 px "
-              f"{wide.bias_b_resolved_px.abs().max():.4f} px, on 1-3 px crescents "
+        print(f"    max |bias a| {d.bias_a_px.abs().max():.4f} px; max |bias b| on resolved crescents >= 1 "
+              f"px {wide.bias_b_resolved_px.abs().max():.4f} px, on 1-3 px crescents "
               f"{narrow.bias_b_resolved_px.abs().max():.4f} px (max |err| of resolved b there "
               f"{narrow.max_abs_err_b_resolved_px.max():.4f} px); unresolved fraction "
-              f"{1 - d.resolved_fraction.mean():.3f} (1-3 px crescents {1 - narrow.resolved_fraction.mean():.3f}, "
-              f"< 1 px {1 - d[d.crescent_px < 1].resolved_fraction.mean():.3f})")
+              f"{1 - d.resolved_fraction.mean():.3f} (1-3 px crescents "
+              f"{1 - narrow.resolved_fraction.mean():.3f}, < 1 px "
+              f"{1 - d[d.crescent_px < 1].resolved_fraction.mean():.3f})")
         print(f"    median time per image: render {d.time_render_s.median():.3f} s, "
               f"measure {d.time_measure_s.median():.3f} s")
         _worst(d, "bias_a_px", "bias a")

@@ -41,7 +41,8 @@ def interpolant_rows(n_points):
         c_again = contact_at_velocity(vbar, rtol=1e-10)
         t_solver = time.perf_counter() - t0
         br = branch()(vbar)
-        rows.append(dict(method="interpolant", case=f"vbar={vbar:.6g}", param=vbar, err_zeta=abs(br.zeta - c.zeta),
+        rows.append(dict(method="interpolant", case=f"vbar={vbar:.6g}", param=vbar,
+                         err_zeta=abs(br.zeta - c.zeta),
                          err_abar=rel(br.abar, c.abar), solver_error=c.error, time_s=t_solver,
                          nfev=c_again.nfev))
     v = np.geomspace(1.0, VBAR_MAX, 1000)
@@ -57,7 +58,8 @@ def clean_radii(v):
         sc = MATERIAL.scales(Fn)
         cs = [contact_at_velocity(float(vi / sc.v_c), rtol=1e-10) for vi in v]
         if not all(c.success for c in cs):
-            raise RuntimeError(f"contact solve failed at Fn={Fn} N: {next(c.message for c in cs if not c.success)}")
+            raise RuntimeError(f"contact solve failed at Fn={Fn} N: "
+                               f"{next(c.message for c in cs if not c.success)}")
         a = np.array([c.abar for c in cs]) * float(sc.a0)
         out.append((Fn, v, a, a * np.array([c.zeta for c in cs])))
     return out
@@ -75,13 +77,16 @@ def fit_rows(n_velocities, rng):
         err = rel(f.v_c, vc) if noise == 0 else abs(f.v_c - vc) / f.v_c_se
         rows.append(dict(method="fit_sliding (one load, a0 fitted)", case=f"noise {noise * 1e6:g} um",
                          param=len(v), err_vc=err, time_s=best_time(
-                             lambda: fit_sliding(v, a, b, R=MATERIAL.R, e0=MATERIAL.e0, Fn=Fn), repeat=5),
+                             lambda v=v, a=a, b=b, Fn=Fn: fit_sliding(v, a, b, R=MATERIAL.R, e0=MATERIAL.e0,
+                                                                      Fn=Fn), repeat=5),
                          nfev=f.nfev))
         j = fit_sliding_joint(data, R=MATERIAL.R, e0=MATERIAL.e0)
         err = rel(j.kappa, MATERIAL.kappa) if noise == 0 else abs(j.kappa - MATERIAL.kappa) / j.kappa_se
         rows.append(dict(method="fit_sliding_joint (3 loads)", case=f"noise {noise * 1e6:g} um", param=len(v),
                          err_kappa=err, time_s=best_time(
-                             lambda: fit_sliding_joint(data, R=MATERIAL.R, e0=MATERIAL.e0), repeat=5), nfev=j.nfev))
+                             lambda data=data: fit_sliding_joint(data, R=MATERIAL.R, e0=MATERIAL.e0),
+                             repeat=5),
+                         nfev=j.nfev))
     return rows
 
 

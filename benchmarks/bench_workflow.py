@@ -51,17 +51,20 @@ def timed_run(cmd, cwd, log) -> float:
 def stage(name, cmd, cwd, log, runs=1) -> dict:
     load0 = os.getloadavg()[0]
     times = [timed_run(cmd, cwd, log) for _ in range(runs)]
-    return dict(stage=name, wall_s=statistics.median(times), runs=runs, all_s=" ".join(f"{t:.2f}" for t in times),
+    return dict(stage=name, wall_s=statistics.median(times), runs=runs,
+                all_s=" ".join(f"{t:.2f}" for t in times),
                 load_before=load0, load_after=os.getloadavg()[0])
 
 
 def main():
     p = parser(__doc__, "results/benchmarks/workflow.csv")
     p.add_argument("--rules-out", default="results/benchmarks/workflow_rules.csv")
-    p.add_argument("--source", default=str(ROOT), help="repository to clone (default: this one, committed state)")
+    p.add_argument("--source", default=str(ROOT), help="repository to clone (default: this one, "
+                                                       "committed state)")
     p.add_argument("--noop-runs", type=int, default=3)
     p.add_argument("--no-tests", action="store_true", help="skip the two test stages")
-    p.add_argument("--keep", metavar="DIR", help="clone into DIR (must not exist) and keep it, outputs included")
+    p.add_argument("--keep", metavar="DIR", help="clone into DIR (must not exist) and keep it, "
+                                                 "outputs included")
     args = p.parse_args()
     snakemake = [sys.executable, "-m", "snakemake"]
     with tempfile.TemporaryDirectory(prefix="poroslide-bench-") as tmp:
@@ -74,13 +77,16 @@ def main():
                   stage("snakemake -j2 (no-op rerun)", snakemake + ["-j2", "--quiet", "rules"], clone, log,
                         runs=args.noop_runs)]
         if not args.no_tests:
-            stages += [stage("python -m pytest", [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider"],
+            stages += [stage("python -m pytest", [sys.executable, "-m", "pytest", "-q", "-p",
+                                                  "no:cacheprovider"],
                              clone, log),
                        stage("python -m pytest -m slow",
-                             [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-m", "slow"], clone, log)]
+                             [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-m",
+                              "slow"], clone, log)]
         table = job_times(jobs, clone)
     stages += [dict(stage="jobs (sum of job times)", wall_s=float(table.s.sum()), runs=1),
-               dict(stage="critical path (sum of job times along it)", wall_s=float(table.s[table.critical].sum()),
+               dict(stage="critical path (sum of job times along it)",
+                    wall_s=float(table.s[table.critical].sum()),
                     runs=1, all_s=path_text(table))]
     write_csv(pd.DataFrame(stages), args.out)
     write_csv(table, args.rules_out)

@@ -81,7 +81,8 @@ Y_BS = 4.6
 ax.add_patch(patches.Circle((0.9, Y_BS), 0.38, fc="#fff6c0", ec="0.2", lw=1, zorder=3))
 for k in range(8):
     t = k * np.pi / 4
-    ax.plot([0.9 + 0.45 * np.cos(t), 0.9 + 0.62 * np.cos(t)], [Y_BS + 0.45 * np.sin(t), Y_BS + 0.62 * np.sin(t)],
+    ax.plot([0.9 + 0.45 * np.cos(t), 0.9 + 0.62 * np.cos(t)],
+            [Y_BS + 0.45 * np.sin(t), Y_BS + 0.62 * np.sin(t)],
             color=LIGHT, lw=1.2, zorder=3)
 ax.text(0.9, Y_BS - 0.85, "white light", ha="center", va="top", fontsize=8.5)
 ray = dict(arrowstyle="-|>", color=LIGHT, lw=1.8, mutation_scale=11)
@@ -168,7 +169,8 @@ ax.annotate("", xy=(X0 - 0.35, Y_H + 0.6), xytext=(X0 - 0.35, 10.45),
 ax.text(X0 - 0.5, 10.0, "$F_n$", color="#c0392b", ha="right", va="center", fontsize=11)
 
 nbkit.finish(fig, png, pdf, axes_json)
-print(f"Not to scale: in this run the film is {e0_m * 1e6:g} µm thick and the probe's radius is {R_m * 1e3:g} mm.")
+print(f"Not to scale: in this run the film is {e0_m * 1e6:g} µm thick and the probe's radius is "
+      f"{R_m * 1e3:g} mm.")
 
 # %% [markdown]
 # ## Details

@@ -72,7 +72,8 @@ fig, ax = plt.subplots(figsize=(5.4, 4.2))
 for load, g in df.groupby("load_mN"):
     colour, r = figures.load_colour(load, palette), guides.loc[load]
     ax.loglog(g.v_mm_s, g.Ft_mN, "o", color=colour, mfc=colour, ms=4.5, label=f"$F_n$ = {load:g} mN")
-    for regime, v0, v1 in (("rising", r.v_start_mm_s, r.v_corner_mm_s), ("falling", r.v_corner_mm_s, r.v_end_mm_s)):
+    for regime, v0, v1 in (("rising", r.v_start_mm_s, r.v_corner_mm_s),
+                           ("falling", r.v_corner_mm_s, r.v_end_mm_s)):
         k, c = r[f"exponent_{regime}"], r[f"prefactor_{regime}"]
         if np.isfinite(k) and v1 > v0:  # one broken line: the two guides meet at the corner
             v = np.geomspace(v0, v1, 20)
@@ -80,16 +81,19 @@ for load, g in df.groupby("load_mN"):
     if np.isfinite(r.v_peak_mm_s):  # an arrow only where the data show a peak
         ax.annotate("", xy=(r.v_peak_mm_s, r.Ft_peak_mN * 1.3), xytext=(r.v_peak_mm_s, r.Ft_peak_mN * 2.1),
                     arrowprops=dict(arrowstyle="-|>", color=colour, lw=1.5))
-for regime, (v, F, k) in paper_guides.items():  # grey, above the data of their regime
+for v, F, k in paper_guides.values():  # grey, above the data of their regime
     ax.loglog(v, F, "-", color="0.55", lw=2.2, solid_capstyle="butt")
-    mid = (np.sqrt(v[0] * v[1]), np.sqrt(F[0] * F[1]))  # the label above a rising line, right of a falling one
-    ax.text(mid[0] * (1.15 if k < 0 else 1.0), mid[1] * (1.0 if k < 0 else 1.25), f"paper: slope {k:+.2f}".replace(
+    # the label above a rising line, right of a falling one
+    mid = (np.sqrt(v[0] * v[1]), np.sqrt(F[0] * F[1]))
+    ax.text(mid[0] * (1.15 if k < 0 else 1.0), mid[1] * (1.0 if k < 0 else 1.25),
+            f"paper: slope {k:+.2f}".replace(
         "-", "−"), color="0.4", fontsize=7, ha="left" if k < 0 else "center", va="bottom")
 ax.text(0.02, 0.98, "fitted slopes (dotted)\n" + regime_label("rising", "Pe < 1") + "\n"
         + regime_label("falling", "past the peak"), transform=ax.transAxes, fontsize=7, va="top", ha="left")
 guide_F = np.concatenate([F for _, F, _ in paper_guides.values()] or [np.empty(0)])
 ax.set_xlim(figures.limits(df.v_mm_s, log=True))
-ax.set_ylim(figures.limits(df.Ft_mN, log=True, include=[0.35 * df.Ft_mN.min(), 4.0 * df.Ft_mN.max(), *(2 * guide_F)]))
+ax.set_ylim(figures.limits(df.Ft_mN, log=True,
+                           include=[0.35 * df.Ft_mN.min(), 4.0 * df.Ft_mN.max(), *(2 * guide_F)]))
 ax.set_xlabel("$v$ (mm s$^{-1}$)")
 figures.log_ticks(ax.xaxis)  # short spans: 1, 2, 5 per decade, labels that do not overlap
 figures.log_ticks(ax.yaxis)
@@ -103,10 +107,11 @@ for regime in (r for r in PAPER_GUIDES if r not in paper_guides):
     nbkit.say(f"The paper's slope {k} ({regime} regime) is not drawn: {WHY_NOT[regime]}.")
 peaks = guides[np.isfinite(guides.v_peak_mm_s)]
 nbkit.say(f"Arrows at the friction peak of {tables.join_words([f'{L:g} mN' for L in peaks.index])}."
-          if len(peaks) else "No arrow: at every load the largest Fₜ is at the slowest or the fastest velocity, "
-          "so these data show no friction peak (v<sub>c</sub> is outside their range).")
+          if len(peaks) else "No arrow: at every load the largest Fₜ is at the slowest or the fastest "
+          "velocity, so these data show no friction peak (v<sub>c</sub> is outside their range).")
 tables.auto(guides.reset_index()[["load_mN", "v_peak_mm_s", "peak_located", "Pe_peak", "paper_v_peak_mm_s",
-                                  "Ft_peak_mN", "n_rising", "exponent_rising", "exponent_rising_se", "n_falling",
+                                  "Ft_peak_mN", "n_rising", "exponent_rising", "exponent_rising_se",
+                                  "n_falling",
                                   "exponent_falling", "exponent_falling_se"]], digits=3)
 
 # %% [markdown]
@@ -139,12 +144,14 @@ tables.auto(guides.reset_index()[["load_mN", "v_peak_mm_s", "peak_located", "Pe_
 # %%
 if synthetic:
     falling = len(regime_points("falling")) > 0  # data past a friction peak
-    nbkit.say("These data are synthetic: drawn from this project's model at the configured velocities (and, with "
-              "`friction.near_vc`, at more velocities around each load's v<sub>c</sub>). Below v<sub>c</sub> the "
-              "model's law is Fₜ ∝ √Pe ∝ v<sup>1/2</sup> (paper's Eq. for Fₜ) where the paper measures 0.25"
+    nbkit.say("These data are synthetic: drawn from this project's model at the configured velocities (and, "
+              "with `friction.near_vc`, at more velocities around each load's v<sub>c</sub>). Below "
+              "v<sub>c</sub> the model's law is Fₜ ∝ √Pe ∝ v<sup>1/2</sup> (paper's Eq. for Fₜ) where the "
+              "paper measures 0.25"
               + ("; past the peak the data follow this project's extension (α ≡ 0), not the paper's −0.6. "
-                 if falling else "; no datum lies past a friction peak here, so the Pe > 1 law is not shown. ")
+                 if falling else "; no datum lies past a friction peak here, so the Pe > 1 law "
+                                 "is not shown. ")
               + "The report compares both.")
 else:
-    nbkit.say("These are the user's data: the fitted slopes (box) are theirs, to compare with the model's 1/2 "
-              "below v<sub>c</sub> and the paper's measured 0.25 and −0.6.")
+    nbkit.say("These are the user's data: the fitted slopes (box) are theirs, to compare with the model's "
+              "1/2 below v<sub>c</sub> and the paper's measured 0.25 and −0.6.")

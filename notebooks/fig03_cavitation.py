@@ -33,7 +33,6 @@ axes_json = "results/figures/fig03_cavitation.axes.json"
 import numpy as np
 
 from poroslide.pipeline import figures
-
 from poroslide.pipeline.figures import nbkit, tables
 
 plt, run = nbkit.start(scene_npz=scene_npz, friction_csv=friction_csv)
@@ -42,13 +41,15 @@ data_loads = sorted(run.friction.load_mN.unique())
 image, pixel = z["image"], float(z["pixel_m"])
 load_mN, v_mm_s = float(z["load_mN"]), float(z["v_mm_s"])
 threshold_MPa, min_p_MPa = float(z["cavitation_MPa"]), float(z["min_pressure_Pa"]) / 1e6
-half = int(min(image.shape[0] // 2, np.ceil(1.6 * float(z["a0_m"]) / pixel)))  # crop: 1.6 a0 around the centre
+# crop: 1.6 a0 around the centre
+half = int(min(image.shape[0] // 2, np.ceil(1.6 * float(z["a0_m"]) / pixel)))
 
 # %%
 fig, ax = plt.subplots(figsize=(4.2, 4.2))
 crop = figures.show_scene(ax, image, pixel, half=half, bar_um=float(figures.scale_bar_um(2 * half * pixel)),
                           arrow=((0.09 * 2 * half, 0.22 * 2 * half), (0.09 * 2 * half, 0.78 * 2 * half)))
-cav = np.argwhere(crop > 3600) if bool(z["cavity"]) else np.empty((0, 2))  # the saturated spot inside the contact
+# the saturated spot inside the contact
+cav = np.argwhere(crop > 3600) if bool(z["cavity"]) else np.empty((0, 2))
 if len(cav):
     cav_row, cav_col = cav.mean(axis=0)
     ax.annotate("cavity", xy=(cav_col + 6, cav_row - 4), xytext=(cav_col + 0.3 * half, cav_row - 0.5 * half),
@@ -80,8 +81,8 @@ nbkit.say(f"The scene's load, {load_mN:g} mN, "
 # `cavitation_loads_mN`, or the data's largest load when that list is empty, at the fastest data
 # velocity whose trailing pore pressure is below the cavitation threshold `scenes.cavitation_MPa`),
 # unless the config's `scenes.figures.cavitation` fixes them; the line under the figure says whether
-# that load is one of the data's. A cavity (bright vapour pocket) is drawn where the pore pressure of the computed
-# steady contact is below minus that threshold. Grey levels 0–4095, cropped, with a scale bar; the
+# that load is one of the data's. A cavity (bright vapour pocket) is drawn where the pore pressure of the
+# computed steady contact is below minus that threshold. Grey levels 0–4095, cropped, with a scale bar; the
 # arrow gives the substrate's motion (bottom to top), so the trailing edge is at the top.
 
 # %% [markdown]
@@ -100,9 +101,9 @@ print(f"true a, b = {float(z['a_m']) * 1e6:.1f}, {float(z['b_m']) * 1e6:.1f} µm
       f"a, b = {float(z['a_measured_m']) * 1e6:.1f}, {float(z['b_measured_m']) * 1e6:.1f} µm")
 off_px = abs(float(z["b_measured_m"]) - float(z["b_m"])) / pixel
 if bool(z["cavity"]) and off_px > 1:
-    print(f"the rear radius measured on this image is {off_px:.0f} px off: the measurement takes the bright cavity "
-          "for the end of the dark contact, so b cannot be read on a cavitating image (the friction data's images "
-          "have no cavity)")
+    print(f"the rear radius measured on this image is {off_px:.0f} px off: the measurement takes the bright "
+          "cavity for the end of the dark contact, so b cannot be read on a cavitating image (the friction "
+          "data's images have no cavity)")
 
 # %% [markdown]
 # Differences from the paper. The paper sees cavitation only for Fₙ ≥ 700 mN, and only *above* a
@@ -122,23 +123,26 @@ if "suction_v_mm_s" in z.files:
           f"at v = {num(v_s[k])} mm/s (v/v_c = {num(v_s[k] / v_c)})")
     print(f"it is {p_s[-1]:.2f} MPa at the fastest data velocity, {num(v_s[-1])} mm/s")
     if len(below) > 1:
-        print(f"below the threshold (-{threshold_MPa:g} MPa) at {len(below)} data velocities, from {num(below.min())} "
-              f"to {num(below.max())} mm/s (v/v_c = {num(below.min() / v_c)} to {num(below.max() / v_c)})")
+        print(f"below the threshold (-{threshold_MPa:g} MPa) at {len(below)} data velocities, from "
+              f"{num(below.min())} to {num(below.max())} mm/s (v/v_c = {num(below.min() / v_c)} to "
+              f"{num(below.max() / v_c)})")
     elif len(below) == 1:
         print(f"below the threshold (-{threshold_MPa:g} MPa) at one data velocity only, {num(below[0])} mm/s "
               f"(v/v_c = {num(below[0] / v_c)})")
     else:
-        print(f"never below the threshold (-{threshold_MPa:g} MPa) at the data velocities: no cavity in the model")
+        print(f"never below the threshold (-{threshold_MPa:g} MPa) at the data velocities: no cavity "
+              "in the model")
     if len(below):
         faster = v_s > below.max()
         nbkit.say("The model cavitates at " + ("these velocities" if len(below) > 1 else "this velocity")
-                  + (", and not at the faster data velocities, where its suction has weakened above the threshold: "
-                     "cavitation *below* a velocity, where the paper sees it only *above* an onset velocity."
-                     if faster.any() else ", up to the fastest data velocity: the data do not reach the velocity where "
-                     "the model's suction weakens above the threshold."))
+                  + (", and not at the faster data velocities, where its suction has weakened above the "
+                     "threshold: cavitation *below* a velocity, where the paper sees it only *above* an "
+                     "onset velocity."
+                     if faster.any() else ", up to the fastest data velocity: the data do not reach the "
+                     "velocity where the model's suction weakens above the threshold."))
     else:
-        nbkit.say("The model's suction stays above the threshold at every data velocity of this load: no cavity, "
-                  "where the paper sees one at 700 mN and 1 N above an onset velocity.")
+        nbkit.say("The model's suction stays above the threshold at every data velocity of this load: no "
+                  "cavity, where the paper sees one at 700 mN and 1 N above an onset velocity.")
 
 # %% [markdown]
 # The default threshold (`scenes.cavitation_MPa`) was chosen so that the paper's 1 N,

@@ -43,12 +43,13 @@ from poroslide.pipeline.figures import nbkit, tables
 plt, run = nbkit.start(scene_low_npz=scene_low_npz, scene_high_npz=scene_high_npz)
 scenes = [run.scene_low, run.scene_high]
 pixel = float(scenes[0]["pixel_m"])
-half = int(min(scenes[0]["image"].shape[0] // 2, np.ceil(1.5 * float(scenes[0]["a0_m"]) / pixel)))  # crop: 1.5 a0
+# crop: 1.5 a0
+half = int(min(scenes[0]["image"].shape[0] // 2, np.ceil(1.5 * float(scenes[0]["a0_m"]) / pixel)))
 bar_um = figures.scale_bar_um(2 * half * pixel)
 
 # %%
 fig, axes = plt.subplots(2, 1, figsize=(3.4, 6.9))
-for ax, z in zip(axes, scenes):
+for ax, z in zip(axes, scenes, strict=True):
     image, pixel = z["image"], float(z["pixel_m"])
     figures.show_scene(ax, image, pixel, half=half, bar_um=bar_um, fontsize=8, arrow_lw=1.8,
                        arrow=((0.07 * 2 * half, 0.23 * 2 * half), (0.07 * 2 * half, 0.77 * 2 * half)))
@@ -59,8 +60,10 @@ for ax, z in zip(axes, scenes):
     bound, a0 = float(z["abar_incompressible"]), float(z["a0_m"])
     if incompressible.is_valid(bound * a0, e0_m) and float(z["abar"]) < bound:  # a smaller contact: draw it
         r_bound = bound * a0 / pixel
-        ax.add_patch(plt.Circle((half - 0.5, half - 0.5), r_bound, fill=False, ls="--", lw=1.0, color="#ffd24d"))
-        ax.text(half - 0.5 + 0.72 * r_bound, half - 0.5 + 0.72 * r_bound, f"incompressible\nbound a/a$_0$ = {bound:.2f}",
+        ax.add_patch(plt.Circle((half - 0.5, half - 0.5), r_bound, fill=False, ls="--", lw=1.0,
+                                color="#ffd24d"))
+        ax.text(half - 0.5 + 0.72 * r_bound, half - 0.5 + 0.72 * r_bound,
+                f"incompressible\nbound a/a$_0$ = {bound:.2f}",
                 color="#ffd24d", fontsize=6.5, ha="left", va="top")
     if float(z["zeta"]) < 1:
         # middle of the crescent on the sliding axis, between the rear contact line and the circle of radius a
@@ -72,17 +75,19 @@ z = scenes[-1]
 bound, a0 = float(z["abar_incompressible"]), float(z["a0_m"])
 width = bound * a0 / e0_m
 if not incompressible.is_valid(bound * a0, e0_m):
-    nbkit.say(f"The incompressible-layer bound is not drawn: at {float(z['load_mN']):g} mN its "
-              f"thin-layer contact is only {width:.1f} film thicknesses wide (a/e₀), below the "
-              f"{incompressible.VALID_A_OVER_E0:g} where that formula is within {100 * incompressible.TOLERANCE:g} % "
-              f"of the finite layer's (`poroslide.incompressible`), so its a/a₀ = {bound:.2f} is no bound here.")
+    nbkit.say(f"The incompressible-layer bound is not drawn: at {float(z['load_mN']):g} mN its thin-layer "
+              f"contact is only {width:.1f} film thicknesses wide (a/e₀), below the "
+              f"{incompressible.VALID_A_OVER_E0:g} where that formula is within "
+              f"{100 * incompressible.TOLERANCE:g} % of the finite layer's (`poroslide.incompressible`), so "
+              f"its a/a₀ = {bound:.2f} is no bound here.")
 elif float(z["abar"]) >= bound:
     nbkit.say(f"The incompressible-layer bound (a/a₀ = {bound:.2f}) is not drawn: the fast contact, "
               f"a/a₀ = {float(z['abar']):.2f}, stays above it.")
 else:
-    nbkit.say(f"The fast contact, a/a₀ = {float(z['abar']):.2f}, is smaller than the incompressible-layer bound "
-              f"a/a₀ = {bound:.2f} (dashed circle; a/e₀ = {width:.1f}, in its range of validity): this model, "
-              "which has no incompressible limit, shrinks the contact further than an undrained film could.")
+    nbkit.say(f"The fast contact, a/a₀ = {float(z['abar']):.2f}, is smaller than the incompressible-layer "
+              f"bound a/a₀ = {bound:.2f} (dashed circle; a/e₀ = {width:.1f}, in its range of validity): "
+              "this model, which has no incompressible limit, shrinks the contact further than an "
+              "undrained film could.")
 
 # %% [markdown]
 # ## Details
@@ -97,10 +102,10 @@ else:
 # by `poroslide.scenes` (600 × 600 px, 12 bit; here cropped identically around the contact and shown
 # on the same grey scale, 0–4095, with the same scale bar). Their load and velocities (titles) are
 # chosen by the rule `choose_scenes`: the largest load of the data at its slowest and fastest
-# velocity, unless the config's `scenes.figures` fixes them. The white arrow points at the lost-contact crescent:
-# the grey band between the computed rear contact line and the circle of the front radius a,
-# at the top of the image (the trailing edge). The table gives the true a, b, ζ = b/a of
-# each scene and those measured back on the image by `poroslide.scenes.measure`.
+# velocity, unless the config's `scenes.figures` fixes them. The white arrow points at the lost-contact
+# crescent: the grey band between the computed rear contact line and the circle of the front radius a, at the
+# top of the image (the trailing edge). The table gives the true a, b, ζ = b/a of each scene and those
+# measured back on the image by `poroslide.scenes.measure`.
 #
 # The dashed yellow circle, drawn only where the contact is smaller and the bound valid, is the paper's
 # lower bound on the contact: the contact of the same film if it were an incompressible elastic layer

@@ -38,7 +38,6 @@ axes_json = "results/figures/fig05_contact_shape.axes.json"
 import numpy as np
 
 from poroslide.pipeline import figures
-
 from poroslide.pipeline.figures import nbkit, tables
 
 plt, run = nbkit.start(friction_csv=friction_csv, per_load_csv=per_load_csv, guides_csv=guides_csv,
@@ -72,7 +71,8 @@ ax_a.set_xscale("log")
 ax_a.set_xlim(x_lim)
 ax_a.set_ylim(0, a_top)
 ax_a.set_ylabel("$a$ (µm)")
-ax_a.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=min(3, len(palette)), frameon=False)  # above the data
+# above the data
+ax_a.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=min(3, len(palette)), frameon=False)
 ax_z.set_ylim(figures.limits(df.zeta, include=[1.0], min_span=0.3))
 ax_z.axhline(1.0, color="0.6", lw=0.6, zorder=0)
 ax_z.set_ylabel(r"$\zeta = b/a$")
@@ -81,19 +81,23 @@ figures.log_ticks(ax_z.xaxis)  # short spans: 1, 2, 5 per decade, labels that do
 if rises.any():  # said only as the data show it (rule figure_tables: rises and falls beyond the resolution)
     note = f"ζ rises beyond the measurement\nresolution at {loads_of(rises)} mN"
 elif falls.all():
-    note = ("ζ falls monotonically with v at\nevery load of these data; the paper's\nminimum and rise at the highest v\n"
-            "are not in the model")
+    note = ("ζ falls monotonically with v at\nevery load of these data; the paper's\nminimum and rise at the "
+            "highest v\nare not in the model")
 elif falls.any():
-    note = f"ζ falls monotonically at {loads_of(falls)} mN;\nat the other loads it stays at 1\nwithin the resolution"
+    note = (f"ζ falls monotonically at {loads_of(falls)} mN;\n"
+            "at the other loads it stays at 1\nwithin the resolution")
 else:
-    note = "ζ stays at 1 within the resolution\nat every velocity of these data:\nno contact loses its symmetry"
+    note = ("ζ stays at 1 within the resolution\nat every velocity of these data:\n"
+            "no contact loses its symmetry")
 ax_z.text(0.98, 0.86, note, transform=ax_z.transAxes, fontsize=7, ha="right", va="top")
 
-# inset at the lower left, below the data there: how a (across the sliding direction) and b (along it, rearward) are measured
+# inset at the lower left, below the data there: how a (across the sliding direction) and b (along it,
+# rearward) are measured
 left = np.log(df.v_mm_s / x_lim[0]) / np.log(x_lim[1] / x_lim[0]) < 0.33
 height = float(np.clip(0.9 * df.a_um[left].min() / a_top - 0.03, 0.12, 0.4))
 ins = ax_a.inset_axes([0.012, 0.02, 0.30 * height / 0.365, height])
-c0, half = (image.shape[0] - 1) / 2, int(round(1.3 * float(z["a_measured_m"]) / pixel))  # the scene's centre: the apex
+# the scene's centre: the apex
+c0, half = (image.shape[0] - 1) / 2, int(round(1.3 * float(z["a_measured_m"]) / pixel))
 lo = int(round(c0)) - half
 ins.imshow(image[lo:lo + 2 * half, lo:lo + 2 * half], cmap="gray", vmin=0, vmax=4095)
 cc, a_px, b_px = c0 - lo, float(z["a_measured_m"]) / pixel, float(z["b_measured_m"]) / pixel
@@ -113,11 +117,12 @@ print(f"inset scene: Fn = {float(z['load_mN']):g} mN, v = {tables.number(float(z
       f"Pe = {tables.number(float(z['pe']), 3)}; measured a = {a_px * pixel * 1e6:.1f} µm, "
       f"b = {b_px * pixel * 1e6:.1f} µm (true {float(z['a_m']) * 1e6:.1f}, {float(z['b_m']) * 1e6:.1f} µm); "
       f"crescent seen: {bool(z['crescent_measured'])}")
-shape = df.groupby("load_mN").agg(a_min_um=("a_um", "min"), a_max_um=("a_um", "max"), zeta_min=("zeta", "min"),
-                                  v_max_mm_s=("v_mm_s", "max")).join(a0_um.rename("a0_um")).join(peaks.v_peak_mm_s)
+shape = df.groupby("load_mN").agg(a_min_um=("a_um", "min"), a_max_um=("a_um", "max"),
+                                  zeta_min=("zeta", "min"), v_max_mm_s=("v_mm_s", "max"))
+shape = shape.join(a0_um.rename("a0_um")).join(peaks.v_peak_mm_s)
 shape["v_peak"] = [tables.number(v, 4) if np.isfinite(v) else
                    f"none: largest Fₜ at the end of the data ({tables.number(vm, 3)})"
-                   for v, vm in zip(shape.v_peak_mm_s, shape.v_max_mm_s)]
+                   for v, vm in zip(shape.v_peak_mm_s, shape.v_max_mm_s, strict=True)]
 tables.for_people(shape.reset_index(), {"load_mN": "load (mN)", "a0_um": "a₀ (µm)", "a_min_um": "a min (µm)",
                                         "a_max_um": "a max (µm)", "zeta_min": "ζ min",
                                         "v_peak": "friction peak v (mm s⁻¹)"}, digits=4)
@@ -161,19 +166,21 @@ if with_peak:
     nbkit.say(f"The arrows sit at the friction peaks Fig. 2 locates between the points, at "
               f"{tables.join_words([f'{L:g}' for L in with_peak])} mN"
               + ("." if len(with_peak) == len(shape) else
-                 f"; at {tables.join_words([f'{L:g}' for L in shape.index if L not in with_peak])} mN the largest Fₜ "
-                 "is at an end of the velocities: no peak, no arrow."))
+                 f"; at {tables.join_words([f'{L:g}' for L in shape.index if L not in with_peak])} mN the "
+                 "largest Fₜ is at an end of the velocities: no peak, no arrow."))
 else:
-    nbkit.say("No arrow: at no load has Fₜ a maximum inside the velocities of the data (the largest force is at "
-              "an end of the range), so the data locate no friction peak.")
+    nbkit.say("No arrow: at no load has Fₜ a maximum inside the velocities of the data (the largest force is "
+              "at an end of the range), so the data locate no friction peak.")
 if rises.any():
-    nbkit.say(f"In these data ζ rises beyond the resolution at {loads_of(rises)} mN, which the model cannot do: "
-              "the data are not the model's here.")
+    nbkit.say(f"In these data ζ rises beyond the resolution at {loads_of(rises)} mN, which the model cannot "
+              "do: the data are not the model's here.")
 elif falls.any():
-    nbkit.say(f"In these data ζ falls with v at {loads_of(falls)} mN and never rises beyond the resolution, as the "
-              "model's does; the paper's minimum (about 0.7) and rise at the highest velocities are not in them"
+    nbkit.say(f"In these data ζ falls with v at {loads_of(falls)} mN and never rises beyond the "
+              "resolution, as the model's does; the paper's minimum (about 0.7) and rise at the highest "
+              "velocities are not in them"
               + (" (they are drawn from the model)." if synthetic else "."))
 else:
-    nbkit.say("In these data ζ stays at 1 within the resolution at every load and velocity: no contact is far enough "
-              "above v<sub>c</sub> to lose its symmetry, so they cannot show the paper's minimum of ζ or its rise.")
+    nbkit.say("In these data ζ stays at 1 within the resolution at every load and velocity: no contact is "
+              "far enough above v<sub>c</sub> to lose its symmetry, so they cannot show the paper's minimum "
+              "of ζ or its rise.")
 tables.auto(trend.reset_index(), digits=3)

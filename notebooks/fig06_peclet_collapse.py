@@ -63,12 +63,15 @@ for load, g in df.groupby("load_mN"):
     inset.semilogx(g.Pe, g.zeta, "o", color=colour, ms=3)
 top.semilogx(shown.pe, shown.abar, "k-", lw=1.2, label="poroelastic model")
 drawn, below_valid = [], []
-for load, g in df.groupby("load_mN"):  # the incompressible-layer bound of each load, from where the model crosses it
+# the incompressible-layer bound of each load, from where the model crosses it
+for load, g in df.groupby("load_mN"):
     bound, valid = bounds.loc[load, "a_over_a0"], bool(bounds.loc[load, "valid"])
     below = shown[shown.abar < bound]
-    if valid and (len(below) or (g.a_over_a0 < bound).any()):  # in its range, and only where a contact falls below it
+    # in its range, and only where a contact falls below it
+    if valid and (len(below) or (g.a_over_a0 < bound).any()):
         pe_from = below.pe.min() if len(below) else g.Pe[g.a_over_a0 < bound].min()
-        top.plot([pe_from / 3, pe_lim[1]], [bound, bound], "--", color=figures.load_colour(load, palette), lw=1.0,
+        top.plot([pe_from / 3, pe_lim[1]], [bound, bound],
+                 "--", color=figures.load_colour(load, palette), lw=1.0,
                  zorder=1)
         drawn.append(load)
     elif valid:
@@ -91,20 +94,25 @@ bottom.loglog(pe_law, np.sqrt(2) / 3 * np.sqrt(pe_law), "k-", lw=1.2,
 above = shown[shown.pe >= 1.0]
 if len(above):
     alpha_label = r"$\alpha \equiv 0$" if alpha0 == 0 else rf"$\alpha = {alpha0:g}(1-\zeta)$"
-    bottom.loglog(above.pe, above.Ft_over_Fn, "k--", lw=1.2, label=f"model, Pe > 1 (this project's extension, {alpha_label})")
-# the paper's measured slope above the peak, -0.6 (Fig. 2, Ft against v), for reference: a grey segment over the Pe
-# of the data past their friction peak (the rule's spans), above them; only where the data have that regime
-falling = df[(df.Pe >= df.load_mN.map(guides.Pe_min_falling)) & (df.Pe <= df.load_mN.map(guides.Pe_max_falling))]
+    bottom.loglog(above.pe, above.Ft_over_Fn, "k--", lw=1.2, label="model, Pe > 1 (this project's extension, "
+                                                                   f"{alpha_label})")
+# the paper's measured slope above the peak, -0.6 (Fig. 2, Ft against v), for reference: a grey segment
+# over the Pe of the data past their friction peak (the rule's spans), above them; only where the data
+# have that regime
+falling = df[(df.Pe >= df.load_mN.map(guides.Pe_min_falling))
+             & (df.Pe <= df.load_mN.map(guides.Pe_max_falling))]
 if falling.Pe.nunique() >= 2:
     k = paper.FT_EXPONENT_HIGH
     pe_ref = np.geomspace(falling.Pe.min(), falling.Pe.max(), 2)
     ft_ref = 1.3 * (falling.Ft_over_Fn / falling.Pe**k).max() * pe_ref**k  # just above every point
     bottom.loglog(pe_ref, ft_ref, "-", color="0.55", lw=2.2)
-    bottom.text(1.15 * np.sqrt(pe_ref[0] * pe_ref[1]), np.sqrt(ft_ref[0] * ft_ref[1]),  # right of a falling line
+    # right of a falling line
+    bottom.text(1.15 * np.sqrt(pe_ref[0] * pe_ref[1]), np.sqrt(ft_ref[0] * ft_ref[1]),
                 f"paper: slope {k:+.1f}".replace("-", "−"), color="0.4", fontsize=7, ha="left", va="bottom")
 bottom.set_xlim(pe_lim)
-bottom.set_ylim(figures.limits(df.Ft_over_Fn, log=True, include=[1.6 * df.Ft_over_Fn.max(),
-                                                                 *(2 * ft_ref if falling.Pe.nunique() >= 2 else [])]))
+bottom.set_ylim(figures.limits(df.Ft_over_Fn, log=True,
+                               include=[1.6 * df.Ft_over_Fn.max(),
+                                        *(2 * ft_ref if falling.Pe.nunique() >= 2 else [])]))
 bottom.yaxis.set_major_locator(ticker.LogLocator(subs=(1.0, 2.0, 5.0)))  # 1, 2, 5 per decade, labelled
 bottom.yaxis.set_major_formatter(ticker.FormatStrFormatter("%g"))
 bottom.yaxis.set_minor_formatter(ticker.NullFormatter())
@@ -115,7 +123,8 @@ bottom.legend(loc="upper left", frameon=False, fontsize=7)
 nbkit.finish(fig, png, pdf, axes_json)
 fits_shown = fits.assign(peak=[f"Pe = {tables.number(p, 3)}" if inside else
                                f"none: largest at the end of the data (Pe = {tables.number(p, 3)})"
-                               for p, inside in zip(fits.Pe_at_peak, fits.peak_inside.astype(bool))])
+                               for p, inside in zip(fits.Pe_at_peak, fits.peak_inside.astype(bool),
+                                                    strict=True)])
 tables.for_people(fits_shown, {"load_mN": "load (mN)", "n_points": "points below Pe = 1", "Pe_min": "Pe min",
                                "Pe_max": "Pe max", "exponent": "exponent k", "exponent_se": "k SE",
                                "prefactor": "prefactor c", "peak": "friction peak",
@@ -153,32 +162,34 @@ tables.for_people(fits_shown, {"load_mN": "load (mN)", "n_points": "points below
 
 # %%
 if drawn:
-    nbkit.say(f"Dashed on top: the incompressible-layer bound of {tables.join_words([f'{L:g} mN' for L in drawn])}, "
-              "where a contact falls below it.")
+    nbkit.say("Dashed on top: the incompressible-layer bound of "
+              f"{tables.join_words([f'{L:g} mN' for L in drawn])}, where a contact falls below it.")
 invalid = bounds[~bounds.valid.astype(bool)]
 if len(invalid):
-    nbkit.say(f"Not drawn: the bound of {tables.join_words([f'{L:g} mN' for L in invalid.index])}, whose thin-layer "
-              f"contact is only {tables.join_words([f'{x:.1f}' for x in invalid.a_over_e0])} film thicknesses wide "
-              f"(a/e₀ below {incompressible.VALID_A_OVER_E0:g}): there the thin-layer a/a₀ "
+    nbkit.say(f"Not drawn: the bound of {tables.join_words([f'{L:g} mN' for L in invalid.index])}, whose "
+              f"thin-layer contact is only {tables.join_words([f'{x:.1f}' for x in invalid.a_over_e0])} film "
+              f"thicknesses wide (a/e₀ below {incompressible.VALID_A_OVER_E0:g}): there the thin-layer a/a₀ "
               f"({tables.join_words([f'{x:.2f}' for x in invalid.a_over_a0])}) is "
-              f"{tables.join_words([f'{100 * x:.0f} %' for x in invalid.thin_error])} above the finite layer's "
-              f"({tables.join_words([f'{x:.2f}' for x in invalid.a_over_a0_finite])}), no bound.")
+              f"{tables.join_words([f'{100 * x:.0f} %' for x in invalid.thin_error])} above the finite "
+              f"layer's ({tables.join_words([f'{x:.2f}' for x in invalid.a_over_a0_finite])}), no bound.")
 if below_valid:
-    nbkit.say(f"Not drawn either: the bound of {tables.join_words([f'{L:g} mN' for L in below_valid])}, which no "
-              "contact of the data or the model over their Pe falls below.")
+    nbkit.say(f"Not drawn either: the bound of {tables.join_words([f'{L:g} mN' for L in below_valid])}, "
+              "which no contact of the data or the model over their Pe falls below.")
 if synthetic:
-    nbkit.say("On these synthetic data the collapse holds by construction: each datum is drawn from the model's "
-              "steady contact at its Pe (v/v<sub>c</sub> alone fixes ā, ζ and Fₜ/Fₙ), so only the noise and the "
-              "fitted τ could break it. The collapse tests the model only on measured data.")
+    nbkit.say("On these synthetic data the collapse holds by construction: each datum is drawn from the "
+              "model's steady contact at its Pe (v/v<sub>c</sub> alone fixes ā, ζ and Fₜ/Fₙ), so only the "
+              "noise and the fitted τ could break it. The collapse tests the model only on measured data.")
 at50 = branch.iloc[(branch.pe - 50).abs().argmin()]
-print(f"model at Pe = {at50.pe:.1f}: a/a0 = {at50.abar:.3f}, zeta = {at50.zeta:.3f} (paper: zeta = {paper.ZETA_AT_PE50})")
+print(f"model at Pe = {at50.pe:.1f}: a/a0 = {at50.abar:.3f}, zeta = {at50.zeta:.3f} (paper: zeta = "
+      f"{paper.ZETA_AT_PE50})")
 print(f"data: Pe from {tables.number(df.Pe.min(), 3)} to {tables.number(df.Pe.max(), 3)}; "
       f"smallest zeta = {df.zeta.min():.3f}")
 pooled = fits[fits.load_mN == "all"].iloc[0]
 if np.isfinite(pooled.exponent):
-    print(f"power law below Pe = 1, all loads: exponent {tables.with_se(pooled.exponent, pooled.exponent_se)}, "
-          f"prefactor {pooled.prefactor:.3f} over {pooled.n_points:.0f} points (paper's law: "
-          f"{paper.FRICTION_PE_EXPONENT} and sqrt(2)/3 = {np.sqrt(2) / 3:.3f})")
+    print("power law below Pe = 1, all loads: exponent "
+          f"{tables.with_se(pooled.exponent, pooled.exponent_se)}, prefactor {pooled.prefactor:.3f} over "
+          f"{pooled.n_points:.0f} points (paper's law: {paper.FRICTION_PE_EXPONENT} and sqrt(2)/3 = "
+          f"{np.sqrt(2) / 3:.3f})")
 else:
     print(f"power law below Pe = 1: too few points ({pooled.n_points:.0f}) for a fit")
 tables.auto(bounds.reset_index().merge(df.groupby("load_mN").a_over_a0.min().rename("a_over_a0_smallest_in_data"),

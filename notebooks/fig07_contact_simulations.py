@@ -57,7 +57,8 @@ for k, (name, c) in enumerate(cases.items()):
     s = c.sigma
     x, y = s.columns.to_numpy(), s.index.to_numpy()
     image = ax.pcolormesh(x, y, s.to_numpy(), cmap="viridis", vmin=0, vmax=float(s.to_numpy().max()),
-                          shading="nearest", rasterized=True)  # one colour scale per map: 0 to its own maximum
+                          # one colour scale per map: 0 to its own maximum
+                          shading="nearest", rasterized=True)
     line = c.line
     ax.plot(np.r_[line.x, line.x.iloc[0]], np.r_[line.y, line.y.iloc[0]], "w-", lw=1.5)
     ax.set_aspect("equal")

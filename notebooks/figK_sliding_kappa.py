@@ -53,7 +53,8 @@ palette = figures.load_palette(friction.load_mN)
 fig, (ax, bx) = plt.subplots(1, 2, figsize=(9.0, 3.6))
 loads = sorted(indent.index)
 x = np.arange(len(loads))
-ax.errorbar(x - 0.08, indent.loc[loads, "kappa_m4_per_N_s"], indent.loc[loads, "kappa_se_m4_per_N_s"], fmt="o",
+ax.errorbar(x - 0.08, indent.loc[loads, "kappa_m4_per_N_s"], indent.loc[loads, "kappa_se_m4_per_N_s"],
+            fmt="o",
             color="k", mfc="white", capsize=3, label="indentation (per load)")
 got = [load for load in loads if load in per_load.index]
 if got:  # only the loads whose sliding fit identified v_c
@@ -62,7 +63,8 @@ if got:  # only the loads whose sliding fit identified v_c
                 label="sliding (per load)")
 for value, se, colour, label in [(material["kappa_m4_per_N_s"], material["kappa_se_m4_per_N_s"], "0.4",
                                   "indentation, joint"),
-                                 *([(joint.kappa_m4_per_N_s.iloc[0], joint.kappa_se_m4_per_N_s.iloc[0], "tab:blue",
+                                 *([(joint.kappa_m4_per_N_s.iloc[0], joint.kappa_se_m4_per_N_s.iloc[0],
+                                     "tab:blue",
                                      "sliding, joint")] if len(joint) else [])]:
     ax.axhspan(value - se, value + se, color=colour, alpha=0.2, lw=0, label=f"{label} ±1 SE")
 ax.set_xticks(x, [f"{load:g}" for load in loads])
@@ -84,7 +86,8 @@ for load, g in friction.groupby("load_mN"):
     bx.semilogx(v, g.b_um / g.a_um, "^", color=colour, mfc="white", ms=4)
 if not got:
     bx.text(0.04, 0.06, "no load's sliding fit identifies $v_c$:\nno data to place on this axis",
-            transform=bx.transAxes, ha="left", va="bottom", fontsize=8, color="0.3")  # below the model's curves
+            # below the model's curves
+            transform=bx.transAxes, ha="left", va="bottom", fontsize=8, color="0.3")
 bx.set_xlabel(r"$v/v_c$ (sliding fit)")
 bx.set_ylabel(r"$a/a_0$ (filled), $\zeta = b/a$ (open)")
 bx.legend(frameon=False, fontsize=7)
@@ -94,16 +97,19 @@ if missing:  # why, from the data: the fastest velocity of each such load agains
     fast = friction.groupby("load_mN").v_mm_s.max()
     v_c = 4 * indent.E_tilde_Pa * indent.kappa_m4_per_N_s / indent.a0_m * 1e3  # mm/s
     slow = [load for load in missing if fast[load] <= v_c[load]]
-    text = (f"No sliding κ at {tables.join_words([f'{L:g} mN' for L in missing])}: the sliding fit does not identify "
-            f"v<sub>c</sub> there (results/fit/sliding.csv).")
+    text = (f"No sliding κ at {tables.join_words([f'{L:g} mN' for L in missing])}: the sliding fit does not "
+            "identify v<sub>c</sub> there (results/fit/sliding.csv).")
     if slow:
-        values = lambda x: tables.join_words([tables.number(x[L], 3) for L in slow]) if x[slow].nunique() > 1 \
-            else f"{tables.number(x[slow[0]], 3)} at each"  # noqa: E731
+        def values(x):
+            if x[slow].nunique() > 1:
+                return tables.join_words([tables.number(x[L], 3) for L in slow])
+            return f"{tables.number(x[slow[0]], 3)} at each"
+
         text += (" " + ("At every such load" if len(slow) == len(missing) else
                         f"At {tables.join_words([f'{L:g}' for L in slow])} mN")
-                 + f" the fastest velocity of the data ({values(fast)} mm/s) is at or below the indentation fit's "
-                 f"v<sub>c</sub> = 4Ẽκ/a₀ ({values(v_c)} mm/s): the contact stays the static disk, whose shape does "
-                 "not depend on v<sub>c</sub>.")
+                 + f" the fastest velocity of the data ({values(fast)} mm/s) is at or below the "
+                 f"indentation fit's v<sub>c</sub> = 4Ẽκ/a₀ ({values(v_c)} mm/s): the contact stays the "
+                 "static disk, whose shape does not depend on v<sub>c</sub>.")
     nbkit.say(text)
 # the loads whose sliding fit returned a v_c although every datum is at or below the indentation's v_c
 v_c_ind = 4 * indent.E_tilde_Pa * indent.kappa_m4_per_N_s / indent.a0_m * 1e3  # mm/s
@@ -111,11 +117,11 @@ fastest = friction.groupby("load_mN").v_mm_s.max()
 static = [load for load in got if fastest[load] <= v_c_ind[load]]
 if static:
     nbkit.say(f"Caution at {tables.join_words([f'{L:g} mN' for L in static])}: the sliding fit returned a "
-              f"v<sub>c</sub>, but every velocity of the data is at or below the indentation fit's v<sub>c</sub> "
-              f"(fastest {tables.join_words([tables.number(fastest[L], 3) for L in static])} mm/s against "
-              f"{tables.join_words([tables.number(v_c_ind[L], 3) for L in static])} mm/s): the contact should keep "
-              "its static shape there, so that sliding κ rests on small deviations of the measured a, b from the "
-              "disk, not on a shrinking contact, and does not measure κ.")
+              "v<sub>c</sub>, but every velocity of the data is at or below the indentation fit's "
+              f"v<sub>c</sub> (fastest {tables.join_words([tables.number(fastest[L], 3) for L in static])} "
+              f"mm/s against {tables.join_words([tables.number(v_c_ind[L], 3) for L in static])} mm/s): the "
+              "contact should keep its static shape there, so that sliding κ rests on small deviations of "
+              "the measured a, b from the disk, not on a shrinking contact, and does not measure κ.")
 
 # %% [markdown]
 # ## Details

@@ -38,7 +38,8 @@ from poroslide import indentation, paper
 from poroslide.pipeline import figures
 from poroslide.pipeline.figures import nbkit, tables
 
-plt, run = nbkit.start(indentation_csv=indentation_csv, per_load_csv=per_load_csv, material_json=material_json)
+plt, run = nbkit.start(indentation_csv=indentation_csv, per_load_csv=per_load_csv,
+                       material_json=material_json)
 data = run.indentation
 fits = run.per_load.set_index("load_mN")
 material = run.material
@@ -80,7 +81,7 @@ nbkit.finish(fig, png, pdf, axes_json)
 # loading offset t₀.
 
 # %%
-paper_tau_s = dict(zip((round(1e3 * F, 9) for F in paper.LOADS), paper.TAU))
+paper_tau_s = dict(zip((round(1e3 * F, 9) for F in paper.LOADS), paper.TAU, strict=True))
 joint = pd.DataFrame(material["per_load"]).set_index("load_mN")
 table = fits[["tau_s", "tau_se_s", "t0_s", "delta_inf_m", "rms_a_m"]].join(
     joint[["tau_s", "tau_se_s"]].add_suffix("_joint"))
@@ -88,10 +89,10 @@ table["paper_tau_s"] = [paper_tau_s.get(round(L, 9), np.nan) for L in table.inde
 tables.auto(table.reset_index(), digits=4, missing={"paper_tau_s": "— (not a paper load)"})
 
 # %%
-print(f"joint fit: E_tilde = {tables.with_se(material['E_tilde_Pa'] / 1e6, material['E_tilde_se_Pa'] / 1e6)} MPa, "
-      f"kappa = {tables.with_se(material['kappa_m4_per_N_s'], material['kappa_se_m4_per_N_s'])} m^4 N^-1 s^-1 "
-      f"(paper: {paper.E_TILDE / 1e6:g} ± {paper.E_TILDE_SE / 1e6:g} MPa, {paper.KAPPA_RANGE[0]:.0e} to "
-      f"{paper.KAPPA_RANGE[1]:.0e})")
+print(f"joint fit: E_tilde = {tables.with_se(material['E_tilde_Pa'] / 1e6, material['E_tilde_se_Pa'] / 1e6)} "
+      f"MPa, kappa = {tables.with_se(material['kappa_m4_per_N_s'], material['kappa_se_m4_per_N_s'])} m^4 "
+      f"N^-1 s^-1 (paper: {paper.E_TILDE / 1e6:g} ± {paper.E_TILDE_SE / 1e6:g} MPa, "
+      f"{paper.KAPPA_RANGE[0]:.0e} to {paper.KAPPA_RANGE[1]:.0e})")
 taus = fits.tau_s.to_numpy()
 print("tau ratios to the smallest load: " + ", ".join(f"{r:.2f}" for r in taus / taus[0])
       + "; one material predicts (Fn/Fn_min)^(1/2) = "

@@ -29,7 +29,6 @@ axes_json = "results/figures/figS2_branch.axes.json"
 
 # %%
 import numpy as np
-import pandas as pd
 
 from poroslide import paper
 from poroslide.pipeline import figures
@@ -69,7 +68,8 @@ nbkit.finish(fig, png, pdf, axes_json)
 
 # %%
 targets = [t for t in (1, 2, 5, 10, 30, 50, 100, 300, 1000) if t < 0.9 * branch.pe.max()] + [branch.pe.max()]
-rows = sorted({int((np.log(branch.pe) - np.log(t)).abs().argmin()) for t in targets})  # each point once, up to the end
+# each point once, up to the end
+rows = sorted({int((np.log(branch.pe) - np.log(t)).abs().argmin()) for t in targets})
 tables.auto(branch.iloc[rows][["pe", "abar", "zeta", "vbar", "error"]].reset_index(drop=True))
 
 # %%

@@ -50,8 +50,10 @@ ax.annotate("", xy=(0.98, 0.45), xytext=(0.85, 0.45), xycoords="axes fraction",
             arrowprops=dict(arrowstyle="-|>", color="k", lw=1.2))
 ax.text(0.915, 0.48, "probe", transform=ax.transAxes, ha="center", va="bottom", fontsize=8)
 edge = profile[profile.network > 0].x.idxmin()  # the rear contact edge on the axis: σ̄ steps to 0 behind it
-ax.annotate("step at the rear edge:\n" + r"$\bar p$ = 0 on the contact line," + "\n" + r"$\bar\sigma = \bar a^2(1-\zeta^2)$ > 0",
-            xy=(profile.x[edge], 0.5 * profile.sigma[edge]), xytext=(-0.98, 1.2), fontsize=7, ha="left", va="center",
+ax.annotate("step at the rear edge:\n" + r"$\bar p$ = 0 on the contact line," + "\n" + r"$\bar\sigma = \bar "
+                                                                                       r"a^2(1-\zeta^2)$ > 0",
+            xy=(profile.x[edge], 0.5 * profile.sigma[edge]), xytext=(-0.98, 1.2), fontsize=7, ha="left",
+            va="center",
             arrowprops=dict(arrowstyle="-|>", color="0.3", lw=0.8))
 ax.set_xlim(profile.x.min(), profile.x.max())
 ax.set_xlabel(r"$\bar x$ ($\bar y$ = 0)")

@@ -9,7 +9,8 @@
 # ---
 
 # %% [markdown]
-# # poroslide report: does the analysis recover the truth, how sure is it, where does the paper hold, and what does accuracy cost?
+# # poroslide report: does the analysis recover the truth, how sure is it, where does the paper hold, and
+# what does accuracy cost?
 #
 # Built by the workflow from its own products (synthetic data drawn from the model with seeded
 # noise, the fits, the replicate study, the model branch and the benchmark tables). Above Pe = 1 the
@@ -36,6 +37,7 @@ bench_fem_csv = "results/benchmarks/fem.csv"
 bench_fits_csv = "results/benchmarks/fits.csv"
 bench_sliding_fit_csv = "results/benchmarks/sliding_fit.csv"
 bench_radii_csv = "results/benchmarks/radii.csv"
+bench_predict_csv = "results/benchmarks/predict.csv"
 work_precision_png = "results/report/work_precision.png"
 coverage_png = "results/report/coverage.png"
 closure_png = "results/report/closure.png"
@@ -50,14 +52,13 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-
 from IPython.display import Markdown, display
 
 from poroslide import paper
 from poroslide.pipeline import figures
+from poroslide.pipeline.claims import VERDICTS
 from poroslide.pipeline.figures import datanote, nbkit, tables
 from poroslide.pipeline.report import summary
-from poroslide.pipeline.claims import VERDICTS
 
 plt = figures.style()
 truth = json.loads(Path(truth_json).read_text())
@@ -70,7 +71,8 @@ print(f"set-up of this run: R = {truth['R_m'] * 1e3:g} mm, e0 = {truth['e0_m'] *
 
 # %%
 recovered = pd.read_csv(recovered_csv)
-Markdown(summary.report_summary(recovered, *(pd.read_csv(p) for p in (coverage_csv, claims_csv, speed_ratios_csv,
+Markdown(summary.report_summary(recovered,
+                                *(pd.read_csv(p) for p in (coverage_csv, claims_csv, speed_ratios_csv,
                                                                       hard_cases_csv))))
 
 # %%
@@ -96,14 +98,16 @@ summary.overview_table(recovered)
 summary.recovered_table(recovered)
 
 # %% [markdown]
-# Péclet numbers: Pe from the fitted τ (as the paper does) against Pe from the true τ, both with the measured a.
+# Péclet numbers: Pe from the fitted τ (as the paper does) against Pe from the true τ, both with the
+# measured a.
 
 # %%
 pe_cmp = pd.read_csv(peclet_check_csv)
 print(f"max |Pe_fitted/Pe_true − 1| = {pe_cmp.rel_diff.abs().max():.2e} over {len(pe_cmp)} friction data")
 tables.for_people(pe_cmp.groupby("load_mN").rel_diff.agg(["mean", "std", "min", "max"]).reset_index(),
                   {"load_mN": "load (mN)", "mean": "mean", "std": "SD", "min": "min", "max": "max"},
-                  digits={"load_mN": "int", "mean": 2, "std": 2, "min": 2, "max": 2}, signed=["mean", "min", "max"])
+                  digits={"load_mN": "int", "mean": 2, "std": 2, "min": 2, "max": 2},
+                  signed=["mean", "min", "max"])
 
 # %% [markdown]
 # ## 2. Calibration over replicates
@@ -115,9 +119,10 @@ tables.for_people(pe_cmp.groupby("load_mN").rel_diff.agg(["mean", "std", "min", 
 # %%
 coverage = pd.read_csv(coverage_csv)
 fig, axs = plt.subplots(1, 2, figsize=(9, max(3.6, 0.9 + 0.24 * len(coverage))), sharey=False)
-for ax, tag in zip(axs, ("68", "95")):
+for ax, tag in zip(axs, ("68", "95"), strict=True):
     nominal = coverage[f"nominal_{tag}"].iloc[0]
-    labels = [f"{datanote.NAMES.get(p, p)} {l}, σa = {n:g} µm" for p, l, n in zip(coverage.parameter, coverage.load, coverage.noise_a_um)]
+    labels = [f"{datanote.NAMES.get(p, p)} {load}, σa = {n:g} µm"
+              for p, load, n in zip(coverage.parameter, coverage.load, coverage.noise_a_um, strict=True)]
     y = np.arange(len(coverage))
     ax.errorbar(coverage[f"coverage_{tag}"], y, xerr=coverage[f"coverage_{tag}_se"], fmt="o", ms=3, color="k")
     ax.axvline(nominal, color="r", lw=1)
@@ -132,10 +137,10 @@ display(tables.auto(coverage.replace({"parameter": datanote.NAMES}), digits=3))
 # %% [markdown]
 # ## 3. The paper's claims
 # One row per quantitative statement of the paper, grouped by the paper's sections ("paper: where":
-# section and paragraph). Each verdict is one term of the fixed vocabulary below (`poroslide.pipeline.claims.VERDICTS`);
-# the reason, with its numbers, is in the column "why", and the computation that decided it in
-# "checked by" (`poroslide.pipeline.claims`, the paper's numbers from `poroslide.paper`). Misprints
-# are also listed in `src/poroslide/ERRATA.md`.
+# section and paragraph). Each verdict is one term of the fixed vocabulary below
+# (`poroslide.pipeline.claims.VERDICTS`); the reason, with its numbers, is in the column "why", and the
+# computation that decided it in "checked by" (`poroslide.pipeline.claims`, the paper's numbers from
+# `poroslide.paper`). Misprints are also listed in `src/poroslide/ERRATA.md`.
 
 # %%
 claims = pd.read_csv(claims_csv)
@@ -167,7 +172,8 @@ bench_all = pd.concat([contact, base, creep, fem, sliding_fit, fits_bench])
 print(f"benchmark case set: {', '.join(sorted(bench_all.case_set.unique()))}; measured on "
       f"{', '.join(sorted(bench_all.machine.unique()))}")
 unit = contact[contact.table == "unit"]
-zeta0 = float(unit.zeta.iloc[int(np.argmin(np.abs(unit.zeta - paper.ZETA_AT_PE50)))])  # the benchmarked ζ nearest the paper's
+# the benchmarked ζ nearest the paper's
+zeta0 = float(unit.zeta.iloc[int(np.argmin(np.abs(unit.zeta - paper.ZETA_AT_PE50)))])
 fig, axs = plt.subplots(1, 3, figsize=(13, 4))
 ax = axs[0]
 u = unit[np.isclose(unit.zeta, zeta0)]
@@ -176,20 +182,26 @@ s = base[(base.table == "unit") & np.isclose(base.zeta, zeta0)]
 ax.loglog(s.time_s, s.err_V, "s-", label="plain series (N = 5…320)")
 for method, g in fem[np.isclose(fem.zeta, zeta0)].groupby("method"):
     ax.loglog(g.time_s, g.err_V, "^-", label=method)
-ax.set_xlabel("time per unit solve (s)"); ax.set_ylabel("relative error of V")
-ax.set_title(f"unit problem, ζ = {zeta0:g}"); ax.legend(fontsize=7)
+ax.set_xlabel("time per unit solve (s)")
+ax.set_ylabel("relative error of V")
+ax.set_title(f"unit problem, ζ = {zeta0:g}")
+ax.legend(fontsize=7)
 ax = axs[1]
 for vb, g in base[base.table == "velocity"].groupby("vbar"):
     for method, h in g.groupby("method"):
         ax.loglog(h.time_s, h.err_abar.clip(lower=1e-16), "o-" if method == "lightning" else "s--",
                   label=f"{method}, v̄ = {vb:g}")
-ax.set_xlabel("time per contact (s)"); ax.set_ylabel("relative error of ā")
-ax.set_title("one contact at given v̄"); ax.legend(fontsize=7)
+ax.set_xlabel("time per contact (s)")
+ax.set_ylabel("relative error of ā")
+ax.set_title("one contact at given v̄")
+ax.legend(fontsize=7)
 ax = axs[2]
 for method, g in creep[creep.s_range != "1e-12..300, 1e5 points"].groupby("method"):
     ax.loglog(g.time_per_point_s, np.maximum(g.max_rel_err_u, 1e-17), "o", label=method)
-ax.set_xlabel("time per point (s)"); ax.set_ylabel("max relative error of u")
-ax.set_title("creep-law inversion"); ax.legend(fontsize=7)
+ax.set_xlabel("time per point (s)")
+ax.set_ylabel("max relative error of u")
+ax.set_title("creep-law inversion")
+ax.legend(fontsize=7)
 fig.tight_layout()
 figures.save(fig, work_precision_png)
 
@@ -206,7 +218,8 @@ tables.for_people(ratios, {"vbar": "v̄", "paper_step": "paper's step", "paper_e
 # %%
 pe_rows = contact[contact.table == "peclet"]
 print("time per Pe point at rtol = 1e-10 (s):")
-print(pe_rows[np.isclose(pe_rows.param, 1e-10)][["pe", "time_s", "nfev", "err_abar", "err_zeta", "est_error"]].to_string(index=False))
+print(pe_rows[np.isclose(pe_rows.param, 1e-10)][["pe", "time_s", "nfev", "err_abar", "err_zeta",
+                                                 "est_error"]].to_string(index=False))
 br = contact[contact.table == "branch"].iloc[0]
 print(f"whole branch, {int(br.param)} points for Pe in [1, {br.pe:.0f}]: {br.time_s:.1f} s")
 
@@ -220,7 +233,8 @@ print(f"whole branch, {int(br.param)} points for Pe in [1, {br.pe:.0f}]: {br.tim
 speed = contact[contact.table == "speed"]
 per_point = speed[speed.method == "lightning"]
 tables.for_people(per_point.assign(ratio=per_point.ms_default / per_point.ms_single),
-                  {"pe": "Pe", "param": "rtol", "ms_default": "default env (ms)", "ms_single": "single thread (ms)",
+                  {"pe": "Pe", "param": "rtol", "ms_default": "default env (ms)",
+                   "ms_single": "single thread (ms)",
                    "ratio": "default ÷ single", "nfev": "unit solves"},
                   digits={"pe": 4, "param": 2, "ms_default": 3, "ms_single": 3, "ratio": 3, "nfev": "int"})
 
@@ -229,10 +243,10 @@ first = speed[speed.method == "first_call"]
 if len(first):
     f = first.iloc[0]
     print(f"first call in a fresh process at Pe = {f.pe:g}: {f.ms_default:.1f} ms (default env), "
-          f"{f.ms_single:.1f} ms "
-          f"(single thread), against {f.later_ms_default:.1f} and {f.later_ms_single:.1f} ms for a later call: "
-          f"{f.ms_default / f.later_ms_default:.2f}× and {f.ms_single / f.later_ms_single:.2f}×; "
-          f"loading the module poroslide.contact takes {f.import_ms_single:.0f} ms")
+          f"{f.ms_single:.1f} ms (single thread), against {f.later_ms_default:.1f} and "
+          f"{f.later_ms_single:.1f} ms for a later call: {f.ms_default / f.later_ms_default:.2f}× and "
+          f"{f.ms_single / f.later_ms_single:.2f}×; loading the module poroslide.contact takes "
+          f"{f.import_ms_single:.0f} ms")
 
 # %% [markdown]
 # The fits on noise-free curves: time against recovery error (analytic Jacobian against scipy's
@@ -242,7 +256,8 @@ if len(first):
 tables.for_people(fits_bench,
                   {"method": "method", "param": "points", "time_s": "time (s)", "err_tau": "error of τ",
                    "err_E": "error of Ẽ", "err_kappa": "error of κ", "nfev": "function evaluations"},
-                  digits={"param": "int", "time_s": 2, "err_tau": 2, "err_E": 2, "err_kappa": 2, "nfev": "int"})
+                  digits={"param": "int", "time_s": 2, "err_tau": 2, "err_E": 2, "err_kappa": 2,
+                          "nfev": "int"})
 
 # %% [markdown]
 # The sliding fit (section 7) evaluates the branch through a Chebyshev interpolant instead of the
@@ -254,11 +269,13 @@ tables.for_people(fits_bench,
 interp = sliding_fit[sliding_fit.method == "interpolant"]
 points = interp[interp.err_zeta.notna()]
 vec = interp[interp.err_zeta.isna()].iloc[0]
-print(f"interpolant against the solver at {len(points)} points between nodes: max |Δζ| = {points.err_zeta.max():.1e}, "
-      f"max |Δā|/ā = {points.err_abar.max():.1e} (solver's own error ≤ {points.solver_error.max():.1e}); "
-      f"{int(vec.param)} points in {vec.time_s * 1e3:.2f} ms, one solver call {points.time_s.median() * 1e3:.0f} ms (median)")
+print(f"interpolant against the solver at {len(points)} points between nodes: max |Δζ| = "
+      f"{points.err_zeta.max():.1e}, max |Δā|/ā = {points.err_abar.max():.1e} (solver's own error ≤ "
+      f"{points.solver_error.max():.1e}); {int(vec.param)} points in {vec.time_s * 1e3:.2f} ms, one solver "
+      f"call {points.time_s.median() * 1e3:.0f} ms (median)")
 fits = sliding_fit[sliding_fit.method != "interpolant"]
-tables.for_people(fits, {"method": "method", "case": "data", "param": "velocities per load", "time_s": "time (s)",
+tables.for_people(fits,
+                  {"method": "method", "case": "data", "param": "velocities per load", "time_s": "time (s)",
                          "err_vc": "error of v_c", "err_kappa": "error of κ", "nfev": "function evaluations"},
                   digits={"param": "int", "time_s": 2, "err_vc": 2, "err_kappa": 2, "nfev": "int"},
                   missing={"err_vc": "—", "err_kappa": "—"})
@@ -285,14 +302,37 @@ for (cam, grey), g in ok.groupby(["camera", "crescent_grey"]):
                  "max |err b| 1-3 px, resolved (px)": g.loc[n, "max_abs_err_b_resolved_px"].max(),
                  "unresolved, 1-3 px": 1 - g.loc[n, "resolved_fraction"].mean(),
                  "unresolved, < 1 px": 1 - g.loc[g.crescent_px < 1.0, "resolved_fraction"].mean(),
-                 "render (s/image)": g.time_render_s.median(), "measure (s/image)": g.time_measure_s.median()})
+                 "render (s/image)": g.time_render_s.median(),
+                 "measure (s/image)": g.time_measure_s.median()})
 radii_summary = pd.DataFrame(rows)
-print(f"{len(ok)} cases: ζ {ok.zeta.min():.3g} to {ok.zeta.max():.3g}, a {ok.a_px.min():g} to {ok.a_px.max():g} px, "
-      f"pixels {', '.join(f'{p:g}' for p in sorted(ok.pixel_um.unique()))} µm, R "
-      f"{', '.join(f'{r * 1e3:g}' for r in sorted(ok.R_m.unique()))} mm; images whose fringes reach the border "
-      f"(outside the measurement's conditions): {int((radii.size_rule == 'fixed').sum())} cases, "
+print(f"{len(ok)} cases: ζ {ok.zeta.min():.3g} to {ok.zeta.max():.3g}, a {ok.a_px.min():g} to "
+      f"{ok.a_px.max():g} px, pixels {', '.join(f'{p:g}' for p in sorted(ok.pixel_um.unique()))} µm, R "
+      f"{', '.join(f'{r * 1e3:g}' for r in sorted(ok.R_m.unique()))} mm; images whose fringes reach the "
+      f"border (outside the measurement's conditions): {int((radii.size_rule == 'fixed').sum())} cases, "
       f"{int(radii.error.notna().sum())} refused with their reason")
 tables.auto(radii_summary, digits=3)
+
+# %% [markdown]
+# Predictions for your own gel (`poroslide.api.predict_sliding`, the `poroslide predict` command):
+# the wall time for log-spaced velocities at the benchmark's loads, in-process and as a whole
+# command-line process (start-up, imports, computing, writing the CSV), through the shipped
+# interpolant and through the contact solver at every point above v_c; and the interpolant
+# path's largest difference from the solver path at the solver's velocities, against the bounds
+# the table states (every difference within the sum of both paths' bounds: "within bounds").
+# Every case is in results/benchmarks/predict.csv.
+
+# %%
+predict = pd.read_csv(bench_predict_csv)
+for r in predict.itertuples():
+    spread = f" (median of {r.runs}, {r.wall_min_s:.2f} to {r.wall_max_s:.2f} s)" if r.runs > 1 else ""
+    print(f"{r.path}, {r.interface}: {r.n_velocities} velocities × {r.n_loads} loads in {r.wall_s:.3g} s"
+          f"{spread}; {r.per_point_s * 1e6:.3g} µs per point" + (f" ({int(r.solver_points)} solver points)"
+                                                                   if r.path == "solver" else ""))
+cmp = predict.dropna(subset=["within_bounds"]).iloc[0]
+print(f"interpolant against solver, {int(cmp.solver_points)} points: largest relative difference of a "
+      f"{cmp.max_diff_a_m:.1e} (bound {cmp.max_bound_a_m:.1e}), of Ft {cmp.max_diff_Ft_N:.1e} (bound "
+      f"{cmp.max_bound_Ft_N:.1e}); largest difference of ζ {cmp.max_diff_zeta:.1e} (bound "
+      f"{cmp.max_bound_zeta:.1e}); within bounds: {'yes' if bool(cmp.within_bounds) else 'NO'}")
 
 # %% [markdown]
 # The workflow's own cost. Every job of the DAG with its wall time in this run (Snakemake
@@ -305,7 +345,7 @@ tables.auto(radii_summary, digits=3)
 jobs = pd.read_csv(job_times_csv)
 path = jobs[jobs.critical].sort_values("critical_order")
 print(f"{len(jobs)} jobs, {jobs.s.sum():.0f} s of job time in all; critical path {path.s.sum():.0f} s: "
-      + " → ".join(f"{j} ({s:.1f} s)" for j, s in zip(path.job, path.s)))
+      + " → ".join(f"{j} ({s:.1f} s)" for j, s in zip(path.job, path.s, strict=True)))
 by_rule = (jobs[jobs.rule != "all"].groupby("rule")
            .agg(jobs=("job", "size"), total_s=("s", lambda s: s.sum(min_count=1)), max_s=("s", "max"),
                 max_rss_MB=("max_rss_MB", "max"), critical=("critical", "any"))
@@ -323,14 +363,15 @@ tables.for_people(by_rule, {"rule": "rule", "jobs": "jobs", "total_s": "job time
 
 # %%
 tables.for_people(pd.read_csv(hard_cases_csv), {"case": "case", "value": "value returned", "estimated_error":
-                                                "estimated error", "success": "success", "outcome": "outcome"},
+                                                "estimated error", "success": "success",
+                                                "outcome": "outcome"},
                   digits={"estimated_error": 2}, missing={"value": "none (raised)", "estimated_error": "—"})
 
 # %% [markdown]
 # ## 6. The friction closure α(ζ)
 # The line below says how this run's extension decays above the peak against the paper's measured
-# exponent, from the sign of the α(ζ) that would give exactly that exponent. That α follows from the energy balance,
-# (Ft/Fn)² = 2J(1+ζ)²ā³/(3π) − α(ζ), with the target Ft/Fn = (Ft/Fn)_peak (v̄/v̄_peak)^k at fixed
+# exponent, from the sign of the α(ζ) that would give exactly that exponent. That α follows from the energy
+# balance, (Ft/Fn)² = 2J(1+ζ)²ā³/(3π) − α(ζ), with the target Ft/Fn = (Ft/Fn)_peak (v̄/v̄_peak)^k at fixed
 # load (v ∝ v̄), k = `poroslide.paper.FT_EXPONENT_HIGH` (tables `closure.csv`, `closure.json`).
 
 # %%
@@ -343,15 +384,18 @@ ax2 = ax.twinx()
 ax2.plot(closure.zeta, closure.share, "b--", label="α / shear term (share of G_poro)")
 ax2.set_ylabel("α / (2J(1+ζ)²ā³/3π)", color="b")
 ax.axvline(1.0, color="0.6", lw=0.8)
-ax.set_xlabel("ζ"); ax.set_ylabel("α"); ax.invert_xaxis()
-h1, l1 = ax.get_legend_handles_labels(); h2, l2 = ax2.get_legend_handles_labels()
+ax.set_xlabel("ζ")
+ax.set_ylabel("α")
+ax.invert_xaxis()
+h1, l1 = ax.get_legend_handles_labels()
+h2, l2 = ax2.get_legend_handles_labels()
 ax.legend(h1 + h2, l1 + l2, fontsize=7, loc="lower center")
 fig.tight_layout()
 figures.save(fig, closure_png)
-print(f"α = 0 at the model's friction peak, Pe = {c['pe_start']:.2f} (ζ = {c['zeta_start']:.3f}); "
-      f"α peaks at {c['alpha_max']:.3f} at ζ = {c['zeta_at_alpha_max']:.3f} (Pe = {c['pe_at_alpha_max']:.1f}) "
-      f"and falls to {c['alpha_end']:.3f} at ζ = {c['zeta_end']:.3f}; its share of the shear term "
-      f"rises {'monotonically' if c['share_monotone'] else 'non-monotonically'} from 0 to {c['share_end']:.2f}")
+print(f"α = 0 at the model's friction peak, Pe = {c['pe_start']:.2f} (ζ = {c['zeta_start']:.3f}); α peaks at "
+      f"{c['alpha_max']:.3f} at ζ = {c['zeta_at_alpha_max']:.3f} (Pe = {c['pe_at_alpha_max']:.1f}) and falls "
+      f"to {c['alpha_end']:.3f} at ζ = {c['zeta_end']:.3f}; its share of the shear term rises "
+      f"{'monotonically' if c['share_monotone'] else 'non-monotonically'} from 0 to {c['share_end']:.2f}")
 
 # %%
 # what the closure table shows, in words that follow it (`poroslide.pipeline.figures.nbkit.closure_reading`)
@@ -375,21 +419,25 @@ tables.auto(sliding_comparison, digits=3)
 
 # %%
 cov_s = pd.read_csv(sliding_coverage_csv)
-tables.auto(cov_s[["quantity", "load_mN", "radii", "noise", "n", "bias_rel", "spread_rel", "mean_se_rel", "z_std",
-                   "coverage_68", "coverage_68_se", "coverage_95", "coverage_95_se"]].replace({"quantity": datanote.NAMES}),
+tables.auto(cov_s[["quantity", "load_mN", "radii", "noise", "n", "bias_rel", "spread_rel", "mean_se_rel",
+                   "z_std", "coverage_68", "coverage_68_se", "coverage_95", "coverage_95_se"]]
+            .replace({"quantity": datanote.NAMES}),
             digits=3, missing={"load_mN": "joint"})
 
 # %%
 tables.auto(pd.read_csv(sliding_paper_csv)[["load_mN", "reading", "v_peak_m_s", "tau_s", "a0_m", "vbar_peak",
-                                            "kappa_indentation_m4_per_N_s", "kappa_sliding_m4_per_N_s", "ratio"]],
+                                            "kappa_indentation_m4_per_N_s", "kappa_sliding_m4_per_N_s",
+                                            "ratio"]],
             digits=3)
 
 # %%
-joint_k = sliding_comparison[(sliding_comparison.fit == "joint") & (sliding_comparison.quantity == "kappa_m4_per_N_s")]
+joint_k = sliding_comparison[(sliding_comparison.fit == "joint")
+                             & (sliding_comparison.quantity == "kappa_m4_per_N_s")]
 if len(joint_k):
     r = joint_k.iloc[0]
-    print(f"joint κ: sliding {r.sliding:.4g} ± {r.sliding_se:.2g}, indentation {r.indentation:.4g} ± "
-          f"{r.indentation_se:.2g} (truth {truth['kappa_m4_per_N_s']:.4g}); ratio {r.ratio:.4f}, z = {r.z:.2f}")
+    print(f"joint κ: sliding {r.sliding:.4g} ± {r.sliding_se:.2g}, indentation {r.indentation:.4g} "
+          f"± {r.indentation_se:.2g} (truth {truth['kappa_m4_per_N_s']:.4g}); ratio {r.ratio:.4f}, "
+          f"z = {r.z:.2f}")
 
 # %%
 # what the three tables show, in words that follow them (`poroslide.pipeline.figures.nbkit.sliding_reading`)

@@ -9,7 +9,8 @@
 # ---
 
 # %% [markdown]
-# # poroslide report on your data: what was given, what was fitted, how well the model describes it, and what these data cannot decide
+# # poroslide report on your data: what was given, what was fitted, how well the model describes it, and
+# what these data cannot decide
 #
 # Built by the workflow in real-data mode (`synthetic: false`) from your indentation and friction files
 # and the set-up of your config file. Nothing here is compared with a truth: the fits are judged by
@@ -68,13 +69,15 @@ lines = [f"- **Set-up** (your config): sphere radius R = {material['R_m'] * 1e3:
          f"- **Indentation fit** (one Ẽ, κ over the loads): Ẽ = "
          f"{pm(material['E_tilde_Pa'], material['E_tilde_se_Pa'], 'MPa', 1e-6)}, κ = "
          f"{pm(material['kappa_m4_per_N_s'], material['kappa_se_m4_per_N_s'], 'm⁴ N⁻¹ s⁻¹')}; "
-         + (material["message"] if material["success"] else f"did not converge ({material['message']})") + "."]
+         + (material["message"] if material["success"] else f"did not converge ({material['message']})")
+         + "."]
 pe = peclet.Pe
 if len(joint) and np.isfinite(joint.z.iloc[0]) and not (pe > 1).any():
-    lines.append(f"- **κ from sliding**: {pm(joint.sliding.iloc[0], joint.sliding_se.iloc[0])} m⁴ N⁻¹ s⁻¹ "
-                 f"(z = {float(joint.z.iloc[0]):+.2f} against the indentation's), but no friction datum lies above "
-                 f"Pe = 1 by the indentation fit: the contact should keep its static shape, and this v_c rests on "
-                 f"small deviations of the measured a, b from the disk. These data do not identify κ from sliding.")
+    lines.append(f"- **κ from sliding**: {pm(joint.sliding.iloc[0], joint.sliding_se.iloc[0])} m⁴ N⁻¹ s⁻¹ (z "
+                 f"= {float(joint.z.iloc[0]):+.2f} against the indentation's), but no friction datum lies "
+                 "above Pe = 1 by the indentation fit: the contact should keep its static shape, and this "
+                 "v_c rests on small deviations of the measured a, b from the disk. These data do not "
+                 "identify κ from sliding.")
 elif len(joint) and np.isfinite(joint.z.iloc[0]):
     z = float(joint.z.iloc[0])
     verdict = "consistent" if abs(z) <= 2 else "not consistent"
@@ -95,7 +98,8 @@ Markdown("\n".join(lines))
 # with their SHA-256 checksums, so that this report can be tied to the exact files.
 
 # %%
-tables.for_people(files, {"kind": "dataset", "file": "file (as given)", "rows": "rows", "loads_mN": "loads (mN)",
+tables.for_people(files,
+                  {"kind": "dataset", "file": "file (as given)", "rows": "rows", "loads_mN": "loads (mN)",
                           "columns": "columns [unit]", "sha256": "SHA-256"}, digits={"rows": "int"})
 
 # %% [markdown]
@@ -130,7 +134,8 @@ res_f = report_data.friction_residuals(peclet, pd.read_csv(branch_csv))
 palette = figures.load_palette(sorted(set(res_i.load_mN) | set(res_f.load_mN)))
 fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9.5, 3.6))
 for load, g in res_i.groupby("load_mN"):
-    ax1.semilogx(g.t_s, g.residual_um, "o", ms=3, color=figures.load_colour(load, palette), label=f"{load:g} mN")
+    ax1.semilogx(g.t_s, g.residual_um, "o", ms=3, color=figures.load_colour(load, palette),
+                 label=f"{load:g} mN")
 ax1.axhline(0, color="k", lw=0.8)
 ax1.set_xlim(figures.limits(res_i.t_s, log=True))
 ax1.set_ylim(figures.limits(res_i.residual_um, include=[0.0]))
@@ -164,10 +169,11 @@ outside = int(res_f.model_Ft_over_Fn.isna().sum())
 text = ("Indentation: rms residual " + ", ".join(f"{v:.3g} µm at {k:g} mN" for k, v in rms_i.items()) + ". ")
 if res_f.Ft_over_Fn_rel_residual.notna().any():
     r = 100 * res_f.Ft_over_Fn_rel_residual.dropna()
-    text += (f"Friction: Ft/Fn within {r.abs().max():.2g} % of the model (rms {np.sqrt(np.mean(r**2)):.2g} %), "
-             f"a/a0 within {100 * res_f.a_over_a0_rel_residual.abs().max():.2g} %, ζ within "
+    text += (f"Friction: Ft/Fn within {r.abs().max():.2g} % of the model (rms {np.sqrt(np.mean(r**2)):.2g} "
+             f"%), a/a0 within {100 * res_f.a_over_a0_rel_residual.abs().max():.2g} %, ζ within "
              f"{100 * res_f.zeta_rel_residual.abs().max():.2g} %")
-    text += f"; {outside} datum(s) beyond the computed branch's Pe range are not compared." if outside else "."
+    text += (f"; {outside} datum(s) beyond the computed branch's Pe range are not compared." if outside
+             else ".")
 else:
     text += "Friction: no datum inside the computed branch's Pe range."
 Markdown(text)
@@ -201,11 +207,11 @@ if fitted.empty:
 elif fitted.radius_se.astype(bool).all():
     chi2 = fitted.chi2_ab
     weights = (" Each radius is weighted by its own standard error (columns a_se_um, b_se_um of the friction "
-               f"file); against them the radii's reduced χ² is {chi2.min():.2f} to {chi2.max():.2f} over the fits "
-               "(about 1 when the standard errors are the radii's real scatter).")
+               f"file); against them the radii's reduced χ² is {chi2.min():.2f} to {chi2.max():.2f} over the "
+               "fits (about 1 when the standard errors are the radii's real scatter).")
 else:
-    weights = (" The friction file gives no standard errors of the radii (columns a_se_um, b_se_um), so one common "
-               "variance of a and b is fitted to the residuals of each fit.")
+    weights = (" The friction file gives no standard errors of the radii (columns a_se_um, b_se_um), so one "
+               "common variance of a and b is fitted to the residuals of each fit.")
 Markdown(("Every sliding fit converged." if failed.empty else
           "Sliding fits that did not identify v_c: " + "; ".join(
               f"{r.fit} {'' if pd.isna(r.load_mN) else f'{r.load_mN:g} mN '}({r.message})"

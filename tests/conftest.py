@@ -32,9 +32,9 @@ class Workflow:
 
     @classmethod
     def scratch(cls, tmp: Path, config: dict | None = None) -> "Workflow":
-        """Copy Snakefile, workflow/, src/, benchmarks/, notebooks/ to `tmp`; config: the small one,
-        or a dict written in its place."""
-        for name in ("Snakefile", "workflow", "src", "benchmarks", "notebooks"):
+        """Copy Snakefile, workflow/, src/, benchmarks/, notebooks/ and the FEM oracle the benchmarks
+        import (tests/poroslide_oracle/) to `tmp`; config: the small one, or a dict written in its place."""
+        for name in ("Snakefile", "workflow", "src", "benchmarks", "notebooks", "tests/poroslide_oracle"):
             src = ROOT / name
             (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp / name)
         (tmp / "data_synthetic").mkdir()
@@ -55,9 +55,11 @@ class Workflow:
 
     def run(self, *args, check=True):
         env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
-        p = subprocess.run(self.command(*args), cwd=self.path, env=env, capture_output=True, text=True, timeout=900)
+        p = subprocess.run(self.command(*args), cwd=self.path, env=env, capture_output=True, text=True,
+                           timeout=900)
         if check and p.returncode != 0:
-            raise AssertionError(f"snakemake {' '.join(args)} failed:\n{p.stdout[-3000:]}\n{p.stderr[-3000:]}")
+            raise AssertionError(f"snakemake {' '.join(args)} "
+                                 f"failed:\n{p.stdout[-3000:]}\n{p.stderr[-3000:]}")
         return p
 
 
@@ -87,7 +89,8 @@ def html_build(request) -> Path:
 
 def _snakemake(cwd, *args):
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
-    p = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=cwd, env=env, capture_output=True, text=True,
+    p = subprocess.run([sys.executable, "-m",
+                        "snakemake", *args], cwd=cwd, env=env, capture_output=True, text=True,
                        timeout=1800)
     assert p.returncode == 0, f"snakemake {' '.join(args)} failed:\n{p.stdout[-3000:]}\n{p.stderr[-3000:]}"
 
@@ -103,7 +106,8 @@ def other_run(tmp_path_factory):
         (shutil.copytree if (ROOT / name).is_dir() else shutil.copy)(ROOT / name, cwd / name)
     (cwd / "data_synthetic").mkdir()
     generate = ["tests/configs/other_setup.yaml"]
-    _snakemake(cwd, "-j2", "data_synthetic/indentation.csv", "data_synthetic/friction.csv", "--configfile", *generate)
+    _snakemake(cwd, "-j2", "data_synthetic/indentation.csv", "data_synthetic/friction.csv",
+               "--configfile", *generate)
     config = yaml.safe_load((ROOT / "tests/configs/other_setup.yaml").read_text())
     config.update(yaml.safe_load((ROOT / "tests/configs/other_setup_real.yaml").read_text()))
     for kind in ("indentation", "friction"):

@@ -24,7 +24,8 @@ def embedded_images(doc: BeautifulSoup) -> list[bytes]:
     for img in doc.find_all("img"):
         src = img.get("src", "")
         head, _, data = src.partition(",")
-        assert head.startswith("data:image/") and head.endswith(";base64"), f"image not embedded: {src[:80]!r}"
+        assert head.startswith("data:image/") and head.endswith(";base64"), \
+            f"image not embedded: {src[:80]!r}"
         out.append(base64.b64decode(data))
     return out
 
@@ -62,7 +63,8 @@ def problems(html: str, content: bool = True) -> list[str]:
                     found.append("an embedded image has zero size")
         except Exception as exc:  # noqa: BLE001 - any decoding failure is the finding
             found.append(f"an embedded image does not decode ({exc})")
-    if doc.select(".jp-CodeCell .jp-InputArea, .jp-CodeCell .jp-Cell-inputWrapper, .jp-CodeMirrorEditor, .input_area"):
+    if doc.select(".jp-CodeCell .jp-InputArea, .jp-CodeCell .jp-Cell-inputWrapper, "
+                  ".jp-CodeMirrorEditor, .input_area"):
         found.append("code input cells are shown")
     if doc.select(".jp-InputPrompt, .jp-OutputPrompt"):
         found.append("In/Out prompts are shown")

@@ -53,7 +53,8 @@ from poroslide.sliding import peclet  # noqa: E402
 
 REGIMES = ("below", "across", "above")
 MODES = ("synthetic", "real")
-#: the workflow's files a scratch run copies (as tests/conftest.py's Workflow.scratch)
+#: the workflow's files a scratch run copies (as tests/conftest.py's Workflow.scratch, which also copies
+#: the FEM oracle that benchmarks/bench_fem.py imports: these runs do not run the benchmarks)
 TREE = ("Snakefile", "workflow", "src", "benchmarks", "notebooks")
 #: the paper's set-up as it would be printed: values the generator never draws
 #: (50, 200, 600, 700, 1000 mN)
@@ -123,7 +124,7 @@ class SetUp:
         near-v_c velocities included."""
         sc = self.scales()
         v = np.asarray(self.velocities_mm_s, float) * 1e-3
-        pe = np.array([peclet(v, a0, tau) for a0, tau in zip(sc.a0, sc.tau)])
+        pe = np.array([peclet(v, a0, tau) for a0, tau in zip(sc.a0, sc.tau, strict=True)])
         lo, hi = float(pe.min()), float(pe.max())
         if self.near_vc:
             hi = max(hi, 2.0)  # span 2: v_c/2, v_c, 2 v_c
@@ -280,7 +281,7 @@ def draw(seed: int, *, regime: str | None = None, mode: str | None = None, n_loa
 def _regime_holds(s: SetUp) -> bool:
     sc = s.scales()
     v = np.asarray(s.velocities_mm_s, float) * 1e-3
-    pe = np.array([peclet(v, a0, tau) for a0, tau in zip(sc.a0, sc.tau)])  # loads x velocities
+    pe = np.array([peclet(v, a0, tau) for a0, tau in zip(sc.a0, sc.tau, strict=True)])  # loads x velocities
     if s.regime == "below":
         return bool(pe.max() < 0.75)
     if s.regime == "across":  # every load spans the peak (≈ 1.7 v_c)
@@ -344,7 +345,7 @@ class Run:
         (self.path / "setup_run.json").write_text(json.dumps(rec, indent=1, ensure_ascii=False))
 
     @classmethod
-    def load(cls, path) -> "Run":
+    def load(cls, path) -> Run:
         rec = json.loads((Path(path) / "setup_run.json").read_text())
         return cls(setup=SetUp(**rec.pop("setup")), path=Path(path), **rec)
 
@@ -590,7 +591,8 @@ def check_paper_literals(r: Run) -> list[str]:
         own_loads = {round(float(x), 6) for x in r.setup.loads_mN}
         for rows in page.tables:
             for head, cells in _columns(rows):
-                if "mN" not in head or "paper" in head.lower() or not re.search(r"load|\bFn?\b|\bF_?n\b", head, re.I):
+                if ("mN" not in head or "paper" in head.lower()
+                        or not re.search(r"load|\bFn?\b|\bF_?n\b", head, re.I)):
                     continue
                 bad = sorted({x for x in map(_number, cells) if x is not None and round(x) in PAPER_LOADS_MN
                               and round(x, 6) not in own_loads})
@@ -773,7 +775,7 @@ def _claim_range(sentence, block, d) -> list[str]:
 def _clauses(sentence):
     """(start, end) of the clauses of `sentence`, split at 'whereas', 'while' and ';'."""
     cuts = [0] + [m.end() for m in re.finditer(r" whereas | while |;", sentence)] + [len(sentence) + 1]
-    return list(zip(cuts[:-1], cuts[1:]))
+    return list(zip(cuts[:-1], cuts[1:], strict=True))
 
 
 def _claim_zeta(sentence, block, d) -> list[str]:
@@ -840,7 +842,7 @@ def _claim_tables(page: Page, d: _Data) -> list[str]:
                 if big:
                     out.append(f"table column {head!r}: a lower bound of a/a0 above 1 ({big[0]:g})")
             if loads and "peak" in low and "paper" not in low and "located" not in low:
-                bad = [(_number(L), c) for L, c in zip(loads, cells)
+                bad = [(_number(L), c) for L, c in zip(loads, cells, strict=True)
                        if not d.peak.get(_number(L), True) and _number(c) is not None]
                 if bad:
                     out.append(f"table column {head!r} gives {bad[0][1]} at {bad[0][0]:g} mN, where Ft has "

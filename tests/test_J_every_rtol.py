@@ -10,15 +10,15 @@ point). Every tolerance is an error bound of the library. The sweep over 60 Pe Ã
 """
 
 import warnings
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 import pytest
 
 import poroslide
 from poroslide.contact.branch import PE_MAX, _asymptotic_at_w
-from poroslide.contact.lightning import Resolution
 from poroslide.contact.dissipation import abs_moment_slices
+from poroslide.contact.lightning import Resolution
 from poroslide.contact.unit import ContactSolverError, UnitSolution, solve_unit
 from poroslide.errors import DegradedResultWarning
 from poroslide.friction import friction_ratio, friction_ratio_at_peclet, friction_ratio_error, shear_term
@@ -30,7 +30,7 @@ PE_GRID = [float(p) for p in np.geomspace(1 + 1e-5, PE_MAX, 60)] + [1 + 1e-7, 1 
 PERTURBATION = 3.0
 
 
-@lru_cache(maxsize=None)
+@cache
 def _contact(pe: float, rtol: float):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DegradedResultWarning)
@@ -134,7 +134,7 @@ def test_J_next_to_the_disk_within_err_J_of_the_expansion(rtol):
 def test_J_ratio_and_lift_within_their_bounds_on_the_grid(rtol):
     applied = failed = 0
     for pe in PE_GRID:
-        for name, rejected in _check(pe, rtol).items():
+        for rejected in _check(pe, rtol).values():
             applied += 1
             failed += not rejected
     assert failed == 0

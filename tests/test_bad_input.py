@@ -2,8 +2,8 @@
 
 Every case asserts the exception (or, end to end, the exit status), its one-line message and that
 no file was written. The unit cases run the validators the workflow runs before any job
-(`poroslide.pipeline.workflow.io`, `poroslide.pipeline.workflow.config`); the slow cases run snakemake in a scratch
-copy of the repository on the configs in tests/configs/ (shared helpers from test_workflow).
+(`poroslide.pipeline.workflow.io`, `poroslide.pipeline.workflow.config`); the slow cases run snakemake in a
+scratch copy of the repository on the configs in tests/configs/ (shared helpers from test_workflow).
 """
 
 import copy
@@ -83,54 +83,73 @@ def merged(user):
 
 # (id, kind, file content (str or bytes), pattern of the message)
 CSV_CASES = [
-    ("empty-0-bytes", "indentation", "", r"i\.csv: file is empty \(0 bytes\); expected a header line load_mN,t_s,a_um"),
-    ("only-comments", "indentation", "# nothing yet\n\n# still nothing\n", r"i\.csv: no header line; expected load_mN,t_s,a_um"),
+    ("empty-0-bytes", "indentation", "",
+     r"i\.csv: file is empty \(0 bytes\); expected a header line load_mN,t_s,a_um"),
+    ("only-comments", "indentation", "# nothing yet\n\n# still nothing\n",
+     r"i\.csv: no header line; expected load_mN,t_s,a_um"),
     ("header-only", "friction", "load_mN,v_mm_s,Ft_mN,a_um,b_um\n", r"f\.csv: no data rows$"),
     ("semicolons", "indentation", IND.replace(",", ";"),
-     r"i\.csv: missing column\(s\) load_mN, t_s, a_um; found 'load_mN;t_s;a_um' \(the header is one column: the "
-     r"file looks separated by semicolons; it must be comma-separated\)"),
+     r"i\.csv: missing column\(s\) load_mN, t_s, a_um; found 'load_mN;t_s;a_um' \(the header is one column: "
+     r"the file looks separated by semicolons; it must be comma-separated\)"),
     ("tabs", "friction", FRI.replace(",", "\t"), r"f\.csv: missing column\(s\) .*separated by tabs"),
     ("header-with-spaces-inside", "indentation", IND.replace("load_mN,t_s,a_um", "load mN,t s,a um"),
-     r"i\.csv: missing column\(s\) load_mN, t_s, a_um; found 'load mN', 't s', 'a um'; required: load_mN, t_s, a_um"),
+     r"i\.csv: missing column\(s\) load_mN, t_s, a_um; found 'load mN', 't s', 'a um'; required: "
+     r"load_mN, t_s, a_um"),
     ("renamed-column", "indentation", IND.replace("a_um", "radius"), r"found 'load_mN', 't_s', 'radius'"),
-    ("missing-friction-column", "friction", FRI.replace("Ft_mN,", "", 1), r"f\.csv: missing column\(s\) Ft_mN"),
-    ("text-cell", "indentation", set_cell(IND, 4, "a_um", "abc"), r"i\.csv: line 4, column a_um: 'abc' is not a finite number"),
-    ("empty-cell", "indentation", set_cell(IND, 4, "a_um", ""), r"i\.csv: line 4, column a_um: '' is not a finite number"),
-    ("nan-cell", "indentation", set_cell(IND, 5, "t_s", "nan"), r"i\.csv: line 5, column t_s: 'nan' is not a finite number"),
-    ("inf-cell", "friction", set_cell(FRI, 3, "Ft_mN", "inf"), r"f\.csv: line 3, column Ft_mN: 'inf' is not a finite number"),
+    ("missing-friction-column", "friction", FRI.replace("Ft_mN,", "", 1),
+     r"f\.csv: missing column\(s\) Ft_mN"),
+    ("text-cell", "indentation", set_cell(IND, 4, "a_um", "abc"),
+     r"i\.csv: line 4, column a_um: 'abc' is not a finite number"),
+    ("empty-cell", "indentation", set_cell(IND, 4, "a_um", ""),
+     r"i\.csv: line 4, column a_um: '' is not a finite number"),
+    ("nan-cell", "indentation", set_cell(IND, 5, "t_s", "nan"),
+     r"i\.csv: line 5, column t_s: 'nan' is not a finite number"),
+    ("inf-cell", "friction", set_cell(FRI, 3, "Ft_mN", "inf"),
+     r"f\.csv: line 3, column Ft_mN: 'inf' is not a finite number"),
     ("overflowing-cell", "indentation", set_cell(IND, 6, "a_um", "1e400"),
      r"i\.csv: line 6, column a_um: '1e400' is not a finite number"),
     ("a-1e300", "indentation", set_cell(IND, 6, "a_um", "1e300"),
      r"i\.csv: line 6, column a_um: 1e\+300 is outside \[1, 100000\]: in nm\? a_um is in µm"),
     ("a-in-metres", "indentation", scale_column(IND, "a_um", 1e-6),
-     r"i\.csv: line 2, column a_um: 5\.66\d*e-05 is outside \[1, 100000\]: in metres or mm\? a_um is the contact "
-     r"radius in µm"),
+     r"i\.csv: line 2, column a_um: 5\.66\d*e-05 is outside \[1, 100000\]: in metres or mm\? a_um is the "
+     r"contact radius in µm"),
     ("t-in-ms", "indentation", scale_column(IND, "t_s", 1e3),
-     r"i\.csv: line 12, column t_s: 1175195\.802 is outside \[0, 1000000\]: in ms\? t_s is the time since loading in "
-     r"seconds"),
+     r"i\.csv: line 12, column t_s: 1175195\.802 is outside \[0, 1000000\]: in ms\? t_s is the time since "
+     r"loading in seconds"),
     ("loads-in-newton", "indentation", scale_column(IND, "load_mN", 1e-3),
      r"i\.csv: line 14, column load_mN: every load is below 1 mN \(largest 0\.6\): in N\? load_mN is in mN"),
     ("friction-loads-in-newton", "friction", scale_column(scale_column(FRI, "load_mN", 1e-3), "Ft_mN", 1e-3),
      r"f\.csv: line 6, column load_mN: every load is below 1 mN"),
-    ("friction-a-in-metres", "friction", scale_column(FRI, "a_um", 1e-6), r"f\.csv: line 2, column a_um: .* in metres or mm\?"),
-    ("v-in-um-per-s", "friction", scale_column(FRI, "v_mm_s", 1e5), r"f\.csv: line 5, column v_mm_s: 100000 is outside \[0, 10000\]: in µm/s\? v_mm_s is in mm/s"),
-    ("Ft-in-uN", "friction", scale_column(FRI, "Ft_mN", 1e4), r"f\.csv: line 6, column Ft_mN: .* is outside .*in µN\?"),
-    ("negative-time", "indentation", set_cell(IND, 4, "t_s", "-3"), r"i\.csv: line 4, column t_s: -3 must be > 0"),
-    ("zero-radius", "indentation", set_cell(IND, 7, "a_um", "0"), r"i\.csv: line 7, column a_um: 0 must be > 0"),
-    ("zero-velocity", "friction", set_cell(FRI, 2, "v_mm_s", "0.0"), r"f\.csv: line 2, column v_mm_s: 0 must be > 0"),
+    ("friction-a-in-metres", "friction", scale_column(FRI, "a_um", 1e-6),
+     r"f\.csv: line 2, column a_um: .* in metres or mm\?"),
+    ("v-in-um-per-s", "friction", scale_column(FRI, "v_mm_s", 1e5),
+     r"f\.csv: line 5, column v_mm_s: 100000 is outside \[0, 10000\]: in µm/s\? v_mm_s is in mm/s"),
+    ("Ft-in-uN", "friction", scale_column(FRI, "Ft_mN", 1e4),
+     r"f\.csv: line 6, column Ft_mN: .* is outside .*in µN\?"),
+    ("negative-time", "indentation", set_cell(IND, 4, "t_s", "-3"),
+     r"i\.csv: line 4, column t_s: -3 must be > 0"),
+    ("zero-radius", "indentation", set_cell(IND, 7, "a_um", "0"),
+     r"i\.csv: line 7, column a_um: 0 must be > 0"),
+    ("zero-velocity", "friction", set_cell(FRI, 2, "v_mm_s", "0.0"),
+     r"f\.csv: line 2, column v_mm_s: 0 must be > 0"),
     ("too-few-points", "indentation", IND + "200,1,150\n200,2,152\n",
      r"i\.csv: load_mN=200 has 2 point\(s\); at least 5 are needed"),
-    ("extra-field", "indentation", set_cell(IND, 9, "a_um", "80,81"), r"i\.csv: line 9: 4 field\(s\), the header \(line 1\) has 3"),
+    ("extra-field", "indentation", set_cell(IND, 9, "a_um", "80,81"),
+     r"i\.csv: line 9: 4 field\(s\), the header \(line 1\) has 3"),
     ("duplicated-row", "indentation", IND + lines(IND)[2],
-     r"i\.csv: lines 3 and 26 are the same row \(load_mN=50, t_s=0\.2552766096, a_um=65\.99083035\); a duplicated row "
-     r"would be fitted as an independent measurement: remove it"),
-    ("duplicated-file", "friction", FRI + "".join(lines(FRI)[1:]), r"f\.csv: lines 2 and 10 are the same row"),
-    ("not-utf8", "indentation", IND.encode() + b"50,9\xff,60\n", r"i\.csv: line 26: not a readable CSV file \(not UTF-8 text"),
-    ("unterminated-quote", "indentation", IND + '50,"3000.5,80\n', r"i\.csv: line 26: not a readable CSV line"),
+     r"i\.csv: lines 3 and 26 are the same row \(load_mN=50, t_s=0\.2552766096, a_um=65\.99083035\); a "
+     r"duplicated row would be fitted as an independent measurement: remove it"),
+    ("duplicated-file", "friction", FRI + "".join(lines(FRI)[1:]),
+     r"f\.csv: lines 2 and 10 are the same row"),
+    ("not-utf8", "indentation", IND.encode() + b"50,9\xff,60\n",
+     r"i\.csv: line 26: not a readable CSV file \(not UTF-8 text"),
+    ("unterminated-quote", "indentation", IND + '50,"3000.5,80\n',
+     r"i\.csv: line 26: not a readable CSV line"),
     # line numbers count blank lines, comment lines and multi-line quoted cells as the file has them
     ("line-after-blank-lines", "indentation", set_cell(insert(insert(IND, 3, "\n"), 3, "\n"), 9, "a_um", "x"),
      r"i\.csv: line 9, column a_um: 'x' is not a finite number"),
-    ("line-after-comments", "indentation", set_cell(insert(IND, 2, "# image 2 was blurred\n"), 10, "t_s", "?"),
+    ("line-after-comments", "indentation", set_cell(insert(IND, 2, "# image 2 was blurred\n"), 10, "t_s",
+                                                    "?"),
      r"i\.csv: line 10, column t_s: '\?' is not a finite number"),
     ("line-after-multiline-cell", "indentation",
      "load_mN,t_s,a_um,note\n50,1,60,\"two\nlines\"\n50,2,61,\n50,3,x,\n",
@@ -139,7 +158,8 @@ CSV_CASES = [
     ("zeta-2.5", "friction", set_cell(FRI, 4, "b_um", 2.5 * 82.84787649),
      r"f\.csv: line 4, columns b_um, a_um: ζ = b/a = 2\.5 > 1: .*columns swapped\?"),
     ("Ft-twice-Fn", "friction", set_cell(FRI, 7, "Ft_mN", 1200),
-     r"f\.csv: line 7, column Ft_mN: 1200 is not below the load load_mN = 600 \(Ft/Fn = 2\): are both in mN\?"),
+     r"f\.csv: line 7, column Ft_mN: 1200 is not below the load load_mN = 600 \(Ft/Fn = 2\): are "
+     r"both in mN\?"),
 ]
 
 
@@ -152,15 +172,18 @@ def test_bad_csv_file(tmp_path, kind, text, pattern):
 
 
 def test_missing_file_and_directory(tmp_path):
-    raises_one_line(tmp_path, io.DataError, r"absent\.csv: file not found$", io.read_indentation, tmp_path / "absent.csv")
+    raises_one_line(tmp_path, io.DataError, r"absent\.csv: file not found$", io.read_indentation,
+                    tmp_path / "absent.csv")
     (tmp_path / "d.csv").mkdir()
-    raises_one_line(tmp_path, io.DataError, r"d\.csv: is a directory, not a CSV file$", io.read_friction, tmp_path / "d.csv")
+    raises_one_line(tmp_path, io.DataError, r"d\.csv: is a directory, not a CSV file$", io.read_friction,
+                    tmp_path / "d.csv")
 
 
 def test_harmless_variations_are_read(tmp_path):
     """Spaces around names and values, a BOM, comments, blank lines, CRLF: the same table."""
     ref = io.read_indentation(write(tmp_path, "ref.csv", IND))
-    variants = [IND.replace(",", " , "), "\ufeff" + IND, "# my data\n\n" + IND + "\n# end\n", IND.replace("\n", "\r\n")]
+    variants = [IND.replace(",", " , "), "\ufeff" + IND, "# my data\n\n" + IND + "\n# end\n",
+                IND.replace("\n", "\r\n")]
     for k, text in enumerate(variants):
         assert io.read_indentation(write(tmp_path, f"v{k}.csv", text)).equals(ref), k
 
@@ -174,14 +197,17 @@ def write(tmp_path, name, text):
 # ---- legal but unusual: warnings, the run goes on ----------------------------------------------
 
 WARNING_CASES = [
-    ("small-radius", "indentation", scale_column(IND, "a_um", 0.1), r"i\.csv: line 2, column a_um: 5\.66\d* is unusual \(below 10\)"),
-    ("long-creep", "indentation", set_cell(IND, 25, "t_s", 2e5), r"i\.csv: line 25, column t_s: 200000 is unusual \(above 100000"),
+    ("small-radius", "indentation", scale_column(IND, "a_um", 0.1),
+     r"i\.csv: line 2, column a_um: 5\.66\d* is unusual \(below 10\)"),
+    ("long-creep", "indentation", set_cell(IND, 25, "t_s", 2e5),
+     r"i\.csv: line 25, column t_s: 200000 is unusual \(above 100000"),
     ("repeated-time", "indentation", set_cell(IND, 3, "t_s", "0.1"),
      r"i\.csv: lines 2 and 3 share load_mN=50, t_s=0\.1 with different values"),
 ]
 
 
-@pytest.mark.parametrize("kind, text, pattern", [c[1:] for c in WARNING_CASES], ids=[c[0] for c in WARNING_CASES])
+@pytest.mark.parametrize("kind, text, pattern", [c[1:] for c in WARNING_CASES],
+                         ids=[c[0] for c in WARNING_CASES])
 def test_unusual_values_warn_in_one_line(tmp_path, kind, text, pattern):
     path = write(tmp_path, "i.csv" if kind == "indentation" else "f.csv", text)
     reader = io.read_indentation if kind == "indentation" else io.read_friction
@@ -197,23 +223,27 @@ SETUP_CASES = [
     ("load-50.000000001-reported-exactly", IND, FRI.replace("\n50,0.01,", "\n50.000000001,0.01,"), R, E0,
      r"f\.csv: load_mN=50\.000000001 has no indentation curve in .*i\.csv \(its loads: 50, 600\)"),
     ("R-in-um-a-not-small", IND, FRI, 25.9e-6, E0,
-     r"i\.csv: column a_um: 194\.5328083 µm is not small against the sphere radius material\.R_m = 2\.59e-05 m "
-     r"\(a/R = 7\.51 > 0\.1\); R_m is in metres, a_um in µm$"),
+     r"i\.csv: column a_um: 194\.5328083 µm is not small against the sphere radius material\.R_m = 2\.59e-05 "
+     r"m \(a/R = 7\.51 > 0\.1\); R_m is in metres, a_um in µm$"),
     ("deeper-than-the-film", IND, FRI, R, 3.1e-10,
-     r"i\.csv: load_mN=50: the depth a²/\(2R\) = 0\.\d+ µm of its largest a_um is not below the film thickness "
-     r"material\.e0_m = 3\.1e-10 m: check the units"),
+     r"i\.csv: load_mN=50: the depth a²/\(2R\) = 0\.\d+ µm of its largest a_um is not below the film "
+     r"thickness material\.e0_m = 3\.1e-10 m: check the units"),
 ]
 
 
-@pytest.mark.parametrize("ind, fri, R_m, e0_m, pattern", [c[1:] for c in SETUP_CASES], ids=[c[0] for c in SETUP_CASES])
+@pytest.mark.parametrize("ind, fri, R_m, e0_m, pattern", [c[1:] for c in SETUP_CASES],
+                         ids=[c[0] for c in SETUP_CASES])
 def test_inputs_inconsistent_with_each_other_or_the_setup(tmp_path, ind, fri, R_m, e0_m, pattern):
     i, f = write(tmp_path, "i.csv", ind), write(tmp_path, "f.csv", fri)
     raises_one_line(tmp_path, io.DataError, pattern, io.read_inputs, i, f, R=R_m, e0=e0_m)
 
 
 def test_sliding_radius_larger_than_the_indentation_plateau_warns(tmp_path):
-    i, f = write(tmp_path, "i.csv", IND), write(tmp_path, "f.csv", scale_column(scale_column(FRI, "a_um", 1.5), "b_um", 1.5))
-    with pytest.warns(io.DataWarning, match=r"f\.csv: line \d+, column a_um: .* is 1\.\d+ × the largest indentation "
+    i, f = write(tmp_path, "i.csv", IND), write(tmp_path, "f.csv",
+                                                scale_column(scale_column(FRI, "a_um", 1.5),
+                                                                                "b_um", 1.5))
+    with pytest.warns(io.DataWarning,
+                      match=r"f\.csv: line \d+, column a_um: .* is 1\.\d+ × the largest indentation "
                       r"radius at load_mN=\d+ .*are both files in µm, and radii \(not diameters\)\?$"):
         io.read_inputs(i, f, R=R, e0=E0)
 
@@ -233,29 +263,38 @@ def bad_config(name):
 
 CONFIG_CASES = [
     # (id, user settings, pattern)
-    ("replicates.n-200.0", bad_config("float_for_integer.yaml"), r"^config: replicates\.n must be an integer: write 200, not 200\.0$"),
-    ("field_grid-201.0", bad_config("float_field_grid.yaml"), r"^config: model\.field_grid must be an integer: write 201, not 201\.0$"),
-    ("n_times-60.0", {"indentation": {"n_times": 60.0}}, r"^config: indentation\.n_times must be an integer: write 60"),
+    ("replicates.n-200.0", bad_config("float_for_integer.yaml"),
+     r"^config: replicates\.n must be an integer: write 200, not 200\.0$"),
+    ("field_grid-201.0", bad_config("float_field_grid.yaml"),
+     r"^config: model\.field_grid must be an integer: write 201, not 201\.0$"),
+    ("n_times-60.0", {"indentation": {"n_times": 60.0}},
+     r"^config: indentation\.n_times must be an integer: write 60"),
     ("seed-true", {"seed": True}, r"^config: seed must be of type integer, got True$"),
     ("e0-5e-6-as-text", bad_config("number_read_as_text.yaml"),
      r"^config: material\.e0_m must be a number, got the text '5e-6' \(YAML .*: write 5\.0e-6\)$"),
-    ("E-43.0e6-as-text", {"material": {"E_tilde_Pa": "43.0e6"}}, r"must be a number, got the text '43\.0e6' .*write 43\.0e\+6\)$"),
+    ("E-43.0e6-as-text", {"material": {"E_tilde_Pa": "43.0e6"}},
+     r"must be a number, got the text '43\.0e6' .*write 43\.0e\+6\)$"),
     ("R-in-mm", bad_config("radius_in_mm.yaml"),
-     r"^config: material\.R_m = 25\.9 m is outside the plausible range \[0\.0001, 1\] m: R_m is the sphere radius in metres"),
+     r"^config: material\.R_m = 25\.9 m is outside the plausible range \[0\.0001, 1\] m: R_m is the sphere "
+     r"radius in metres"),
     ("e0-in-um", bad_config("thickness_in_um.yaml"),
-     r"^config: material\.e0_m = 3\.1 m is outside the plausible range \[1e-08, 0\.001\] m: e0_m is the film thickness in metres"),
-    ("E-in-MPa", {"material": {"E_tilde_Pa": 43.0}}, r"^config: material\.E_tilde_Pa = 43\.0 Pa is outside the plausible range"),
+     r"^config: material\.e0_m = 3\.1 m is outside the plausible range \[1e-08, 0\.001\] m: e0_m is the film "
+     r"thickness in metres"),
+    ("E-in-MPa", {"material": {"E_tilde_Pa": 43.0}},
+     r"^config: material\.E_tilde_Pa = 43\.0 Pa is outside the plausible range"),
     ("loads-in-N", bad_config("loads_in_newton.yaml"), r"^config: loads_mN are all below 1 mN .*: in N\?"),
     ("synthetic-film-thinner-than-depth", {"material": {"e0_m": 1.0e-7}},
      r"^config: material: at 1000 mN the depth δ∞ = .* is not below e0_m = 1e-07 m"),
     ("forgot-synthetic-false", bad_config("forgot_synthetic_false.yaml"),
-     r"^config: inputs\.indentation is given but synthetic is true: add synthetic: false to analyse your files"),
+     r"^config: inputs\.indentation is given but synthetic is true: add synthetic: false to "
+     r"analyse your files"),
     ("real-data-without-material", bad_config("real_data_without_material.yaml"),
-     r"^config: material\.R_m must be given in your config file when synthetic is false \(the default, .* is the "
-     r"paper's set-up, not yours\)$"),
+     r"^config: material\.R_m must be given in your config file when synthetic is false \(the default, .* is "
+     r"the paper's set-up, not yours\)$"),
     ("real-data-without-e0", dict(bad_config("real_data_without_material.yaml"), material={"R_m": 0.02}),
      r"^config: material\.e0_m must be given in your config file when synthetic is false"),
-    ("input-is-a-directory", bad_config("input_is_directory.yaml"), r"^config: inputs\.indentation: is a directory, not a CSV file: inputs$"),
+    ("input-is-a-directory", bad_config("input_is_directory.yaml"),
+     r"^config: inputs\.indentation: is a directory, not a CSV file: inputs$"),
 ]
 
 
@@ -283,25 +322,30 @@ def fit_outputs():
     per_load = "load_mN,tau_s,tau_se_s,a0_m,delta_inf_m,E_tilde_Pa,kappa_m4_per_N_s\n" \
                "50,9.1,0.1,0.0001,2e-07,43000000,5.5e-18\n600,40,0.3,0.0002,7e-07,43000000,5.5e-18\n"
     material = dict(R_m=R, e0_m=E0, E_tilde_Pa=43e6, E_tilde_se_Pa=1e5, kappa_m4_per_N_s=5.5e-18,
-                    kappa_se_m4_per_N_s=1e-20, success=True, per_load=[dict(load_mN=50.0), dict(load_mN=600.0)])
+                    kappa_se_m4_per_N_s=1e-20, success=True,
+                    per_load=[dict(load_mN=50.0), dict(load_mN=600.0)])
     return per_load, json.dumps(material)
 
 
 OUTPUT_CASES = [
     ("material-truncated", lambda p, m: (p, m[: len(m) // 2]),
-     r"material\.json: damaged output of rule fit_indentation \(not valid JSON: .*\); delete it and run snakemake "
-     r"again to rebuild it \(rule fit_indentation\)$"),
-    ("material-empty", lambda p, m: (p, ""), r"material\.json: damaged output of rule fit_indentation \(not valid JSON"),
+     r"material\.json: damaged output of rule fit_indentation \(not valid JSON: .*\); delete it and run "
+     r"snakemake again to rebuild it \(rule fit_indentation\)$"),
+    ("material-empty", lambda p, m: (p, ""),
+     r"material\.json: damaged output of rule fit_indentation \(not valid JSON"),
     ("material-nan", lambda p, m: (p, m.replace("43000000.0", "NaN")),
      r"material\.json: damaged output of rule fit_indentation \(E_tilde_Pa is nan, not a finite number\)"),
-    ("material-not-an-object", lambda p, m: (p, "[1, 2]"), r"material\.json: damaged output .*\(not a JSON object\)"),
+    ("material-not-an-object", lambda p, m: (p, "[1, 2]"),
+     r"material\.json: damaged output .*\(not a JSON object\)"),
     # written before material.json carried the set-up: stale, not served (R_m, e0_m would be missing)
     ("material-without-setup", lambda p, m: (p, m.replace('"R_m": 0.0259, ', "")),
-     r"material\.json: damaged or stale output of rule fit_indentation \(no R_m\); delete it and run snakemake "
-     r"again to rebuild it \(rule fit_indentation\)$"),
-    ("per-load-empty", lambda p, m: ("", m), r"per_load\.csv: damaged output of rule fit_indentation \(empty, 0 bytes\)"),
+     r"material\.json: damaged or stale output of rule fit_indentation \(no R_m\); delete it and run "
+     r"snakemake again to rebuild it \(rule fit_indentation\)$"),
+    ("per-load-empty", lambda p, m: ("", m),
+     r"per_load\.csv: damaged output of rule fit_indentation \(empty, 0 bytes\)"),
     ("per-load-lost-a-row", lambda p, m: ("".join(lines(p)[:2]), m),
-     r"per_load\.csv: damaged or stale output of rule fit_indentation \(loads 50, expected 50, 600\); delete it"),
+     r"per_load\.csv: damaged or stale output of rule fit_indentation \(loads 50, expected 50, "
+     r"600\); delete it"),
     ("per-load-cut-mid-line", lambda p, m: (p[:-25], m),
      r"per_load\.csv: damaged output of rule fit_indentation \(line 3, column delta_inf_m: empty cell, not a "
      r"finite number\)"),
@@ -319,15 +363,18 @@ def test_damaged_fit_output_is_not_served(tmp_path, damage, pattern):
 
 def test_intact_fit_output_reads_back(tmp_path):
     per_load, material = fit_outputs()
-    df, mat = io.read_fit(write(tmp_path, "per_load.csv", per_load), write(tmp_path, "material.json", material))
+    df, mat = io.read_fit(write(tmp_path, "per_load.csv", per_load),
+                          write(tmp_path, "material.json", material))
     assert list(df["load_mN"]) == [50, 600] and mat["E_tilde_Pa"] == 43e6
     assert (mat["R_m"], mat["e0_m"]) == (R, E0)  # the set-up, for the rules after the fit
 
 
 def test_damaged_replicate_rows_name_their_rule(tmp_path):
     p = write(tmp_path, "seed3.csv", "quantity,load_mN,estimate,se,truth,seed\ntau_s,50,9,0.1,9.1,3\n")
-    raises_one_line(tmp_path, io.DataError, r"seed3\.csv: damaged output of rule fit_replicate \(missing column\(s\) "
-                    r"noise_a_um\); delete it and run snakemake again to rebuild it \(rule fit_replicate\)$", io.read_result_csv, p,
+    raises_one_line(tmp_path, io.DataError,
+                    r"seed3\.csv: damaged output of rule fit_replicate \(missing column\(s\) "
+                    r"noise_a_um\); delete it and run snakemake again to rebuild it \(rule fit_replicate\)$",
+                    io.read_result_csv, p,
                     columns=io.REPLICATE_COLUMNS, rule="fit_replicate")
 
 
@@ -369,7 +416,8 @@ def snakemake_in(tmp_path, configfile, *args, inputs=None):
     import sys
 
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
-    return cwd, subprocess.run([sys.executable, "-m", "snakemake", "-j2", *args, "--configfile", "small.yaml", "mine.yaml"],
+    return cwd, subprocess.run([sys.executable, "-m", "snakemake", "-j2", *args, "--configfile", "small.yaml",
+                                "mine.yaml"],
                                cwd=cwd, env=env, capture_output=True, text=True, timeout=900)
 
 
@@ -382,13 +430,18 @@ def written(cwd):
 REAL_INPUTS = {"inputs/indentation.csv": IND, "inputs/friction.csv": FRI}
 
 WORKFLOW_CASES = [
-    ("real_data_without_material.yaml", REAL_INPUTS, r"config: material\.R_m must be given in your config file"),
-    ("forgot_synthetic_false.yaml", REAL_INPUTS, r"config: inputs\.indentation is given but synthetic is true"),
-    ("number_read_as_text.yaml", {}, r"config: material\.e0_m must be a number, got the text '5e-6' .*write 5\.0e-6"),
+    ("real_data_without_material.yaml", REAL_INPUTS,
+     r"config: material\.R_m must be given in your config file"),
+    ("forgot_synthetic_false.yaml", REAL_INPUTS,
+     r"config: inputs\.indentation is given but synthetic is true"),
+    ("number_read_as_text.yaml", {},
+     r"config: material\.e0_m must be a number, got the text '5e-6' .*write 5\.0e-6"),
     ("float_for_integer.yaml", {}, r"config: replicates\.n must be an integer: write 200, not 200\.0"),
     ("../real_data.yaml", {"inputs/indentation.csv": "", "inputs/friction.csv": FRI},
      r"input error: inputs/indentation\.csv: file is empty \(0 bytes\)"),
-    ("../real_data.yaml", {"inputs/indentation.csv": IND, "inputs/friction.csv": FRI.replace("\n50,0.01,", "\n50.000000001,0.01,")},
+    ("../real_data.yaml",
+     {"inputs/indentation.csv": IND,
+      "inputs/friction.csv": FRI.replace("\n50,0.01,", "\n50.000000001,0.01,")},
      r"input error: inputs/friction\.csv: load_mN=50\.000000001 has no indentation curve"),
 ]
 
@@ -399,7 +452,7 @@ WORKFLOW_CASES = [
 def test_workflow_stops_before_any_job(tmp_path, configfile, inputs, pattern):
     cwd, p = snakemake_in(tmp_path, CONFIGS / "bad" / configfile, inputs=inputs)
     assert p.returncode != 0
-    lines_ = [l for l in p.stderr.splitlines() if re.search(pattern, l)]
+    lines_ = [line for line in p.stderr.splitlines() if re.search(pattern, line)]
     assert len(lines_) == 1, p.stderr[-2000:]
     assert written(cwd) == []
 
@@ -407,9 +460,10 @@ def test_workflow_stops_before_any_job(tmp_path, configfile, inputs, pattern):
 def flat(text):
     """The indentation curves with a(t) held at each load's last value (no creep), tiny jitter."""
     ls = lines(text)
-    rows = [l.rstrip("\n").split(",") for l in ls[1:]]
+    rows = [line.rstrip("\n").split(",") for line in ls[1:]]
     last = {r[0]: r[2] for r in rows}
-    return ls[0] + "".join(f"{r[0]},{r[1]},{float(last[r[0]]) + 0.01 * (k % 3 - 1):.6f}\n" for k, r in enumerate(rows))
+    return ls[0] + "".join(f"{r[0]},{r[1]},{float(last[r[0]]) + 0.01 * (k % 3 - 1):.6f}\n"
+                           for k, r in enumerate(rows))
 
 
 @pytest.mark.slow
@@ -417,9 +471,9 @@ def test_flat_indentation_curve_stops_the_fit_with_its_reason(tmp_path):
     cwd, p = snakemake_in(tmp_path, CONFIGS / "real_data.yaml", "results/fit/per_load.csv",
                           inputs={"inputs/indentation.csv": flat(IND), "inputs/friction.csv": FRI})
     assert p.returncode != 0
-    msg = [l for l in p.stderr.splitlines() if "indentation fit failed" in l]
-    assert msg and re.search(r"inputs/indentation\.csv: indentation fit failed at load_mN=50: τ = .* s lies outside "
-                             r"the sampled times", msg[0]), p.stderr[-2000:]
+    msg = [line for line in p.stderr.splitlines() if "indentation fit failed" in line]
+    assert msg and re.search(r"inputs/indentation\.csv: indentation fit failed at load_mN=50: τ = .* s lies "
+                             r"outside the sampled times", msg[0]), p.stderr[-2000:]
     assert not (cwd / "results" / "fit").exists() or not any((cwd / "results" / "fit").iterdir())
 
 
@@ -449,11 +503,13 @@ def test_paths_a_shell_would_mangle_and_damaged_outputs(tmp_path):
     os.utime(material, ns=(stat.st_atime_ns, stat.st_mtime_ns))  # its old mtime: snakemake sees nothing to do
     cwd, p = snakemake_in(tmp_path, CONFIGS / "weird_paths.yaml", "results/peclet.csv")
     assert p.returncode != 0
-    assert re.search(r"output error: results/fit/material\.json: damaged output of rule fit_indentation \(not valid "
-                     r"JSON: .*\); delete it and run snakemake again to rebuild it \(rule fit_indentation\)", p.stderr), \
+    assert re.search(r"output error: results/fit/material\.json: damaged output of rule fit_indentation "
+                     r"\(not valid JSON: .*\); delete it and run snakemake again to rebuild it \(rule "
+                     r"fit_indentation\)", p.stderr), \
         p.stderr[-2000:]
     material.unlink()  # as the message says
-    cwd, p = snakemake_in(tmp_path, CONFIGS / "weird_paths.yaml", "results/fit/material.json", "results/peclet.csv")
+    cwd, p = snakemake_in(tmp_path, CONFIGS / "weird_paths.yaml", "results/fit/material.json",
+                          "results/peclet.csv")
     assert p.returncode == 0, p.stderr[-3000:]
     assert material.read_bytes() == good
 
@@ -462,8 +518,9 @@ def test_the_workflow_has_one_onstart_handler():
     """Snakemake keeps only the last `onstart:` defined: a second one would silently drop the other's
     work (here: removing the partial files of killed jobs)."""
     handlers = [f.name for f in (ROOT / "workflow").rglob("*.smk") for line in f.read_text().splitlines()
-                if line.startswith("onstart:")] + [l for l in (ROOT / "Snakefile").read_text().splitlines()
-                                                    if l.startswith("onstart:")]
+                if line.startswith("onstart:")]
+    handlers += [line for line in (ROOT / "Snakefile").read_text().splitlines()
+                 if line.startswith("onstart:")]
     assert len(handlers) == 1, handlers
     assert "remove_partial_files()" in (ROOT / "workflow/rules" / handlers[0]).read_text()
 
@@ -475,11 +532,13 @@ def test_paths_a_shell_would_mangle_reach_every_figure(other_run):
     file is left, and the names reach papermill intact."""
     cwd, cfg = other_run
     names = cfg["inputs"]
-    assert all(c in names["indentation"] + names["friction"] for c in "'\"$();&` ") and not names["friction"].isascii()
+    assert all(c in names["indentation"] + names["friction"] for c in "'\"$();&` ")
+    assert not names["friction"].isascii()
     assert not list(cwd.rglob("QA_INJECTED*"))
     figures = sorted(f.stem for f in (cwd / "results" / "figures").glob("*.png"))
     assert figures == sorted(f.stem for f in (ROOT / "notebooks").glob("fig*.py"))
-    assert not [f for f in (cwd / "results").rglob("*") if f.name.startswith(".") or f.name.endswith(".source.ipynb")]
+    assert not [f for f in (cwd / "results").rglob("*")
+                if f.name.startswith(".") or f.name.endswith(".source.ipynb")]
     for name, key, kind in (("fig02_friction_velocity", "friction_csv", "friction"),
                             ("figS1_indentation", "indentation_csv", "indentation")):
         notebook = json.loads((cwd / f"results/notebooks/{name}.ipynb").read_text())
@@ -494,7 +553,8 @@ def _with_se(text, a_se="0.05", b_se="0.06", corr=None, line=None, value=None):
     for n, row in enumerate(text.splitlines(), start=1):
         if n == 1:
             extra = ["a_se_um", "b_se_um"] + (["ab_corr"] if corr is not None else [])
-            extra = [c for c in extra if (c != "a_se_um" or a_se is not None) and (c != "b_se_um" or b_se is not None)]
+            extra = [c for c in extra
+                     if (c != "a_se_um" or a_se is not None) and (c != "b_se_um" or b_se is not None)]
         else:
             extra = [a_se, b_se] + ([corr] if corr is not None else [])
             extra = [c for c in extra if c is not None]

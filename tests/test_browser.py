@@ -18,7 +18,8 @@ pytestmark = [pytest.mark.slow,
 #: Evaluated in the page after its load event.
 DOM = """JSON.stringify({
   images: [...document.images].map(i => ({complete: i.complete, w: i.naturalWidth, h: i.naturalHeight})),
-  code_inputs: document.querySelectorAll('.jp-CodeCell .jp-InputArea, .jp-CodeMirrorEditor, .highlight').length,
+  code_inputs: document.querySelectorAll(
+    '.jp-CodeCell .jp-InputArea, .jp-CodeMirrorEditor, .highlight').length,
   prompts: document.querySelectorAll('.jp-InputPrompt, .jp-OutputPrompt').length,
   scripts_with_src: document.querySelectorAll('script[src], link[href]').length,
   headings: [...document.querySelectorAll('h1, h2')].map(h => h.innerText),

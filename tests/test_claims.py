@@ -14,9 +14,9 @@ from poroslide.contact import contact_at_velocity
 from poroslide.friction import friction_ratio
 from poroslide.material import Material
 from poroslide.pipeline import claims as claims_mod
+from poroslide.pipeline.claims import REGISTRY, VERDICTS, Claim, Result, Run, claims_table
 from poroslide.pipeline.derived.analysis import peclet_table
 from poroslide.pipeline.derived.regimes import friction_guides
-from poroslide.pipeline.claims import REGISTRY, VERDICTS, Claim, Result, Run, claims_table
 from poroslide.pipeline.derived.report_tables import friction_power_laws, peclet_power_law
 from poroslide.pipeline.derived.sliding import paper_table
 from poroslide.pipeline.report.summary import claims_counts
@@ -35,7 +35,7 @@ def _friction(truth, exponents=EXPONENTS, scale=0.4):
     for r in truth["loads"]:
         ft = scale * r["load_mN"] * np.where(v <= vp, (v / vp) ** exponents[0], (v / vp) ** exponents[1])
         rows += [dict(load_mN=r["load_mN"], v_mm_s=x, Ft_mN=f, a_um=r["a0_m"] * 1e6, b_um=r["a0_m"] * 1e6)
-                 for x, f in zip(v, ft)]
+                 for x, f in zip(v, ft, strict=True)]
     return pd.DataFrame(rows)
 
 
@@ -44,7 +44,7 @@ def _collapsing_friction(truth):
     the data collapse in Pe, not in v."""
     f = _friction(truth)
     tau = {r["load_mN"]: (r["tau_s"], r["a0_m"]) for r in truth["loads"]}
-    pe = np.array([tau[L][0] * v * 1e-3 / tau[L][1] for L, v in zip(f.load_mN, f.v_mm_s)])
+    pe = np.array([tau[L][0] * v * 1e-3 / tau[L][1] for L, v in zip(f.load_mN, f.v_mm_s, strict=True)])
     ratio = np.where(pe <= 2, 0.3 * np.sqrt(pe), 0.3 * np.sqrt(2) * (pe / 2) ** -0.3)
     return f.assign(Ft_mN=ratio * f.load_mN)
 
@@ -190,7 +190,8 @@ def test_every_verdict_is_a_term_of_the_vocabulary(table):
     assert set(table.verdict) <= set(VERDICTS)
     # each term is used on full data; only the claim that needs the (absent) benchmark is not checkable
     assert set(table.verdict) == set(VERDICTS)
-    assert list(table.index[table.verdict == claims_mod.NOT_CHECKABLE]) == ["discussion.extension_peak_at_sqrt3"]
+    not_checkable = list(table.index[table.verdict == claims_mod.NOT_CHECKABLE])
+    assert not_checkable == ["discussion.extension_peak_at_sqrt3"]
     for col in ("section", "paper_value", "computed_value", "why", "check"):
         assert (table[col].str.len() > 0).all(), col
     assert all(len(d) > 40 for d in VERDICTS.values())
@@ -249,7 +250,8 @@ def test_tau_rows_quote_the_truth_and_the_fits(inputs, table):
 
 def test_exponents_follow_the_friction_data(inputs, table):
     row = table.loc["friction.exponent_below_vc"]
-    assert float(row.computed_value.split()[0]) == pytest.approx(EXPONENTS[0], abs=0.005) and row.verdict == "differs"
+    assert float(row.computed_value.split()[0]) == pytest.approx(EXPONENTS[0], abs=0.005)
+    assert row.verdict == "differs"
     assert float(table.loc["friction.exponent_above_vc"].computed_value.split()[0].replace("−", "-")) == \
         pytest.approx(EXPONENTS[1], abs=0.005)
     # the paper's own rising exponent in the data: the verdict turns
@@ -307,21 +309,24 @@ def test_cavitation_verdict_follows_where_the_suction_peaks(inputs, table):
     row = table.loc["friction.cavitation_onset"]
     assert row.verdict == "differs" and "strongest suction" in row.computed_value
     leaky = dict(inputs["truth"], kappa_m4_per_N_s=100 * inputs["truth"]["kappa_m4_per_N_s"])  # v_c × 100
-    assert _again(inputs, "friction.cavitation_onset", truth=leaky).verdict == claims_mod.NOT_CHECKABLE  # another gel
+    # another gel
+    assert _again(inputs, "friction.cavitation_onset", truth=leaky).verdict == claims_mod.NOT_CHECKABLE
     assert _check(inputs, "friction.cavitation_onset", truth=leaky).verdict == "reproduced"
 
 
 def test_friction_peak_rows_depend_on_the_extension(inputs, table):
     row = table.loc["discussion.friction_peak_near_pe1"]
     b = inputs["branch"]
-    assert row.verdict == claims_mod.EXTENSION and row.computed_value.startswith(f"Pe = {b.pe[b.Ft_over_Fn.idxmax()]:.2f} ")
+    assert row.verdict == claims_mod.EXTENSION
+    assert row.computed_value.startswith(f"Pe = {b.pe[b.Ft_over_Fn.idxmax()]:.2f} ")
     assert "close to 1" in row.why
     far = b.assign(Ft_over_Fn=0.5 * np.exp(-np.log(b.pe / 40.0) ** 2))
     assert "far from 1" in _again(inputs, "discussion.friction_peak_near_pe1", branch=far).why
     assert table.loc["discussion.extension_peak_at_sqrt3"].verdict == claims_mod.NOT_CHECKABLE  # no benchmark
     peak = dict(pe=1.7320498, zeta=0.95039, FtFn=0.529625, pe_minus_sqrt3=-1.0e-6, pe_spread=1.3e-11, param=4)
     row = _again(inputs, "discussion.extension_peak_at_sqrt3", peak=peak)
-    assert row.verdict == claims_mod.EXTENSION and row.why.startswith("Pe* is not √3") and "−1e-06" in row.computed_value
+    assert row.verdict == claims_mod.EXTENSION and row.why.startswith("Pe* is not √3")
+    assert "−1e-06" in row.computed_value
     assert "do not resolve" in _again(inputs, "discussion.extension_peak_at_sqrt3",
                                       peak=dict(peak, pe_spread=1e-6)).why
     assert "do not resolve" in _again(inputs, "discussion.extension_peak_at_sqrt3",
@@ -347,7 +352,8 @@ def test_incompressible_bound_rows_follow_the_set_up(inputs, table):
     assert ", ".join(f"{b * 2 ** (1 / 12):.3g}" for b in bound) in row2.computed
     # the model's 1 mm/s contacts
     assert table.loc["discussion.incompressible_lower_bound"].verdict == "differs"
-    # with the finite-layer bound of rule figure_tables (here: values within the paper's last digit of its own)
+    # with the finite-layer bound of rule figure_tables (here: values within the paper's last digit of its
+    # own)
     finite = pd.DataFrame(dict(load_mN=1e3 * np.asarray(paper.LOADS),
                                a_over_a0_finite=np.asarray(paper.A_OVER_A0_INCOMPRESSIBLE) + 0.003))
     row3 = _again(inputs, "discussion.incompressible_bound", bounds=finite)
@@ -368,13 +374,16 @@ def test_friction_power_laws_recover_an_exact_power_law():
     laws = friction_power_laws(pd.DataFrame(dict(load_mN=30.0, v_mm_s=v, Ft_mN=ft, a_um=1.0, b_um=1.0)))
     r = laws.iloc[0]
     assert r.peak_inside and r.v_peak_mm_s == v[3] and r.n_below == 4 and r.n_above == 4
-    assert r.exponent_below == pytest.approx(0.25, abs=1e-12) and r.exponent_above == pytest.approx(-0.6, abs=1e-12)
+    assert r.exponent_below == pytest.approx(0.25, abs=1e-12)
+    assert r.exponent_above == pytest.approx(-0.6, abs=1e-12)
     rising = friction_power_laws(pd.DataFrame(dict(load_mN=30.0, v_mm_s=v, Ft_mN=v**0.5, a_um=1.0, b_um=1.0)))
-    assert not rising.peak_inside.iloc[0] and rising.n_above.iloc[0] == 1 and np.isnan(rising.exponent_above.iloc[0])
+    assert not rising.peak_inside.iloc[0] and rising.n_above.iloc[0] == 1
+    assert np.isnan(rising.exponent_above.iloc[0])
 
 
 def test_friction_peak_reads_the_benchmarks_peak_row():
     from poroslide.pipeline.derived.report_tables import friction_peak
 
-    bench = pd.DataFrame(dict(table=["unit", "peak", "peak"], pe=[2.0, 1.7, 1.73205], pe_minus_sqrt3=[np.nan, -0.03, -1e-6]))
+    bench = pd.DataFrame(dict(table=["unit", "peak",
+                                     "peak"], pe=[2.0, 1.7, 1.73205], pe_minus_sqrt3=[np.nan, -0.03, -1e-6]))
     assert friction_peak(bench)["pe"] == 1.73205 and friction_peak(bench[bench.table == "unit"]) is None

@@ -13,15 +13,18 @@ import numpy as np
 import pytest
 
 import poroslide
-from poroslide.contact import Resolution, solve_unit, zeta_limit
-from poroslide.contact import domain, quadrature
 from poroslide.branch_interp import branch
-from poroslide.contact import guide
+from poroslide.contact import Resolution, domain, guide, quadrature, solve_unit, zeta_limit
 from poroslide.contact.branch import PE_ASYMPTOTIC, SLOPE_SAFETY, _asymptotic_result, contact_at_zeta
-from poroslide.contact.lightning import fit_harmonic, pole_offsets
 from poroslide.contact.dissipation import abs_moment_slices
-from poroslide.contact.unit import (RESIDUAL_SAFETY, ROUNDING_V, ContactSolverError, off_axis_minimum,
-                                    relative_errors)
+from poroslide.contact.lightning import fit_harmonic, pole_offsets
+from poroslide.contact.unit import (
+    RESIDUAL_SAFETY,
+    ROUNDING_V,
+    ContactSolverError,
+    off_axis_minimum,
+    relative_errors,
+)
 from poroslide.sliding import pressure_circular, stress_circular
 
 EPS = np.finfo(float).eps
@@ -114,7 +117,10 @@ def test_lightning_poles_cluster_toward_the_junction():
 
 def test_harmonic_fit_reproduces_a_known_harmonic_function():
     """Data Re(z³ + 1/(z − 2)) has that function as exact solution: error ≤ residual (maximum principle)."""
-    g = lambda z: (z**3 + 1 / (z - 2)).real
+
+    def g(z):
+        return (z**3 + 1 / (z - 2)).real
+
     fit = fit_harmonic(0.7, g, Resolution(24, 24))
     rng = np.random.default_rng(0)
     th = rng.uniform(0, 2 * np.pi, 500)
@@ -224,7 +230,10 @@ def test_minimiser_is_interior_on_the_axis_in_the_trailing_half(zeta):
     assert ratio >= sol.V * (1 - ROUNDING_V)  # the ratio's rounding (library's floor)
     # locally a minimum across the axis too
     y = 1e-3
-    r = lambda z: (1 - abs(z) ** 2) / -sol.P(np.array([z]))[0]
+
+    def r(z):
+        return (1 - abs(z) ** 2) / -sol.P(np.array([z]))[0]
+
     assert r(sol.x_min + 1j * y) > sol.V and r(sol.x_min + 1e-3) > sol.V and r(sol.x_min - 1e-3) > sol.V
 
 
@@ -318,7 +327,7 @@ def test_continuity_at_pe_1_from_above():
         np.testing.assert_allclose(r.stress(x, y), stress_circular(x, y, 1.0), atol=10 * w)
     below = poroslide.contact_at_peclet(PE_ASYMPTOTIC * 0.99 + 1)
     above = poroslide.contact_at_peclet(PE_ASYMPTOTIC * 1.01 + 1)
-    assert below.status == 2 and above.status == 0
+    assert (below.method, below.status) == ("expansion", 0) and (above.method, above.status) == ("solve", 0)
     expansion = _asymptotic_result(above.pe)  # the expansion, just past where it hands over
     for name in ("zeta", "abar"):  # each within its own bound of the exact point at this Pe
         a, b = getattr(above, name), getattr(expansion, name)
@@ -328,7 +337,7 @@ def test_continuity_at_pe_1_from_above():
 def test_pe_one_plus_1e_minus_9():
     """Exact arithmetic: 1 − ζ = w² ≈ 2.5e-19 is below half an ulp of 1, so ζ and ā round to 1."""
     r = poroslide.contact_at_peclet(1 + 1e-9)
-    assert r.success and r.status == 2
+    assert r.success and r.status == 0 and r.method == "expansion"
     assert 0 <= 1 - r.zeta < 1e-18 and 0 <= 1 - r.abar < 1e-18
     assert r.pe == 1 + 1e-9
 
@@ -336,7 +345,7 @@ def test_pe_one_plus_1e_minus_9():
 def test_pe_at_or_below_1_is_the_circular_contact():
     for pe in [1e-6, 0.5, 1.0]:
         r = poroslide.contact_at_peclet(pe)
-        assert (r.zeta, r.abar, r.vbar, r.status) == (1.0, 1.0, pe, 1)
+        assert (r.zeta, r.abar, r.vbar, r.status, r.method) == (1.0, 1.0, pe, 0, "disk")
         # closed forms, ≤ 4 roundings each (8 u < 1e-15)
         assert r.J == pytest.approx(np.pi * pe / 12, rel=1e-15)
         np.testing.assert_allclose(r.stress(0.3, -0.2), stress_circular(0.3, -0.2, pe), rtol=1e-15)
@@ -352,7 +361,7 @@ def test_hard_case_pe_1e4_reports_its_error():
 def test_near_zeta_inf_the_solver_says_it_cannot_reach_rtol():
     """At Pe = 1e12 = PE_MAX (ζ − ζ∞ ≈ 6e-5, min P ≈ −1e-8) rtol = 1e-10 is out of reach: success is False."""
     r = poroslide.contact_at_peclet(1e12)
-    assert not r.success and r.status == 3 and r.error > 1e-10
+    assert not r.success and r.status == 1 and r.error > 1e-10
     assert "zeta_inf" in r.message
     assert r.zeta - zeta_limit() < 1e-4
 

@@ -10,12 +10,10 @@ import numpy as np
 import pytest
 
 import poroslide
-from poroslide.contact import ContactSolverError, contact_at_zeta, trace_branch, zeta_limit
-from poroslide.contact import guide
+from poroslide.contact import ContactSolverError, contact_at_zeta, guide, trace_branch, zeta_limit
 from poroslide.contact.branch import PE_MAX
 from poroslide.contact.dissipation import abs_moment_slices
 from poroslide.friction import friction_ratio, friction_ratio_error
-
 
 # ---- ζ∞ by its defining condition ----------------------------------------------------------
 
@@ -51,7 +49,8 @@ def _off_bound(fresh, ferr, g, idx):
     out = {}
     for col, ecol, k in CHECKED:
         shipped = getattr(g, col)[idx]
-        bound = ferr[:, CHECKED.index((col, ecol, k))] + getattr(g, ecol)[idx] + 4 * np.spacing(np.abs(shipped))
+        bound = (ferr[:, CHECKED.index((col, ecol, k))] + getattr(g, ecol)[idx]
+                 + 4 * np.spacing(np.abs(shipped)))
         out[col] = np.abs(fresh[:, k] - shipped) / bound
     return out
 
@@ -157,7 +156,8 @@ def test_guide_interpolants_are_scipys():
     lnJ, x = CubicSpline(g.q, g.lnJ), CubicHermiteSpline(g.q, g.x, g.dx_dq)
     np.testing.assert_allclose([g.dlnJ(v) for v in q], lnJ(q, 1), rtol=1e-12, atol=1e-13)
     value = 1.0 + np.exp(x(q))
-    np.testing.assert_allclose([g.slope(v, 0) for v in q], x(q, 1) * (value - 1.0) / value, rtol=1e-12, atol=1e-13)
+    np.testing.assert_allclose([g.slope(v, 0) for v in q], x(q, 1) * (value - 1.0) / value, rtol=1e-12,
+                               atol=1e-13)
     t = np.linspace(g.x[0], g.x[-1], 555)
     np.testing.assert_allclose([guide._hermite(g.x, g.q, 1.0 / g.dx_dq, v)[0] for v in t],
                                CubicHermiteSpline(g.x, g.q, 1.0 / g.dx_dq)(t), rtol=1e-13, atol=1e-13)
@@ -166,7 +166,7 @@ def test_guide_interpolants_are_scipys():
 # ---- the whole range ---------------------------------------------------------------------
 
 def _check_against_tighter(rs, refs):
-    for r, ref in zip(rs, refs):
+    for r, ref in zip(rs, refs, strict=True):
         if not r.success:
             assert r.error > 0 and r.message
             continue
@@ -192,7 +192,7 @@ def test_edges_of_the_range_default_run():
     assert max(times) < 5.0
     zeta = [r.zeta for r in rs]
     assert all(np.diff(zeta) < 0) and all(z > zeta_limit() for z in zeta)
-    assert rs[-1].status == 3 and not rs[-1].success  # 1e12: the bound says rtol is out of reach
+    assert rs[-1].status == 1 and not rs[-1].success  # 1e12: the bound says rtol is out of reach
 
 
 @pytest.mark.slow
@@ -236,7 +236,7 @@ def test_trace_branch_is_monotone_and_reaches_pe_max(pe_max, n):
 
 def test_contact_at_zeta_next_to_one_uses_the_expansion():
     r = contact_at_zeta(1 - 2**-53)
-    assert r.success and r.status == 2 and r.pe > 1 and r.vbar > 1 and r.abar <= 1
+    assert r.success and r.status == 0 and r.method == "expansion" and r.pe > 1 and r.vbar > 1 and r.abar <= 1
     w = np.sqrt(2.0**-53)
     assert r.pe - 1 == pytest.approx(2 * w, rel=1e-6)
     assert set(r.errors) == {"pe", "vbar", "abar", "zeta", "V"} and r.error == max(r.errors.values())
@@ -262,11 +262,12 @@ def test_expansion_band_is_complete_and_bounded(k):
 
     eps = 2.0**-k
     r = contact_at_zeta(1 - eps)
-    assert r.status == 2 and r.success and 1 - r.zeta == eps
+    assert r.method == "expansion" and r.success and 1 - r.zeta == eps
     sol = solve_unit(1 - eps, Resolution(40, 40))
     abar, pe, vbar = branch_values(sol)
     eV, ea, epe, ev = relative_errors(sol)
-    for name, mine, ref, e_ref in (("pe", r.pe, pe, epe), ("vbar", r.vbar, vbar, ev), ("abar", r.abar, abar, ea),
+    for name, mine, ref, e_ref in (("pe", r.pe, pe, epe), ("vbar", r.vbar, vbar, ev),
+                                   ("abar", r.abar, abar, ea),
                                    ("V", r.V, sol.V, eV)):
         assert abs(mine - ref) <= (r.errors[name] + e_ref) * ref, name
     J = vbar * abar**6 * sol.J
@@ -301,7 +302,8 @@ def test_J_to_1e_10_with_an_error_bound(pe):
     assert abs(r.J - tight.J) / tight.J <= r.J_error + tight.J_error
     assert abs(r.lift - tight.lift) / tight.lift <= r.lift_error + tight.lift_error
     f, ft = friction_ratio(r), friction_ratio(tight)
-    assert abs(f - ft) / ft <= friction_ratio_error(r) + friction_ratio_error(tight) and friction_ratio_error(r) <= 1e-10
+    assert abs(f - ft) / ft <= friction_ratio_error(r) + friction_ratio_error(tight)
+    assert friction_ratio_error(r) <= 1e-10
 
 
 def test_disk_J_error_is_zero_and_ratio_is_the_closed_form():

@@ -171,7 +171,8 @@ NOTEBOOKS = sorted(p.stem for p in (ROOT / "notebooks").glob("fig*.py"))
 
 
 def _parameters(cwd, name):
-    return json.loads((cwd / f"results/notebooks/{name}.ipynb").read_text())["metadata"]["papermill"]["parameters"]
+    notebook = json.loads((cwd / f"results/notebooks/{name}.ipynb").read_text())
+    return notebook["metadata"]["papermill"]["parameters"]
 
 
 @pytest.mark.slow
@@ -191,7 +192,8 @@ def test_other_setup_is_what_the_issue_asks_for(other_run):
 def test_executed_notebooks_record_the_configs_set_up(other_run):
     cwd, config = other_run
     m, inputs = config["material"], config["inputs"]
-    assert _parameters(cwd, "fig01_setup")["R_m"] == m["R_m"] and _parameters(cwd, "fig01_setup")["e0_m"] == m["e0_m"]
+    assert _parameters(cwd, "fig01_setup")["R_m"] == m["R_m"]
+    assert _parameters(cwd, "fig01_setup")["e0_m"] == m["e0_m"]
     assert _parameters(cwd, "figS1_indentation")["R_m"] == m["R_m"]
     assert _parameters(cwd, "figS1_indentation")["indentation_csv"] == inputs["indentation"]
     assert _parameters(cwd, "fig06_peclet_collapse")["alpha0"] == config["friction"]["alpha0"]
@@ -228,7 +230,8 @@ def test_scenes_and_captions_follow_the_run(other_run):
                     ("contact_high", friction[friction.load_mN == top].v_mm_s.max())):
         z = np.load(cwd / f"results/scenes/{role}.npz")
         assert (float(z["load_mN"]), float(z["v_mm_s"])) == (top, v)
-    assert float(np.load(cwd / "results/scenes/cavitation.npz")["load_mN"]) == max(config["cavitation_loads_mN"])
+    cavitation_load = float(np.load(cwd / "results/scenes/cavitation.npz")["load_mN"])
+    assert cavitation_load == max(config["cavitation_loads_mN"])
     report = (cwd / "report.html").read_text()
     legend = figures.describe_palette(figures.load_palette(friction.load_mN))
     assert legend in report  # the captions name this run's loads and colours, not the paper's
@@ -238,7 +241,8 @@ def test_scenes_and_captions_follow_the_run(other_run):
     assert f"= {config['material']['R_m'] * 1000} mm" in report
     # Fig. 3 says, in its caption and on its page, whether its scene's load is one of the data's
     scene_load = float(np.load(cwd / "results/scenes/cavitation.npz")["load_mN"])
-    said = "is one of the data's loads" if scene_load in set(friction.load_mN) else "is not one of the data's loads"
+    said = ("is one of the data's loads" if scene_load in set(friction.load_mN)
+            else "is not one of the data's loads")
     assert f"That load, {scene_load:g} mN, {said}" in report
     page = (cwd / "results/notebooks/fig03_cavitation.html").read_text()
     assert f"The scene's load, {scene_load:g} mN, " in page

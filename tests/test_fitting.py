@@ -59,11 +59,11 @@ def test_noise_free_recovery_per_load(Fn, offset):
 @pytest.mark.parametrize("offset", [False, True])
 def test_noise_free_recovery_joint(offset):
     t0 = [-0.2, 0.1, -0.5] if offset else [0.0] * 3
-    curves = [(Fn, *curve(Fn, t0=s)[:2]) for Fn, s in zip(LOADS, t0)]
+    curves = [(Fn, *curve(Fn, t0=s)[:2]) for Fn, s in zip(LOADS, t0, strict=True)]
     j = fit_joint(curves, R=R, e0=E0, fit_offset=offset)
     n = sum(len(c[1]) for c in curves)
     a_max = max(float(c[2].max()) for c in curves)
-    qs = [np.log(c[1].min() - t) for c, t in zip(curves, j.t0)]
+    qs = [np.log(c[1].min() - t) for c, t in zip(curves, j.t0, strict=True)]
     p_norm = np.linalg.norm([np.log(j.E_tilde), np.log(j.kappa)] + (qs if offset else []))
     tol = lambda se_rel: recovery_tol(se_rel, j, n, a_max, p_norm)  # noqa: E731
     assert abs(np.log(j.E_tilde / PAPER["E_tilde"])) <= tol(j.E_tilde_se / j.E_tilde)
@@ -93,7 +93,10 @@ def test_standard_errors_are_calibrated():
         j = fit_joint(curves, R=R, e0=E0)
         hits_Ej += abs(j.E_tilde - PAPER["E_tilde"]) <= j.E_tilde_se
         hits_kj += abs(j.kappa - PAPER["kappa"]) <= j.kappa_se
-    band = lambda n: 3 * np.sqrt(0.68 * 0.32 / n)
+
+    def band(n):
+        return 3 * np.sqrt(0.68 * 0.32 / n)
+
     assert abs(hits_tau / n_rep - 0.6827) < band(n_rep)
     assert abs(hits_E / n_rep - 0.6827) < band(n_rep)
     assert abs(hits_Ej / 100 - 0.6827) < band(100)

@@ -4,8 +4,7 @@ import numpy as np
 import pytest
 
 import poroslide
-from poroslide import paper
-from poroslide import friction, sliding
+from poroslide import friction, paper, sliding
 from poroslide.indentation import static_scales
 
 PAPER = paper.MATERIAL
@@ -15,7 +14,8 @@ EPS = np.finfo(float).eps
 @pytest.mark.parametrize("pe", [0.01, 0.4, 1.0])
 def test_reduces_to_the_paper_below_pe_1(pe):
     # closed forms: √(2 J (1+ζ)² ā³/(3π)) with J = π Pe/12 against (√2/3)√Pe, ≤ 12 roundings
-    assert friction.friction_ratio_at_peclet(pe) == pytest.approx(sliding.friction_ratio_circular(pe), rel=1e-14)
+    assert friction.friction_ratio_at_peclet(pe) == pytest.approx(sliding.friction_ratio_circular(pe),
+                                                                  rel=1e-14)
 
 
 def test_continuous_at_pe_1():

@@ -16,7 +16,8 @@ def _by_case(rows):
     return {r["case"]: r for r in rows}
 
 
-@pytest.mark.parametrize("material", [dict(R=paper.R, e0=paper.E0, E=paper.E_TILDE, kappa=paper.KAPPA), OTHER],
+@pytest.mark.parametrize("material",
+                         [dict(R=paper.R, e0=paper.E0, E=paper.E_TILDE, kappa=paper.KAPPA), OTHER],
                          ids=["paper", "other"])
 def test_fit_rows_recover_the_material_they_were_given(material):
     rows = _by_case(hardcases._fit_rows(**material, Fn=0.08))
@@ -63,10 +64,12 @@ def test_creep_rows_are_checked_against_mpmath_and_agree():
 
 @pytest.mark.slow
 def test_hard_cases_table_has_every_row_with_a_verdict():
-    table = hardcases.hard_cases(R=OTHER["R"], e0=OTHER["e0"], E_tilde=OTHER["E"], kappa=OTHER["kappa"], Fn=0.08)
+    table = hardcases.hard_cases(R=OTHER["R"], e0=OTHER["e0"], E_tilde=OTHER["E"], kappa=OTHER["kappa"],
+                                 Fn=0.08)
     assert list(table.columns) == COLUMNS
     assert table.case.is_unique
-    others = [r["case"] for r in hardcases._fit_rows(OTHER["R"], OTHER["e0"], OTHER["E"], OTHER["kappa"], 0.08)
+    others = [r["case"] for r in hardcases._fit_rows(OTHER["R"], OTHER["e0"], OTHER["E"], OTHER["kappa"],
+                                                     0.08)
               + hardcases._creep_rows()]
     assert set(others) < set(table.case)  # the fit and creep cases, plus the contact solver's own
     assert len(table) > len(others)

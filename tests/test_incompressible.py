@@ -142,7 +142,8 @@ def transfer_compliance(s, nu):
 def test_layer_compliance_solves_the_elasticity_equations(nu):
     s = np.array([0.05, 0.3, 1.0, 2.0, 4.0])
     C = ic.layer_compliance(s, nu) + 1
-    # the transfer matrix grows as e^{2s}: it loses cond ~ e^{2s}/(λ + 2) of ε; 1e-9 covers s = 4 a hundred times
+    # the transfer matrix grows as e^{2s}: it loses cond ~ e^{2s}/(λ + 2) of ε; 1e-9 covers s = 4 a hundred
+    # times
     np.testing.assert_allclose(C, [transfer_compliance(x, nu) for x in s], rtol=1e-9)
 
 
@@ -211,7 +212,8 @@ def test_bounds_table_gets_its_range_of_validity():
     np.testing.assert_allclose(t.a_over_e0, t.a_um * 1e-6 / e0, rtol=1e-15)
     assert t.thin_error[0] > ic.TOLERANCE >= t.thin_error[1] > 0
     assert t.thin_error[1] == pytest.approx(ic.thin_layer_error(t.a_over_e0[1]), rel=1e-6)
-    assert (t.a_over_a0_finite < 1).all() and t.a_over_a0[0] > 1  # the thin-layer "bound" above the static contact
+    # the thin-layer "bound" above the static contact
+    assert (t.a_over_a0_finite < 1).all() and t.a_over_a0[0] > 1
 
 
 def test_finite_layer_refuses_contacts_wider_than_its_kernel_and_the_table_skips_them():

@@ -50,7 +50,8 @@ def test_inversion_limits_and_far_tail():
 
 
 def test_inversion_is_monotone_across_regime_switches():
-    s = np.sort(np.concatenate([np.logspace(-14, 3, 4000), np.linspace(0.04, 0.06, 2001), np.linspace(2.9, 3.1, 2001)]))
+    s = np.sort(np.concatenate([np.logspace(-14, 3, 4000), np.linspace(0.04, 0.06, 2001),
+                                np.linspace(2.9, 3.1, 2001)]))
     u, d = depth_fraction(s), depth_deficit(s)
     assert (np.diff(u) >= 0).all() and (np.diff(d) <= 0).all()
     # u and d from one x: d = 1 − x or u = 1 − D (one rounding), or u = tanh x and

@@ -26,8 +26,14 @@ import yaml
 from poroslide.fitting import fit_joint, fit_load
 from poroslide.pipeline.derived.analysis import fit_indentation_table, peclet_mismatch, peclet_table
 from poroslide.pipeline.workflow import io
-from poroslide.pipeline.workflow.config import (ConfigError, check_data_loads, check_files, input_dirs, merge,
-                                                validate)
+from poroslide.pipeline.workflow.config import (
+    ConfigError,
+    check_data_loads,
+    check_files,
+    input_dirs,
+    merge,
+    validate,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 MISTAKES = ROOT / "tests" / "data" / "mistakes"
@@ -92,15 +98,18 @@ def test_a_warning_survives_a_caller_without_a_module_name(tmp_path):
         warnings.simplefilter("always", io.DataWarning)
         exec(code, namespace)
     messages = [str(w.message) for w in caught if issubclass(w.category, io.DataWarning)]
-    assert any(re.search(r"friction\.csv: line \d+, column a_um: .* is 1\.3\d* × the largest indentation radius .* "
-                         r"are both files in µm, and radii \(not diameters\)\?$", m) for m in messages), messages
+    assert any(re.search(r"friction\.csv: line \d+, column a_um: .* is 1\.3\d* × the largest indentation "
+                         r"radius .* are both files in µm, and radii \(not "
+                         r"diameters\)\?$", m) for m in messages), messages
 
 
 # ---- 3. friction data that the sliding fit cannot use ---------------------------------------------
 
 @pytest.mark.parametrize("name, pattern", [
-    ("two-velocities", r"friction\.csv: load_mN=120 has 2 velocities; the sliding fit needs at least 3 per load"),
-    ("one-row-friction", r"friction\.csv: load_mN=30 has 1 velocity; the sliding fit needs at least 3 per load"),
+    ("two-velocities",
+     r"friction\.csv: load_mN=120 has 2 velocities; the sliding fit needs at least 3 per load"),
+    ("one-row-friction",
+     r"friction\.csv: load_mN=30 has 1 velocity; the sliding fit needs at least 3 per load"),
 ])
 def test_fewer_than_three_velocities_at_a_load(tmp_path, name, pattern):
     run = folder(tmp_path, name)
@@ -120,8 +129,9 @@ def test_the_config_asks_for_three_velocities():
 # ---- 4. a key given twice in a config file ----------------------------------------------------------
 
 @pytest.mark.parametrize("name, pattern", [
-    ("material-pasted-twice", r"config\.yaml: line 8: key 'material' is given twice \(first on line 3\); YAML would "
-                              r"keep the last silently"),
+    ("material-pasted-twice",
+     r"config\.yaml: line 8: key 'material' is given twice \(first on line 3\); YAML would keep the "
+     r"last silently"),
     ("user-then-default-copy", r"config\.yaml: line 12: key 'synthetic' is given twice \(first on line 1\)"),
 ])
 def test_a_key_given_twice_is_an_error_with_its_lines(tmp_path, name, pattern):
@@ -148,8 +158,9 @@ def test_the_workflow_defaults_have_no_key_twice():
 @pytest.mark.parametrize("name, pattern, warning", [
     ("Ft-in-N", r"friction\.csv: line \d+, column Ft_mN: every Ft/Fn is below 0\.001 .*Ft_mN in N\?.*"
                 r"check_plausibility: false$", r"every Ft/Fn is below 0\.001"),
-    ("radii-as-diameters", r"friction\.csv: line \d+, column a_um: .* is 2\.0\d × the largest indentation radius .* "
-                           r"radii \(not diameters\)\?; if this range is intended, set check_plausibility: false$",
+    ("radii-as-diameters",
+     r"friction\.csv: line \d+, column a_um: .* is 2\.0\d × the largest indentation radius .* radii \(not "
+     r"diameters\)\?; if this range is intended, set check_plausibility: false$",
      r"is 2\.0\d × the largest indentation radius"),
 ])
 def test_an_implausible_magnitude_stops_unless_intended(tmp_path, name, pattern, warning):
@@ -164,9 +175,10 @@ def test_an_implausible_magnitude_stops_unless_intended(tmp_path, name, pattern,
 
 
 @pytest.mark.parametrize("name, pattern", [
-    ("v-in-um-per-s", r"friction\.csv: lines .*: at v/v_c = .* the contact is round .*is v_mm_s in mm/s \(not µm/s\)"),
-    ("t-in-ms", r"friction\.csv: lines .*: at v/v_c = .* the contact is round .*t_s of the indentation file in "
-                r"seconds \(not ms\)"),
+    ("v-in-um-per-s",
+     r"friction\.csv: lines .*: at v/v_c = .* the contact is round .*is v_mm_s in mm/s \(not µm/s\)"),
+    ("t-in-ms", r"friction\.csv: lines .*: at v/v_c = .* the contact is round .*t_s of the indentation file "
+                r"in seconds \(not ms\)"),
 ])
 def test_velocities_or_times_in_another_unit_are_named_after_the_fit(tmp_path, name, pattern):
     """The contact shape says where v/v_c lies: round far above v_c is 1000 × off, in v or in t."""
@@ -185,8 +197,8 @@ def test_the_radius_in_mm_stops_the_config(tmp_path):
     user = yaml.safe_load((run / "config.yaml").read_text())
     with pytest.raises(ConfigError) as err:
         validate(merged(user), SCHEMA, user=user, input_dirs=input_dirs([run / "config.yaml"]))
-    one_line(err, r"^config: material\.R_m = 12\.7 m is outside the plausible range \[0\.0001, 1\] m: R_m is the "
-                  r"sphere radius in metres")
+    one_line(err, r"^config: material\.R_m = 12\.7 m is outside the plausible range \[0\.0001, 1\] m: R_m is "
+                  r"the sphere radius in metres")
 
 
 def curve(load_mN):
@@ -196,7 +208,8 @@ def curve(load_mN):
 
 
 @pytest.mark.parametrize("kwargs, pattern", [
-    (dict(R=R, e0=E0, Fn=30.0), r"^Ẽ = .* Pa is outside what a hydrogel film gives, \[1000, 1e\+09\]: is Fn in N"),
+    (dict(R=R, e0=E0, Fn=30.0),
+     r"^Ẽ = .* Pa is outside what a hydrogel film gives, \[1000, 1e\+09\]: is Fn in N"),
     (dict(R=R * 1e3, e0=E0, Fn=0.03), r"^(Ẽ|a0/R) = .* is outside what a hydrogel film gives"),
 ])
 def test_library_fits_outside_hydrogel_films_fail_with_the_likely_mistake(kwargs, pattern):
@@ -233,8 +246,8 @@ def test_a_digit_group_underscore_is_not_a_number(tmp_path):
     run = folder(tmp_path, "digit-group-underscore")
     with pytest.raises(io.DataError) as err:
         read(run)
-    one_line(err, r"indentation\.csv: line 7, column t_s: '1_0\.36532188' is not a finite number \(a digit-group "
-                  r"underscore: write 10\.36532188 if that is the number\)")
+    one_line(err, r"indentation\.csv: line 7, column t_s: '1_0\.36532188' is not a finite number \(a "
+                  r"digit-group underscore: write 10\.36532188 if that is the number\)")
 
 
 # ---- 8. the rows and the load at fault -------------------------------------------------------------
@@ -246,13 +259,16 @@ def test_two_runs_at_one_load_are_named_by_their_lines_and_load(tmp_path):
         ind = io.read_indentation(run / "indentation.csv")
     messages = [str(w.message) for w in caught]
     # the first row of the second run (line 44) shares load and time with line 2, not with line 3
-    assert any(re.search(r"lines 2 and 44 share load_mN=30, t_s=0\.3 with different values", m) for m in messages)
-    assert any(re.search(r"line 44: t_s restarts at 0\.3 at load_mN=30 .*two runs at one load\?", m) for m in messages)
+    assert any(re.search(r"lines 2 and 44 share load_mN=30, t_s=0\.3 with "
+                         r"different values", m) for m in messages)
+    assert any(re.search(r"line 44: t_s restarts at 0\.3 at load_mN=30 .*two runs "
+                         r"at one load\?", m) for m in messages)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         _, material = fit_indentation_table(ind, R=R, e0=E0)
     assert not material["success"] and material["status"] == 7
-    assert re.search(r"the curve at Fn = 0\.03 N is not one creep curve", material["message"]), material["message"]
+    assert re.search(r"the curve at Fn = 0\.03 N is not one creep curve", material["message"]), \
+        material["message"]
 
 
 # ---- 10. messages that say what to do ----------------------------------------------------------------
@@ -265,8 +281,8 @@ def test_loads_mN_in_real_data_mode_must_be_the_files_loads(tmp_path):
     config = validate(merged(user), SCHEMA, user=user, input_dirs=input_dirs([run / "config.yaml"]))
     with pytest.raises(ConfigError) as err:
         check_data_loads(config, user, [30.0, 120.0, 480.0])
-    one_line(err, r"^config: loads_mN = \[30, 120\] but the loads of inputs\.indentation are 30, 120, 480: a real-data "
-                  r"run analyses every load of your files")
+    one_line(err, r"^config: loads_mN = \[30, 120\] but the loads of inputs\.indentation are 30, 120, 480: a "
+                  r"real-data run analyses every load of your files")
     check_data_loads(config, dict(user, loads_mN=[480, 30, 120]), [30.0, 120.0, 480.0])
 
 
@@ -284,20 +300,21 @@ def test_a_variable_in_inputs_is_named_in_the_message(tmp_path, monkeypatch):
     user = yaml.safe_load((run / "config.yaml").read_text())
     with pytest.raises(ConfigError) as err:
         validate(merged(user), SCHEMA, user=user, input_dirs=input_dirs([run / "config.yaml"]))
-    one_line(err, r"^config: inputs\.indentation: file not found: .*\$DATA/indentation\.csv .*environment variables "
-                  r"such as \$HOME are not expanded")
+    one_line(err, r"^config: inputs\.indentation: file not found: .*\$DATA/indentation\.csv .*environment "
+                  r"variables such as \$HOME are not expanded")
 
 
 def test_loads_measured_on_each_row_are_named(tmp_path):
     run = folder(tmp_path, "per-row-loads")
     with pytest.raises(io.DataError) as err:
         read(run)
-    one_line(err, r"indentation\.csv: lines 2 to 15, column load_mN: 14 distinct loads lie within 2% of each other "
-                  r"\(29\.\d+ to 30\.\d+\): loads measured on each row\?.*nominal load")
+    one_line(err, r"indentation\.csv: lines 2 to 15, column load_mN: 14 distinct loads lie within 2% of each "
+                  r"other \(29\.\d+ to 30\.\d+\): loads measured on each row\?.*nominal load")
 
 
 @pytest.mark.parametrize("name, pattern", [
-    ("tab-in-config", r"^config: .*config\.yaml: line 4: a tab in the indentation; YAML indents with spaces only$"),
+    ("tab-in-config",
+     r"^config: .*config\.yaml: line 4: a tab in the indentation; YAML indents with spaces only$"),
     ("malformed-config", r"^config: .*config\.yaml: line 3, column \d+: not valid YAML \("),
     ("material-pasted-twice", r"^config: .*config\.yaml: line 8: key 'material' is given twice"),
     ("clean", r"^config: .*config\.yaml: valid \(real-data mode\)$"),
@@ -307,7 +324,8 @@ def test_the_config_checker_names_the_line(tmp_path, name, pattern):
     checker the README's troubleshooting points to."""
     run = folder(tmp_path, name)
     p = subprocess.run([sys.executable, "-m", "poroslide.pipeline.workflow.config", "config.yaml"], cwd=run,
-                       capture_output=True, text=True, timeout=120, env=dict(os.environ, PYTHONPATH=str(ROOT / "src")))
+                       capture_output=True, text=True, timeout=120,
+                       env=dict(os.environ, PYTHONPATH=str(ROOT / "src")))
     assert p.returncode == (0 if name == "clean" else 1), p.stdout + p.stderr
     out = p.stdout.strip().splitlines()
     assert len(out) == 1 and re.search(pattern, out[0]), p.stdout + p.stderr
@@ -326,7 +344,8 @@ if sys.argv[2] == "fail":
 @pytest.mark.parametrize("outcome", ["ok", "fail"])
 def test_a_job_log_is_closed_and_an_error_reaches_the_console(tmp_path, outcome):
     log = tmp_path / "job.log"
-    p = subprocess.run([sys.executable, "-X", "dev", "-c", JOB, str(log), outcome], capture_output=True, text=True,
+    p = subprocess.run([sys.executable, "-X", "dev",
+                        "-c", JOB, str(log), outcome], capture_output=True, text=True,
                        timeout=120, env=dict(os.environ, PYTHONPATH=str(ROOT / "src")))
     assert "ResourceWarning" not in p.stderr + log.read_text()
     assert "in the log" in log.read_text() and "in the log" not in p.stdout
@@ -343,8 +362,10 @@ def test_a_job_log_is_closed_and_an_error_reaches_the_console(tmp_path, outcome)
 
 def snakemake(run, *args):
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
-    return subprocess.run([sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(run), "-j2",
-                           *args, "--configfile", str(run / "config.yaml")], cwd=run, env=env, capture_output=True,
+    return subprocess.run([sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(run),
+                           "-j2",
+                           *args, "--configfile", str(run / "config.yaml")], cwd=run, env=env,
+                          capture_output=True,
                           text=True, timeout=900)
 
 
@@ -359,12 +380,15 @@ def written(run):
     ("Ft-in-N", r"^input error: .*friction\.csv: line \d+, column Ft_mN: every Ft/Fn is below 0\.001"),
     ("material-pasted-twice", r"^config: .*config\.yaml: line 8: key 'material' is given twice"),
     ("user-then-default-copy", r"^config: .*config\.yaml: line 12: key 'synthetic' is given twice"),
-    ("loads-in-real-mode", r"^config: loads_mN = \[30, 120\] but the loads of inputs\.indentation are 30, 120, 480"),
+    ("loads-in-real-mode",
+     r"^config: loads_mN = \[30, 120\] but the loads of inputs\.indentation are 30, 120, 480"),
     ("R-in-mm", r"^config: material\.R_m = 12\.7 m is outside the plausible range"),
-    ("radii-as-diameters", r"^input error: .*friction\.csv: line \d+, column a_um: .* radii \(not diameters\)\?"),
+    ("radii-as-diameters",
+     r"^input error: .*friction\.csv: line \d+, column a_um: .* radii \(not diameters\)\?"),
     ("one-row-friction", r"^input error: .*friction\.csv: load_mN=30 has 1 velocity"),
     ("decreasing-a", r"^input error: .*indentation\.csv: load_mN=120: a_um falls with t_s"),
-    ("digit-group-underscore", r"^input error: .*indentation\.csv: line 7, column t_s: '1_0\.36532188' is not a finite"),
+    ("digit-group-underscore",
+     r"^input error: .*indentation\.csv: line 7, column t_s: '1_0\.36532188' is not a finite"),
     ("per-row-loads", r"^input error: .*indentation\.csv: lines 2 to 15, column load_mN: 14 distinct loads"),
 ])
 def test_the_workflow_stops_before_any_job(tmp_path, name, pattern):
@@ -380,7 +404,8 @@ def test_the_workflow_prints_the_input_warning(tmp_path):
     run = folder(tmp_path, "radii-other-calibration")
     p = snakemake(run, "-n")
     assert p.returncode == 0, p.stderr[-2000:]
-    assert re.search(r"^input warning: .*friction\.csv: line \d+, column a_um: .* radii \(not diameters\)\?$", p.stderr,
+    assert re.search(r"^input warning: .*friction\.csv: line \d+, column a_um: .* radii \(not "
+                     r"diameters\)\?$", p.stderr,
                      re.M), p.stderr[-2000:]
     assert written(run) == []
 
@@ -392,10 +417,12 @@ def test_the_workflow_names_a_unit_mistake_after_the_fit_and_goes_no_further(tmp
     p = snakemake(run, "results/peclet.csv")
     assert p.returncode != 0
     lines = [line for line in p.stderr.splitlines() if line.startswith("input error: ")]
-    assert len(lines) == 1 and re.search(r"the contact is round .*(not µm/s|not ms).*check_plausibility: false$",
+    assert len(lines) == 1 and re.search(r"the contact is round .*(not µm/s|not "
+                                         r"ms).*check_plausibility: false$",
                                          lines[0]), p.stderr[-2000:]
     assert not (run / "results" / "peclet.csv").exists()
-    products = [f for f in written(run) if f.startswith("results/") and not f.startswith("results/benchmarks/")]
+    products = [f for f in written(run)
+                if f.startswith("results/") and not f.startswith("results/benchmarks/")]
     assert products == ["results/fit/material.json", "results/fit/per_load.csv"]  # the fit, valid on its own
 
 
@@ -434,8 +461,10 @@ def test_what_snakemake_reports_itself_is_as_the_readme_says(tmp_path, case, mes
     args = {"missing-config": ["--configfile", "absent.yaml"],
             "target-after-configfile": ["--configfile", "config.yaml", "results/peclet.csv"]}.get(
         case, ["--configfile", "config.yaml"])
-    p = subprocess.run([sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-j2", *args], cwd=run,
-                       capture_output=True, text=True, timeout=600, env=dict(os.environ, OPENBLAS_NUM_THREADS="1"))
+    p = subprocess.run([sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"),
+                        "-j2", *args], cwd=run,
+                       capture_output=True, text=True, timeout=600,
+                       env=dict(os.environ, OPENBLAS_NUM_THREADS="1"))
     assert p.returncode != 0 and message in p.stderr, p.stderr[-2000:]
     readme = (ROOT / "README.md").read_text()
     assert message.split(": '")[0].split(" '")[0] in readme.replace("\n", " ")

@@ -53,8 +53,10 @@ def test_validation_fills_in_the_schemas_defaults():
     assert cfg["inputs"] == {"indentation": None, "friction": None}
     assert cfg["cavitation_loads_mN"] == [] and cfg["model"]["branch_jobs"] == 1
     assert cfg["sliding"] == {"friction": "circular", "noise_ab_um": [0.5, 2.0],
-                              "images": {"n": 40, "cameras": [{"photons_full_scale": 2.0e4, "read_noise": 4.0},
-                                                              {"photons_full_scale": 2.0e3, "read_noise": 12.0}]}}
+                              "images": {"n": 40, "cameras": [{"photons_full_scale": 2.0e4,
+                                                               "read_noise": 4.0},
+                                                              {"photons_full_scale": 2.0e3,
+                                                               "read_noise": 12.0}]}}
     assert cfg["friction"]["near_vc"] == {"n": 0, "span": 3.0}
     nulls = {"load_mN": None, "v_mm_s": None}
     assert cfg["scenes"]["figures"] == {"cavitation": nulls, "contact_low": nulls, "contact_high": nulls,
@@ -105,7 +107,8 @@ CONFIG_CASES = [
 ]
 
 
-@pytest.mark.parametrize("path, value, message", CONFIG_CASES, ids=[c[0] + "=" + repr(c[1]) for c in CONFIG_CASES])
+@pytest.mark.parametrize("path, value, message", CONFIG_CASES,
+                         ids=[c[0] + "=" + repr(c[1]) for c in CONFIG_CASES])
 def test_bad_config_value(path, value, message):
     with pytest.raises(ConfigError, match=message) as exc:
         validate(with_change(path, value), SCHEMA)
@@ -123,9 +126,15 @@ def test_real_data_mode_needs_existing_inputs(tmp_path):
 
 # ---- CSV files ---------------------------------------------------------------------------
 
-GOOD_INDENTATION = "load_mN,t_s,a_um\n" + "".join(f"{L},{t},{50 + t}\n" for L in (50, 200) for t in range(1, 7))
-GOOD_FRICTION = ("load_mN,v_mm_s,Ft_mN,a_um,b_um\n50,0.001,8.0,104.0,104.0\n50,0.01,9.0,103.0,102.0\n"
-                 "50,0.1,7.0,90.0,70.0\n200,0.01,100.0,146.0,140.0\n200,0.1,90.0,139.0,120.0\n200,1,60.0,120.0,80.0\n")
+GOOD_INDENTATION = "load_mN,t_s,a_um\n" + "".join(f"{L},{t},{50 + t}\n" for L in (50, 200)
+                                                 for t in range(1, 7))
+GOOD_FRICTION = ("load_mN,v_mm_s,Ft_mN,a_um,b_um\n"
+                 "50,0.001,8.0,104.0,104.0\n"
+                 "50,0.01,9.0,103.0,102.0\n"
+                 "50,0.1,7.0,90.0,70.0\n"
+                 "200,0.01,100.0,146.0,140.0\n"
+                 "200,0.1,90.0,139.0,120.0\n"
+                 "200,1,60.0,120.0,80.0\n")
 
 
 def write(tmp_path, name, text):
@@ -142,22 +151,32 @@ def test_good_files_read_back(tmp_path):
 
 
 CSV_CASES = [
-    ("indentation", GOOD_INDENTATION.replace("a_um", "radius"), r"i\.csv: missing column\(s\) a_um; found 'load_mN', 't_s', 'radius'; required: load_mN, t_s, a_um"),
-    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,abc"), r"i\.csv: line 4, column a_um: 'abc' is not a finite number"),
-    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,"), r"i\.csv: line 4, column a_um: '' is not a finite number"),
-    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,nan"), r"i\.csv: line 4, column a_um: 'nan' is not a finite number"),
-    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,inf"), r"i\.csv: line 4, column a_um: 'inf' is not a finite number"),
-    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,-3,53"), r"i\.csv: line 4, column t_s: -3 must be > 0"),
-    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,-53"), r"i\.csv: line 4, column a_um: -53 must be > 0"),
-    ("indentation", GOOD_INDENTATION + "600,1,80\n600,2,81\n", r"i\.csv: load_mN=600 has 2 point\(s\); at least 5 are needed"),
+    ("indentation", GOOD_INDENTATION.replace("a_um", "radius"),
+     r"i\.csv: missing column\(s\) a_um; found 'load_mN', 't_s', 'radius'; required: load_mN, t_s, a_um"),
+    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,abc"),
+     r"i\.csv: line 4, column a_um: 'abc' is not a finite number"),
+    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,"),
+     r"i\.csv: line 4, column a_um: '' is not a finite number"),
+    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,nan"),
+     r"i\.csv: line 4, column a_um: 'nan' is not a finite number"),
+    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,inf"),
+     r"i\.csv: line 4, column a_um: 'inf' is not a finite number"),
+    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,-3,53"),
+     r"i\.csv: line 4, column t_s: -3 must be > 0"),
+    ("indentation", GOOD_INDENTATION.replace("50,3,53", "50,3,-53"),
+     r"i\.csv: line 4, column a_um: -53 must be > 0"),
+    ("indentation", GOOD_INDENTATION + "600,1,80\n600,2,81\n",
+     r"i\.csv: load_mN=600 has 2 point\(s\); at least 5 are needed"),
     ("indentation", "load_mN,t_s,a_um\n", r"i\.csv: no data rows"),
     ("friction", GOOD_FRICTION.replace("Ft_mN,", ""), r"f\.csv: missing column\(s\) Ft_mN"),
     ("friction", GOOD_FRICTION.replace("0.001", "0"), r"f\.csv: line 2, column v_mm_s: 0 must be > 0"),
-    ("friction", GOOD_FRICTION.replace("140.0", "x"), r"f\.csv: line 5, column b_um: 'x' is not a finite number$"),
+    ("friction", GOOD_FRICTION.replace("140.0", "x"),
+     r"f\.csv: line 5, column b_um: 'x' is not a finite number$"),
 ]
 
 
-@pytest.mark.parametrize("kind, text, message", CSV_CASES, ids=[f"{c[0]}-{i}" for i, c in enumerate(CSV_CASES)])
+@pytest.mark.parametrize("kind, text, message", CSV_CASES,
+                         ids=[f"{c[0]}-{i}" for i, c in enumerate(CSV_CASES)])
 def test_bad_csv(tmp_path, kind, text, message):
     name = "i.csv" if kind == "indentation" else "f.csv"
     reader = io.read_indentation if kind == "indentation" else io.read_friction
@@ -189,7 +208,6 @@ def test_atomic_write_leaves_no_partial_file(tmp_path):
 
 def test_every_writer_goes_through_atomic_path_with_normal_permissions(tmp_path):
     """CSV, JSON, NPZ and figure files: no temporary file left, permissions from the umask."""
-    import numpy as np
 
     from poroslide.pipeline import figures
 
@@ -209,8 +227,8 @@ def test_every_writer_goes_through_atomic_path_with_normal_permissions(tmp_path)
 
 
 def test_conda_env_pins_match_environment_txt():
-    pins = [l.strip() for l in (ROOT / "environment.txt").read_text().splitlines()
-            if l.strip() and not l.startswith(("#", "-e"))]
+    pins = [line.strip() for line in (ROOT / "environment.txt").read_text().splitlines()
+            if line.strip() and not line.startswith(("#", "-e"))]
     env = yaml.safe_load((ROOT / "workflow" / "envs" / "poroslide.yaml").read_text())
     pip = next(d for d in env["dependencies"] if isinstance(d, dict))["pip"]
     assert sorted(pip) == sorted(pins)
@@ -256,7 +274,8 @@ def test_real_data_runs_skip_benchmarks_and_the_papers_cavitation_loads_unless_a
 
 def test_the_old_benchmarks_key_names_its_new_name():
     user = {"benchmarks": {"enabled": False}}
-    with pytest.raises(ConfigError, match=r"^config: benchmarks\.enabled has been renamed: write benchmarks\.run "):
+    with pytest.raises(ConfigError, match=r"^config: benchmarks\.enabled has been renamed: write "
+                                          r"benchmarks\.run "):
         validate(_merged(user), SCHEMA, user=user)
 
 
@@ -278,6 +297,7 @@ def test_relative_inputs_are_read_from_the_config_files_folder(tmp_path, monkeyp
     monkeypatch.chdir(tmp_path / "run")
     cfg = validate(_merged(user), SCHEMA, user=user, input_dirs=dirs)
     assert cfg["inputs"]["friction"] == str(tmp_path / "data" / "friction.csv")
-    with pytest.raises(ConfigError, match=r"inputs\.indentation: file not found: .*indentation\.csv \(a relative "
-                                          r"path is read from the folder of the config file that gives it"):
+    with pytest.raises(ConfigError, match=r"inputs\.indentation: file not found: .*indentation\.csv \(a "
+                                          r"relative path is read from the folder of the config file "
+                                          r"that gives it"):
         validate(_merged(user), SCHEMA, user=user, input_dirs={"indentation": tmp_path, "friction": tmp_path})

@@ -351,10 +351,11 @@ def test_lab_file(case):
         if case.read == "indentation":
             check_table(result, case, "indentation")
         else:
-            tables = dict(zip(("indentation", "friction"), result))
+            tables = dict(zip(("indentation", "friction"), result, strict=True))
             check_table(tables.pop(case.subject), case, case.subject)
             (other, df), = tables.items()
-            check_table(df, Case(case.id, case.klass, "ok", "inputs", loads=(50, 600), same_as_reference=True),
+            check_table(df, Case(case.id, case.klass, "ok",
+                                 "inputs", loads=(50, 600), same_as_reference=True),
                         other)
     finally:
         assert snapshot(folder) == before, "the case's folder changed"

@@ -10,7 +10,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 SOURCES = sorted((ROOT / "notebooks").glob("*.py"))
-#: the two reports (synthetic mode: notebooks/report.py; real-data mode: notebooks/report_data.py); the rest are figures
+#: the two reports (synthetic mode: notebooks/report.py; real-data mode: notebooks/report_data.py); the rest
+#: are figures
 REPORTS = ("report", "report_data")
 
 
@@ -51,10 +52,11 @@ def test_workflow_passes_exactly_the_notebook_parameters():
         assert len(passed) == len(set(passed)), (path.stem, passed)
         assert set(passed) == set(parameters(path)), (path.stem, set(passed) ^ set(parameters(path)))
         for name, f in nb["inputs"].items():  # the run's datasets, or outputs of the workflow
-            assert f in ("{indentation}", "{friction}") or re.fullmatch(r"results/[\w./-]+", f), (path.stem, name, f)
+            assert f in ("{indentation}", "{friction}") or re.fullmatch(r"results/[\w./-]+", f), \
+                (path.stem, name, f)
 
 
-# --- notebook content: each figure notebook is its figure; the report's readings follow its tables ------------------
+# --- notebook content: each figure notebook is its figure; the report's readings follow its tables -------
 
 FIGURES = [p for p in SOURCES if p.stem not in REPORTS]
 
@@ -88,10 +90,11 @@ def test_report_states_no_conclusion_about_the_numbers_in_its_markdown():
                  "comes out low", "several times", "issue"):
         assert said not in markdown, said
     text = code(ROOT / "notebooks" / "report.py")
-    assert "nbkit.closure_intro(" in text and "nbkit.closure_reading(" in text and "nbkit.sliding_reading(" in text
+    assert "nbkit.closure_intro(" in text and "nbkit.closure_reading(" in text
+    assert "nbkit.sliding_reading(" in text
 
 
-# --- nbkit ---------------------------------------------------------------------------------------------------------
+# --- nbkit ---------------------------------------------------------------------------------------------
 
 def test_inputs_are_read_by_kind_once_and_fields_come_as_one_set(tmp_path):
     import json
@@ -116,7 +119,7 @@ def test_inputs_are_read_by_kind_once_and_fields_come_as_one_set(tmp_path):
     f = run.fields("pe30")
     assert f.sigma.to_numpy().tolist() == [[1.0, 2.0], [3.0, 4.0]] and f.p.loc[1.0, 0.0] == 0.3
     with pytest.raises(AttributeError, match="no input other"):
-        run.other
+        _ = run.other
     with pytest.raises(ValueError, match="must end in"):
         nbkit.Inputs(friction=tmp_path / "grid.csv")
 
@@ -148,7 +151,8 @@ def _closure(alpha, share, pe_start=1.74, zeta_start=0.95):
 
     alpha, share = np.asarray(alpha, float), np.asarray(share, float)
     zeta = np.linspace(zeta_start, 0.45, len(alpha))
-    table = pd.DataFrame(dict(pe=np.geomspace(pe_start, 1e3, len(alpha)), zeta=zeta, alpha=alpha, share=share))
+    table = pd.DataFrame(dict(pe=np.geomspace(pe_start, 1e3, len(alpha)), zeta=zeta, alpha=alpha,
+                              share=share))
     k = int(np.argmax(alpha))
     summary = dict(pe_start=pe_start, zeta_start=zeta_start, alpha_max=alpha[k], zeta_at_alpha_max=zeta[k],
                    pe_at_alpha_max=table.pe[k], alpha_end=alpha[-1], zeta_end=zeta[-1], share_end=share[-1],
@@ -165,8 +169,8 @@ def test_closure_reading_follows_the_table_both_ways():
     assert "paper's −0.6" in text and "ζ just below 1" in text and "slightly above Pe = 1" in text
     assert "first grows" in text and "It is not monotone, though: at high Pe the whole poroelastic" in text
     assert "keeps rising toward 1" in text and "therefore cannot give a single exponent" in text
-    assert nbkit.closure_intro(*rise_fall) == ("With α ≡ 0 the extension decays above the peak more slowly than "
-                                               "the paper's measured exponent.")
+    assert nbkit.closure_intro(*rise_fall) == ("With α ≡ 0 the extension decays above the peak more slowly "
+                                               "than the paper's measured exponent.")
     # the other way: α rising monotonically, share rising to 0.5 only, the model peaking far above Pe = 1
     rising = _closure([0, 0.02, 0.04, 0.06, 0.08], [0, 0.1, 0.2, 0.35, 0.5], pe_start=3.0, zeta_start=0.8)
     text = nbkit.closure_reading(*rising, alpha0=0.2)
@@ -188,9 +192,10 @@ def _sliding(ratio_joint, z_joint, ratios_load, z_load, cov95=0.95, bias=0.0, pa
 
     comparison = pd.DataFrame(
         [dict(fit="load", load_mN=L, quantity="kappa_m4_per_N_s", ratio=r, z=z)
-         for L, r, z in zip((50.0, 200.0, 600.0), ratios_load, z_load)]
+         for L, r, z in zip((50.0, 200.0, 600.0), ratios_load, z_load, strict=True)]
         + [dict(fit="joint", load_mN=float("nan"), quantity="kappa_m4_per_N_s", ratio=ratio_joint, z=z_joint,
-                sliding=5.5e-18 * ratio_joint, sliding_se=5.5e-18 * ratio_joint * share_se, indentation=5.5e-18,
+                sliding=5.5e-18 * ratio_joint, sliding_se=5.5e-18 * ratio_joint * share_se,
+                indentation=5.5e-18,
                 indentation_se=5.5e-18 * 0.004),
            dict(fit="joint", load_mN=float("nan"), quantity="E_tilde_Pa", ratio=1.003, z=1.9)])
     coverage = pd.DataFrame([dict(quantity=q, load_mN=200.0, radii=n.split(",")[0], noise=n, bias_rel=bias,
@@ -209,30 +214,36 @@ def test_sliding_reading_follows_the_tables_both_ways():
     # sliding κ low by 1.7 %, z −4.3, one coverage outside 3 SE, the paper's κ 1.8–5.1×
     text = nbkit.sliding_reading(*_sliding(0.9831, -4.33, (0.9774, 0.9826, 0.9852), (-2.39, -2.20, -2.94),
                                            cov95=0.905), radii="scenes")
-    assert "with radii drawn as model + Gaussian noise the sliding fit is unbiased (every bias within 3 SE)" in text
+    assert ("with radii drawn as model + Gaussian noise the sliding fit is unbiased (every bias within 3 SE)"
+            in text)
     assert "in 3 of 4 cases" in text
     assert "κ at 200 mN, model + noise, σ = 0.5 µm, ±2 SE: 0.905 against 0.954" in text
-    assert ("with radii measured on rendered contact images (1 camera noise level, each image's standard errors "
-            "in the fit) the sliding fit is unbiased") in text
+    assert ("with radii measured on rendered contact images (1 camera noise level, each image's standard "
+            "errors in the fit) the sliding fit is unbiased") in text
     assert "measures a and b on rendered contact images" in text
     assert "low by 1.7 % in the joint fit and by 1.5 % to 2.3 % per load" in text
     assert "exceeds 2 (z = −4.3 for the joint κ, −2.9 to −2.2 per load)" in text and "not consistent" in text
     # the measurement's share: sliding SE 0.1 % against indentation 0.4 %: 1/17 of the variance
     assert "makes 5.9 % of the variance of the difference" in text and "indentation fit dominates" in text
     assert "1.8 to 5.1 times the indentation κ: that is the paper's own inconsistency" in text
-    # the other way round: agreement, nominal coverage, a bias, radii from noise, the paper's κ close to indentation
+    # the other way round: agreement, nominal coverage, a bias, radii from noise, the paper's κ close to
+    # indentation
     text = nbkit.sliding_reading(*_sliding(1.004, 0.8, (1.01, 0.998, 1.003), (1.1, -0.3, 0.5), bias=0.01,
                                            paper_ratios=(0.9, 1.2), share_se=0.008), radii="noise")
-    assert "is biased in 2 of 2 cases" in text and "κ at 200 mN, images, 20000 photons, read noise 4, +1.0 %" in text
+    assert "is biased in 2 of 2 cases" in text
+    assert "κ at 200 mN, images, 20000 photons, read noise 4, +1.0 %" in text
     assert "cover at the nominal rates (within 3 binomial SE)" in text
-    assert "This run draws a and b as model + noise: the sliding κ comes out high by 0.4 % in the joint fit, " \
-        "and it is consistent with the indentation κ within 2 SE (z = 0.8 for the joint κ, −0.3 to 1.1 per load)" in text
+    assert ("This run draws a and b as model + noise: the sliding κ comes out high by 0.4 % in the joint "
+            "fit, and it is consistent with the indentation κ within 2 SE (z = 0.8 for the joint κ, −0.3 to "
+            "1.1 per load)") in text
     assert "makes 80.0 % of the variance" in text and "contact-shape measurement dominates" in text
     tiny = nbkit.sliding_reading(*_sliding(1.004, 0.8, (1.01, 0.998, 1.003), (1.1, -0.3, 0.5), share_se=1e-5))
     assert "makes less than 0.1 % of the variance" in tiny
     assert "exceeds" not in text and "not consistent" not in text
-    assert "0.9 to 1.2 times the indentation κ, within a factor 1.5 of it" in text and "inconsistency" not in text
-    mixed = nbkit.sliding_reading(*_sliding(1.004, 0.8, (1.01, 0.998, 1.003), (1.1, -0.3, 0.5), paper_ratios=(1.2, 3)))
+    assert "0.9 to 1.2 times the indentation κ, within a factor 1.5 of it" in text
+    assert "inconsistency" not in text
+    mixed = nbkit.sliding_reading(*_sliding(1.004, 0.8, (1.01, 0.998, 1.003), (1.1, -0.3, 0.5),
+                                            paper_ratios=(1.2, 3)))
     assert "within a factor 1.5 of it for some readings of the peaks, not for others" in mixed
     # data all below v_c: no sliding fit, no replicate identified anything; no vacuous "unbiased"
     import pandas as pd

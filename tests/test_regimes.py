@@ -115,7 +115,7 @@ def test_friction_guides_meet_at_a_corner_and_recover_the_slopes():
     for load, vc, c in [(50.0, 0.01, 20.0), (600.0, 0.005, 300.0)]:
         v = np.geomspace(1e-3, 1, 13)
         ft = np.where(v < vc, c * (v / vc) ** 0.5, c * (v / vc) ** -0.3)
-        rows += [dict(load_mN=load, v_mm_s=x, Ft_mN=f, Pe=x / vc) for x, f in zip(v, ft)]
+        rows += [dict(load_mN=load, v_mm_s=x, Ft_mN=f, Pe=x / vc) for x, f in zip(v, ft, strict=True)]
     df = pd.DataFrame(rows)
     g = friction_guides(df, {50.0: 0.04}).set_index("load_mN")
     # each regime's fit on exact data: slope within `exact_fit_error`; a prefactor ln c = mean(ln
@@ -171,7 +171,8 @@ def test_peak_inside_only_where_the_maximum_is_not_at_an_end():
 
     x = np.array([0.1, 1.0, 10.0, 100.0])
     assert peak_inside(x, [1, 3, 2, 1]) and peak_inside(x[::-1], [1, 3, 2, 1])
-    assert not peak_inside(x, [1, 2, 3, 4]) and not peak_inside(x, [4, 3, 2, 1]) and not peak_inside(x[:2], [1, 2])
+    assert not peak_inside(x, [1, 2, 3, 4]) and not peak_inside(x, [4, 3, 2, 1])
+    assert not peak_inside(x[:2], [1, 2])
 
 
 def test_interior_peaks_mark_a_peak_at_the_end_of_the_data():
@@ -197,5 +198,5 @@ def test_zeta_falls_only_beyond_the_resolution():
     t = zeta_falls(zeta_trend(friction, 2.0), friction, 2.0).set_index("load_mN")
     # resolution at ζ ≈ 0.985, a = 100 µm, 2 µm pixels: 0.0397; the flat load drops by 0.015 only
     assert not t.falls[30.0] and t.monotone[30.0] and t.falls[400.0] and t.monotone[400.0]
-    assert t.largest_fall[400.0] == pytest.approx(0.4, rel=4 * EPS) and t.fall_resolution[400.0] == pytest.approx(
-        1.6 * 2.0 / 100.0, rel=4 * EPS)
+    assert t.largest_fall[400.0] == pytest.approx(0.4, rel=4 * EPS)
+    assert t.fall_resolution[400.0] == pytest.approx(1.6 * 2.0 / 100.0, rel=4 * EPS)

@@ -28,7 +28,8 @@ def test_indentation_residuals_vanish_on_the_models_own_curve():
     scale = res.a_um.abs().max()
     assert np.abs(res.residual_um).max() <= 1e-12 * scale
     shifted = pd.concat(rows, ignore_index=True).assign(a_um=lambda d: d.a_um + 0.5)
-    assert np.allclose(data.indentation_residuals(shifted, _material([20.0, 150.0])).residual_um, 0.5, atol=1e-9)
+    assert np.allclose(data.indentation_residuals(shifted, _material([20.0, 150.0])).residual_um, 0.5,
+                       atol=1e-9)
 
 
 def _branch():
@@ -44,8 +45,10 @@ def test_friction_residuals_compare_each_datum_with_the_branch_and_leave_out_wha
     peclet = pd.DataFrame(dict(load_mN=50.0, v_mm_s=pe, Pe=pe, a_over_a0=[1.0, 1.0, 3.0 ** -0.1, 0.5],
                                zeta=[1.0, 1.0, 0.9, 0.5], Ft_over_Fn=1.1 * np.sqrt(2) / 3 * np.sqrt(pe)))
     res = data.friction_residuals(peclet, b)
-    assert np.allclose(res.Ft_over_Fn_rel_residual[:3], 0.1, rtol=1e-9)  # the branch's Ft/Fn is a power law: exact
-    assert np.allclose(res.zeta_rel_residual[:2], 0.0) and res.iloc[3].isna()[["model_Ft_over_Fn", "model_zeta"]].all()
+    # the branch's Ft/Fn is a power law: exact
+    assert np.allclose(res.Ft_over_Fn_rel_residual[:3], 0.1, rtol=1e-9)
+    assert np.allclose(res.zeta_rel_residual[:2], 0.0) and res.iloc[3].isna()[["model_Ft_over_Fn",
+                                                                               "model_zeta"]].all()
 
 
 def _peclet(pe, loads=(30.0, 300.0)):
@@ -68,11 +71,13 @@ def test_undecided_names_what_the_data_lack_with_their_own_numbers():
     assert any("κ from sliding" in s and "all v <= v_c" in s for s in below)
     spurious = data.undecided(_peclet([0.01, 0.1, 0.5]), _sliding(), _per_load())
     assert any("returned a v_c although no datum lies above Pe = 1" in s for s in spurious)
-    one = data.undecided(_peclet([0.1, 0.5, 0.7, 2.0, 3.0, 4.0], loads=(80.0,)), _sliding(), _per_load((80.0,)))
+    one = data.undecided(_peclet([0.1, 0.5, 0.7, 2.0, 3.0, 4.0], loads=(80.0,)), _sliding(),
+                         _per_load((80.0,)))
     assert one == ["Whether τ and v_c scale with the load as one material predicts: one load (80 mN) in the "
                    "friction data."]
     bounds = pd.DataFrame(dict(load_mN=[30.0, 300.0], valid=[False, True]))
-    assert any("at 30 mN" in s for s in data.undecided(_peclet([0.1, 0.5, 2.0, 5.0, 9.0]), _sliding(), _per_load(),
+    assert any("at 30 mN" in s for s in data.undecided(_peclet([0.1, 0.5, 2.0, 5.0, 9.0]), _sliding(),
+                                                       _per_load(),
                                                          bounds))
 
 

@@ -85,7 +85,8 @@ def test_failing_cell_raises_and_writes_nothing(tmp_path):
 
 def test_the_workflow_runs_every_notebook_through_the_runner():
     root = Path(__file__).resolve().parents[1]
-    rules = {n: (root / "workflow" / "rules" / n).read_text() for n in ("common.smk", "notebooks.smk", "report.smk")}
+    rules = {n: (root / "workflow" / "rules" / n).read_text() for n in ("common.smk", "notebooks.smk",
+                                                                        "report.smk")}
     for name in ("notebooks.smk", "report.smk"):
         assert "shell:" not in rules[name], name
         assert '"../scripts/run_notebook.py"' in rules[name], name
@@ -108,7 +109,8 @@ def test_set_up_parameters_come_from_the_fits_material_json(tmp_path):
     assert setup_parameters(path, ["R_m"]) == {"R_m": 0.01}
     del material["e0_m"]
     path.write_text(json.dumps(material))
-    with pytest.raises(DataError, match=r"material\.json: damaged or stale output of rule fit_indentation \(no e0_m\)"):
+    with pytest.raises(DataError, match=r"material\.json: damaged or stale output of rule "
+                                        r"fit_indentation \(no e0_m\)"):
         setup_parameters(path, ["R_m"])
 
 
@@ -120,7 +122,8 @@ def test_registry_rejects_unknown_sections_and_set_up_keys(tmp_path):
     assert read_registry(path) == {"a": {"inputs": {"x_csv": "results/x.csv"}, "setup": [], "config": {}},
                                    "b": {"inputs": {}, "setup": [], "config": {}}}
     path.write_text("a:\n  input: {x_csv: results/x.csv}\n")
-    with pytest.raises(ValueError, match=r"notebooks\.yaml: a: unknown section\(s\) input; allowed: inputs, setup, config"):
+    with pytest.raises(ValueError, match=r"notebooks\.yaml: a: unknown section\(s\) input; allowed: inputs, "
+                                         r"setup, config"):
         read_registry(path)
     path.write_text("a:\n  setup: [R_m, E_tilde_Pa]\n")
     with pytest.raises(ValueError, match=r"a: setup holds \['E_tilde_Pa'\]"):

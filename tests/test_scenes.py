@@ -16,7 +16,8 @@ R = PAPER["R"]
 def scene(Fn, v, seed=0, cav=None, camera=Camera()):
     sc = static_scales(Fn=Fn, **PAPER)
     c = poroslide.contact_at_velocity(v / float(sc.v_c))
-    return c, render(c, a0=float(sc.a0), R=R, p0=float(sc.p0), cavitation_pressure=cav, seed=seed, camera=camera)
+    return c, render(c, a0=float(sc.a0), R=R, p0=float(sc.p0), cavitation_pressure=cav, seed=seed,
+                     camera=camera)
 
 
 @pytest.mark.parametrize("Fn", [0.05, 0.2, 0.6])
@@ -48,7 +49,8 @@ def test_contact_is_dark_and_rings_fade_outward():
     profile = img[mid, mid + 98:].astype(float)  # outward from the contact edge (a ≈ 97 px)
     k = np.arange(1, len(profile) - 1)
     smooth = np.convolve(profile, np.ones(5) / 5, mode="same")
-    maxima = k[(smooth[k] > smooth[k - 1]) & (smooth[k] >= smooth[k + 1]) & (smooth[k] > 1.2 * np.median(profile))]
+    maxima = k[(smooth[k] > smooth[k - 1]) & (smooth[k] >= smooth[k + 1])
+               & (smooth[k] > 1.2 * np.median(profile))]
     assert len(maxima) >= 3  # several bright rings of equal thickness
     far = img[:10].mean()
     assert abs(far - Camera().background * Camera().contrast * 4095) < 0.02 * 4095  # rings faded far out
@@ -66,7 +68,8 @@ def test_lost_contact_crescent_is_grey_at_the_trailing_edge():
     c, s = scene(0.6, 1e-3)
     img = s.image.astype(float)
     px = s.camera.pixel
-    # on the axis, between the rear contact edge (b) and the circle (a): the crescent, image rows above the centre
+    # on the axis, between the rear contact edge (b) and the circle (a): the crescent, image rows above the
+    # centre
     row = int(round(299.5 - 0.5 * (s.a + s.b) / px))
     grey = img[row - 1:row + 2, 298:302].mean()
     assert 0.1 * 4095 < grey < 0.9 * 4095
@@ -100,7 +103,8 @@ def test_pixel_areas_are_exact():
     for rho in (0.7, 3.3, 41.0):
         X, Y = rng.uniform(-rho - 1, rho + 1, (2, 60))
         exact = _disk_in_rect(X - 0.5, X + 0.5, Y - 0.5, Y + 0.5, rho)
-        brute = [((x + t[:, None]) ** 2 + (y + t[None, :]) ** 2 < rho * rho).mean() for x, y in zip(X, Y)]
+        brute = [((x + t[:, None]) ** 2 + (y + t[None, :]) ** 2 < rho * rho).mean()
+                 for x, y in zip(X, Y, strict=True)]
         assert np.abs(exact - brute).max() < 4e-3
     a, b = 30.3, 22.7
     X, Y = np.meshgrid(np.arange(-35, 5) + 0.5, np.arange(-35, 35) + 0.5, indexing="ij")
@@ -158,14 +162,16 @@ def test_rendered_pixels_are_the_pixel_means_of_the_scene():
     crescent = (r2 < a_px**2) & ~contact
     point = np.where(crescent, g, np.where(contact, 0.0, _fringe(np.maximum((r2 - a_px**2) * q, 0.0))))
     brute = point.mean(axis=(-1, -2))
-    assert np.abs(exact - brute).max() < 2.5 * g / 48  # a straight edge through a pixel: ≤ 1/48 per sample row
+    # a straight edge through a pixel: ≤ 1/48 per sample row
+    assert np.abs(exact - brute).max() < 2.5 * g / 48
     inner = X[:, 0] > -c.zeta * a_px - 2  # contact to crescent: the rows about the rear edge
     edge_exact = exact[inner].sum(axis=0) / g
     edge_brute = brute[inner].sum(axis=0) / g
     assert np.abs(edge_exact - edge_brute).max() < 0.02
     img = render(c, a0=a_px * pixel / float(c.abar), R=R, p0=1e5, camera=cam).image.astype(float)
     grey = 4095 * cam.background * cam.contrast
-    assert np.abs(img[rows][:, size // 2 - 3: size // 2 + 3] - grey * exact).max() <= 0.5 + 1e-9  # rounding only
+    # rounding only
+    assert np.abs(img[rows][:, size // 2 - 3: size // 2 + 3] - grey * exact).max() <= 0.5 + 1e-9
 
 
 QUIET = dict(photons_full_scale=1e15, read_noise=0.0)
@@ -197,7 +203,8 @@ def test_measure_is_unbiased_on_noise_free_images(zeta, a_px, pixel_um):
         assert m.b_resolved and m.crescent
 
 
-@pytest.mark.parametrize("zeta, a_px", [(0.95, 20), (0.97, 50), (0.98, 100), (0.96, 40), (0.985, 100), (0.99, 150)])
+@pytest.mark.parametrize("zeta, a_px",
+                         [(0.95, 20), (0.97, 50), (0.98, 100), (0.96, 40), (0.985, 100), (0.99, 150)])
 def test_narrow_crescents_are_measured_or_flagged(zeta, a_px):
     """Crescents 1-3 px wide on the axis: b within 0.3 px when resolved; unresolved, its bound
     [b_min, a] holds the truth. With the crescent's grey given (calibrated on wide crescents), b is

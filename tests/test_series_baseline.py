@@ -11,8 +11,8 @@ import pytest
 import poroslide
 from poroslide.contact import domain, solve_unit
 from poroslide.contact.baseline import paper_branch, paper_procedure, paper_procedure_at_peclet
-from poroslide.contact.series import RESIDUAL_SAFETY, monomial_moments, solve_unit_series
 from poroslide.contact.dissipation import J_NODES_CHECK, _abs_moment, abs_moment_error
+from poroslide.contact.series import RESIDUAL_SAFETY, monomial_moments, solve_unit_series
 from poroslide.contact.unit import _ratio, off_axis_minimum
 
 EPS = np.finfo(float).eps
@@ -64,10 +64,12 @@ def test_monomial_moments_match_polar_quadrature(zeta):
     with mp.workdps(20):
         for n in range(41):
             power = -mp.mpf(n + 2) / 2
-            rho_power = lambda t: (mp.cos(t) ** 2 / z**2 + mp.sin(t) ** 2) ** power  # noqa: E731
+
+            def integrand(t, n=n, power=power):  # cos(nθ) ρ(θ)^power, bound to this n
+                return mp.cos(n * t) * (mp.cos(t) ** 2 / z**2 + mp.sin(t) ** 2) ** power
+
             # the integrand is even about θ = π: twice the quarter [π/2, π]
-            left = 2 * mp.quad(lambda t: mp.cos(n * t) * rho_power(t), [mp.pi / 2, mp.pi],
-                               method="gauss-legendre") / (n + 2)
+            left = 2 * mp.quad(integrand, [mp.pi / 2, mp.pi], method="gauss-legendre") / (n + 2)
             right = mp.pi / 2 if n == 0 else 2 * mp.sin(n * mp.pi / 2) / (n * (n + 2))
             assert abs(m[n] - float(left + right)) <= (n + 16) * EPS * np.pi * (0.5 + zeta / (n + 2)), n
     assert m[0] == pytest.approx(domain.area(zeta), rel=1e-15)  # π(1 + ζ)/2 both ways: ≤ 4 roundings
@@ -129,7 +131,7 @@ def test_series_solution_works_where_a_unit_solution_does():
     zb = domain.polar_radius(t, 0.7) * np.exp(1j * t)
     d = np.min(np.abs(z[:, None] - zb[None, :]), axis=1) - np.max(np.abs(np.diff(zb)))
     M = RESIDUAL_SAFETY * (s.residual + u.residual)
-    for gs, gu in zip(s.grad_P(z), u.grad_P(z)):
+    for gs, gu in zip(s.grad_P(z), u.grad_P(z), strict=True):
         assert np.all(np.abs(gs - gu) <= 2 * M / d + 8 * EPS)
 
 
@@ -183,7 +185,7 @@ def test_paper_branch_continues_along_the_branch_at_the_cost_of_its_last_point()
     vbars = [2.0, 5.0, 20.0]
     results = paper_branch(vbars, dzeta=2e-3, dabar=2e-3)
     assert [r.success for r in results] == [True] * 3
-    for v, r in zip(vbars, results):
+    for v, r in zip(vbars, results, strict=True):
         assert r.vbar == pytest.approx(v, rel=1e-14)
         assert _error(r, poroslide.contact_at_velocity(v)) <= 2 * 2e-3
     direct = paper_procedure(20.0, dzeta=2e-3, dabar=2e-3)

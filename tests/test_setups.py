@@ -63,15 +63,16 @@ def test_setup(setup, tmp_path):
 @pytest.mark.parametrize("sentence, flagged", [
     ("the measured ζ decreases monotonically with velocity, whereas the paper's rises", True),
     ("the paper's ζ rises; these data: ζ decreases monotonically with velocity", True),
-    ("the model's ζ decreases monotonically with velocity, whereas the paper's ζ falls to about 0.7 and rises "
-     "again; the note in the figure says what these data show", False),
+    ("the model's ζ decreases monotonically with velocity, whereas the paper's ζ falls to about 0.7 and "
+     "rises again; the note in the figure says what these data show", False),
     ("the paper's ζ decreases monotonically, whereas here it does not", False),
 ])
 def test_a_zeta_sentence_is_judged_by_the_clause_that_says_it(sentence, flagged):
     """Fig. 5's text speaks of the model, the paper and the data in one sentence: only a clause about
     the data is checked against the data (here one load whose ζ rises beyond the resolution)."""
-    import numpy as np
     from types import SimpleNamespace
+
+    import numpy as np
 
     d = SimpleNamespace(by_load={30.0: SimpleNamespace(zeta=np.array([1.0, 0.8, 0.9]))},
                         tol={30.0: np.full(3, 0.01)})

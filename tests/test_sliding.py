@@ -4,8 +4,7 @@ import numpy as np
 import pytest
 from scipy.integrate import dblquad
 
-from poroslide import paper
-from poroslide import sliding
+from poroslide import paper, sliding
 from poroslide.indentation import static_scales
 
 PAPER = paper.MATERIAL
@@ -41,7 +40,10 @@ def test_pressure_solves_the_darcy_equation():
     """∇²p̄ = −8 v̄ x̄ (v̄ = Pe at ā = 1) inside and p̄ = 0 on r̄ = 1."""
     pe, h = 0.7, 1e-3
     x, y = np.meshgrid(np.linspace(-0.6, 0.6, 7), np.linspace(-0.6, 0.6, 7))
-    p = lambda x, y: sliding.pressure_circular(x, y, pe)
+
+    def p(x, y):
+        return sliding.pressure_circular(x, y, pe)
+
     lap = (p(x + h, y) + p(x - h, y) + p(x, y + h) + p(x, y - h) - 4 * p(x, y)) / h**2
     # p is a cubic, for which the five-point stencil is exact: rounding only, of p (4 ε |p| each,
     # stencil weights summing to 8 in magnitude) and of x ± h (ε |∇p|, |∇p| ≤ 3 pe), over h²
@@ -58,7 +60,7 @@ def test_normalized_pressure_matches_dimensional_equation():
     This is the check behind the erratum on the paper's Fn-form of p (a factor 4). Closed forms
     on both sides (a0 through two square roots, its fourth power cancels): ≤ 40 ε, within 1e-13.
     """
-    Fn, R, e0, E, k = 0.2, PAPER["R"], PAPER["e0"], PAPER["E_tilde"], PAPER["kappa"]
+    Fn, R, e0, k = 0.2, PAPER["R"], PAPER["e0"], PAPER["kappa"]
     sc = static_scales(Fn=Fn, **PAPER)
     a0 = float(sc.a0)
     v = 0.4 * float(sc.v_c)
@@ -99,7 +101,8 @@ def test_friction_stress_force_and_value_at_pe_1():
     # energy balance: σf² e0/E* = G_poro with E* = Ẽ/3
     np.testing.assert_allclose(sigma_f**2 * e0 / (E / 3), sliding.energy_release_poro(Fn, R, pe), rtol=1e-14)
     # Ft = σf π a0² = (√2/3) Fn √Pe, ≈ 0.47 Fn at Pe = 1 (the paper's "≈ 0.5")
-    np.testing.assert_allclose(sigma_f * np.pi * sc.a0**2 / Fn, sliding.friction_ratio_circular(pe), rtol=1e-14)
+    np.testing.assert_allclose(sigma_f * np.pi * sc.a0**2 / Fn, sliding.friction_ratio_circular(pe),
+                               rtol=1e-14)
     assert sliding.friction_ratio_circular(1.0) == pytest.approx(np.sqrt(2) / 3, rel=1e-15)
 
 

@@ -15,8 +15,14 @@ from poroslide.errors import DegradedResultWarning
 from poroslide.fitting import fit_joint
 from poroslide.friction import friction_ratio_error, shear_term
 from poroslide.material import Material
-from poroslide.sliding_fit import (XTOL, IdentificationError, fit_sliding, fit_sliding_joint,
-                                   kappa_consistency, kappa_from_peak)
+from poroslide.sliding_fit import (
+    XTOL,
+    IdentificationError,
+    fit_sliding,
+    fit_sliding_joint,
+    kappa_consistency,
+    kappa_from_peak,
+)
 from poroslide.synthetic import friction_dataset, indentation_dataset
 
 MATERIAL = Material(**paper.MATERIAL)
@@ -197,7 +203,8 @@ def test_extrapolation_is_flagged():
 @pytest.fixture(scope="module")
 def clean():
     """Noise-free friction data at the paper's loads (model radii, friction with α = 0)."""
-    return friction_dataset(MATERIAL, LOADS, VELOCITIES, noise_Ft_rel=0.0, radii="noise", noise_ab_m=0.0, seed=1,
+    return friction_dataset(MATERIAL, LOADS, VELOCITIES, noise_Ft_rel=0.0, radii="noise", noise_ab_m=0.0,
+                            seed=1,
                             rtol=1e-9)
 
 
@@ -276,7 +283,7 @@ def test_noise_free_recovery_joint(clean, friction):
     assert j.success, j.message
     v_c = MATERIAL.scales(LOADS).v_c
     v, a = (np.concatenate([d[i] for d in data]) for i in (1, 2))
-    v_c_of = np.concatenate([np.full(len(d[1]), vc) for d, vc in zip(data, v_c)])
+    v_c_of = np.concatenate([np.full(len(d[1]), vc) for d, vc in zip(data, v_c, strict=True)])
     n_F = int(np.sum(v <= v_c_of)) if friction == "circular" else 0
     p_norm = np.linalg.norm([np.log(j.E_tilde), np.log(j.kappa)])
     def tol(se_rel):
@@ -401,12 +408,13 @@ def test_sliding_table_and_comparison(clean):
     from poroslide.pipeline.derived.sliding import SLIDING_COLUMNS, comparison_table, fit_sliding_table
 
     df = pd.DataFrame(clean)
-    slow = df[(df.load_mN == 50) & (df.v_mm_s * 1e-3 <= float(MATERIAL.scales(0.05).v_c))]  # 50 mN: all below v_c
+    # 50 mN: all below v_c
+    slow = df[(df.load_mN == 50) & (df.v_mm_s * 1e-3 <= float(MATERIAL.scales(0.05).v_c))]
     df = pd.concat([df[df.load_mN != 50], slow])
     t = fit_sliding_table(df, R=MATERIAL.R, e0=MATERIAL.e0)
     assert list(t.columns) == SLIDING_COLUMNS and len(t) == 6
     bad = t[(t.fit == "load") & (t.load_mN == 50)].iloc[0]
-    assert not bad.success and bad.status == -1 and "does not identify v_c" in bad.message
+    assert not bad.success and bad.status == 3 and "does not identify v_c" in bad.message
 
     def kappa_tol(row, loads_mN, params):  # recovery_tol from the table's columns (geometry only)
         g = df[df.load_mN.isin(loads_mN)]
@@ -453,7 +461,8 @@ def test_paper_table_reads_the_peaks_as_vc():
     assert len(t) == 2 * len(paper.LOADS)
     for _, r in t.iterrows():
         assert r.ratio == pytest.approx(r.v_peak_m_s * r.tau_s / (r.a0_m * r.vbar_peak), rel=1e-12)
-        assert r.kappa_indentation_m4_per_N_s == pytest.approx(r.a0_m**2 / (4 * r.tau_s * r.E_tilde_Pa), rel=1e-12)
+        assert r.kappa_indentation_m4_per_N_s == pytest.approx(r.a0_m**2 / (4 * r.tau_s * r.E_tilde_Pa),
+                                                               rel=1e-12)
     model = t[t.vbar_peak != 1.0].vbar_peak
     assert model.nunique() == 1 and 1.5 < model.iloc[0] < 2.0
     # the model's friction peak (α = 0) is where Ft/Fn = √S is largest on the branch: the grid's
@@ -476,8 +485,8 @@ def test_given_standard_errors_weight_the_fit_and_set_its_scale(clean):
     free = fit_sliding(v, a, b, R=MATERIAL.R, e0=MATERIAL.e0, Fn=Fn)
     assert one.radius_se and not free.radius_se
     assert two.v_c == pytest.approx(one.v_c, rel=1e-9) and two.a0 == pytest.approx(one.a0, rel=1e-9)
-    assert two.v_c_se == pytest.approx(2 * one.v_c_se, rel=1e-6) and two.kappa_se == pytest.approx(2 * one.kappa_se,
-                                                                                                    rel=1e-6)
+    assert two.v_c_se == pytest.approx(2 * one.v_c_se, rel=1e-6)
+    assert two.kappa_se == pytest.approx(2 * one.kappa_se, rel=1e-6)
     assert two.chi2_ab == pytest.approx(one.chi2_ab / 4, rel=1e-9)
     # equal SEs: the same estimates as the unweighted fit; its SEs are those scaled by √chi2
     assert one.v_c == pytest.approx(free.v_c, rel=1e-7)
@@ -522,7 +531,8 @@ def test_standard_error_arguments_are_checked(clean):
     with pytest.raises(ValueError, match="ab_corr needs a_se and b_se"):
         fit_sliding(v, a, b, R=MATERIAL.R, e0=MATERIAL.e0, Fn=Fn, ab_corr=np.zeros(len(v)))
     with pytest.raises(ValueError, match=r"ab_corr must lie in \[-1, 1\]"):
-        fit_sliding(v, a, b, R=MATERIAL.R, e0=MATERIAL.e0, Fn=Fn, a_se=se, b_se=se, ab_corr=np.full(len(v), 1.5))
+        fit_sliding(v, a, b, R=MATERIAL.R, e0=MATERIAL.e0, Fn=Fn, a_se=se, b_se=se,
+                    ab_corr=np.full(len(v), 1.5))
     data = [load_data(clean, k, with_friction=False) for k in range(len(LOADS))]
     with pytest.raises(ValueError, match="one \\(a_se, b_se\\) per load"):
         fit_sliding_joint(data, R=MATERIAL.R, e0=MATERIAL.e0, radius_se=[(se, se)])

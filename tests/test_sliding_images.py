@@ -34,7 +34,8 @@ def _kappas(name, seed=20180720):
     loads = np.array(loads_mN, float) * 1e-3
     v = np.geomspace(v_lo, v_hi, 10) * 1e-3
     camera = Camera(pixel=pixel_um * 1e-6)
-    fr = pd.DataFrame(synthetic.friction_dataset(material, loads, v, noise_Ft_rel=0.03, seed=seed, camera=camera,
+    fr = pd.DataFrame(synthetic.friction_dataset(material, loads, v, noise_Ft_rel=0.03, seed=seed,
+                                                 camera=camera,
                                                  near_vc=(3, 2.0)))
     a0_px = [float(material.scales(F).a0) / camera.pixel for F in loads]
     tau_max = max(float(material.scales(F).tau) for F in loads)
@@ -52,7 +53,8 @@ def _kappas(name, seed=20180720):
 
         f = fit_load(*curves[0][1:], R=material.R, e0=material.e0, Fn=loads[0])
         k_ind, k_ind_se = f.kappa, f.kappa_se
-        sl = fit_sliding(fr.v_mm_s * 1e-3, fr.a_um * 1e-6, fr.b_um * 1e-6, R=material.R, e0=material.e0, Fn=loads[0],
+        sl = fit_sliding(fr.v_mm_s * 1e-3, fr.a_um * 1e-6, fr.b_um * 1e-6, R=material.R, e0=material.e0,
+                         Fn=loads[0],
                          a_se=fr.a_se_um * 1e-6, b_se=fr.b_se_um * 1e-6, ab_corr=fr.ab_corr)
         k_sl, k_sl_se, ok = sl.kappa, sl.kappa_se, sl.success
     return material, a0_px, (k_ind, k_ind_se), (k_sl, k_sl_se, ok)

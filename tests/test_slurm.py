@@ -95,7 +95,9 @@ def cluster(slurm, tmp_path_factory):
     cwd = scratch(tmp_path_factory.mktemp("slurm"))
     # the profile's 40 s before each status check suits a shared cluster; this one-node cluster
     # answers at once, so the test polls every 5 s (its MinJobAge, 1 h, is far above 3 × 5 s)
-    log = ok(snakemake(cwd, "--profile", "workflow/profiles/slurm", "--slurm-init-seconds-before-status-checks", "5"))
+    log = ok(snakemake(cwd, "--profile", "workflow/profiles/slurm",
+                       "--slurm-init-seconds-before-status-checks",
+                       "5"))
     return cwd, log
 
 

@@ -26,11 +26,14 @@ def tables():
                             nominal_68=0.6827, coverage_68=[0.70, 0.66], coverage_68_se=[0.033, 0.033],
                             nominal_95=0.9545, coverage_95=[0.95, 0.96], coverage_95_se=[0.015, 0.015],
                             off_68=[False, False], off_95=[False, False]))
-    claims = pd.DataFrame(dict(verdict=["reproduced", "differs", "misprint", "reproduced", "input recovered"]))
-    ratios = pd.DataFrame(dict(vbar=[2.0, 2.0, 5.0], paper_err_abar=[1e-2, 1e-3, 1e-3], speed_ratio=[3.0, 15.0, 40.0]))
+    claims = pd.DataFrame(dict(verdict=["reproduced", "differs", "misprint", "reproduced",
+                                        "input recovered"]))
+    ratios = pd.DataFrame(dict(vbar=[2.0, 2.0, 5.0], paper_err_abar=[1e-2, 1e-3, 1e-3],
+                               speed_ratio=[3.0, 15.0, 40.0]))
     hard = pd.DataFrame(dict(case=list("abcd"), estimated_error=[1e-12, np.nan, 2e-10, np.nan],
                              success=[True, True, False, False],
-                             outcome=["converged", "asymptotic", "error exceeds rtol", "ValueError: pe must be > 0"]))
+                             outcome=["converged", "asymptotic", "error exceeds rtol",
+                                      "ValueError: pe must be > 0"]))
     hard.loc[1, "estimated_error"] = 0.0
     return rec, cov, claims, ratios, hard
 
@@ -39,11 +42,13 @@ def test_summary_states_each_verdict(tables):
     text = summary.report_summary(*tables)
     assert "Ẽ = 43.52 ± 0.43 MPa (true 43.00, error +1.2 %, z = +1.2)" in text
     assert "|z| ≤ 1.9" in text
-    assert "calibrated — no observed coverage" in text and "70 %" not in text and "68 %" in text  # median of 70 and 66
-    assert ("5 quantitative statements checked: 1 are inputs the fits recovered, 2 reproduced, 1 differ, each with its "
-            "reason, 1 are misprints") in text
+    # median of 70 and 66
+    assert "calibrated — no observed coverage" in text and "70 %" not in text and "68 %" in text
+    assert ("5 quantitative statements checked: 1 are inputs the fits recovered, 2 reproduced, 1 differ, "
+            "each with its reason, 1 are misprints") in text
     assert "3.0–40 times faster" in text and "2 velocities" in text
-    assert "4 edge cases: 2 succeed with their estimated error, 1 return success = False with a reason, 1 raise" in text
+    assert ("4 edge cases: 2 succeed with their estimated error, 1 return success = False with a reason, "
+            "1 raise") in text
     assert "every one succeeds with an error estimate or fails with a reason" in text
     assert "$" not in text and "nan" not in text.lower()
 
@@ -77,9 +82,12 @@ def test_data_note_says_synthetic_with_the_truth(tmp_path, monkeypatch):
     (tmp_path / "data_synthetic").mkdir()
     (tmp_path / "data_synthetic" / "truth.json").write_text(json.dumps(dict(
         seed=7, R_m=0.02, e0_m=3e-6, E_tilde_Pa=40e6, kappa_m4_per_N_s=5e-18, friction_radii="noise",
-        loads=[{"load_mN": 50.0}, {"load_mN": 600.0}], noise={"indentation_a_um": 0.5, "friction_Ft_rel": 0.03})))
-    text = datanote.data_note(friction_csv="data_synthetic/friction.csv", grid_csv="results/model/fields_pe30/grid.csv")
-    assert "**synthetic**" in text and "seed 7" in text and "R = 20.0 mm" in text and "loads 50, 600 mN" in text
+        loads=[{"load_mN": 50.0}, {"load_mN": 600.0}], noise={"indentation_a_um": 0.5,
+                                                              "friction_Ft_rel": 0.03})))
+    text = datanote.data_note(friction_csv="data_synthetic/friction.csv",
+                              grid_csv="results/model/fields_pe30/grid.csv")
+    assert "**synthetic**" in text and "seed 7" in text
+    assert "R = 20.0 mm" in text and "loads 50, 600 mN" in text
     assert "model fields (dimensionless): ` results/model/fields_pe30/grid.csv `" in text
     assert "user's files" not in text
 

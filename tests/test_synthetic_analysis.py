@@ -6,13 +6,13 @@ import pytest
 
 import poroslide
 from poroslide import paper, synthetic
-from poroslide.contact.branch import SLOPE_SAFETY
 from poroslide.contact import guide
+from poroslide.contact.branch import SLOPE_SAFETY
 from poroslide.fitting import XTOL
+from poroslide.friction import friction_ratio, friction_ratio_error
 from poroslide.material import Material
 from poroslide.pipeline.derived import analysis
 from poroslide.pipeline.workflow import io
-from poroslide.friction import friction_ratio, friction_ratio_error
 
 MAT = Material(paper.R, paper.E0, paper.E_TILDE, paper.KAPPA)
 LOADS = np.array([0.05, 0.2, 0.6])
@@ -86,7 +86,8 @@ def test_noise_free_pipeline_recovers_truth_and_peclet():
     n_load = ind.groupby("load_mN").size().to_numpy()
     p_load = np.hypot(np.log(per_load["a0_m"]), np.log(per_load["tau_s"])).to_numpy()
     rms, dof = per_load["rms_a_m"].to_numpy(), per_load["dof"].to_numpy()
-    se_tau, se_a0 = ((per_load[se] / per_load[q]).to_numpy() for se, q in (("tau_se_s", "tau_s"), ("a0_se_m", "a0_m")))
+    se_tau, se_a0 = ((per_load[se] / per_load[q]).to_numpy()
+                     for se, q in (("tau_se_s", "tau_s"), ("a0_se_m", "a0_m")))
     tol_tau = recovery_tol(se_tau, rms, n_load, dof, a_max, p_load)
     tol_a0 = recovery_tol(se_a0, rms, n_load, dof, a_max, p_load)
     tau_true = np.array([load["tau_s"] for load in truth["loads"]])
@@ -195,7 +196,7 @@ def test_velocities_near_vc_bracket_each_loads_peak():
     with pytest.raises(ValueError, match="span must be > 1"):
         synthetic.velocities_near_vc(v, vc, n=3, span=1.0)
     d = synthetic.friction_dataset(MAT, LOADS, V, noise_Ft_rel=0.0, radii="noise", seed=0, near_vc=(3, 2.0))
-    for load, vc_load in zip(LOADS, MAT.scales(np.asarray(LOADS)).v_c):
+    for load, vc_load in zip(LOADS, MAT.scales(np.asarray(LOADS)).v_c, strict=True):
         got = d["v_mm_s"][d["load_mN"] == load * 1e3] * 1e-3
         assert np.allclose(np.sort(got[~np.isin(np.round(got, 15), np.round(np.asarray(V), 15))]) / vc_load,
                            [0.5, 1, 2])

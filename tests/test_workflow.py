@@ -69,7 +69,8 @@ def test_every_output_is_a_target_or_read_by_another_job(small_build, other_run)
 
     real, _ = other_run
     runs = [(small_build.path, small_build.command("-n", "--forceall")[3:]),
-            (real, ["-n", "--forceall", "--configfile", "tests/configs/other_setup.yaml", "other_setup_real.yaml"])]
+            (real, ["-n", "--forceall", "--configfile", "tests/configs/other_setup.yaml",
+                    "other_setup_real.yaml"])]
     for folder, args in runs:
         p = subprocess.run(Workflow.SNAKEMAKE + args, cwd=folder, capture_output=True, text=True, timeout=600,
                            env=dict(os.environ, OPENBLAS_NUM_THREADS="1"))
@@ -79,8 +80,10 @@ def test_every_output_is_a_target_or_read_by_another_job(small_build, other_run)
         assert [(j["rule"], o) for j in jobs for o in j["output"] if o not in read] == [], folder
 
 
-@pytest.mark.parametrize("deleted", ["results/figures/figS1_indentation.png", "results/figures/fig02_friction_velocity.pdf",
-                                     "results/figures/fig05_contact_shape.axes.json", "results/report/coverage.png"])
+@pytest.mark.parametrize("deleted", ["results/figures/figS1_indentation.png",
+                                     "results/figures/fig02_friction_velocity.pdf",
+                                     "results/figures/fig05_contact_shape.axes.json",
+                                     "results/report/coverage.png"])
 def test_a_deleted_figure_is_rebuilt(small_build, tmp_path, deleted):
     wf = small_build.copy(tmp_path)
     (wf.path / deleted).unlink()
@@ -116,7 +119,8 @@ def test_recovered_parameters_are_close_to_the_truth(small_build):
     for k in ("E_tilde_Pa", "kappa_m4_per_N_s"):
         se = mat[k.replace("_Pa", "_se_Pa").replace("_m4", "_se_m4")]
         assert abs(mat[k] - truth[k]) < 5 * se, k
-    assert (mat["R_m"], mat["e0_m"]) == (truth["R_m"], truth["e0_m"])  # the set-up, for the rules after the fit
+    # the set-up, for the rules after the fit
+    assert (mat["R_m"], mat["e0_m"]) == (truth["R_m"], truth["e0_m"])
     pe = pd.read_csv(small_build.path / "results/peclet.csv")
     friction = pd.read_csv(small_build.path / "data_synthetic/friction.csv")
     assert set(pe.columns) >= {"Pe", "a_over_a0", "Ft_over_Fn"} and len(pe) == len(friction) > 0
@@ -142,7 +146,8 @@ def test_kill_9_then_restart_completes_with_the_same_outputs(small_build, tmp_pa
 
 
 def test_bad_config_stops_before_any_output(tmp_path, small_config):
-    bad = dict(small_config, material={"R_m": -1.0, "e0_m": 3.1e-6, "E_tilde_Pa": 43e6, "kappa_m4_per_N_s": 5.5e-18})
+    bad = dict(small_config, material={"R_m": -1.0, "e0_m": 3.1e-6, "E_tilde_Pa": 43e6,
+                                       "kappa_m4_per_N_s": 5.5e-18})
     wf = Workflow.scratch(tmp_path, bad)
     p = wf.run("-j2", check=False)
     assert p.returncode != 0
@@ -200,7 +205,8 @@ def test_runs_from_any_directory_with_outputs_in_the_chosen_folder(small_build, 
     mine = tmp_path / "lab" / "mine.yaml"
     (mine.parent / "data").mkdir(parents=True)
     for kind in ("indentation", "friction"):
-        (mine.parent / "data" / f"{kind}.csv").write_bytes((clone.path / f"data_synthetic/{kind}.csv").read_bytes())
+        source = clone.path / f"data_synthetic/{kind}.csv"
+        (mine.parent / "data" / f"{kind}.csv").write_bytes(source.read_bytes())
     cfg = dict(small_config, synthetic=False, material=own_material(small_build),
                inputs={"indentation": "data/indentation.csv", "friction": "data/friction.csv"})
     mine.write_text(__import__("yaml").safe_dump(cfg))

@@ -84,7 +84,8 @@ def test_critical_path_is_the_longest_chain(seed):
     seconds = {k: float(rng.uniform(0, 10)) for k in range(n)}
     path = critical_path(jobs, seconds)
     producer = {f"f{k}": k for k in range(n)}
-    for a, b in zip(path, path[1:]):  # a chain of real dependencies, first to last
+    # a chain of real dependencies, first to last (consecutive pairs: one fewer than the jobs)
+    for a, b in zip(path, path[1:], strict=False):
         assert producer[f"f{a}"] in {producer[f] for f in jobs[b]["input"]}
     assert sum(seconds[k] for k in path) == pytest.approx(_brute_force(jobs, seconds))
 
@@ -92,7 +93,8 @@ def test_critical_path_is_the_longest_chain(seed):
 def test_job_times_reads_benchmarks_and_marks_the_path(tmp_path):
     (tmp_path / "bench").mkdir()
     for name, s in (("make_a", 2.0), ("make_b", 5.0), ("fit", 1.5)):
-        pd.DataFrame(dict(s=[s], max_rss=[100.0])).to_csv(tmp_path / "bench" / f"{name}.tsv", sep="\t", index=False)
+        pd.DataFrame(dict(s=[s], max_rss=[100.0])).to_csv(tmp_path / "bench" / f"{name}.tsv", sep="\t",
+                                                          index=False)
     table = job_times(planned_jobs(DRY_RUN), tmp_path)
     assert table.set_index("job").s.to_dict() == pytest.approx(
         {"make(name=a)": 2.0, "make(name=b)": 5.0, "fit": 1.5, "all": np.nan}, nan_ok=True)

@@ -33,7 +33,7 @@ per node); a slow test rebuilds them and compares.
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import lru_cache
 from importlib import resources
 
@@ -57,7 +57,23 @@ DATA_FILE = "branch_chebyshev.json"
 
 @dataclass(frozen=True)
 class BranchValues:
-    """ā, ζ, the shear term S and their derivatives with respect to u = ln v̄, elementwise."""
+    """ā, ζ, the shear term S and their derivatives with respect to u = ln v̄, elementwise.
+
+    Made by calling a `BranchInterpolant`; every field has the shape of the v̄ given.
+
+    Parameters
+    ----------
+    abar : numpy.ndarray
+        ā = a/a0.
+    zeta : numpy.ndarray
+        ζ = b/a.
+    shear : numpy.ndarray
+        S = 2 J (1 + ζ)² ā³/(3π), (Ft/Fn)² with α ≡ 0.
+    dabar_du, dzeta_du, dshear_du : numpy.ndarray
+        Their derivatives d/d ln v̄.
+    extrapolated : numpy.ndarray of bool
+        True above `VBAR_MAX`, where the series are continued linearly in u.
+    """
 
     abar: np.ndarray
     zeta: np.ndarray
@@ -70,13 +86,27 @@ class BranchValues:
 
 @dataclass(frozen=True, eq=False)
 class BranchInterpolant:
-    """Chebyshev series of w, ln ā and ln S in x = 2u/u_max − 1 (see module docstring)."""
+    """Chebyshev series of w = √(1 − ζ), ln ā and ln S in x = 2u/u_max − 1, u = ln v̄.
+
+    The shipped one is `branch`; `from_dict` reads one, `build` computes one.
+
+    Parameters
+    ----------
+    u_max : float
+        Upper end of the series in u = ln v̄ (`U_MAX`).
+    coef_w, coef_lna, coef_lns : numpy.ndarray
+        Chebyshev coefficients of w, ln ā and ln S.
+    meta : dict
+        degree, rtol and max_node_error of the build.
+    """
 
     u_max: float
     coef_w: np.ndarray
     coef_lna: np.ndarray
     coef_lns: np.ndarray
     meta: dict
+    #: the six series' coefficients as columns (set in __post_init__; not an argument)
+    _C: np.ndarray = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
         # columns: w, ln ā, ln S and their derivatives d/du, as coefficients of T_0 … T_n
@@ -86,7 +116,18 @@ class BranchInterpolant:
         object.__setattr__(self, "_C", np.stack(cols, axis=1))
 
     def __call__(self, vbar) -> BranchValues:
-        """The branch at v̄ (array_like, > 0): values and derivatives d/d ln v̄."""
+        """The branch at v̄: values and derivatives d/d ln v̄.
+
+        Parameters
+        ----------
+        vbar : float or array_like
+            v̄ = v/v_c, > 0 (the disk for v̄ ≤ 1).
+
+        Returns
+        -------
+        BranchValues
+            ā, ζ, S and their derivatives, of the shape of `vbar`.
+        """
         vbar = np.asarray(vbar, dtype=float)
         u = np.log(vbar)
         on = u > 0
@@ -108,12 +149,45 @@ class BranchInterpolant:
 
 
 def nodes(degree: int = DEGREE, u_max: float = U_MAX) -> np.ndarray:
-    """The Chebyshev–Lobatto nodes in u = ln v̄ on [0, u_max], increasing."""
+    """The Chebyshev–Lobatto nodes in u = ln v̄ on [0, u_max], increasing.
+
+    Parameters
+    ----------
+    degree : int, optional
+        Degree of the series (degree + 1 nodes).
+    u_max : float, optional
+        Upper end in u.
+
+    Returns
+    -------
+    numpy.ndarray
+        The nodes.
+    """
     return u_max * (1.0 - np.cos(np.pi * np.arange(degree + 1) / degree)) / 2.0
 
 
 def build(degree: int = DEGREE, u_max: float = U_MAX, rtol: float = NODE_RTOL) -> dict:
-    """Solve the branch at the nodes and return the series as a JSON-ready dict."""
+    """Solve the branch at the nodes and return the series as a JSON-ready dict.
+
+    Parameters
+    ----------
+    degree : int, optional
+        Degree of the series.
+    u_max : float, optional
+        Upper end in u = ln v̄.
+    rtol : float, optional
+        Solver tolerance at the nodes.
+
+    Returns
+    -------
+    dict
+        u_max, degree, rtol, max_node_error, coef_w, coef_lna, coef_lns (`from_dict` reads it).
+
+    Raises
+    ------
+    RuntimeError
+        If a node's contact misses `NODE_ACCEPT`.
+    """
     from .contact import contact_at_velocity
     from .friction import shear_term
 
@@ -134,6 +208,18 @@ def build(degree: int = DEGREE, u_max: float = U_MAX, rtol: float = NODE_RTOL) -
 
 
 def from_dict(d: dict) -> BranchInterpolant:
+    """The interpolant of a dict made by `build` (or read from the package data).
+
+    Parameters
+    ----------
+    d : dict
+        The keys of `build`'s result.
+
+    Returns
+    -------
+    BranchInterpolant
+        The interpolant.
+    """
     meta = {k: d[k] for k in ("degree", "rtol", "max_node_error")}
     return BranchInterpolant(float(d["u_max"]), np.array(d["coef_w"]), np.array(d["coef_lna"]),
                              np.array(d["coef_lns"]), meta)
@@ -141,7 +227,24 @@ def from_dict(d: dict) -> BranchInterpolant:
 
 @lru_cache(maxsize=1)
 def branch() -> BranchInterpolant:
-    """The shipped interpolant (package data)."""
+    """The shipped interpolant of the branch (package data, read once).
+
+    Returns
+    -------
+    BranchInterpolant
+        ā, ζ and S against v̄ on [1, `VBAR_MAX`], to `ERROR_BOUND`.
+
+    See Also
+    --------
+    poroslide.contact.contact_at_velocity : The solver the interpolant stands for.
+    poroslide.sliding_fit.fit_sliding : Its main user.
+
+    Examples
+    --------
+    >>> b = branch()(50.0)
+    >>> print(f"abar = {float(b.abar):.8f}, zeta = {float(b.zeta):.8f}")
+    abar = 0.60017398, zeta = 0.53468301
+    """
     text = resources.files("poroslide").joinpath("data", DATA_FILE).read_text(encoding="utf-8")
     return from_dict(json.loads(text))
 

@@ -46,14 +46,18 @@ sampled times, or whose relative standard error of τ exceeds
 from __future__ import annotations
 
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._lsq import levenberg_marquardt
 from . import _checks
+from . import material as _material_mod
+from . import results as _results
+from ._lsq import levenberg_marquardt
 from .errors import DegradedResultWarning
 from .indentation import depth_fraction, material_constants, static_scales
+from .material import Material
+from .results import Result
 
 #: least_squares tolerances (relative changes of cost, step and gradient).
 FTOL = XTOL = GTOL = 1e-15
@@ -70,51 +74,35 @@ TAU_MARGIN = 3.0
 #: joint fit: a curve's rms under the shared material above this × its own fit's rms fails.
 MAX_JOINT_RMS_RATIO = 3.0
 
-#: What a hydrogel film gives: quantity -> (lowest, highest, unit, the likely mistake outside). A fit
-#: outside fails with status 6 unless ``check_plausible=False`` (the range intended).
-PLAUSIBLE = {
-    "Ẽ": (1e3, 1e9, "Pa", "is Fn in N (100 mN is 0.1) and are R, e0 and a in metres?"),
-    "κ": (1e-23, 1e-11, "m⁴/(N s)", "is t in seconds and are R, e0 and a in metres?"),
-    "δ∞/e0": (1e-4, 1.0, "", "is e0 in metres (3 µm is 3e-6) and is R in metres?"),
-    "a0/R": (1e-4, 0.1, "", "is R in metres (25 mm is 0.025) and is a in metres?"),
-}
+#: What a hydrogel film gives (`poroslide.material.PLAUSIBLE`): a fit outside fails with status 6 unless
+#: ``check_plausible=False`` (the range intended).
+PLAUSIBLE = _material_mod.PLAUSIBLE
 #: joint fit: a curve whose own fit's rms is above this × the median of the other curves' is not one
 #: creep curve (two runs mixed, a load that changed): it is named as the curve to check (status 7).
 MAX_OWN_RMS_RATIO = 3.0
 
-#: status code -> message template (``success`` is True for status 0 only).
-STATUS = {
-    0: "converged: τ inside the sampled times, parameters identified ({optimizer})",
-    1: "the optimizer stopped without converging after {nfev} evaluations ({optimizer})",
-    2: "{where}τ = {tau:.3g} s lies outside the sampled times [{tmin:.3g}, {tmax:.3g}] s: the curve does not "
-       "resolve the creep (flat a(t)?), so τ and Ẽ are not measured",
-    3: "parameters not identified: {what}",
-    4: "{where}δ∞ = a0²/(2R) = {delta:.3g} m is not below the film thickness e0 = {e0:.3g} m: check the units "
-       "of R, e0 and a",
-    5: "the loads do not share one material: at Fn = {Fn!r} N the rms residual under the joint Ẽ, κ is "
-       "{ratio:.3g} × that of the load's own fit (a0 ∝ Fn^(1/4) violated: a load in another unit or a "
-       "mislabelled curve?)",
-    6: "{where}{name} = {value:.3g}{unit} is outside what a hydrogel film gives, [{lo:g}, {hi:g}]: {hint} (if "
-       "this range is intended, fit with check_plausible=False; in the workflow, check_plausibility: false)",
-    7: "the loads do not share one material, and the curve at Fn = {Fn!r} N is not one creep curve: its own fit's "
-       "rms residual is {ratio:.3g} × the median of the other loads' (two runs at one load mixed, or a load "
-       "that changed during the run?)",
-}
+#: status code -> message template (``success`` is True for status 0 only): the table of
+#: `poroslide.results.STATUS` for indentation fits.
+STATUS = _results.STATUS["LoadFit"]
 
 
 class FitError(RuntimeError):
     """A fit did not converge or its result is not usable."""
 
 
-@dataclass(frozen=True)
-class LoadFit:
+@dataclass(frozen=True, eq=False)
+class LoadFit(Result):
     """Fit of one indentation curve; SI units; `*_se` are standard errors.
 
     `success` is True when `status` is 0; `status` and `message` come from `STATUS`
     (see the module docstring); `nfev` and `nit` count residual and Jacobian evaluations
     (one Jacobian per Levenberg–Marquardt iteration); `rms` is the root-mean-square
-    residual in a [m], `dof` = n − p.
+    residual in a [m], `dof` = n − p. `cov` is the covariance matrix of the quantities
+    named in `cov_names` (a0, τ, Ẽ, κ and, when fitted, t0), by the delta method from the
+    fitted log-parameters; singular, since Ẽ and κ follow from a0 and τ.
     """
+
+    kind = "LoadFit"
 
     Fn: float
     tau: float
@@ -131,18 +119,23 @@ class LoadFit:
     kappa_se: float
     rms: float
     dof: int
-    success: bool
     status: int
-    message: str
     nfev: int
     nit: int
+    cov: np.ndarray = field(default_factory=lambda: np.empty((0, 0)), repr=False)
+    cov_names: tuple[str, ...] = ()
+    _message: str = ""
 
 
-@dataclass(frozen=True)
-class JointFit:
+@dataclass(frozen=True, eq=False)
+class JointFit(Result):
     """Ẽ and κ fitted jointly across loads; per-load τ, a0 and t0 derived.
 
-    `success`, `status`, `message`, `nfev`, `nit` as in `LoadFit`."""
+    `success`, `status`, `message`, `nfev`, `nit` as in `LoadFit`. `cov` is the
+    covariance matrix of (Ẽ, κ) (`cov_names`); `per_load` holds each curve's own fit
+    when the fit came through `poroslide.api.fit_indentation`, else is empty."""
+
+    kind = "JointFit"
 
     E_tilde: float
     E_tilde_se: float
@@ -159,11 +152,20 @@ class JointFit:
     rms: float
     rms_per_load: np.ndarray
     dof: int
-    success: bool
     status: int
-    message: str
     nfev: int
     nit: int
+    cov: np.ndarray = field(default_factory=lambda: np.empty((0, 0)), repr=False)
+    cov_names: tuple[str, ...] = ()
+    per_load: tuple[LoadFit, ...] = ()
+    R: float = float("nan")
+    e0: float = float("nan")
+    _message: str = ""
+
+    @property
+    def material(self) -> Material:
+        """The fitted material: the set-up (R, e0) with the joint Ẽ and κ."""
+        return Material(self.R, self.e0, self.E_tilde, self.kappa)
 
 
 def _model(t, a0, tau, t0):
@@ -211,7 +213,8 @@ def _least_squares(fun_jac, p0):
 
 
 def _identification(cov, names):
-    """(3, details) when the log-parameters `names` (first entries of cov) are not identified, else (0, {})."""
+    """(3, details) when the log-parameters `names` (first entries of cov) are not identified,
+    else (0, {})."""
     se = np.sqrt(np.abs(np.diag(cov)))
     for k, name in enumerate(names):
         if not np.isfinite(cov[k, k]) or se[k] > MAX_REL_SE:
@@ -220,7 +223,9 @@ def _identification(cov, names):
         for j in range(i + 1, len(names)):
             r = cov[i, j] / (se[i] * se[j])
             if abs(r) > MAX_CORR:
-                return 3, dict(what=f"correlation of {names[i]} and {names[j]} is {r:.6f} (|r| > {MAX_CORR:g})")
+                return 3, dict(
+                    what=f"correlation of {names[i]} and {names[j]} is {r:.6f} (|r| > {MAX_CORR:g})"
+                )
     return 0, {}
 
 
@@ -228,26 +233,39 @@ def _health(res, checks):
     """(status, message): the optimizer's verdict, then the first of `checks` ((status, details)
     pairs, in order) whose status is not 0."""
     if not res.success:
-        return 1, STATUS[1].format(optimizer=str(res.message), nfev=int(res.nfev))
+        return 1, STATUS[1].format(optimizer=_reason(res), nfev=int(res.nfev))
     for code, details in checks:
         if code:
             return code, STATUS[code].format(**details)
-    return 0, STATUS[0].format(optimizer=str(res.message))
+    return 0, STATUS[0].format(optimizer=_reason(res))
+
+
+def _reason(res) -> str:
+    """What stopped SciPy's least squares, in the project's words (`results.from_least_squares`)."""
+    try:
+        return _results.from_least_squares(int(res.status))[1]
+    except ValueError:
+        return str(res.message)
 
 
 def _tau_checks(tau, t, where=""):
     """(2, details) when τ lies outside the sampled times, else (0, details)."""
     tmin, tmax = float(t.min()), float(t.max())
-    return (2 if not tmin <= tau <= tmax else 0), dict(where=where, tau=tau, tmin=tmin, tmax=tmax)
+    why = ("the curve ends before the creep does (record for longer)" if tau > tmax else
+           "the curve starts after the creep is over (a flat a(t)? record from earlier)")
+    return (2 if not tmin <= tau <= tmax else 0), dict(where=where, tau=tau, tmin=tmin, tmax=tmax, why=why)
 
 
 def _degraded(tau, tau_rel_se, t, where, stacklevel):
     """Warn (at `stacklevel` above the caller) when τ is near an end of the sampled times or poorly known."""
     tmin, tmax = float(t.min()), float(t.max())
     if tau < TAU_MARGIN * tmin or tau * TAU_MARGIN > tmax:
-        warnings.warn(f"{where}τ = {tau:.3g} s is within a factor {TAU_MARGIN:g} of the sampled times' end "
-                      f"[{tmin:.3g}, {tmax:.3g}] s: τ (or a0) rests on the few points there", DegradedResultWarning,
-                      stacklevel=stacklevel + 1)
+        warnings.warn(
+            f"{where}τ = {tau:.3g} s is within a factor {TAU_MARGIN:g} of the sampled times' end "
+            f"[{tmin:.3g}, {tmax:.3g}] s: τ (or a0) rests on the few points there",
+            DegradedResultWarning,
+            stacklevel=stacklevel + 1,
+        )
     elif tau_rel_se > DEGRADED_REL_SE:
         warnings.warn(f"{where}τ has a relative standard error of {tau_rel_se:.3g} (> {DEGRADED_REL_SE:g})",
                       DegradedResultWarning, stacklevel=stacklevel + 1)
@@ -274,12 +292,20 @@ def _material(R, e0, Fn, a0, tau):
 
 
 def _plausible_check(values, where="", check=True):
-    """(6, details) for the first of `values` ({name in `PLAUSIBLE`: value}) outside its range, else (0, {})."""
+    """(6, details) for the first of `values` ({name in `PLAUSIBLE`: value}) outside its range,
+    else (0, {})."""
     for name, x in values.items():
         lo, hi, unit, hint = PLAUSIBLE[name]
         if check and not lo <= x <= hi:
-            return 6, dict(where=where, name=name, value=float(x), unit=f" {unit}" if unit else "", lo=lo, hi=hi,
-                           hint=hint)
+            return 6, dict(
+                where=where,
+                name=name,
+                value=float(x),
+                unit=f" {unit}" if unit else "",
+                lo=lo,
+                hi=hi,
+                hint=hint,
+            )
     return 0, {}
 
 
@@ -346,15 +372,27 @@ def fit_load(t, a, *, R, e0, Fn, fit_offset: bool = False, a0_guess=None, tau_gu
     status, message = _load_health(res, cov, t, tau, delta_inf, e0, _plausible_check(
         {"Ẽ": E, "κ": kappa, "δ∞/e0": delta_inf / e0, "a0/R": a0 / R}, check=check_plausible))
     if status == 0:
-        _degraded(tau, float(se_ln_tau), t, "", stacklevel=2)
+        _degraded(tau, float(se_ln_tau), t, f"at Fn = {Fn!r} N: ", stacklevel=2)
     return LoadFit(
         Fn=Fn, tau=tau, tau_se=tau * se_ln_tau, a0=a0, a0_se=a0 * se_ln_a0,
         delta_inf=delta_inf, delta_inf_se=2 * delta_inf * se_ln_a0,
         t0=t0, t0_se=float(abs(dt0) * np.sqrt(cov[2, 2])) if fit_offset else 0.0,
         E_tilde=E, E_tilde_se=4 * E * se_ln_a0, kappa=kappa, kappa_se=kappa * float(np.sqrt(var_ln_kappa)),
-        rms=float(np.sqrt(np.mean(res.fun**2))), dof=dof, success=status == 0, status=status,
-        message=message, nfev=int(res.nfev), nit=int(res.njev or 0),
+        rms=float(np.sqrt(np.mean(res.fun**2))), dof=dof, status=status, _message=message,
+        nfev=int(res.nfev), nit=int(res.njev or 0), cov=_load_cov(cov, a0, tau, E, kappa, dt0, fit_offset),
+        cov_names=("a0", "tau", "E_tilde", "kappa") + (("t0",) if fit_offset else ()),
     )
+
+
+def _load_cov(cov, a0, tau, E, kappa, dt0, fit_offset):
+    """Covariance of (a0, τ, Ẽ, κ[, t0]) from that of (ln a0, ln τ[, q]): G cov Gᵀ with
+    ln Ẽ = −4 ln a0 + c and ln κ = 6 ln a0 − ln τ + c (delta method)."""
+    n = cov.shape[0]
+    G = np.zeros((4 + (1 if fit_offset else 0), n))
+    G[0, 0], G[1, 1], G[2, 0], G[3, 0], G[3, 1] = a0, tau, -4 * E, 6 * kappa, -kappa
+    if fit_offset:
+        G[4, 2] = dt0
+    return G @ cov @ G.T
 
 
 def _load_health(res, cov, t, tau, delta_inf, e0, plausible=(0, {})):
@@ -397,7 +435,10 @@ def _single_fits(data, R, e0, fit_offset):
     """`fit_load` of each curve, its degraded-result warnings silenced (starting values only)."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DegradedResultWarning)
-        return [fit_load(t, a, R=R, e0=e0, Fn=Fn, fit_offset=fit_offset, check_plausible=False) for Fn, t, a in data]
+        return [
+            fit_load(t, a, R=R, e0=e0, Fn=Fn, fit_offset=fit_offset, check_plausible=False)
+            for Fn, t, a in data
+        ]
 
 
 def _joint_scales(p, R, e0, Fn):
@@ -448,9 +489,11 @@ def _joint_health(res, cov, data, singles, a0, tau, rms_k, R, e0, where, materia
     checks += [_tau_checks(float(tau[k]), t, where[k]) for k, (_, t, _) in enumerate(data)]
     checks.append(_identification(cov[:2, :2], ["Ẽ", "κ"]))
     checks.append(_shared_material_check(singles, rms_k, data, Fn))
-    checks.append(_plausible_check(dict(zip(("Ẽ", "κ"), material)), check=check_plausible))
-    checks += [_plausible_check({"δ∞/e0": float(delta[k]) / e0, "a0/R": float(a0[k]) / R}, where[k], check_plausible)
-               for k in range(m)]
+    checks.append(_plausible_check(dict(zip(("Ẽ", "κ"), material, strict=True)), check=check_plausible))
+    checks += [
+        _plausible_check({"δ∞/e0": float(delta[k]) / e0, "a0/R": float(a0[k]) / R}, where[k], check_plausible)
+        for k in range(m)
+    ]
     return _health(res, checks)
 
 
@@ -500,7 +543,7 @@ def fit_joint(curves, *, R, e0, fit_offset: bool = False, check_plausible: bool 
     k0 = np.exp(np.mean([np.log(f.kappa) for f in singles]))
     m = len(data)
     Fn = np.array([d[0] for d in data])
-    q0 = [np.log(t.min() - f.t0) for f, (_, t, _) in zip(singles, data)] if fit_offset else []
+    q0 = [np.log(t.min() - f.t0) for f, (_, t, _) in zip(singles, data, strict=True)] if fit_offset else []
     p0 = np.concatenate([[np.log(E0), np.log(k0)], q0])
     res = _least_squares(_joint_residuals(data, R, e0, Fn, fit_offset), p0)
     cov, dof = _covariance(res, 2 + (m if fit_offset else 0))
@@ -509,7 +552,8 @@ def fit_joint(curves, *, R, e0, fit_offset: bool = False, check_plausible: bool 
     var_ln_a0 = cov[0, 0] / 16
     var_ln_tau = 2.25 * cov[0, 0] + cov[1, 1] + 3 * cov[0, 1]
     sizes = np.cumsum([0] + [len(t) for _, t, _ in data])
-    rms_k = np.array([np.sqrt(np.mean(res.fun[i:j] ** 2)) for i, j in zip(sizes[:-1], sizes[1:])])
+    bounds = zip(sizes[:-1], sizes[1:], strict=True)
+    rms_k = np.array([np.sqrt(np.mean(res.fun[i:j] ** 2)) for i, j in bounds])
     t0, t0_se = _joint_offsets(res.x, cov, data, fit_offset)
     where = [f"at Fn = {float(F)!r} N: " for F in Fn]
     status, message = _joint_health(res, cov, data, singles, a0, tau, rms_k, R, e0, where, (E, kappa),
@@ -519,10 +563,27 @@ def fit_joint(curves, *, R, e0, fit_offset: bool = False, check_plausible: bool 
         for k, (_, t, _) in enumerate(data):
             _degraded(float(tau[k]), float(rel[k]), t, where[k], stacklevel=2)
     return JointFit(
-        E_tilde=E, E_tilde_se=E * float(np.sqrt(cov[0, 0])), kappa=kappa, kappa_se=kappa * float(np.sqrt(cov[1, 1])),
+        E_tilde=E,
+        E_tilde_se=E * float(np.sqrt(cov[0, 0])),
+        kappa=kappa,
+        kappa_se=kappa * float(np.sqrt(cov[1, 1])),
         corr_E_kappa=float(cov[0, 1] / np.sqrt(cov[0, 0] * cov[1, 1])),
-        Fn=Fn, tau=tau, tau_se=tau * np.sqrt(var_ln_tau), a0=a0, a0_se=a0 * np.sqrt(var_ln_a0),
-        t0=np.asarray(t0, float), t0_se=np.asarray(t0_se, float),
-        rms=float(np.sqrt(np.mean(res.fun**2))), rms_per_load=rms_k, dof=dof, success=status == 0,
-        status=status, message=message, nfev=int(res.nfev), nit=int(res.njev or 0),
+        Fn=Fn,
+        tau=tau,
+        tau_se=tau * np.sqrt(var_ln_tau),
+        a0=a0,
+        a0_se=a0 * np.sqrt(var_ln_a0),
+        t0=np.asarray(t0, float),
+        t0_se=np.asarray(t0_se, float),
+        rms=float(np.sqrt(np.mean(res.fun**2))),
+        rms_per_load=rms_k,
+        dof=dof,
+        status=status,
+        _message=message,
+        nfev=int(res.nfev),
+        nit=int(res.njev or 0),
+        cov=np.diag([E, kappa]) @ cov[:2, :2] @ np.diag([E, kappa]),
+        cov_names=("E_tilde", "kappa"),
+        R=R,
+        e0=e0,
     )

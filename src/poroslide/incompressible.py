@@ -51,9 +51,9 @@ to a/e0 = `FINITE_MAX_A_OVER_E0`, beyond which the thin-layer excess is below 3 
 
 from __future__ import annotations
 
-import numpy as np
-
 from functools import lru_cache
+
+import numpy as np
 
 from . import _checks
 
@@ -70,7 +70,32 @@ VALID_NU = 0.45
 
 
 def shear_modulus(E_tilde, nu):
-    """μ = Ẽ (1 − 2ν) / (2 (1 − ν)) from the oedometric modulus and the drained Poisson ratio."""
+    """The network's shear modulus μ = Ẽ (1 − 2ν) / (2 (1 − ν)).
+
+    Parameters
+    ----------
+    E_tilde : float or array_like
+        Oedometric modulus Ẽ [Pa], > 0.
+    nu : float or array_like
+        Drained Poisson ratio, −1 < ν < 1/2 (the paper: 0.45).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        μ [Pa].
+
+    Raises
+    ------
+    ValueError
+        If Ẽ ≤ 0 or ν is outside (−1, 1/2).
+
+    Examples
+    --------
+    The paper's Ẽ = 43 MPa and ν = 0.45 give μ ≈ 3.9 MPa (not the 1 MPa it prints: erratum 4):
+
+    >>> print(f"{float(shear_modulus(43e6, 0.45)) / 1e6:.2f} MPa")
+    3.91 MPa
+    """
     E = _checks.positive("E_tilde", E_tilde)
     nu = _checks.real_array("nu", nu)
     if ((nu <= -1) | (nu >= 0.5)).any():
@@ -79,16 +104,65 @@ def shear_modulus(E_tilde, nu):
 
 
 def flux_coefficient(e0, mu, interface: str = "slip"):
-    """k in Q = −k ∂p/∂r for a bonded thin incompressible layer of thickness e0 and shear modulus μ."""
+    """The flux coefficient k in Q = −k ∂p/∂r of a bonded thin incompressible layer.
+
+    Parameters
+    ----------
+    e0 : float
+        Layer thickness [m], > 0.
+    mu : float
+        Shear modulus [Pa], > 0.
+    interface : {"slip", "stick"}, optional
+        The condition at the sphere: no shear (k = e0³/(3μ)) or no slip (k = e0³/(12μ)).
+
+    Returns
+    -------
+    float
+        k [m³ Pa⁻¹]: e0³/(3μ) or e0³/(12μ).
+
+    Raises
+    ------
+    ValueError
+        If `interface` is not one of the two, or e0, μ ≤ 0.
+    """
     if interface not in INTERFACES:
         raise ValueError(f"interface must be one of {sorted(INTERFACES)}, got {interface!r}")
     return INTERFACES[interface] * _checks.positive("e0", e0) ** 3 / _checks.positive("mu", mu)
 
 
 def contact_radius(R, e0, mu, Fn, interface: str = "slip"):
-    """Contact radius a [m] of a rigid sphere (radius R) on a thin bonded incompressible layer.
+    """The contact radius of a rigid sphere on a thin bonded incompressible layer.
 
-    a = (96 R k Fn / π)^(1/6) with k from `flux_coefficient`; valid for a ≫ e0.
+    a = (96 R k Fn / π)^(1/6) with k from `flux_coefficient`; valid for a ≫ e0
+    (`thin_layer_error`).
+
+    Parameters
+    ----------
+    R : float
+        Sphere radius [m], > 0.
+    e0 : float
+        Layer thickness [m], > 0.
+    mu : float
+        Shear modulus [Pa], > 0.
+    Fn : float or array_like
+        Normal load [N], > 0.
+    interface : {"slip", "stick"}, optional
+        The condition at the sphere (`flux_coefficient`).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        a [m].
+
+    Raises
+    ------
+    ValueError
+        If an argument is out of range.
+
+    See Also
+    --------
+    bound_ratio : a over the drained contact a0.
+    layer_radius : The same contact on a layer of finite thickness.
 
     Examples
     --------
@@ -102,16 +176,76 @@ def contact_radius(R, e0, mu, Fn, interface: str = "slip"):
 
 
 def pressure(r, a, R, k):
-    """p(r) = (a² − r²)² / (32 R k) inside the contact, 0 outside."""
+    """The pressure p(r) = (a² − r²)² / (32 R k) of the thin-layer contact.
+
+    Parameters
+    ----------
+    r : float or array_like
+        Distance from the contact's centre [m].
+    a : float
+        Contact radius [m] (`contact_radius`).
+    R : float
+        Sphere radius [m].
+    k : float
+        Flux coefficient (`flux_coefficient`).
+
+    Returns
+    -------
+    numpy.ndarray
+        p [Pa] inside the contact (|r| < a), 0 outside; p and ∂p/∂r vanish at r = a.
+    """
     r = _checks.real_array("r", r)
     return np.where(np.abs(r) < a, (a**2 - r**2) ** 2 / (32 * R * k), 0.0)
 
 
 def bound_ratio(R, e0, E_tilde, Fn, *, nu: float = 0.45, interface: str = "slip"):
-    """a/a0: the incompressible thin-layer contact against the drained (oedometric) one.
+    """The paper's lower bound on a/a0: the incompressible thin-layer contact over the drained one.
 
-    a0 = (4 R e0 Fn / (π Ẽ))^(1/4) is the static contact of `indentation.static_scales`;
-    returns (ratio, a) with a the incompressible contact radius [m].
+    a0 = (4 R e0 Fn / (π Ẽ))^(1/4) is the static contact of
+    `poroslide.indentation.static_scales`. The thin-layer limit is high by about 2 e0/a
+    (`thin_layer_error`): use it where `is_valid`, `finite_ratio` elsewhere.
+
+    Parameters
+    ----------
+    R : float
+        Sphere radius [m], > 0.
+    e0 : float
+        Film thickness [m], > 0.
+    E_tilde : float
+        Oedometric modulus Ẽ [Pa], > 0.
+    Fn : float or array_like
+        Normal load(s) [N], > 0.
+    nu : float, optional
+        Drained Poisson ratio (μ from Ẽ by `shear_modulus`).
+    interface : {"slip", "stick"}, optional
+        The condition at the sphere (`flux_coefficient`).
+
+    Returns
+    -------
+    ratio : float or numpy.ndarray
+        a/a0.
+    a : float or numpy.ndarray
+        The incompressible contact radius [m].
+
+    Raises
+    ------
+    ValueError
+        If an argument is out of range.
+
+    See Also
+    --------
+    finite_ratio : The same ratio for a film of finite thickness (the paper's Perriot values).
+
+    Examples
+    --------
+    The paper's set-up at 50, 200 and 600 mN (the paper: 0.60, 0.55, 0.50):
+
+    >>> from poroslide import paper
+    >>> ratio, a = bound_ratio(paper.R, paper.E0, paper.E_TILDE, [0.05, 0.2, 0.6])
+    >>> print(", ".join(f"{x:.3f}" for x in ratio))
+    0.653, 0.582, 0.531
+    >>> print(", ".join(f"{x:.1f}" for x in a / paper.E0))
+    22.0, 27.7, 33.3
     """
     from .indentation import static_scales
 
@@ -121,23 +255,51 @@ def bound_ratio(R, e0, E_tilde, Fn, *, nu: float = 0.45, interface: str = "slip"
 
 
 def is_valid(a, e0):
-    """Whether the thin-layer contact of radius `a` on a film `e0` thick is in the bound's range of
-    validity, a/e0 ≥ `VALID_A_OVER_E0` (measured for ν = `VALID_NU`, slip at the sphere)."""
+    """Whether a thin-layer contact is in the bound's range of validity, a/e0 ≥ `VALID_A_OVER_E0`.
+
+    The range was measured for ν = `VALID_NU`, slip at the sphere.
+
+    Parameters
+    ----------
+    a : float or array_like
+        Thin-layer contact radius [m] (`contact_radius`, `bound_ratio`).
+    e0 : float
+        Film thickness [m], > 0.
+
+    Returns
+    -------
+    bool or numpy.ndarray of bool
+        True where the thin-layer a/a0 is within `TOLERANCE` of the finite layer's.
+    """
     return np.asarray(a, float) / _checks.positive("e0", e0) >= VALID_A_OVER_E0
 
 
 # ---- the finite layer: the measurement of the thin-layer limit's range --------------------------------
 
 def layer_compliance(s, nu):
-    """C(s), s = k e0: surface compliance of an elastic layer bonded to a rigid substrate, loaded by a
-    normal traction with no shear, relative to the half-space: w̃(k) = 2 C(k e0) p̃(k) / (E* k) with
-    E* = 2μ/(1 − ν). With κ = 3 − 4ν,
+    """The surface compliance C(s) − 1 of a bonded elastic layer, relative to the half-space.
+
+    C(s), s = k e0, is the compliance of an elastic layer bonded to a rigid substrate, loaded by a
+    normal traction with no shear, relative to the half-space: w̃(k) = 2 C(k e0) p̃(k) / (E* k)
+    with E* = 2μ/(1 − ν). With κ = 3 − 4ν,
 
         C(s) = (κ sinh 2s − 2s) / (κ cosh 2s + 2s² + (1 + κ²)/2),
 
-    → 1 for s → ∞ (half-space), → s(1 − 2ν)/(2(1 − ν)²) for s → 0 (the oedometric film, w = e0 p/Ẽ)
-    and, at ν = 1/2, → 2s³/3 (the thin incompressible layer, w = −(e0³/3μ) ∇²p). Returned as
-    C − 1, computed without overflow (it is what the kernel needs)."""
+    → 1 for s → ∞ (half-space), → s(1 − 2ν)/(2(1 − ν)²) for s → 0 (the oedometric film,
+    w = e0 p/Ẽ) and, at ν = 1/2, → 2s³/3 (the thin incompressible layer, w = −(e0³/3μ) ∇²p).
+
+    Parameters
+    ----------
+    s : float or array_like
+        Wavenumber times thickness, k e0 ≥ 0.
+    nu : float
+        Poisson ratio of the layer.
+
+    Returns
+    -------
+    numpy.ndarray
+        C − 1, computed without overflow (it is what the kernel of `layer_load` needs).
+    """
     s = np.asarray(s, float)
     k, e = 3 - 4 * nu, np.exp(-2 * s)
     num_minus_den = -k * e - 2 * s - 2 * s**2 - (1 + k**2) / 2  # numerator − denominator
@@ -178,16 +340,38 @@ def _kernel(nu: float):
 
 
 def layer_load(a_over_e0, nu, n: int | None = None) -> float:
-    """ψ = Fn R / (μ a³) of a frictionless rigid sphere on the bonded layer, contact radius a (no adhesion).
+    """The load ψ = Fn R / (μ a³) of a rigid sphere on a bonded layer at contact radius a.
 
-    Perriot & Barthel's method: (I + K) g = δ − t²/R on [0, a], K(t, t') = F(t − t') + F(t + t')
-    (`_kernel`), by Nyström on `n` Gauss–Legendre nodes; δ from g(a) = 0 (the edge without
-    adhesion); Fn = 2E* ∫₀^a g dt. Limits: 16/3 (Hertz, ν = 1/2) for a ≪ e0, π (a/e0)³/32 (thin
-    incompressible layer) or π (Ẽ/μ)(a/e0)/4 (oedometric film) for a ≫ e0. The kernel is about e0 wide:
-    `n` defaults to max(120, 6 a/e0) nodes, a few per e0."""
+    The sphere is frictionless and without adhesion. Perriot & Barthel's method: (I + K) g = δ − t²/R
+    on [0, a], K(t, t') = F(t − t') + F(t + t') (`_kernel`), by Nyström on `n` Gauss–Legendre nodes;
+    δ from g(a) = 0 (the edge without adhesion); Fn = 2E* ∫₀^a g dt. Limits: 16/3 (Hertz, ν = 1/2)
+    for a ≪ e0, π (a/e0)³/32 (thin incompressible layer) or π (Ẽ/μ)(a/e0)/4 (oedometric film) for
+    a ≫ e0.
+
+    Parameters
+    ----------
+    a_over_e0 : float
+        Contact radius over the layer thickness, in (0, X_MAX/2 − 1].
+    nu : float
+        Poisson ratio of the layer (1/2: incompressible).
+    n : int, optional
+        Gauss–Legendre nodes; the kernel is about e0 wide, so the default is max(120, 6 a/e0),
+        a few per e0.
+
+    Returns
+    -------
+    float
+        ψ.
+
+    Raises
+    ------
+    ValueError
+        If a/e0 is outside the kernel's table.
+    """
     a = float(a_over_e0)
     if not 0 < a <= X_MAX / 2 - 1:
-        raise ValueError(f"layer_load: a/e0 must lie in (0, {X_MAX / 2 - 1:g}], the kernel's table; got {a!r}")
+        raise ValueError(f"layer_load: a/e0 must lie in (0, {X_MAX / 2 - 1:g}], the kernel's "
+                         f"table; got {a!r}")
     n = n or max(120, int(6 * a))
     F = _kernel(float(nu))
     x, wx = _gauss(n)
@@ -200,13 +384,35 @@ def layer_load(a_over_e0, nu, n: int | None = None) -> float:
 
 
 def layer_radius(R, e0, mu, Fn, nu) -> float:
-    """Contact radius [m] of a rigid sphere on a bonded layer of finite thickness (`layer_load`): the
-    root of Fn R / (μ a³) = ψ(a/e0), bracketed about the smaller of the thin-layer and the Hertz radius
-    (the layer is stiffer than the half-space, and than the thin incompressible layer)."""
+    """The contact radius of a rigid sphere on a bonded layer of finite thickness.
+
+    The root of Fn R / (μ a³) = ψ(a/e0) (`layer_load`), bracketed about the smaller of the
+    thin-layer and the Hertz radius (the layer is stiffer than the half-space, and than the thin
+    incompressible layer).
+
+    Parameters
+    ----------
+    R : float
+        Sphere radius [m].
+    e0 : float
+        Layer thickness [m].
+    mu : float
+        Shear modulus [Pa].
+    Fn : float
+        Normal load [N].
+    nu : float
+        Poisson ratio of the layer (1/2: incompressible).
+
+    Returns
+    -------
+    float
+        The contact radius [m].
+    """
     from scipy.optimize import brentq
 
     target = float(Fn) * float(R) / float(mu) / float(e0) ** 3  # ψ (a/e0)³
-    thin = (32 * target / np.pi) ** (1 / 6) if nu == 0.5 else (2 * (1 - 2 * nu) / (1 - nu) * target / np.pi) ** 0.25
+    thin = ((32 * target / np.pi) ** (1 / 6) if nu == 0.5
+            else (2 * (1 - 2 * nu) / (1 - nu) * target / np.pi) ** 0.25)
     guess = min(thin, (3 * (1 - nu) * target / 8) ** (1 / 3))  # Hertz: a³ = 3 Fn R / (4 E*)
     f = lambda x: np.log(target / x**3) - np.log(layer_load(x, nu))  # noqa: E731
     lo, hi = 0.6 * guess, 1.25 * guess
@@ -218,16 +424,67 @@ def layer_radius(R, e0, mu, Fn, nu) -> float:
 
 
 def finite_ratio(R, e0, E_tilde, Fn, *, nu: float = 0.45) -> float:
-    """a/a0 with both contacts solved for the finite layer (`layer_radius`): the incompressible one
-    (ν = 1/2) over the drained one (ν, μ from Ẽ by `shear_modulus`). Perriot's ratio, as the paper
-    computes its bound."""
+    """The bound a/a0 with both contacts solved for the finite layer, as the paper computes it.
+
+    The incompressible contact (ν = 1/2) over the drained one (ν, μ from Ẽ by `shear_modulus`),
+    each by `layer_radius`: Perriot's ratio.
+
+    Parameters
+    ----------
+    R : float
+        Sphere radius [m].
+    e0 : float
+        Film thickness [m].
+    E_tilde : float
+        Oedometric modulus Ẽ [Pa].
+    Fn : float
+        Normal load [N].
+    nu : float, optional
+        Drained Poisson ratio.
+
+    Returns
+    -------
+    float
+        a/a0.
+
+    See Also
+    --------
+    bound_ratio : The thin-layer closed form.
+
+    Examples
+    --------
+    The paper's set-up at 50 mN (the paper: 0.60):
+
+    >>> from poroslide import paper
+    >>> print(f"{finite_ratio(paper.R, paper.E0, paper.E_TILDE, 0.05):.3f}")
+    0.600
+    """
     mu = float(shear_modulus(E_tilde, nu))
     return layer_radius(R, e0, mu, Fn, 0.5) / layer_radius(R, e0, mu, Fn, nu)
 
 
 def thin_layer_error(a_over_e0, *, nu: float = 0.45) -> float:
-    """Relative error of the thin-layer a/a0 (`bound_ratio`) against `finite_ratio`, at the thin-layer
-    a/e0 given. Both ratios depend on the set-up through a/e0 alone, so unit R and e0 serve."""
+    """The relative error of the thin-layer a/a0 (`bound_ratio`) against `finite_ratio`.
+
+    Both ratios depend on the set-up through a/e0 alone, so unit R and e0 serve.
+
+    Parameters
+    ----------
+    a_over_e0 : float
+        The thin-layer contact radius over the film thickness.
+    nu : float, optional
+        Drained Poisson ratio.
+
+    Returns
+    -------
+    float
+        bound_ratio/finite_ratio − 1 (≈ 2/(a/e0)).
+
+    Examples
+    --------
+    >>> print(f"{thin_layer_error(19.7):.3f}")
+    0.100
+    """
     mu = float(shear_modulus(1.0, nu))
     Fn = np.pi * mu * float(a_over_e0) ** 6 / 32  # a⁶ = 32 R e0³ Fn/(π μ) with R = e0 = 1
     return float(bound_ratio(1.0, 1.0, 1.0, Fn, nu=nu)[0]) / finite_ratio(1.0, 1.0, 1.0, Fn, nu=nu) - 1

@@ -11,8 +11,8 @@ contact, and the force balance Fn = ∫∫σ dA; the tests integrate that ODE
 independently.
 
 The inversion u(s), s = t/τ, spans s = 1e-12 (u ≈ (3s)^⅓) to s = 1e3, where
-1 − u ≈ 2 e^{−2(s+1)} underflows near s ≈ 354. Three regimes, each free of
-cancellation:
+1 − u ≈ 2 e^{−2(s+1)} leaves the normal floating-point range near s ≈ 354 and is 0
+from s ≈ 372. Three regimes, each free of cancellation:
 
 - u ≤ 1/2: Newton on the series artanh(u) − u = Σ_{k≥1} u^{2k+1}/(2k+1);
 - 1/2 < u, s < 3: Newton on x − tanh x = s with x = artanh u, then
@@ -48,13 +48,21 @@ _STEP_TOL = 4 * np.finfo(float).eps
 class StaticScales:
     """Scales of the static contact at load Fn (SI units; arrays broadcast).
 
-    Attributes
+    Made by `static_scales` (or `poroslide.material.Material.scales`); each field has the
+    shape of the load(s) given.
+
+    Parameters
     ----------
-    delta_inf : equilibrium depth δ∞ [m]
-    a0 : equilibrium contact radius [m]
-    tau : poroelastic time τ = a0²/(4κẼ) [s]
-    v_c : critical velocity 4Ẽκ/a0 [m/s]
-    p0 : pressure scale 2Fn/(π a0²) = Ẽ a0²/(2 R e0) [Pa]
+    delta_inf : numpy.ndarray
+        Equilibrium depth δ∞ = (Fn e0/(π R Ẽ))^½ [m].
+    a0 : numpy.ndarray
+        Equilibrium contact radius a0 = (2 R δ∞)^½ [m].
+    tau : numpy.ndarray
+        Poroelastic time τ = a0²/(4κẼ) [s].
+    v_c : numpy.ndarray
+        Critical velocity v_c = 4Ẽκ/a0 = a0/τ [m/s], where Pe = 1 on the static contact.
+    p0 : numpy.ndarray
+        Pressure scale 2Fn/(π a0²) = Ẽ a0²/(2 R e0) [Pa] of the normalized p̄, σ̄.
     """
 
     delta_inf: np.ndarray
@@ -65,15 +73,49 @@ class StaticScales:
 
 
 def static_scales(R, e0, E_tilde, kappa, Fn) -> StaticScales:
-    """δ∞, a0, τ, v_c and p0 from sphere radius R [m], film thickness e0 [m],
-    oedometric modulus Ẽ [Pa], κ = permeability/viscosity [m⁴ N⁻¹ s⁻¹] and load Fn [N].
+    """The scales of the static contact: δ∞, a0, τ, v_c and p0 (MODEL §1, §2).
+
+    δ∞ = (Fn e0/(π R Ẽ))^½, a0 = (2 R δ∞)^½ = (4 R e0 Fn/(π Ẽ))^¼, τ = a0²/(4κẼ),
+    v_c = 4Ẽκ/a0, p0 = 2Fn/(π a0²). This is the one place the library computes them.
+
+    Parameters
+    ----------
+    R : float or array_like
+        Sphere radius [m], > 0.
+    e0 : float or array_like
+        Swollen film thickness [m], > 0.
+    E_tilde : float or array_like
+        Oedometric modulus Ẽ [Pa], > 0.
+    kappa : float or array_like
+        κ = permeability/viscosity [m⁴ N⁻¹ s⁻¹], > 0.
+    Fn : float or array_like
+        Normal load(s) [N], > 0.
+
+    Returns
+    -------
+    StaticScales
+        δ∞ [m], a0 [m], τ [s], v_c [m/s], p0 [Pa], broadcast over the arguments.
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite and > 0.
+
+    See Also
+    --------
+    material_constants : The inverse: Ẽ and κ from a0 and τ.
+    poroslide.material.Material.scales : The same for a `~poroslide.material.Material`.
 
     Examples
     --------
+    The paper's set-up at 200 mN:
+
     >>> from poroslide import paper
     >>> s = static_scales(paper.R, paper.E0, paper.E_TILDE, paper.KAPPA, 0.2)
-    >>> round(float(s.a0) * 1e6, 1), round(float(s.tau), 2)
-    (147.7, 23.05)
+    >>> print(f"a0 = {float(s.a0) * 1e6:.1f} µm, tau = {float(s.tau):.2f} s")
+    a0 = 147.7 µm, tau = 23.05 s
+    >>> print(f"v_c = {float(s.v_c) * 1e6:.2f} µm/s")
+    v_c = 6.41 µm/s
     """
     R = _checks.positive("R", R)
     e0 = _checks.positive("e0", e0)
@@ -89,17 +131,47 @@ def static_scales(R, e0, E_tilde, kappa, Fn) -> StaticScales:
 
 
 def material_constants(R, e0, Fn, a0, tau):
-    """The inverse of `static_scales`: Ẽ [Pa] and κ [m⁴ N⁻¹ s⁻¹] from a0 [m] and τ [s] at load Fn [N].
+    """The inverse of `static_scales`: Ẽ and κ from the static radius a0 and the time τ at a load.
 
     δ∞ = a0²/(2R), Ẽ = Fn e0/(π R δ∞²), κ = a0²/(4 τ Ẽ) (the same relations, solved the other way).
+
+    Parameters
+    ----------
+    R : float or array_like
+        Sphere radius [m], > 0.
+    e0 : float or array_like
+        Swollen film thickness [m], > 0.
+    Fn : float or array_like
+        Normal load [N], > 0.
+    a0 : float or array_like
+        Equilibrium contact radius [m], > 0.
+    tau : float or array_like
+        Poroelastic time [s], > 0.
+
+    Returns
+    -------
+    E_tilde : float or numpy.ndarray
+        Oedometric modulus Ẽ [Pa].
+    kappa : float or numpy.ndarray
+        κ = permeability/viscosity [m⁴ N⁻¹ s⁻¹].
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite and > 0.
+
+    See Also
+    --------
+    static_scales : The forward relations.
+    poroslide.fitting.fit_load : a0 (through δ∞) and τ fitted to a curve a(t).
 
     Examples
     --------
     >>> from poroslide import paper
     >>> s = static_scales(paper.R, paper.E0, paper.E_TILDE, paper.KAPPA, 0.2)
     >>> E, kappa = material_constants(paper.R, paper.E0, 0.2, s.a0, s.tau)
-    >>> round(float(E) / 1e6, 6), round(float(kappa) * 1e18, 6)
-    (43.0, 5.5)
+    >>> print(f"{float(E) / 1e6:.6f} MPa, {float(kappa) * 1e18:.6f}e-18 m⁴/(N s)")
+    43.000000 MPa, 5.500000e-18 m⁴/(N s)
     """
     R = _checks.positive("R", R)
     e0 = _checks.positive("e0", e0)
@@ -112,7 +184,35 @@ def material_constants(R, e0, Fn, a0, tau):
 
 
 def creep_time(u):
-    """s = t/τ = artanh(u) − u for 0 ≤ u < 1, accurate to a few ulp (series for u ≤ 1/2)."""
+    """The creep law s = t/τ = artanh(u) − u: the time at which u = δ/δ∞ is reached.
+
+    Accurate to a few units in the last place (the series Σ u^(2k+1)/(2k+1) for u ≤ 1/2, where
+    artanh(u) − u would cancel).
+
+    Parameters
+    ----------
+    u : float or array_like
+        Depth fraction δ/δ∞, 0 ≤ u < 1.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        s = t/τ.
+
+    Raises
+    ------
+    ValueError
+        If u is outside [0, 1).
+
+    See Also
+    --------
+    depth_fraction : The inverse, u(s).
+
+    Examples
+    --------
+    >>> print(creep_time([0.1, 0.5, 0.9]))
+    [0.00033535 0.04930614 0.57221949]
+    """
     u = _checks.real_array("u", u)
     if ((u < 0) | (u >= 1)).any():
         bad = u[(u < 0) | (u >= 1)].flat[0]
@@ -192,24 +292,100 @@ def depth_fraction(s):
 
     Parameters
     ----------
-    s : array_like
-        Normalized time t/τ, finite and ≥ 0 (inf gives u = 1).
+    s : float or array_like
+        Normalized time t/τ, ≥ 0 (inf gives u = 1).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        u, of the shape of `s` (a float for a scalar).
+
+    Raises
+    ------
+    ValueError
+        If s is negative or nan.
+
+    See Also
+    --------
+    creep_time : The creep law itself, s(u).
+    depth_deficit : 1 − u without cancellation, for large s.
+    contact_radius : a(t) = a0 √u.
+
+    Examples
+    --------
+    >>> u = depth_fraction([1e-12, 1.0, 10.0])
+    >>> print(", ".join(f"{x:.6f}" for x in u))
+    0.000144, 0.961180, 1.000000
+    >>> print(f"{float(creep_time(u[1])):.12f}")
+    1.000000000000
     """
     s = _checks.nonnegative("s", s, finite=False)
     return _invert(np.atleast_1d(s).astype(float))[0].reshape(s.shape)[()]
 
 
 def depth_deficit(s):
-    """1 − u = 1 − δ/δ∞ at s = t/τ ≥ 0, without cancellation.
+    """The depth deficit 1 − u = 1 − δ/δ∞ at s = t/τ ≥ 0, without cancellation.
 
-    ≈ 2 e^{−2(s+1)} for large s; underflows to 0 near s ≈ 354, never negative.
+    ≈ 2 e^{−2(s+1)} for large s; it leaves the normal floating-point range near s ≈ 354 and is 0
+    from s ≈ 372 on, never negative.
+
+    Parameters
+    ----------
+    s : float or array_like
+        Normalized time t/τ, ≥ 0 (inf gives 0).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        1 − u, of the shape of `s`.
+
+    Raises
+    ------
+    ValueError
+        If s is negative or nan.
+
+    See Also
+    --------
+    depth_fraction : u itself.
+
+    Examples
+    --------
+    >>> print([f"{d:.6e}" for d in depth_deficit([10.0, 100.0])])
+    ['5.578936e-10', '3.745801e-88']
     """
     s = _checks.nonnegative("s", s, finite=False)
     return _invert(np.atleast_1d(s).astype(float))[1].reshape(s.shape)[()]
 
 
 def contact_radius(t, scales: StaticScales, t0: float = 0.0):
-    """a(t) = a0 √u((t − t0)/τ) [m]; 0 before loading (t ≤ t0)."""
+    """The contact radius a(t) = a0 √u((t − t0)/τ) under a constant load; 0 before loading.
+
+    Parameters
+    ----------
+    t : float or array_like
+        Time [s] (any sign).
+    scales : StaticScales
+        The static contact's scales at the load (`static_scales`).
+    t0 : float, optional
+        Loading time [s]: a = 0 for t ≤ t0.
+
+    Returns
+    -------
+    numpy.ndarray
+        a [m], broadcast over `t` and the scales.
+
+    See Also
+    --------
+    depth_fraction : u(t/τ).
+    poroslide.fitting.fit_load : The fit of this curve to data.
+
+    Examples
+    --------
+    >>> from poroslide import paper
+    >>> s = static_scales(**paper.MATERIAL, Fn=0.2)
+    >>> print((contact_radius([0.0, 10.0, 100.0], s) * 1e6).round(2))
+    [  0.   136.95 147.66]
+    """
     t = _checks.real_array("t", t)
     s = np.clip((t - t0) / scales.tau, 0.0, None)
     return scales.a0 * np.sqrt(depth_fraction(s))

@@ -39,7 +39,7 @@ flagged unresolved (b then a bound), unless that grey is given.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 
@@ -63,7 +63,34 @@ FADED_GAP = 5 * COHERENCE
 
 @dataclass(frozen=True)
 class Camera:
-    """Image size, pixel size [m], exposure and noise (defaults: the paper's camera)."""
+    """The camera: image size, pixel size, exposure and noise (defaults: the paper's camera).
+
+    Parameters
+    ----------
+    size : int
+        Image side [px] (square images, 600 as in the paper).
+    pixel : float
+        Pixel side in the contact plane [m].
+    background : float
+        Intensity scale, fraction of full scale.
+    contrast : float
+        Fringe contrast: the far-field grey is background·contrast.
+    photons_full_scale : float
+        Photons at full scale (shot noise).
+    read_noise : float
+        Gaussian read noise [grey levels of 4095].
+
+    See Also
+    --------
+    render : An image of a contact taken with this camera.
+
+    Examples
+    --------
+    >>> cam = Camera(pixel=1e-6)
+    >>> x, y = cam.grid()
+    >>> x.shape, float(x[1, 0] - x[0, 0])
+    ((600, 600), 1e-06)
+    """
 
     size: int = 600
     pixel: float = 2.0e-6
@@ -73,7 +100,14 @@ class Camera:
     read_noise: float = 4.0   # grey levels (of 4095)
 
     def grid(self):
-        """Model coordinates (x along sliding, y across) [m] of the pixel centres."""
+        """The model coordinates of the pixel centres.
+
+        Returns
+        -------
+        x, y : numpy.ndarray
+            x (along the sliding direction, image rows) and y (across it, image columns) [m],
+            each of shape (size, size), 0 at the image centre.
+        """
         c = (np.arange(self.size) - (self.size - 1) / 2) * self.pixel
         x, y = np.meshgrid(c, c, indexing="ij")  # row ↔ x, column ↔ y
         return x, y
@@ -81,7 +115,21 @@ class Camera:
 
 @dataclass(frozen=True)
 class Scene:
-    """A rendered image and the truth it was rendered from (for tests and figures)."""
+    """A rendered image and the truth it was rendered from (for tests and figures).
+
+    Parameters
+    ----------
+    image : numpy.ndarray
+        The 12-bit image, uint16 values 0…4095, rows along the sliding direction.
+    camera : Camera
+        The camera that took it.
+    a : float
+        Front radius of the contact [m].
+    b : float
+        Rear semi-axis ζ a [m].
+    cavity : bool
+        Whether the image shows a cavity.
+    """
 
     image: np.ndarray  # uint16, values 0..4095
     camera: Camera
@@ -99,7 +147,7 @@ def fringe_intensity(h, camera: Camera = Camera()):
 
 def render(contact, *, a0: float, R: float, p0: float, camera: Camera = Camera(), crescent_gap: float = 60e-9,
            cavitation_pressure: float | None = None, seed: int = 0, supersample: int = SUPERSAMPLE) -> Scene:
-    """Render the steady contact `contact` (a ContactResult) at scale a0 [m], sphere R [m].
+    """An image of a steady contact, as the paper's camera sees it (MODEL §5).
 
     Each pixel records the mean intensity over its area (`mean_intensity`): the areas of the
     contact and of the crescent in the pixel are exact (closed forms for a rectangle cut by the
@@ -108,28 +156,100 @@ def render(contact, *, a0: float, R: float, p0: float, camera: Camera = Camera()
 
     Parameters
     ----------
+    contact : poroslide.contact.ContactResult
+        The steady contact (normalized: its ā, ζ and pressure field).
     a0, R, p0 : float
-        Static radius [m], sphere radius [m], pressure scale 2Fn/(π a0²) [Pa].
-    crescent_gap : float
+        Static radius [m], sphere radius [m], pressure scale 2Fn/(π a0²) [Pa] at the load
+        (`poroslide.indentation.static_scales`).
+    camera : Camera, optional
+        The camera.
+    crescent_gap : float, optional
         Water gap in the lost-contact crescent [m].
-    cavitation_pressure : float or None
+    cavitation_pressure : float or None, optional
         Cavitation where p < −cavitation_pressure [Pa]; None: no cavitation.
-    seed : int
+    seed : int, optional
         Camera noise seed.
-    supersample : int
+    supersample : int, optional
         The cavity's area in a pixel that its edge crosses is the fraction of supersample ×
         supersample points of the pixel where p < −cavitation_pressure (the cavity is drawn, not
         measured). 1: pixel centres only.
+
+    Returns
+    -------
+    Scene
+        The image and the radii a, b it was rendered with.
+
+    Raises
+    ------
+    ValueError
+        If a0, R, p0 or `crescent_gap` is not > 0, or `supersample` not an integer ≥ 1.
+
+    See Also
+    --------
+    measure : a and b measured back from the image.
+    intensity : The noise-free image.
+
+    Examples
+    --------
+    The paper's gel at 200 mN, sliding at Pe = 10:
+
+    >>> from poroslide import paper
+    >>> from poroslide.contact import contact_at_peclet
+    >>> from poroslide.material import Material
+    >>> gel = Material(**paper.MATERIAL)
+    >>> s = gel.scales(0.2)
+    >>> c = contact_at_peclet(10.0)
+    >>> scene = render(c, a0=float(s.a0), R=gel.R, p0=float(s.p0), seed=1)
+    >>> scene.image.shape, str(scene.image.dtype), int(scene.image.max()) <= 4095
+    ((600, 600), 'uint16', True)
+    >>> m = measure(scene.image, scene.camera.pixel, gel.R)
+    >>> bool(abs(m.a - scene.a) < 3 * m.a_se), bool(abs(m.b - scene.b) < 3 * m.b_se)
+    (True, True)
+    >>> print(f"zeta = {m.zeta:.2f} (model {c.zeta:.2f})")
+    zeta = 0.70 (model 0.70)
     """
     I, a, b, cavity = intensity(contact, a0=a0, R=R, p0=p0, camera=camera, crescent_gap=crescent_gap,
                                 cavitation_pressure=cavitation_pressure, supersample=supersample)
     return expose(I, a, b, cavity, camera, seed)
 
 
-def intensity(contact, *, a0: float, R: float, p0: float, camera: Camera = Camera(), crescent_gap: float = 60e-9,
-              cavitation_pressure: float | None = None, supersample: int = SUPERSAMPLE):
-    """The noise-free image of `render` (intensity, fraction of full scale, per pixel) and the truth
-    (a, b [m], cavity): `expose` draws the camera's noise on it, e.g. for many noise draws of one scene."""
+def intensity(contact, *, a0: float, R: float, p0: float, camera: Camera = Camera(),
+              crescent_gap: float = 60e-9,
+              cavitation_pressure: float | None = None,
+              supersample: int = SUPERSAMPLE) -> tuple[np.ndarray, float, float, bool]:
+    """The noise-free image of `render` and the truth it is drawn from.
+
+    `expose` draws the camera's noise on it, e.g. for many noise draws of one scene.
+
+    Parameters
+    ----------
+    contact : poroslide.contact.ContactResult
+        The steady contact.
+    a0, R, p0 : float
+        Static radius [m], sphere radius [m], pressure scale [Pa] (as for `render`).
+    camera : Camera, optional
+        The camera (its geometry and greys; its noise is not drawn here).
+    crescent_gap : float, optional
+        Water gap in the lost-contact crescent [m].
+    cavitation_pressure : float or None, optional
+        Cavitation where p < −cavitation_pressure [Pa]; None: no cavitation.
+    supersample : int, optional
+        Points per pixel side where the cavity's edge crosses a pixel.
+
+    Returns
+    -------
+    I : numpy.ndarray
+        Intensity per pixel, fraction of full scale.
+    a, b : float
+        Front radius and rear semi-axis [m].
+    cavity : bool
+        Whether the image shows a cavity.
+
+    Raises
+    ------
+    ValueError
+        As `render`.
+    """
     a0 = _checks.positive_scalar("a0", a0)
     R = _checks.positive_scalar("R", R)
     p0 = _checks.positive_scalar("p0", p0)
@@ -152,14 +272,34 @@ def intensity(contact, *, a0: float, R: float, p0: float, camera: Camera = Camer
 
 
 def expose(I, a: float, b: float, cavity: bool, camera: Camera = Camera(), seed: int = 0) -> Scene:
-    """The `Scene` of the noise-free image I (`intensity`) taken with `camera`'s noise, seed `seed`."""
+    """The `Scene` of a noise-free image taken with the camera's noise.
+
+    Parameters
+    ----------
+    I : numpy.ndarray
+        Noise-free intensity per pixel, fraction of full scale (`intensity`).
+    a, b : float
+        Front radius and rear semi-axis [m] the image was drawn with.
+    cavity : bool
+        Whether the image shows a cavity.
+    camera : Camera, optional
+        The camera whose shot noise, read noise and 12-bit quantization are drawn.
+    seed : int, optional
+        Seed of the noise.
+
+    Returns
+    -------
+    Scene
+        The exposed image and its truth.
+    """
     return Scene(_expose(I, camera, seed), camera, a, b, cavity)
 
 
-def _pixel_centres(camera: Camera):
+def _pixel_centres(camera: Camera) -> tuple[np.ndarray, np.ndarray]:
     """Pixel centres (row ↔ x, column ↔ y) in pixels from the sphere's axis (the image centre)."""
     c = np.arange(camera.size) - (camera.size - 1) / 2
-    return np.meshgrid(c, c, indexing="ij")
+    X, Y = np.meshgrid(c, c, indexing="ij")
+    return X, Y
 
 
 def _fringe(h):
@@ -175,7 +315,7 @@ def _fringe_slope(h):
     return e * (2 * h / COHERENCE**2 * np.cos(k * h) + k * np.sin(k * h))
 
 
-@lru_cache(maxsize=None)
+@cache
 def _gauss(n: int):
     """Gauss-Legendre nodes on [−½, ½] and weights summing to 1."""
     t, w = np.polynomial.legendre.leggauss(n)
@@ -313,7 +453,8 @@ def _expose(I, camera, seed):
     """The 12-bit camera image of intensities I: shot noise, read noise, quantization."""
     rng = np.random.default_rng(seed)
     photons = rng.poisson(np.clip(I, 0, None) * camera.photons_full_scale)
-    grey = photons * (FULL_SCALE / camera.photons_full_scale) + camera.read_noise * rng.standard_normal(I.shape)
+    grey = (photons * (FULL_SCALE / camera.photons_full_scale)
+            + camera.read_noise * rng.standard_normal(I.shape))
     return np.clip(np.rint(grey), 0, FULL_SCALE).astype(np.uint16)
 
 
@@ -335,16 +476,48 @@ def _min_pressure(contact) -> float:
 class Measurement:
     """a, b [m] measured on an image, ζ = b/a, their standard errors, and how the fit went.
 
-    `b_resolved` False: the crescent's width a − b is not determined to `MAX_CRESCENT_SE_PX` (a
-    crescent within one pixel row shows only its grey × width, unless `crescent_grey` is given to
-    `measure`); the image then says only b_min ≤ b ≤ a, and `b`, `b_se` are the middle and the
-    standard deviation of that interval (a uniform distribution on it). `crescent`: a resolved
-    crescent, wider than 3 standard errors; `crescent_width` = a − b as fitted [m];
-    `crescent_grey`: its grey (G_c − D)/S, fitted or given (nan: no crescent to fit it on).
-    `ab_corr`: the correlation of the errors of a and b (both rest on the fitted centre and a).
-    `chi2` is the reduced χ² of the fit (≈ 1 when the image is the model plus its noise; below 1
-    with the camera's rounding and clipping); the standard errors are scaled by √max(1, chi2).
-    `params` and `noise` are the fitted model and its noise model (`measure`'s `start`).
+    Made by `measure`.
+
+    Parameters
+    ----------
+    a : float
+        Front radius, across the sliding direction [m].
+    b : float
+        Rear semi-axis, from the front arc's centre to the rear edge [m]. Unresolved
+        (`b_resolved` False), the middle of the interval [b_min, a] the image allows.
+    zeta : float
+        b/a.
+    a_se, b_se : float
+        Standard errors of a and b [m]; unresolved, `b_se` is the standard deviation of a
+        uniform distribution on [b_min, a].
+    ab_corr : float
+        Correlation of the errors of a and b (both rest on the fitted centre and a).
+    b_resolved : bool
+        False when the crescent's width a − b is not determined to `MAX_CRESCENT_SE_PX` (a
+        crescent within one pixel row shows only its grey × width, unless `crescent_grey` is
+        given to `measure`); the image then says only b_min ≤ b ≤ a.
+    b_min : float
+        Smallest b the image allows [m] (b itself when resolved).
+    crescent : bool
+        A resolved crescent, wider than 3 standard errors.
+    crescent_width : float
+        a − b as fitted [m].
+    crescent_grey : float
+        The crescent's grey (G_c − D)/S, fitted or given (nan: no crescent to fit it on).
+    n_pixels : int
+        Pixels in the fit.
+    chi2 : float
+        Reduced χ² of the fit (≈ 1 when the image is the model plus its noise; below 1 with the
+        camera's rounding and clipping); the standard errors are scaled by √max(1, chi2).
+    converged : bool
+        Whether the Gauss–Newton iteration met its step tolerance.
+    nit : int
+        Iterations.
+    params : tuple
+        The fitted model (centre row, column, a [px], D, S [grey], b [px], g), `measure`'s
+        `start` for a second pass.
+    noise : tuple
+        Its noise model (v0, k): pixel variance v0 + k·S·m.
     """
 
     a: float
@@ -400,7 +573,7 @@ def _half_gap() -> float:
 
 def measure(image, pixel: float, R: float, *, crescent_grey: float | None = None,
             start: Measurement | None = None) -> Measurement:
-    """Measure a and b on a contact image by fitting the image's forward model to it.
+    """The contact radii a and b measured on an image by fitting the image's forward model to it.
 
     The model of a pixel is D + S · `mean_intensity`: a dark contact (D), the free gap's fringes
     (the white-light fringe law, gap (r² − a²)/2R outside the circle of radius a), the
@@ -436,12 +609,36 @@ def measure(image, pixel: float, R: float, *, crescent_grey: float | None = None
         and its windows and noise model are kept (a second pass with `crescent_grey` costs a few
         iterations).
 
+    Returns
+    -------
+    Measurement
+        a, b, ζ with standard errors, and the fit's diagnostics.
+
     Raises
     ------
     ValueError
         When no dark contact stands out of the border's noise, its edges are not found, or the
         forward model does not fit the leading edge (reduced χ² above `MAX_CHI2`; e.g. fringes
         that reach the border, where the far-field grey and the noise are read).
+
+    See Also
+    --------
+    render : Images of the model's contacts (the example there measures one with a crescent).
+    poroslide.sliding_fit.fit_sliding : κ from radii measured this way.
+
+    Examples
+    --------
+    A circular contact (Pe ≤ 1) of radius 100 µm on a 300 × 300 px image: a is measured to a few
+    nm; there is no crescent, so the image bounds b only from below:
+
+    >>> from poroslide.contact import contact_at_peclet
+    >>> camera = Camera(size=300)
+    >>> scene = render(contact_at_peclet(0.5), a0=100e-6, R=10e-3, p0=3e6, camera=camera, seed=3)
+    >>> m = measure(scene.image, camera.pixel, 10e-3)
+    >>> print(f"a = {m.a * 1e6:.2f} µm ± {m.a_se * 1e9:.0f} nm")
+    a = 100.00 µm ± 2 nm
+    >>> m.b_resolved, m.crescent, bool(m.b_min < m.b < m.a)
+    (False, False, True)
     """
     img = _checks.real_array("image", image, ndim=2).astype(float)
     pixel = _checks.positive_scalar("pixel", pixel)
@@ -464,9 +661,8 @@ def measure(image, pixel: float, R: float, *, crescent_grey: float | None = None
         why = (f"the fringes reach the border (gap there {gap * 1e6:.2g} µm, under two coherence lengths, "
                f"{2 * COHERENCE * 1e6:.2g} µm: a larger field of view is needed)" if gap < 2 * COHERENCE else
                "the image is not a contact of this model (or R, pixel are not those of the image)")
-        raise ValueError(f"image: the forward model does not fit the image (reduced χ² {chi2_front:.3g} on the "
-                         f"leading edge, b {b:.3g} px): "
-                         f"{why}")
+        raise ValueError(f"image: the forward model does not fit the image (reduced χ² {chi2_front:.3g} on "
+                         f"the leading edge, b {b:.3g} px): {why}")
     se = np.sqrt(np.maximum(np.diag(cov), 0.0))
     w, w_se = a - b, float(np.sqrt(max(cov[2, 2] + cov[5, 5] - 2 * cov[2, 5], 0.0)))
     if crescent_grey is None and (g < MIN_CRESCENT_GREY or g >= MAX_CRESCENT_GREY or b >= a or at_floor
@@ -489,12 +685,15 @@ def measure(image, pixel: float, R: float, *, crescent_grey: float | None = None
     ab_corr = float(np.clip(ab_cov / (se[2] * b_se), -1.0, 1.0)) if se[2] > 0 and b_se > 0 else 0.0
     grey = float(g) if b < a and crescent_grey is None else (float("nan") if crescent_grey is None
                                                               else float(crescent_grey))
-    return Measurement(a=a * pixel, b=b_px * pixel, zeta=b_px / a, a_se=float(se[2]) * pixel, b_se=b_se * pixel,
+    return Measurement(a=a * pixel, b=b_px * pixel, zeta=b_px / a, a_se=float(se[2]) * pixel,
+                       b_se=b_se * pixel,
                        ab_corr=ab_corr, b_resolved=resolved, b_min=b_min * pixel,
                        crescent=bool(resolved and w > 3 * w_se),
-                       crescent_width=w * pixel, crescent_grey=grey, n_pixels=int(front[0].size + rear[0].size),
+                       crescent_width=w * pixel, crescent_grey=grey,
+                       n_pixels=int(front[0].size + rear[0].size),
                        chi2=chi2, converged=converged, nit=nit, params=tuple(float(x) for x in p),
-                       noise=(rough.var_dark, max(rough.var_far - rough.var_dark, 0.0) / max(rough.G - rough.D, 1.0)))
+                       noise=(rough.var_dark,
+                              max(rough.var_far - rough.var_dark, 0.0) / max(rough.G - rough.D, 1.0)))
 
 
 @dataclass(frozen=True)
@@ -526,8 +725,9 @@ def _rough(img, ring_shift) -> _Rough:
     # the noise from differences of neighbours (rings not yet faded on the border vary slowly)
     var_far = _robust_var(np.concatenate([np.diff(s, axis=1).ravel() for s in strips])) / 2
     if not G - D > 5 * np.sqrt(var_far + 1):
-        raise ValueError(f"image: no dark contact region at the image centre (centre grey {D:.0f}, border grey "
-                         f"{G:.0f} ± {np.sqrt(var_far):.0f}: the contact does not stand out of the noise)")
+        raise ValueError(f"image: no dark contact region at the image centre (centre grey {D:.0f}, "
+                         f"border grey {G:.0f} ± {np.sqrt(var_far):.0f}: the contact does not stand out "
+                         "of the noise)")
     T = D + 0.5 * (G - D)
     step = 0.25
     angles = np.linspace(0, 2 * np.pi, 360, endpoint=False)
@@ -572,7 +772,8 @@ def _fit_windows(shape, rough: _Rough, q):
     h_out = 1.25 * LAMBDA0 / (4 * N_WATER)  # just past the first bright fringe
     r_out = np.sqrt(rough.a**2 + h_out / q) + 1.5
     lo_r, lo_c = max(int(rough.xc - r_out), 0), max(int(rough.yc - r_out), 0)
-    i, j = np.mgrid[lo_r:min(int(rough.xc + r_out) + 2, shape[0]), lo_c:min(int(rough.yc + r_out) + 2, shape[1])]
+    i, j = np.mgrid[lo_r:min(int(rough.xc + r_out) + 2, shape[0]),
+                    lo_c:min(int(rough.yc + r_out) + 2, shape[1])]
     X, Y = i - rough.xc, j - rough.yc
     r = np.hypot(X, Y)
     front = (r > rough.a - 2.5) & (r < r_out) & (X > 0.2 * r)
@@ -623,13 +824,15 @@ def _fit(img, front, rear, rough: _Rough, q, crescent_grey=None, p0=None):
             m[k] = F[0]
             J[k, 0], J[k, 1], J[k, 2] = -S * F[1], -S * F[2], S * F[3]
         if b <= a:
-            # the area and its central differences in (xc, yc, a, b) in one evaluation (one-sided in b at b = a)
+            # the area and its central differences in (xc, yc, a, b) in one evaluation (one-sided in b at b =
+            # a)
             eps = 1e-4
             e = np.zeros((9, 4))
             for k in range(4):
                 e[1 + 2 * k, k], e[2 + 2 * k, k] = eps, -eps
             e[7, 3] = min(eps, a - b)  # b + ε ≤ a
-            A9 = crescent_area(X[rr][None, :] - e[:, :1], Y[rr][None, :] - e[:, 1:2], a + e[:, 2:3], b + e[:, 3:4])
+            A9 = crescent_area(X[rr][None, :] - e[:, :1], Y[rr][None, :] - e[:, 1:2], a + e[:, 2:3],
+                               b + e[:, 3:4])
             A = A9[0]
             m[rr] += g * A
             for col, k in ((0, 0), (1, 1), (2, 2), (5, 3)):
@@ -650,7 +853,8 @@ def _fit(img, front, rear, rough: _Rough, q, crescent_grey=None, p0=None):
     wgt = weights(lin, p[3])
     chi = float(np.sum(wgt * (data - pred) ** 2))
     lam, converged, nit = 1e-3, False, 0
-    for nit in range(1, MAX_ITER + 1):
+    # nit is read after the loop (the iterations taken), not inside it
+    for nit in range(1, MAX_ITER + 1):  # noqa: B007
         A = J.T @ (J * wgt[:, None])
         rhs = J.T @ (wgt * (data - pred))
         fixed = np.diag(A) == 0  # no crescent in the window (b = a), or g given: b and g not fitted
@@ -658,7 +862,8 @@ def _fit(img, front, rear, rough: _Rough, q, crescent_grey=None, p0=None):
         while True:
             step = np.linalg.solve(A + lam * np.diag(np.diag(A)), rhs)
             trial = p + step
-            trial[5] = min(max(trial[5], MIN_ZETA * trial[2]), trial[2])  # ζ∞ a < b ≤ a (a crescent of the model)
+            # ζ∞ a < b ≤ a (a crescent of the model)
+            trial[5] = min(max(trial[5], MIN_ZETA * trial[2]), trial[2])
             trial[6] = min(max(trial[6], 0.0), MAX_CRESCENT_GREY)
             t_pred, t_J, t_lin = evaluate(trial)
             c_new = float(np.sum(wgt * (data - t_pred) ** 2))

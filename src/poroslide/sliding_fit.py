@@ -33,17 +33,19 @@ and friction is not used, the data cannot identify v_c: `IdentificationError`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._lsq import levenberg_marquardt
 from . import _checks
+from ._lsq import levenberg_marquardt
 from .branch_interp import VBAR_MAX, branch
 from .errors import DegradedResultWarning
 from .fitting import FitError
 from .friction import Closure, FrictionClosureError, alpha_zero
 from .indentation import material_constants
+from .material import Material
+from .results import Result, describe, from_least_squares
 
 #: least_squares tolerances (relative changes of cost, step and gradient).
 FTOL = XTOL = GTOL = 1e-14
@@ -62,14 +64,6 @@ MAX_OUTER = 12
 N_GRID = 240
 _LN_F0 = float(np.log(np.sqrt(2.0) / 3.0))
 
-_STATUS = {
-    0: "maximum number of function evaluations reached before convergence",
-    1: "converged: gradient norm below gtol",
-    2: "converged: relative reduction of the cost below ftol",
-    3: "converged: relative step below xtol",
-    4: "converged: cost reduction and step below ftol and xtol",
-    5: "the friction point selection (v <= v_c) or the group variances did not settle",
-}
 
 
 #: Δrss/σ² (one parameter, 3σ) that the contact shape must gain over the static disk to identify v_c.
@@ -80,14 +74,19 @@ class IdentificationError(FitError):
     """The data cannot identify v_c (e.g. every point at v ≤ v_c and friction not used)."""
 
 
-@dataclass(frozen=True)
-class SlidingFit:
+@dataclass(frozen=True, eq=False)
+class SlidingFit(Result):
     """Fit of one load's sliding data; SI units; `*_se` are standard errors.
 
     `n_above`: points at v > v_c (those whose shape carries v_c); `n_friction`:
     friction points used; `rms_ab` [m] and `rms_lnFt` are the residual RMS of
-    the two groups; `vbar_max` the largest v/v_c of the data.
+    the two groups; `vbar_max` the largest v/v_c of the data. `status` 0 is success
+    (`poroslide.results.STATUS["SlidingFit"]`). `cov` is the covariance matrix of the
+    quantities in `cov_names` (v_c, a0, Ẽ, κ; a0's rows are zero when a0 was given), by the
+    delta method from the fitted log-parameters.
     """
+
+    kind = "SlidingFit"
 
     Fn: float
     v_c: float
@@ -111,19 +110,23 @@ class SlidingFit:
     chi2_ab: float
     radius_se: bool
     dof: int
-    success: bool
     status: int
     nfev: int
     nit: int
+    cov: np.ndarray = field(default_factory=lambda: np.empty((0, 0)), repr=False)
+    cov_names: tuple[str, ...] = ()
+    _message: str = ""
 
-    @property
-    def message(self) -> str:
-        return _STATUS[self.status]
 
+@dataclass(frozen=True, eq=False)
+class SlidingJointFit(Result):
+    """Ẽ and κ shared by all loads, fitted to their sliding data; per-load a0, v_c derived.
 
-@dataclass(frozen=True)
-class SlidingJointFit:
-    """Ẽ and κ shared by all loads, fitted to their sliding data; per-load a0, v_c derived."""
+    `cov` is the covariance matrix of (Ẽ, κ) (`cov_names`); `per_load` holds each load's
+    own fit when the fit came through `poroslide.api.fit_sliding`, else is empty;
+    `material` the set-up (R, e0) with the fitted Ẽ and κ."""
+
+    kind = "SlidingJointFit"
 
     E_tilde: float
     E_tilde_se: float
@@ -136,6 +139,7 @@ class SlidingJointFit:
     v_c: np.ndarray
     v_c_se: np.ndarray
     n_above: np.ndarray
+    n_friction: int
     friction: str
     vbar_max: float
     rms_ab: float
@@ -143,14 +147,20 @@ class SlidingJointFit:
     chi2_ab: float
     radius_se: bool
     dof: int
-    success: bool
     status: int
     nfev: int
     nit: int
+    cov: np.ndarray = field(default_factory=lambda: np.empty((0, 0)), repr=False)
+    cov_names: tuple[str, ...] = ()
+    per_load: tuple[SlidingFit, ...] = ()
+    R: float = float("nan")
+    e0: float = float("nan")
+    _message: str = ""
 
     @property
-    def message(self) -> str:
-        return _STATUS[self.status]
+    def material(self) -> Material:
+        """The fitted material: the set-up (R, e0) with the joint Ẽ and κ."""
+        return Material(self.R, self.e0, self.E_tilde, self.kappa)
 
 
 @dataclass(frozen=True)
@@ -241,12 +251,19 @@ def _groups(load: _Load, ln_vc, ln_a0, friction, alpha, select):
     a0 = np.exp(ln_a0)
     A, B = a0 * br.abar, a0 * br.abar * br.zeta
     r_geo = np.concatenate([A - load.a, B - load.b])
-    J_geo = np.stack([np.concatenate([-a0 * br.dabar_du, -a0 * (br.dabar_du * br.zeta + br.abar * br.dzeta_du)]),
-                      np.concatenate([A, B])], axis=1)
+    J_geo = np.stack(
+        [
+            np.concatenate([-a0 * br.dabar_du, -a0 * (br.dabar_du * br.zeta + br.abar * br.dzeta_du)]),
+            np.concatenate([A, B]),
+        ],
+        axis=1,
+    )
     if friction == "none":
         return r_geo, J_geo, np.zeros(0), np.zeros((0, 2)), br
     lnF0 = np.log(load.Fn)
     if friction == "circular":
+        # the circular law's selection of points at v <= v_c; friction data are checked to be given
+        assert select is not None and load.lnFt is not None
         k = select
         r_F = lnF0 + _LN_F0 + 0.5 * np.log(vbar[k]) - load.lnFt[k]
         J_F = np.stack([np.full(k.sum(), -0.5), np.zeros(k.sum())], axis=1)
@@ -255,8 +272,10 @@ def _groups(load: _Load, ln_vc, ln_a0, friction, alpha, select):
         q = br.shear - al
         if (q <= 0).any():
             i = int(np.flatnonzero(q <= 0)[0])
-            raise FrictionClosureError(f"alpha(zeta)={al[i]:.6g} exceeds the shear term {br.shear[i]:.6g} at "
-                                       f"v/v_c={vbar[i]:.6g}: sigma_f^2 would be negative; choose a smaller closure")
+            raise FrictionClosureError(
+                f"alpha(zeta)={al[i]:.6g} exceeds the shear term {br.shear[i]:.6g} at "
+                f"v/v_c={vbar[i]:.6g}: sigma_f^2 would be negative; choose a smaller closure"
+            )
         r_F = lnF0 + 0.5 * np.log(q) - load.lnFt
         J_F = np.stack([-0.5 * (br.dshear_du - dal * br.dzeta_du) / q, np.zeros(len(q))], axis=1)
     return r_geo, J_geo, r_F, J_F, br
@@ -280,14 +299,16 @@ class _Problem:
 
     def select(self, p):
         lv = [self.mapping(p, k)[0] for k in range(len(self.loads))]
-        return [ld.v <= np.exp(l) for ld, l in zip(self.loads, lv)]
+        return [ld.v <= np.exp(lnv) for ld, lnv in zip(self.loads, lv, strict=True)]
 
     def evaluate(self, p, select):
         """Concatenated (r_geo, J_geo, r_F, J_F) in the parameters p."""
         out = [[], [], [], []]
         for k, ld in enumerate(self.loads):
             lv, la, dlv, dla = self.mapping(p, k)
-            r_g, J_g, r_F, J_F, _ = _groups(ld, lv, la, self.friction, self.alpha, select[k] if select else None)
+            r_g, J_g, r_F, J_F, _ = _groups(
+                ld, lv, la, self.friction, self.alpha, select[k] if select else None
+            )
             if self.known:
                 r_g, J_g = ld.whiten(r_g, J_g)
             out[0].append(r_g)
@@ -305,7 +326,8 @@ class _Problem:
         s_F = 0.05
         settled = False
         for _ in range(MAX_OUTER):
-            def fun_jac(q):
+            # this iteration's selection and group scales, bound now (the closure is used within it)
+            def fun_jac(q, sel=sel, s_g=s_g, s_F=s_F):
                 r_g, J_g, r_F, J_F = self.evaluate(q, sel)
                 return np.concatenate([r_g / s_g, r_F / s_F]), np.concatenate([J_g / s_g, J_F / s_F])
 
@@ -320,7 +342,7 @@ class _Problem:
             new_F = np.sqrt(float(r_F @ r_F) / max(n_F - n_par * n_F / n, 1e-12)) if n_F and dof > 0 else s_F
             new_g, new_F = (1.0 if self.known else max(new_g, 1e-300)), max(new_F, 1e-300)
             new_sel = self.select(p) if self.friction == "circular" else None
-            same_sel = sel is None or all(np.array_equal(x, y) for x, y in zip(sel, new_sel))
+            same_sel = sel is None or all(np.array_equal(x, y) for x, y in zip(sel, new_sel, strict=True))
             stable = abs(new_g / s_g - 1) < 1e-3 and (n_F == 0 or abs(new_F / s_F - 1) < 1e-3)
             s_g, s_F, sel = new_g, new_F, new_sel
             if same_sel and (stable or n_F == 0):
@@ -336,21 +358,31 @@ class _Problem:
             cov = np.linalg.inv(J.T @ J) if dof > 0 else np.full((n_par, n_par), np.nan)
         except np.linalg.LinAlgError:
             cov = np.full((n_par, n_par), np.nan)
-        status = int(res.status) if settled else 5
-        if status < 0:
-            status = 0
+        # SciPy's codes stay here: 1–4 converged → 0, 0 evaluation limit → 1; not settled → 2
+        status, reason = from_least_squares(max(int(res.status), 0)) if settled else (2, "")
         if self.known:
             cut = np.cumsum([2 * len(ld.v) for ld in self.loads])[:-1]
-            raw = np.concatenate([ld.unwhiten(u) for ld, u in zip(self.loads, np.split(r_g, cut))])
+            parts = zip(self.loads, np.split(r_g, cut), strict=True)
+            raw = np.concatenate([ld.unwhiten(u) for ld, u in parts])
         else:
             raw = r_g
         # the geometry group's reduced χ²: against the given SEs, or 1 by construction with a fitted variance
         n_g = len(r_g)
         chi2_ab = float(r_g @ r_g) / max(n_g - n_par * n_g / max(len(r_g) + len(r_F), 1), 1e-12) / s_g**2
-        return dict(p=p, cov=cov, dof=dof, status=status, success=1 <= status <= 4, nfev=nfev, nit=nit,
-                    chi2_ab=chi2_ab, radius_se=self.known,
-                    rms_ab=float(np.sqrt(np.mean(raw**2))), rms_lnFt=float(np.sqrt(np.mean(r_F**2))) if len(r_F) else
-                    float("nan"), n_friction=len(r_F))
+        return dict(
+            p=p,
+            cov=cov,
+            dof=dof,
+            status=status,
+            reason=reason,
+            nfev=nfev,
+            nit=nit,
+            chi2_ab=chi2_ab,
+            radius_se=self.known,
+            rms_ab=float(np.sqrt(np.mean(raw**2))),
+            rms_lnFt=float(np.sqrt(np.mean(r_F**2))) if len(r_F) else float("nan"),
+            n_friction=len(r_F),
+        )
 
 
 def _grid_start(load: _Load, a0, friction):
@@ -378,9 +410,11 @@ def _grid_start(load: _Load, a0, friction):
     if flat:
         if friction == "none":
             raise IdentificationError(
-                f"Fn={load.Fn:.6g} N: the contact shape does not identify v_c: the best fit puts every point at "
-                f"v <= v_c (max v = {vmax:.6g} m/s), or improves on the static disk by less than the noise "
-                f"(Δrss/σ² ≤ {IDENTIFY_CHI2:g}); add faster velocities or use friction='circular'")
+                f"Fn={load.Fn:.6g} N: the contact shape does not identify v_c: the best fit puts every point "
+                f"at v <= v_c (max v = {vmax:.6g} m/s), or improves on the static disk by less than the "
+                "noise "
+                f"(Δrss/σ² ≤ {IDENTIFY_CHI2:g}); add faster velocities or use friction='circular'"
+            )
         # friction carries v_c: Ft/Fn = (√2/3) √(v/v_c) at v ≤ v_c
         lnvc = float(np.mean(np.log(load.v) + 2 * (np.log(load.Fn) + _LN_F0 - load.lnFt)))
         a0g = float(np.median(load.a)) if a0 is None else a0
@@ -392,10 +426,15 @@ def _warn_degraded(vbar_max, n_above, rel_se, friction, where, stacklevel=3):
     import warnings
 
     if vbar_max > VBAR_MAX:
-        warnings.warn(f"{where}: v/v_c reaches {vbar_max:.3g} > {VBAR_MAX:g}: the branch is extrapolated there",
-                      DegradedResultWarning, stacklevel=stacklevel)
+        warnings.warn(
+            f"{where}: v/v_c reaches {vbar_max:.3g} > {VBAR_MAX:g}: the branch is extrapolated there",
+            DegradedResultWarning,
+            stacklevel=stacklevel,
+        )
     if friction == "none" and np.min(n_above) == 1:
-        warnings.warn(f"{where}: v_c rests on a single point above v_c", DegradedResultWarning, stacklevel=stacklevel)
+        warnings.warn(
+            f"{where}: v_c rests on a single point above v_c", DegradedResultWarning, stacklevel=stacklevel
+        )
     if not rel_se <= 0.5:
         warnings.warn(f"{where}: v_c is barely identified (relative standard error {rel_se:.3g})",
                       DegradedResultWarning, stacklevel=stacklevel)
@@ -409,9 +448,17 @@ def _check_setup(friction, alpha, R, e0):
 
 def _solver_summary(out):
     """The fields of a fit result that report the weighted least-squares solve `out`."""
-    return dict(rms_ab=out["rms_ab"], rms_lnFt=out["rms_lnFt"], chi2_ab=out["chi2_ab"], radius_se=out["radius_se"],
-                dof=out["dof"], success=out["success"],
-                status=out["status"], nfev=out["nfev"], nit=out["nit"])
+    return dict(
+        rms_ab=out["rms_ab"],
+        rms_lnFt=out["rms_lnFt"],
+        chi2_ab=out["chi2_ab"],
+        radius_se=out["radius_se"],
+        dof=out["dof"],
+        status=out["status"],
+        nfev=out["nfev"],
+        nit=out["nit"],
+        _message=describe("SlidingFit", out["status"], optimizer=out["reason"]),
+    )
 
 
 def _load_mapping(a0):
@@ -476,8 +523,10 @@ def fit_sliding(v, a, b, *, R, e0, Fn, Ft=None, a0=None, friction: str = "none",
     a0_hat = float(a0 if a0_fixed else np.exp(out["p"][1]))
     n_above = int(np.sum(load.v > v_c))
     if n_above == 0 and friction == "none":
-        raise IdentificationError(f"Fn={load.Fn:.6g} N: no point lies above the fitted v_c = {v_c:.6g} m/s; the contact "
-                                  "shape does not identify v_c (use friction='circular' or faster velocities)")
+        raise IdentificationError(
+            f"Fn={load.Fn:.6g} N: no point lies above the fitted v_c = {v_c:.6g} m/s; the contact "
+            "shape does not identify v_c (use friction='circular' or faster velocities)"
+        )
     return _sliding_result(load, out, v_c, a0_hat, a0_fixed, n_above, R, e0, friction)
 
 
@@ -494,12 +543,34 @@ def _sliding_result(load, out, v_c, a0_hat, a0_fixed, n_above, R, e0, friction):
     _warn_degraded(vbar_max, n_above, float(np.sqrt(V_vv)), friction, f"fit_sliding at Fn={load.Fn:.6g} N",
                    stacklevel=4)
     return SlidingFit(
-        Fn=load.Fn, v_c=v_c, v_c_se=v_c * float(np.sqrt(V_vv)), a0=a0_hat, a0_se=a0_hat * float(np.sqrt(V_aa)),
-        a0_fixed=a0_fixed, corr_vc_a0=float(V_va / np.sqrt(V_vv * V_aa)) if V_aa > 0 else 0.0,
-        tau=a0_hat / v_c, E_tilde=float(E), E_tilde_se=float(E) * 4 * float(np.sqrt(V_aa)), kappa=float(kappa),
-        kappa_se=float(kappa) * se_lnk, friction=friction, n_points=len(load.v), n_above=n_above,
-        n_friction=out["n_friction"], vbar_max=vbar_max, **_solver_summary(out),
+        Fn=load.Fn,
+        v_c=v_c,
+        v_c_se=v_c * float(np.sqrt(V_vv)),
+        a0=a0_hat,
+        a0_se=a0_hat * float(np.sqrt(V_aa)),
+        a0_fixed=a0_fixed,
+        corr_vc_a0=float(V_va / np.sqrt(V_vv * V_aa)) if V_aa > 0 else 0.0,
+        tau=a0_hat / v_c,
+        E_tilde=float(E),
+        E_tilde_se=float(E) * 4 * float(np.sqrt(V_aa)),
+        kappa=float(kappa),
+        kappa_se=float(kappa) * se_lnk,
+        friction=friction,
+        n_points=len(load.v),
+        n_above=n_above,
+        n_friction=out["n_friction"],
+        vbar_max=vbar_max,
+        **_solver_summary(out),
+        cov=_sliding_cov(cov, v_c, a0_hat, float(E), float(kappa), a0_fixed),
+        cov_names=("v_c", "a0", "E_tilde", "kappa"),
     )
+
+
+def _sliding_cov(cov, v_c, a0, E, kappa, a0_fixed):
+    """Covariance of (v_c, a0, Ẽ, κ) from that of (ln v_c[, ln a0]): G cov Gᵀ with ln Ẽ = −4 ln a0 + c
+    and ln κ = ln v_c + 5 ln a0 + c (delta method)."""
+    G = np.array([[v_c, 0.0], [0.0, a0], [0.0, -4 * E], [kappa, 5 * kappa]])
+    return G[:, :1] @ cov[:1, :1] @ G[:, :1].T if a0_fixed else G @ cov[:2, :2] @ G.T
 
 
 def _check_loads(data, friction, radius_se=None):
@@ -507,7 +578,9 @@ def _check_loads(data, friction, radius_se=None):
     if len(data) == 0:
         raise ValueError("data must hold at least one load, got none")
     if radius_se is not None and len(radius_se) != len(data):
-        raise ValueError(f"radius_se must have one (a_se, b_se) per load of data ({len(data)}), got {len(radius_se)}")
+        raise ValueError(
+            f"radius_se must have one (a_se, b_se) per load of data ({len(data)}), got {len(radius_se)}"
+        )
     loads = []
     for k, row in enumerate(data):
         if len(row) not in (4, 5):
@@ -515,7 +588,9 @@ def _check_loads(data, friction, radius_se=None):
         Fn, v, a, b, *rest = row
         se = (None, None) if radius_se is None else radius_se[k]
         if len(se) not in (2, 3):
-            raise ValueError(f"radius_se[{k}] must be (a_se, b_se) or (a_se, b_se, ab_corr), got {len(se)} items")
+            raise ValueError(
+                f"radius_se[{k}] must be (a_se, b_se) or (a_se, b_se, ab_corr), got {len(se)} items"
+            )
         loads.append(_check_load(f"data[{k}]", Fn, v, a, b, rest[0] if rest else None, friction, *se))
     Fns = np.array([ld.Fn for ld in loads])
     if len(set(Fns)) != len(Fns):
@@ -580,18 +655,37 @@ def fit_sliding_joint(data, *, R, e0, friction: str = "none", alpha: Closure = a
     lv = np.array([mapping(p, k)[0] for k in range(len(loads))])
     a0 = np.exp(c_a0 - 0.25 * p[0])
     v_c = np.exp(lv)
-    n_above = np.array([int(np.sum(ld.v > vc)) for ld, vc in zip(loads, v_c)])
+    n_above = np.array([int(np.sum(ld.v > vc)) for ld, vc in zip(loads, v_c, strict=True)])
     if n_above.sum() == 0 and friction == "none":
-        raise IdentificationError("no point of any load lies above its fitted v_c: the contact shape does not "
-                                  "identify kappa (use friction='circular' or faster velocities)")
+        raise IdentificationError(
+            "no point of any load lies above its fitted v_c: the contact shape does not "
+            "identify kappa (use friction='circular' or faster velocities)"
+        )
     se_lnvc = np.sqrt(25 / 16 * cov[0, 0] + cov[1, 1] + 2.5 * cov[0, 1])
-    vbar_max = float(max(ld.v.max() / vc for ld, vc in zip(loads, v_c)))
-    _warn_degraded(vbar_max, np.array([n_above.sum()]), float(np.sqrt(cov[1, 1])), friction, "fit_sliding_joint")
+    vbar_max = float(max(ld.v.max() / vc for ld, vc in zip(loads, v_c, strict=True)))
+    _warn_degraded(
+        vbar_max, np.array([n_above.sum()]), float(np.sqrt(cov[1, 1])), friction, "fit_sliding_joint"
+    )
     return SlidingJointFit(
-        E_tilde=E, E_tilde_se=E * float(np.sqrt(cov[0, 0])), kappa=kappa, kappa_se=kappa * float(np.sqrt(cov[1, 1])),
-        corr_E_kappa=float(cov[0, 1] / np.sqrt(cov[0, 0] * cov[1, 1])), Fn=Fns, a0=a0,
-        a0_se=a0 * np.sqrt(cov[0, 0] / 16), v_c=v_c, v_c_se=v_c * se_lnvc, n_above=n_above, friction=friction,
-        vbar_max=vbar_max, **_solver_summary(out),
+        E_tilde=E,
+        E_tilde_se=E * float(np.sqrt(cov[0, 0])),
+        kappa=kappa,
+        kappa_se=kappa * float(np.sqrt(cov[1, 1])),
+        corr_E_kappa=float(cov[0, 1] / np.sqrt(cov[0, 0] * cov[1, 1])),
+        Fn=Fns,
+        a0=a0,
+        a0_se=a0 * np.sqrt(cov[0, 0] / 16),
+        v_c=v_c,
+        v_c_se=v_c * se_lnvc,
+        n_friction=out["n_friction"],
+        n_above=n_above,
+        friction=friction,
+        vbar_max=vbar_max,
+        **_solver_summary(out),
+        cov=np.diag([E, kappa]) @ cov[:2, :2] @ np.diag([E, kappa]),
+        cov_names=("E_tilde", "kappa"),
+        R=R,
+        e0=e0,
     )
 
 

@@ -36,7 +36,48 @@ Columns = dict
 
 def indentation_dataset(material: Material, loads_N, times_s, *, noise_a_m: float, seed: int,
                         loading_offset_s: float = 0.0) -> Columns:
-    """Rows (load_mN, t_s, a_um): a(t) at every load and time, plus N(0, noise²) on a."""
+    """A synthetic indentation dataset: a(t) at every load and time, plus Gaussian noise on a.
+
+    Parameters
+    ----------
+    material : poroslide.material.Material
+        The set-up and gel the data are drawn from.
+    loads_N : array_like
+        Normal loads [N], > 0.
+    times_s : array_like
+        Times since loading [s], > 0, the same at every load.
+    noise_a_m : float
+        Standard deviation of the noise on a [m], ≥ 0.
+    seed : int
+        Seed of the dataset's own stream, ``numpy.random.default_rng([seed, 1])``.
+    loading_offset_s : float, optional
+        Loading time t0 [s]: a = 0 up to t0 (`poroslide.indentation.contact_radius`).
+
+    Returns
+    -------
+    dict
+        Columns load_mN, t_s, a_um (1-D arrays of one length, load by load): the schema of the
+        workflow's ``indentation.csv``.
+
+    Raises
+    ------
+    ValueError
+        If an argument is out of range.
+
+    See Also
+    --------
+    friction_dataset : The friction data of the same gel.
+    poroslide.fitting.fit_joint : Ẽ and κ fitted back from such data.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from poroslide.material import Material
+    >>> gel = Material(R=10e-3, e0=5e-6, E_tilde=20e6, kappa=2e-18)
+    >>> data = indentation_dataset(gel, [0.1, 0.3], np.geomspace(0.1, 300, 20), noise_a_m=0.3e-6, seed=7)
+    >>> sorted(data), len(data["a_um"])
+    (['a_um', 'load_mN', 't_s'], 40)
+    """
     loads = _checks.positive("loads_N", loads_N, ndim=1)
     t = _checks.positive("times_s", times_s, ndim=1)
     noise = float(_checks.nonnegative("noise_a_m", noise_a_m, ndim=0))
@@ -58,11 +99,38 @@ def _contact(vbar: float, rtol: float):
 
 
 def velocities_near_vc(velocities_m_s, v_c: float, *, n: int = 0, span: float = 3.0) -> np.ndarray:
-    """One load's velocities: `velocities_m_s` and `n` more log-spaced over [v_c/span, v_c·span]
-    (sorted; a velocity within 1e-9 relative of another is kept once).
+    """One load's velocities: the given ones and `n` more log-spaced about the critical velocity.
 
     With n odd the middle one is v_c itself; n = 5, span = 3 gives v/v_c = 1/3, 1/√3, 1, √3, 3,
-    which brackets the friction peak of this project's model (v/v_c ≈ 1.73, MODEL §4)."""
+    which brackets the friction peak of this project's model (v/v_c ≈ 1.73, MODEL §4).
+
+    Parameters
+    ----------
+    velocities_m_s : array_like
+        The velocities asked for at every load [m/s], > 0.
+    v_c : float
+        This load's critical velocity 4Ẽκ/a0 [m/s].
+    n : int, optional
+        Velocities added, log-spaced over [v_c/span, v_c·span] (1: v_c alone).
+    span : float, optional
+        Ratio > 1 of the added range's ends to v_c.
+
+    Returns
+    -------
+    numpy.ndarray
+        The velocities [m/s], sorted; a velocity within 1e-9 relative of another is kept once.
+
+    Raises
+    ------
+    ValueError
+        If n is not an integer ≥ 0 or span ≤ 1.
+
+    Examples
+    --------
+    >>> v = velocities_near_vc([1e-6], 5e-6, n=5, span=3.0)
+    >>> print(", ".join(f"{x:.4f}" for x in v / 5e-6))
+    0.2000, 0.3333, 0.5774, 1.0000, 1.7321, 3.0000
+    """
     v = _checks.positive("velocities_m_s", velocities_m_s, ndim=1)
     if not (isinstance(n, (int, np.integer)) and n >= 0):
         raise ValueError(f"n must be an integer >= 0, got {n!r}")
@@ -81,19 +149,74 @@ def near_vc_setting(friction_config: dict) -> tuple[int, float]:
     return int(near["n"]), float(near["span"])
 
 
-def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_rel: float, noise_ab_m: float = 0.0,
+def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_rel: float,
+                     noise_ab_m: float = 0.0,
                      seed: int, alpha: Closure = alpha_zero, rtol: float = 1e-10, radii: str = "scenes",
                      camera: Camera = Camera(), near_vc: tuple[int, float] = (0, 3.0),
                      images: dict | None = None) -> Columns:
-    """Rows (load_mN, v_mm_s, Ft_mN, a_um, b_um) from the steady contact at each load and velocity.
+    """A synthetic friction dataset: Ft, a and b from the steady contact at each load and velocity.
 
-    `radii`: "scenes" (measured on rendered images, `scenes.measure`, with their standard errors and
-    correlation in a_se_um, b_se_um, ab_corr; `noise_ab_m` unused) or "noise" (model radii plus
-    N(0, noise_ab_m²)). `near_vc` = (n, span): each load also gets n velocities log-spaced over
-    [v_c/span, v_c·span] around its own v_c (`velocities_near_vc`), so that its friction peak is
-    sampled. `images`: a dict kept across calls (same material, loads,
-    velocities and camera geometry) that holds each scene's noise-free image, so that replicate
-    datasets draw only the camera noise (`scenes.expose`) and their measurement.
+    Ft = Fn · Ft/Fn(contact, α) with log-normal relative noise; the radii measured on rendered
+    images, or the model's plus Gaussian noise.
+
+    Parameters
+    ----------
+    material : poroslide.material.Material
+        The set-up and gel.
+    loads_N : array_like
+        Normal loads [N], > 0.
+    velocities_m_s : array_like
+        Sliding velocities [m/s], > 0, at every load.
+    noise_Ft_rel : float
+        Relative (log-normal) noise on Ft, ≥ 0.
+    noise_ab_m : float, optional
+        Standard deviation of the noise on a and b [m] with ``radii="noise"``.
+    seed : int
+        Seed of the dataset's own stream, ``numpy.random.default_rng([seed, 2])``.
+    alpha : callable, optional
+        The friction closure α(ζ) (`poroslide.friction.friction_ratio`).
+    rtol : float, optional
+        Relative tolerance of the contact solves.
+    radii : {"scenes", "noise"}, optional
+        "scenes": a and b measured on rendered images (`poroslide.scenes.measure`), with their
+        standard errors and correlation in the columns a_se_um, b_se_um, ab_corr (`noise_ab_m`
+        unused); "noise": model radii plus N(0, noise_ab_m²).
+    camera : poroslide.scenes.Camera, optional
+        The camera of ``radii="scenes"``.
+    near_vc : tuple of (int, float), optional
+        (n, span): each load also gets n velocities log-spaced over [v_c/span, v_c·span] around
+        its own v_c (`velocities_near_vc`), so that its friction peak is sampled.
+    images : dict, optional
+        Kept across calls (same material, loads, velocities and camera geometry), it holds each
+        scene's noise-free image, so that replicate datasets draw only the camera noise
+        (`poroslide.scenes.expose`) and their measurement.
+
+    Returns
+    -------
+    dict
+        Columns load_mN, v_mm_s, Ft_mN, a_um, b_um (and a_se_um, b_se_um, ab_corr with
+        ``radii="scenes"``): the schema of the workflow's ``friction.csv``.
+
+    Raises
+    ------
+    ValueError
+        If an argument is out of range.
+    RuntimeError
+        If a contact solve fails.
+
+    See Also
+    --------
+    indentation_dataset : The indentation data of the same gel.
+    poroslide.sliding_fit.fit_sliding : v_c and κ fitted back from (v, a, b).
+
+    Examples
+    --------
+    >>> from poroslide.material import Material
+    >>> gel = Material(R=10e-3, e0=5e-6, E_tilde=20e6, kappa=2e-18)
+    >>> data = friction_dataset(gel, [0.1], [1e-6, 1e-5, 1e-4], noise_Ft_rel=0.05, seed=7,
+    ...                         radii="noise", noise_ab_m=0.3e-6)
+    >>> print(", ".join(f"{z:.2f}" for z in data["b_um"] / data["a_um"]))
+    1.00, 0.70, 0.50
     """
     if radii not in ("scenes", "noise"):
         raise ValueError(f"radii must be 'scenes' or 'noise', got {radii!r}")
@@ -161,13 +284,29 @@ def _radii_from_images(scenes, camera: Camera, R: float) -> None:
 
 
 def truth(material: Material, loads_N) -> dict:
-    """The true parameters, SI units, for the report and the replicate study."""
+    """The true parameters of a synthetic set-up, for the report and the replicate study.
+
+    Parameters
+    ----------
+    material : poroslide.material.Material
+        The set-up and gel.
+    loads_N : array_like
+        Normal loads [N], > 0.
+
+    Returns
+    -------
+    dict
+        E_tilde_Pa, kappa_m4_per_N_s, R_m, e0_m and, per load, load_mN, tau_s, a0_m,
+        delta_inf_m, v_c_m_s (SI units; the workflow's ``truth.json``).
+    """
     loads = _checks.positive("loads_N", loads_N, ndim=1)
     sc = material.scales(loads)
     return {
-        "E_tilde_Pa": material.E_tilde, "kappa_m4_per_N_s": material.kappa, "R_m": material.R, "e0_m": material.e0,
+        "E_tilde_Pa": material.E_tilde, "kappa_m4_per_N_s": material.kappa, "R_m": material.R,
+        "e0_m": material.e0,
         "loads": [
-            {"load_mN": float(F * 1e3), "tau_s": float(t), "a0_m": float(a), "delta_inf_m": float(d), "v_c_m_s": float(vc)}
-            for F, t, a, d, vc in zip(loads, sc.tau, sc.a0, sc.delta_inf, sc.v_c)
+            {"load_mN": float(F * 1e3), "tau_s": float(t), "a0_m": float(a), "delta_inf_m": float(d),
+             "v_c_m_s": float(vc)}
+            for F, t, a, d, vc in zip(loads, sc.tau, sc.a0, sc.delta_inf, sc.v_c, strict=True)
         ],
     }

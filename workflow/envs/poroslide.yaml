@@ -7,10 +7,14 @@ dependencies:
   - python=3.11
   - pip
   - pip:
+      - accessible-pygments==0.0.5
+      - alabaster==1.0.0
       - annotated-types==0.8.0
       - argparse-dataclass==2.0.0
+      - ast_serialize==0.13.1
       - asttokens==3.0.2
       - attrs==26.1.0
+      - babel==2.19.0
       - beautifulsoup4==4.15.0
       - certifi==2026.10.19.post1
       - charset-normalizer==3.5.3
@@ -29,13 +33,16 @@ dependencies:
       - executing==2.3.0
       - fastjsonschema==2.22.3
       - fonttools==4.69.1
+      - furo==2025.12.19
       - gitdb==4.0.12
       - GitPython==3.2.1
       - greenlet==3.5.6
       - humanfriendly==10.1
       - hypothesis==6.170.40
       - idna==3.22
+      - imagesize==2.0.1
       - immutables==0.21
+      - importlib_metadata==10.2.0
       - iniconfig==2.3.1
       - ipykernel==7.4.0
       - ipython==9.19.1
@@ -44,29 +51,38 @@ dependencies:
       - Jinja2==3.1.6
       - jsonschema==4.26.0
       - jsonschema-specifications==2025.9.1
+      - jupyter-cache==1.0.1
       - jupyter_client==8.10.0
       - jupyter_core==5.9.1
       - jupyterlab_pygments==0.3.0
       - jupytext==1.19.7
       - kiwisolver==1.5.1
-      - markdown-it-py==4.3.0
+      - lazy-importer==0.1.0
+      - librt==0.17.0
+      - markdown-it-py==4.4.0
       - MarkupSafe==3.0.4
       - matplotlib==3.11.2
       - matplotlib-inline==0.2.2
-      - mdit-py-plugins==0.7.0
+      - mdit-py-plugins==0.8.0
       - mdurl==0.1.2
       - mistune==3.4.0
       - mpmath==1.4.1
+      - mypy==2.5.0
+      - mypy_extensions==1.2.0
+      - myst-nb==1.4.0
+      - myst-parser==5.2.1
       - nbclient==0.11.0
       - nbconvert==7.18.0
       - nbformat==5.11.1
       - nest-asyncio2==1.7.4
       - numpy==2.4.6
+      - numpydoc==1.11.0
       - packaging==25.0
       - pandas==3.1.2
       - pandocfilters==1.5.1
       - papermill==2.7.0
       - parso==0.8.8
+      - pathspec==1.1.1
       - pexpect==4.9.0
       - pillow==13.0.0
       - platformdirs==4.14.10
@@ -86,7 +102,9 @@ dependencies:
       - pyzmq==27.3.0
       - referencing==0.37.0
       - requests==2.34.2
+      - roman-numerals==4.1.0
       - rpds-py==2026.9.1
+      - ruff==0.17.8
       - scikit-fem==12.0.2
       - scipy==1.17.1
       - smart_open==7.7.1
@@ -100,8 +118,17 @@ dependencies:
       - snakemake-interface-report-plugins==1.3.0
       - snakemake-interface-scheduler-plugins==2.0.2
       - snakemake-interface-storage-plugins==4.4.1
+      - snowballstemmer==3.2.1
       - sortedcontainers==2.4.0
       - soupsieve==4.1.4
+      - Sphinx==9.0.4
+      - sphinx-basic-ng==1.0.0b2
+      - sphinxcontrib-applehelp==2.0.0
+      - sphinxcontrib-devhelp==2.0.0
+      - sphinxcontrib-htmlhelp==2.1.0
+      - sphinxcontrib-jsmath==2.0.0
+      - sphinxcontrib-qthelp==2.0.0
+      - sphinxcontrib-serializinghtml==2.0.0
       - SQLAlchemy==2.0.59
       - sqlmodel==0.0.37
       - stack-data==0.6.3
@@ -120,3 +147,4 @@ dependencies:
       - wcwidth==0.9.6
       - wrapt==2.5.2
       - yte==1.9.4
+      - zipp==4.1.2

@@ -159,7 +159,7 @@ def notebook_parameters(name, output):
     return dict(NOTEBOOK_INPUTS[name], **values, png=output.png, pdf=output.pdf, axes_json=output.axes)
 
 
-BENCHMARKS = ["creep", "fits", "contact", "baselines", "fem", "sliding_fit", "radii"]
+BENCHMARKS = ["creep", "fits", "contact", "baselines", "fem", "sliding_fit", "radii", "predict"]
 #: which benchmark cases run (benchmarks/_common.py): a smoke set, the report's, or every case
 BENCHMARK_CASE_SET = "quick" if config["benchmarks"]["quick"] else "full" if config["benchmarks"]["full"] else "report"
 # the replicate study's jobs: seeds 0..n-1 in consecutive chunks of replicates.seeds_per_job

@@ -1,5 +1,4 @@
 """Rule collect_replicates: all replicate rows (chunks in seed order) and the coverage table."""
-import sys
 
 from poroslide.pipeline.derived.analysis import collect_replicates
 from poroslide.pipeline.workflow import joblog

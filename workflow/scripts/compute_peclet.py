@@ -8,9 +8,8 @@ a warning).
 import sys
 import warnings
 
-from poroslide.pipeline.workflow import io
 from poroslide.pipeline.derived.analysis import peclet_mismatch, peclet_table
-from poroslide.pipeline.workflow import joblog
+from poroslide.pipeline.workflow import io, joblog
 
 joblog.to_log(snakemake.log[0])
 per_load, _ = io.read_fit(snakemake.input.per_load, snakemake.input.material)
@@ -21,6 +20,6 @@ if why and snakemake.params.plausible:
     print(message, file=sys.__stderr__)
     sys.exit(message)
 if why:
-    warnings.warn(why, io.DataWarning)
+    warnings.warn(why, io.DataWarning, stacklevel=1)  # the script's top level: the warning points here
 io.write_csv(table, snakemake.output.peclet)
 print(table.to_string())

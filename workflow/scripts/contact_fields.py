@@ -1,9 +1,7 @@
 """Rule contact_fields: stress and pressure maps, contact line and profiles at one Pe."""
-import sys
 
-from poroslide.pipeline.workflow import io
 from poroslide.pipeline.derived.analysis import field_tables
-from poroslide.pipeline.workflow import joblog
+from poroslide.pipeline.workflow import io, joblog
 
 joblog.to_log(snakemake.log[0])
 grid, line, profile, meta = field_tables(float(snakemake.wildcards.pe), n_grid=snakemake.params.n_grid,

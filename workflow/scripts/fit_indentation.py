@@ -7,9 +7,8 @@ not identified, ...) stops the rule with its reason, before anything is written.
 import sys
 import warnings
 
-from poroslide.pipeline.workflow import io
 from poroslide.pipeline.derived.analysis import fit_indentation_table
-from poroslide.pipeline.workflow import joblog
+from poroslide.pipeline.workflow import io, joblog
 
 joblog.to_log(snakemake.log[0])
 warnings.simplefilter("always")  # degraded fits: one line each in the log

@@ -1,5 +1,4 @@
 """Rule fit_replicate: one chunk of seeds of the calibration study, at every noise level."""
-import sys
 
 import numpy as np
 

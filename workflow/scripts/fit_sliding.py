@@ -1,11 +1,9 @@
 """Rule fit_sliding: v_c, a0 per load and Ẽ, κ jointly from the contact shape; comparison with indentation
 (the set-up from material.json)."""
-import sys
 
 from poroslide.friction import alpha_linear
-from poroslide.pipeline.workflow import io
 from poroslide.pipeline.derived.sliding import comparison_table, fit_sliding_table
-from poroslide.pipeline.workflow import joblog
+from poroslide.pipeline.workflow import io, joblog
 
 joblog.to_log(snakemake.log[0])
 p = snakemake.params

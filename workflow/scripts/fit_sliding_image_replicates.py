@@ -1,6 +1,6 @@
-"""Rule sliding_image_replicates: the sliding calibration on radii measured on images: `n` friction datasets whose a
-and b are measured on contact images rendered with one camera's noise (the set-up from the config), each fitted per
-load and jointly with the images' standard errors."""
+"""Rule sliding_image_replicates: the sliding calibration on radii measured on images: `n` friction
+datasets whose a and b are measured on contact images rendered with one camera's noise (the set-up
+from the config), each fitted per load and jointly with the images' standard errors."""
 import numpy as np
 import pandas as pd
 
@@ -22,7 +22,8 @@ for k in range(p.n):
     rows += image_replicate_rows(material, np.asarray(p.loads_mN, float) * 1e-3,
                                  np.asarray(p.velocities_mm_s, float) * 1e-3, camera=camera,
                                  seed=int(np.random.SeedSequence([int(p.seed), 7, k]).generate_state(1)[0]),
-                                 noise_Ft_rel=p.noise_Ft_rel, near_vc=near_vc_setting(p.friction), rtol=p.rtol,
+                                 noise_Ft_rel=p.noise_Ft_rel, near_vc=near_vc_setting(p.friction),
+                                 rtol=p.rtol,
                                  mode=p.mode, alpha=alpha_linear(p.alpha0), images=images)
 # no replicate identified v_c (every velocity at or below it): the table has its columns and no rows
 rows = pd.DataFrame(rows, columns=IMAGE_REPLICATE_COLUMNS)

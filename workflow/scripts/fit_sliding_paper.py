@@ -1,9 +1,8 @@
-"""Rule sliding_paper: the paper's friction peaks read as v_c, the implied κ and its ratio to the indentation κ."""
-import sys
+"""Rule sliding_paper: the paper's friction peaks read as v_c, the implied κ and its ratio to the
+indentation κ."""
 
-from poroslide.pipeline.workflow import io
 from poroslide.pipeline.derived.sliding import paper_table
-from poroslide.pipeline.workflow import joblog
+from poroslide.pipeline.workflow import io, joblog
 
 joblog.to_log(snakemake.log[0])
 table = paper_table()

@@ -1,23 +1,23 @@
-"""Rule sliding_replicates: coverage of the sliding fit's v_c and κ over noisy copies of one clean dataset (radii =
-model + noise), and over the replicates whose radii were measured on images (rule sliding_image_replicates)."""
-import sys
+"""Rule sliding_replicates: coverage of the sliding fit's v_c and κ over noisy copies of one clean
+dataset (radii = model + noise), and over the replicates whose radii were measured on images (rule
+sliding_image_replicates)."""
 
 import numpy as np
 import pandas as pd
 
 from poroslide.friction import alpha_linear
 from poroslide.material import Material
-from poroslide.pipeline.workflow import io
 from poroslide.pipeline.derived.sliding import coverage, replicate_rows
+from poroslide.pipeline.workflow import io, joblog
 from poroslide.synthetic import friction_dataset, near_vc_setting
-from poroslide.pipeline.workflow import joblog
 
 joblog.to_log(snakemake.log[0])
 p = snakemake.params
 material = Material.from_config(p.material)
 alpha = alpha_linear(p.alpha0)
 clean = pd.DataFrame(friction_dataset(material, np.asarray(p.loads_mN, float) * 1e-3,
-                                      np.asarray(p.velocities_mm_s, float) * 1e-3, noise_Ft_rel=0.0, radii="noise",
+                                      np.asarray(p.velocities_mm_s, float) * 1e-3, noise_Ft_rel=0.0,
+                                      radii="noise",
                                       noise_ab_m=0.0, seed=0, alpha=alpha, rtol=p.rtol,
                                       near_vc=near_vc_setting(p.friction)))
 rows = []

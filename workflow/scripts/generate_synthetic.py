@@ -1,14 +1,12 @@
 """Rule generate_synthetic: indentation and friction datasets and the truth."""
-import sys
 
 import numpy as np
 
 from poroslide import synthetic
-from poroslide.material import Material
-from poroslide.pipeline.workflow import io
 from poroslide.friction import alpha_linear
+from poroslide.material import Material
+from poroslide.pipeline.workflow import io, joblog
 from poroslide.scenes import Camera
-from poroslide.pipeline.workflow import joblog
 
 joblog.to_log(snakemake.log[0])
 p = snakemake.params
@@ -22,12 +20,14 @@ indentation = synthetic.indentation_dataset(material, loads, times, noise_a_m=in
 fr = p.friction
 friction = synthetic.friction_dataset(material, loads, np.asarray(p.velocities_mm_s, float) * 1e-3,
                                       noise_Ft_rel=fr["noise_Ft_rel"], noise_ab_m=fr["noise_ab_um"] * 1e-6,
-                                      seed=p.seed, alpha=alpha_linear(fr["alpha0"]), rtol=p.rtol, radii=fr["radii"],
+                                      seed=p.seed, alpha=alpha_linear(fr["alpha0"]), rtol=p.rtol,
+                                      radii=fr["radii"],
                                       camera=Camera(pixel=p.scenes["pixel_um"] * 1e-6),
                                       near_vc=synthetic.near_vc_setting(fr))
 truth = synthetic.truth(material, loads)
 truth.update(seed=p.seed, noise=dict(indentation_a_um=ind["noise_a_um"], friction_Ft_rel=fr["noise_Ft_rel"],
-                                     friction_ab_um=fr["noise_ab_um"]), friction_radii=fr["radii"], alpha0=fr["alpha0"])
+                                     friction_ab_um=fr["noise_ab_um"]), friction_radii=fr["radii"],
+             alpha0=fr["alpha0"])
 io.write_csv(indentation, snakemake.output.indentation)
 io.write_csv(friction, snakemake.output.friction)
 io.write_json(truth, snakemake.output.truth)

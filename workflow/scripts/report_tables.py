@@ -1,20 +1,19 @@
-"""Rule report_tables: every table of the report (hard cases, claims, coverage, recovered, Pe check, speed ratios, closure)."""
-import sys
+"""Rule report_tables: every table of the report (hard cases, claims, coverage, recovered, Pe check,
+speed ratios, closure)."""
 
 import numpy as np
 import pandas as pd
 
-from poroslide.pipeline.workflow import io
-
-from poroslide.pipeline.derived import report_tables as report
 from poroslide.pipeline.claims import Run, claims_table
+from poroslide.pipeline.derived import report_tables as report
 from poroslide.pipeline.report.hardcases import hard_cases
-from poroslide.pipeline.workflow import joblog
+from poroslide.pipeline.workflow import io, joblog
 
 joblog.to_log(snakemake.log[0])
 i, o = snakemake.input, snakemake.output
 # the run's products, each read once (the claims and the tables below share them)
-run = Run.from_files(truth=i.truth, per_load=i.per_load, material=i.material, friction=i.friction, peclet=i.peclet,
+run = Run.from_files(truth=i.truth, per_load=i.per_load, material=i.material, friction=i.friction,
+                     peclet=i.peclet,
                      branch=i.branch, sliding_paper=i.sliding_paper, guides=i.guides, pe_law=i.pe_law,
                      contact_bench=i.contact_bench, bounds=i.bounds)
 branch = pd.read_csv(i.branch)  # every point: `run.branch` keeps the successful ones, the closure needs all

@@ -4,12 +4,12 @@ Depends on numpy, scipy and threadpoolctl (one BLAS thread around the solves, se
 the branch guide and ζ∞ ship as package data (`guide`, `branch_guide.json`).
 """
 
-from .branch import PE_MAX, contact_at_peclet, contact_at_velocity, contact_at_zeta, trace_branch, zeta_limit
-from .result import ContactResult
-from .lightning import Resolution
-from .unit import ContactSolverError, solve_unit
 from ._threads import _get_controller
+from .branch import PE_MAX, contact_at_peclet, contact_at_velocity, contact_at_zeta, trace_branch, zeta_limit
 from .guide import load as _load_guide
+from .lightning import Resolution
+from .result import ContactResult
+from .unit import ContactSolverError, solve_unit
 
 _get_controller()  # find the BLAS/OpenMP pools now (~10 ms), not in the first solve
 _load_guide()  # and read the shipped guide (~2 ms)

@@ -1,8 +1,9 @@
 """Type checks of the contact package's public arguments (before any computation).
 
 Non-real input raises `TypeError` naming the argument (bool, str, None, complex,
-sequences and arrays are not real numbers here); range checks stay with the
-callers, which raise `ValueError` quoting the value and what is allowed.
+sequences and arrays with one or more dimensions are not real numbers here; a 0-d real
+array is); range checks stay with the callers, which raise `ValueError` quoting the value
+and what is allowed. For arrays of values, `poroslide.api` evaluates many points at once.
 """
 
 from __future__ import annotations
@@ -13,9 +14,14 @@ import numpy as np
 
 
 def check_real(name: str, value) -> float:
-    """A real scalar (int, float or a NumPy real scalar; not bool) as float; NaN raises ValueError."""
+    """A real scalar (int, float, a NumPy real scalar or 0-d real array; not bool) as float; NaN
+    raises ValueError."""
+    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf":
+        value = value[()]
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
-        raise TypeError(f"{name} must be a real number, got {type(value).__name__} {value!r}")
+        hint = (" (one value per call: poroslide.api.predict_sliding takes arrays)"
+                if isinstance(value, (np.ndarray, list, tuple)) else "")
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__} {value!r}{hint}")
     x = float(value)
     if np.isnan(x):
         raise ValueError(f"{name} must not be NaN, got {value!r}")

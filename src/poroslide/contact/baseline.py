@@ -37,6 +37,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .. import _checks
+from ..results import Result
 from .series import SeriesSolution, _check_terms, solve_unit_series
 from .unit import ContactSolverError
 
@@ -47,16 +48,8 @@ N_TERMS = 20
 #: Largest increment accepted.
 MAX_STEP = 0.1
 
-_STATUS = {
-    0: "converged: both conditions hold, each within one step of being violated",
-    1: "stopped: the series found no admissible contact (zeta at or below zeta_inf)",
-    2: "stopped: max_solves series solves used before both conditions held",
-    3: "stopped: zeta or abar would leave (0, 1]",
-}
-
-
 @dataclass(frozen=True, eq=False)
-class BaselineResult:
+class BaselineResult(Result):
     """Outcome of the paper's marching procedure.
 
     Attributes
@@ -70,8 +63,11 @@ class BaselineResult:
     nfev : int
         Series solves, one per step plus the initial one.
     success : bool
+        ``status == 0``.
     status : int
+        0: converged; otherwise why the march stopped (`poroslide.results.STATUS`).
     message : str
+        The status's sentence.
     unit : SeriesSolution
         The series solution on D(ζ) at the final state (the last one solved,
         if the march stopped early).
@@ -83,13 +79,10 @@ class BaselineResult:
     zeta: float
     nit: int
     nfev: int
-    success: bool
     status: int
     unit: SeriesSolution = field(repr=False)
 
-    @property
-    def message(self) -> str:
-        return _STATUS[self.status]
+    kind = "BaselineResult"
 
 
 class _Stop(Exception):
@@ -144,7 +137,7 @@ def _march(target_V, dzeta, dabar, n_terms, max_solves, start=(0, 1.0)):
         status = 1
     a = abar(k)
     V = target_V(a)
-    return BaselineResult(V / a, V / a**2, a, zeta, nit, nfev, status == 0, status, sol), (k, zeta)
+    return BaselineResult(V / a, V / a**2, a, zeta, nit, nfev, status, sol), (k, zeta)
 
 
 def _check_steps(dzeta, dabar, n_terms, max_solves):
@@ -234,10 +227,10 @@ def paper_branch(
         _check_target("vbars", v)
     if np.any(np.diff(vbars) <= 0):
         raise ValueError(f"vbars must be strictly increasing, got {vbars!r}")
-    steps = _check_steps(dzeta, dabar, n_terms, max_solves)
+    dz, da, nt, ms = _check_steps(dzeta, dabar, n_terms, max_solves)
     results, state = [], (0, 1.0)
     for v in vbars:
-        result, state = _march(lambda a, v=float(v): v * a, *steps, start=state)
+        result, state = _march(lambda a, v=float(v): v * a, dz, da, nt, ms, start=state)
         results.append(result)
         if not result.success:
             break

@@ -31,12 +31,20 @@ import warnings
 import numpy as np
 
 from ..errors import DegradedResultWarning
-from . import domain, guide as _guide_mod
+from . import domain
+from . import guide as _guide_mod
 from ._args import check_integer, check_real
 from ._threads import single_threaded
 from .lightning import Resolution
 from .result import ContactResult, _disk_result, _errors, _J_error_without_quadrature
-from .unit import OFF_AXIS_GRID, ContactSolverError, ExpansionSolution, branch_values, off_axis_minimum, solve_unit
+from .unit import (
+    OFF_AXIS_GRID,
+    ContactSolverError,
+    ExpansionSolution,
+    branch_values,
+    off_axis_minimum,
+    solve_unit,
+)
 from .unit import relative_errors as _unit_errors
 
 #: Below this Pe − 1 (or v̄ − 1) the expansion about the disk is used.
@@ -83,7 +91,9 @@ def _asymptotic_at_w(w: float, value: float | None = None, which: int = 0) -> Co
                              err_V=V * (err + 2 * e_a), err_IP=EXPANSION_SAFETY * 1.3 * eps**3 + rnd * IP,
                              err_J=EXPANSION_SAFETY * 1.1 * eps**3 + rnd)
     errs = _errors(pe=err, vbar=err, abar=e_a, zeta=err, V=err + 2 * e_a)
-    return ContactResult(pe, vbar, abar, 1.0 - eps, V, True, 2, max(errs.values()), 0.0, 0, unit, errors=errs)
+    return ContactResult(
+        pe, vbar, abar, 1.0 - eps, V, 0, max(errs.values()), 0.0, 0, unit, method="expansion", errors=errs
+    )
 
 
 def _w_from_value(value: float, which: int) -> float:
@@ -132,13 +142,13 @@ def _assemble(sol, q: float, dq: float, nfev: int, nit: int, rtol: float, conver
     error = max(errs.values())
     om, _ = off_axis_minimum(sol, OFF_AXIS_GRID)
     if om < sol.V * (1 - 1e-9):
-        status = 4
+        status = 2  # the minimiser is off the axis
     elif error > rtol:
-        status = 3 if converged else 5
+        status = 1 if converged else 3  # the bound exceeds rtol at the finest resolution / iteration limit
     else:
         status = 0
-    return ContactResult(pe=pe, vbar=vbar, abar=abar, zeta=sol.zeta, V=V, success=status == 0,
-                         status=status, error=float(error), residual=sol.residual, nfev=nfev, unit=sol,
+    return ContactResult(pe=pe, vbar=vbar, abar=abar, zeta=sol.zeta, V=V, status=status,
+                         error=float(error), residual=sol.residual, nfev=nfev, unit=sol,
                          nit=nit, errors=errs, _dq=float(k) if target is not None else 0.0, _q=float(q),
                          _which=which)
 
@@ -309,7 +319,7 @@ def contact_at_zeta(zeta, *, rtol: float = RTOL) -> ContactResult:
     """The contact on the branch with asymmetry ζ ∈ (ζ∞, 1]: one unit solve, no root find.
 
     `errors` bound the relative error of every field (ζ is exact). For 1 − ζ below
-    (PE_ASYMPTOTIC/2)², the expansion about the disk is used (status 2). Raises
+    (PE_ASYMPTOTIC/2)², the expansion about the disk is used (method "expansion"). Raises
     `ContactSolverError` for ζ ≤ ζ∞.
     """
     zeta = check_real("zeta", zeta)
@@ -323,7 +333,9 @@ def contact_at_zeta(zeta, *, rtol: float = RTOL) -> ContactResult:
         return _asymptotic_at_w(w)
     g = _guide_mod.load()
     if zeta <= g.zeta_inf:
-        raise ContactSolverError(f"zeta={zeta!r} is at or below zeta_inf={g.zeta_inf!r}: no sliding contact exists")
+        raise ContactSolverError(
+            f"zeta={zeta!r} is at or below zeta_inf={g.zeta_inf!r}: no sliding contact exists"
+        )
     return _at_zeta(zeta, float(np.log(w / (g.w_inf - w))), rtol)
 
 

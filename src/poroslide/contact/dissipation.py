@@ -63,8 +63,8 @@ def nodal_angle(sol, scan_grad=None) -> float | None:
         return None
     from scipy.optimize import brentq  # imported on first use: scipy.optimize costs ~0.15 s to import
 
-    k = int(k[-1])
-    return float(brentq(lambda t: float(_radial_derivative(sol, t)[0]), th[k], th[k + 1], xtol=THETA_C_XTOL,
+    i = int(k[-1])
+    return float(brentq(lambda t: float(_radial_derivative(sol, t)[0]), th[i], th[i + 1], xtol=THETA_C_XTOL,
                         rtol=4 * np.finfo(float).eps))
 
 
@@ -109,7 +109,8 @@ def _first_zero(sol, a, b, n_samples, n_iter=60):
         ok = np.isfinite(step) & (step >= lo) & (step <= hi)
         new = np.where(ok, step, 0.5 * (lo + hi))
         width = hi - lo
-        done = (np.abs(new - ui) <= 1e-15) | (width <= 1e-15) | ((np.abs(f) + np.abs(df) * width) * width <= CUT_TOLERANCE)
+        done = ((np.abs(new - ui) <= 1e-15) | (width <= 1e-15)
+                | ((np.abs(f) + np.abs(df) * width) * width <= CUT_TOLERANCE))
         x[idx] = new
         keep = ~done
         idx, lo, hi, ui = idx[keep], lo[keep], hi[keep], new[keep]
@@ -295,7 +296,7 @@ def abs_moments(sol, ns=(J_NODES,), n_samples: int = 8) -> list[tuple[float, flo
     Ps, (gx, gy) = _P_and_grad(sol, np.concatenate([zc] + zr))
     noise = _noise_flux(sol)
     out, i, j = [], 0, len(zc)
-    for whole, (ny, wy, nt, t, ws), zt in zip(wholes, rules, zr):
+    for whole, (ny, wy, nt, t, ws), zt in zip(wholes, rules, zr, strict=True):
         cuts = (zc[i : i + ny], Ps[i : i + ny], gx[i : i + ny], gy[i : i + ny])
         arc = (zt, Ps[j : j + nt], gx[j : j + nt], gy[j : j + nt], t, ws)
         neg, dropped = _negative_part(zeta, wy, cuts, arc, noise)
@@ -313,10 +314,11 @@ def _whole_moments(sol, ns) -> list[float]:
     pts = nodes + ([_nodal_scan_points(zeta)] if need_tc else [])
     Pv, (Gx, Gy) = _P_and_grad(sol, np.concatenate(pts))
     cuts = np.cumsum([0] + [len(z) for z in pts])
-    values = [(Pv[a:b], (Gx[a:b], Gy[a:b])) for a, b in zip(cuts[:-1], cuts[1:])]
+    values = [(Pv[a:b], (Gx[a:b], Gy[a:b])) for a, b in zip(cuts[:-1], cuts[1:], strict=True)]
     if need_tc:  # fill the cached property from this evaluation's scan
         sol.__dict__["theta_c"] = nodal_angle(sol, scan_grad=values[-1][1])
-    return [_whole_moment(sol, n - 2, v) for n, v in zip(ns, values)]
+    # strict=False: `values` ends with the θ_c scan when it was evaluated here
+    return [_whole_moment(sol, n - 2, v) for n, v in zip(ns, values, strict=False)]
 
 
 def _contour_rules(zeta: float, yc: float, ns):

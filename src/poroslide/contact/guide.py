@@ -38,6 +38,7 @@ from dataclasses import dataclass
 from functools import cached_property, lru_cache
 from importlib import resources
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -74,7 +75,8 @@ def zeta_inf_by_condition(n: int, bracket=(0.385, 0.398)) -> float:
 def q_to_w(q, w_inf: float):
     """w = w∞ / (1 + e^−q), without overflow for large |q|."""
     q = np.asarray(q, dtype=float)
-    return w_inf * np.where(q >= 0, 1.0 / (1.0 + np.exp(-np.abs(q))), np.exp(-np.abs(q)) / (1.0 + np.exp(-np.abs(q))))
+    return w_inf * np.where(q >= 0, 1.0 / (1.0 + np.exp(-np.abs(q))),
+                            np.exp(-np.abs(q)) / (1.0 + np.exp(-np.abs(q))))
 
 
 def dlnw_dq(q):
@@ -191,8 +193,10 @@ def _hermite(xn: np.ndarray, yn: np.ndarray, mn: np.ndarray, t: float) -> tuple[
     h = float(xn[i + 1] - xn[i])
     u = (t - float(xn[i])) / h
     y0, y1, m0, m1 = float(yn[i]), float(yn[i + 1]), float(mn[i]) * h, float(mn[i + 1]) * h
-    val = (2 * u**3 - 3 * u**2 + 1) * y0 + (u**3 - 2 * u**2 + u) * m0 + (-2 * u**3 + 3 * u**2) * y1 + (u**3 - u**2) * m1
-    der = ((6 * u**2 - 6 * u) * y0 + (3 * u**2 - 4 * u + 1) * m0 + (6 * u - 6 * u**2) * y1 + (3 * u**2 - 2 * u) * m1) / h
+    val = ((2 * u**3 - 3 * u**2 + 1) * y0 + (u**3 - 2 * u**2 + u) * m0
+           + (-2 * u**3 + 3 * u**2) * y1 + (u**3 - u**2) * m1)
+    der = ((6 * u**2 - 6 * u) * y0 + (3 * u**2 - 4 * u + 1) * m0
+           + (6 * u - 6 * u**2) * y1 + (3 * u**2 - 2 * u) * m1) / h
     return float(val), float(der)
 
 
@@ -219,10 +223,11 @@ def _not_a_knot_slopes(x: np.ndarray, y: np.ndarray) -> np.ndarray:
 
 
 def _from_dict(d: dict) -> Guide:
-    cols = {k: np.asarray(d[k], dtype=float) for k in COLUMNS + ERROR_COLUMNS}
+    # Any: the two dicts together are Guide's fields, arrays and floats (mypy cannot match ** by key)
+    cols: dict[str, Any] = {k: np.asarray(d[k], dtype=float) for k in COLUMNS + ERROR_COLUMNS}
     for v in cols.values():
         v.setflags(write=False)
-    coefs = {k: float(d[k]) for k in EXPANSION_KEYS}
+    coefs: dict[str, Any] = {k: float(d[k]) for k in EXPANSION_KEYS}
     return Guide(zeta_inf=float(d["zeta_inf"]), zeta_inf_check=dict(d["zeta_inf_check"]), **coefs, **cols)
 
 

@@ -46,19 +46,51 @@ POLE_SCALE = 1.0
 
 @dataclass(frozen=True)
 class Resolution:
-    """Basis size: polynomial degree and number of poles per junction."""
+    """The size of the lightning basis: polynomial degree and number of poles per junction.
+
+    Parameters
+    ----------
+    degree : int
+        Degree of the Vandermonde-with-Arnoldi polynomial part.
+    poles : int
+        Lightning poles per junction (0, ±1), clustered exponentially toward it (`pole_offsets`).
+
+    Examples
+    --------
+    >>> Resolution.for_rtol(1e-10)
+    Resolution(degree=35, poles=35)
+    """
 
     degree: int
     poles: int
 
     @classmethod
-    def for_rtol(cls, rtol: float) -> "Resolution":
-        """A resolution expected to reach boundary misfit ≲ 1e-2·rtol (measured,
-        see benchmarks/bench_contact.py); the misfit is checked after each fit."""
+    def for_rtol(cls, rtol: float) -> Resolution:
+        """A resolution expected to reach a boundary misfit ≲ 1e-2·rtol.
+
+        Measured (``benchmarks/bench_contact.py``); the misfit is checked after each fit.
+
+        Parameters
+        ----------
+        rtol : float
+            Relative tolerance asked of the contact.
+
+        Returns
+        -------
+        Resolution
+            degree = poles = ⌈3.5 log10(1/rtol)⌉, clipped to [8, 48].
+        """
         n = int(np.clip(np.ceil(3.5 * np.log10(1.0 / rtol)), 8, 48))
         return cls(degree=n, poles=n)
 
-    def refined(self) -> "Resolution":
+    def refined(self) -> Resolution:
+        """The next finer resolution: six more degrees and six more poles.
+
+        Returns
+        -------
+        Resolution
+            The refined resolution.
+        """
         return Resolution(self.degree + 6, self.poles + 6)
 
 
@@ -210,11 +242,11 @@ def _evaluate_scalars(z, nodes, newton, pairs, derivative, both):
     out, out_d = [], []
     for zz in z.tolist():
         f, fp = newton[-1], 0j
-        for zk, ak in zip(nodes[-2::-1], newton[-2::-1]):
+        for zk, ak in zip(nodes[-2::-1], newton[-2::-1], strict=True):
             t = zz - zk
             fp = fp * t + f
             f = f * t + ak
-        for sj, aj, bj in zip(s, A, B):
+        for sj, aj, bj in zip(s, A, B, strict=True):
             r = 1.0 / ((zz - 1j * sj) * (zz + 1j * sj))
             u = (aj * zz - bj) * r
             f += u
@@ -240,13 +272,13 @@ def _evaluate(z, nodes, newton, pairs, *, derivative: bool, both: bool = False):
     s, A, B = pairs
     last = newton[-1]
     out = np.empty(len(z), dtype=complex)
-    out_d = np.empty(len(z), dtype=complex) if both else None
+    out_d = np.empty(len(z) if both else 0, dtype=complex)  # filled (and returned) only when both
     for k in range(0, len(z), EVAL_BLOCK):
         zb = z[k : k + EVAL_BLOCK]
         f = np.full(len(zb), last, dtype=complex)
         fp = np.zeros(len(zb), dtype=complex) if derivative else None
         t = np.empty_like(f)
-        for zk, ak in zip(nodes[-2::-1], newton[-2::-1]):
+        for zk, ak in zip(nodes[-2::-1], newton[-2::-1], strict=True):
             np.subtract(zb, zk, out=t)
             if derivative:
                 fp *= t
@@ -262,7 +294,7 @@ def _evaluate(z, nodes, newton, pairs, *, derivative: bool, both: bool = False):
                 R2 = R * R
                 fp += RA - 2.0 * zb * (zb * (R2 @ A) - R2 @ B)
         else:
-            for sj, aj, bj in zip(s, A, B):
+            for sj, aj, bj in zip(s, A, B, strict=True):
                 r = 1.0 / ((zb - 1j * sj) * (zb + 1j * sj))
                 u = (aj * zb - bj) * r
                 f += u

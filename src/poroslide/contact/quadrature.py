@@ -9,7 +9,7 @@ precision (the tests check each rule against closed forms).
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache, lru_cache
 
 import numpy as np
 
@@ -23,7 +23,7 @@ SMALLEST_PANEL = 1e-12
 LONGEST_PANEL = 0.2
 
 
-@lru_cache(maxsize=None)
+@cache
 def _gauss(n: int):
     x, w = np.polynomial.legendre.leggauss(n)
     return x, w
@@ -36,7 +36,8 @@ def graded_panels(length: float, *, grading: float = GRADING, smallest: float = 
     n = max(1, int(np.ceil(np.log(smallest / length) / np.log(grading))))
     edges = np.concatenate([length * (1.0 - grading ** np.arange(0, n + 1)), [length]])
     edges = np.unique(edges)
-    pieces = [np.linspace(a, b, max(1, int(np.ceil((b - a) / longest))) + 1)[:-1] for a, b in zip(edges[:-1], edges[1:])]
+    pieces = [np.linspace(a, b, max(1, int(np.ceil((b - a) / longest))) + 1)[:-1]
+              for a, b in zip(edges[:-1], edges[1:], strict=True)]
     return np.concatenate(pieces + [[length]])
 
 

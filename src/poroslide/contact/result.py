@@ -2,7 +2,7 @@
 
 The root finds that make results are in `branch`; this module holds what a result is and what it
 computes from its unit-domain solution (pressure and stress fields, contact line, area, lift, J
-and their error bounds) and the status vocabulary.
+and their error bounds). Its status table is `poroslide.results.STATUS["ContactResult"]`.
 """
 
 from __future__ import annotations
@@ -13,26 +13,19 @@ from types import MappingProxyType
 import numpy as np
 
 from .. import _checks
-from . import domain, guide as _guide_mod
+from ..results import Result
+from . import domain
+from . import guide as _guide_mod
 from ._args import check_integer
 from ._threads import single_threaded
 from .unit import DiskSolution, ExpansionSolution, UnitSolution
 from .unit import relative_errors as _unit_errors
 
-_STATUS = {
-    0: "converged: estimated relative error of every field within rtol",
-    1: "circular contact (Pe <= 1): closed form",
-    2: "asymptotic expansion about the disk (Pe - 1 below PE_ASYMPTOTIC)",
-    3: "estimated error exceeds rtol at the finest resolution (zeta too close to zeta_inf)",
-    4: "minimiser of the contact condition is not on the symmetry axis",
-    5: "root find did not reach rtol (iteration limit); the estimate says how far it is",
-}
-
 FIELDS = ("pe", "vbar", "abar", "zeta", "V")
 
 
 @dataclass(frozen=True, eq=False)
-class ContactResult:
+class ContactResult(Result):
     """One steady sliding contact, in the normalized variables of the paper.
 
     Attributes
@@ -42,8 +35,15 @@ class ContactResult:
     V : float
         v̄ ā, the one parameter of the branch on the unit domain.
     success : bool
+        ``status == 0``.
     status : int
+        0: every field within rtol; otherwise the reason (`poroslide.results.STATUS`).
     message : str
+        The status's sentence.
+    method : {"disk", "expansion", "solve"}
+        How the point was found: the closed form of the circular contact (Pe ≤ 1), the
+        asymptotic expansion about the disk (Pe − 1 below ``PE_ASYMPTOTIC``), or the
+        free-boundary solve.
     error : float
         max of `errors`: a bound on the relative error of every returned field.
     errors : mapping
@@ -64,22 +64,20 @@ class ContactResult:
     abar: float
     zeta: float
     V: float
-    success: bool
     status: int
     error: float
     residual: float
     nfev: int
     unit: DiskSolution | ExpansionSolution | UnitSolution = field(repr=False)
     nit: int = 0
+    method: str = "solve"
     errors: MappingProxyType = field(default_factory=lambda: MappingProxyType({}), repr=False)
     #: d ln(·)/dq and the error of q, for carrying errors to J and the lift
     _dq: float = field(default=0.0, repr=False)
     _q: float = field(default=-np.inf, repr=False)
     _which: int = field(default=0, repr=False)
 
-    @property
-    def message(self) -> str:
-        return _STATUS[self.status]
+    kind = "ContactResult"
 
     # ---- fields -------------------------------------------------------
     def _scaled(self, x, y):
@@ -172,7 +170,9 @@ def _errors(**kw) -> MappingProxyType:
 
 
 def _disk_result(pe: float) -> ContactResult:
-    return ContactResult(pe, pe, 1.0, 1.0, pe, True, 1, 0.0, 0.0, 0, DiskSolution(), errors=_errors())
+    return ContactResult(
+        pe, pe, 1.0, 1.0, pe, 0, 0.0, 0.0, 0, DiskSolution(), method="disk", errors=_errors()
+    )
 
 
 def _J_error_without_quadrature(r: ContactResult) -> float:

@@ -41,8 +41,8 @@ from scipy.stats import binom
 
 from .. import _checks
 from . import domain
-from .lightning import check_points
 from .dissipation import _abs_moment
+from .lightning import check_points
 from .unit import _axis_minimum
 
 #: Largest degree N accepted (beyond it the monomial matrix is numerically singular anyway).

@@ -30,7 +30,6 @@ from . import domain, quadrature
 from ._threads import single_threaded
 from .lightning import HarmonicFit, Resolution, fit_harmonic
 
-
 #: Factor between the sampled boundary misfit and the bound used for errors.
 RESIDUAL_SAFETY = 2.0
 #: Rounding floor of the relative errors of V (the ratio (1 − |x|)(1 + |x|)/(−P) at its minimum:
@@ -75,7 +74,7 @@ def disk_part_grad(z):
 
 
 class ContactSolverError(RuntimeError):
-    """The unit problem has no admissible contact (for example ζ ≤ ζ∞)."""
+    """The unit problem has no admissible contact (for example ζ ≤ ζ∞): it cannot be solved at all."""
 
 
 class _DiskPressure:
@@ -305,15 +304,42 @@ def _grid_minimum(z, P) -> tuple[float, complex]:
 
 @single_threaded
 def solve_unit(zeta: float, resolution: Resolution | None = None) -> DiskSolution | UnitSolution:
-    """Solve the unit problem on D(ζ), 0 < ζ ≤ 1.
+    """Solve the unit problem on D(ζ), 0 < ζ ≤ 1: P, V(ζ) and the integrals (MODEL §3).
 
-    The fit's check pass also evaluates P on the scan of `_axis_minimum` and on the grid of
-    `off_axis_minimum` (one evaluation instead of three).
+    P solves −∇²P = 8x in D(ζ) (half disk ∪ half ellipse), P = 0 on its boundary; the contact
+    condition gives V(ζ) = min over {P < 0} of (1 − |s|²)/(−P). The fit's check pass also
+    evaluates P on the axis scan and on the grid of `off_axis_minimum` (one evaluation instead of
+    three).
+
+    Parameters
+    ----------
+    zeta : float
+        Asymmetry ζ of the domain, ζ∞ < ζ ≤ 1.
+    resolution : Resolution, optional
+        The lightning basis; default Resolution(30, 30).
+
+    Returns
+    -------
+    DiskSolution or UnitSolution
+        The closed form at ζ = 1; otherwise the lightning fit with V, its minimiser x_min,
+        IP = ∫∫ P, I0 = ∫∫ (1 − |s|²), the boundary misfit ``residual`` and error bounds.
 
     Raises
     ------
     ContactSolverError
         If P ≥ 0 along the trailing axis (ζ at or below ζ∞).
+
+    See Also
+    --------
+    poroslide.contact.contact_at_zeta : The contact (ā, Pe, v̄ and the fields) at ζ.
+
+    Examples
+    --------
+    >>> sol = solve_unit(0.6)
+    >>> print(f"V = {sol.V:.6f}, minimiser at x = {sol.x_min:.4f}")
+    V = 14.478270, minimiser at x = -0.4419
+    >>> bool(sol.residual < 1e-10)
+    True
     """
     if zeta == 1.0:
         return DiskSolution()
@@ -321,6 +347,7 @@ def solve_unit(zeta: float, resolution: Resolution | None = None) -> DiskSolutio
     xs, grid = _axis_scan(zeta), _off_axis_grid(zeta, OFF_AXIS_GRID)
     extra = np.concatenate([xs + 0j, grid.ravel()])
     fit = fit_harmonic(zeta, boundary_data(zeta), resolution, extra=extra)
+    assert fit.extra_f is not None  # evaluated at `extra`, given
     P_extra = disk_part(extra) + fit.extra_f.real
 
     def P(z):
@@ -334,9 +361,9 @@ def solve_unit(zeta: float, resolution: Resolution | None = None) -> DiskSolutio
 
 
 def boundary_integral_h(fit: HarmonicFit) -> float:
-    """∫∫_D Re f dA (for the fit of g) = Re (1/2i) ∮ f z̄ dz (`quadrature.boundary_rule`), from the upper half of the
-    rule: f(z̄) = conj f(z) (real coefficients) makes the lower half's sum −conj of the upper
-    half's, so the integral is Im Σ_upper f z̄ dz."""
+    """∫∫_D Re f dA (for the fit of g) = Re (1/2i) ∮ f z̄ dz (`quadrature.boundary_rule`), from the upper
+    half of the rule: f(z̄) = conj f(z) (real coefficients) makes the lower half's sum −conj of the
+    upper half's, so the integral is Im Σ_upper f z̄ dz."""
     z, dz = quadrature.boundary_rule(fit.zeta)
     up = z.imag > 0
     f = fit.boundary_f if fit.boundary_f is not None else fit.analytic(z[up])

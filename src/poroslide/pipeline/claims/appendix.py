@@ -68,7 +68,7 @@ def kappa_from_paper_tau(run):
     a0 = np.asarray(static_scales(paper.R, paper.E0, paper.E_TILDE, paper.KAPPA, Fn).a0)
     k = material_constants(paper.R, paper.E0, Fn, a0, tau)[1]
     lo, hi = paper.KAPPA_RANGE
-    out = [f"{L:g} mN ({x:.2g})" for L, x in zip(PAPER_LOADS_MN, k) if not lo <= x <= hi]
+    out = [f"{L:g} mN ({x:.2g})" for L, x in zip(PAPER_LOADS_MN, k, strict=True) if not lo <= x <= hi]
     return judged(not out, f"from τ and Ẽ = {paper.E_TILDE / 1e6:g} MPa: " + fmt(k, "m⁴ N⁻¹ s⁻¹"),
                   "all three inside" if not out else "outside the range at " + ", ".join(out),
                   "κ = a0²/(4τẼ) (Appendix A) with the paper's own τ")

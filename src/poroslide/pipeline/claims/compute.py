@@ -7,11 +7,12 @@ from functools import lru_cache
 
 import numpy as np
 
+from poroslide.pipeline.derived.regimes import shared_fit
+from poroslide.pipeline.figures.tables import ft_exponent
+
 from ... import paper
 from ...contact import contact_at_peclet, contact_at_velocity
 from ...scenes import _min_pressure
-from poroslide.pipeline.derived.regimes import shared_fit
-from poroslide.pipeline.figures.tables import ft_exponent
 
 #: Viscosity of water [Pa s] (EHL lift).
 ETA_WATER = 1.0e-3

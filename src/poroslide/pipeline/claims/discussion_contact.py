@@ -121,7 +121,8 @@ def _bound(run, loads_mN):
        fmt(A_INCOMPRESSIBLE), needs=('paper_material',))
 def incompressible_bound(run):
     """The bound at the paper's loads against the paper's values, and its load exponent against theirs: the
-    finite bonded layer's (Perriot's method, as the paper computes it; results/tables/incompressible_bounds.csv)
+    finite bonded layer's (Perriot's method, as the paper computes it;
+    results/tables/incompressible_bounds.csv)
     where the run has that table, and the thin-layer limit beside it."""
     loads, thin, target = np.array(PAPER_LOADS_MN), _bound(run, PAPER_LOADS_MN), A_INCOMPRESSIBLE
     finite = None
@@ -133,7 +134,8 @@ def incompressible_bound(run):
     slope_tol = 2 * tol / target.min() / np.log(loads.max() / loads.min())
     values_ok, slope_ok = bool((np.abs(bound - target) <= tol).all()), abs(slope - slope_paper) <= slope_tol
     rel = 100 * (bound / target - 1)
-    what = ("finite bonded layer (Perriot's method)" if bound is not thin else "thin bonded incompressible layer")
+    what = ("finite bonded layer (Perriot's method)" if bound is not thin else "thin bonded "
+                                                                               "incompressible layer")
     return Result(
         f"{what}, ν = {paper.NU:g}, no shear at the sphere: {fmt(bound)}; load exponent {slope:.3f} (paper's "
         f"values: {slope_paper:.3f})" + ("" if bound is thin else f"; thin-layer limit {fmt(thin)}"),
@@ -146,7 +148,8 @@ def incompressible_bound(run):
         + f" (tolerance ±{tol:.3g}, half the spacing of the paper's values)"
         + ("" if bound is thin else f"; the thin-layer limit is {100 * (thin / target - 1).min():.0f}–"
            f"{100 * (thin / target - 1).max():.0f} % above them"),
-        "poroslide.incompressible.finite_ratio (rule figure_tables) and bound_ratio, the thin-layer closed form")
+        "poroslide.incompressible.finite_ratio (rule figure_tables) and bound_ratio, the "
+        "thin-layer closed form")
 
 
 @claim("discussion.incompressible_lower_bound", "Discussion ¶3",
@@ -160,7 +163,7 @@ def incompressible_lower_bound(run):
         abar.append(contact_v(float(g.v_mm_s.iloc[-1]) * 1e-3 / float(run.scales(L * 1e-3).v_c)).abar)
         measured.append(float(g.a_over_a0.iloc[-1]))
     bound = _bound(run, run.loads)
-    under = [f"{L:g} mN: {a:.3f} < {b:.3f}" for L, a, b in zip(run.loads, abar, bound) if a < b]
+    under = [f"{L:g} mN: {a:.3f} < {b:.3f}" for L, a, b in zip(run.loads, abar, bound, strict=True) if a < b]
     return judged(
         not under,
         f"model ā at each load's highest velocity: {fmt(abar)}; measured a/a0: {fmt(measured)}; "

@@ -5,11 +5,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from poroslide.pipeline.derived.report_tables import closure_table
+
 from ... import paper
 from ...friction import energy_release_poro
 from ...indentation import static_scales
 from ...sliding import friction_ratio_circular
-from poroslide.pipeline.derived.report_tables import closure_table
 from .compute import PAPER_LOADS_MN, below_pe1_intercepts, contact_pe, noise, shared_slope
 from .registry import claim
 from .verdicts import about, extension, fmt, identity, judged, misprint_unless
@@ -36,7 +37,8 @@ def g_poro(run):
 
 
 @claim("discussion.g_poro_above_pe1", "Discussion ¶4",
-       "for Pe > 1 the dissipated energy has the same order of magnitude", "same order as at Pe = 1", needs=('pe_above_1',))
+       "for Pe > 1 the dissipated energy has the same order of magnitude", "same order as at Pe = 1",
+       needs=('pe_above_1',))
 def g_poro_above_pe1(run):
     """G_poro(Pe)/G_poro(1) = (J/ā)/(π/12) along the branch from Pe = 1 to the data's largest Pe."""
     b = run.branch[(run.branch.pe >= 1) & (run.branch.pe <= max(run.pe_top, 1.0))]
@@ -91,7 +93,8 @@ def friction_ratio_at_pe1(run):
 
 
 @claim("discussion.friction_pe_exponent", "Discussion ¶6 (Fig. 6 bottom)",
-       "Ft/Fn ∝ Pe^0.5 fits the data reasonably well", f"exponent {paper.FRICTION_PE_EXPONENT:g}", needs=('pe_below_1',))
+       "Ft/Fn ∝ Pe^0.5 fits the data reasonably well", f"exponent {paper.FRICTION_PE_EXPONENT:g}",
+       needs=('pe_below_1',))
 def friction_pe_exponent(run):
     law = run.pe_law.loc["all"]
     k, se, n = float(law.exponent), float(law.exponent_se), int(law.n_points)
@@ -223,7 +226,8 @@ def closure_alpha_shape(run):
         "report.closure_table on the computed branch (α = (Ft/Fn)²_α=0 − target²)")
 
 
-@claim("discussion.stress_ratio", "Discussion ¶7", "σn ≫ σf in the experiments", "σn/σf ≫ 1", needs=('peak_inside',))
+@claim("discussion.stress_ratio", "Discussion ¶7", "σn ≫ σf in the experiments", "σn/σf ≫ 1",
+       needs=('peak_inside',))
 def stress_ratio(run):
     """σn/σf = Fn/Ft over the data, at Pe > 1, at each load's peak, and at Pe = 1 from Eq. friction:force."""
     r = 1 / run.pe.Ft_over_Fn
@@ -243,7 +247,8 @@ def stress_ratio(run):
 
 
 @claim("discussion.friction_stress_falls", "Discussion ¶7",
-       "the frictional stress decreases with increasing velocity when Pe > 1", "σf falls with v at Pe > 1", needs=('peak_inside',))
+       "the frictional stress decreases with increasing velocity when Pe > 1", "σf falls with v at Pe > 1",
+       needs=('peak_inside',))
 def friction_stress_falls(run):
     """Exponent of σf = Ft/A (A = πa(a + b)/2) on v over the falling regime."""
     g = run.regimes[run.regimes.regime == "falling"]

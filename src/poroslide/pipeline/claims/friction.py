@@ -48,7 +48,7 @@ def variation_over_velocities(run):
 def critical_velocity(run):
     """The model's v_c with the run's material at the paper's loads; the data's peaks at the run's loads."""
     vc_model = np.asarray(run.scales(np.array(PAPER_LOADS_MN) * 1e-3).v_c) * 1e3
-    peaks = dict(zip(run.laws.load_mN, run.laws.v_peak_mm_s))
+    peaks = dict(zip(run.laws.load_mN, run.laws.v_peak_mm_s, strict=True))
     decreasing = bool((np.diff(vc_model) < 0).all() and (np.diff(PAPER_VC_MM_S) < 0).all())
     ratio = PAPER_VC_MM_S / vc_model
     verdict = graded(about(vc_model, PAPER_VC_MM_S), decreasing)
@@ -146,7 +146,7 @@ def _cavitation(run) -> list[dict]:
     rising = np.array([vb for vb in vbar_grid(run) if vb < vbar_star])
     p_rising = np.array([min_pressure(contact_v(vb)) for vb in rising])  # decreasing in v̄
     out = []
-    for F, v_on in zip(paper.CAVITATION_LOADS, paper.CAVITATION_ONSET_V):
+    for F, v_on in zip(paper.CAVITATION_LOADS, paper.CAVITATION_ONSET_V, strict=True):
         sc = run.scales(F)
         pbar_on = min_pressure(contact_v(v_on / float(sc.v_c)))
         vbar_from = float(np.exp(np.interp(-pbar_on, -p_rising, np.log(rising)))) if len(rising) else np.nan
@@ -159,7 +159,9 @@ def _cavitation(run) -> list[dict]:
 @claim("friction.cavitation_onset", "Results ¶3 (Fig. 3)",
        "cavitation at the rear above a threshold velocity",
        "Fn ≳ 700 mN; above "
-       + " and ".join(f"{v:g} mm/s ({L:g} mN)" for L, v in zip(CAVITATION_LOADS_MN, CAVITATION_V_MM_S)), needs=('paper_material',))
+       + " and ".join(f"{v:g} mm/s ({L:g} mN)"
+                      for L, v in zip(CAVITATION_LOADS_MN, CAVITATION_V_MM_S, strict=True)),
+       needs=('paper_material',))
 def cavitation_onset(run):
     cav = _cavitation(run)
     below = all(c["v_strongest"] < c["v_onset"] for c in cav)

@@ -3,8 +3,8 @@ section, the statement and the paper's value; its row of the claims table is bui
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 from .verdicts import NOT_CHECKABLE, Result, checked, minus
 
@@ -31,8 +31,10 @@ class Claim:
         missing = [why for need in self.needs if (why := run.lacks(need))]
         result = None if missing else self.check(run)
         if result is None:
-            why = "; ".join(missing) or run.lacks("product:" + self.id) or "this run lacks a product the check reads"
-            result = Result("—", NOT_CHECKABLE, why, "not evaluated (needs " + (", ".join(self.needs) or "a product")
+            why = ("; ".join(missing) or run.lacks("product:" + self.id)
+                   or "this run lacks a product the check reads")
+            result = Result("—", NOT_CHECKABLE, why,
+                            "not evaluated (needs " + (", ".join(self.needs) or "a product")
                             + ": Run.lacks)")
         r = checked(result, self.id)
         return dict(id=self.id, section=self.section, claim=self.statement,

@@ -10,11 +10,12 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ... import paper
-from ...indentation import static_scales
-from poroslide.pipeline.workflow import io
 from poroslide.pipeline.derived.regimes import regime_points
 from poroslide.pipeline.derived.report_tables import friction_peak, friction_power_laws
+from poroslide.pipeline.workflow import io
+
+from ... import paper
+from ...indentation import static_scales
 from .compute import PAPER_LOADS_MN
 from .verdicts import fmt
 
@@ -52,7 +53,7 @@ class Run:
 
     @classmethod
     def from_files(cls, *, truth, per_load, material, friction, peclet, branch, sliding_paper, guides, pe_law,
-                   contact_bench=None, bounds=None) -> "Run":
+                   contact_bench=None, bounds=None) -> Run:
         """The run whose products are at these paths (contact_bench: the benchmark table with the friction
         peak, or None)."""
         peak = None if contact_bench is None else friction_peak(pd.read_csv(contact_bench))
@@ -67,7 +68,8 @@ class Run:
         """Whether the run's set-up (these keys of the truth) and loads are the paper's (to 1e-9)."""
         ours = {"R_m": "R", "e0_m": "e0", "E_tilde_Pa": "E_tilde", "kappa_m4_per_N_s": "kappa"}
         same = all(np.isclose(self.truth[k], paper.MATERIAL[ours[k]], rtol=1e-9, atol=0) for k in keys)
-        return same and len(self.loads) == len(PAPER_LOADS_MN) and np.allclose(self.loads, PAPER_LOADS_MN, rtol=1e-9)
+        return (same and len(self.loads) == len(PAPER_LOADS_MN)
+                and np.allclose(self.loads, PAPER_LOADS_MN, rtol=1e-9))
 
     def lacks(self, need: str) -> str | None:
         """Why the run cannot decide a claim that needs `need`, or None when it can:
@@ -82,21 +84,24 @@ class Run:
         if need in ("paper_setup", "paper_material"):
             keys = ("R_m", "e0_m") + (("E_tilde_Pa", "kappa_m4_per_N_s") if need == "paper_material" else ())
             return None if self.same_as_paper(keys) else (
-                f"the paper's value is for its own {'set-up' if need == 'paper_setup' else 'gel and set-up'}; "
-                f"this run's is another ({setup})")
+                "the paper's value is for its own "
+                f"{'set-up' if need == 'paper_setup' else 'gel and set-up'}; this run's is another ({setup})")
         if need in ("pe_below_1", "pe_above_1"):
             below = need == "pe_below_1"
             n = int(np.sum(pe < 1) if below else np.sum(pe > 1))
-            return None if n >= 3 else (f"{n} friction datum(s) at Pe {'<' if below else '>'} 1 (the data span "
-                                        f"Pe {pe.min():.3g}–{pe.max():.3g}); the check needs 3")
+            return None if n >= 3 else (f"{n} friction datum(s) at Pe {'<' if below else '>'} 1 (the data "
+                                        f"span Pe {pe.min():.3g}–{pe.max():.3g}); the check needs 3")
         if need == "peak_inside":
-            edge = [f"{L:g} mN" for L, inside in zip(self.laws.load_mN, self.laws.peak_inside) if not inside]
-            return None if not edge else (f"Ft is largest at the end of the velocities at {', '.join(edge)}: no "
-                                          f"friction peak inside the data")
+            edge = [f"{L:g} mN" for L, inside in zip(self.laws.load_mN, self.laws.peak_inside, strict=True)
+                    if not inside]
+            return None if not edge else (f"Ft is largest at the end of the velocities at {', '.join(edge)}: "
+                                          "no friction peak inside the data")
         if need == "several_loads":
             return None if len(self.loads) >= 2 else f"one load ({self.load_names}): the check compares loads"
         if need == "product:discussion.extension_peak_at_sqrt3":
-            return "needs the contact benchmark's friction maximum (benchmarks.run: true)" if self.peak is None else None
+            if self.peak is None:
+                return "needs the contact benchmark's friction maximum (benchmarks.run: true)"
+            return None
         if need.startswith("product:"):
             return None
         raise ValueError(f"claims: unknown need {need!r}")
@@ -132,4 +137,4 @@ class Run:
     def vbar_top(self) -> float:
         """The largest v/v_c of the friction data (v_c of the truth at each datum's load)."""
         return float(max(v * 1e-3 / float(self.scales(L * 1e-3).v_c)
-                         for L, v in zip(self.friction.load_mN, self.friction.v_mm_s)))
+                         for L, v in zip(self.friction.load_mN, self.friction.v_mm_s, strict=True)))

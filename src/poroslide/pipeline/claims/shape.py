@@ -42,7 +42,8 @@ def disk_below_pe1(run, pe_split: float = 1.2):
 @claim("shape.fig4_contacts", "Results ¶4 (Fig. 4)",
        f"at {max(PAPER_LOADS_MN):g} mN the contact at the slowest velocity is the static "
        "circle, at the fastest it is smaller and lost at the trailing edge",
-       "circular at 10⁻³ mm/s < v_c; smaller, trailing edge lost at 1 mm/s > v_c", needs=('pe_below_1', 'pe_above_1'))
+       "circular at 10⁻³ mm/s < v_c; smaller, trailing edge lost at 1 mm/s > v_c",
+       needs=('pe_below_1', 'pe_above_1'))
 def fig4_contacts(run):
     """The run's largest load at its slowest and fastest velocity."""
     top = run.pe[run.pe.load_mN == run.pe.load_mN.max()].sort_values("v_mm_s")
@@ -61,7 +62,8 @@ def fig4_contacts(run):
 
 
 @claim("shape.zeta_minimum_then_rise", "Results ¶6 (Fig. 5)",
-       "ζ first decreases, then increases at the highest velocities", "ζ has a minimum, then rises", needs=('pe_above_1',))
+       "ζ first decreases, then increases at the highest velocities", "ζ has a minimum, then rises",
+       needs=('pe_above_1',))
 def zeta_minimum_then_rise(run):
     """Per load, ζ at the highest velocity minus its minimum, against the noise of ζ (its scatter at
     Pe < 1, where it is 1); whether the branch's ζ is monotone."""
@@ -136,7 +138,8 @@ def _collapse(run) -> dict:
 
 
 @claim("shape.master_curves", "Results ¶8 (Fig. 6); Discussion ¶6",
-       "a/a0 and Ft/Fn of all loads collapse on master curves in Pe", "one curve for all loads", needs=('several_loads',))
+       "a/a0 and Ft/Fn of all loads collapse on master curves in Pe", "one curve for all loads",
+       needs=('several_loads',))
 def master_curves(run):
     col = _collapse(run)
     return judged(

@@ -15,8 +15,8 @@ import pandas as pd
 from poroslide.contact import ContactSolverError, contact_at_peclet, trace_branch
 from poroslide.fitting import fit_joint, fit_load
 from poroslide.friction import Closure, alpha_zero, friction_ratio, friction_ratio_error
-from poroslide.sliding import peclet
 from poroslide.pipeline.workflow import io
+from poroslide.sliding import peclet
 
 
 def fit_indentation_table(df: pd.DataFrame, *, R: float, e0: float, fit_offset: bool = False,
@@ -49,12 +49,13 @@ def fit_indentation_table(df: pd.DataFrame, *, R: float, e0: float, fit_offset: 
     j = fit_joint(curves, R=R, e0=e0, fit_offset=fit_offset, check_plausible=check_plausible)
     material = dict(
         R_m=float(R), e0_m=float(e0),  # the set-up, for the rules after the fit
-        E_tilde_Pa=j.E_tilde, E_tilde_se_Pa=j.E_tilde_se, kappa_m4_per_N_s=j.kappa, kappa_se_m4_per_N_s=j.kappa_se,
-        corr_E_kappa=j.corr_E_kappa, rms_a_m=j.rms, dof=j.dof, nfev=j.nfev, status=j.status, message=j.message,
-        success=j.success, fit_offset=fit_offset,
-        per_load=[dict(load_mN=float(F * 1e3), tau_s=float(t), tau_se_s=float(ts), a0_m=float(a), t0_s=float(t0),
-                       rms_a_m=float(r))
-                  for F, t, ts, a, t0, r in zip(j.Fn, j.tau, j.tau_se, j.a0, j.t0, j.rms_per_load)],
+        E_tilde_Pa=j.E_tilde, E_tilde_se_Pa=j.E_tilde_se, kappa_m4_per_N_s=j.kappa,
+        kappa_se_m4_per_N_s=j.kappa_se, corr_E_kappa=j.corr_E_kappa, rms_a_m=j.rms, dof=j.dof,
+        nfev=j.nfev, status=j.status, message=j.message, success=j.success, fit_offset=fit_offset,
+        per_load=[dict(load_mN=float(F * 1e3), tau_s=float(t), tau_se_s=float(ts), a0_m=float(a),
+                       t0_s=float(t0), rms_a_m=float(r))
+                  for F, t, ts, a, t0, r in zip(j.Fn, j.tau, j.tau_se, j.a0, j.t0, j.rms_per_load,
+                                                strict=True)],
     )
     return pd.DataFrame(rows), material
 
@@ -67,12 +68,14 @@ def peclet_table(friction: pd.DataFrame, per_load: pd.DataFrame) -> pd.DataFrame
     fits = per_load.set_index("load_mN")
     missing = sorted(set(friction["load_mN"]) - set(fits.index))
     if missing:
-        raise ValueError(f"friction load_mN={missing[0]:g} has no indentation fit; fitted loads: {sorted(fits.index)}")
+        raise ValueError(f"friction load_mN={missing[0]:g} has no indentation fit; fitted loads: "
+                         f"{sorted(fits.index)}")
     f = fits.loc[friction["load_mN"]]
     out = friction.copy()
     out["tau_s"] = f["tau_s"].to_numpy()
     out["a0_um"] = f["a0_m"].to_numpy() * 1e6
-    out["Pe"] = peclet(out["v_mm_s"].to_numpy() * 1e-3, out["a_um"].to_numpy() * 1e-6, out["tau_s"].to_numpy())
+    out["Pe"] = peclet(out["v_mm_s"].to_numpy() * 1e-3, out["a_um"].to_numpy() * 1e-6,
+                       out["tau_s"].to_numpy())
     out["a_over_a0"] = out["a_um"] / out["a0_um"]
     out["zeta"] = out["b_um"] / out["a_um"]
     out["Ft_over_Fn"] = out["Ft_mN"] / out["load_mN"]
@@ -97,21 +100,24 @@ def peclet_mismatch(table: pd.DataFrame, path) -> str | None:
     lines = table.attrs.get("lines")
 
     def where(rows):
-        return f"lines {', '.join(str(lines[r]) for r in rows[:4])}{', …' if len(rows) > 4 else ''}" if lines else \
-            f"{len(rows)} rows"
+        if not lines:
+            return f"{len(rows)} rows"
+        return f"lines {', '.join(str(lines[r]) for r in rows[:4])}{', …' if len(rows) > 4 else ''}"
 
     round_fast = np.flatnonzero((vbar >= FAST_VBAR) & (zeta >= ROUND_ZETA))
     if len(round_fast) >= 2:
         v = vbar[round_fast]
-        return (f"{path}: {where(round_fast)}: at v/v_c = {v.min():.3g} to {v.max():.3g} (v_c = a0/τ from the "
-                f"indentation fit) the contact is round (ζ = b/a ≥ {ROUND_ZETA:g}), where the model's ζ is below "
-                f"0.5: is v_mm_s in mm/s (not µm/s), and t_s of the indentation file in seconds (not ms)?")
+        return (f"{path}: {where(round_fast)}: at v/v_c = {v.min():.3g} to {v.max():.3g} (v_c = a0/τ "
+                f"from the indentation fit) the contact is round (ζ = b/a ≥ {ROUND_ZETA:g}), where the "
+                "model's ζ is below 0.5: is v_mm_s in mm/s (not µm/s), and t_s of the indentation file "
+                "in seconds (not ms)?")
     crescent_slow = np.flatnonzero((vbar <= SLOW_VBAR) & (zeta <= CRESCENT_ZETA))
     if len(crescent_slow) >= 2:
         v = vbar[crescent_slow]
-        return (f"{path}: {where(crescent_slow)}: at v/v_c = {v.min():.3g} to {v.max():.3g} (v_c = a0/τ from the "
-                f"indentation fit) the contact is a crescent (ζ = b/a ≤ {CRESCENT_ZETA:g}), where the model's "
-                f"contact is the disk (ζ = 1): is v_mm_s in mm/s (not m/s), and t_s in seconds (not minutes)?")
+        return (f"{path}: {where(crescent_slow)}: at v/v_c = {v.min():.3g} to {v.max():.3g} (v_c = a0/τ "
+                f"from the indentation fit) the contact is a crescent (ζ = b/a ≤ {CRESCENT_ZETA:g}), where "
+                "the model's contact is the disk (ζ = 1): is v_mm_s in mm/s (not m/s), and t_s in seconds "
+                "(not minutes)?")
     return None
 
 
@@ -149,11 +155,12 @@ def merge_branch_parts(paths, out) -> pd.DataFrame:
 
     The lines are joined as written, so `out` has the bytes of the table written in one piece.
     """
-    lines = []
+    lines: list[str] = []
     for k, f in enumerate(paths):
         text = Path(f).read_text().splitlines(keepends=True)
         if k and text[0] != lines[0]:
-            raise ValueError(f"{f}: header {text[0].strip()!r} differs from the first part's {lines[0].strip()!r}")
+            raise ValueError(f"{f}: header {text[0].strip()!r} differs from the first part's "
+                             f"{lines[0].strip()!r}")
         lines += text if k == 0 else text[1:]
     with io.atomic_path(out) as tmp:
         Path(tmp).write_text("".join(lines))
@@ -171,16 +178,19 @@ def field_tables(pe: float, *, n_grid: int = 201, rtol: float = 1e-10):
         raise ContactSolverError(f"contact at Pe={pe!r} did not reach rtol: {c.message}")
     s = np.linspace(-1.05, 1.05, n_grid)
     X, Y = np.meshgrid(s, s)
-    grid = pd.DataFrame(dict(x=X.ravel(), y=Y.ravel(), sigma=c.stress(X, Y).ravel(), p=c.pressure(X, Y).ravel()))
+    grid = pd.DataFrame(dict(x=X.ravel(), y=Y.ravel(), sigma=c.stress(X, Y).ravel(),
+                             p=c.pressure(X, Y).ravel()))
     lx, ly = c.contact_line(721)
     x = np.linspace(-1.05, 1.05, 841)
-    profile = pd.DataFrame(dict(x=x, sigma=c.stress(x, 0.0), p=c.pressure(x, 0.0), network=c.network_stress(x, 0.0)))
+    profile = pd.DataFrame(dict(x=x, sigma=c.stress(x, 0.0), p=c.pressure(x, 0.0),
+                                network=c.network_stress(x, 0.0)))
     meta = dict(pe=c.pe, abar=c.abar, zeta=c.zeta, vbar=c.vbar, error=c.error, success=c.success,
                 lift_over_load=c.lift / (0.5 * np.pi), force_balance=c.force_balance())
     return grid, pd.DataFrame(dict(x=lx, y=ly)), profile, meta
 
 
-def replicate_fits(material, loads_N, times_s, *, seed: int, noise_a_m: float, fit_offset: bool = False) -> list[dict]:
+def replicate_fits(material, loads_N, times_s, *, seed: int, noise_a_m: float,
+                   fit_offset: bool = False) -> list[dict]:
     """One replicate of the generate-and-fit chain: a fresh indentation dataset, per-load and joint fits.
 
     Returns rows (one per fitted quantity: tau per load, E_tilde and kappa per load and joint) with
@@ -196,8 +206,10 @@ def replicate_fits(material, loads_N, times_s, *, seed: int, noise_a_m: float, f
         load = float(r.load_mN)
         rows += [
             dict(quantity="tau_s", load_mN=load, estimate=r.tau_s, se=r.tau_se_s, truth=float(sc.tau[k])),
-            dict(quantity="E_tilde_Pa", load_mN=load, estimate=r.E_tilde_Pa, se=r.E_tilde_se_Pa, truth=material.E_tilde),
-            dict(quantity="kappa_m4_per_N_s", load_mN=load, estimate=r.kappa_m4_per_N_s, se=r.kappa_se_m4_per_N_s,
+            dict(quantity="E_tilde_Pa", load_mN=load, estimate=r.E_tilde_Pa, se=r.E_tilde_se_Pa,
+                 truth=material.E_tilde),
+            dict(quantity="kappa_m4_per_N_s", load_mN=load, estimate=r.kappa_m4_per_N_s,
+                 se=r.kappa_se_m4_per_N_s,
                  truth=material.kappa),
         ]
     rows += [
@@ -209,7 +221,8 @@ def replicate_fits(material, loads_N, times_s, *, seed: int, noise_a_m: float, f
     return [dict(r, seed=seed, noise_a_um=noise_a_m * 1e6) for r in rows]
 
 
-def replicate_chunk(material, loads_N, times_s, *, seeds, noise_levels_m, fit_offset: bool = False) -> list[dict]:
+def replicate_chunk(material, loads_N, times_s, *, seeds, noise_levels_m,
+                    fit_offset: bool = False) -> list[dict]:
     """`replicate_fits` for several seeds (in the order given) at every noise level: one job's rows.
 
     Seed s at noise level k uses the stream seed 1000·s + k, whatever the chunk it runs in, so the
@@ -233,8 +246,8 @@ def collect_replicates(paths, replicates_out, coverage_out) -> pd.DataFrame:
 
     Returns the coverage table. The bytes written depend only on the seeds, not on the chunking.
     """
-    rows = pd.concat([io.read_result_csv(f, columns=io.REPLICATE_COLUMNS, rule="fit_replicate") for f in paths],
-                     ignore_index=True)
+    rows = pd.concat([io.read_result_csv(f, columns=io.REPLICATE_COLUMNS, rule="fit_replicate")
+                      for f in paths], ignore_index=True)
     io.write_csv(rows, replicates_out, float_format=REPLICATE_FLOAT_FORMAT)
     table = coverage_table(rows)
     io.write_csv(table, coverage_out)
@@ -246,8 +259,10 @@ REPLICATE_FLOAT_FORMAT = "%.12g"
 
 
 #: Columns of a coverage table (`coverage_table`).
-COVERAGE_COLUMNS = ["quantity", "load_mN", "noise_a_um", "n", "truth", "bias_rel", "bias_rel_se", "spread_rel",
-                    "mean_se_rel", "z_mean", "z_std", "coverage_68", "coverage_68_se", "coverage_95", "coverage_95_se"]
+COVERAGE_COLUMNS = ["quantity", "load_mN", "noise_a_um", "n", "truth", "bias_rel", "bias_rel_se",
+                    "spread_rel",
+                    "mean_se_rel", "z_mean", "z_std", "coverage_68", "coverage_68_se", "coverage_95",
+                    "coverage_95_se"]
 
 
 def coverage_table(replicates: pd.DataFrame) -> pd.DataFrame:
@@ -261,11 +276,12 @@ def coverage_table(replicates: pd.DataFrame) -> pd.DataFrame:
     for key, g in replicates.groupby(keys, dropna=False):
         z = (g.estimate - g.truth) / g.se
         n = len(g)
-        row = dict(zip(keys, key), n=n, truth=float(g.truth.iloc[0]),
+        row = dict(zip(keys, key, strict=True), n=n, truth=float(g.truth.iloc[0]),
                    bias_rel=float(np.mean(g.estimate / g.truth - 1)),
                    bias_rel_se=float(np.std(g.estimate / g.truth, ddof=1) / np.sqrt(n)),
                    spread_rel=float(np.std(g.estimate / g.truth, ddof=1)),
-                   mean_se_rel=float(np.mean(g.se / g.truth)), z_mean=float(z.mean()), z_std=float(z.std(ddof=1)))
+                   mean_se_rel=float(np.mean(g.se / g.truth)), z_mean=float(z.mean()),
+                   z_std=float(z.std(ddof=1)))
         for nominal, width in ((0.6827, 1.0), (0.9545, 2.0)):
             cov = float(np.mean(np.abs(z) <= width))
             tag = f"{round(nominal * 100)}"
@@ -290,9 +306,11 @@ def incompressible_validity(bounds: pd.DataFrame, R: float, e0: float, E_tilde: 
     out = bounds.copy()
     out["a_over_e0"] = out.a_um * 1e-6 / e0
     out["valid"] = incompressible.is_valid(out.a_um.to_numpy() * 1e-6, e0)
-    out["a_over_a0_finite"] = [incompressible.finite_ratio(R, e0, E_tilde, L * 1e-3, nu=incompressible.VALID_NU)
-                               if x <= incompressible.FINITE_MAX_A_OVER_E0 else np.nan  # wider: thin is within 3 %
-                               for L, x in zip(out.load_mN, out.a_over_e0)]
+    out["a_over_a0_finite"] = [incompressible.finite_ratio(R, e0, E_tilde, L * 1e-3,
+                                                           nu=incompressible.VALID_NU)
+                               # wider: thin is within 3 %
+                               if x <= incompressible.FINITE_MAX_A_OVER_E0 else np.nan
+                               for L, x in zip(out.load_mN, out.a_over_e0, strict=True)]
     out["thin_error"] = out.a_over_a0 / out.a_over_a0_finite - 1
     return out
 

@@ -75,9 +75,11 @@ def regime_exponents(peclet: pd.DataFrame) -> pd.DataFrame:
         g = pts[pts["regime"] == regime]
         try:
             e = shared_exponent(g["v_mm_s"], g["Ft_mN"], g["load_mN"])
-            rows.append(dict(regime=regime, exponent=e.exponent, se=e.se, n_points=e.n_points, n_loads=e.n_groups))
+            rows.append(dict(regime=regime, exponent=e.exponent, se=e.se, n_points=e.n_points,
+                             n_loads=e.n_groups))
         except ValueError:
-            rows.append(dict(regime=regime, exponent=np.nan, se=np.nan, n_points=len(g), n_loads=g["load_mN"].nunique()))
+            rows.append(dict(regime=regime, exponent=np.nan, se=np.nan, n_points=len(g),
+                             n_loads=g["load_mN"].nunique()))
     return pd.DataFrame(rows)
 
 
@@ -108,7 +110,8 @@ def peak_vertex(v, Ft, half_width: int = 2) -> tuple[float, float, str]:
     return float(np.exp(lv[k])), float(np.exp(lF[k])), "largest point"
 
 
-def friction_guides(peclet: pd.DataFrame, paper_peaks: dict | None = None, noise: float = 0.0) -> pd.DataFrame:
+def friction_guides(peclet: pd.DataFrame, paper_peaks: dict | None = None,
+                    noise: float = 0.0) -> pd.DataFrame:
     """Per load, the guides of Fig. 2 and its friction peak.
 
     Guides: Ft = c v^k per regime (`regime_points`: rising Pe < 1, falling past the maximum), the
@@ -122,7 +125,7 @@ def friction_guides(peclet: pd.DataFrame, paper_peaks: dict | None = None, noise
     `noise` the data's stated relative noise of Ft (`shared_fit`: a floor on the SEs; 0 for the
     user's data)."""
     pts = regime_points(peclet)
-    fits = {}
+    fits: dict[str, tuple[Exponent, dict] | None] = {}
     for regime in ("rising", "falling"):
         g = pts[pts["regime"] == regime]
         try:
@@ -134,18 +137,22 @@ def friction_guides(peclet: pd.DataFrame, paper_peaks: dict | None = None, noise
         g = g.sort_values("v_mm_s")
         row = dict(load_mN=float(load))
         for regime, fit in fits.items():
-            have = fit is not None and load in fit[1]
+            if fit is not None and load in fit[1]:
+                exponent, se, prefactor = fit[0].exponent, fit[0].se, fit[1][load]
+            else:
+                exponent = se = prefactor = np.nan
             row.update({f"n_{regime}": int((g["regime"] == regime).sum()),
-                        f"exponent_{regime}": fit[0].exponent if have else np.nan,
-                        f"exponent_{regime}_se": fit[0].se if have else np.nan,
-                        f"prefactor_{regime}": fit[1][load] if have else np.nan})
+                        f"exponent_{regime}": exponent, f"exponent_{regime}_se": se,
+                        f"prefactor_{regime}": prefactor})
         v0, v1 = float(g["v_mm_s"].iloc[0]), float(g["v_mm_s"].iloc[-1])
-        kr, cr, kf, cf = (row[k] for k in ("exponent_rising", "prefactor_rising", "exponent_falling", "prefactor_falling"))
+        kr, cr, kf, cf = (row[k] for k in ("exponent_rising", "prefactor_rising", "exponent_falling",
+                                           "prefactor_falling"))
         corner = np.exp(np.log(cf / cr) / (kr - kf)) if np.isfinite([kr, kf]).all() and kr != kf else np.nan
         if not np.isfinite(corner):
             corner = v1 if np.isfinite(kr) else v0
         row.update(v_start_mm_s=v0, v_corner_mm_s=float(np.clip(corner, v0, v1)), v_end_mm_s=v1)
-        row.update(_regime_spans(g), **_peak(g), paper_v_peak_mm_s=(paper_peaks or {}).get(float(load), np.nan))
+        row.update(_regime_spans(g), **_peak(g),
+                   paper_v_peak_mm_s=(paper_peaks or {}).get(float(load), np.nan))
         rows.append(row)
     return pd.DataFrame(rows)
 

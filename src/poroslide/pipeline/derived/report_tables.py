@@ -142,7 +142,8 @@ def peclet_check(peclet: pd.DataFrame, truth: dict) -> pd.DataFrame:
     """Pe from the fitted τ (the workflow's) against Pe from the true τ, both with the measured a."""
     true = pd.DataFrame(truth["loads"])[["load_mN", "tau_s", "a0_m"]]
     pe_true = peclet_table(peclet[list(FRICTION_COLUMNS)], true).Pe
-    return pd.DataFrame(dict(load_mN=peclet.load_mN, v_mm_s=peclet.v_mm_s, Pe_fitted=peclet.Pe, Pe_true=pe_true,
+    return pd.DataFrame(dict(load_mN=peclet.load_mN, v_mm_s=peclet.v_mm_s, Pe_fitted=peclet.Pe,
+                             Pe_true=pe_true,
                              rel_diff=peclet.Pe / pe_true - 1))
 
 
@@ -169,7 +170,8 @@ def speed_ratios(baselines: pd.DataFrame) -> pd.DataFrame:
         for _, p in g[g.method.str.startswith("paper")].iterrows():
             ok = light[light.err_abar <= p.err_abar]
             if len(ok):
-                rows.append(dict(vbar=vb, paper_step=p.param, paper_err_abar=p.err_abar, paper_time_s=p.time_s,
+                rows.append(dict(vbar=vb, paper_step=p.param, paper_err_abar=p.err_abar,
+                                 paper_time_s=p.time_s,
                                  lightning_time_s=ok.time_s.iloc[0], lightning_err_abar=ok.err_abar.iloc[0],
                                  speed_ratio=p.time_s / ok.time_s.iloc[0]))
     return pd.DataFrame(rows)
@@ -189,9 +191,11 @@ def closure_summary(closure: pd.DataFrame) -> dict:
     share of the shear term rises monotonically."""
     k = int(np.nanargmax(closure.alpha.to_numpy()))
     at = lambda col, i: float(closure[col].iloc[i])  # noqa: E731
-    return dict(pe_start=at("pe", 0), zeta_start=at("zeta", 0), alpha_max=at("alpha", k), zeta_at_alpha_max=at("zeta", k),
+    return dict(pe_start=at("pe", 0), zeta_start=at("zeta", 0), alpha_max=at("alpha", k),
+                zeta_at_alpha_max=at("zeta", k),
                 pe_at_alpha_max=at("pe", k), alpha_end=at("alpha", -1), zeta_end=at("zeta", -1),
-                share_end=at("share", -1), share_monotone=bool((np.diff(closure.share.to_numpy()) >= -1e-12).all()))
+                share_end=at("share", -1),
+                share_monotone=bool((np.diff(closure.share.to_numpy()) >= -1e-12).all()))
 
 
 def friction_peak(contact_bench: pd.DataFrame) -> dict | None:

@@ -21,7 +21,7 @@ from poroslide.material import Material
 ROLES = ("cavitation", "contact_low", "contact_high", "shape_inset")
 
 
-def min_pressure(contact, p0: float) -> float:
+def min_pressure(contact, p0: float | np.ndarray) -> float:
     """The lowest pore pressure [Pa] of a solved contact (a ContactResult) whose pressure scale is
     `p0` [Pa], on the trailing axis."""
     from poroslide.scenes import _min_pressure  # here, not at import: the Snakefile reads ROLES
@@ -43,7 +43,8 @@ def _nearest_log(values, target):
     return float(values[int(np.argmin(np.abs(np.log(values / target))))])
 
 
-def choose_scenes(friction, material: Material, *, settings: dict, cavitation_loads_mN=(), cavitation_Pa: float,
+def choose_scenes(friction, material: Material, *, settings: dict, cavitation_loads_mN=(),
+                  cavitation_Pa: float,
                   rtol: float = 1e-10) -> dict:
     """role → {load_mN, v_mm_s, chosen}: the scenes of the figures (see module docstring).
 
@@ -71,7 +72,8 @@ def choose_scenes(friction, material: Material, *, settings: dict, cavitation_lo
     def suction(L):
         """The trailing pore pressure at load L over the data velocities (kept for Fig. 3's text)."""
         p = np.array([trailing_min_pressure(material, L, v, rtol=rtol) for v in v_all])
-        out["cavitation_suction"] = dict(load_mN=float(L), v_c_mm_s=float(material.scales(L * 1e-3).v_c) * 1e3,
+        out["cavitation_suction"] = dict(load_mN=float(L),
+                                         v_c_mm_s=float(material.scales(L * 1e-3).v_c) * 1e3,
                                          v_mm_s=v_all.tolist(), min_pressure_Pa=p.tolist())
         return p
 
@@ -86,7 +88,8 @@ def choose_scenes(friction, material: Material, *, settings: dict, cavitation_lo
     pick("cavitation", max(cav) if cav else top, cavitating,
          ("largest of cavitation_loads_mN" if cav else "largest data load", "{how}"))
     out["cavitation"]["chosen"] = out["cavitation"]["chosen"].format(how=cav_how[0])
-    if out.get("cavitation_suction", {}).get("load_mN") != out["cavitation"]["load_mN"]:  # velocity set in the config
+    # velocity set in the config
+    if out.get("cavitation_suction", {}).get("load_mN") != out["cavitation"]["load_mN"]:
         suction(out["cavitation"]["load_mN"])
     pick("contact_low", top, float(v_top[0]), ("largest data load", "slowest velocity of that load"))
     pick("contact_high", top, float(v_top[-1]), ("largest data load", "fastest velocity of that load"))

@@ -76,7 +76,8 @@ def _display_png(png, fig) -> None:
 
     data = Path(png).read_bytes()
     width_px = struct.unpack(">I", data[16:20])[0]  # PNG IHDR: width, big-endian, at byte 16
-    scale = fig.dpi / matplotlib.rcParams["savefig.dpi"] if matplotlib.rcParams["savefig.dpi"] != "figure" else 1
+    saved_dpi = matplotlib.rcParams["savefig.dpi"]
+    scale = fig.dpi / saved_dpi if saved_dpi != "figure" else 1
     display(Image(data=data, format="png", width=round(width_px * scale)))
 
 
@@ -92,15 +93,15 @@ def load_palette(loads_mN, caption=CAPTION_COLOURS) -> dict:
     or evenly spaced colours of viridis beyond that. The same loads always give the same colours.
     """
     loads = _mN(loads_mN)
-    caption_of = dict(zip(_mN(np.asarray(paper.LOADS) * 1e3), caption))
+    caption_of = dict(zip(_mN(np.asarray(paper.LOADS) * 1e3), caption, strict=True))
     if set(loads) <= set(caption_of):
         return {L: caption_of[L] for L in loads}
     if len(loads) <= len(OTHER_COLOURS):
-        return dict(zip(loads, OTHER_COLOURS))
+        return dict(zip(loads, OTHER_COLOURS, strict=False))  # the first len(loads) colours
     from matplotlib import colormaps, colors
 
     cmap = colormaps["viridis"]
-    return {L: colors.to_hex(cmap(x)) for L, x in zip(loads, np.linspace(0.0, 0.9, len(loads)))}
+    return {L: colors.to_hex(cmap(x)) for L, x in zip(loads, np.linspace(0.0, 0.9, len(loads)), strict=True)}
 
 
 def load_colour(load_mN: float, palette: dict) -> str:
@@ -113,7 +114,8 @@ def describe_palette(palette: dict, unit: str = "mN") -> str:
     return parts[0] if len(parts) == 1 else ", ".join(parts[:-1]) + " and " + parts[-1]
 
 
-def limits(*values, log: bool = False, pad: float = 0.06, include=(), min_span: float = 0.0) -> tuple[float, float]:
+def limits(*values, log: bool = False, pad: float = 0.06, include=(),
+           min_span: float = 0.0) -> tuple[float, float]:
     """Axis limits that contain every finite value of `values` (and of `include`), with a margin:
     a fraction `pad` of the span on a linear axis, of the span in decades on a log axis. A span
     below `min_span` (in data units; decades on a log axis) is widened to it about its middle, so
@@ -147,7 +149,7 @@ def log_ticks(axis, max_decades: float = 2.5) -> None:
         return f"$10^{{{e}}}$" if m == 1 else f"${m:g}\\times10^{{{e}}}$"
 
     axis.set_major_formatter(ticker.FuncFormatter(label))
-    axis.set_minor_locator(ticker.LogLocator(subs=np.arange(2.0, 10.0)))
+    axis.set_minor_locator(ticker.LogLocator(subs=np.arange(2.0, 10.0).tolist()))
     axis.set_minor_formatter(ticker.NullFormatter())
 
 
@@ -281,7 +283,7 @@ def extent(fig) -> list[dict]:
     """Per axes of `fig` (insets included; axes without data points left out): its limits, scales,
     the number, range and colours of the data points drawn in it, how many fall outside the limits,
     and how many are hidden under a legend (`legend_overlaps`, at the figure's last layout)."""
-    out = []
+    out: list[dict] = []
     renderer = _renderer(fig)
     for ax in _all_axes(fig):
         x, y, colours = _points(ax)
@@ -289,11 +291,13 @@ def extent(fig) -> list[dict]:
             continue
         (x0, x1), (y0, y1) = sorted(ax.get_xlim()), sorted(ax.get_ylim())
         tol = lambda a, b: 1e-9 * max(abs(a), abs(b))  # noqa: E731
-        outside = ((x < x0 - tol(x0, x1)) | (x > x1 + tol(x0, x1)) | (y < y0 - tol(y0, y1)) | (y > y1 + tol(y0, y1)))
+        outside = ((x < x0 - tol(x0, x1)) | (x > x1 + tol(x0, x1))
+                   | (y < y0 - tol(y0, y1)) | (y > y1 + tol(y0, y1)))
         out.append(dict(label=ax.get_label() or ax.get_title() or f"axes {len(out)}", xscale=ax.get_xscale(),
                         yscale=ax.get_yscale(), xlim=[float(x0), float(x1)], ylim=[float(y0), float(y1)],
                         n_points=int(x.size), x_range=[float(x.min()), float(x.max())],
-                        y_range=[float(y.min()), float(y.max())], n_outside=int(outside.sum()), colours=colours,
+                        y_range=[float(y.min()), float(y.max())], n_outside=int(outside.sum()),
+                        colours=colours,
                         legend_overlaps=legend_overlaps(fig, ax, renderer)))
     return out
 
@@ -321,7 +325,8 @@ def show_scene(ax, image, pixel: float, *, half: int, bar_um: float = 100.0, fon
                                   fontproperties={"size": fontsize}))
     (x, y1), (_, y0) = arrow
     ax.annotate("", xy=(x, y1), xytext=(x, y0),
-                arrowprops=dict(arrowstyle="-|>", color="white", lw=arrow_lw, mutation_scale=8 * arrow_lw + 2))
+                arrowprops=dict(arrowstyle="-|>", color="white", lw=arrow_lw,
+                                mutation_scale=8 * arrow_lw + 2))
     ax.text(x + 16, 0.5 * (y0 + y1), "substrate motion", color="white", rotation=90, ha="center", va="center",
             fontsize=fontsize)
     return crop

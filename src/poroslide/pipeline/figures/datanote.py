@@ -6,7 +6,8 @@ from __future__ import annotations
 from poroslide.pipeline.figures.tables import number
 
 #: Reader's names of the fitted parameters (column names of the fit tables).
-NAMES = {"E_tilde_Pa": "Ẽ", "kappa_m4_per_N_s": "κ", "tau_s": "τ", "delta_inf_m": "δ∞", "a0_m": "a₀", "t0_s": "t₀",
+NAMES = {"E_tilde_Pa": "Ẽ", "kappa_m4_per_N_s": "κ", "tau_s": "τ", "delta_inf_m": "δ∞", "a0_m": "a₀",
+         "t0_s": "t₀",
          "v_c_m_s": "v_c"}
 
 
@@ -38,13 +39,17 @@ def data_note(**inputs) -> str:
         p = Path(str(path))
         kind = INPUT_KINDS.get(name)
         if kind is None:
-            kind = ("model fields (dimensionless)" if "results/model/" in p.as_posix()
-                    else "contact image rendered from the model with the fitted material" if p.suffix == ".npz" else name.rsplit("_", 1)[0].replace("_", " "))
+            if "results/model/" in p.as_posix():
+                kind = "model fields (dimensionless)"
+            elif p.suffix == ".npz":
+                kind = "contact image rendered from the model with the fitted material"
+            else:
+                kind = name.rsplit("_", 1)[0].replace("_", " ")
         files.append((kind, _code(p.as_posix())))
         if name in ("friction_csv", "indentation_csv"):
             (synthetic_dirs.add(p.parent) if (p.parent / "truth.json").is_file() and
              p.parent.name == "data_synthetic" else own.append(p.as_posix()))
-    kinds = {}
+    kinds: dict[str, list[str]] = {}
     for kind, code in files:  # one entry per kind of input, its files listed together
         kinds.setdefault(kind, []).append(code)
     listed = [f"{kind}{'s' if len(codes) > 1 and not kind.endswith(')') else ''}: {', '.join(codes)}"
@@ -55,16 +60,18 @@ def data_note(**inputs) -> str:
         noise = t.get("noise", {})
         loads = ", ".join(f"{row['load_mN']:g}" for row in t["loads"])
         lines.append(
-            f"The data are **synthetic**, drawn from this project's model (seed {t.get('seed')}) with "
-            f"R = {number(t['R_m'] * 1e3, 3)} mm, e₀ = {number(t['e0_m'] * 1e6, 3)} µm, "
-            f"Ẽ = {number(t['E_tilde_Pa'] * 1e-6, 3)} MPa, κ = {number(t['kappa_m4_per_N_s'], 3)} m⁴ N⁻¹ s⁻¹, "
+            f"The data are **synthetic**, drawn from this project's model (seed {t.get('seed')}) with R = "
+            f"{number(t['R_m'] * 1e3, 3)} mm, e₀ = {number(t['e0_m'] * 1e6, 3)} µm, Ẽ = "
+            f"{number(t['E_tilde_Pa'] * 1e-6, 3)} MPa, κ = {number(t['kappa_m4_per_N_s'], 3)} m⁴ N⁻¹ s⁻¹, "
             f"loads {loads} mN"
             + (f"; noise σₐ = {number(noise['indentation_a_um'], 2)} µm on the indentation radii and "
                f"{number(100 * noise['friction_Ft_rel'], 2)} % on Fₜ" if noise else "")
-            + (f", friction radii measured on rendered contact images" if t.get("friction_radii") == "scenes" else "")
+            + (", friction radii measured on rendered contact images"
+               if t.get("friction_radii") == "scenes" else "")
             + ".")
     if own:
-        lines.append("The data are **the user's files** (" + ", ".join(_code(p) for p in sorted(set(own))) + ").")
+        lines.append("The data are **the user's files** ("
+                     + ", ".join(_code(p) for p in sorted(set(own))) + ").")
     return "\n\n".join(lines)
 
 

@@ -175,7 +175,8 @@ def closure_facts(closure: pd.DataFrame, summary: dict) -> dict:
         grows_first=bool(k > 0 and alpha[k] > tol),
         monotone=bool(np.all(np.diff(alpha) >= -tol)),
         falls_after_max=bool(k < len(alpha) - 1 and alpha[-1] < alpha[k] - tol),
-        dissipation_falls=bool(finite.sum() > 1 and dissipation[finite][-1] < np.nanmax(dissipation) * (1 - 1e-9)),
+        dissipation_falls=bool(finite.sum() > 1
+                               and dissipation[finite][-1] < np.nanmax(dissipation) * (1 - 1e-9)),
         share_monotone=bool(summary["share_monotone"]),
         share_end=float(summary["share_end"]),
     )
@@ -220,8 +221,8 @@ def closure_reading(closure: pd.DataFrame, summary: dict, alpha0: float = 0.0) -
     else:
         share = "does not rise monotonically"
     if f["monotone"]:
-        text.append(f"It is monotone along the branch, and its *share* of the energy balance {share}. "
-                    "A constant-slope closure α0(1 − ζ) can give a single exponent over the whole branch only "
+        text.append(f"It is monotone along the branch, and its *share* of the energy balance {share}. A "
+                    "constant-slope closure α0(1 − ζ) can give a single exponent over the whole branch only "
                     "as far as α is linear in 1 − ζ;")
     else:
         why = (": at high Pe the whole poroelastic dissipation falls, so the α needed falls too,"
@@ -230,8 +231,8 @@ def closure_reading(closure: pd.DataFrame, summary: dict, alpha0: float = 0.0) -
         text.append(f"It is not monotone, though{why} while its *share* of the energy balance {share}. "
                     "A constant-slope closure α0(1 − ζ) therefore cannot give a single exponent over the "
                     "whole branch;")
-    text.append("with the config key `friction.alpha0` the workflow can explore such closures (σf² < 0 is refused "
-                "as a configuration error).")
+    text.append("with the config key `friction.alpha0` the workflow can explore such closures (σf² < 0 is "
+                "refused as a configuration error).")
     return " ".join(text)
 
 
@@ -241,7 +242,8 @@ NOMINAL = {"68": math.erf(1 / math.sqrt(2)), "95": math.erf(2 / math.sqrt(2))}
 N_SE = 3.0
 #: |z| of κ (sliding against indentation) above which the two routes disagree.
 Z_AGREE = 2.0
-#: The paper's friction peaks read as v_c disagree with its indentation κ when every ratio is off by this factor.
+#: The paper's friction peaks read as v_c disagree with its indentation κ when every ratio is off by this
+#: factor.
 PAPER_FACTOR = 1.5
 
 
@@ -310,8 +312,8 @@ def _calibration(kind: str, f: dict) -> str:
         cover = f"its ±1 SE, ±2 SE intervals cover at the nominal rates (within {N_SE:g} binomial SE)"
     else:
         n_ok = f["n_coverages"] - len(f["off"])
-        cover = (f"its ±1 SE, ±2 SE intervals cover at the nominal rates in {n_ok} of {f['n_coverages']} cases "
-                 f"(within {N_SE:g} binomial SE; outside: "
+        cover = (f"its ±1 SE, ±2 SE intervals cover at the nominal rates in {n_ok} of {f['n_coverages']} "
+                 f"cases (within {N_SE:g} binomial SE; outside: "
                  + "; ".join(f"{_case(r)}, ±{1 if r['tag'] == '68' else 2} SE: {r['observed']:.3f} "
                              f"against {r['nominal']:.3f}" for r in f["off"]) + ")")
     how = ("with radii drawn as model + Gaussian noise" if kind == "model + noise" else
@@ -330,10 +332,11 @@ def sliding_reading(comparison: pd.DataFrame, coverage: pd.DataFrame, paper_tabl
     ``friction_radii``: "scenes", measured on rendered images, or "noise", model + noise)."""
     f = sliding_facts(comparison, coverage, paper_table)
     if f["n_bias"] == 0:  # no replicate identified v_c: the run's data cannot give the second κ
-        text = ["Reading the numbers above: on this run's velocities the sliding fit identifies no v_c, neither in "
-                "the run's data" + ("" if comparison.empty else " (only in part)") + " nor in its replicates: the "
-                "contact keeps its static shape at every velocity (the fastest is at or below v_c), so the contact "
-                "shape gives no second κ and there is nothing to calibrate; faster sliding would."]
+        text = ["Reading the numbers above: on this run's velocities the sliding fit identifies no v_c, "
+                "neither in the run's data" + ("" if comparison.empty else " (only in part)")
+                + " nor in its replicates: the contact keeps its static shape at every velocity (the fastest "
+                "is at or below v_c), so the contact shape gives no second κ and there is nothing to "
+                "calibrate; faster sliding would."]
         return " ".join(text + _paper_peaks_reading(*f["paper_ratio"]))
     studies = [_calibration(kind, k) for kind, k in f["kinds"].items()]
     text = ["Reading the numbers above: " + "; ".join(studies) + "."]
@@ -347,17 +350,18 @@ def sliding_reading(comparison: pd.DataFrame, coverage: pd.DataFrame, paper_tabl
             per_load = f" and by {_percent(near)} to {_percent(far)} per load"
         size = f"the sliding κ comes out {side} by {_percent(abs(r - 1))} in the joint fit{per_load}"
         zl, zh = f["load_z"]
-        zs = _minus(f"z = {z:.1f} for the joint κ" + (f", {zl:.1f} to {zh:.1f} per load" if np.isfinite(zl) else ""))
+        zs = _minus(f"z = {z:.1f} for the joint κ"
+                    + (f", {zl:.1f} to {zh:.1f} per load" if np.isfinite(zl) else ""))
         how = ("measures a and b on rendered contact images" if radii == "scenes"
                else "draws a and b as model + noise")
         if f["z_max"] > Z_AGREE:
-            text.append(f"This run {how}: {size}, and the z-score against indentation exceeds {Z_AGREE:g} ({zs}) "
-                        "although both datasets come from one material: the two routes are not consistent "
-                        "within their standard errors, which flags a bias in the measured radii or a disagreement "
-                        "of the model.")
+            text.append(f"This run {how}: {size}, and the z-score against indentation exceeds {Z_AGREE:g} "
+                        f"({zs}) although both datasets come from one material: the two routes are not "
+                        "consistent within their standard errors, which flags a bias in the measured radii "
+                        "or a disagreement of the model.")
         else:
-            text.append(f"This run {how}: {size}, and it is consistent with the indentation κ within {Z_AGREE:g} SE "
-                        f"({zs}).")
+            text.append(f"This run {how}: {size}, and it is consistent with the indentation κ within "
+                        f"{Z_AGREE:g} SE ({zs}).")
         share = f["sliding_share"]
         if np.isfinite(share):
             part = _percent(share) if share >= 0.001 else "less than 0.1 %"

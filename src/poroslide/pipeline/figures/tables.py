@@ -49,7 +49,8 @@ def with_se(x, se, digits: int = 2, signed: bool = False, missing: str = "—") 
     """`x` ± its standard error `se`: the SE to `digits` significant digits, `x` to the same decimal
     place: ``0.4971 ± 0.0018``, ``−0.600 ± 0.050``, ``(4.3100 ± 0.0063) × 10⁷`` (the power of ten of
     the larger outside 10^LOW..10^HIGH, shared); `x` to at most `MAX_DIGITS` significant digits, the
-    SE then to that decimal place (``(2.09988 ± 0.00009) × 10⁻¹⁷``, or ``± <0.00001`` below it). An SE that is NaN, None or not positive gives `number(x)`; an x
+    SE then to that decimal place (``(2.09988 ± 0.00009) × 10⁻¹⁷``, or ``± <0.00001`` below it). An SE that is
+    NaN, None or not positive gives `number(x)`; an x
     that is NaN or None gives `missing`."""
     if x is None or not math.isfinite(float(x)):
         return missing
@@ -87,7 +88,8 @@ def _formatter(spec, signed: bool, missing: str):
         return lambda v: missing if _missing(v) else f"{int(round(float(v))):d}".replace("-", "−")
     if spec == "text":
         return lambda v: missing if _missing(v) else ("yes" if v is True else "no" if v is False else str(v))
-    return lambda v: ("yes" if v else "no") if isinstance(v, (bool, np.bool_)) else number(v, int(spec), signed, missing)
+    return lambda v: (("yes" if v else "no") if isinstance(v, (bool, np.bool_))
+                      else number(v, int(spec), signed, missing))
 
 
 def _integral(column) -> bool:
@@ -128,7 +130,8 @@ def for_people(df, columns: Mapping[str, str], *, digits: int | Mapping[str, obj
     missing_of = (lambda c: missing.get(c, "—")) if isinstance(missing, Mapping) else (lambda c: missing)
     unknown = [c for c in columns if c not in df.columns]
     if unknown:
-        raise KeyError(f"for_people: no column(s) {', '.join(unknown)}; the table has {', '.join(map(str, df.columns))}")
+        raise KeyError(f"for_people: no column(s) {', '.join(unknown)}; the table has "
+                       f"{', '.join(map(str, df.columns))}")
     from pandas.api.types import is_bool_dtype, is_numeric_dtype
 
     shown = df[list(columns)].reset_index(drop=True)
@@ -176,10 +179,13 @@ def _aligned(styler, headers, text_columns, long_columns, caption):
 
 #: Units of the project's column-name suffixes (longest first), for `auto`.
 UNIT_SUFFIXES = [("_m4_per_N_s", "m⁴ N⁻¹ s⁻¹"), ("_mm_s", "mm s⁻¹"), ("_m_s", "m s⁻¹"), ("_MPa", "MPa"),
-                 ("_mN", "mN"), ("_um", "µm"), ("_Pa", "Pa"), ("_MB", "MB"), ("_s", "s"), ("_m", "m"), ("_N", "N")]
+                 ("_mN", "mN"), ("_um", "µm"), ("_Pa", "Pa"), ("_MB", "MB"), ("_s", "s"), ("_m", "m"),
+                 ("_N", "N")]
 #: Symbols for the words of column names, for `auto`.
-SYMBOLS = {"E": "E", "tilde": "~", "kappa": "κ", "tau": "τ", "zeta": "ζ", "abar": "ā", "vbar": "v̄", "delta": "δ",
-           "inf": "∞", "a0": "a₀", "Ft": "Fₜ", "Fn": "Fₙ", "pe": "Pe", "se": "SE", "rel": "relative", "err": "error",
+SYMBOLS = {"E": "E", "tilde": "~", "kappa": "κ", "tau": "τ", "zeta": "ζ", "abar": "ā", "vbar": "v̄",
+           "delta": "δ",
+           "inf": "∞", "a0": "a₀", "Ft": "Fₜ", "Fn": "Fₙ", "pe": "Pe", "se": "SE", "rel": "relative",
+           "err": "error",
            "sigma": "σ̄", "p": "p̄", "x": "x̄", "n": "number of", "over": "/", "t0": "t₀"}
 
 
@@ -227,7 +233,8 @@ def ft_exponent(guides, regime: str) -> dict:
     n = np.asarray(guides[f"n_{regime}"], float)
     fitted = np.isfinite(k)
     if fitted.any() and (np.ptp(k[fitted]) > 0 or np.ptp(se[fitted]) > 0):
-        raise ValueError(f"ft_exponent: the {regime} exponent is not one slope shared by the loads: {k[fitted]}")
+        raise ValueError(f"ft_exponent: the {regime} exponent is not one slope shared by the "
+                         f"loads: {k[fitted]}")
     return dict(exponent=float(k[fitted][0]) if fitted.any() else np.nan,
                 se=float(se[fitted][0]) if fitted.any() else np.nan,
                 n=int(n[fitted].sum()) if fitted.any() else int(np.nansum(n)),

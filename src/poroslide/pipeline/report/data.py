@@ -47,17 +47,20 @@ def input_files(indentation_path, friction_path) -> pd.DataFrame:
             df = reader(path)
         rows.append(dict(kind=kind, file=str(path), rows=len(df),
                          loads_mN=", ".join(f"{x:g}" for x in sorted(set(df.load_mN))),
-                         columns=", ".join(f"{c} [{u}]" for c, u in UNITS[kind].items()), sha256=sha256(path)))
+                         columns=", ".join(f"{c} [{u}]" for c, u in UNITS[kind].items()),
+                         sha256=sha256(path)))
     return pd.DataFrame(rows)
 
 
-def input_warnings(indentation_path, friction_path, *, R: float, e0: float, plausible: bool = True) -> list[dict]:
+def input_warnings(indentation_path, friction_path, *, R: float, e0: float,
+                   plausible: bool = True) -> list[dict]:
     """The warnings of the input checks (the same `read_inputs` the workflow runs before any job;
     `plausible`: the config's check_plausibility)."""
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         io.read_inputs(indentation_path, friction_path, R=R, e0=e0, plausible=plausible)
-    return [dict(source="input files", category=type(w.message).__name__, message=str(w.message)) for w in caught]
+    return [dict(source="input files", category=type(w.message).__name__, message=str(w.message))
+            for w in caught]
 
 
 def log_warnings(log_dir) -> list[dict]:
@@ -71,7 +74,8 @@ def log_warnings(log_dir) -> list[dict]:
             key = (log.stem, m["category"], m["message"])
             if key not in seen:
                 seen.add(key)
-                out.append(dict(source=f"job {log.relative_to(log_dir).with_suffix('')}", category=m["category"],
+                out.append(dict(source=f"job {log.relative_to(log_dir).with_suffix('')}",
+                                category=m["category"],
                                 message=m["message"]))
     return out
 
@@ -79,7 +83,8 @@ def log_warnings(log_dir) -> list[dict]:
 def run_warnings(indentation_path, friction_path, log_dir, *, R: float, e0: float,
                  plausible: bool = True) -> pd.DataFrame:
     """Every warning of the run: the input checks' and the jobs' (columns source, category, message)."""
-    rows = input_warnings(indentation_path, friction_path, R=R, e0=e0, plausible=plausible) + log_warnings(log_dir)
+    rows = (input_warnings(indentation_path, friction_path, R=R, e0=e0, plausible=plausible)
+            + log_warnings(log_dir))
     return pd.DataFrame(rows, columns=["source", "category", "message"])
 
 
@@ -136,9 +141,9 @@ def undecided(peclet: pd.DataFrame, sliding: pd.DataFrame, per_load: pd.DataFram
                    f"({loads[0]:g} mN) in the friction data.")
     joint = sliding[sliding.fit == "joint"]
     if n_above == 0 and len(joint) and bool(joint.success.iloc[0]):
-        out.append("κ from sliding: the sliding fit returned a v_c although no datum lies above Pe = 1 by the "
-                   "indentation fit; with the contact at its static shape it rests on small deviations of the "
-                   "measured a, b from the disk, not on the shrinking contact.")
+        out.append("κ from sliding: the sliding fit returned a v_c although no datum lies above Pe = 1 by "
+                   "the indentation fit; with the contact at its static shape it rests on small deviations "
+                   "of the measured a, b from the disk, not on the shrinking contact.")
     elif len(joint) == 0 or not bool(joint.success.iloc[0]):
         why = "" if len(joint) == 0 else f" ({joint.message.iloc[0]})"
         out.append(f"κ from sliding (v_c from the contact shape): not identified on these data{why}.")

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from poroslide import paper
 from poroslide.contact import ContactSolverError, contact_at_peclet, contact_at_zeta, trace_branch, zeta_limit
 from poroslide.fitting import fit_load
-from poroslide import paper
 from poroslide.indentation import contact_radius, depth_deficit, depth_fraction, static_scales
 
 
@@ -69,7 +69,8 @@ def _creep_rows():
     rows = []
     for s in (1e-12, 1e-3, 1.0, 30.0, 300.0, 354.0, 1e3):
         with mp.workdps(50):
-            x = mp.findroot(lambda x: x - mp.tanh(x) - mp.mpf(s), mp.cbrt(3 * mp.mpf(s)) if s < 1 else mp.mpf(s) + 1)
+            x = mp.findroot(lambda x, s=s: x - mp.tanh(x) - mp.mpf(s),
+                            mp.cbrt(3 * mp.mpf(s)) if s < 1 else mp.mpf(s) + 1)
             u_ref, d_ref = float(mp.tanh(x)), float(2 / (1 + mp.exp(2 * x)))
         u, d = float(depth_fraction(s)), float(depth_deficit(s))
         err = max(abs(u - u_ref) / u_ref, abs(d - d_ref) / d_ref if d_ref > 0 else abs(d))

@@ -14,12 +14,13 @@ import pandas as pd
 from poroslide.pipeline.figures.tables import for_people, number
 
 #: Parameters of the overview table: label in `recovered.quantity` (prefix), header, unit scale, unit.
-OVERVIEW = [("Ẽ [Pa]", "Ẽ", 1e-6, "MPa"), ("κ [m⁴/N s]", "κ", 1e18, "10⁻¹⁸ m⁴ N⁻¹ s⁻¹"), ("τ [s]", "τ", 1.0, "s")]
+OVERVIEW = [("Ẽ [Pa]", "Ẽ", 1e-6, "MPa"), ("κ [m⁴/N s]", "κ", 1e18, "10⁻¹⁸ m⁴ N⁻¹ s⁻¹"), ("τ [s]", "τ", 1.0,
+                                                                                          "s")]
 
 
 def recovered_overview(recovered: pd.DataFrame) -> pd.DataFrame:
     """One row per load (and "joint"): true and fitted Ẽ, κ, τ, their relative error (%) and z."""
-    rows = {}
+    rows: dict[str, dict] = {}
     for _, r in recovered.iterrows():
         load = "joint" if pd.isna(r.load_mN) else f"{r.load_mN:g} mN"
         for prefix, name, scale, _ in OVERVIEW:
@@ -38,7 +39,8 @@ def overview_table(recovered: pd.DataFrame):
         columns.update({f"{name}_true": f"{name} true ({unit})", f"{name}_fit": f"{name} fitted ({unit})",
                         f"{name}_err": f"{name} error (%)", f"{name}_z": f"z({name})"})
         digits.update({f"{name}_true": 4, f"{name}_fit": 4, f"{name}_err": 2, f"{name}_z": 2})
-    return for_people(table, columns, digits=digits, signed=[c for c in columns if c.endswith(("_err", "_z"))])
+    return for_people(table, columns, digits=digits,
+                      signed=[c for c in columns if c.endswith(("_err", "_z"))])
 
 
 def calibration(coverage: pd.DataFrame) -> str:
@@ -49,11 +51,12 @@ def calibration(coverage: pd.DataFrame) -> str:
     for tag, width in (("68", "±1 SE"), ("95", "±2 SE")):
         c, se = coverage[f"coverage_{tag}"], coverage[f"coverage_{tag}_se"]
         parts.append(f"{width} intervals cover the truth in {number(100 * c.median(), 2)} % of replicates "
-                     f"(median of {len(c)} rows, range {number(100 * c.min(), 2)}–{number(100 * c.max(), 3)} %, "
-                     f"binomial SE {number(100 * se.median(), 2)} %; nominal {number(100 * coverage[f'nominal_{tag}'].iloc[0], 3)} %)")
+                     f"(median of {len(c)} rows, range {number(100 * c.min(), 2)}–{number(100 * c.max(), 3)} "
+                     f"%, binomial SE {number(100 * se.median(), 2)} %; nominal "
+                     f"{number(100 * coverage[f'nominal_{tag}'].iloc[0], 3)} %)")
     verdict = ("calibrated — no observed coverage is more than 3 binomial SE from nominal" if flagged == 0
-               else f"**not calibrated everywhere** — {flagged} of {2 * len(coverage)} coverages are more than "
-                    "3 binomial SE from nominal (rows marked in section 2)")
+               else f"**not calibrated everywhere** — {flagged} of {2 * len(coverage)} coverages are more "
+                    "than 3 binomial SE from nominal (rows marked in section 2)")
     return (f"{verdict}. With {n.min()}{'' if n.min() == n.max() else f'–{n.max()}'} replicates per noise "
             f"level, {parts[0]}; {parts[1]}.")
 
@@ -67,7 +70,8 @@ def claims_counts(claims: pd.DataFrame) -> str:
     unknown = claims.index[~claims.verdict.isin(list(VERDICTS))]
     if len(unknown):
         k = unknown[0]
-        raise ValueError(f"claims: row {k} has the verdict {claims.verdict[k]!r}, not one of {list(VERDICTS)}")
+        raise ValueError(f"claims: row {k} has the verdict {claims.verdict[k]!r}, not one of "
+                         f"{list(VERDICTS)}")
     counts = claims.verdict.value_counts()
     words = {"input recovered": "are inputs the fits recovered", "reproduced": "reproduced",
              "partly reproduced": "partly reproduced", "differs": "differ, each with its reason",
@@ -81,14 +85,16 @@ def claims_counts(claims: pd.DataFrame) -> str:
 def speed_up(ratios: pd.DataFrame) -> str:
     """The headline speed-up at equal or better accuracy of ā over the paper's procedure."""
     if len(ratios) == 0:
-        return "No run of the paper's procedure reached the accuracy of a lightning solve in this benchmark set."
+        return ("No run of the paper's procedure reached the accuracy of a lightning solve in this "
+                "benchmark set.")
     r = ratios.speed_ratio
     best = ratios.loc[ratios.paper_err_abar.idxmin()]
-    return (f"at equal or better accuracy of ā, the lightning solver is {number(r.min(), 2)}–{number(r.max(), 2)} "
-            f"times faster than the paper's incremental procedure ({len(ratios)} comparisons over "
-            f"{ratios.vbar.nunique()} velocit{'y' if ratios.vbar.nunique() == 1 else 'ies'} v̄; at the paper procedure's best error, "
-            f"{number(best.paper_err_abar, 2)} at v̄ = {number(best.vbar, 3)}, {number(best.speed_ratio, 2)} times; "
-            "section 4).")
+    return ("at equal or better accuracy of ā, the lightning solver is "
+            f"{number(r.min(), 2)}–{number(r.max(), 2)} times faster than the paper's incremental procedure "
+            f"({len(ratios)} comparisons over {ratios.vbar.nunique()} "
+            f"velocit{'y' if ratios.vbar.nunique() == 1 else 'ies'} v̄; at the paper procedure's best error, "
+            f"{number(best.paper_err_abar, 2)} at v̄ = {number(best.vbar, 3)}, {number(best.speed_ratio, 2)} "
+            "times; section 4).")
 
 
 def hard_case_verdict(hard: pd.DataFrame) -> str:
@@ -103,8 +109,8 @@ def hard_case_verdict(hard: pd.DataFrame) -> str:
                f"{int((~((success & has_error) | (~success & has_reason))).sum())} return a value without an "
                "error estimate or fail without a reason")
     return (f"{len(hard)} edge cases: {int(success.sum())} succeed with their estimated error, "
-            f"{int(flagged.sum())} return success = False with a reason, {int(raised.sum())} raise a one-line "
-            f"error; {verdict} (section 5).")
+            f"{int(flagged.sum())} return success = False with a reason, {int(raised.sum())} raise a "
+            f"one-line error; {verdict} (section 5).")
 
 
 def report_summary(recovered, coverage, claims, ratios, hard) -> str:
@@ -145,7 +151,8 @@ def recovered_table(recovered: pd.DataFrame):
         prefix, name, scale = next((u for u in READER_UNITS if str(r.quantity).startswith(u[0])),
                                    (str(r.quantity), str(r.quantity), 1.0))
         remark = str(r.quantity)[len(prefix):].strip().strip("()")
-        rows.append(dict(load="joint" if pd.isna(r.load_mN) else f"{r.load_mN:g}", quantity=name, remark=remark,
+        rows.append(dict(load="joint" if pd.isna(r.load_mN) else f"{r.load_mN:g}", quantity=name,
+                         remark=remark,
                          truth=r.truth * scale, estimate=r.estimate * scale, se=r.se * scale,
                          err=100 * r.rel_error, z=r.z))
     return for_people(pd.DataFrame(rows),

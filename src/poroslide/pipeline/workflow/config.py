@@ -53,6 +53,7 @@ from __future__ import annotations
 
 import copy
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -68,7 +69,8 @@ PLAUSIBLE = {
     ("material", "R_m"): (1e-4, 1.0, "m", "R_m is the sphere radius in metres (25 mm is 25.0e-3)"),
     ("material", "e0_m"): (1e-8, 1e-3, "m", "e0_m is the film thickness in metres (3 µm is 3.0e-6)"),
     ("material", "E_tilde_Pa"): (1e3, 1e10, "Pa", "E_tilde_Pa is in Pa (40 MPa is 40.0e+6)"),
-    ("material", "kappa_m4_per_N_s"): (1e-24, 1e-10, "m^4/(N s)", "kappa is permeability/viscosity in m^4/(N s)"),
+    ("material", "kappa_m4_per_N_s"): (1e-24, 1e-10, "m^4/(N s)",
+                                       "kappa is permeability/viscosity in m^4/(N s)"),
 }
 #: The contact radius a0 of the synthetic material must be below this fraction of R (a ≪ R).
 MAX_A0_OVER_R = 0.1
@@ -90,7 +92,7 @@ def _yaml_number(text: str) -> str:
     return mantissa + (f"e{exponent}" if exponent else "")
 
 
-def load_yaml(path) -> object:
+def load_yaml(path) -> Any:
     """A YAML config file, read as Snakemake reads it, but with a `ConfigError` naming the file and line
     for what Snakemake would take silently (a key given twice: YAML keeps the last) or report without a
     line (a syntax error, a tab in the indentation)."""
@@ -113,22 +115,25 @@ def load_yaml(path) -> object:
             key = loader.construct_object(key_node, deep=deep)
             line = key_node.start_mark.line + 1
             if key in seen:
-                raise ConfigError(f"config: {path}: line {line}: key {key!r} is given twice (first on line {seen[key]}); "
-                                  f"YAML would keep the last silently: remove one (to override the defaults, give each "
-                                  f"key once; the defaults of workflow/config.yaml apply to what you leave out)")
+                raise ConfigError(f"config: {path}: line {line}: key {key!r} is given twice (first on line "
+                                  f"{seen[key]}); YAML would keep the last silently: remove one (to override "
+                                  "the defaults, give each key once; the defaults of workflow/config.yaml "
+                                  "apply to what you leave out)")
             seen[key] = line
         return loader.construct_mapping(node, deep=deep)
 
     Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, mapping)
     for n, line in enumerate(text.splitlines(), start=1):
         if "\t" in line[: len(line) - len(line.lstrip())]:
-            raise ConfigError(f"config: {path}: line {n}: a tab in the indentation; YAML indents with spaces only")
+            raise ConfigError(f"config: {path}: line {n}: a tab in the indentation; YAML indents "
+                              "with spaces only")
     try:
         return yaml.load(text, Loader=Loader)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         what = " ".join(str(x) for x in (exc.problem, exc.context) if x)
-        raise ConfigError(f"config: {path}: line {mark.line + 1}, column {mark.column + 1}: not valid YAML ({what})") from None
+        raise ConfigError(f"config: {path}: line {mark.line + 1}, column {mark.column + 1}: not valid "
+                          f"YAML ({what})") from None
     except yaml.YAMLError as exc:
         raise ConfigError(f"config: {path}: not valid YAML ({str(exc).splitlines()[0]})") from None
 
@@ -138,7 +143,8 @@ def check_files(configfiles) -> None:
     for f in configfiles:
         data = load_yaml(f)
         if data is not None and not isinstance(data, dict):
-            raise ConfigError(f"config: {f}: the file must hold keys (key: value lines), got a {type(data).__name__}")
+            raise ConfigError(f"config: {f}: the file must hold keys (key: value lines), got a "
+                              f"{type(data).__name__}")
 
 
 def _integer(checker, instance):
@@ -150,7 +156,8 @@ def _field(path) -> str:
 
 
 #: (section, old key) -> what replaced it, for the message of a config written for an earlier version.
-RENAMED = {("benchmarks", "enabled"): "benchmarks.run (true: always; false: never; null: synthetic mode only)"}
+RENAMED = {("benchmarks", "enabled"): "benchmarks.run (true: always; false: never; null: "
+                                      "synthetic mode only)"}
 
 
 def _schema_message(err) -> str:
@@ -161,7 +168,8 @@ def _schema_message(err) -> str:
         renamed = [RENAMED[(where, k)] for k in extra if (where, k) in RENAMED]
         if renamed:
             return f"config: {where}.{extra[0]} has been renamed: write {renamed[0]}"
-        return f"config: unknown key(s) {', '.join(map(repr, extra))} in {where}; allowed: {', '.join(err.schema['properties'])}"
+        return (f"config: unknown key(s) {', '.join(map(repr, extra))} in {where}; "
+                f"allowed: {', '.join(err.schema['properties'])}")
     if v == "required":
         return f"config: {where}: {err.message}"
     if v in ("exclusiveMinimum", "minimum", "maximum", "exclusiveMaximum"):
@@ -178,8 +186,9 @@ def _schema_message(err) -> str:
         if want in ("number", "integer") and isinstance(err.instance, str):
             hint = _yaml_number(err.instance)
             if hint:
-                return (f"config: {where} must be a number, got the text {err.instance!r} (YAML reads a number "
-                        f"as text unless its mantissa has a dot and its exponent a sign: write {hint})")
+                return (f"config: {where} must be a number, got the text {err.instance!r} (YAML "
+                        "reads a number as text unless its mantissa has a dot and its exponent a "
+                        f"sign: write {hint})")
         return f"config: {where} must be of type {want}, got {err.instance!r}"
     return f"config: {where}: {err.message}"
 
@@ -284,27 +293,31 @@ def validate(config: dict, schema_path, user: dict | None = None, input_dirs: di
     base = jsonschema.Draft202012Validator
     strict = jsonschema.validators.extend(base, type_checker=base.TYPE_CHECKER.redefine("integer", _integer))
     validator = _with_defaults(strict)(schema)
-    errors = sorted(validator.iter_errors(config), key=lambda e: (len(e.absolute_path), list(map(str, e.absolute_path))))
+    errors = sorted(validator.iter_errors(config),
+                    key=lambda e: (len(e.absolute_path), list(map(str, e.absolute_path))))
     if errors:
         raise ConfigError(_schema_message(errors[0]))
     _run_defaults(config, config if user is None else user)
     _resolve_inputs(config, input_dirs or {})
     ind = config["indentation"]
     if ind["t_min_s"] >= ind["t_max_s"]:
-        raise ConfigError(f"config: indentation.t_min_s must be < indentation.t_max_s, got {ind['t_min_s']!r} >= {ind['t_max_s']!r}")
+        raise ConfigError("config: indentation.t_min_s must be < indentation.t_max_s, got "
+                          f"{ind['t_min_s']!r} >= {ind['t_max_s']!r}")
     if config["synthetic"]:
         for key in ("E_tilde_Pa", "kappa_m4_per_N_s"):
             if key not in config["material"]:
-                raise ConfigError(f"config: material.{key} is required when synthetic is true (it is the truth)")
+                raise ConfigError(f"config: material.{key} is required when synthetic is true (it "
+                                  "is the truth)")
     v = np.asarray(config["velocities_mm_s"], dtype=float)
     if (np.diff(v) <= 0).any():
-        raise ConfigError(f"config: velocities_mm_s must be strictly increasing, got {config['velocities_mm_s']!r}")
+        raise ConfigError("config: velocities_mm_s must be strictly increasing, got "
+                          f"{config['velocities_mm_s']!r}")
     _check_magnitudes(config)
     inputs = config["inputs"]
     given = [k for k in ("indentation", "friction") if inputs[k]]
     if config["synthetic"] and given:
-        raise ConfigError(f"config: inputs.{given[0]} is given but synthetic is true: add synthetic: false to analyse "
-                          f"your files (or remove inputs to run on synthetic data)")
+        raise ConfigError(f"config: inputs.{given[0]} is given but synthetic is true: add synthetic: false "
+                          "to analyse your files (or remove inputs to run on synthetic data)")
     if config["synthetic"]:
         _check_synthetic_material(config)
         return config
@@ -318,8 +331,9 @@ def _check_real_data(config, user, input_dirs):
     mine = user.get("material") if isinstance(user.get("material"), dict) else {}
     for key in ("R_m", "e0_m"):
         if key not in mine:
-            raise ConfigError(f"config: material.{key} must be given in your config file when synthetic is false (the "
-                              f"default, {config['material'][key]!r} m, is the paper's set-up, not yours)")
+            raise ConfigError(f"config: material.{key} must be given in your config file when synthetic "
+                              f"is false (the default, {config['material'][key]!r} m, is the paper's "
+                              "set-up, not yours)")
     for key in ("indentation", "friction"):
         p = inputs[key]
         if not p:
@@ -343,19 +357,21 @@ def check_data_loads(config: dict, user: dict, loads_mN) -> None:
     given, have = sorted(set(map(float, user["loads_mN"]))), sorted(set(map(float, loads_mN)))
     if len(given) != len(have) or not np.allclose(given, have, rtol=1e-9, atol=0):
         raise ConfigError(f"config: loads_mN = {user['loads_mN']!r} but the loads of inputs.indentation are "
-                          f"{', '.join(f'{x:g}' for x in have)}: a real-data run analyses every load of your files (to "
-                          f"leave one out, remove its rows from both files); remove loads_mN or give the files' loads")
+                          f"{', '.join(f'{x:g}' for x in have)}: a real-data run analyses every load of your "
+                          "files (to leave one out, remove its rows from both files); remove loads_mN or "
+                          "give the files' loads")
 
 
 def _check_magnitudes(config):
     for (section, key), (lo, hi, unit, why) in PLAUSIBLE.items():
         x = config[section].get(key)  # E_tilde_Pa, kappa_m4_per_N_s: only in synthetic mode
         if x is not None and not lo <= x <= hi:
-            raise ConfigError(f"config: {section}.{key} = {x!r} {unit} is outside the plausible range [{lo:g}, {hi:g}] "
-                              f"{unit}: {why}")
+            raise ConfigError(f"config: {section}.{key} = {x!r} {unit} is outside the plausible range "
+                              f"[{lo:g}, {hi:g}] {unit}: {why}")
     loads = config["loads_mN"]
     if max(loads) < 1.0:
-        raise ConfigError(f"config: loads_mN are all below 1 mN (got {loads!r}): in N? loads_mN is in mN (0.05 N is 50)")
+        raise ConfigError(f"config: loads_mN are all below 1 mN (got {loads!r}): in N? loads_mN is in mN "
+                          "(0.05 N is 50)")
 
 
 def _check_synthetic_material(config):
@@ -367,11 +383,13 @@ def _check_synthetic_material(config):
     sc = m.scales(loads * 1e-3)
     k = int(np.argmax(loads))
     if sc.delta_inf[k] >= m.e0:
-        raise ConfigError(f"config: material: at {loads[k]:g} mN the depth δ∞ = {float(sc.delta_inf[k]):.3g} m is not "
-                          f"below e0_m = {m.e0!r} m (film thinner than the indentation); check the units of the material")
+        raise ConfigError(f"config: material: at {loads[k]:g} mN the depth δ∞ = {float(sc.delta_inf[k]):.3g} "
+                          f"m is not below e0_m = {m.e0!r} m (film thinner than the indentation); check the "
+                          "units of the material")
     if sc.a0[k] > MAX_A0_OVER_R * m.R:
-        raise ConfigError(f"config: material: at {loads[k]:g} mN the contact radius a0 = {float(sc.a0[k]):.3g} m is not "
-                          f"small against R_m = {m.R!r} m (a0/R > {MAX_A0_OVER_R:g}); check the units of the material")
+        raise ConfigError(f"config: material: at {loads[k]:g} mN the contact radius a0 = "
+                          f"{float(sc.a0[k]):.3g} m is not small against R_m = {m.R!r} m (a0/R > "
+                          f"{MAX_A0_OVER_R:g}); check the units of the material")
 
 
 def merge(base: dict, over: dict) -> dict:
@@ -392,13 +410,14 @@ def main(argv=None) -> int:
     import argparse
 
     root = Path(__file__).resolve().parents[4]
-    parser = argparse.ArgumentParser(prog="python -m poroslide.pipeline.workflow.config", description=main.__doc__)
+    parser = argparse.ArgumentParser(prog="python -m "
+                                          "poroslide.pipeline.workflow.config", description=main.__doc__)
     parser.add_argument("configfiles", nargs="+", help="the files given to snakemake --configfile, in order")
     args = parser.parse_args(argv)
     try:
         files = [root / "workflow" / "config.yaml", *args.configfiles]
         check_files(files)
-        user = {}
+        user: dict = {}
         for f in args.configfiles:
             merge(user, load_yaml(f) or {})
         config = merge(copy.deepcopy(load_yaml(files[0])), copy.deepcopy(user))
@@ -407,7 +426,8 @@ def main(argv=None) -> int:
     except ConfigError as err:
         print(err)
         return 1
-    print(f"config: {', '.join(args.configfiles)}: valid ({'synthetic' if config['synthetic'] else 'real-data'} mode)")
+    print(f"config: {', '.join(args.configfiles)}: valid "
+          f"({'synthetic' if config['synthetic'] else 'real-data'} mode)")
     return 0
 
 

@@ -36,8 +36,8 @@ order:
 Values that are legal but unusual issue a `DataWarning` instead: outside the warning range of
 `LIMITS`, rows sharing a load and time (or velocity), times restarting within a load (two runs),
 one load's first time `FIRST_TIME_RATIO` × the others' (in ms?), a sliding radius above
-`MAX_SLIDING_A_OVER_A0` × the indentation plateau (above `IMPOSSIBLE_SLIDING_A_OVER_A0` ×: an error, radii given as
-diameters, that ``check_plausibility: false`` turns into a warning).
+`MAX_SLIDING_A_OVER_A0` × the indentation plateau (above `IMPOSSIBLE_SLIDING_A_OVER_A0` ×: an error, radii
+given as diameters, that ``check_plausibility: false`` turns into a warning).
 
 Rule outputs that other rules read (the fit's ``per_load.csv`` and
 ``material.json``, the replicate rows) are read back through `read_result_csv`
@@ -88,8 +88,10 @@ SAME_NOMINAL_LOAD = 0.02
 LIMITS = {
     "a_um": (1.0, 1e5, "in metres or mm? a_um is the contact radius in µm (150 µm is 150, not 1.5e-4)",
              "in nm? a_um is in µm (larger than 10 cm here)", 10.0, 1e4),
-    "b_um": (1.0, 1e5, "in metres or mm? b_um is in µm", "in nm? b_um is in µm (larger than 10 cm here)", 10.0, 1e4),
-    "t_s": (0.0, 1e6, "", "in ms? t_s is the time since loading in seconds (longer than 11 days here)", 0.0, 1e5),
+    "b_um": (1.0, 1e5, "in metres or mm? b_um is in µm",
+             "in nm? b_um is in µm (larger than 10 cm here)", 10.0, 1e4),
+    "t_s": (0.0, 1e6, "", "in ms? t_s is the time since loading in seconds (longer than "
+                          "11 days here)", 0.0, 1e5),
     "load_mN": (0.0, 1e6, "", "in µN? load_mN is in mN (more than 1 kN here)", 1.0, 1e5),
     "v_mm_s": (0.0, 1e4, "", "in µm/s? v_mm_s is in mm/s (faster than 10 m/s here)", 0.0, 1e2),
     "Ft_mN": (0.0, 1e6, "", "in µN? Ft_mN is in mN (more than 1 kN here)", 0.0, 1e5),
@@ -141,7 +143,8 @@ def _warn(message):
 def _cell_hint(text: str, record) -> str:
     """Why a cell is not a number, for the usual spreadsheet and instrument formats (`record`: its row)."""
     if not any(_NUMBER.fullmatch(c) for c in record):
-        return " (a row of text: a units row, a second header or a summary line? delete it or start it with #)"
+        return (" (a row of text: a units row, a second header or a summary line? delete it or start it "
+                "with #)")
     if not _NUMBER.fullmatch(record[0]) and all(_NUMBER.fullmatch(c) or not c for c in record[1:]):
         return " (a summary line, such as a mean? delete it or start it with #)"
     t = text.strip()
@@ -176,7 +179,8 @@ def _lines(path: Path, text: str):
         except StopIteration:
             break
         except csv.Error as exc:
-            raise DataError(f"{path}: line {physical[-1] if physical else 1}: not a readable CSV line ({exc})") from None
+            raise DataError(f"{path}: line {physical[-1] if physical else 1}: not a readable CSV "
+                            f"line ({exc})") from None
         records.append((physical[consumed], [c.strip() for c in rec]))
     return records
 
@@ -210,8 +214,8 @@ def _header_hint(header, columns, records) -> str:
     """Why the header lacks `columns`: a preamble above it, columns named another way, or the other file."""
     for n, rec in records[1:50]:
         if all(c in rec for c in columns):
-            return (f" (the header is on line {n}: lines above it, an instrument's preamble, must be deleted or "
-                    f"start with #)")
+            return (f" (the header is on line {n}: lines above it, an instrument's preamble, must be deleted "
+                    "or start with #)")
     named = {_column_name(h): h for h in header}
     renames = [f"{named[c.lower()]!r} to {c}" for c in columns if c not in header and c.lower() in named]
     if renames:
@@ -219,7 +223,8 @@ def _header_hint(header, columns, records) -> str:
     other = FRICTION_COLUMNS if tuple(columns) == INDENTATION_COLUMNS else INDENTATION_COLUMNS
     if all(c in header for c in other):
         kind = "friction" if other == FRICTION_COLUMNS else "indentation"
-        return f" (it has the columns of the {kind} file: are inputs.indentation and inputs.friction swapped?)"
+        return (f" (it has the columns of the {kind} file: are inputs.indentation and inputs.friction "
+                "swapped?)")
     return ""
 
 
@@ -243,8 +248,9 @@ def _decode(path: Path, raw: bytes) -> str:
             shown = f" ({bytes([byte]).decode('cp1252')!r} in Windows-1252)"
         except UnicodeDecodeError:
             shown = ""
-        raise DataError(f"{path}: line {line}: not a readable CSV file (not UTF-8 text: byte 0x{byte:02x} at byte "
-                        f"{exc.start}{shown}; saved as Windows-1252/ANSI? save it as 'CSV UTF-8')") from None
+        raise DataError(f"{path}: line {line}: not a readable CSV file (not UTF-8 text: byte "
+                        f"0x{byte:02x} at byte {exc.start}{shown}; saved as Windows-1252/ANSI? save it "
+                        "as 'CSV UTF-8')") from None
 
 
 def _units_row(path, n, rec, header, columns) -> bool:
@@ -252,14 +258,14 @@ def _units_row(path, n, rec, header, columns) -> bool:
     `DataError` when it holds a unit other than its column's."""
     if any(_NUMBER.fullmatch(c) for c in rec) or len(rec) > len(header):
         return False
-    cells = dict(zip(header, rec))
+    cells = dict(zip(header, rec, strict=False))  # a shorter row: its missing cells read as empty
     units = {c: _unit(cells.get(c, "")) for c in columns}
     if not all(re.fullmatch(r"[a-z/]{1,5}", u or "") for u in units.values()):
         return False
     for c, u in units.items():
         if u != _unit(UNITS[c]):
-            raise DataError(f"{path}: line {n}, column {c}: the units row gives {cells[c].strip()!r}, but {c} is in "
-                            f"{UNITS[c]}: convert the column (the values are read as written)")
+            raise DataError(f"{path}: line {n}, column {c}: the units row gives {cells[c].strip()!r}, but "
+                            f"{c} is in {UNITS[c]}: convert the column (the values are read as written)")
     return True
 
 
@@ -281,7 +287,8 @@ def _read(path, columns, optional=()) -> tuple[pd.DataFrame, np.ndarray]:
     if path.is_dir():
         raise DataError(f"{path}: is a directory, not a CSV file")
     if path.stat().st_size == 0:
-        raise DataError(f"{path}: file is empty (0 bytes); expected a header line {','.join(columns)} and data rows")
+        raise DataError(f"{path}: file is empty (0 bytes); expected a header line {','.join(columns)} "
+                        "and data rows")
     text = _decode(path, path.read_bytes())
     records = _lines(path, text)
     if not records:
@@ -308,7 +315,7 @@ def _read(path, columns, optional=()) -> tuple[pd.DataFrame, np.ndarray]:
         if len(rec) != len(header):
             raise DataError(f"{path}: line {n}: {len(rec)} field(s), the header (line {records[0][0]}) has "
                             f"{len(header)}{_row_hint(rec, header, n, last, cut)}")
-        for j, (k, c) in enumerate(zip(index, columns)):
+        for j, (k, c) in enumerate(zip(index, columns, strict=True)):
             x = float(rec[k]) if _NUMBER.fullmatch(rec[k]) else math.nan
             if not math.isfinite(x):
                 hint = _cell_hint(rec[k], rec) or _row_hint(rec, header, n, last, cut)
@@ -331,7 +338,8 @@ def _check_values(df, lines, path):
         for bad, why in ((v < lo, why_lo), (v > hi, why_hi)):
             if bad.any():
                 i = int(np.flatnonzero(bad)[0])
-                raise DataError(f"{path}: line {lines[i]}, column {c}: {fmt(v[i])} is outside [{fmt(lo)}, {fmt(hi)}]: {why}")
+                raise DataError(f"{path}: line {lines[i]}, column {c}: {fmt(v[i])} is outside [{fmt(lo)}, "
+                                f"{fmt(hi)}]: {why}")
         for bad, side, why in ((v < warn_lo, "below", why_lo), (v > warn_hi, "above", why_hi)):
             if bad.any():
                 i = int(np.flatnonzero(bad)[0])
@@ -341,8 +349,9 @@ def _check_values(df, lines, path):
     loads = df["load_mN"].to_numpy()
     if loads.max() < LOADS_IN_NEWTON_BELOW_MN:
         i = int(np.argmax(loads))
-        raise DataError(f"{path}: line {lines[i]}, column load_mN: every load is below {fmt(LOADS_IN_NEWTON_BELOW_MN)} "
-                        f"mN (largest {fmt(loads[i])}): in N? load_mN is in mN (0.05 N is 50)")
+        raise DataError(f"{path}: line {lines[i]}, column load_mN: every load is below "
+                        f"{fmt(LOADS_IN_NEWTON_BELOW_MN)} mN (largest {fmt(loads[i])}): in N? load_mN is in "
+                        "mN (0.05 N is 50)")
 
 
 def _check_duplicates(df, lines, path, key):
@@ -352,8 +361,8 @@ def _check_duplicates(df, lines, path, key):
         first = int(np.flatnonzero(dup)[0])
         same = np.flatnonzero((df.to_numpy() == df.to_numpy()[first]).all(axis=1))
         row = ", ".join(f"{c}={fmt(df[c].iloc[first])}" for c in df.columns)
-        raise DataError(f"{path}: lines {lines[same[0]]} and {lines[same[1]]} are the same row ({row}); a duplicated "
-                        f"row would be fitted as an independent measurement: remove it")
+        raise DataError(f"{path}: lines {lines[same[0]]} and {lines[same[1]]} are the same row ({row}); a "
+                        "duplicated row would be fitted as an independent measurement: remove it")
     shared = df.duplicated(subset=list(key), keep=False).to_numpy()
     if shared.any():
         first = int(np.flatnonzero(shared)[0])
@@ -365,7 +374,59 @@ def _check_duplicates(df, lines, path, key):
 
 
 def read_indentation(path) -> pd.DataFrame:
-    """Read and validate an indentation CSV (see module docstring)."""
+    """Read and validate an indentation CSV: columns load_mN, t_s, a_um (a(t) at constant load).
+
+    Every check of the module docstring that concerns one file is made before anything is
+    computed from it; the first that fails raises with the file, its line and column.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The CSV file (comma-separated, a header line, ``#`` comment lines allowed).
+
+    Returns
+    -------
+    pandas.DataFrame
+        The rows, with ``attrs["lines"]`` the line of the file of each row.
+
+    Raises
+    ------
+    DataError
+        If the file, its header, a cell, a value or a curve breaks the schema; one line naming
+        the file, the line and the column, with the likely mistake.
+
+    Warns
+    -----
+    DataWarning
+        For values that are legal but unusual.
+
+    See Also
+    --------
+    read_friction : The friction file.
+    poroslide.fitting.fit_joint : Ẽ and κ from these curves.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> import numpy as np, pandas as pd
+    >>> from poroslide.material import Material
+    >>> from poroslide.synthetic import indentation_dataset
+    >>> gel = Material(R=10e-3, e0=5e-6, E_tilde=20e6, kappa=2e-18)
+    >>> data = indentation_dataset(gel, [0.1, 0.3], np.geomspace(0.1, 300, 20), noise_a_m=0.3e-6, seed=7)
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> pd.DataFrame(data).to_csv(folder / "indentation.csv", index=False)
+    >>> read_indentation(folder / "indentation.csv").groupby("load_mN").size().to_dict()
+    {100.0: 20, 300.0: 20}
+
+    A radius written in metres in the µm column:
+
+    >>> metres = pd.DataFrame({"load_mN": 100.0, "t_s": [1.0, 2.0], "a_um": [1.5e-4, 1.6e-4]})
+    >>> metres.to_csv(folder / "metres.csv", index=False)
+    >>> read_indentation(folder / "metres.csv")
+    Traceback (most recent call last):
+    ...
+    poroslide.pipeline.workflow.io.DataError: ...metres.csv: line 2, column a_um: 0.00015 is outside ...
+    """
     df, lines = _read(path, INDENTATION_COLUMNS)
     _check_values(df, lines, path)
     _check_duplicates(df, lines, path, ("load_mN", "t_s"))
@@ -375,8 +436,8 @@ def read_indentation(path) -> pd.DataFrame:
     few = counts[counts < MIN_POINTS_PER_LOAD]
     if len(few):
         load = few.index[0]
-        raise DataError(f"{path}: load_mN={fmt(load)} has {few.iloc[0]} point(s); at least {MIN_POINTS_PER_LOAD} are "
-                        f"needed")
+        raise DataError(f"{path}: load_mN={fmt(load)} has {few.iloc[0]} point(s); at least "
+                        f"{MIN_POINTS_PER_LOAD} are needed")
     _check_creep(df, lines, path)
     _check_restarts(df, lines, path)
     _check_across_loads(df, lines, path)
@@ -401,17 +462,18 @@ def _check_across_loads(df, lines, path):
         for big in loads[i + 1:]:
             if big >= 10 * small and amax[small] > 1.2 * amax[big]:
                 row = int(np.flatnonzero(df["load_mN"].to_numpy() == small)[0])
-                raise DataError(f"{path}: line {lines[row]}, column load_mN: load_mN={fmt(small)} has a larger contact "
-                                f"({fmt(amax[small])} µm) than load_mN={fmt(big)} ({fmt(amax[big])} µm), but the contact "
-                                f"grows with the load: in N? load_mN is in mN (0.6 N is 600)")
+                raise DataError(f"{path}: line {lines[row]}, column load_mN: load_mN={fmt(small)} has a "
+                                f"larger contact ({fmt(amax[small])} µm) than load_mN={fmt(big)} "
+                                f"({fmt(amax[big])} µm), but the contact grows with the load: in N? load_mN "
+                                "is in mN (0.6 N is 600)")
     if len(loads) > 1:
         for load in loads:
             others = float(np.median(tmin.drop(load)))
             if tmin[load] >= FIRST_TIME_RATIO * others:
                 row = int(np.flatnonzero(df["load_mN"].to_numpy() == load)[0])
                 _warn(f"{path}: line {lines[row]}, column t_s: the first time of load_mN={fmt(load)}, "
-                      f"{fmt(tmin[load])}, is {tmin[load] / others:.3g} × the other loads' ({fmt(others)}): in ms? "
-                      f"t_s is in seconds")
+                      f"{fmt(tmin[load])}, is {tmin[load] / others:.3g} × the other loads' ({fmt(others)}): "
+                      "in ms? t_s is in seconds")
 
 
 def _check_restarts(df, lines, path):
@@ -421,9 +483,9 @@ def _check_restarts(df, lines, path):
         back = np.flatnonzero(np.diff(t) < 0)
         if len(back) == 1 and t[back[0] + 1] <= t[: back[0] + 1].min() * 10:
             before, at = g.index[back[0]], g.index[back[0] + 1]
-            _warn(f"{path}: line {lines[at]}: t_s restarts at {fmt(t[back[0] + 1])} at load_mN={fmt(load)} (after "
-                  f"{fmt(t[back[0]])} on line {lines[before]}): two runs at one load? they are fitted as one curve; "
-                  f"give each run its own file or keep one")
+            _warn(f"{path}: line {lines[at]}: t_s restarts at {fmt(t[back[0] + 1])} at load_mN={fmt(load)} "
+                  f"(after {fmt(t[back[0]])} on line {lines[before]}): two runs at one load? they are fitted "
+                  "as one curve; give each run its own file or keep one")
 
 
 def _check_nominal_loads(df, lines, path):
@@ -436,10 +498,10 @@ def _check_nominal_loads(df, lines, path):
             end += 1
         near = loads[close[0]:end + 1]
         rows = np.flatnonzero(np.isin(df["load_mN"].to_numpy(), near))
-        raise DataError(f"{path}: lines {lines[rows[0]]} to {lines[rows[-1]]}, column load_mN: {len(near)} distinct "
-                        f"loads lie within {SAME_NOMINAL_LOAD:.0%} of each other ({fmt(near.min())} to "
-                        f"{fmt(near.max())}): loads measured on each row? rows are grouped into curves by their exact "
-                        f"load: write the curve's nominal load on each of its rows")
+        raise DataError(f"{path}: lines {lines[rows[0]]} to {lines[rows[-1]]}, column load_mN: {len(near)} "
+                        f"distinct loads lie within {SAME_NOMINAL_LOAD:.0%} of each other ({fmt(near.min())} "
+                        f"to {fmt(near.max())}): loads measured on each row? rows are grouped into curves by "
+                        "their exact load: write the curve's nominal load on each of its rows")
 
 
 def _check_creep(df, lines, path):
@@ -450,24 +512,27 @@ def _check_creep(df, lines, path):
         a = g["a_um"].to_numpy()[order]
         rows = np.asarray(lines)[g.index.to_numpy()[order]]
         if np.ptp(a) == 0:
-            raise DataError(f"{path}: load_mN={fmt(load)}: a_um is {fmt(a[0])} on every row (lines {rows.min()}–"
-                            f"{rows.max()}): a constant a(t) holds no creep to fit; is a_um the measured radius?")
+            raise DataError(f"{path}: load_mN={fmt(load)}: a_um is {fmt(a[0])} on every row (lines "
+                            f"{rows.min()}–{rows.max()}): a constant a(t) holds no creep to fit; is a_um the "
+                            "measured radius?")
         k = max(len(a) // 3, 1)
         first, last = a[:k].mean(), a[-k:].mean()
         scatter = np.std(np.diff(a)) / np.sqrt(2) if len(a) > 2 else 0.0
         if last < first - 3 * scatter * np.sqrt(2 / k):
-            raise DataError(f"{path}: load_mN={fmt(load)}: a_um falls with t_s (mean {first:.4g} µm over its first "
-                            f"{k} times, {last:.4g} over its last {k}; lines {rows[0]} to {rows[-1]}): under a constant "
-                            f"load the contact grows; are t_s and a_um swapped, or is t_s not the time since loading?")
+            raise DataError(f"{path}: load_mN={fmt(load)}: a_um falls with t_s (mean {first:.4g} µm over its "
+                            f"first {k} times, {last:.4g} over its last {k}; lines {rows[0]} to {rows[-1]}): "
+                            "under a constant load the contact grows; are t_s and a_um swapped, or is t_s "
+                            "not the time since loading?")
         drops = -np.diff(a)
         j = int(np.argmax(drops)) if len(drops) else 0
         if len(drops) and drops[j] > SHARP_FALL[0] * np.ptp(a) and drops[j] > SHARP_FALL[1] * a.max():
-            cut = " (the last line, without an end of line: the file was cut?)" if rows[j + 1] == df.attrs.get(
-                "cut_line") else ""
-            raise DataError(f"{path}: line {rows[j + 1]}, column a_um: at load_mN={fmt(load)} a_um drops from "
-                            f"{fmt(a[j])} to {fmt(a[j + 1])} µm (t_s {fmt(g['t_s'].to_numpy()[order][j + 1])}){cut}: "
-                            f"under a constant load the contact grows; a second run appended with the clock not reset "
-                            f"(t_s restarts at each loading), or a value cut short?")
+            cut = (" (the last line, without an end of line: the file was cut?)"
+                   if rows[j + 1] == df.attrs.get("cut_line") else "")
+            raise DataError(f"{path}: line {rows[j + 1]}, column a_um: at load_mN={fmt(load)} a_um drops "
+                            f"from {fmt(a[j])} to {fmt(a[j + 1])} µm (t_s "
+                            f"{fmt(g['t_s'].to_numpy()[order][j + 1])}){cut}: under a constant load the "
+                            "contact grows; a second run appended with the clock not reset (t_s restarts at "
+                            "each loading), or a value cut short?")
 
 
 def _check_velocities(df, path):
@@ -476,32 +541,79 @@ def _check_velocities(df, path):
     few = velocities[velocities < MIN_VELOCITIES_PER_LOAD]
     if len(few):
         load = few.index[0]
-        raise DataError(f"{path}: load_mN={fmt(load)} has {few.iloc[0]} velocit{'y' if few.iloc[0] == 1 else 'ies'}; "
-                        f"the sliding fit needs at least {MIN_VELOCITIES_PER_LOAD} per load")
+        raise DataError(f"{path}: load_mN={fmt(load)} has {few.iloc[0]} "
+                        f"velocit{'y' if few.iloc[0] == 1 else 'ies'}; the sliding fit needs at least "
+                        f"{MIN_VELOCITIES_PER_LOAD} per load")
 
 
 def read_friction(path, *, per_load: bool = True) -> pd.DataFrame:
-    """Read and validate a friction CSV (see module docstring): also ζ = b/a ≤ 1 (up to
-    `ZETA_TOLERANCE`) and Ft < Fn on every row; with `per_load`, at least
-    `MIN_VELOCITIES_PER_LOAD` velocities at each load (`read_inputs` checks them after the loads)."""
+    """Read and validate a friction CSV: columns load_mN, v_mm_s, Ft_mN, a_um, b_um.
+
+    Optional columns a_se_um, b_se_um (both or neither) and ab_corr give the radii's standard
+    errors and the correlation of their errors. Besides the checks of the module docstring:
+    ζ = b/a ≤ 1 (up to `ZETA_TOLERANCE`) and Ft < Fn on every row.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The CSV file.
+    per_load : bool, optional
+        Also require at least `MIN_VELOCITIES_PER_LOAD` velocities at each load (`read_inputs`
+        checks them after matching the loads to the indentation file's).
+
+    Returns
+    -------
+    pandas.DataFrame
+        The rows, with ``attrs["lines"]`` the line of the file of each row.
+
+    Raises
+    ------
+    DataError
+        If the file breaks the schema; one line naming the file, the line and the column.
+
+    Warns
+    -----
+    DataWarning
+        For values that are legal but unusual.
+
+    See Also
+    --------
+    read_indentation : The indentation file.
+    poroslide.sliding_fit.fit_sliding : v_c and κ from (v, a, b).
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> import pandas as pd
+    >>> from poroslide.material import Material
+    >>> from poroslide.synthetic import friction_dataset
+    >>> gel = Material(R=10e-3, e0=5e-6, E_tilde=20e6, kappa=2e-18)
+    >>> data = friction_dataset(gel, [0.1], [1e-6, 1e-5, 1e-4], noise_Ft_rel=0.05, seed=7,
+    ...                         radii="noise", noise_ab_m=0.3e-6)
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "friction.csv"
+    >>> pd.DataFrame(data).to_csv(path, index=False)
+    >>> df = read_friction(path)
+    >>> list(df.columns), len(df)
+    (['load_mN', 'v_mm_s', 'Ft_mN', 'a_um', 'b_um'], 3)
+    """
     df, lines = _read(path, FRICTION_COLUMNS, RADIUS_SE_COLUMNS)
     given = [c for c in RADIUS_SE_COLUMNS[:2] if c in df.columns]
     if len(given) == 1:
         other = next(c for c in RADIUS_SE_COLUMNS[:2] if c not in given)
-        raise DataError(f"{path}: column {given[0]} without {other}: give the standard errors of both radii, or "
-                        f"neither (the sliding fit then fits one common variance)")
+        raise DataError(f"{path}: column {given[0]} without {other}: give the standard errors of both radii, "
+                        "or neither (the sliding fit then fits one common variance)")
     if "ab_corr" in df.columns and not given:
-        raise DataError(f"{path}: column ab_corr without a_se_um and b_se_um: the correlation of the radii's errors "
-                        f"needs their standard errors")
+        raise DataError(f"{path}: column ab_corr without a_se_um and b_se_um: the correlation of the radii's "
+                        "errors needs their standard errors")
     corr = df.pop("ab_corr") if "ab_corr" in df.columns else None
     _check_values(df, lines, path)
     if corr is not None:
         bad = np.flatnonzero((corr.abs() > 1).to_numpy())
         if bad.size:
-            raise DataError(f"{path}: line {lines[bad[0]]}, column ab_corr: {fmt(corr.iloc[bad[0]])} is outside "
-                            f"[-1, 1] (a correlation)")
+            raise DataError(f"{path}: line {lines[bad[0]]}, column ab_corr: {fmt(corr.iloc[bad[0]])} is "
+                            "outside [-1, 1] (a correlation)")
         df["ab_corr"] = corr
-    for se, r in zip(RADIUS_SE_COLUMNS, ("a_um", "b_um")):
+    for se, r in zip(RADIUS_SE_COLUMNS[:2], ("a_um", "b_um"), strict=True):  # a_se_um, b_se_um
         if se in df.columns and (df[se] >= df[r]).any():
             i = int(np.flatnonzero((df[se] >= df[r]).to_numpy())[0])
             raise DataError(f"{path}: line {lines[i]}, column {se}: {fmt(df[se].iloc[i])} is not below {r} = "
@@ -511,13 +623,14 @@ def read_friction(path, *, per_load: bool = True) -> pd.DataFrame:
     zeta = (df["b_um"] / df["a_um"]).to_numpy()
     if (zeta > 1 + ZETA_TOLERANCE).any():
         i = int(np.flatnonzero(zeta > 1 + ZETA_TOLERANCE)[0])
-        raise DataError(f"{path}: line {lines[i]}, columns b_um, a_um: ζ = b/a = {zeta[i]:.4g} > 1: the contact radius "
-                        f"along the sliding (b) cannot exceed the one across it (a) beyond noise; columns swapped?")
+        raise DataError(f"{path}: line {lines[i]}, columns b_um, a_um: ζ = b/a = {zeta[i]:.4g} > 1: the "
+                        "contact radius along the sliding (b) cannot exceed the one across it (a) beyond "
+                        "noise; columns swapped?")
     mu = (df["Ft_mN"] / df["load_mN"]).to_numpy()
     if (mu >= 1).any():
         i = int(np.flatnonzero(mu >= 1)[0])
-        raise DataError(f"{path}: line {lines[i]}, column Ft_mN: {fmt(df['Ft_mN'].iloc[i])} is not below the load "
-                        f"load_mN = {fmt(df['load_mN'].iloc[i])} (Ft/Fn = {mu[i]:.3g}): are both in mN?")
+        raise DataError(f"{path}: line {lines[i]}, column Ft_mN: {fmt(df['Ft_mN'].iloc[i])} is not below the "
+                        f"load load_mN = {fmt(df['load_mN'].iloc[i])} (Ft/Fn = {mu[i]:.3g}): are both in mN?")
     if per_load:
         _check_nominal_loads(df, lines, path)
         _check_velocities(df, path)
@@ -547,9 +660,10 @@ def read_inputs(indentation_path, friction_path, *, R: float, e0: float, plausib
     mu = (fr["Ft_mN"] / fr["load_mN"]).to_numpy()
     if (mu < MIN_FRICTION_RATIO).all():
         i = int(np.argmax(mu))
-        _implausible(plausible, f"{friction_path}: line {fr.attrs['lines'][i]}, column Ft_mN: every Ft/Fn is below "
-                     f"{MIN_FRICTION_RATIO:g} (largest {mu[i]:.3g}), far below a hydrogel film's friction: Ft_mN in N? "
-                     f"Ft_mN is in mN (0.02 N is 20)")
+        _implausible(plausible,
+                     f"{friction_path}: line {fr.attrs['lines'][i]}, column Ft_mN: every Ft/Fn is below "
+                     f"{MIN_FRICTION_RATIO:g} (largest {mu[i]:.3g}), far below a hydrogel film's friction: "
+                     "Ft_mN in N? Ft_mN is in mN (0.02 N is 20)")
     missing = sorted(set(fr["load_mN"]) - set(ind["load_mN"]))
     if missing:
         have = ", ".join(fmt(x) for x in sorted(set(ind["load_mN"])))
@@ -558,27 +672,27 @@ def read_inputs(indentation_path, friction_path, *, R: float, e0: float, plausib
         off = abs(missing[0] / nearest - 1)
         hint = (f"; the nearest is {fmt(nearest)} ({off:.2g} away): write the same nominal load in both files"
                 if off <= 0.1 else "")
-        raise DataError(f"{friction_path}: load_mN={fmt(missing[0])} has no indentation curve in {indentation_path} "
-                        f"(its loads: {have}){hint}")
+        raise DataError(f"{friction_path}: load_mN={fmt(missing[0])} has no indentation curve in "
+                        f"{indentation_path} (its loads: {have}){hint}")
     _check_nominal_loads(fr, np.asarray(fr.attrs["lines"]), friction_path)
     _check_velocities(fr, friction_path)
     for path, df in ((indentation_path, ind), (friction_path, fr)):
         a = df["a_um"].max() * 1e-6
         if a / R > MAX_A_OVER_R:
             raise DataError(f"{path}: column a_um: {fmt(a * 1e6)} µm is not small against the sphere radius "
-                            f"material.R_m = {fmt(R)} m (a/R = {a / R:.3g} > {MAX_A_OVER_R:g}); R_m is in metres, "
-                            f"a_um in µm")
+                            f"material.R_m = {fmt(R)} m (a/R = {a / R:.3g} > {MAX_A_OVER_R:g}); R_m is in "
+                            "metres, a_um in µm")
         if a / R < MIN_A_OVER_R:
             _implausible(plausible, f"{path}: column a_um: the largest radius, {fmt(a * 1e6)} µm, is only "
-                         f"{a / R:.3g} of the sphere radius material.R_m = {fmt(R)} m (below {MIN_A_OVER_R:g}): R_m "
-                         f"in mm? R_m is in metres (25 mm is 25.0e-3), a_um in µm")
+                         f"{a / R:.3g} of the sphere radius material.R_m = {fmt(R)} m (below "
+                         f"{MIN_A_OVER_R:g}): R_m in mm? R_m is in metres (25 mm is 25.0e-3), a_um in µm")
     plateau = ind.groupby("load_mN")["a_um"].max()
     ratio = (fr["a_um"] / plateau.loc[fr["load_mN"]].to_numpy()).to_numpy()
     if (ratio > MAX_SLIDING_A_OVER_A0).any():
         i = int(np.argmax(ratio))
         message = (f"{friction_path}: line {fr.attrs['lines'][i]}, column a_um: {fmt(fr['a_um'].iloc[i])} is "
-                   f"{ratio[i]:.3g} × the largest indentation radius at load_mN={fmt(fr['load_mN'].iloc[i])} (sliding "
-                   f"shrinks the contact): are both files in µm, and radii (not diameters)?")
+                   f"{ratio[i]:.3g} × the largest indentation radius at load_mN={fmt(fr['load_mN'].iloc[i])} "
+                   "(sliding shrinks the contact): are both files in µm, and radii (not diameters)?")
         if ratio[i] > IMPOSSIBLE_SLIDING_A_OVER_A0:
             _implausible(plausible, message)
         else:
@@ -587,9 +701,10 @@ def read_inputs(indentation_path, friction_path, *, R: float, e0: float, plausib
     deep = depth[depth >= e0]
     if len(deep):
         load = deep.index[0]
-        raise DataError(f"{indentation_path}: load_mN={fmt(load)}: the depth a²/(2R) = {deep.iloc[0] * 1e6:.3g} µm of its "
-                        f"largest a_um is not below the film thickness material.e0_m = {fmt(e0)} m: check the units of "
-                        f"material.R_m, material.e0_m (metres) and a_um (µm)")
+        raise DataError(f"{indentation_path}: load_mN={fmt(load)}: the depth a²/(2R) = "
+                        f"{deep.iloc[0] * 1e6:.3g} µm of its largest a_um is not below the film thickness "
+                        f"material.e0_m = {fmt(e0)} m: check the units of material.R_m, material.e0_m "
+                        "(metres) and a_um (µm)")
     return ind, fr
 
 
@@ -617,13 +732,14 @@ def read_result_json(path, *, keys, rule) -> dict:
     except FileNotFoundError:
         raise DataError(f"{path}: file not found (output of rule {rule})") from None
     except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise DataError(f"{path}: damaged output of rule {rule} (not valid JSON: {str(exc).splitlines()[0]}); "
-                        f"{_rebuild(path, rule)}") from None
+        raise DataError(f"{path}: damaged output of rule {rule} (not valid JSON: "
+                        f"{str(exc).splitlines()[0]}); {_rebuild(path, rule)}") from None
     if not isinstance(obj, dict):
         raise DataError(f"{path}: damaged output of rule {rule} (not a JSON object); {_rebuild(path, rule)}")
     for k in keys:
         if k not in obj:
-            raise DataError(f"{path}: damaged or stale output of rule {rule} (no {k}); {_rebuild(path, rule)}")
+            raise DataError(f"{path}: damaged or stale output of rule {rule} (no {k}); "
+                            f"{_rebuild(path, rule)}")
         v = obj[k]
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
             raise DataError(f"{path}: damaged output of rule {rule} ({k} is {v!r}, not a finite number); "
@@ -641,7 +757,8 @@ def read_result_csv(path, *, columns, rule) -> pd.DataFrame:
     try:
         df = pd.read_csv(path)
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
-        raise DataError(f"{path}: damaged output of rule {rule} ({str(exc).splitlines()[0] or type(exc).__name__}); "
+        raise DataError(f"{path}: damaged output of rule {rule} "
+                        f"({str(exc).splitlines()[0] or type(exc).__name__}); "
                         f"{_rebuild(path, rule)}") from None
     missing = [c for c in columns if c not in df.columns]
     if missing or len(df) == 0:
@@ -653,8 +770,8 @@ def read_result_csv(path, *, columns, rule) -> pd.DataFrame:
             i = int(np.flatnonzero(~np.isfinite(v))[0])
             cell = df[c].iloc[i]
             shown = "empty cell" if pd.isna(cell) else f"{str(cell)!r}"
-            raise DataError(f"{path}: damaged output of rule {rule} (line {i + 2}, column {c}: {shown}, not a finite "
-                            f"number); {_rebuild(path, rule)}")
+            raise DataError(f"{path}: damaged output of rule {rule} (line {i + 2}, column {c}: {shown}, not "
+                            f"a finite number); {_rebuild(path, rule)}")
     return df
 
 
@@ -662,7 +779,8 @@ def read_result_csv(path, *, columns, rule) -> pd.DataFrame:
 SETUP_KEYS = ("R_m", "e0_m")
 #: What the fit writes in material.json and the rules after it read: the set-up and the joint fit.
 FIT_MATERIAL_KEYS = SETUP_KEYS + ("E_tilde_Pa", "E_tilde_se_Pa", "kappa_m4_per_N_s", "kappa_se_m4_per_N_s")
-FIT_PER_LOAD_COLUMNS = ("load_mN", "tau_s", "tau_se_s", "a0_m", "delta_inf_m", "E_tilde_Pa", "kappa_m4_per_N_s")
+FIT_PER_LOAD_COLUMNS = ("load_mN", "tau_s", "tau_se_s", "a0_m", "delta_inf_m", "E_tilde_Pa",
+                        "kappa_m4_per_N_s")
 REPLICATE_COLUMNS = ("estimate", "se", "truth", "seed", "noise_a_um")
 
 
@@ -679,12 +797,14 @@ def read_fit(per_load_path, material_path, loads_mN=None):
     per_load = read_result_csv(per_load_path, columns=FIT_PER_LOAD_COLUMNS, rule=rule)
     material = read_material(material_path)
     fitted = sorted(per_load["load_mN"])
-    joint = sorted(float(r["load_mN"]) for r in material.get("per_load", []) if isinstance(r, dict) and "load_mN" in r)
+    joint = sorted(float(r["load_mN"]) for r in material.get("per_load", [])
+                   if isinstance(r, dict) and "load_mN" in r)
     expected = sorted(set(loads_mN)) if loads_mN is not None else joint
     for path, got in ((per_load_path, fitted), (material_path, joint)):
         if len(got) != len(expected) or not np.allclose(got, expected, rtol=1e-12, atol=0):
-            raise DataError(f"{path}: damaged or stale output of rule {rule} (loads {', '.join(map(fmt, got))}, expected "
-                            f"{', '.join(map(fmt, expected))}); {_rebuild(path, rule)}")
+            raise DataError(f"{path}: damaged or stale output of rule {rule} (loads "
+                            f"{', '.join(map(fmt, got))}, expected {', '.join(map(fmt, expected))}); "
+                            f"{_rebuild(path, rule)}")
     return per_load, material
 
 
@@ -715,9 +835,10 @@ def atomic_path(path, suffix: str | None = None):
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}{PARTIAL}", suffix=suffix or path.suffix or ".tmp")
+    fd, name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}{PARTIAL}",
+                                suffix=suffix or path.suffix or ".tmp")
     os.close(fd)
-    tmp = Path(tmp)
+    tmp = Path(name)
     try:
         os.chmod(tmp, 0o666 & ~_umask())
         yield tmp

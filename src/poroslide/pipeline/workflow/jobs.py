@@ -26,7 +26,8 @@ _FIELD = re.compile(r"^\s+(input|output|jobid|benchmark|wildcards):\s*(.*)$")
 
 def planned_jobs(dry_run_text: str) -> list[dict]:
     """Jobs of a `snakemake --dry-run` listing: rule, jobid, input, output, benchmark, wildcards."""
-    jobs, job = [], None
+    jobs: list[dict] = []
+    job: dict | None = None
     for line in dry_run_text.splitlines():
         m = _RULE.match(line)
         if m:
@@ -51,8 +52,10 @@ def critical_path(jobs: list[dict], seconds: dict[int, float]) -> list[int]:
     if not jobs:
         return []
     producer = {f: j["jobid"] for j in jobs for f in j["output"]}
-    deps = {j["jobid"]: sorted({producer[f] for f in j["input"] if f in producer} - {j["jobid"]}) for j in jobs}
-    finish, best = {}, {}
+    deps = {j["jobid"]: sorted({producer[f] for f in j["input"] if f in producer} - {j["jobid"]})
+            for j in jobs}
+    finish: dict[int, float] = {}
+    best: dict[int, int | None] = {}
 
     def visit(k):
         if k not in finish:
@@ -94,7 +97,8 @@ def dry_run_jobs(directory, *, snakefile=None, configfiles=(), config: dict | No
     value is formatted into a command line. `env`: the environment of the run (default: this one)."""
     import yaml  # comes with Snakemake, which this function runs
 
-    cmd = [sys.executable, "-m", "snakemake", "--dry-run", "--forceall", "--nolock", "--rerun-incomplete", "-j1"]
+    cmd = [sys.executable, "-m", "snakemake", "--dry-run", "--forceall", "--nolock", "--rerun-incomplete",
+           "-j1"]
     if snakefile is not None:
         cmd += ["--snakefile", str(snakefile)]
     with tempfile.TemporaryDirectory(prefix="poroslide-dag-") as tmp:
@@ -112,7 +116,8 @@ def dry_run_jobs(directory, *, snakefile=None, configfiles=(), config: dict | No
         raise RuntimeError(f"snakemake --dry-run in {directory} failed ({p.returncode}):\n{tail}")
     jobs = planned_jobs(p.stdout + "\n" + p.stderr)
     if not jobs:
-        raise RuntimeError(f"snakemake --dry-run in {directory} listed no job: has its output format changed?")
+        raise RuntimeError(f"snakemake --dry-run in {directory} listed no job: has its output "
+                           "format changed?")
     return jobs
 
 
@@ -132,12 +137,13 @@ def job_times(jobs: list[dict], directory, *, measured=None) -> pd.DataFrame:
         if done is not None and j["jobid"] not in done:
             b = None
         t = pd.read_csv(b, sep="\t") if b is not None and b.is_file() else None
-        rows.append(dict(rule=j["rule"], job=f"{j['rule']}({j['wildcards']})" if j["wildcards"] else j["rule"],
+        rows.append(dict(rule=j["rule"],
+                         job=f"{j['rule']}({j['wildcards']})" if j["wildcards"] else j["rule"],
                          jobid=j["jobid"], benchmark=j["benchmark"] or "",
                          s=float(t.s.iloc[0]) if t is not None else np.nan,
                          max_rss_MB=float(t.max_rss.iloc[0]) if t is not None and "max_rss" in t else np.nan))
     table = pd.DataFrame(rows, columns=["rule", "job", "jobid", "benchmark", "s", "max_rss_MB"])
-    path = critical_path(jobs, dict(zip(table.jobid, table.s.fillna(0.0))))
+    path = critical_path(jobs, dict(zip(table.jobid, table.s.fillna(0.0), strict=True)))
     order = {k: i for i, k in enumerate(path)}
     table["critical"] = table.jobid.isin(path)
     table["critical_order"] = table.jobid.map(order).astype("Int64")
@@ -147,4 +153,4 @@ def job_times(jobs: list[dict], directory, *, measured=None) -> pd.DataFrame:
 def path_text(table: pd.DataFrame) -> str:
     """The critical path of a `job_times` table as 'job (s) -> job (s) …'."""
     p = table[table.critical].sort_values("critical_order")
-    return " -> ".join(f"{j} ({s:.1f} s)" for j, s in zip(p.job, p.s.fillna(0.0)))
+    return " -> ".join(f"{j} ({s:.1f} s)" for j, s in zip(p.job, p.s.fillna(0.0), strict=True))

@@ -69,8 +69,8 @@ def read_registry(path) -> dict[str, dict]:
                              f"{', '.join(REGISTRY_SECTIONS)}")
         setup = list(entry.get("setup") or [])
         if not set(setup) <= set(SETUP_KEYS):
-            raise ValueError(f"{path}: {name}: setup holds {sorted(set(setup) - set(SETUP_KEYS))}; material.json "
-                             f"holds the set-up {', '.join(SETUP_KEYS)}")
+            raise ValueError(f"{path}: {name}: setup holds {sorted(set(setup) - set(SETUP_KEYS))}; "
+                             f"material.json holds the set-up {', '.join(SETUP_KEYS)}")
         registry[name] = dict(inputs=dict(entry.get("inputs") or {}), setup=setup,
                               config=dict(entry.get("config") or {}))
     return registry
@@ -123,7 +123,8 @@ def run_notebook(source, ipynb, html, parameters: dict, *, log=None, kernel: str
                                                 cwd=None if cwd is None else str(cwd))
             except PapermillExecutionError as exc:
                 logger.error("%s", exc)  # the failing cell's traceback
-                raise NotebookError(f"{source}: cell [{exc.exec_count}] raised {exc.ename}: {exc.evalue}") from None
+                raise NotebookError(f"{source}: cell [{exc.exec_count}] raised {exc.ename}: "
+                                    f"{exc.evalue}") from None
             nb.metadata["title"] = title or _first_heading(nb) or source.stem
             body, _ = html_exporter().from_notebook_node(nb)
             with atomic_path(ipynb, suffix=".ipynb") as tmp:

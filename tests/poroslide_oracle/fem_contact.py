@@ -85,15 +85,15 @@ The module is independent of ``poroslide`` on purpose.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable, Sequence
 from dataclasses import replace
-from typing import Callable, NamedTuple, Optional, Sequence, Tuple
+from typing import NamedTuple
 
 import numpy as np
 import scipy.sparse.linalg as spla
 from scipy.optimize import brentq, minimize_scalar
 from scipy.spatial import cKDTree
-from skfem import (Basis, BilinearForm, CellBasis, ElementTriP2, LinearForm,
-                   MeshTri1, MeshTri2, asm)
+from skfem import Basis, BilinearForm, CellBasis, ElementTriP2, LinearForm, MeshTri1, MeshTri2, asm
 from skfem.helpers import dot, grad
 
 __all__ = [
@@ -122,7 +122,7 @@ def I0(zeta: float) -> float:
     return 0.25 * np.pi + np.pi * zeta * (3.0 - zeta**2) / 8.0
 
 
-def derived(zeta: float, IP: float, V: float) -> Tuple[float, float, float]:
+def derived(zeta: float, IP: float, V: float) -> tuple[float, float, float]:
     """Return (ā, Pe, v̄) from IP and V.
 
     ā = (π / (2 (I0 + V·IP)))^{1/4},  Pe = V/ā²,  v̄ = V/ā.
@@ -196,7 +196,7 @@ def _graded_reference_mesh(zeta, corner_passes=0, target=None):
 
 
 def physical_mesh(zeta: float, level: int, corner_passes: int = 0,
-                  target: Optional[Tuple[float, float, float]] = None):
+                  target: tuple[float, float, float] | None = None):
     """Quadratic mesh (``MeshTri2``) of the upper half of D(ζ).
 
     Parameters
@@ -387,7 +387,7 @@ class Setup(NamedTuple):
     rho: float
     xa: float
     xb: float
-    target: Optional[Tuple[float, float, float]]
+    target: tuple[float, float, float] | None
     mollify: bool
 
 
@@ -416,7 +416,7 @@ def _probe_min(ev, zeta, xa, xb):
     return float(r.x), float(r.fun)
 
 
-def make_setup(zeta: float, x_t: Optional[float] = None) -> Setup:
+def make_setup(zeta: float, x_t: float | None = None) -> Setup:
     """Locate the minimiser roughly and fix ρ, window and grading.
 
     A coarse solve (level 4, plus a locally graded re-solve when the
@@ -472,7 +472,7 @@ class FEMSolution(NamedTuple):
     u: np.ndarray
 
 
-def solve_unit_fem(zeta: float, level: int, setup: Optional[Setup] = None
+def solve_unit_fem(zeta: float, level: int, setup: Setup | None = None
                    ) -> FEMSolution:
     """Solve −∇²P = 8x on D(ζ), P = 0 on ∂D, and extract IP and V.
 
@@ -594,9 +594,9 @@ def auto_levels(setup: Setup, max_ndofs: int = DEFAULT_MAX_NDOFS,
     return tuple(range(Lmax - nlevels + 1, Lmax + 1))
 
 
-def extrapolated(zeta: float, levels: Optional[Sequence[int]] = None,
+def extrapolated(zeta: float, levels: Sequence[int] | None = None,
                  exponents: Sequence[int] = DEFAULT_EXPONENTS,
-                 setup: Optional[Setup] = None,
+                 setup: Setup | None = None,
                  max_ndofs: int = DEFAULT_MAX_NDOFS) -> Extrapolated:
     """Solve on several uniform levels and Richardson-extrapolate.
 
@@ -627,7 +627,7 @@ def extrapolated(zeta: float, levels: Optional[Sequence[int]] = None,
     sols = [solve_unit_fem(zeta, L, setup) for L in levels]
     IPs = np.array([s.IP for s in sols])
     Vs = np.array([s.V for s in sols])
-    der = np.array([derived(zeta, a, b) for a, b in zip(IPs, Vs)])
+    der = np.array([derived(zeta, a, b) for a, b in zip(IPs, Vs, strict=True)])
     out = {}
     for name, vals in (("IP", IPs), ("V", Vs), ("abar", der[:, 0]),
                        ("pe", der[:, 1]), ("vbar", der[:, 2]),
@@ -677,9 +677,9 @@ def _pe_at(zeta, level, setup=None):
     return pe, a, s
 
 
-def contact_at_peclet_fem(pe: float, levels: Optional[Sequence[int]] = None,
+def contact_at_peclet_fem(pe: float, levels: Sequence[int] | None = None,
                           exponents: Sequence[int] = DEFAULT_EXPONENTS,
-                          bracket: Optional[Tuple[float, float]] = None,
+                          bracket: tuple[float, float] | None = None,
                           max_ndofs: int = DEFAULT_MAX_NDOFS,
                           ) -> ContactFEM:
     """ζ(Pe) and ā(Pe) by refine-then-root-find plus Richardson.
