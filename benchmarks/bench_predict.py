@@ -2,7 +2,8 @@
 `poroslide predict` command line, through the interpolant and through the solver.
 
 Rows, for 1000 velocities log-spaced from 1e-4 to 10 mm/s at the paper's loads:
-- interface "library": the best wall time of one `predict_sliding` call (in-process);
+- interface "library": the wall time of one `predict_sliding` call (in-process, after a first call),
+  median, minimum and maximum over `runs` calls;
 - interface "command line": the wall time of a whole ``poroslide predict`` process (start-up,
   imports, computing, writing the CSV), median, minimum and maximum over `runs` runs.
 Path "interpolant" is the default; path "solver" runs `contact_at_velocity` at every point above
@@ -23,7 +24,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from _common import best_time, parser, pick, write_csv
+from _common import parser, pick, write_csv
 from poroslide import paper
 from poroslide.api import predict_sliding
 from poroslide.material import Material
@@ -92,7 +93,13 @@ def main():
     runs = pick(args, quick=2, report=7, full=11)
     v = np.geomspace(*V_RANGE, n)
     rows = []
-    t_lib = best_time(lambda: predict_sliding(MATERIAL, LOADS, v))
+    predict_sliding(MATERIAL, LOADS, v)  # first call: the interpolant's data read, numpy warmed
+    lib = []
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        predict_sliding(MATERIAL, LOADS, v)
+        lib.append(time.perf_counter() - t0)
+    lib = np.array(lib)
     cli = _cli_times([*_material_args(), "--n", str(n)], runs)
     base = dict(n_velocities=n, n_loads=len(LOADS), v_min_m_s=V_RANGE[0], v_max_m_s=V_RANGE[1])
     rows.append(
@@ -100,11 +107,11 @@ def main():
             base,
             path="interpolant",
             interface="library",
-            wall_s=t_lib,
-            wall_min_s=t_lib,
-            wall_max_s=t_lib,
-            runs=5,
-            per_point_s=t_lib / (n * len(LOADS)),
+            wall_s=float(np.median(lib)),
+            wall_min_s=float(lib.min()),
+            wall_max_s=float(lib.max()),
+            runs=runs,
+            per_point_s=float(np.median(lib)) / (n * len(LOADS)),
         )
     )
     rows.append(

@@ -73,12 +73,12 @@ numpydoc_xref_param_type = False
 # RT01 a Returns section where the function returns a value, RT03 with a description.
 # The entry points also need See Also and Examples: tests/test_docs.py checks those.
 numpydoc_validation_checks = {"GL06", "GL07", "GL08", "PR01", "PR02", "PR03", "PR07", "PR10", "RT01", "RT03"}
-# Objects whose docstrings are still being completed: built and rendered, not yet validated.
-numpydoc_validation_exclude = {
-    r"^poroslide\.(api|status|results|fitting|sliding_fit|cli)\.",
-    r"^poroslide\.contact\.(ContactResult|contact_at_peclet|contact_at_velocity|contact_at_zeta|trace_branch|"
-    r"zeta_limit)\b",
-}
+# The result types (ContactResult, LoadFit, ...) are frozen dataclasses that the solvers and fits
+# make: their fields are documented under Attributes, and the class line says `numpydoc ignore=PR01`
+# (the constructor's arguments are those fields, plus private ones).
+# Not validated: a module constant. Sphinx shows its `#:` comment, but numpydoc's validator reads
+# the docstring of the value's type (None for STATUS, a mappingproxy: GL08 whatever is written).
+numpydoc_validation_exclude = {r"^poroslide\.results\.STATUS$"}
 
 # -- MyST / MyST-NB ------------------------------------------------------------------------------------
 myst_enable_extensions = ["colon_fence", "deflist", "dollarmath"]

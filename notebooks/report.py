@@ -323,11 +323,20 @@ tables.auto(radii_summary, digits=3)
 
 # %%
 predict = pd.read_csv(bench_predict_csv)
+
+
+def _seconds(x):
+    return f"{x * 1e3:.3g} ms" if x < 1 else f"{x:.3g} s"
+
+
 for r in predict.itertuples():
-    spread = f" (median of {r.runs}, {r.wall_min_s:.2f} to {r.wall_max_s:.2f} s)" if r.runs > 1 else ""
-    print(f"{r.path}, {r.interface}: {r.n_velocities} velocities × {r.n_loads} loads in {r.wall_s:.3g} s"
-          f"{spread}; {r.per_point_s * 1e6:.3g} µs per point" + (f" ({int(r.solver_points)} solver points)"
-                                                                   if r.path == "solver" else ""))
+    spread = (f" (median of {r.runs}, {_seconds(r.wall_min_s)} to {_seconds(r.wall_max_s)})"
+              if r.runs > 1 else "")
+    per = r.per_point_s * 1e6
+    per = f"{per:.3g} µs" if per < 1000 else f"{per / 1e3:.3g} ms"
+    solver = f", {int(r.solver_points)} points solved" if r.path == "solver" else ""
+    print(f"{r.path}, {r.interface}: {r.n_velocities} velocities × {r.n_loads} loads in {_seconds(r.wall_s)}"
+          f"{spread}; {per} per point{solver}")
 cmp = predict.dropna(subset=["within_bounds"]).iloc[0]
 print(f"interpolant against solver, {int(cmp.solver_points)} points: largest relative difference of a "
       f"{cmp.max_diff_a_m:.1e} (bound {cmp.max_bound_a_m:.1e}), of Ft {cmp.max_diff_Ft_N:.1e} (bound "

@@ -162,7 +162,13 @@ class Table:
         return name in self._cols
 
     def keys(self):
-        """The column names (as `columns`)."""
+        """The column names, as a mapping's ``keys()`` (so that ``dict(t)`` works).
+
+        Returns
+        -------
+        collections.abc.KeysView of str
+            The column names, in order (the same as `columns`).
+        """
         return self._cols.keys()
 
     def __repr__(self) -> str:
@@ -615,7 +621,7 @@ def fit_indentation(data, *, R: float, e0: float, fit_offset: bool = False, chec
 
     See Also
     --------
-    poroslide.fitting.fit_load, poroslide.fitting.fit_joint : the fits on scaled-free arrays.
+    poroslide.fitting.fit_load, poroslide.fitting.fit_joint : the fits of one curve and of several.
 
     Examples
     --------

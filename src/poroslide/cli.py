@@ -327,6 +327,38 @@ def main(argv: Sequence[str] | None = None) -> int:
     int
         0 on success; 1 when the data or a fit failed (one line on stderr says why); 2 for
         bad options (argparse's convention).
+
+    Raises
+    ------
+    SystemExit
+        For ``--help`` and ``--version`` (status 0) and for bad options (status 2), as
+        argparse does; the ``poroslide`` command turns the returned status into its exit
+        status.
+
+    See Also
+    --------
+    poroslide.api.predict_sliding, poroslide.api.predict_indentation : what ``predict`` runs.
+    poroslide.api.fit_indentation, poroslide.api.fit_sliding : what the fit subcommands run.
+
+    Examples
+    --------
+    The friction of a gel at two velocities, written to a CSV file (``-o``; without it the
+    CSV goes to standard output):
+
+    >>> import csv, tempfile
+    >>> from pathlib import Path
+    >>> gel = ["--R", "0.01", "--e0", "5e-6", "--E-tilde", "2e7", "--kappa", "2e-17"]
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     out = Path(d) / "friction.csv"
+    ...     status = main(["predict", *gel, "--Fn", "0.1", "--v", "1e-6,1e-3", "-o", str(out)])
+    ...     rows = list(csv.DictReader(out.read_text().splitlines()))
+    >>> status, [(r["regime"], round(float(r["zeta"]), 4), round(float(r["Ft_over_Fn"]), 4)) for r in rows]
+    (0, [('Pe<=1', 1.0, 0.1362), ('Pe>1', 0.5071, 0.1616)])
+
+    A modulus in the wrong unit (20 Pa) is refused with status 1 and one line on stderr:
+
+    >>> main(["predict", "--R", "0.01", "--e0", "5e-6", "--E-tilde", "20", "--kappa", "2e-17", "--Fn", "0.1"])
+    1
     """
     parser = _parser()
     args = parser.parse_args(argv)

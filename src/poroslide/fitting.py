@@ -91,15 +91,66 @@ class FitError(RuntimeError):
 
 
 @dataclass(frozen=True, eq=False)
-class LoadFit(Result):
+class LoadFit(Result):  # made by fit_load, fields under Attributes: numpydoc ignore=PR01
     """Fit of one indentation curve; SI units; `*_se` are standard errors.
 
-    `success` is True when `status` is 0; `status` and `message` come from `STATUS`
-    (see the module docstring); `nfev` and `nit` count residual and Jacobian evaluations
-    (one Jacobian per Levenberg–Marquardt iteration); `rms` is the root-mean-square
-    residual in a [m], `dof` = n − p. `cov` is the covariance matrix of the quantities
-    named in `cov_names` (a0, τ, Ẽ, κ and, when fitted, t0), by the delta method from the
-    fitted log-parameters; singular, since Ẽ and κ follow from a0 and τ.
+    Made by `fit_load` (and, per load, by `poroslide.api.fit_indentation`); read-only, and
+    readable as a mapping (``fit["kappa"]``, ``fit.to_dict()``).
+
+    Attributes
+    ----------
+    Fn : float
+        The load [N].
+    tau, tau_se : float
+        The poroelastic time τ = a0²/(4κẼ) [s] and its standard error.
+    a0, a0_se : float
+        The static contact radius a0 = a(t → ∞) [m] and its standard error.
+    delta_inf, delta_inf_se : float
+        The static indentation depth δ∞ = a0²/(2R) [m] and its standard error.
+    t0, t0_se : float
+        The loading-time offset [s] (a = 0 up to t0) and its standard error; both 0 unless
+        fitted (``fit_offset=True``).
+    E_tilde, E_tilde_se : float
+        The oedometric modulus Ẽ = Fn e0/(π R δ∞²) [Pa] and its standard error.
+    kappa, kappa_se : float
+        κ = permeability/viscosity = a0²/(4τẼ) [m⁴/(N s)] and its standard error.
+    rms : float
+        Root-mean-square residual in a [m].
+    dof : int
+        Degrees of freedom n − p (points minus fitted parameters).
+    status : int
+        0 on success; otherwise why the fit is not usable: the table
+        `poroslide.results.STATUS` ``["LoadFit"]`` (1 not converged, 2 τ outside the sampled
+        times, 3 parameters not identified, 4 deeper than the film, 6 outside what a hydrogel
+        film gives; see the module docstring).
+    success : bool
+        ``status == 0``.
+    message : str
+        The status's sentence, with the numbers of the case.
+    nfev, nit : int
+        Residual and Jacobian evaluations (one Jacobian per Levenberg–Marquardt iteration).
+    cov : numpy.ndarray
+        Covariance matrix of the quantities named in `cov_names`, in their SI units (e.g.
+        ``cov[1, 1]`` = ``tau_se**2`` [s²]), by the delta method from the fitted
+        log-parameters; singular, since Ẽ and κ follow from a0 and τ.
+    cov_names : tuple of str
+        ``("a0", "tau", "E_tilde", "kappa")``, and ``"t0"`` when fitted: the rows and columns
+        of `cov`.
+
+    See Also
+    --------
+    fit_load : makes it.
+    JointFit : Ẽ and κ shared by several loads.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from poroslide.indentation import contact_radius, static_scales
+    >>> t = np.geomspace(0.05, 200, 40)
+    >>> a = contact_radius(t, static_scales(10e-3, 5e-6, 20e6, 2e-17, 0.1))
+    >>> fit = fit_load(t, a, R=10e-3, e0=5e-6, Fn=0.1)
+    >>> fit.success, round(fit.tau, 4), round(fit.a0 * 1e6, 3), fit.cov_names
+    (True, 11.1508, 133.571, ('a0', 'tau', 'E_tilde', 'kappa'))
     """
 
     kind = "LoadFit"
@@ -128,12 +179,75 @@ class LoadFit(Result):
 
 
 @dataclass(frozen=True, eq=False)
-class JointFit(Result):
+class JointFit(Result):  # made by fit_joint, fields under Attributes: numpydoc ignore=PR01
     """Ẽ and κ fitted jointly across loads; per-load τ, a0 and t0 derived.
 
-    `success`, `status`, `message`, `nfev`, `nit` as in `LoadFit`. `cov` is the
-    covariance matrix of (Ẽ, κ) (`cov_names`); `per_load` holds each curve's own fit
-    when the fit came through `poroslide.api.fit_indentation`, else is empty."""
+    Made by `fit_joint` and `poroslide.api.fit_indentation`; read-only, and readable as a
+    mapping (``fit["kappa"]``, ``fit.to_dict()``). The per-load arrays follow the order of
+    `Fn` (the curves' order; ascending loads from a CSV file).
+
+    Attributes
+    ----------
+    E_tilde, E_tilde_se : float
+        The oedometric modulus Ẽ [Pa] shared by the loads, and its standard error.
+    kappa, kappa_se : float
+        κ = permeability/viscosity [m⁴/(N s)] shared by the loads, and its standard error.
+    corr_E_kappa : float
+        The correlation of the estimates of Ẽ and κ.
+    Fn : numpy.ndarray
+        The loads [N], one per curve.
+    tau, tau_se : numpy.ndarray
+        Per load, τ = a0²/(4κẼ) [s] of the joint material and its standard error.
+    a0, a0_se : numpy.ndarray
+        Per load, a0 = (4 R e0 Fn/(π Ẽ))^¼ [m] and its standard error.
+    t0, t0_se : numpy.ndarray
+        Per load, the loading-time offset [s] and its standard error; 0 unless fitted
+        (``fit_offset=True``).
+    rms : float
+        Root-mean-square residual in a over all curves [m].
+    rms_per_load : numpy.ndarray
+        The same, per curve [m].
+    dof : int
+        Degrees of freedom n − p (points minus fitted parameters).
+    status : int
+        0 on success; otherwise why the fit is not usable: the table
+        `poroslide.results.STATUS` ``["JointFit"]`` (that of `LoadFit`, with 5 and 7: the
+        loads do not share one material).
+    success : bool
+        ``status == 0``.
+    message : str
+        The status's sentence, with the numbers of the case (naming the load at fault).
+    nfev, nit : int
+        Residual and Jacobian evaluations.
+    cov : numpy.ndarray
+        The 2×2 covariance matrix of (Ẽ, κ) in SI units (Pa², Pa·m⁴/(N s), (m⁴/(N s))²).
+    cov_names : tuple of str
+        ``("E_tilde", "kappa")``: the rows and columns of `cov`.
+    per_load : tuple of LoadFit
+        Each curve's own fit when the fit came through `poroslide.api.fit_indentation`
+        (check their ``success`` too), else empty.
+    R, e0 : float
+        The set-up the fit was given: sphere radius and film thickness [m].
+    material : poroslide.material.Material
+        The set-up (R, e0) with the joint Ẽ and κ, e.g. for `poroslide.api.predict_sliding`.
+
+    See Also
+    --------
+    fit_joint, poroslide.api.fit_indentation : make it.
+    LoadFit : the fit of one curve.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from poroslide.indentation import contact_radius, static_scales
+    >>> t = np.geomspace(0.05, 200, 40)
+    >>> curves = [(F, t, contact_radius(t, static_scales(10e-3, 5e-6, 20e6, 2e-17, F))) for F in (0.03, 0.3)]
+    >>> fit = fit_joint(curves, R=10e-3, e0=5e-6)
+    >>> fit.success, round(fit.E_tilde / 1e6, 4), round(fit.kappa * 1e17, 4), fit.cov_names
+    (True, 20.0, 2.0, ('E_tilde', 'kappa'))
+    >>> fit.material
+    Material(R=0.01, e0=5e-06, E_tilde=..., kappa=...)
+    """
 
     kind = "JointFit"
 
@@ -342,6 +456,11 @@ def fit_load(t, a, *, R, e0, Fn, fit_offset: bool = False, a0_guess=None, tau_gu
         Sphere radius [m], film thickness [m], load [N], all > 0.
     fit_offset : bool
         Also fit a loading-time offset t0 (< min t).
+    a0_guess : float, optional
+        Starting value of a0 [m], > 0; default 1.02 × max(a).
+    tau_guess : float, optional
+        Starting value of τ [s], > 0; default from inverting the creep law at the curve's
+        median point.
     check_plausible : bool
         Fail (status 6) when Ẽ, κ, δ∞/e0 or a0/R lie outside `PLAUSIBLE` (a unit mistake);
         False accepts any range.
@@ -350,8 +469,39 @@ def fit_load(t, a, *, R, e0, Fn, fit_offset: bool = False, a0_guess=None, tau_gu
     -------
     LoadFit
         With ``success=False`` and the reason in `status`/`message` when the fit ran
-        but is not usable (module docstring); `FitError` when it cannot be computed;
-        a `DegradedResultWarning` when it is usable but weak.
+        but is not usable (module docstring).
+
+    Raises
+    ------
+    ValueError
+        For a curve with fewer than 5 points, times or radii that are not finite and > 0, or
+        R, e0, Fn that are not finite and > 0.
+    FitError
+        When the fit cannot be computed at all (residuals not finite at the start).
+
+    Warns
+    -----
+    poroslide.errors.DegradedResultWarning
+        When the fit is usable but weak: τ within a factor ``TAU_MARGIN`` of an end of the
+        sampled times, or τ's relative standard error above ``DEGRADED_REL_SE``.
+
+    See Also
+    --------
+    fit_joint : Ẽ and κ shared by several loads.
+    poroslide.api.fit_indentation : the same from a CSV file, each load and jointly.
+    poroslide.indentation.contact_radius : the model fitted.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from poroslide.indentation import contact_radius, static_scales
+    >>> t = np.geomspace(0.05, 200, 40)
+    >>> a = contact_radius(t, static_scales(10e-3, 5e-6, 20e6, 2e-17, 0.1))
+    >>> fit = fit_load(t, a, R=10e-3, e0=5e-6, Fn=0.1)
+    >>> fit.success, round(fit.E_tilde / 1e6, 4), round(fit.kappa * 1e17, 4)
+    (True, 20.0, 2.0)
+    >>> fit.message
+    'converged: τ inside the sampled times, parameters identified (...)'
     """
     t, a = _check_curve(t, a)
     R, e0, Fn = (_checks.positive_scalar(k, v) for k, v in (("R", R), ("e0", e0), ("Fn", Fn)))
@@ -531,10 +681,53 @@ def fit_joint(curves, *, R, e0, fit_offset: bool = False, check_plausible: bool 
     check_plausible : bool
         Fail (status 6) when Ẽ, κ or a load's δ∞/e0, a0/R lie outside `PLAUSIBLE`.
 
+    Returns
+    -------
+    JointFit
+        Ẽ, κ with their standard errors and covariance, and the per-load τ, a0 (and t0)
+        of the shared material; ``per_load`` is empty (`poroslide.api.fit_indentation`
+        fills it). ``success=False`` with the reason in `status`/`message` when the fit ran
+        but is not usable, e.g. the loads do not share one material (status 5 or 7).
+
+    Raises
+    ------
+    ValueError
+        For no curves, loads that are not distinct, a curve with fewer than 5 points or
+        values that are not finite and > 0, or R, e0 that are not finite and > 0.
+    FitError
+        When the fit cannot be computed at all.
+
+    Warns
+    -----
+    poroslide.errors.DegradedResultWarning
+        When the fit is usable but a load's τ is near an end of its sampled times or poorly
+        known.
+
+    See Also
+    --------
+    fit_load : one curve on its own.
+    poroslide.api.fit_indentation : the same from a CSV file, with each curve's own fit.
+    poroslide.synthetic.indentation_dataset : synthetic curves to try it on.
+
     Notes
     -----
     Starting values come from `fit_load` on each curve (geometric means of
     its Ẽ and κ), so the joint fit starts close to its optimum.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from poroslide.material import Material
+    >>> from poroslide.synthetic import indentation_dataset
+    >>> gel = Material(R=10e-3, e0=5e-6, E_tilde=20e6, kappa=2e-17)
+    >>> d = indentation_dataset(gel, [0.03, 0.1, 0.3], np.geomspace(0.05, 200, 40), noise_a_m=0.2e-6, seed=3)
+    >>> curves = []
+    >>> for load_mN in np.unique(d["load_mN"]):  # the columns in SI units, load by load
+    ...     k = d["load_mN"] == load_mN
+    ...     curves.append((1e-3 * load_mN, d["t_s"][k], 1e-6 * d["a_um"][k]))
+    >>> fit = fit_joint(curves, R=10e-3, e0=5e-6)
+    >>> fit.success, f"{fit.E_tilde:.3e} ± {fit.E_tilde_se:.1e} Pa", f"{fit.kappa:.3e} ± {fit.kappa_se:.1e}"
+    (True, '2.003e+07 ± 1.9e+04 Pa', '2.009e-17 ± 3.7e-20')
     """
     R, e0 = _checks.positive_scalar("R", R), _checks.positive_scalar("e0", e0)
     data = _check_curves(curves)

@@ -37,8 +37,11 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-#: status code → meaning, for each result type (0 = success everywhere). Sentences with ``{…}``
-#: fields are filled with the numbers of the case in the result's ``message``.
+#: The status tables, read-only: for each result type (its `Result.kind`: ``"ContactResult"``,
+#: ``"BaselineResult"``, ``"LoadFit"``, ``"JointFit"``, ``"SlidingFit"``, ``"SlidingJointFit"``),
+#: status code → meaning, 0 = success everywhere; a joint fit shares its per-load fit's table.
+#: Sentences with ``{…}`` fields are filled with the numbers of the case in the result's
+#: ``message`` (`describe`).
 STATUS: Mapping[str, Mapping[int, str]] = MappingProxyType(
     {
         "ContactResult": MappingProxyType(

@@ -54,7 +54,7 @@ MAX_NFEV = 2000
 FRICTION = {
     "none": "geometry only (a, b)",
     "circular": "geometry + paper's Pe <= 1 friction Ft/Fn = (sqrt2/3) sqrt(Pe), points at v <= v_c",
-    "extension": "geometry + this project's friction extension above Pe = 1 (MODEL 4), not the paper's",
+    "extension": "geometry + this project's friction extension above Pe = 1 (MODEL §4), not the paper's",
 }
 #: Fewest points per load.
 MIN_POINTS = 3
@@ -75,15 +75,82 @@ class IdentificationError(FitError):
 
 
 @dataclass(frozen=True, eq=False)
-class SlidingFit(Result):
+class SlidingFit(Result):  # made by fit_sliding, fields under Attributes: numpydoc ignore=PR01
     """Fit of one load's sliding data; SI units; `*_se` are standard errors.
 
-    `n_above`: points at v > v_c (those whose shape carries v_c); `n_friction`:
-    friction points used; `rms_ab` [m] and `rms_lnFt` are the residual RMS of
-    the two groups; `vbar_max` the largest v/v_c of the data. `status` 0 is success
-    (`poroslide.results.STATUS["SlidingFit"]`). `cov` is the covariance matrix of the
-    quantities in `cov_names` (v_c, a0, Ẽ, κ; a0's rows are zero when a0 was given), by the
-    delta method from the fitted log-parameters.
+    Made by `fit_sliding` (and, per load, by `poroslide.api.fit_sliding`); read-only, and
+    readable as a mapping (``fit["kappa"]``, ``fit.to_dict()``).
+
+    Attributes
+    ----------
+    Fn : float
+        The load [N].
+    v_c, v_c_se : float
+        The critical velocity v_c = 4Ẽκ/a0 [m/s] and its standard error.
+    a0, a0_se : float
+        The static contact radius [m] and its standard error (0 when a0 was given).
+    a0_fixed : bool
+        True when a0 was given (``a0=``), not fitted.
+    corr_vc_a0 : float
+        The correlation of the estimates of v_c and a0 (0 when a0 was given).
+    tau : float
+        The poroelastic time τ = a0/v_c = a0²/(4κẼ) [s].
+    E_tilde, E_tilde_se : float
+        The oedometric modulus Ẽ = 4 R e0 Fn/(π a0⁴) [Pa] and its standard error.
+    kappa, kappa_se : float
+        κ = permeability/viscosity = v_c a0/(4Ẽ) [m⁴/(N s)] and its standard error.
+    friction : str
+        The friction mode of the fit: ``"none"``, ``"circular"`` or ``"extension"``.
+    n_points : int
+        Points of the data.
+    n_above : int
+        Points at v > v_c: those whose contact shape carries v_c.
+    n_friction : int
+        Friction points used (0 with ``friction="none"``).
+    vbar_max : float
+        The largest v/v_c of the data.
+    rms_ab : float
+        Root-mean-square residual of the radii a and b [m].
+    rms_lnFt : float
+        Root-mean-square residual of ln Ft (NaN without friction points).
+    chi2_ab : float
+        The radii's reduced χ² against their given standard errors (about 1 when those are
+        right); 1 by construction when their variance is fitted.
+    radius_se : bool
+        True when the radii's standard errors were given (``a_se``, ``b_se``) and weight the fit.
+    dof : int
+        Degrees of freedom: residuals minus fitted parameters.
+    status : int
+        0 on success; otherwise why the fit is not usable: the table
+        `poroslide.results.STATUS` ``["SlidingFit"]`` (1 evaluation limit, 2 the friction point
+        selection or the group variances did not settle, 3 not identified).
+    success : bool
+        ``status == 0``.
+    message : str
+        The status's sentence.
+    nfev, nit : int
+        Residual and Jacobian evaluations of Levenberg–Marquardt, over the outer iterations.
+    cov : numpy.ndarray
+        The 4×4 covariance matrix of the quantities in `cov_names`, in their SI units, by the
+        delta method from the fitted log-parameters; a0's rows and columns are zero when a0
+        was given.
+    cov_names : tuple of str
+        ``("v_c", "a0", "E_tilde", "kappa")``: the rows and columns of `cov`.
+
+    See Also
+    --------
+    fit_sliding : makes it.
+    SlidingJointFit : Ẽ and κ shared by several loads.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from poroslide.api import Material, predict_sliding
+    >>> v = np.geomspace(1e-6, 1e-3, 12)
+    >>> p = predict_sliding(Material(R=10e-3, e0=5e-6, E_tilde=20e6, kappa=2e-17), 0.1, v)
+    >>> fit = fit_sliding(v, p["a_m"], p["b_m"], R=10e-3, e0=5e-6, Fn=0.1)
+    >>> fit.success, round(fit.v_c * 1e6, 4), fit.n_above, fit.n_points, fit.cov_names
+    (True, 11.9786, 8, 12, ('v_c', 'a0', 'E_tilde', 'kappa'))
     """
 
     kind = "SlidingFit"
@@ -119,12 +186,84 @@ class SlidingFit(Result):
 
 
 @dataclass(frozen=True, eq=False)
-class SlidingJointFit(Result):
+class SlidingJointFit(Result):  # made by fit_sliding_joint, fields under Attributes: numpydoc ignore=PR01
     """Ẽ and κ shared by all loads, fitted to their sliding data; per-load a0, v_c derived.
 
-    `cov` is the covariance matrix of (Ẽ, κ) (`cov_names`); `per_load` holds each load's
-    own fit when the fit came through `poroslide.api.fit_sliding`, else is empty;
-    `material` the set-up (R, e0) with the fitted Ẽ and κ."""
+    Made by `fit_sliding_joint` and `poroslide.api.fit_sliding`; read-only, and readable as a
+    mapping (``fit["kappa"]``, ``fit.to_dict()``). The per-load arrays follow the order of
+    `Fn` (the data's order; ascending loads from a CSV file).
+
+    Attributes
+    ----------
+    E_tilde, E_tilde_se : float
+        The oedometric modulus Ẽ [Pa] shared by the loads, and its standard error.
+    kappa, kappa_se : float
+        κ = permeability/viscosity [m⁴/(N s)] shared by the loads, and its standard error.
+    corr_E_kappa : float
+        The correlation of the estimates of Ẽ and κ.
+    Fn : numpy.ndarray
+        The loads [N].
+    a0, a0_se : numpy.ndarray
+        Per load, a0 = (4 R e0 Fn/(π Ẽ))^¼ [m] and its standard error.
+    v_c, v_c_se : numpy.ndarray
+        Per load, v_c = 4Ẽκ/a0 [m/s] and its standard error.
+    n_above : numpy.ndarray of int
+        Per load, the points at v > v_c.
+    n_friction : int
+        Friction points used, over all loads.
+    friction : str
+        The friction mode of the fit: ``"none"``, ``"circular"`` or ``"extension"``.
+    vbar_max : float
+        The largest v/v_c of the data, over all loads.
+    rms_ab, rms_lnFt, chi2_ab : float
+        As in `SlidingFit`, over all loads: residual RMS of the radii [m] and of ln Ft, and
+        the radii's reduced χ².
+    radius_se : bool
+        True when the radii's standard errors were given and weight the fit.
+    dof : int
+        Degrees of freedom: residuals minus fitted parameters.
+    status : int
+        0 on success; otherwise why the fit is not usable: the table
+        `poroslide.results.STATUS` ``["SlidingJointFit"]`` (that of `SlidingFit`).
+    success : bool
+        ``status == 0``.
+    message : str
+        The status's sentence.
+    nfev, nit : int
+        Residual and Jacobian evaluations of Levenberg–Marquardt.
+    cov : numpy.ndarray
+        The 2×2 covariance matrix of (Ẽ, κ) in SI units (Pa², Pa·m⁴/(N s), (m⁴/(N s))²).
+    cov_names : tuple of str
+        ``("E_tilde", "kappa")``: the rows and columns of `cov`.
+    per_load : tuple of SlidingFit
+        Each load's own fit when the fit came through `poroslide.api.fit_sliding` (the loads
+        whose data identify v_c on their own), else empty.
+    R, e0 : float
+        The set-up the fit was given: sphere radius and film thickness [m].
+    material : poroslide.material.Material
+        The set-up (R, e0) with the joint Ẽ and κ.
+
+    See Also
+    --------
+    fit_sliding_joint, poroslide.api.fit_sliding : make it.
+    SlidingFit : the fit of one load.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from poroslide.api import Material, predict_sliding
+    >>> gel = Material(R=10e-3, e0=5e-6, E_tilde=20e6, kappa=2e-17)
+    >>> v = np.geomspace(1e-6, 1e-3, 12)
+    >>> rows = []
+    >>> for F in (0.03, 0.12):
+    ...     p = predict_sliding(gel, F, v)
+    ...     rows.append((F, v, p["a_m"], p["b_m"]))
+    >>> fit = fit_sliding_joint(rows, R=10e-3, e0=5e-6)
+    >>> fit.success, round(fit.kappa * 1e17, 4), [round(float(x) * 1e6, 3) for x in fit.v_c]
+    (True, 2.0, [16.186, 11.445])
+    >>> fit.n_above.tolist(), fit.cov_names
+    ([7, 8], ('E_tilde', 'kappa'))
+    """
 
     kind = "SlidingJointFit"
 
@@ -502,15 +641,54 @@ def fit_sliding(v, a, b, *, R, e0, Fn, Ft=None, a0=None, friction: str = "none",
     Returns
     -------
     SlidingFit
-        ``success`` False (with ``status``/``message``) when least squares did
-        not converge. A `DegradedResultWarning` when the data reach beyond the
-        interpolant (v/v_c > 1e5), v_c rests on one point, or its relative SE
-        exceeds 0.5.
+        v_c, a0, Ẽ, κ with standard errors and covariance. ``success`` False (with
+        ``status``/``message``) when least squares did not converge.
 
     Raises
     ------
     IdentificationError
         When the data cannot identify v_c (every point at v ≤ v_c, friction not used).
+    ValueError
+        For arrays that are not finite and > 0 or not of one shape, fewer than 3 points,
+        an unknown `friction`, `Ft` missing with friction, or only one of `a_se`, `b_se`.
+    TypeError
+        If `alpha` is not callable.
+    poroslide.friction.FrictionClosureError
+        With ``friction="extension"``, when α(ζ) exceeds the shear term at a point.
+
+    Warns
+    -----
+    poroslide.errors.DegradedResultWarning
+        When the data reach beyond the interpolant (v/v_c > 1e5), v_c rests on one point,
+        or its relative SE exceeds 0.5.
+
+    See Also
+    --------
+    fit_sliding_joint : Ẽ and κ shared by several loads.
+    poroslide.api.fit_sliding : the same from a CSV file, each load and jointly.
+    poroslide.scenes.measure : the radii (and their standard errors) from contact images.
+
+    Examples
+    --------
+    The contact shape of a gel at one load, computed by `poroslide.api.predict_sliding` at
+    velocities on both sides of v_c (12 µm/s here), gives back its v_c and κ:
+
+    >>> import numpy as np
+    >>> from poroslide.api import Material, predict_sliding
+    >>> v = np.geomspace(1e-6, 1e-3, 12)
+    >>> p = predict_sliding(Material(R=10e-3, e0=5e-6, E_tilde=20e6, kappa=2e-17), 0.1, v)
+    >>> fit = fit_sliding(v, p["a_m"], p["b_m"], R=10e-3, e0=5e-6, Fn=0.1)
+    >>> fit.success, round(fit.v_c * 1e6, 4), round(fit.kappa * 1e17, 4), fit.n_above
+    (True, 11.9786, 2.0, 8)
+
+    Below v_c the contact is the static disk, whose shape says nothing of v_c:
+
+    >>> slow = v[v < 1e-5]
+    >>> p = predict_sliding(Material(R=10e-3, e0=5e-6, E_tilde=20e6, kappa=2e-17), 0.1, slow)
+    >>> fit_sliding(slow, p["a_m"], p["b_m"], R=10e-3, e0=5e-6, Fn=0.1)
+    Traceback (most recent call last):
+    ...
+    poroslide.sliding_fit.IdentificationError: Fn=0.1 N: the contact shape does not identify v_c: ...
     """
     R, e0 = _check_setup(friction, alpha, R, e0)
     load = _check_load("data", Fn, v, a, b, Ft, friction, a_se, b_se, ab_corr)
@@ -634,15 +812,62 @@ def fit_sliding_joint(data, *, R, e0, friction: str = "none", alpha: Closure = a
         (needed unless ``friction="none"``); distinct loads.
     R, e0 : float
         Sphere radius and film thickness [m].
-    friction, alpha
-        As in `fit_sliding`.
+    friction : {"none", "circular", "extension"}
+        Which friction law, if any, enters the fit (as in `fit_sliding`).
+    alpha : callable
+        Closure α(ζ) of the friction extension (only with "extension").
     radius_se : sequence of (a_se, b_se) or (a_se, b_se, ab_corr), optional
         Per load, the standard errors of its radii [m] and their correlation (as in `fit_sliding`).
+
+    Returns
+    -------
+    SlidingJointFit
+        Ẽ, κ with standard errors and covariance, and the per-load a0 and v_c of the shared
+        material; ``per_load`` is empty (`poroslide.api.fit_sliding` fills it). ``success``
+        False (with ``status``/``message``) when least squares did not converge.
+
+    Raises
+    ------
+    IdentificationError
+        When no load's data identify v_c (every point at v ≤ v_c, friction not used).
+    ValueError
+        For no loads, loads that are not distinct, rows that are not (Fn, v, a, b[, Ft]),
+        `radius_se` not one entry per load, or any check of `fit_sliding` on a load's data.
+    TypeError
+        If `alpha` is not callable.
+    poroslide.friction.FrictionClosureError
+        With ``friction="extension"``, when α(ζ) exceeds the shear term at a point.
+
+    Warns
+    -----
+    poroslide.errors.DegradedResultWarning
+        When the data reach beyond the interpolant (v/v_c > 1e5), v_c rests on one point, or
+        κ's relative SE exceeds 0.5.
+
+    See Also
+    --------
+    fit_sliding : one load on its own.
+    poroslide.api.fit_sliding : the same from a CSV file, with each load's own fit.
+    poroslide.fitting.fit_joint : Ẽ and κ from indentation curves instead.
 
     Notes
     -----
     a0_k = (4 R e0 Fn_k/(π Ẽ))^¼ and v_c,k = 4Ẽκ/a0_k. The start is the
     geometric mean of the per-load fits that identify v_c (at least one must).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from poroslide.api import Material, predict_sliding
+    >>> gel = Material(R=10e-3, e0=5e-6, E_tilde=20e6, kappa=2e-17)
+    >>> v = np.geomspace(1e-6, 1e-3, 12)
+    >>> rows = []
+    >>> for F in (0.03, 0.12):
+    ...     p = predict_sliding(gel, F, v)
+    ...     rows.append((F, v, p["a_m"], p["b_m"]))
+    >>> fit = fit_sliding_joint(rows, R=10e-3, e0=5e-6)
+    >>> fit.success, round(fit.E_tilde / 1e6, 4), round(fit.kappa * 1e17, 4)
+    (True, 20.0, 2.0)
     """
     R, e0 = _check_setup(friction, alpha, R, e0)
     loads, Fns = _check_loads(data, friction, radius_se)
@@ -691,7 +916,40 @@ def fit_sliding_joint(data, *, R, e0, friction: str = "none", alpha: Closure = a
 
 def kappa_consistency(kappa_1, se_1, kappa_2, se_2):
     """Ratio κ1/κ2 and the z-score of ln κ1 − ln κ2 (independent estimates, SEs combined
-    in quadrature): |z| ≫ 2 says the two methods disagree beyond their errors."""
+    in quadrature): |z| ≫ 2 says the two methods disagree beyond their errors.
+
+    Parameters
+    ----------
+    kappa_1, se_1 : float or array_like
+        The first estimate of κ (e.g. from sliding) [m⁴/(N s)], > 0, and its standard
+        error, ≥ 0.
+    kappa_2, se_2 : float or array_like
+        The second estimate (e.g. from indentation) and its standard error, in the same unit.
+
+    Returns
+    -------
+    ratio : numpy.ndarray
+        κ1/κ2 (elementwise; 0-d for scalars).
+    z : numpy.ndarray
+        ln(κ1/κ2) divided by `se` (±inf or NaN when both standard errors are 0).
+    se : numpy.ndarray
+        The standard error of ln(κ1/κ2): √((se_1/κ1)² + (se_2/κ2)²).
+
+    Raises
+    ------
+    ValueError
+        If a κ is not finite and > 0, or a standard error is not finite and ≥ 0.
+
+    See Also
+    --------
+    kappa_from_peak : κ read from a friction peak, relative to the indentation κ.
+
+    Examples
+    --------
+    >>> ratio, z, se = kappa_consistency(2.1e-17, 0.1e-17, 2.0e-17, 0.05e-17)
+    >>> round(float(ratio), 6), round(float(z), 4), round(float(se), 4)
+    (1.05, 0.9072, 0.0538)
+    """
     k1, k2 = _checks.positive("kappa_1", kappa_1), _checks.positive("kappa_2", kappa_2)
     s1, s2 = _checks.nonnegative("se_1", se_1), _checks.nonnegative("se_2", se_2)
     ratio = k1 / k2
@@ -705,14 +963,67 @@ def kappa_from_peak(v_peak, a0, tau):
     """κ implied by reading a friction peak as v_c: v_c = 4Ẽκ/a0 with Ẽ from τ = a0²/(4κẼ)
     gives κ_slide/κ_indent = v_peak τ/a0 (= Pe at the peak with a = a0).
 
-    Returns the ratio v_peak τ/a0 (elementwise); multiply by the indentation κ."""
+    Parameters
+    ----------
+    v_peak : float or array_like
+        Sliding velocity of the friction peak [m/s], > 0.
+    a0 : float or array_like
+        Static contact radius at the load [m], > 0 (from indentation).
+    tau : float or array_like
+        Poroelastic time at the load [s], > 0 (from indentation).
+
+    Returns
+    -------
+    numpy.ndarray
+        The ratio κ_slide/κ_indent = v_peak τ/a0 (elementwise, broadcast; 0-d for scalars):
+        multiply by the indentation κ.
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite and > 0.
+
+    See Also
+    --------
+    friction_peak_vbar : where the peak lies on the branch, in v/v_c.
+    kappa_consistency : whether two estimates of κ agree.
+
+    Examples
+    --------
+    A peak at 17 µm/s on a contact with a0 = 133.57 µm and τ = 11.15 s:
+
+    >>> round(float(kappa_from_peak(17e-6, 133.57e-6, 11.15)), 4)
+    1.4191
+    """
     v = _checks.positive("v_peak", v_peak)
     return v * _checks.positive("tau", tau) / _checks.positive("a0", a0)
 
 
 def friction_peak_vbar(alpha: Closure = alpha_zero) -> float:
     """v̄ = v/v_c at the maximum of Ft/Fn on the branch under this project's friction extension
-    with closure α (≈ 1.71 for α ≡ 0), from the interpolant; the paper reads its peaks as Pe ≈ 1."""
+    with closure α (≈ 1.70 for α ≡ 0), from the interpolant; the paper reads its peaks as Pe ≈ 1.
+
+    Parameters
+    ----------
+    alpha : callable
+        The closure α(ζ) of the friction extension (MODEL §4); default α ≡ 0
+        (`poroslide.friction.alpha_zero`).
+
+    Returns
+    -------
+    float
+        v̄ of the maximum of (Ft/Fn)² = S(v̄) − α(ζ(v̄)) over 1 ≤ v̄ ≤ `VBAR_MAX`.
+
+    See Also
+    --------
+    kappa_from_peak : κ from a friction peak read as v_c.
+    poroslide.friction.friction_ratio : the friction coefficient of a contact.
+
+    Examples
+    --------
+    >>> round(friction_peak_vbar(), 3)
+    1.705
+    """
     from scipy.optimize import minimize_scalar
 
     def minus_f(u):

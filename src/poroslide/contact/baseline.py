@@ -49,8 +49,12 @@ N_TERMS = 20
 MAX_STEP = 0.1
 
 @dataclass(frozen=True, eq=False)
-class BaselineResult(Result):
+class BaselineResult(Result):  # made by the march, fields under Attributes: numpydoc ignore=PR01
     """Outcome of the paper's marching procedure.
+
+    Made by `paper_procedure`, `paper_procedure_at_peclet` and `paper_branch`; read-only, and
+    readable as a mapping (``r["zeta"]``, ``r.to_dict()``). Every field is dimensionless, in
+    the normalized variables of the paper (MODEL §2).
 
     Attributes
     ----------
@@ -71,6 +75,19 @@ class BaselineResult(Result):
     unit : SeriesSolution
         The series solution on D(ζ) at the final state (the last one solved,
         if the march stopped early).
+
+    See Also
+    --------
+    poroslide.results.STATUS : the meaning of each ``status`` (table ``"BaselineResult"``).
+    poroslide.contact.ContactResult : the result of this project's solver.
+
+    Examples
+    --------
+    >>> r = paper_procedure(2.0)
+    >>> r.success, r.status, r.message
+    (True, 0, 'converged: both conditions hold, each within one step of being violated')
+    >>> round(r.vbar, 6), r.nfev
+    (2.0, 129)
     """
 
     vbar: float
@@ -205,6 +222,40 @@ def paper_procedure_at_peclet(
     """As `paper_procedure`, for a target Péclet number Pe = v̄/ā (finite, > 1).
 
     The march is the same with V = Pe ā² in place of v̄ā in both conditions.
+
+    Parameters
+    ----------
+    pe : float
+        The Péclet number τv/a, finite and > 1.
+    dzeta, dabar : float
+        The increments Δζ and Δā, in (0, 0.1].
+    n_terms : int
+        N, the highest degree of the plain series (`series.solve_unit_series`),
+        in [1, series.MAX_TERMS].
+    max_solves : int or None
+        Cap on series solves; None allows 10 (1/Δζ + 1/Δā) + 100.
+
+    Returns
+    -------
+    BaselineResult
+        The final state, with Pe kept exactly (v̄ = Pe ā); `success` is False, with a
+        message, if the march stops early.
+
+    Raises
+    ------
+    ValueError
+        If `pe` is not finite and > 1, or a step, `n_terms` or `max_solves` is out of range.
+
+    See Also
+    --------
+    paper_procedure : the same at a velocity v̄.
+    poroslide.contact.contact_at_peclet : this project's solver at a Péclet number.
+
+    Examples
+    --------
+    >>> r = paper_procedure_at_peclet(2.0)  # contact_at_peclet(2.0): ā = 0.97566, ζ = 0.92881
+    >>> r.success, r.pe, round(r.abar, 3), round(r.zeta, 3)
+    (True, 2.0, 0.975, 0.929)
     """
     pe = _check_target("pe", pe)
     steps = _check_steps(dzeta, dabar, n_terms, max_solves)
@@ -218,9 +269,42 @@ def paper_branch(
 
     Appendix B increases v̄ from 1 in small steps; each march here starts from
     the final (ā, ζ) of the previous velocity, which lies above the next branch
-    point in both ā and b = ζā, so the march applies unchanged. Arguments as in
-    `paper_procedure`; `vbars` must be strictly increasing, each > 1, and
-    `max_solves` caps each march. `nfev` counts the solves of each march.
+    point in both ā and b = ζā, so the march applies unchanged.
+
+    Parameters
+    ----------
+    vbars : array_like, shape (m,)
+        The velocities v/v_c, strictly increasing, each finite and > 1.
+    dzeta, dabar : float
+        The increments Δζ and Δā, in (0, 0.1].
+    n_terms : int
+        N, the highest degree of the plain series (`series.solve_unit_series`),
+        in [1, series.MAX_TERMS].
+    max_solves : int or None
+        Cap on the series solves of each march; None allows 10 (1/Δζ + 1/Δā) + 100.
+
+    Returns
+    -------
+    list of BaselineResult
+        One result per velocity, in order; ``nfev`` counts the solves of each march. The
+        list stops at the first march that does not succeed (that result included).
+
+    Raises
+    ------
+    ValueError
+        If `vbars` is not 1-D, not strictly increasing or has a value not finite and > 1, or
+        a step, `n_terms` or `max_solves` is out of range.
+
+    See Also
+    --------
+    paper_procedure : one velocity from the circular contact.
+    poroslide.contact.trace_branch : this project's solver along the branch.
+
+    Examples
+    --------
+    >>> rs = paper_branch([1.5, 2.0, 3.0])  # contact_at_velocity: ζ = 0.96875, 0.92470, 0.85427
+    >>> [(r.success, round(r.zeta, 3)) for r in rs]
+    [(True, 0.969), (True, 0.925), (True, 0.854)]
     """
     vbars = _checks.real_array("vbars", vbars, ndim=1)
     for v in vbars:

@@ -310,7 +310,23 @@ def zeta_limit() -> float:
     """ζ∞ = 0.391530144779 (12 digits): where min P on the trailing axis reaches 0 at the rear
     apex (∂P/∂x = 0 there) and Pe → ∞. Solved from that condition at development time
     (`guide.zeta_inf_by_condition`; converged to 1e-15 between resolutions 40, 48, 56) and
-    shipped with the package."""
+    shipped with the package.
+
+    Returns
+    -------
+    float
+        ζ∞, the asymmetry b/a the branch tends to as Pe → ∞: every contact of the branch has
+        ζ∞ < ζ ≤ 1.
+
+    See Also
+    --------
+    contact_at_zeta : the contact at a given ζ in (ζ∞, 1].
+
+    Examples
+    --------
+    >>> round(zeta_limit(), 12)
+    0.391530144779
+    """
     return _guide_mod.load().zeta_inf
 
 
@@ -318,9 +334,44 @@ def zeta_limit() -> float:
 def contact_at_zeta(zeta, *, rtol: float = RTOL) -> ContactResult:
     """The contact on the branch with asymmetry ζ ∈ (ζ∞, 1]: one unit solve, no root find.
 
-    `errors` bound the relative error of every field (ζ is exact). For 1 − ζ below
-    (PE_ASYMPTOTIC/2)², the expansion about the disk is used (method "expansion"). Raises
-    `ContactSolverError` for ζ ≤ ζ∞.
+    The fastest way along the branch: ζ is the branch's own parameter, so the result is the
+    exact branch point at this ζ, and its Pe, v̄ and ā follow.
+
+    Parameters
+    ----------
+    zeta : float
+        The asymmetry ζ = b/a, in (ζ∞, 1] (`zeta_limit`); ζ = 1 is the circular contact at
+        Pe = 1.
+    rtol : float
+        Target relative error of every field, in [1e-13, 1e-2]; the resolution is refined
+        until the error bound meets it or the finest one has been tried.
+
+    Returns
+    -------
+    ContactResult
+        `errors` bound the relative error of every field (ζ is exact); ``nit`` is 0. For
+        1 − ζ below (PE_ASYMPTOTIC/2)², the expansion about the disk is used (method
+        "expansion").
+
+    Raises
+    ------
+    TypeError
+        If `zeta` or `rtol` is not a real number.
+    ValueError
+        If `zeta` is not in (0, 1], or `rtol` is out of range.
+    ContactSolverError
+        For 0 < ζ ≤ ζ∞: no sliding contact has that asymmetry.
+
+    See Also
+    --------
+    contact_at_peclet : the contact at a given Pe (a root find in ζ).
+    trace_branch : many points along the branch.
+
+    Examples
+    --------
+    >>> r = contact_at_zeta(0.6)
+    >>> r.success, r.errors["zeta"], round(r.pe, 4), round(r.vbar, 4), round(r.abar, 4)
+    (True, 0.0, 28.9914, 20.4877, 0.7067)
     """
     zeta = check_real("zeta", zeta)
     if not 0.0 < zeta <= 1.0:
@@ -360,6 +411,42 @@ def trace_branch(pe_max: float = 1e3, n: int = 200, *, rtol: float = RTOL) -> li
     own error estimate, and its Pe is within ~1e-8 of the target (use
     `contact_at_peclet` for exact Pe values). The branch is monotone in q, so the
     points are monotone in Pe, ζ and ā.
+
+    Parameters
+    ----------
+    pe_max : float
+        Péclet number of the last point, in (1, PE_MAX].
+    n : int
+        Number of points, ≥ 2.
+    rtol : float
+        Target relative error of every field of each point, in [1e-13, 1e-2].
+
+    Returns
+    -------
+    list of ContactResult
+        `n` results in increasing Pe, the first the circular contact at Pe = 1 (ζ = ā = 1);
+        check each one's ``success``.
+
+    Raises
+    ------
+    TypeError
+        If `pe_max` or `rtol` is not a real number, or `n` not an integer.
+    ValueError
+        If `pe_max` is not in (1, PE_MAX], `n` < 2, or `rtol` is out of range.
+
+    See Also
+    --------
+    contact_at_peclet : one point at an exact Pe.
+    contact_at_zeta : one point at a given ζ.
+    poroslide.branch_interp.branch : the branch as an interpolant in v̄ (~1 µs per point).
+
+    Examples
+    --------
+    >>> points = trace_branch(100.0, 5)
+    >>> [round(r.pe, 4) for r in points]
+    [1.0, 3.1623, 10.0, 31.6228, 100.0]
+    >>> [round(r.zeta, 4) for r in points]
+    [1.0, 0.8559, 0.6985, 0.5936, 0.5258]
     """
     pe_max = _check_pe("pe_max", pe_max)
     n = check_integer("n", n, minimum=2)
@@ -408,6 +495,13 @@ def contact_at_peclet(pe, *, rtol: float = RTOL) -> ContactResult:
     ContactSolverError
         If no unit solution can be found near the target (not expected in range).
 
+    See Also
+    --------
+    contact_at_velocity : the same at a normalized velocity v̄ = v/v_c.
+    contact_at_zeta : the contact at a given asymmetry, without a root find.
+    poroslide.friction.friction_ratio_at_peclet : the friction of the contact.
+    poroslide.api.predict_sliding : contacts and friction in SI units, over many velocities.
+
     Examples
     --------
     >>> r = contact_at_peclet(50.0)
@@ -428,7 +522,46 @@ def contact_at_velocity(vbar, *, rtol: float = RTOL) -> ContactResult:
     """The steady sliding contact at normalized velocity v̄ = v/v_c, in (0, PE_MAX].
 
     Same result and conventions as `contact_at_peclet`; for v̄ ≤ 1 the
-    contact is circular and Pe = v̄.
+    contact is circular and Pe = v̄. This is the variable of an experiment: v_c = 4Ẽκ/a0 is
+    fixed by the gel and the load, while Pe = v̄/ā depends on the contact itself.
+
+    Parameters
+    ----------
+    vbar : float
+        v̄ = v/v_c, a real number in (0, PE_MAX].
+    rtol : float
+        Target relative error of every field, in [1e-13, 1e-2].
+
+    Returns
+    -------
+    ContactResult
+        Circular (ζ = 1, ā = 1, Pe = v̄) for v̄ ≤ 1; above, the branch point with this v̄
+        (kept exactly) and the error bounds of the other fields. `success` is False, with a
+        status and message, when the estimated error exceeds `rtol` at the finest resolution
+        (as in `contact_at_peclet`).
+
+    Raises
+    ------
+    TypeError
+        If vbar or rtol is not a real number (bool, str, None, complex, arrays).
+    ValueError
+        If vbar is not finite, ≤ 0, or > PE_MAX, or rtol is out of range.
+    ContactSolverError
+        If no unit solution can be found near the target (not expected in range).
+
+    See Also
+    --------
+    contact_at_peclet : the same at a Péclet number.
+    poroslide.friction.friction_ratio : the friction coefficient of the contact.
+    poroslide.api.predict_sliding : contacts and friction in SI units, over many velocities.
+
+    Examples
+    --------
+    >>> r = contact_at_velocity(10.0)
+    >>> r.success, round(r.pe, 4), round(r.abar, 4), round(r.zeta, 4)
+    (True, 12.5369, 0.7976, 0.6741)
+    >>> contact_at_velocity(0.5).method  # below v_c: the static disk
+    'disk'
     """
     vbar = _check_pe("vbar", vbar)
     rtol = _check_rtol(rtol)

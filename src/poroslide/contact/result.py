@@ -25,8 +25,13 @@ FIELDS = ("pe", "vbar", "abar", "zeta", "V")
 
 
 @dataclass(frozen=True, eq=False)
-class ContactResult(Result):
+class ContactResult(Result):  # made by the solvers, fields under Attributes: numpydoc ignore=PR01
     """One steady sliding contact, in the normalized variables of the paper.
+
+    Made by `contact_at_peclet`, `contact_at_velocity`, `contact_at_zeta` and `trace_branch`;
+    read-only, and readable as a mapping (``r["zeta"]``, ``r.to_dict()``). Lengths are in units
+    of the static contact radius a0 (x̄ = x/a0, ā = a/a0; the sphere moves toward +x̄), pressures
+    and stresses in units of 2Fn/(π a0²) (MODEL §2); every field is dimensionless.
 
     Attributes
     ----------
@@ -57,6 +62,22 @@ class ContactResult(Result):
         Root-find iterations (0 for closed forms and `contact_at_zeta`).
     unit : DiskSolution, ExpansionSolution or UnitSolution
         The unit-domain solution: p̄(x̄, ȳ) = v̄ ā³ P(x̄/ā, ȳ/ā).
+
+    See Also
+    --------
+    contact_at_peclet, contact_at_velocity : the contact at a Péclet number or a velocity.
+    poroslide.results.STATUS : the meaning of each ``status`` (table ``"ContactResult"``).
+
+    Examples
+    --------
+    >>> from poroslide.contact import contact_at_peclet
+    >>> r = contact_at_peclet(50.0)
+    >>> r.success, r.method, round(r.zeta, 4), round(r.abar, 4)
+    (True, 'solve', 0.5631, 0.6502)
+    >>> bool(r.error <= 1e-10), sorted(r.errors)
+    (True, ['V', 'abar', 'pe', 'vbar', 'zeta'])
+    >>> round(r.area, 4), round(r.lift, 4), round(r.J, 4)
+    (1.0381, 1.3244, 0.3807)
     """
 
     pe: float
@@ -89,24 +110,136 @@ class ContactResult(Result):
 
     @single_threaded
     def pressure(self, x, y):
-        """Normalized pore pressure p̄ at (x̄, ȳ); 0 outside the contact."""
+        """Normalized pore pressure p̄ at (x̄, ȳ); 0 outside the contact.
+
+        Parameters
+        ----------
+        x, y : float or array_like
+            Position x̄ = x/a0 along the sliding (the leading edge at x̄ > 0) and ȳ = y/a0
+            across it; broadcast together.
+
+        Returns
+        -------
+        numpy.ndarray
+            p̄ = p/(2Fn/(π a0²)) = v̄ ā³ P(x̄/ā, ȳ/ā), of the broadcast shape; 0 outside the
+            contact.
+
+        Raises
+        ------
+        ValueError
+            If `x` or `y` is not real, holds NaN, or the two do not broadcast.
+
+        See Also
+        --------
+        stress, network_stress
+
+        Examples
+        --------
+        >>> from poroslide.contact import contact_at_peclet
+        >>> r = contact_at_peclet(50.0)
+        >>> [round(float(p), 4) for p in r.pressure([-0.2, 0.0, 0.5, 2.0], 0.0)]  # suction behind
+        [-0.2001, 1.3574, 2.9972, 0.0]
+        """
         s, inside = self._scaled(x, y)
         return np.where(inside, self.vbar * self.abar**3 * self.unit.P(np.where(inside, s, 0)), 0.0)
 
     @single_threaded
     def stress(self, x, y):
-        """Normalized contact stress σ̄ = ā² − r̄² + p̄ at (x̄, ȳ); 0 outside."""
+        """Normalized contact stress σ̄ = ā² − r̄² + p̄ at (x̄, ȳ); 0 outside.
+
+        Parameters
+        ----------
+        x, y : float or array_like
+            Position x̄ = x/a0 along the sliding and ȳ = y/a0 across it; broadcast together.
+
+        Returns
+        -------
+        numpy.ndarray
+            σ̄ = σ/(2Fn/(π a0²)), of the broadcast shape: ≥ 0 inside the contact (the contact
+            condition, MODEL §3), 0 outside.
+
+        Raises
+        ------
+        ValueError
+            If `x` or `y` is not real, holds NaN, or the two do not broadcast.
+
+        See Also
+        --------
+        pressure, network_stress
+
+        Examples
+        --------
+        >>> from poroslide.contact import contact_at_peclet
+        >>> r = contact_at_peclet(50.0)
+        >>> [round(float(s), 4) for s in r.stress([0.0, 0.5, 2.0], 0.0)]
+        [1.7802, 3.17, 0.0]
+        """
         s, inside = self._scaled(x, y)
         sig = self.abar**2 * (1 - np.abs(s) ** 2 + self.V * self.unit.P(np.where(inside, s, 0)))
         return np.where(inside, sig, 0.0)
 
     def network_stress(self, x, y):
-        """ā² − r̄² inside the contact, 0 outside."""
+        """The network's share of the contact stress, ā² − r̄², inside the contact; 0 outside.
+
+        Parameters
+        ----------
+        x, y : float or array_like
+            Position x̄ = x/a0 along the sliding and ȳ = y/a0 across it; broadcast together.
+
+        Returns
+        -------
+        numpy.ndarray
+            ā² − x̄² − ȳ² inside the contact (σ̄ − p̄), 0 outside; of the broadcast shape.
+
+        Raises
+        ------
+        ValueError
+            If `x` or `y` is not real, holds NaN, or the two do not broadcast.
+
+        See Also
+        --------
+        stress, pressure
+
+        Examples
+        --------
+        >>> from poroslide.contact import contact_at_peclet
+        >>> r = contact_at_peclet(50.0)
+        >>> [round(float(s), 4) for s in r.network_stress([0.0, 0.5, 2.0], 0.0)]
+        [0.4228, 0.1728, 0.0]
+        """
         s, inside = self._scaled(x, y)
         return np.where(inside, self.abar**2 * (1 - np.abs(s) ** 2), 0.0)
 
     def contact_line(self, n: int = 400):
-        """(x̄, ȳ) of the closed contact line, counterclockwise from (ā, 0)."""
+        """(x̄, ȳ) of the closed contact line: the circle of radius ā in front (x̄ ≥ 0), the
+        half-ellipse of semi-axes ζā and ā behind.
+
+        Parameters
+        ----------
+        n : int
+            Number of points, ≥ 2.
+
+        Returns
+        -------
+        x, y : numpy.ndarray
+            Shape (n,): the line counterclockwise, at polar angles evenly spaced from −π to π,
+            so that it starts and ends at the rear apex (−ζā, 0).
+
+        Raises
+        ------
+        TypeError
+            If `n` is not an integer.
+        ValueError
+            If `n` < 2.
+
+        Examples
+        --------
+        >>> from poroslide.contact import contact_at_peclet
+        >>> r = contact_at_peclet(50.0)
+        >>> x, y = r.contact_line(5)
+        >>> [round(float(v), 4) + 0.0 for v in x], [round(float(v), 4) + 0.0 for v in y]
+        ([-0.3661, 0.0, 0.6502, 0.0, -0.3661], [0.0, -0.6502, 0.0, 0.6502, 0.0])
+        """
         n = check_integer("n", n, minimum=2)
         t = np.linspace(-np.pi, np.pi, n)
         r = domain.polar_radius(t, self.zeta) * self.abar
@@ -160,7 +293,19 @@ class ContactResult(Result):
         return float(u.err_J / u.J + a + b)
 
     def force_balance(self) -> float:
-        """∫∫ σ̄ dĀ − π/2: zero up to rounding when the result is consistent."""
+        """The force balance's residual ∫∫ σ̄ dĀ − π/2 (MODEL §3).
+
+        Returns
+        -------
+        float
+            Zero up to rounding when the result is consistent (the contact carries the load).
+
+        Examples
+        --------
+        >>> from poroslide.contact import contact_at_peclet
+        >>> abs(contact_at_peclet(50.0).force_balance()) < 1e-12
+        True
+        """
         u = self.unit
         return self.abar**4 * (u.I0 + self.V * u.IP) - 0.5 * np.pi
 
