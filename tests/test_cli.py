@@ -100,6 +100,12 @@ def test_fit_indentation_from_a_csv(tmp_path):
         and abs(fit["E_tilde"] - 2e7) < 4.5 * fit["E_tilde_se"]
     )
     assert "joint: E_tilde =" in r.stdout
+    # the fit's JSON is a material file for predict
+    again = run("predict", "--material", "fit.json", "--Fn", "0.1", "--v", "1e-5", cwd=tmp_path)
+    assert again.returncode == 0, again.stderr
+    row = next(csv.DictReader(again.stdout.splitlines()))
+    m = Material(0.01, 5e-6, fit["E_tilde"], fit["kappa"])
+    assert float(row["a_m"]) == float(predict_sliding(m, 0.1, 1e-5)["a_m"][0])
 
 
 def test_fit_errors_name_the_row(tmp_path):

@@ -31,6 +31,22 @@ ENTRY_POINTS = [
     "poroslide.synthetic.friction_dataset",
     "poroslide.pipeline.workflow.io.read_indentation",
     "poroslide.pipeline.workflow.io.read_friction",
+    "poroslide.api.predict_indentation",
+    "poroslide.api.predict_sliding",
+    "poroslide.api.fit_indentation",
+    "poroslide.api.fit_sliding",
+    "poroslide.api.Table",
+    "poroslide.results.describe",
+    "poroslide.results.from_least_squares",
+    "poroslide.contact.contact_at_peclet",
+    "poroslide.contact.contact_at_velocity",
+    "poroslide.contact.contact_at_zeta",
+    "poroslide.contact.trace_branch",
+    "poroslide.fitting.fit_load",
+    "poroslide.fitting.fit_joint",
+    "poroslide.sliding_fit.fit_sliding",
+    "poroslide.sliding_fit.fit_sliding_joint",
+    "poroslide.cli.main",
 ]
 #: numpydoc's codes: every parameter documented (PR01) and none that is not in the signature
 #: (PR02), a Returns section (RT01), See Also (SA01), Examples (EX01).

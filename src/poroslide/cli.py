@@ -1,7 +1,8 @@
 """The ``poroslide`` command line: predictions and fits for your own gel, in SI units.
 
     poroslide predict --R 0.01 --e0 5e-6 --E-tilde 2e7 --kappa 2e-17 --Fn 0.03,0.12 -o friction.csv
-    poroslide fit-indentation indentation.csv --R 0.01 --e0 5e-6 -o material.json
+    poroslide fit-indentation indentation.csv --R 0.01 --e0 5e-6 -o fit.json
+    poroslide predict --material fit.json --Fn 0.1
     poroslide fit-sliding friction.csv --R 0.01 --e0 5e-6
 
 Each subcommand has ``--help`` with examples. Bad input gives one line on stderr naming the
@@ -33,7 +34,8 @@ examples:
 FIT_EXAMPLES = """\
 examples:
   poroslide fit-indentation indentation.csv --R 0.0259 --e0 2.6e-6
-  poroslide fit-indentation indentation.csv --R 0.0259 --e0 2.6e-6 --fit-offset -o material.json
+  poroslide fit-indentation indentation.csv --R 0.0259 --e0 2.6e-6 --fit-offset -o fit.json
+  poroslide predict --material fit.json --Fn 0.2          # the fitted gel's friction
   poroslide fit-sliding friction.csv --R 0.0259 --e0 2.6e-6 -o sliding.json
 """
 
@@ -103,7 +105,8 @@ def _parser() -> argparse.ArgumentParser:
         "--material",
         type=Path,
         metavar="FILE",
-        help="JSON with R_m, e0_m, E_tilde_Pa, kappa_m4_per_N_s (e.g. a fit's material.json)",
+        help="JSON with R_m, e0_m, E_tilde_Pa, kappa_m4_per_N_s (the workflow's material.json), or the "
+        "JSON a fit writes with -o (its fitted material)",
     )
     g.add_argument("--R", type=_positive("--R"), metavar="M", help="sphere radius [m]")
     g.add_argument("--e0", type=_positive("--e0"), metavar="M", help="swollen film thickness [m]")
@@ -193,6 +196,8 @@ def _material(args, parser):
             parser.error("give either --material FILE or --R, --e0, --E-tilde, --kappa, not both")
         try:
             section = json.loads(args.material.read_text(encoding="utf-8"))
+            if isinstance(section, dict) and isinstance(section.get("material"), dict):
+                section = section["material"]  # a fit's JSON (`fit-indentation -o`): its fitted material
             return Material.from_config(section)
         except FileNotFoundError:
             raise _Fail(f"{args.material}: no such file") from None

@@ -124,6 +124,10 @@ def describe(kind: str, status: int, **details: Any) -> str:
     KeyError
         If `kind` or `status` is not in the tables.
 
+    See Also
+    --------
+    STATUS : the tables.
+
     Examples
     --------
     >>> describe("ContactResult", 3)
@@ -156,6 +160,10 @@ def from_least_squares(code: int) -> tuple[int, str]:
     ------
     ValueError
         For SciPy's code −1 (improper input), which a fit must not return as a result.
+
+    See Also
+    --------
+    describe : the sentence of a status.
 
     Examples
     --------
@@ -207,6 +215,17 @@ class Result(Mapping):
     See Also
     --------
     STATUS : the meaning of each status, per type.
+
+    Examples
+    --------
+    >>> from poroslide.contact import contact_at_peclet
+    >>> r = contact_at_peclet(2.0)
+    >>> isinstance(r, Result), r.kind, r.success, r["status"]
+    (True, 'ContactResult', True, 0)
+    >>> r.message == STATUS["ContactResult"][0]
+    True
+    >>> sorted(r.to_dict())[:4]
+    ['V', 'abar', 'error', 'errors']
     """
 
     #: key of this type's table in `STATUS`

@@ -102,7 +102,7 @@ def velocities_near_vc(velocities_m_s, v_c: float, *, n: int = 0, span: float = 
     """One load's velocities: the given ones and `n` more log-spaced about the critical velocity.
 
     With n odd the middle one is v_c itself; n = 5, span = 3 gives v/v_c = 1/3, 1/√3, 1, √3, 3,
-    which brackets the friction peak of this project's model (v/v_c ≈ 1.73, MODEL §4).
+    which brackets the friction peak of this project's model (v/v_c ≈ 1.70, Pe ≈ 1.73; MODEL §4).
 
     Parameters
     ----------

@@ -198,6 +198,12 @@ def paper_procedure(vbar, *, dzeta=DZETA, dabar=DABAR, n_terms=N_TERMS, max_solv
     BaselineResult
         `success` is False, with a message, if the march stops early.
 
+    See Also
+    --------
+    paper_procedure_at_peclet : the same at a Péclet number.
+    paper_branch : several velocities by continuation.
+    poroslide.contact.contact_at_velocity : this project's solver at a velocity.
+
     Notes
     -----
     On success, σ̄ ≥ 0 inside (v̄ā ≤ V(ζ)) and ∫∫ σ̄ dĀ ≤ π/2 hold at the final

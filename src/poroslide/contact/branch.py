@@ -414,10 +414,10 @@ def trace_branch(pe_max: float = 1e3, n: int = 200, *, rtol: float = RTOL) -> li
 
     Parameters
     ----------
-    pe_max : float
-        Péclet number of the last point, in (1, PE_MAX].
-    n : int
-        Number of points, ≥ 2.
+    pe_max : float, optional
+        Péclet number of the last point, in (1, PE_MAX] (default 1e3).
+    n : int, optional
+        Number of points, ≥ 2 (default 200).
     rtol : float
         Target relative error of every field of each point, in [1e-13, 1e-2].
 

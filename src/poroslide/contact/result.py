@@ -131,7 +131,8 @@ class ContactResult(Result):  # made by the solvers, fields under Attributes: nu
 
         See Also
         --------
-        stress, network_stress
+        stress : the contact stress, network and pore pressure together.
+        network_stress : the network's share.
 
         Examples
         --------
@@ -165,7 +166,8 @@ class ContactResult(Result):  # made by the solvers, fields under Attributes: nu
 
         See Also
         --------
-        pressure, network_stress
+        pressure : the pore pressure's share.
+        network_stress : the network's share.
 
         Examples
         --------
@@ -198,7 +200,8 @@ class ContactResult(Result):  # made by the solvers, fields under Attributes: nu
 
         See Also
         --------
-        stress, pressure
+        stress : the contact stress, network and pore pressure together.
+        pressure : the pore pressure's share.
 
         Examples
         --------
@@ -216,14 +219,16 @@ class ContactResult(Result):  # made by the solvers, fields under Attributes: nu
 
         Parameters
         ----------
-        n : int
-            Number of points, ≥ 2.
+        n : int, optional
+            Number of points, ≥ 2 (default 400).
 
         Returns
         -------
-        x, y : numpy.ndarray
-            Shape (n,): the line counterclockwise, at polar angles evenly spaced from −π to π,
-            so that it starts and ends at the rear apex (−ζā, 0).
+        x : numpy.ndarray
+            Shape (n,): x̄ of the line, counterclockwise at polar angles evenly spaced from −π
+            to π, so that it starts and ends at the rear apex (−ζā, 0).
+        y : numpy.ndarray
+            Shape (n,): ȳ of the same points.
 
         Raises
         ------
@@ -237,7 +242,7 @@ class ContactResult(Result):  # made by the solvers, fields under Attributes: nu
         >>> from poroslide.contact import contact_at_peclet
         >>> r = contact_at_peclet(50.0)
         >>> x, y = r.contact_line(5)
-        >>> [round(float(v), 4) + 0.0 for v in x], [round(float(v), 4) + 0.0 for v in y]
+        >>> [round(float(v), 4) + 0.0 for v in x], [round(float(v), 4) + 0.0 for v in y]  # + 0.0: no -0.0
         ([-0.3661, 0.0, 0.6502, 0.0, -0.3661], [0.0, -0.6502, 0.0, 0.6502, 0.0])
         """
         n = check_integer("n", n, minimum=2)
@@ -299,6 +304,10 @@ class ContactResult(Result):  # made by the solvers, fields under Attributes: nu
         -------
         float
             Zero up to rounding when the result is consistent (the contact carries the load).
+
+        See Also
+        --------
+        lift : the pore pressure's share of the load, ∫∫ p̄ dĀ.
 
         Examples
         --------

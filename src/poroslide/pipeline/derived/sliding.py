@@ -203,7 +203,7 @@ def paper_table() -> pd.DataFrame:
 
     a0 = (4 R e0 Fn/(π Ẽ))^¼ with the paper's R, e0, Ẽ; κ_indentation = a0²/(4τẼ); κ_sliding = v_c a0/(4Ẽ)
     with v_c = v_peak/v̄_peak. Two readings: the paper's (the peak at Pe = 1, v̄_peak = 1) and this project's
-    friction extension with α = 0 (the model's peak, v̄_peak ≈ 1.71). ratio = κ_sliding/κ_indentation =
+    friction extension with α = 0 (the model's peak, v̄_peak ≈ 1.70). ratio = κ_sliding/κ_indentation =
     v_peak τ/(a0 v̄_peak): Ẽ cancels."""
     readings = [("peak at Pe = 1 (paper)", 1.0),
                 ("peak of the friction extension, alpha = 0 (this project)", friction_peak_vbar(alpha_zero))]
