@@ -110,7 +110,8 @@ else:
 # The dashed yellow circle, drawn only where the contact is smaller and the bound valid, is the paper's
 # lower bound on the contact: the contact of the same film if it were an incompressible elastic layer
 # (no time to drain), a/a₀ from `poroslide.incompressible` (thin bonded layer, no shear at the sphere,
-# the paper's ν = 0.45, the fitted Ẽ; table column a_over_a0_incompressible). That thin-layer formula
+# the paper's ν = 0.45, the fitted Ẽ; table column a_over_a0_incompressible, "—" where the formula does
+# not hold). That thin-layer formula
 # holds for contacts much wider than the film: measured against both contacts solved for a film of
 # finite thickness, it is within 10 % for a/e₀ ≥ 20 and far off below (at a/e₀ < 9.4 it exceeds 1),
 # so it is drawn only there (column a incompressible/e0). The paper computes its bound with Perriot's layered
@@ -123,7 +124,10 @@ table = pd.DataFrame([{
     "b_true_um": float(z["b_m"]) * 1e6, "b_measured_um": float(z["b_measured_m"]) * 1e6,
     "zeta_true": float(z["b_m"]) / float(z["a_m"]),
     "zeta_measured": float(z["b_measured_m"]) / float(z["a_measured_m"]),
-    "a_over_a0": float(z["abar"]), "a_over_a0_incompressible": float(z["abar_incompressible"]),
+    "a_over_a0": float(z["abar"]),
+    # the thin-layer bound only where it holds (as the figure draws it); "—" where a/e₀ is too small
+    "a_over_a0_incompressible": (float(z["abar_incompressible"]) if incompressible.is_valid(
+        float(z["abar_incompressible"]) * float(z["a0_m"]), e0_m) else np.nan),
     "a_incompressible_over_e0": float(z["abar_incompressible"]) * float(z["a0_m"]) / e0_m,
 } for z in scenes])
 tables.auto(table, digits=3)
