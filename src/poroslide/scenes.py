@@ -140,9 +140,7 @@ class Scene:
 
 def fringe_intensity(h, camera: Camera = Camera()):
     """Mean intensity (fraction of full scale) of a water gap h ≥ 0 [m] in white light."""
-    h = np.asarray(h, dtype=float)
-    fringes = np.exp(-((h / COHERENCE) ** 2)) * np.cos(4 * np.pi * N_WATER * h / LAMBDA0)
-    return camera.background * camera.contrast * (1 - fringes)
+    return camera.background * camera.contrast * _fringe(h)
 
 
 def render(contact, *, a0: float, R: float, p0: float, camera: Camera = Camera(), crescent_gap: float = 60e-9,
