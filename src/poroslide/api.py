@@ -376,15 +376,14 @@ def _branch_interpolant(vbar):
 def _branch_solver(vbar, rtol):
     """ā, ζ, S, their error bounds and the solver's status, one `contact_at_velocity` per point."""
     from .contact import contact_at_velocity
-    from .friction import shear_term
+    from .friction import shear_term, shear_term_error
 
     out = np.empty((7, len(vbar)))
     for k, v in enumerate(vbar):
         c = contact_at_velocity(float(v), rtol=rtol)
         e = c.errors
-        # S = 2 J (1+ζ)² ā³/(3π): relative error e_J + 2ζ e_ζ/(1+ζ) + 3 e_ā (friction.friction_ratio_error)
-        e_s = c.J_error + 2 * c.zeta * e["zeta"] / (1 + c.zeta) + 3 * e["abar"]
-        out[:, k] = (c.abar, c.zeta, shear_term(c), e["abar"], e["zeta"] * c.zeta, e_s, c.status)
+        out[:, k] = (c.abar, c.zeta, shear_term(c), e["abar"], e["zeta"] * c.zeta, shear_term_error(c),
+                     c.status)
     return (*out[:6], out[6].astype(int))
 
 

@@ -252,27 +252,16 @@ def _predict(args, parser) -> int:
     return 0
 
 
-def _summary_indentation(fit) -> list[str]:
+def _summary(fit, scale: str, label: str) -> list[str]:
+    """A joint fit's summary: one row per load (`scale`, the per-load time or velocity scale, under
+    `label`), then the joint Ẽ and κ."""
     lines = [
-        f"{'load [N]':>10} {'tau [s]':>12} {'a0 [m]':>12} {'E_tilde [Pa]':>14} "
+        f"{'load [N]':>10} {label:>12} {'a0 [m]':>12} {'E_tilde [Pa]':>14} "
         f"{'kappa [m4/(N s)]':>17}  status"
     ]
     for f in fit.per_load:
-        lines.append(f"{f.Fn:10.4g} {f.tau:12.5g} {f.a0:12.5g} {f.E_tilde:14.5g} {f.kappa:17.5g}  {f.status}")
-    lines.append(
-        f"joint: E_tilde = {fit.E_tilde:.6g} ± {fit.E_tilde_se:.2g} Pa, kappa = {fit.kappa:.6g} ± "
-        f"{fit.kappa_se:.2g} m4/(N s), corr {fit.corr_E_kappa:+.3f}; status {fit.status}: {fit.message}"
-    )
-    return lines
-
-
-def _summary_sliding(fit) -> list[str]:
-    lines = [
-        f"{'load [N]':>10} {'v_c [m/s]':>12} {'a0 [m]':>12} {'E_tilde [Pa]':>14} "
-        f"{'kappa [m4/(N s)]':>17}  status"
-    ]
-    for f in fit.per_load:
-        lines.append(f"{f.Fn:10.4g} {f.v_c:12.5g} {f.a0:12.5g} {f.E_tilde:14.5g} {f.kappa:17.5g}  {f.status}")
+        lines.append(f"{f.Fn:10.4g} {getattr(f, scale):12.5g} {f.a0:12.5g} {f.E_tilde:14.5g} "
+                     f"{f.kappa:17.5g}  {f.status}")
     lines.append(
         f"joint: E_tilde = {fit.E_tilde:.6g} ± {fit.E_tilde_se:.2g} Pa, kappa = {fit.kappa:.6g} ± "
         f"{fit.kappa_se:.2g} m4/(N s), corr {fit.corr_E_kappa:+.3f}; status {fit.status}: {fit.message}"
@@ -299,10 +288,10 @@ def _fit(args) -> int:
                     fit_offset=args.fit_offset,
                     check_plausible=args.plausible,
                 )
-                lines = _summary_indentation(fit)
+                lines = _summary(fit, "tau", "tau [s]")
             else:
                 fit = api.fit_sliding(args.file, R=args.R, e0=args.e0, friction=args.friction)
-                lines = _summary_sliding(fit)
+                lines = _summary(fit, "v_c", "v_c [m/s]")
         except (ValueError, FitError) as exc:
             raise _Fail(str(exc).splitlines()[0]) from None
     for w in caught:

@@ -98,6 +98,24 @@ def shear_term(contact: ContactResult) -> float:
     return 2.0 * contact.J * (1.0 + contact.zeta) ** 2 * contact.abar**3 / (3.0 * np.pi)
 
 
+def shear_term_error(contact: ContactResult) -> float:
+    """The relative error bound of `shear_term`: e_J + 2ζ e_ζ/(1 + ζ) + 3 e_ā.
+
+    Parameters
+    ----------
+    contact : poroslide.contact.ContactResult
+        A steady contact, with its bounds on J (``J_error``), ā and ζ (``errors``).
+
+    Returns
+    -------
+    float
+        A bound on |ΔS| / S.
+    """
+    e = contact.errors
+    e_z, e_a = e.get("zeta", 0.0), e.get("abar", 0.0)
+    return float(contact.J_error + 2 * contact.zeta * e_z / (1 + contact.zeta) + 3 * e_a)
+
+
 def friction_ratio(contact: ContactResult, alpha: Closure = alpha_zero) -> float:
     """The friction coefficient Ft/Fn = (S − α(ζ))^½ of a computed contact (MODEL §4).
 
@@ -171,13 +189,12 @@ def friction_ratio_error(contact: ContactResult, alpha: Closure = alpha_zero) ->
     float
         A bound on |ΔFt/Fn| / (Ft/Fn).
     """
-    e = contact.errors
-    e_z, e_a = e.get("zeta", 0.0), e.get("abar", 0.0)
+    e_z = contact.errors.get("zeta", 0.0)
     s = shear_term(contact)
     zeta = contact.zeta
     h = 1e-6 * min(zeta, 1.0 - zeta) if zeta < 1.0 else 0.0
     dalpha = abs(float(alpha(zeta + h)) - float(alpha(zeta - h))) / (2 * h) if h > 0 else 0.0
-    ds = s * (contact.J_error + 2 * zeta * e_z / (1 + zeta) + 3 * e_a) + dalpha * zeta * e_z
+    ds = s * shear_term_error(contact) + dalpha * zeta * e_z
     return float(0.5 * ds / (s - float(alpha(zeta))))
 
 
