@@ -9,8 +9,10 @@
 # ---
 
 # %% [markdown]
-# # poroslide report: does the analysis recover the truth, how sure is it, where does the paper hold, and
-# what does accuracy cost?
+# # poroslide report: recovery, calibration, the paper's claims and the cost of accuracy
+#
+# Does the analysis recover the truth, how sure is it, where does the paper hold, and what does accuracy
+# cost?
 #
 # Built by the workflow from its own products (synthetic data drawn from the model with seeded
 # noise, the fits, the replicate study, the model branch and the benchmark tables). Above Pe = 1 the
@@ -20,6 +22,7 @@
 
 # %% tags=["parameters"]
 truth_json = "data_synthetic/truth.json"
+explorer_html = "results/explorer/index.html"
 material_json = "results/fit/material.json"
 recovered_csv = "results/report/recovered.csv"
 peclet_check_csv = "results/report/peclet_check.csv"
@@ -48,6 +51,7 @@ sliding_paper_csv = "results/fit/sliding_paper.csv"
 
 # %%
 import json
+import os
 from pathlib import Path
 
 import numpy as np
@@ -77,6 +81,12 @@ Markdown(summary.report_summary(recovered,
 
 # %%
 summary.overview_table(recovered)
+
+# %%
+here = Path(work_precision_png).resolve().parent
+Markdown(f"**Your own gel:** the [explorer page]({os.path.relpath(Path(explorer_html).resolve(), here)}) "
+         "computes the contact and friction of any sphere, film, modulus, permeability and loads in the "
+         "browser, offline, from the same shipped branch; it opens with this run's set-up.")
 
 # %% [markdown]
 # ## Contents

@@ -9,8 +9,9 @@
 # ---
 
 # %% [markdown]
-# # poroslide report on your data: what was given, what was fitted, how well the model describes it, and
-# what these data cannot decide
+# # poroslide report on your data
+#
+# What was given, what was fitted, how well the model describes it, and what these data cannot decide.
 #
 # Built by the workflow in real-data mode (`synthetic: false`) from your indentation and friction files
 # and the set-up of your config file. Nothing here is compared with a truth: the fits are judged by
@@ -30,6 +31,7 @@ sliding_comparison_csv = "results/fit/sliding_vs_indentation.csv"
 bounds_csv = "results/tables/incompressible_bounds.csv"
 warnings_csv = "results/report/warnings.csv"
 residuals_png = "results/report/residuals.png"
+explorer_html = "results/explorer/index.html"
 figure_pages = []  # the figure pages' HTML files (links below)
 
 # %%
@@ -91,6 +93,13 @@ lines.append(f"- **Péclet numbers** of the friction data: {pe.min():.3g} to {pe
 lines.append(f"- **Warnings of the run:** {len(run_warnings) or 'none'}; **what the data cannot decide:** "
              f"{len(undecided) or 'nothing the analysis asks'}.")
 Markdown("\n".join(lines))
+
+# %%
+here = Path(residuals_png).resolve().parent
+explorer_link = os.path.relpath(Path(explorer_html).resolve(), here)
+Markdown(f"**Predictions for your gel:** the [explorer page]({explorer_link}) "
+         "computes contact and friction in the browser, offline, for any set-up; it opens with your set-up, "
+         "loads and velocity range and the material fitted above.")
 
 # %% [markdown]
 # ## 1. What was given
@@ -241,5 +250,4 @@ else:
 # paper's):
 
 # %%
-here = Path(residuals_png).resolve().parent
 Markdown("\n".join(f"- [{Path(p).stem}]({os.path.relpath(Path(p).resolve(), here)})" for p in figure_pages))

@@ -121,3 +121,64 @@ def render(url: str, script: str, width: int = 1200, height: int = 900) -> tuple
         return requests, value["result"].get("value")
     finally:
         b.close()
+
+
+class Tab:
+    """One page of one Chromium kept open across loads (a context manager): `goto`, `evaluate`,
+    `screenshot`, and the script errors the page raised (`errors`)."""
+
+    def __init__(self, width: int = 1280, height: int = 900, mobile: bool = False):
+        self.b = Browser()
+        try:
+            target = self.b.send("Target.createTarget", {"url": "about:blank"})["targetId"]
+            self.s = self.b.send("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
+            for domain in ("Network", "Page", "Runtime"):
+                self.b.send(f"{domain}.enable", session=self.s)
+            self.resize(width, height, mobile)
+        except Exception:
+            self.b.close()
+            raise
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.b.close()
+
+    def resize(self, width: int, height: int, mobile: bool = False) -> None:
+        self.b.send("Emulation.setDeviceMetricsOverride",
+                    {"width": width, "height": height, "deviceScaleFactor": 1, "mobile": mobile},
+                    session=self.s)
+
+    def goto(self, url: str) -> list[str]:
+        """Load `url`, wait for its load event; the URLs of every request it made."""
+        self.b.events.clear()
+        self.b.send("Page.navigate", {"url": url}, session=self.s)
+        self.b.wait_event("Page.loadEventFired")
+        return [e["params"]["request"]["url"] for e in self.b.events
+                if e.get("method") == "Network.requestWillBeSent"]
+
+    @property
+    def errors(self) -> list[str]:
+        """The uncaught script errors since the last `goto`."""
+        return [e["params"]["exceptionDetails"].get("exception", {}).get("description", str(e["params"]))
+                for e in self.b.events if e.get("method") == "Runtime.exceptionThrown"]
+
+    def evaluate(self, script: str):
+        value = self.b.send("Runtime.evaluate", {"expression": script, "returnByValue": True,
+                                                 "awaitPromise": True}, session=self.s)
+        if "exceptionDetails" in value:
+            raise RuntimeError(f"script failed: {value['exceptionDetails']}")
+        return value["result"].get("value")
+
+    def screenshot(self, path, full_page: bool = True) -> None:
+        import base64
+
+        params = {"format": "png", "captureBeyondViewport": full_page}
+        if full_page:
+            w, h = self.evaluate("[document.documentElement.scrollWidth, "
+                                 "document.documentElement.scrollHeight]")
+            params["clip"] = {"x": 0, "y": 0, "width": w, "height": h, "scale": 1}
+        data = self.b.send("Page.captureScreenshot", params, session=self.s)["data"]
+        with open(path, "wb") as f:
+            f.write(base64.b64decode(data))

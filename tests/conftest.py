@@ -1,7 +1,10 @@
 """Shared fixtures: the paper's set-up and material (SI units), from `poroslide.paper`, and the one
 small workflow build (tests/configs/small.yaml) that every end-to-end test reads, the HTML
-checks included."""
+checks included. Under pytest-xdist (`-n 2`, as `.ci/run` runs), each build is made once for all
+workers: the first worker to need it builds it under a lock, the others wait and read it."""
 
+import contextlib
+import fcntl
 import os
 import shutil
 import subprocess
@@ -63,6 +66,25 @@ class Workflow:
         return p
 
 
+def built_once(tmp_path_factory, name: str, build) -> Path:
+    """Folder `name`, filled by `build(folder)` once per test run however many xdist workers ask for
+    it (every worker's basetemp is a child of one folder, which holds the builds and their locks).
+    A failed build leaves no mark, so the next worker to ask builds it again and reports its failure."""
+    base = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        base = base.parent
+    folder, done = base / name, base / f"{name}.built"
+    with open(base / f"{name}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not done.exists():
+            with contextlib.suppress(FileNotFoundError):
+                shutil.rmtree(folder)
+            folder.mkdir()
+            build(folder)
+            done.touch()
+    return folder
+
+
 @pytest.fixture(scope="session")
 def small_config() -> dict:
     return yaml.safe_load(SMALL_CONFIG.read_text())
@@ -72,9 +94,7 @@ def small_config() -> dict:
 def small_build(tmp_path_factory) -> Workflow:
     """The whole workflow built once, with -j2, on the small configuration (read-only for tests:
     a test that changes outputs works on `small_build.copy(tmp_path)`)."""
-    wf = Workflow.scratch(tmp_path_factory.mktemp("small_build"))
-    wf.run("-j2")
-    return wf
+    return Workflow(built_once(tmp_path_factory, "small_build", lambda f: Workflow.scratch(f).run("-j2")))
 
 
 @pytest.fixture(scope="session")
@@ -101,15 +121,19 @@ def other_run(tmp_path_factory):
     dataset made with the synthetic generator, then analysed as real data, every figure and the
     report, under input names that a shell would mangle (tests/configs/other_setup_real.yaml).
     Shared by test_figures_follow_data and test_bad_input. Returns (folder, merged config)."""
-    cwd = tmp_path_factory.mktemp("other")
+    configs = ["tests/configs/other_setup.yaml", "other_setup_real.yaml"]
+    config = yaml.safe_load((ROOT / "tests/configs/other_setup.yaml").read_text())
+    config.update(yaml.safe_load((ROOT / "tests/configs/other_setup_real.yaml").read_text()))
+    return built_once(tmp_path_factory, "other", lambda cwd: _build_other(cwd, config, configs)), config
+
+
+def _build_other(cwd: Path, config: dict, configs: list[str]) -> None:
     for name in ("Snakefile", "workflow", "src", "benchmarks", "notebooks", "tests"):
         (shutil.copytree if (ROOT / name).is_dir() else shutil.copy)(ROOT / name, cwd / name)
     (cwd / "data_synthetic").mkdir()
     generate = ["tests/configs/other_setup.yaml"]
     _snakemake(cwd, "-j2", "data_synthetic/indentation.csv", "data_synthetic/friction.csv",
                "--configfile", *generate)
-    config = yaml.safe_load((ROOT / "tests/configs/other_setup.yaml").read_text())
-    config.update(yaml.safe_load((ROOT / "tests/configs/other_setup_real.yaml").read_text()))
     for kind in ("indentation", "friction"):
         target = cwd / config["inputs"][kind]
         target.parent.mkdir(parents=True, exist_ok=True)
@@ -117,7 +141,5 @@ def other_run(tmp_path_factory):
     (cwd / "data_synthetic" / "truth.json").unlink()
     # a copy in the run's folder: relative inputs are read from the folder of the config file that names them
     shutil.copy(ROOT / "tests/configs/other_setup_real.yaml", cwd / "other_setup_real.yaml")
-    configs = ["tests/configs/other_setup.yaml", "other_setup_real.yaml"]
     _snakemake(cwd, "-j2", "--configfile", *configs)
     _snakemake(cwd, "--report", "report.html", "--configfile", *configs)
-    return cwd, config

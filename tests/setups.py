@@ -931,8 +931,50 @@ def check_real_mode_products(r: Run) -> list[str]:
     return out
 
 
+#: the explorer page's size budget (self-contained: script, style, data and the shipped branch)
+EXPLORER_MAX_BYTES = 300_000
+
+
+def explorer_data(page: Path) -> dict:
+    """The JSON an explorer page embeds (its script#explorer-data)."""
+    m = re.search(r'<script type="application/json" id="explorer-data">(.*?)</script>', page.read_text(),
+                  flags=re.S)
+    if m is None:
+        raise ValueError(f"{page}: no script#explorer-data")
+    return json.loads(m.group(1))  # "<\/" (how the page escapes "</") is JSON for "</"
+
+
+def check_explorer(r: Run) -> list[str]:
+    """(i) results/explorer/index.html: within its size budget, opened with this run's set-up (R, e0, the
+    friction data's loads and velocity range) and material (the one the data were drawn from, or in
+    real-data mode the fitted one), linked from the report when there is one."""
+    page = r.path / "results/explorer/index.html"
+    if not page.is_file():
+        return ["no results/explorer/index.html"]
+    out = []
+    if page.stat().st_size > EXPLORER_MAX_BYTES:
+        out.append(f"explorer page is {page.stat().st_size} bytes, over {EXPLORER_MAX_BYTES}")
+    d = explorer_data(page)["defaults"]
+    friction = _friction(r)
+    fit = json.loads((r.path / "results/fit/material.json").read_text())
+    gel = fit if r.real else {"E_tilde_Pa": r.setup.E_tilde_Pa, "kappa_m4_per_N_s": r.setup.kappa}
+    want = {"R_m": r.setup.R_m, "e0_m": r.setup.e0_m, "E_tilde_Pa": gel["E_tilde_Pa"],
+            "kappa_m4_per_N_s": gel["kappa_m4_per_N_s"],
+            "Fn_N": [L * 1e-3 for L in sorted(set(friction.load_mN))],
+            "v_min_m_s": float(friction.v_mm_s.min()) * 1e-3,
+            "v_max_m_s": float(friction.v_mm_s.max()) * 1e-3}
+    for key, value in want.items():
+        got = d.get(key)
+        if not np.allclose(np.asarray(got, float), np.asarray(value, float), rtol=1e-12, atol=0):
+            out.append(f"explorer page opens with {key} = {got!r}, the run's is {value!r}")
+    report = r.path / "results/report/report.html"
+    if report.is_file() and 'href="../explorer/index.html"' not in report.read_text():
+        out.append("the report does not link to ../explorer/index.html")
+    return out
+
+
 CHECKS = (check_build, check_paper_literals, check_axes, check_debug_output, check_claims, check_scenes,
-          check_real_mode_products)
+          check_real_mode_products, check_explorer)
 
 
 def problems(r: Run) -> tuple[list[str], list[str]]:

@@ -30,7 +30,15 @@ def with_change(path, value):
     return cfg
 
 
-DELETE = object()
+class _Delete:
+    """The value of a case that removes the key (its repr names it: test ids must be the same in
+    every xdist worker, which an object's address is not)."""
+
+    def __repr__(self):
+        return "<deleted>"
+
+
+DELETE = _Delete()
 
 
 def test_default_config_is_valid():

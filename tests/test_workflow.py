@@ -94,6 +94,14 @@ def test_a_deleted_figure_is_rebuilt(small_build, tmp_path, deleted):
     assert "Nothing to be done" in wf.run("-n").stdout + wf.run("-n").stderr
 
 
+def test_a_moved_project_has_nothing_to_do(small_build, tmp_path):
+    """The clone and its results copied elsewhere together are up to date: the jobs' recorded inputs
+    (notebooks, benchmark scripts) are paths relative to the working directory, not absolute ones."""
+    wf = small_build.copy(tmp_path)
+    plan = wf.run("-n")
+    assert "Nothing to be done" in plan.stdout + plan.stderr, plan.stdout[-2000:]
+
+
 def test_figures_are_deterministic(small_build, tmp_path):
     wf = small_build.copy(tmp_path)
     names = ("fig02_friction_velocity", "figS2_branch")

@@ -30,6 +30,7 @@ dependencies:
       - docutils==0.22.4
       - dpath==2.2.0
       - entrypoints==0.4.2
+      - execnet==2.1.2
       - executing==2.3.0
       - fastjsonschema==2.22.3
       - fonttools==4.69.1
@@ -97,6 +98,7 @@ dependencies:
       - Pygments==2.21.0
       - pyparsing==3.3.3
       - pytest==9.2.0
+      - pytest-xdist==3.8.0
       - python-dateutil==4.0.0
       - PyYAML==6.0.4
       - pyzmq==27.3.0

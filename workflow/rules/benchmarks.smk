@@ -9,7 +9,7 @@ if config["benchmarks"]["quick"] and config["benchmarks"]["full"]:
 
 rule run_benchmark:
     input:
-        script=str(BASE / "benchmarks" / "bench_{name}.py"),
+        script=str(FILES / "benchmarks" / "bench_{name}.py"),
     output:
         table="results/benchmarks/{name}.csv",
     wildcard_constraints:

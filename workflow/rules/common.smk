@@ -7,6 +7,10 @@ from pathlib import Path
 
 BASE = Path(workflow.basedir)  # the clone: the workflow's own files (outputs go to the working directory)
 SRC = BASE / "src"
+# The workflow's own files as job inputs, relative to the working directory: Snakemake records
+# the set of each job's input paths, and absolute ones would make a moved or copied project (the
+# clone and its results together) rerun every notebook and benchmark as "input files changed".
+FILES = Path(os.path.relpath(BASE))
 # PYTHONPATH: the jobs' Python processes (the scripts of workflow/scripts/ and the kernels that run
 # the notebooks) import poroslide from this checkout's src/. Under --use-conda their environment
 # (workflow/envs/poroslide.yaml) does not install it, and where it is installed (e.g. an editable
@@ -169,8 +173,12 @@ REPLICATE_CHUNKS = [range(first, min(first + _per_job, _n)) for first in range(0
 
 REPORT_TABLES = ["hard_cases", "claims", "coverage", "recovered", "peclet_check", "speed_ratios", "closure"]
 
+#: the offline explorer page (rule explorer), linked from either report
+EXPLORER = "results/explorer/index.html"
+
 REPORT_INPUTS = {
     "truth_json": "data_synthetic/truth.json",
+    "explorer_html": EXPLORER,
     "material_json": "results/fit/material.json",
     "sliding_csv": "results/fit/sliding.csv",
     "sliding_comparison_csv": "results/fit/sliding_vs_indentation.csv",
@@ -195,6 +203,7 @@ DATA_REPORT_INPUTS = {
     "sliding_comparison_csv": "results/fit/sliding_vs_indentation.csv",
     "bounds_csv": TABLES["incompressible_bounds_csv"],
     "warnings_csv": "results/report/warnings.csv",
+    "explorer_html": EXPLORER,
 }
 
 
@@ -212,6 +221,7 @@ def all_outputs(report=True):
     out += expand("results/notebooks/{name}.{ext}", name=NOTEBOOKS, ext=["html", "ipynb"])
     out += expand("results/figures/{name}.{ext}", name=NOTEBOOKS, ext=["png", "pdf", "axes.json"])
     out += list(TABLES.values())
+    out.append(EXPLORER)
     if SYNTHETIC:  # the calibration studies and the paper's peaks read as v_c belong to the replication
         out.append("results/fit/sliding_paper.csv")
         out += ["results/replicates/coverage.csv", "results/replicates/all.csv"]

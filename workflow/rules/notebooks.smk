@@ -11,7 +11,7 @@ for _nb, _entry in NOTEBOOKS.items():
         name:
             f"render_{_nb}"
         input:
-            notebook=str(BASE / "notebooks" / f"{_nb}.py"),
+            notebook=str(FILES / "notebooks" / f"{_nb}.py"),
             data=list(NOTEBOOK_INPUTS[_nb].values()),
             # the set-up values (R_m, e0_m) the notebook is passed are read from here when it runs
             setup=rules.fit_indentation.output.material if _entry["setup"] else [],

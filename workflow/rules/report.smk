@@ -64,6 +64,28 @@ rule report_tables:
         "../scripts/report_tables.py"
 
 
+rule explorer:
+    # the offline page of predictions for any gel, opened with this run's set-up: the true material
+    # of synthetic data, the fitted one of the user's
+    input:
+        friction=DATA["friction"],
+        material=rules.fit_indentation.output.material,
+        **({"truth": "data_synthetic/truth.json"} if SYNTHETIC else {}),
+    output:
+        page=EXPLORER,
+    params:
+        # the content of the data files: a file replaced by another with an older time stamp reruns
+        data_sha256=data_digest('friction'),
+    conda:
+        "../envs/poroslide.yaml"
+    log:
+        "logs/report/explorer.log",
+    benchmark:
+        "results/benchmarks/rules/explorer.tsv"
+    script:
+        "../scripts/build_explorer.py"
+
+
 rule rule_times:
     input:
         upstream=[f for f in all_outputs(report=False) if not f.startswith("results/report/")],
@@ -72,8 +94,9 @@ rule rule_times:
     params:
         # for the dry run that lists the DAG's jobs (the critical path): this run's Snakefile and
         # config files, and the --config settings (passed as a file, never on a command line)
-        snakefile=workflow.main_snakefile,
-        configfiles=list(workflow.configfiles),
+        # (relative to the working directory, as the jobs' inputs: a moved project is up to date)
+        snakefile=os.path.relpath(workflow.main_snakefile),
+        configfiles=[os.path.relpath(f) for f in workflow.configfiles],
         overrides=dict(workflow.config_settings.overwrite_config),
     conda:
         "../envs/poroslide.yaml"
@@ -89,7 +112,7 @@ if SYNTHETIC:
 
     rule render_report:
         input:
-            notebook=str(BASE / "notebooks" / "report.py"),
+            notebook=str(FILES / "notebooks" / "report.py"),
             data=list(REPORT_INPUTS.values()),
         output:
             ipynb="results/report/report.ipynb",
@@ -139,7 +162,7 @@ if not SYNTHETIC:
 
     rule render_data_report:
         input:
-            notebook=str(BASE / "notebooks" / "report_data.py"),
+            notebook=str(FILES / "notebooks" / "report_data.py"),
             data=list(DATA_REPORT_INPUTS.values()),
             figures=expand("results/notebooks/{name}.html", name=NOTEBOOKS),
         output:
