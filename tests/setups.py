@@ -958,15 +958,22 @@ def check_explorer(r: Run) -> list[str]:
     friction = _friction(r)
     fit = json.loads((r.path / "results/fit/material.json").read_text())
     gel = fit if r.real else {"E_tilde_Pa": r.setup.E_tilde_Pa, "kappa_m4_per_N_s": r.setup.kappa}
+    loads = [L * 1e-3 for L in sorted(set(friction.load_mN))]
     want = {"R_m": r.setup.R_m, "e0_m": r.setup.e0_m, "E_tilde_Pa": gel["E_tilde_Pa"],
-            "kappa_m4_per_N_s": gel["kappa_m4_per_N_s"],
-            "Fn_N": [L * 1e-3 for L in sorted(set(friction.load_mN))],
-            "v_min_m_s": float(friction.v_mm_s.min()) * 1e-3,
-            "v_max_m_s": float(friction.v_mm_s.max()) * 1e-3}
+            "kappa_m4_per_N_s": gel["kappa_m4_per_N_s"], "Fn_N": loads}
     for key, value in want.items():
         got = d.get(key)
         if not np.allclose(np.asarray(got, float), np.asarray(value, float), rtol=1e-12, atol=0):
             out.append(f"explorer page opens with {key} = {got!r}, the run's is {value!r}")
+    # its velocities: the data's, and 0.1 to 100 v_c of every load within the branch (v/v_c <= 5e4)
+    v_c = Material(R=r.setup.R_m, e0=r.setup.e0_m, E_tilde=gel["E_tilde_Pa"],
+                   kappa=gel["kappa_m4_per_N_s"]).scales(np.asarray(loads)).v_c
+    cap = 5e4 * float(v_c.min())
+    need = (min(float(friction.v_mm_s.min()) * 1e-3, 0.1 * float(v_c.min())),
+            min(max(float(friction.v_mm_s.max()) * 1e-3, 100 * float(v_c.max())), cap))
+    if not (d["v_min_m_s"] <= need[0] * (1 + 1e-12) and need[1] * (1 - 1e-12) <= d["v_max_m_s"] <= cap):
+        out.append(f"explorer page's velocities {d['v_min_m_s']:.3g}-{d['v_max_m_s']:.3g} m/s do not cover "
+                   f"the data's and 0.1-100 v_c ({need[0]:.3g}-{need[1]:.3g} m/s)")
     report = r.path / "results/report/report.html"
     if report.is_file() and 'href="../explorer/index.html"' not in report.read_text():
         out.append("the report does not link to ../explorer/index.html")

@@ -4,6 +4,7 @@ written, and the workflow's page opens with the run's set-up (tests/test_explore
 itself in headless Chromium)."""
 
 import json
+import math
 import re
 
 import pandas as pd
@@ -83,7 +84,11 @@ def test_the_runs_page_opens_with_its_setup():
     f = _friction([30, 10, 90], [0.002, 0.5, 0.01])
     synthetic = explorer.run_setup(f, FIT, TRUTH)
     assert synthetic["material"] == Material(R=7e-3, e0=4e-6, E_tilde=9e6, kappa=4e-17)  # the truth
-    assert synthetic["loads_N"] == [0.01, 0.03, 0.09] and synthetic["v_range_m_s"] == (2e-6, 5e-4)
+    assert synthetic["loads_N"] == [0.01, 0.03, 0.09]
+    v_c = synthetic["material"].scales([0.01, 0.03, 0.09]).v_c  # from v_c/10 of the heaviest load
+    lo, hi = synthetic["v_range_m_s"]  # whole decades around the data's and 0.1-100 v_c
+    assert lo <= min(2e-6, 0.1 * v_c.min()) and hi >= max(5e-4, 100 * v_c.max())
+    assert math.log10(lo).is_integer() and math.log10(hi).is_integer() and hi / lo <= 1e4
     assert "drawn from" in synthetic["source"] and "9 MPa" in synthetic["source"]
     real = explorer.run_setup(f, FIT, None)
     assert real["material"] == Material(R=7e-3, e0=4e-6, E_tilde=9.1e6, kappa=4.1e-17)  # the fit
@@ -91,9 +96,15 @@ def test_the_runs_page_opens_with_its_setup():
     json.dumps(real["source"])
 
 
-def test_many_loads_show_eight_from_lightest_to_heaviest_and_one_velocity_a_decade_around():
-    f = _friction(list(range(10, 130, 10)), [0.01])
+def test_many_loads_show_eight_from_lightest_to_heaviest_and_the_range_covers_data_and_branch():
+    f = _friction(list(range(10, 130, 10)), [1e-6, 50.0])  # 1 nm/s to 5 cm/s
     s = explorer.run_setup(f, FIT, None)
     assert len(s["loads_N"]) == 8 and s["loads_N"][0] == 0.01 and s["loads_N"][-1] == pytest.approx(0.12)
     assert "8 of its 12 loads" in s["source"]
-    assert s["v_range_m_s"] == pytest.approx((1e-6, 1e-4))
+    v_c = s["material"].scales(s["loads_N"]).v_c
+    # the data's slowest velocity; the fastest capped within the branch (v/v_c <= 5e4 at every load)
+    lo, hi = s["v_range_m_s"]
+    assert lo == 1e-9 and hi == 0.1 <= 5e4 * v_c.min()  # the decade above 5 cm/s, within the branch
+    capped = explorer.run_setup(_friction([10, 20], [1e-6, 5e3]), FIT, None)  # 5 m/s: beyond v/v_c = 5e4
+    cap = 5e4 * capped["material"].scales([0.01, 0.02]).v_c.min()
+    assert 0.99 * cap <= capped["v_range_m_s"][1] <= cap

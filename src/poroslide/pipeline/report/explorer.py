@@ -24,6 +24,8 @@ import math
 from importlib import resources
 from pathlib import Path
 
+import numpy as np
+
 from ... import __version__
 from ...branch_interp import ERROR_BOUND, SHEAR_ERROR_BOUND, VBAR_MAX, branch
 from ...material import _INPUT_HINT, PLAUSIBLE, Material
@@ -33,6 +35,8 @@ from ..workflow.io import atomic_path
 N_VELOCITIES = 200
 #: Loads the page takes at most (one colour each).
 MAX_LOADS = 8
+#: The workflow's page spans at least this range of v/v_c at every load, and the data's velocities.
+V_AROUND = (0.1, 100.0)
 
 
 __all__ = ["page_data", "build_page", "write_page", "run_setup", "N_VELOCITIES", "MAX_LOADS"]
@@ -199,7 +203,8 @@ def run_setup(friction, material: dict, truth: dict | None) -> dict:
     ----------
     friction : pandas.DataFrame
         The run's friction data (`poroslide.pipeline.workflow.io.read_friction`): its loads and
-        the range of its velocities.
+        the range of its velocities, which the page's range covers together with 0.1 to 100 v_c
+        of every load (`V_AROUND`).
     material : dict
         The fitted material (``results/fit/material.json``): R, e0 and, without `truth`, Ẽ and κ.
     truth : dict or None
@@ -218,18 +223,25 @@ def run_setup(friction, material: dict, truth: dict | None) -> dict:
         loads_mN = [loads_mN[i] for i in pick]
     else:
         shown = "its load" + ("s" if len(loads_mN) > 1 else "")
-    v = friction["v_mm_s"].to_numpy(float) * 1e-3
-    lo, hi = float(v.min()), float(v.max())
-    if not hi > lo:  # one velocity: a decade either side
-        lo, hi = lo / 10, hi * 10
     gel = truth if truth is not None else material
     m = Material(
         R=material["R_m"], e0=material["e0_m"], E_tilde=gel["E_tilde_Pa"], kappa=gel["kappa_m4_per_N_s"]
     )
+    v = friction["v_mm_s"].to_numpy(float) * 1e-3
+    v_c = m.scales(np.asarray(loads_mN) * 1e-3).v_c
+    # the data's velocities and the branch around every load's v_c (both regimes and the friction
+    # peak at ~1.7 v_c), within the shipped branch (v/v_c <= VBAR_MAX at the lightest load's v_c)
+    cap = 0.5 * VBAR_MAX * float(v_c.min())
+    lo = min(float(v.min()), V_AROUND[0] * float(v_c.min()))
+    hi = min(max(float(v.max()), V_AROUND[1] * float(v_c.max())), cap)
+    lo = 10.0 ** math.floor(math.log10(lo))  # whole decades outward, as a reader would type them
+    hi = min(10.0 ** math.ceil(math.log10(hi)), float(f"{cap * (1 - 1e-9):.1e}"))
     setup = (
         f"R = {m.R * 1e3:.4g} mm, e0 = {m.e0 * 1e6:.4g} µm, {shown} "
-        f"({', '.join(f'{F:g}' for F in loads_mN)} mN) and the velocity range of its friction data "
-        f"({lo * 1e3:.3g} to {hi * 1e3:.3g} mm/s)"
+        f"({', '.join(f'{F:g}' for F in loads_mN)} mN), velocities from {lo * 1e3:.3g} to "
+        f"{hi * 1e3:.3g} mm/s (its friction data's, {float(v.min()) * 1e3:.3g} to "
+        f"{float(v.max()) * 1e3:.3g} mm/s, and "
+        f"{V_AROUND[0]:g} to {V_AROUND[1]:g} v_c of every load)"
     )
     if truth is not None:
         source = (

@@ -412,7 +412,7 @@ function render(inp, res) {
   for (const [id, svg] of Object.entries(plots)) document.getElementById(id).innerHTML = svg;
   // per-load scales
   document.getElementById("scales").innerHTML =
-    "<tr><th>Fn [N]</th><th>a0 [m]</th><th>δ∞/e0</th><th>τ [s]</th><th>v_c [m/s]</th><th>peak Ft/Fn in range</th></tr>" +
+    "<tr><th>Fn [N]</th><th>a0 [m]</th><th>δ∞/e0</th><th>τ [s]</th><th>v_c [m/s]</th><th>largest Ft/Fn in range</th></tr>" +
     loads.map((F, k) => {
       const rows = byLoad[k];
       const peak = rows.length ? rows.reduce((p, r) => (r.Ft_over_Fn > p.Ft_over_Fn ? r : p)) : null;
