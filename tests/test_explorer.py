@@ -322,3 +322,17 @@ def test_the_pages_of_runs_open_with_their_setup(small_build, other_run):
             out = json.loads(t.evaluate(TABLE))
             assert out["message"] == "" and len(out["rows"]) == len(d["Fn_N"]) * d["n_v"]
     assert real_config["synthetic"] is False
+
+
+def test_a_shared_link_says_where_its_values_come_from_and_reset_restores_the_run(page, tab):
+    read(tab, url(page, **GOOD))
+    source = tab.evaluate("document.getElementById('source').textContent")
+    assert source.startswith("The values below come from this page's address (R_m, e0_m, E_tilde_Pa,")
+    share = tab.evaluate("document.getElementById('share').getAttribute('href')")
+    assert urllib.parse.parse_qs(share[1:])["R_m"] == ["0.01"]  # the link recreates the set-up
+    tab.evaluate("document.getElementById('reset').click()")
+    d = explorer_data(page)["defaults"]
+    assert tab.evaluate("document.getElementById('R_m').value") == repr(d["R_m"])
+    assert tab.evaluate("document.getElementById('source').textContent") == explorer_data(page)["source"]
+    rows = json.loads(tab.evaluate(TABLE))["rows"]
+    assert len(rows) == len(d["Fn_N"]) * d["n_v"]

@@ -527,8 +527,12 @@ function fill(form, params) {
 
 function start() {
   const form = document.getElementById("inputs");
-  document.getElementById("source").textContent = DATA.source;
-  fill(form, new URLSearchParams(window.location.search));
+  const params = new URLSearchParams(window.location.search);
+  const given = [...params.keys()].filter(k => k in FIELDS || k === "any_range");
+  document.getElementById("source").textContent = given.length ?
+    `The values below come from this page's address (${given.join(", ")}); "back to this run's set-up" ` +
+    `restores the run's. ${DATA.source}` : DATA.source;
+  fill(form, params);
   form.addEventListener("input", e => { if (!e.target.id.startsWith("sketch")) recompute(); });
   form.addEventListener("submit", e => e.preventDefault());
   document.getElementById("sketch_load").addEventListener("change", drawSketch);
@@ -536,7 +540,11 @@ function start() {
     if (last) document.getElementById("sketch_v_text").textContent = `v = ${fmt(last.inp.v[Number(document.getElementById("sketch_v").value)])} m/s`;
     drawSketch();
   });
-  document.getElementById("reset").addEventListener("click", () => { fill(form, new URLSearchParams()); recompute(); });
+  document.getElementById("reset").addEventListener("click", () => {
+    document.getElementById("source").textContent = DATA.source;
+    fill(form, new URLSearchParams());
+    recompute();
+  });
   recompute();
 }
 
