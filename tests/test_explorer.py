@@ -336,3 +336,18 @@ def test_a_shared_link_says_where_its_values_come_from_and_reset_restores_the_ru
     assert tab.evaluate("document.getElementById('source').textContent") == explorer_data(page)["source"]
     rows = json.loads(tab.evaluate(TABLE))["rows"]
     assert len(rows) == len(d["Fn_N"]) * d["n_v"]
+
+
+def test_the_creep_curve_is_the_librarys(page, tab):
+    """a(t) = a0 √u(t/τ): the page's inverse of the creep law against `indentation.depth_fraction` (itself
+    within 1e-14 of mpmath) over t/τ from 1e-12 to 300, through the series, Newton and saturated ranges."""
+    from poroslide.indentation import depth_fraction
+
+    read(tab, page.as_uri())
+    s = np.concatenate([np.geomspace(1e-12, 300, 400), [0.0, 0.0493, 0.0494, 3.0, 3.01]])
+    got = np.array(tab.evaluate(f"{json.dumps(s.tolist())}.map(depthFraction)"))
+    want = depth_fraction(s)
+    assert got[s == 0].tolist() == [0.0]
+    r = rel(got[s > 0], want[s > 0])
+    assert r.max() <= 1e-12, (r.max(), s[s > 0][r.argmax()])
+    print(f"explorer's creep curve against the library: largest relative difference {r.max():.1e}")
