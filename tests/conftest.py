@@ -66,6 +66,17 @@ class Workflow:
         return p
 
 
+#: Modules whose slow tests share no build, queued first (in this order): under xdist a worker starts
+#: on them while another builds the workflow that most other modules share, instead of waiting for it.
+FIRST = ("tests/test_setups.py", "tests/test_fem_oracle.py", "tests/test_slurm.py")
+
+
+def pytest_collection_modifyitems(items):
+    rank = {m: k for k, m in enumerate(FIRST)}
+    # a stable sort: the other modules stay in the order they were collected
+    items.sort(key=lambda item: rank.get(item.nodeid.split("::", 1)[0], len(FIRST)))
+
+
 def built_once(tmp_path_factory, name: str, build) -> Path:
     """Folder `name`, filled by `build(folder)` once per test run however many xdist workers ask for
     it (every worker's basetemp is a child of one folder, which holds the builds and their locks).
