@@ -67,7 +67,7 @@ def page_data(
     Returns
     -------
     dict
-        JSON-ready: ``branch``, ``plausible``, ``hints``, ``defaults``, ``source``.
+        JSON-ready: ``branch``, ``plausible``, ``hints``, ``defaults``, ``source``, ``max_loads``.
 
     Raises
     ------
@@ -102,6 +102,7 @@ def page_data(
             "n_v": int(n_velocities),
         },
         "source": source,
+        "max_loads": MAX_LOADS,
     }
 
 
@@ -138,6 +139,7 @@ def build_page(data: dict) -> str:
         "@ERROR_BOUND@": _power(ERROR_BOUND),
         "@FT_BOUND@": _power(ft_bound),
         "@VBAR_MAX@": f"{VBAR_MAX:g}",
+        "@MAX_LOADS@": str(MAX_LOADS),
         "@E_RANGE@": _range("Ẽ"),
         "@K_RANGE@": _range("κ"),
         "@A_RANGE@": _range("a0/R"),

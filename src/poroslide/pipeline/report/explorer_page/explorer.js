@@ -8,7 +8,7 @@
 const DATA = JSON.parse(document.getElementById("explorer-data").textContent);
 const B = DATA.branch;
 const COLOURS = ["#1b6ca8", "#d1495b", "#2e8b57", "#8e5ea2", "#e69f00", "#555555", "#00a2c7", "#b8860b"];
-const MAX_LOADS = COLOURS.length;
+const MAX_LOADS = DATA.max_loads;  // one colour each (COLOURS has as many)
 const MAX_VELOCITIES = 5000;
 
 // ---- the model --------------------------------------------------------------------------------
