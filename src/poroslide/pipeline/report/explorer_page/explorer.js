@@ -201,7 +201,9 @@ function compute(inp) {
     for (const v of inp.v) {
       const vbar = v / inp.sc[k].v_c;
       if (vbar > B.vbar_max) { skipped.push({F, v, vbar}); continue; }
-      rows.push(slidingPoint(F, v, inp.sc[k]));
+      const row = slidingPoint(F, v, inp.sc[k]);
+      row.load = k;  // the load's position (a load given twice is two loads)
+      rows.push(row);
     }
   });
   return {rows, skipped};
@@ -390,7 +392,7 @@ function showMessage(text) {
 
 function render(inp, res) {
   const {m, loads, sc} = inp;
-  const byLoad = loads.map(F => res.rows.filter(r => r.Fn_N === F));
+  const byLoad = loads.map((_, k) => res.rows.filter(r => r.load === k));
   const colour = k => COLOURS[k % COLOURS.length];
   const legend = loads.map((F, k) => ({label: `Fn = ${fmt(F)} N`, colour: colour(k)}));
   const vlines = loads.map((F, k) => ({x: sc[k].v_c, colour: colour(k), label: `v_c = ${fmt(sc[k].v_c)} m/s at Fn = ${fmt(F)} N`}));
