@@ -72,7 +72,8 @@ def page_data(
     Raises
     ------
     ValueError
-        For no load or more than `MAX_LOADS`, or a velocity range that is not 0 < slowest < fastest.
+        For no load or more than `MAX_LOADS`, a velocity range that is not 0 < slowest < fastest,
+        or a load that indents deeper than the film (`Material.check`).
     """
     loads = [float(F) for F in loads_N]
     if not 1 <= len(loads) <= MAX_LOADS:
