@@ -1,8 +1,9 @@
 """A headless Chromium driven over the DevTools protocol on a pipe (``--remote-debugging-pipe``:
 JSON messages separated by NUL on file descriptors 3 and 4), with the standard library only.
 
-`render(url)` opens a page, waits for its load event, and returns what the page requested and
-what a script evaluated in it returned.
+`Tab` keeps one page open across loads (`goto`, `evaluate`, `screenshot`, the page's script errors);
+`render(url, script)` is one load in a tab of its own: what the page requested and what a script
+evaluated in it returned.
 """
 
 from __future__ import annotations
@@ -99,30 +100,6 @@ class Browser:
         shutil.rmtree(self._profile, ignore_errors=True)
 
 
-def render(url: str, script: str, width: int = 1200, height: int = 900) -> tuple[list[str], object]:
-    """Load `url`; return (URLs of every request the page made, value of `script` after load)."""
-    b = Browser()
-    try:
-        target = b.send("Target.createTarget", {"url": "about:blank"})["targetId"]
-        s = b.send("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
-        for domain in ("Network", "Page", "Runtime"):
-            b.send(f"{domain}.enable", session=s)
-        b.send("Emulation.setDeviceMetricsOverride",
-               {"width": width, "height": height, "deviceScaleFactor": 1, "mobile": False}, session=s)
-        b.events.clear()
-        b.send("Page.navigate", {"url": url}, session=s)
-        b.wait_event("Page.loadEventFired")
-        value = b.send("Runtime.evaluate", {"expression": script, "returnByValue": True,
-                                            "awaitPromise": True}, session=s)
-        if "exceptionDetails" in value:
-            raise RuntimeError(f"script failed: {value['exceptionDetails']}")
-        requests = [e["params"]["request"]["url"] for e in b.events
-                    if e.get("method") == "Network.requestWillBeSent"]
-        return requests, value["result"].get("value")
-    finally:
-        b.close()
-
-
 class Tab:
     """One page of one Chromium kept open across loads (a context manager): `goto`, `evaluate`,
     `screenshot`, and the script errors the page raised (`errors`)."""
@@ -182,3 +159,11 @@ class Tab:
         data = self.b.send("Page.captureScreenshot", params, session=self.s)["data"]
         with open(path, "wb") as f:
             f.write(base64.b64decode(data))
+
+
+def render(url: str, script: str, width: int = 1200, height: int = 900) -> tuple[list[str], object]:
+    """Load `url` in a new browser; return (URLs of every request the page made, value of `script`
+    after load)."""
+    with Tab(width, height) as tab:
+        requests = tab.goto(url)
+        return requests, tab.evaluate(script)
