@@ -428,7 +428,6 @@ function render(inp, res) {
   sl.innerHTML = loads.map((F, k) => `<option value="${k}"${k === keepLoad ? " selected" : ""}>Fn = ${fmt(F)} N</option>`).join("");
   sv.max = String(Math.max(inp.v.length - 1, 0));
   if (sv.dataset.init !== "1") { sv.value = sv.max; sv.dataset.init = "1"; }  // the fastest velocity first
-  document.getElementById("sketch_v_text").textContent = `v = ${fmt(inp.v[Number(sv.value)])} m/s`;
   drawSketch();
   // the numbers, at full precision
   fillTable(res.rows);
@@ -474,6 +473,7 @@ function drawSketch() {
   const k = Number(document.getElementById("sketch_load").value) || 0;
   const i = Math.min(Number(document.getElementById("sketch_v").value) || 0, inp.v.length - 1);
   const v = inp.v[i], sc = inp.sc[k];
+  document.getElementById("sketch_v_text").textContent = `v = ${fmt(v)} m/s`;
   const el = document.getElementById("sketch");
   if (v / sc.v_c > B.vbar_max) {
     el.innerHTML = `<p>v = ${fmt(v)} m/s is beyond this page's branch at this load (v/v_c > ${B.vbar_max}).</p>`;
@@ -538,10 +538,7 @@ function start() {
   form.addEventListener("input", e => { if (!e.target.id.startsWith("sketch")) recompute(); });
   form.addEventListener("submit", e => e.preventDefault());
   document.getElementById("sketch_load").addEventListener("change", drawSketch);
-  document.getElementById("sketch_v").addEventListener("input", () => {
-    if (last) document.getElementById("sketch_v_text").textContent = `v = ${fmt(last.inp.v[Number(document.getElementById("sketch_v").value)])} m/s`;
-    drawSketch();
-  });
+  document.getElementById("sketch_v").addEventListener("input", drawSketch);
   document.getElementById("reset").addEventListener("click", () => {
     document.getElementById("source").textContent = DATA.source;
     fill(form, new URLSearchParams());
