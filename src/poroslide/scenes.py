@@ -400,20 +400,26 @@ def mean_intensity(X, Y, a: float, b: float, q: float, crescent_grey: float, *, 
 
 def _fringe_mean(X, Y, a, q, n, grad: bool = False):
     """Mean over each pixel of the free gap's fringes (and, with grad, its derivatives in the pixel's
-    centre coordinates X, Y and in a): n × n Gauss-Legendre points."""
+    centre coordinates X, Y and in a): n × n Gauss-Legendre points. The fringe law and its slope
+    (`_fringe`, `_fringe_slope`) share one exponential and one phase here: this is the inner loop of
+    `measure`."""
     t, w = _gauss(n)
     x = X[:, None, None] + t[None, :, None]
     y = Y[:, None, None] + t[None, None, :]
-    W = w[:, None] * w[None, :]
+    W = (w[:, None] * w[None, :]).ravel()
     h = (x * x + y * y - a * a) * q
     free = h > 0
     h = np.where(free, h, 0.0)
-    F = np.einsum("kij,ij->k", _fringe(h), W)
+    k = 4 * np.pi * N_WATER / LAMBDA0
+    envelope = np.exp(-((h / COHERENCE) ** 2))
+    phase = k * h
+    cos = np.cos(phase)
+    m = len(X)
+    F = (1 - envelope * cos).reshape(m, -1) @ W
     if not grad:
         return (F,)
-    dF = np.where(free, _fringe_slope(h), 0.0) * 2 * q
-    return (F, np.einsum("kij,ij->k", dF * x, W), np.einsum("kij,ij->k", dF * y, W),
-            -a * np.einsum("kij,ij->k", dF, W))
+    dF = np.where(free, envelope * (2 * h / COHERENCE**2 * cos + k * np.sin(phase)), 0.0) * 2 * q
+    return (F, (dF * x).reshape(m, -1) @ W, (dF * y).reshape(m, -1) @ W, -a * (dF.reshape(m, -1) @ W))
 
 
 def _cavitation_threshold(contact, p0, cavitation_pressure):
