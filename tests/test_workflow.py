@@ -80,18 +80,28 @@ def test_every_output_is_a_target_or_read_by_another_job(small_build, other_run)
         assert [(j["rule"], o) for j in jobs for o in j["output"] if o not in read] == [], folder
 
 
-@pytest.mark.parametrize("deleted", ["results/figures/figS1_indentation.png",
-                                     "results/figures/fig02_friction_velocity.pdf",
-                                     "results/figures/fig05_contact_shape.axes.json",
-                                     "results/report/coverage.png"])
-def test_a_deleted_figure_is_rebuilt(small_build, tmp_path, deleted):
+#: Outputs of four kinds, deleted together from a copy of the small build: a figure (PNG), a figure's
+#: PDF, a figure's axes record and a report figure.
+DELETED = ("results/figures/figS1_indentation.png", "results/figures/fig02_friction_velocity.pdf",
+           "results/figures/fig05_contact_shape.axes.json", "results/report/coverage.png")
+
+
+def test_deleted_outputs_are_rebuilt(small_build, tmp_path):
+    """Each deleted output is planned as missing, rebuilt by one run, and the run after it has nothing
+    to do. (One run for the four: each output's own job and the report after it, instead of the
+    report four times.)"""
     wf = small_build.copy(tmp_path)
-    (wf.path / deleted).unlink()
+    for deleted in DELETED:
+        (wf.path / deleted).unlink()
     plan = wf.run("-n")
-    assert "Missing output files" in plan.stdout and deleted in plan.stdout, plan.stdout[-2000:]
+    missing = [line for line in plan.stdout.splitlines() if "Missing output files" in line]
+    for deleted in DELETED:
+        assert any(deleted in line for line in missing), f"{deleted} not planned:\n{plan.stdout[-3000:]}"
     wf.run("-j2")
-    assert (wf.path / deleted).is_file()
-    assert "Nothing to be done" in wf.run("-n").stdout + wf.run("-n").stderr
+    for deleted in DELETED:
+        assert (wf.path / deleted).is_file(), deleted
+    after = wf.run("-n")
+    assert "Nothing to be done" in after.stdout + after.stderr, after.stdout[-2000:]
 
 
 def test_a_moved_project_has_nothing_to_do(small_build, tmp_path):
