@@ -71,10 +71,30 @@ class Workflow:
 FIRST = ("tests/test_setups.py", "tests/test_fem_oracle.py", "tests/test_slurm.py")
 
 
+#: Modules whose tests xdist hands out one by one (under ``--dist loadscope`` every other module goes to
+#: one worker whole, as its tests share module fixtures): each set-up is a whole workflow build and
+#: shares nothing, so the set-ups spread over the workers instead of queuing on one.
+SPREAD = ("tests/test_setups.py",)
+
+
 def pytest_collection_modifyitems(items):
     rank = {m: k for k, m in enumerate(FIRST)}
     # a stable sort: the other modules stay in the order they were collected
     items.sort(key=lambda item: rank.get(item.nodeid.split("::", 1)[0], len(FIRST)))
+
+
+def pytest_xdist_make_scheduler(config, log):
+    """``--dist loadscope`` with the tests of `SPREAD` each a scope of its own."""
+    if config.getoption("dist") != "loadscope":
+        return None
+    from xdist.scheduler import LoadScopeScheduling
+
+    class Scheduling(LoadScopeScheduling):
+        def _split_scope(self, nodeid):
+            module = nodeid.split("::", 1)[0]
+            return nodeid if module in SPREAD else super()._split_scope(nodeid)
+
+    return Scheduling(config, log)
 
 
 def built_once(tmp_path_factory, name: str, build) -> Path:
