@@ -73,3 +73,35 @@ def test_kappa_from_measured_shapes_agrees_with_indentation_and_truth(name):
     assert abs(z) < 2, (name, k_sl, k_sl_se, k_ind, k_ind_se)
     z_truth = np.log(k_sl / material.kappa) / (k_sl_se / k_sl)
     assert abs(z_truth) < 2, (name, k_sl, k_sl_se, material.kappa)
+
+
+def test_the_images_have_the_crescent_gap_they_are_given():
+    """friction_dataset's images are those of `scenes.intensity` with the crescent's water gap it is
+    given (the workflow passes the config's scenes.crescent_gap_nm): a gap of other fringe grey gives
+    another crescent, and each cached image is the scene drawn with its own gap."""
+    from poroslide.contact import contact_at_velocity
+    from poroslide.scenes import intensity
+
+    gel = Material(R=10e-3, e0=5e-6, E_tilde=20e6, kappa=2e-17)
+    camera = Camera(size=300, pixel=2e-6)
+    Fn = 0.1
+    v = 30 * float(gel.scales(Fn).v_c)  # a crescent well beyond one pixel
+    images: dict = {}
+    for gap in (60e-9, 25e-9):
+        synthetic.friction_dataset(gel, [Fn], [v], noise_Ft_rel=0.0, seed=1, radii="scenes", camera=camera,
+                                   crescent_gap=gap, images=images)
+    assert len(images) == 2
+    sc = gel.scales(Fn)
+    contact = contact_at_velocity(v / float(sc.v_c), rtol=1e-10)
+    drawn = {}
+    for key, (clean, *_) in images.items():
+        gap = key[-1]
+        ref = intensity(contact, a0=float(sc.a0), R=gel.R, p0=float(sc.p0), camera=camera,
+                        crescent_gap=gap)[0]
+        # the same scene (its contact solved to rtol 1e-10): equal within the contact's own tolerance
+        assert np.max(np.abs(clean - ref)) <= 1e-6, gap
+        drawn[gap] = clean
+    assert np.max(np.abs(drawn[60e-9] - drawn[25e-9])) > 0.05  # the crescent's grey differs
+    with pytest.raises(ValueError, match="crescent_gap"):
+        synthetic.friction_dataset(gel, [Fn], [v], noise_Ft_rel=0.0, seed=1, radii="scenes", camera=camera,
+                                   crescent_gap=0.0)

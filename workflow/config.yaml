@@ -63,7 +63,7 @@ sliding:                  # permeability from sliding: v_c per load, Ẽ and κ 
 scenes:
   pixel_um: 2.0            # 600 x 600 px, 12 bit (paper's camera); field of view 1.2 mm
   cavitation_MPa: 6.0      # cavity where p < -cavitation_MPa (chosen so that 1 N cavitates at 0.05 mm/s, 600 mN never)
-  crescent_gap_nm: 60.0    # water gap in the lost-contact crescent
+  crescent_gap_nm: 60.0    # water gap in the lost-contact crescent (the synthetic data's images and the scenes)
   figures:                 # the scenes of Figs. 3, 4 and the inset of 5; null: chosen from the data and fits
     cavitation: {load_mN: null, v_mm_s: null}    # fastest data velocity below -cavitation_MPa (else lowest p)
     contact_low: {load_mN: null, v_mm_s: null}   # largest data load, its slowest velocity

@@ -152,8 +152,8 @@ def near_vc_setting(friction_config: dict) -> tuple[int, float]:
 def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_rel: float,
                      noise_ab_m: float = 0.0,
                      seed: int, alpha: Closure = alpha_zero, rtol: float = 1e-10, radii: str = "scenes",
-                     camera: Camera = Camera(), near_vc: tuple[int, float] = (0, 3.0),
-                     images: dict | None = None) -> Columns:
+                     camera: Camera = Camera(), crescent_gap: float = 60e-9,
+                     near_vc: tuple[int, float] = (0, 3.0), images: dict | None = None) -> Columns:
     """A synthetic friction dataset: Ft, a and b from the steady contact at each load and velocity.
 
     Ft = Fn · Ft/Fn(contact, α) with log-normal relative noise; the radii measured on rendered
@@ -183,11 +183,14 @@ def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_re
         unused); "noise": model radii plus N(0, noise_ab_m²).
     camera : poroslide.scenes.Camera, optional
         The camera of ``radii="scenes"``.
+    crescent_gap : float, optional
+        The water gap [m] in the lost-contact crescent of the images (``radii="scenes"``;
+        `poroslide.scenes.intensity`), > 0.
     near_vc : tuple of (int, float), optional
         (n, span): each load also gets n velocities log-spaced over [v_c/span, v_c·span] around
         its own v_c (`velocities_near_vc`), so that its friction peak is sampled.
     images : dict, optional
-        Kept across calls (same material, loads, velocities and camera geometry), it holds each
+        Kept across calls (same material, loads, velocities, camera geometry and crescent gap), it holds each
         scene's noise-free image, so that replicate datasets draw only the camera noise
         (`poroslide.scenes.expose`) and their measurement.
 
@@ -225,6 +228,7 @@ def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_re
     n_near, span = near_vc
     sig_F = float(_checks.nonnegative("noise_Ft_rel", noise_Ft_rel, ndim=0))
     sig_ab = float(_checks.nonnegative("noise_ab_m", noise_ab_m, ndim=0))
+    crescent_gap = _checks.positive_scalar("crescent_gap", crescent_gap)
     rng = np.random.default_rng([int(seed), 2])
     rows, scenes = [], []
     for Fn in loads:
@@ -239,9 +243,11 @@ def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_re
             row = {"load_mN": Fn * 1e3, "v_mm_s": vi * 1e3, "Ft_mN": Ft * np.exp(sig_F * nF) * 1e3}
             if radii == "scenes":
                 image_seed = int(rng.integers(2**63))
-                key = (float(Fn), float(vi), camera.size, camera.pixel, camera.background, camera.contrast)
+                key = (float(Fn), float(vi), camera.size, camera.pixel, camera.background, camera.contrast,
+                       float(crescent_gap))
                 if images is None or key not in images:
-                    clean = intensity(c, a0=float(sc.a0), R=material.R, p0=float(sc.p0), camera=camera)
+                    clean = intensity(c, a0=float(sc.a0), R=material.R, p0=float(sc.p0), camera=camera,
+                                      crescent_gap=crescent_gap)
                     if images is not None:
                         images[key] = clean
                 else:
@@ -258,7 +264,9 @@ def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_re
 
 
 #: Columns of the radii's standard errors [µm] and the correlation of their errors in a friction dataset
-#: measured on images.
+#: measured on images: the optional columns of the workflow's reader,
+#: `poroslide.pipeline.workflow.io.RADIUS_SE_COLUMNS` (which does not import this module and its solver;
+#: tests/test_io_config.py checks that the two agree).
 RADIUS_SE_COLUMNS = ("a_se_um", "b_se_um", "ab_corr")
 
 

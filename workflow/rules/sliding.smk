@@ -28,6 +28,7 @@ rule sliding_image_replicates:
         n=config["sliding"]["images"]["n"],
         camera=lambda wildcards: config["sliding"]["images"]["cameras"][int(wildcards.camera)],
         pixel_um=config["scenes"]["pixel_um"],
+        crescent_gap_nm=config["scenes"]["crescent_gap_nm"],
         noise_Ft_rel=config["friction"]["noise_Ft_rel"],
         mode=config["sliding"]["friction"],
         alpha0=config["friction"]["alpha0"],

@@ -22,6 +22,7 @@ for k in range(p.n):
     rows += image_replicate_rows(material, np.asarray(p.loads_mN, float) * 1e-3,
                                  np.asarray(p.velocities_mm_s, float) * 1e-3, camera=camera,
                                  seed=int(np.random.SeedSequence([int(p.seed), 7, k]).generate_state(1)[0]),
+                                 crescent_gap=p.crescent_gap_nm * 1e-9,
                                  noise_Ft_rel=p.noise_Ft_rel, near_vc=near_vc_setting(p.friction),
                                  rtol=p.rtol,
                                  mode=p.mode, alpha=alpha_linear(p.alpha0), images=images)

@@ -23,6 +23,7 @@ friction = synthetic.friction_dataset(material, loads, np.asarray(p.velocities_m
                                       seed=p.seed, alpha=alpha_linear(fr["alpha0"]), rtol=p.rtol,
                                       radii=fr["radii"],
                                       camera=Camera(pixel=p.scenes["pixel_um"] * 1e-6),
+                                      crescent_gap=p.scenes["crescent_gap_nm"] * 1e-9,
                                       near_vc=synthetic.near_vc_setting(fr))
 truth = synthetic.truth(material, loads)
 truth.update(seed=p.seed, noise=dict(indentation_a_um=ind["noise_a_um"], friction_Ft_rel=fr["noise_Ft_rel"],

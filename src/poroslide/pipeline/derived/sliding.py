@@ -257,6 +257,7 @@ def image_replicate_rows(
     *,
     camera,
     seed: int,
+    crescent_gap: float = 60e-9,
     noise_Ft_rel: float = 0.0,
     near_vc=(0, 3.0),
     rtol: float = 1e-10,
@@ -265,9 +266,10 @@ def image_replicate_rows(
     images: dict | None = None,
 ) -> list[dict]:
     """One replicate of the sliding calibration on radii measured on images: a friction dataset whose a and b
-    are measured on contact images rendered with `camera`'s noise (seed `seed`; `synthetic.friction_dataset`,
-    `images` its cache of noise-free images), then the per-load and joint fits weighted by the images'
-    standard errors. Rows as `replicate_rows`, with the camera's photons and read noise."""
+    are measured on contact images rendered with `camera`'s noise and a crescent of water gap
+    `crescent_gap` [m] (seed `seed`; `synthetic.friction_dataset`, `images` its cache of noise-free
+    images), then the per-load and joint fits weighted by the images' standard errors. Rows as
+    `replicate_rows`, with the camera's photons and read noise."""
     from poroslide.synthetic import friction_dataset
 
     df = pd.DataFrame(
@@ -281,6 +283,7 @@ def image_replicate_rows(
             rtol=rtol,
             radii="scenes",
             camera=camera,
+            crescent_gap=crescent_gap,
             near_vc=near_vc,
             images=images,
         )
