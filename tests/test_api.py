@@ -324,3 +324,13 @@ def test_interpolant_path_needs_neither_the_solver_nor_scipy():
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]", out.stdout
+
+
+def test_the_network_integral_is_the_contact_modules():
+    """api._I0 (the lift's I0(ζ), on arrays, without importing the solver) is
+    contact.domain.integral_network, to rounding, across the branch's ζ."""
+    from poroslide.contact import domain
+
+    zeta = np.linspace(0.3, 1.0, 15)
+    ref = np.array([domain.integral_network(float(z)) for z in zeta])
+    assert np.allclose(api._I0(zeta), ref, rtol=4 * np.finfo(float).eps, atol=0.0)

@@ -309,3 +309,20 @@ def test_relative_inputs_are_read_from_the_config_files_folder(tmp_path, monkeyp
                                           r"relative path is read from the folder of the config file "
                                           r"that gives it"):
         validate(_merged(user), SCHEMA, user=user, input_dirs={"indentation": tmp_path, "friction": tmp_path})
+
+
+def test_the_reader_knows_the_columns_the_generator_writes(tmp_path):
+    """A friction dataset measured on images (its radii's standard errors and correlation) is read back
+    with every column: the generator's and the reader's column names are the same."""
+    from poroslide import synthetic
+
+    assert synthetic.RADIUS_SE_COLUMNS == io.RADIUS_SE_COLUMNS
+    table = pd.DataFrame({"load_mN": [50.0] * 3, "v_mm_s": [0.01, 0.1, 1.0], "Ft_mN": [5.0, 9.0, 12.0],
+                          "a_um": [100.0, 95.0, 90.0], "b_um": [100.0, 80.0, 60.0],
+                          "a_se_um": [0.01, 0.01, 0.02], "b_se_um": [0.02, 0.03, 0.04],
+                          "ab_corr": [0.1, 0.2, 0.3]})
+    path = tmp_path / "friction.csv"
+    table.to_csv(path, index=False)
+    back = io.read_friction(path)
+    for column in io.FRICTION_COLUMNS + io.RADIUS_SE_COLUMNS:
+        assert np.allclose(back[column], table[column], rtol=1e-15), column

@@ -327,7 +327,10 @@ def _one(sc, k):
 
 
 def _I0(zeta):
-    """I0(ζ) = ∫∫_D (1 − |z|²) dA = π/4 + π ζ (3 − ζ²)/8 (`poroslide.contact.domain.integral_network`)."""
+    """I0(ζ) = ∫∫_D (1 − |z|²) dA = π/4 + π ζ (3 − ζ²)/8, on arrays: the closed form of
+    `poroslide.contact.domain.integral_network`, written here because importing `poroslide.contact`
+    (the solver, 0.35 s) would double the command line's start-up on the interpolant's path
+    (tests/test_api.py checks that the two agree)."""
     return 0.25 * np.pi + np.pi * zeta * (3.0 - zeta**2) / 8.0
 
 
