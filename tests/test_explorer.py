@@ -108,7 +108,7 @@ def table_columns(out: dict) -> dict[str, np.ndarray]:
     assert out["head"] == COLUMNS, out["head"]
     cells = np.array(out["rows"], dtype=object)
     for c in cells.ravel():  # full double precision: 17 significant digits
-        assert len(re.sub(r"e.*$|[-.]|^0\.0*", "", c)) == 17, c
+        assert len(re.sub(r"e.*$", "", c).lstrip("-").replace(".", "").lstrip("0")) == 17, c
     return {c: cells[:, k].astype(float) for k, c in enumerate(COLUMNS)}
 
 
