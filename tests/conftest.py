@@ -83,6 +83,7 @@ def pytest_collection_modifyitems(items):
     items.sort(key=lambda item: rank.get(item.nodeid.split("::", 1)[0], len(FIRST)))
 
 
+@pytest.hookimpl(optionalhook=True)  # an xdist hook: pytest -p no:xdist still runs
 def pytest_xdist_make_scheduler(config, log):
     """``--dist loadscope`` with the tests of `SPREAD` each a scope of its own."""
     if config.getoption("dist") != "loadscope":
