@@ -85,13 +85,13 @@ def test_the_images_have_the_crescent_gap_they_are_given():
     gel = Material(R=10e-3, e0=5e-6, E_tilde=20e6, kappa=2e-17)
     camera = Camera(size=300, pixel=2e-6)
     Fn = 0.1
-    v = 30 * float(gel.scales(Fn).v_c)  # a crescent well beyond one pixel
+    sc = gel.scales(Fn)
+    v = 30 * float(sc.v_c)  # a crescent well beyond one pixel
     images: dict = {}
     for gap in (60e-9, 25e-9):
         synthetic.friction_dataset(gel, [Fn], [v], noise_Ft_rel=0.0, seed=1, radii="scenes", camera=camera,
                                    crescent_gap=gap, images=images)
     assert len(images) == 2
-    sc = gel.scales(Fn)
     contact = contact_at_velocity(v / float(sc.v_c), rtol=1e-10)
     drawn = {}
     for key, (clean, *_) in images.items():
