@@ -6,7 +6,7 @@ import pytest
 import poroslide
 from poroslide import paper
 from poroslide.indentation import static_scales
-from poroslide.scenes import Camera, fringe_intensity, measure, render
+from poroslide.scenes import MAX_ITER, MIN_ZETA, Camera, fringe_intensity, measure, render
 
 PAPER = paper.MATERIAL
 
@@ -208,19 +208,52 @@ def test_measure_is_unbiased_on_noise_free_images(zeta, a_px, pixel_um):
 def test_narrow_crescents_are_measured_or_flagged(zeta, a_px):
     """Crescents 1-3 px wide on the axis: b within 0.3 px when resolved; unresolved, its bound
     [b_min, a] holds the truth. With the crescent's grey given (calibrated on wide crescents), b is
-    resolved within 0.3 px. Default camera, 3 seeds."""
+    resolved within 0.3 px. Default camera, 3 seeds. Each fit converges: along the valley of a
+    crescent whose width and grey the image does not tell apart, it stops once χ² no longer falls."""
     from poroslide.scenes import _fringe
 
     pixel = 2e-6
     for seed in range(3):
         s = _zeta_scene(zeta, a_px, pixel, {}, seed=seed)
         m = measure(s.image, pixel, R)
+        assert m.converged and m.nit < MAX_ITER, (zeta, a_px, seed, m.nit)
         if m.b_resolved:
             assert abs(m.b - s.b) / pixel < 0.3, ((m.b - s.b) / pixel, m)
         else:
             assert m.b_min - 2 * m.a_se <= s.b <= m.a + 2 * m.a_se
         g = measure(s.image, pixel, R, crescent_grey=float(_fringe(60e-9)))
         assert g.b_resolved and abs(g.b - s.b) / pixel < 0.3
+        assert g.converged and g.nit < MAX_ITER, (zeta, a_px, seed, g.nit)
+
+
+#: Images of the paper's set-up on which the iteration used to reach MAX_ITER: (load [N], v [m/s],
+#: noise seed), drawn by the default calibration on images. Crescents within one pixel row (their
+#: width × grey alone is seen) and crescents of no grey (their b is not seen).
+VALLEYS = [(0.05, 4.5299442732137085e-06, 6455325849065524600), (0.05, 5e-06, 2652998464325831923),
+           (0.6, 1e-06, 8462444265732272117), (0.6, 2e-06, 3551867972076009274)]
+
+
+@pytest.mark.parametrize("Fn, v, seed", VALLEYS)
+def test_a_valley_the_image_does_not_determine_ends_the_iteration(Fn, v, seed):
+    """On an undetermined crescent the fit converges (χ² no longer falls) before MAX_ITER, reports b
+    unresolved with a bound that holds the truth, and a within 4 of its standard errors."""
+    from poroslide.contact import contact_at_velocity
+    from poroslide.material import Material
+    from poroslide.scenes import expose, intensity
+
+    material = Material(**paper.MATERIAL)
+    sc = material.scales(Fn)
+    c = contact_at_velocity(v / float(sc.v_c))
+    cam = Camera()
+    clean = intensity(c, a0=float(sc.a0), R=material.R, p0=float(sc.p0), camera=cam)
+    image = expose(*clean, cam, seed).image
+    m = measure(image, cam.pixel, material.R)
+    assert m.converged and m.nit < MAX_ITER, m.nit
+    assert not m.b_resolved
+    a_true, b_true = clean[1], clean[2]
+    assert abs(m.a - a_true) <= 4 * m.a_se, ((m.a - a_true) / m.a_se)
+    assert m.b_min - 2 * m.a_se <= b_true <= m.a + 2 * m.a_se
+    assert m.b_min >= MIN_ZETA * m.a * (1 - 1e-12)  # the bound is never wider than the fit's own
 
 
 def test_standard_errors_follow_the_scatter():

@@ -514,7 +514,8 @@ class Measurement:
         Reduced χ² of the fit (≈ 1 when the image is the model plus its noise; below 1 with the
         camera's rounding and clipping); the standard errors are scaled by √max(1, chi2).
     converged : bool
-        Whether the Gauss–Newton iteration met its step tolerance.
+        Whether the Gauss–Newton iteration converged: its step below `STEP_TOL`, or χ² lowered
+        by less than `CHI2_TOL` over its last `FLAT_STEPS` steps (see there).
     nit : int
         Iterations.
     params : tuple
@@ -564,9 +565,20 @@ MAX_CHI2 = 10.0
 #: largest |mean error| over four noise draws, 0.003 px, is within that scatter). The sliding fit's
 #: calibration on measured radii (rule sliding_image_replicates) finds no excess scatter beyond it.
 SYSTEMATIC_PX = 0.0004
-#: Gauss-Newton iterations of `measure` at most, and the step [px] below which it has converged.
+#: Gauss-Newton iterations of `measure` at most, and its two ways to converge: the step [px] of the
+#: centre, a and b below STEP_TOL, or χ² lowered by less than CHI2_TOL over the last FLAT_STEPS accepted
+#: steps (a change of χ² by Δ is a move of about √Δ standard errors of a determined parameter). The
+#: second ends the creep along a valley the image does not determine: a crescent within one pixel row
+#: (only its width × grey is seen), or one of no grey (its b is not seen), where the damped steps move b
+#: by 1e-4 to 1e-2 px and lower χ² by 1e-4 each. Such a crescent is reported unresolved, b as a bound of
+#: fixed width, so where the iteration stops along the valley changes nothing reported. Measured on 440
+#: measurements (8 replicates of the default calibration): every fit converged (17 had reached MAX_ITER
+#: before), with 21 % fewer iterations; a moved by at most 0.08 and b by 0.05 of their standard errors,
+#: and no crescent changed from resolved to unresolved or back.
 MAX_ITER = 40
 STEP_TOL = 1e-5
+CHI2_TOL = 1e-2
+FLAT_STEPS = 3
 
 
 def _half_gap() -> float:
@@ -683,6 +695,7 @@ def measure(image, pixel: float, R: float, *, crescent_grey: float | None = None
             ab_cov = float(se[2] ** 2)
     else:  # within one pixel row (w_se inf: only its grey × width is seen), or barely determined
         width = max(UNRESOLVED_PX, w + 2 * w_se) if np.isfinite(w_se) else UNRESOLVED_PX
+        width = min(width, (1 - MIN_ZETA) * a)  # b ≥ MIN_ZETA a, as in the fit, however wide w_se
         b_min = a - width
         b_px, b_se = a - 0.5 * width, float(np.sqrt(se[2] ** 2 + width**2 / 12))
         ab_cov = float(se[2] ** 2)  # b = a − width/2
@@ -856,7 +869,7 @@ def _fit(img, front, rear, rough: _Rough, q, crescent_grey=None, p0=None):
     pred, J, lin = evaluate(p)
     wgt = weights(lin, p[3])
     chi = float(np.sum(wgt * (data - pred) ** 2))
-    lam, converged, nit = 1e-3, False, 0
+    lam, converged, nit, gains = 1e-3, False, 0, []
     # nit is read after the loop (the iterations taken), not inside it
     for nit in range(1, MAX_ITER + 1):  # noqa: B007
         A = J.T @ (J * wgt[:, None])
@@ -876,12 +889,14 @@ def _fit(img, front, rear, rough: _Rough, q, crescent_grey=None, p0=None):
             lam *= 10
         moved = float(np.max(np.abs((trial - p)[[0, 1, 2, 5]])))
         if c_new <= chi:
+            gains.append(chi - c_new)
             p, pred, J, lin = trial, t_pred, t_J, t_lin
             wgt = weights(lin, p[3])
             chi = float(np.sum(wgt * (data - pred) ** 2))
             lam = max(lam / 10, 1e-9)
-        if moved < STEP_TOL or lam > 1e8:
-            converged = moved < STEP_TOL or lam > 1e8 and moved < 1e-3
+        flat = len(gains) >= FLAT_STEPS and sum(gains[-FLAT_STEPS:]) < CHI2_TOL
+        if moved < STEP_TOL or flat or lam > 1e8:
+            converged = moved < STEP_TOL or flat or lam > 1e8 and moved < 1e-3
             break
     A = J.T @ (J * wgt[:, None])
     fixed = np.diag(A) == 0
