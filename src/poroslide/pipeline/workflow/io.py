@@ -57,16 +57,24 @@ import csv
 import hashlib
 import json
 import math
-import os
 import re
-import tempfile
-from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from poroslide.errors import PoroslideWarning
+from poroslide.pipeline.workflow.outputs import (  # noqa: F401 - this module's names too
+    FIT_MATERIAL_KEYS,
+    PARTIAL,
+    SETUP_KEYS,
+    DataError,
+    _rebuild,
+    atomic_path,
+    partial_files,
+    read_material,
+    read_result_json,
+)
 
 INDENTATION_COLUMNS = ("load_mN", "t_s", "a_um")
 FRICTION_COLUMNS = ("load_mN", "v_mm_s", "Ft_mN", "a_um", "b_um")
@@ -116,10 +124,6 @@ MIN_FRICTION_RATIO = 1e-3
 #: A data cell: a decimal number (digits with at most one point, an optional exponent). Python's
 #: float() also takes digit-group underscores ('6_1.2' is 61.2), 'nan' and 'infinity': not data.
 _NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
-
-
-class DataError(ValueError):
-    """A dataset file (or a rule output read back) does not follow its schema."""
 
 
 class DataWarning(PoroslideWarning):
@@ -719,34 +723,6 @@ def sha256(path) -> str:
 
 # ---- rule outputs read back by other rules ---------------------------------------------------
 
-def _rebuild(path, rule) -> str:
-    return f"delete it and run snakemake again to rebuild it (rule {rule})"
-
-
-def read_result_json(path, *, keys, rule) -> dict:
-    """A JSON rule output with the numeric `keys` (finite); `DataError` naming the rule otherwise."""
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-        obj = json.loads(text)
-    except FileNotFoundError:
-        raise DataError(f"{path}: file not found (output of rule {rule})") from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise DataError(f"{path}: damaged output of rule {rule} (not valid JSON: "
-                        f"{str(exc).splitlines()[0]}); {_rebuild(path, rule)}") from None
-    if not isinstance(obj, dict):
-        raise DataError(f"{path}: damaged output of rule {rule} (not a JSON object); {_rebuild(path, rule)}")
-    for k in keys:
-        if k not in obj:
-            raise DataError(f"{path}: damaged or stale output of rule {rule} (no {k}); "
-                            f"{_rebuild(path, rule)}")
-        v = obj[k]
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-            raise DataError(f"{path}: damaged output of rule {rule} ({k} is {v!r}, not a finite number); "
-                            f"{_rebuild(path, rule)}")
-    return obj
-
-
 def read_result_csv(path, *, columns, rule) -> pd.DataFrame:
     """A CSV rule output with the numeric `columns` (finite) and at least one row."""
     path = Path(path)
@@ -775,19 +751,9 @@ def read_result_csv(path, *, columns, rule) -> pd.DataFrame:
     return df
 
 
-#: The set-up [m] in the fit's material.json: the sphere radius and the film thickness the fit used.
-SETUP_KEYS = ("R_m", "e0_m")
-#: What the fit writes in material.json and the rules after it read: the set-up and the joint fit.
-FIT_MATERIAL_KEYS = SETUP_KEYS + ("E_tilde_Pa", "E_tilde_se_Pa", "kappa_m4_per_N_s", "kappa_se_m4_per_N_s")
 FIT_PER_LOAD_COLUMNS = ("load_mN", "tau_s", "tau_se_s", "a0_m", "delta_inf_m", "E_tilde_Pa",
                         "kappa_m4_per_N_s")
 REPLICATE_COLUMNS = ("estimate", "se", "truth", "seed", "noise_a_um")
-
-
-def read_material(path) -> dict:
-    """The fit's material.json, checked (`FIT_MATERIAL_KEYS`): the set-up R_m, e0_m and the joint fit
-    (Ẽ, κ, their errors, diagnostics); `poroslide.material.Material.from_config` takes it as it is."""
-    return read_result_json(path, keys=FIT_MATERIAL_KEYS, rule="fit_indentation")
 
 
 def read_fit(per_load_path, material_path, loads_mN=None):
@@ -806,45 +772,6 @@ def read_fit(per_load_path, material_path, loads_mN=None):
                             f"{', '.join(map(fmt, got))}, expected {', '.join(map(fmt, expected))}); "
                             f"{_rebuild(path, rule)}")
     return per_load, material
-
-
-def partial_files(*roots):
-    """Temporary files that `atomic_path` left behind (a job killed with kill -9) under `roots`."""
-    return sorted(f for r in roots if Path(r).is_dir() for f in Path(r).rglob(f".*{PARTIAL}*") if f.is_file())
-
-
-#: Marker in the names of `atomic_path`'s temporary files (see `partial_files`).
-PARTIAL = ".partial-"
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
-@contextmanager
-def atomic_path(path, suffix: str | None = None):
-    """The one way outputs are written: yields a temporary path beside `path`, renamed onto
-    `path` when the block succeeds and removed when it fails.
-
-    The temporary file is hidden (``.<name>.partial-<random><suffix>``), in the same folder (so
-    the rename is atomic) and gets the usual permissions (mkstemp alone makes 0600). A job
-    killed before the rename leaves it behind; the workflow removes such files when it starts
-    (`partial_files`).
-    """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}{PARTIAL}",
-                                suffix=suffix or path.suffix or ".tmp")
-    os.close(fd)
-    tmp = Path(name)
-    try:
-        os.chmod(tmp, 0o666 & ~_umask())
-        yield tmp
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
 
 
 def write_csv(df, path, float_format: str = "%.10g") -> None:

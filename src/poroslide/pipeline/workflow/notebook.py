@@ -4,7 +4,7 @@ Everything happens in this one Python process through the libraries' APIs (``jup
 ``papermill.execute_notebook``, ``nbconvert.HTMLExporter``): parameters travel as a dict and
 paths as Python values, so no value from a config or a file name ever reaches a shell or a
 format string. Nothing is written until the notebook has run without error; the two outputs
-are then written with `poroslide.pipeline.workflow.io.atomic_path`. No intermediate file exists: the
+are then written with `poroslide.pipeline.workflow.outputs.atomic_path`. No intermediate file exists: the
 source is converted in memory and papermill is given no output path.
 
 The HTML is a report, not a dump of cells (nbconvert's own mechanisms only):
@@ -28,7 +28,7 @@ import sys
 from contextlib import contextmanager
 from pathlib import Path
 
-from poroslide.pipeline.workflow.io import SETUP_KEYS, atomic_path, read_material
+from poroslide.pipeline.workflow.outputs import SETUP_KEYS, atomic_path, read_material
 
 #: Cells removed from the HTML (they stay in the executed notebook).
 HIDDEN_TAGS = ("parameters", "injected-parameters", "remove-cell")
@@ -55,7 +55,7 @@ def read_registry(path) -> dict[str, dict]:
     config: {papermill parameter: dotted config key}}, each section present (empty if not given).
 
     Raises ValueError naming the file and notebook for an unknown section or a set-up parameter
-    that material.json does not hold (`poroslide.pipeline.workflow.io.SETUP_KEYS`).
+    that material.json does not hold (`poroslide.pipeline.workflow.outputs.SETUP_KEYS`).
     """
     import yaml
 
@@ -78,7 +78,7 @@ def read_registry(path) -> dict[str, dict]:
 
 def setup_parameters(material_json, names) -> dict:
     """The papermill parameters `names` (of `SETUP_KEYS`) with their values from the fit's
-    material.json (checked by `poroslide.pipeline.workflow.io.read_material`)."""
+    material.json (checked by `poroslide.pipeline.workflow.outputs.read_material`)."""
     material = read_material(material_json)
     return {name: material[name] for name in names}
 
