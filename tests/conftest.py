@@ -1,7 +1,9 @@
 """Shared fixtures: the paper's set-up and material (SI units), from `poroslide.paper`, and the one
-small workflow build (tests/configs/small.yaml) that every end-to-end test reads, the HTML
-checks included. Under pytest-xdist (`-n 2`, as `.ci/run` runs), each build is made once for all
-workers: the first worker to need it builds it under a lock, the others wait and read it."""
+small workflow build that every end-to-end test reads, the HTML checks included: the set-up
+``synthetic-across-3loads`` of tests/setups.py (another sphere, film and gel, three other loads than
+the paper's) with the run-size settings of tests/configs/small.yaml. Under pytest-xdist (`-n 2`, as
+`.ci/run` runs), each build is made once for all workers: the first worker to need it builds it
+under a lock, the others wait and read it."""
 
 import contextlib
 import fcntl
@@ -17,6 +19,10 @@ import yaml
 from poroslide import paper as _paper
 
 ROOT = Path(__file__).resolve().parents[1]
+if str(ROOT / "tests") not in sys.path:
+    sys.path.insert(0, str(ROOT / "tests"))
+import setups  # noqa: E402
+
 SMALL_CONFIG = ROOT / "tests" / "configs" / "small.yaml"
 
 
@@ -36,15 +42,14 @@ class Workflow:
     @classmethod
     def scratch(cls, tmp: Path, config: dict | None = None) -> "Workflow":
         """Copy Snakefile, workflow/, src/, benchmarks/, notebooks/ and the FEM oracle the benchmarks
-        import (tests/poroslide_oracle/) to `tmp`; config: the small one, or a dict written in its place."""
+        import (tests/poroslide_oracle/) to `tmp`, with the config file small.yaml: `config`, or the
+        small build's (`small_config_of`)."""
         for name in ("Snakefile", "workflow", "src", "benchmarks", "notebooks", "tests/poroslide_oracle"):
             src = ROOT / name
             (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp / name)
         (tmp / "data_synthetic").mkdir()
-        if config is None:
-            shutil.copy(SMALL_CONFIG, tmp / "small.yaml")
-        else:
-            (tmp / "small.yaml").write_text(yaml.safe_dump(config))
+        (tmp / "small.yaml").write_text(yaml.safe_dump(small_config_of() if config is None else config,
+                                                       allow_unicode=True))
         return cls(tmp)
 
     def copy(self, tmp: Path) -> "Workflow":
@@ -117,15 +122,22 @@ def built_once(tmp_path_factory, name: str, build) -> Path:
     return folder
 
 
+def small_config_of() -> dict:
+    """The small build's config: the set-up `setups.SMALL_BUILD` (``synthetic-across-3loads``) with the
+    run-size settings of tests/configs/small.yaml over it."""
+    return setups._merge(setups.SMALL_BUILD.config(), yaml.safe_load(SMALL_CONFIG.read_text()))
+
+
 @pytest.fixture(scope="session")
 def small_config() -> dict:
-    return yaml.safe_load(SMALL_CONFIG.read_text())
+    return small_config_of()
 
 
 @pytest.fixture(scope="session")
 def small_build(tmp_path_factory) -> Workflow:
     """The whole workflow built once, with -j2, on the small configuration (read-only for tests:
-    a test that changes outputs works on `small_build.copy(tmp_path)`)."""
+    a test that changes outputs works on `small_build.copy(tmp_path)`). tests/test_setups.py checks
+    it as its set-up ``synthetic-across-3loads``."""
     return Workflow(built_once(tmp_path_factory, "small_build", lambda f: Workflow.scratch(f).run("-j2")))
 
 

@@ -300,6 +300,11 @@ FIXED = [
 ]
 
 
+#: The set-up of tests/conftest.py's ``small_build`` (with the run-size settings of tests/configs/small.yaml):
+#: test_setups checks that build instead of making its own.
+SMALL_BUILD = FIXED[0]
+
+
 def commit_seeds(n: int = 2) -> list[int]:
     """`n` seeds: from POROSLIDE_SETUP_SEED (comma-separated, to replay), else from the git commit hash."""
     env = os.environ.get("POROSLIDE_SETUP_SEED")
@@ -348,6 +353,13 @@ class Run:
     def load(cls, path) -> Run:
         rec = json.loads((Path(path) / "setup_run.json").read_text())
         return cls(setup=SetUp(**rec.pop("setup")), path=Path(path), **rec)
+
+    @classmethod
+    def of_build(cls, setup: SetUp, path, config: dict) -> Run:
+        """The record of a finished synthetic build of `setup` made elsewhere with `config` (the config
+        file it ran with): tests/conftest.py's ``small_build``."""
+        merged = _merge(yaml.safe_load((Path(path) / "workflow" / "config.yaml").read_text()), config)
+        return cls(setup=setup, path=Path(path), config=config, merged=merged)
 
     def friction_csv(self) -> Path:
         return self.path / (self.config["inputs"]["friction"] if self.real else "data_synthetic/friction.csv")

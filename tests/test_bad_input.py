@@ -402,11 +402,9 @@ def snakemake_in(tmp_path, configfile, *args, inputs=None):
     cwd = tmp_path / "wf"
     cwd.mkdir(exist_ok=True)
     if not (cwd / "Snakefile").exists():
-        # the small settings of tests/configs/small.yaml, as small.yaml, without its loads: a real-data
-        # run analyses the loads of its files, and a loads_mN of the user's must be those
-        small = yaml.safe_load((CONFIGS / "small.yaml").read_text())
-        small.pop("loads_mN", None)
-        Workflow.scratch(cwd, small)
+        # the run-size settings of tests/configs/small.yaml alone (no set-up, no loads): a real-data run
+        # analyses the loads of its files, and a loads_mN of the user's must be those
+        Workflow.scratch(cwd, yaml.safe_load((CONFIGS / "small.yaml").read_text()))
     (cwd / "mine.yaml").write_text(Path(configfile).read_text())
     for name, text in (inputs or {}).items():
         (cwd / name).parent.mkdir(parents=True, exist_ok=True)

@@ -7,7 +7,6 @@ import re
 import numpy as np
 import pandas as pd
 import pytest
-import yaml
 
 from poroslide import paper, synthetic
 from poroslide.contact import contact_at_velocity
@@ -164,23 +163,16 @@ def test_other_loads_and_set_up_build_the_table(branch):
 
 
 @pytest.mark.slow
-def test_a_workflow_run_with_other_loads_writes_the_claims_table(tmp_path):
-    """The workflow on another set-up (three other loads, another sphere, film and gel) up to
-    results/report/claims.csv: the rule builds the table from the run's own products."""
-    from conftest import ROOT, Workflow
-
-    config = yaml.safe_load((ROOT / "tests/configs/other_setup.yaml").read_text())
-    config.update(loads_mN=list(OTHER_LOADS_MN), velocities_mm_s=[0.002, 0.01, 0.05, 0.2, 1.0],
-                  benchmarks=dict(run=True, quick=True, full=False),
-                  replicates=dict(n=2, seeds_per_job=2, noise_a_um=[0.5]),
-                  sliding=dict(friction="none", noise_ab_um=[0.5]))
-    wf = Workflow.scratch(tmp_path, config)
-    wf.run("-j2", "results/report/claims.csv")
-    t = pd.read_csv(wf.path / "results/report/claims.csv").set_index("id")
+def test_a_workflow_run_with_other_loads_writes_the_claims_table(small_build, small_config):
+    """The workflow on another set-up (three other loads, another sphere, film and gel: conftest's
+    small build) writes results/report/claims.csv from the run's own products."""
+    t = pd.read_csv(small_build.path / "results/report/claims.csv").set_index("id")
+    loads = ", ".join(f"{L:g}" for L in small_config["loads_mN"]) + " mN"
+    assert not set(small_config["loads_mN"]) & {round(L * 1e3) for L in paper.LOADS}
     assert list(t.index) == [c.id for c in claims_mod.claims()]
     assert set(t.verdict) <= set(VERDICTS)
     assert t.loc["friction.critical_velocity"].verdict == claims_mod.NOT_CHECKABLE
-    assert "30, 100, 400 mN" in t.loc["discussion.incompressible_lower_bound"].computed_value
+    assert loads in t.loc["discussion.incompressible_lower_bound"].computed_value
     assert t.loc["appendix.tau_per_load"].verdict == "input recovered"
     assert t.loc["friction.critical_velocity"].claim.endswith("for 50, 200, 600 mN")
 

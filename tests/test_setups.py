@@ -51,8 +51,12 @@ def test_draws_are_reproducible(monkeypatch):
 
 
 @pytest.mark.parametrize("setup", CASES)
-def test_setup(setup, tmp_path):
-    run = setups.run(setup, tmp_path / setup.id)
+def test_setup(setup, tmp_path, request):
+    if setup is setups.SMALL_BUILD:  # built once, as conftest's small_build, which other modules read too
+        build = request.getfixturevalue("small_build")
+        run = setups.Run.of_build(setup, build.path, request.getfixturevalue("small_config"))
+    else:
+        run = setups.run(setup, tmp_path / setup.id)
     found, unchecked = setups.problems(run)
     for note in unchecked:
         warnings.warn(f"{setup.id}: {note}", stacklevel=1)

@@ -1,6 +1,6 @@
-"""The Snakemake workflow end to end, on one small build (tests/configs/small.yaml, the
-session fixture `small_build` of conftest.py) that every test reads; tests that change outputs
-work on a copy of it."""
+"""The Snakemake workflow end to end, on one small build (the session fixture `small_build` of
+conftest.py: a set-up other than the paper's with the run-size settings of tests/configs/small.yaml)
+that every test reads; tests that change outputs work on a copy of it."""
 
 import hashlib
 import json

@@ -1,17 +1,10 @@
-# The one small build of the end-to-end tests (tests/conftest.py `small_build`, built once per
-# session and read by tests/test_workflow.py, test_html.py and test_browser.py): every product,
-# every notebook and the report, on three loads, four velocities, a short branch, coarse field maps,
-# six replicates in three jobs and the quick benchmark set. Merged over workflow/config.yaml by
-# `snakemake --configfile`.
-loads_mN: [50, 200, 600]
-velocities_mm_s: [0.001, 0.01, 0.1, 1.0]
-indentation:
-  t_min_s: 0.1
-  t_max_s: 3000.0
-  n_times: 20
-  noise_a_um: 0.5
-  loading_offset_s: 0.0
-  fit_offset: false
+# The run-size settings of the one small build of the end-to-end tests (tests/conftest.py
+# `small_build`, built once per session and read by tests/test_workflow.py, test_html.py,
+# test_browser.py, test_explorer.py, test_claims.py and test_setups.py): a short branch, coarse field
+# maps, six replicates in three jobs, the sliding calibrations on two images per camera and the quick
+# benchmark set. conftest merges them over the set-up `synthetic-across-3loads` of tests/setups.py
+# (another sphere, film and gel and three other loads than the paper's, velocities across the peak);
+# the result is merged over workflow/config.yaml by `snakemake --configfile`.
 model:
   pe_max: 100.0
   n_branch: 16
