@@ -227,11 +227,13 @@ tables.for_people(ratios, {"vbar": "v̄", "paper_step": "paper's step", "paper_e
 
 # %%
 pe_rows = contact[contact.table == "peclet"]
-print("time per Pe point at rtol = 1e-10 (s):")
-print(pe_rows[np.isclose(pe_rows.param, 1e-10)][["pe", "time_s", "nfev", "err_abar", "err_zeta",
-                                                 "est_error"]].to_string(index=False))
 br = contact[contact.table == "branch"].iloc[0]
-print(f"whole branch, {int(br.param)} points for Pe in [1, {br.pe:.0f}]: {br.time_s:.1f} s")
+print(f"whole branch, {int(br.param)} points for Pe in [1, {br.pe:.0f}]: {br.time_s:.1f} s; "
+      "one point at rtol = 1e-10:")
+tables.for_people(pe_rows[np.isclose(pe_rows.param, 1e-10)],
+                  {"pe": "Pe", "time_s": "time (s)", "nfev": "evaluations", "err_abar": "error of ā",
+                   "err_zeta": "error of ζ", "est_error": "estimated error"},
+                  digits={"pe": 3, "time_s": 2, "nfev": "int", "err_abar": 2, "err_zeta": 2, "est_error": 2})
 
 # %% [markdown]
 # The solver as a user calls it: time per point in a default environment (no threading variables
@@ -315,9 +317,12 @@ for (cam, grey), g in ok.groupby(["camera", "crescent_grey"]):
                  "render (s/image)": g.time_render_s.median(),
                  "measure (s/image)": g.time_measure_s.median()})
 radii_summary = pd.DataFrame(rows)
+spheres = sorted(ok.R_m.unique())
+sphere = ", ".join(f"{r * 1e3:g}" for r in spheres) + " mm" + (
+    ", the paper's sphere" if spheres == [paper.R] else "")
 print(f"{len(ok)} cases: ζ {ok.zeta.min():.3g} to {ok.zeta.max():.3g}, a {ok.a_px.min():g} to "
       f"{ok.a_px.max():g} px, pixels {', '.join(f'{p:g}' for p in sorted(ok.pixel_um.unique()))} µm, R "
-      f"{', '.join(f'{r * 1e3:g}' for r in sorted(ok.R_m.unique()))} mm; images whose fringes reach the "
+      f"{sphere}; images whose fringes reach the "
       f"border (outside the measurement's conditions): {int((radii.size_rule == 'fixed').sum())} cases, "
       f"{int(radii.error.notna().sum())} refused with their reason")
 tables.auto(radii_summary, digits=3)
@@ -444,10 +449,11 @@ tables.auto(cov_s[["quantity", "load_mN", "radii", "noise", "n", "bias_rel", "sp
             digits=3, missing={"load_mN": "joint"})
 
 # %%
-tables.auto(pd.read_csv(sliding_paper_csv)[["load_mN", "reading", "v_peak_m_s", "tau_s", "a0_m", "vbar_peak",
-                                            "kappa_indentation_m4_per_N_s", "kappa_sliding_m4_per_N_s",
-                                            "ratio"]],
-            digits=3)
+paper_peaks = pd.read_csv(sliding_paper_csv)[["load_mN", "reading", "v_peak_m_s", "tau_s", "a0_m",
+                                              "vbar_peak", "kappa_indentation_m4_per_N_s",
+                                              "kappa_sliding_m4_per_N_s", "ratio"]]
+tables.for_people(paper_peaks, {c: ("the paper's load (mN)" if c == "load_mN" else tables.header(c))
+                                for c in paper_peaks.columns}, digits=3)
 
 # %%
 joint_k = sliding_comparison[(sliding_comparison.fit == "joint")

@@ -677,10 +677,16 @@ def long_numbers(text: str) -> list[str]:
     return out
 
 
+#: An exception quoted as raised ("ValueError: pe must be <= 1e+12, got 2000000000000.0"), as the hard
+#: cases' table shows each: its numbers are the values given, not numbers the page prints.
+_QUOTED_EXCEPTION = re.compile(r"\b[A-Z]\w*(?:Error|Exception): [^\n|]*")
+
+
 def check_debug_output(r: Run) -> list[str]:
     """(e) no debug output on a page: printed dicts ({'xlim': [ ...), lists of floats, numpy reprs, an
     output cell that is just [] (or {} or None), "± 0.00", numbers with >= 7 significant digits or >= 8
-    decimals in prose, tables or the figures' axes titles, and no table that repeats a row."""
+    decimals in prose, tables or the figures' axes titles (outside an exception quoted as raised), and no
+    table that repeats a row."""
     out = []
     for page in _pages(r):
         for t in page.outputs:
@@ -693,8 +699,8 @@ def check_debug_output(r: Run) -> list[str]:
             m = pat.search(text)
             if m:
                 out.append(f"{page.name}: {what}: {_excerpt(text, m, 50)}")
-        cells = [c for rows in page.tables for row in rows for c in row]
-        longs = long_numbers(text) + [x for c in cells for x in long_numbers(c)]
+        cells = [_QUOTED_EXCEPTION.sub(" ", c) for rows in page.tables for row in rows for c in row]
+        longs = long_numbers(_QUOTED_EXCEPTION.sub(" ", text)) + [x for c in cells for x in long_numbers(c)]
         if longs:
             out.append(f"{page.name}: number(s) with too many digits: {', '.join(longs[:4])}")
         for rows in page.tables:

@@ -56,10 +56,21 @@ def test_creep_rows_are_checked_against_mpmath_and_agree():
         d = float(r["value"].split("=")[2])
         assert r["success"] and r["estimated_error"] <= 1e-14 + (5e-324 / d if d > 0 else 0.0), r
         s = float(r["case"].split("=")[1])
-        u = float(r["value"].split(",")[0].split("=")[1])
-        # u printed to 17 digits (round trip) from the same function at the same s (%g of these
-        # seven values is exact): equal up to the print, at most one rounding
-        assert u == pytest.approx(float(depth_fraction(s)), rel=1e-15)
+        shown = r["value"].split(",")[0].split("=")[1].strip()
+        u = float(depth_fraction(s))
+        # u as shown to a reader: four significant digits, or near 1 as 1 − (1 − u) to two digits
+        if shown.startswith("1 − "):
+            assert float(shown[4:]) == pytest.approx(1 - u, rel=5e-2), shown
+        else:
+            assert float(shown) == pytest.approx(u, rel=5e-4), shown
+
+
+def test_values_near_one_are_shown_by_their_distance_from_one():
+    """Six digits of 1 − 2.5e-11 would print 1: the table shows the distance from 1 instead."""
+    assert hardcases._shown(1 - 2.5e-11) == "1 − 2.5e-11"
+    assert hardcases._shown(1 + 1e-5) == "1 + 1e-05"
+    assert hardcases._shown(1.0) == "1" and hardcases._shown(0.45206103) == "0.4521"
+    assert hardcases._shown(2e12) == "2e+12"
 
 
 @pytest.mark.slow

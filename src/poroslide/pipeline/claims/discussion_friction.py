@@ -196,8 +196,8 @@ def extension_peak_at_sqrt3(run):
     n_est = int(peak.get("param", 1))  # independent estimates behind the spread (1 in the quick set)
     resolved = n_est >= 2 and np.isfinite(spread) and abs(gap) > 10 * spread
     return extension(
-        f"Pe* = {float(peak['pe']):.6f}, Pe* − √3 = {gap:.3g} (spread of {n_est} estimates {spread:.2g}); "
-        f"ζ* = {float(peak['zeta']):.6f}, Ft/Fn* = {float(peak['FtFn']):.6f}",
+        f"Pe* = {float(peak['pe']):.6g}, Pe* − √3 = {gap:.3g} (spread of {n_est} estimates {spread:.2g}); "
+        f"ζ* = {float(peak['zeta']):.4g}, Ft/Fn* = {float(peak['FtFn']):.4g}",
         "Pe* is not √3: the gap is far above the estimates' spread" if resolved
         else "the estimates do not resolve Pe* − √3 in this case set (run the default benchmarks)",
         "maximum of Ft/Fn along the branch from Chebyshev fits at rtol 1e-13 (benchmarks/bench_contact.py)")

@@ -32,12 +32,22 @@ def _contact_rows():
     ]:
         try:
             r = call()
-            rows.append(dict(case=label, value=f"ζ = {r.zeta:.12g}, ā = {r.abar:.12g}, Pe = {r.pe:.6g}",
+            value = f"ζ = {_shown(r.zeta)}, ā = {_shown(r.abar)}, Pe = {_shown(r.pe)}"
+            rows.append(dict(case=label, value=value,
                              estimated_error=r.error, success=r.success, outcome=r.message))
         except (ContactSolverError, ValueError, TypeError) as exc:
             rows.append(dict(case=label, value="", estimated_error=np.nan, success=False,
                              outcome=f"{type(exc).__name__}: {exc}"))
     return rows
+
+
+def _shown(x: float) -> str:
+    """`x` as a reader needs it: four significant digits, and within 1e-4 of 1 (not 1 itself), as
+    1 ± its distance from 1 (2 digits), which four digits of x itself would round away."""
+    gap = 1.0 - float(x)
+    if gap != 0 and abs(gap) < 1e-4:
+        return f"1 {'−' if gap > 0 else '+'} {abs(gap):.2g}"
+    return f"{float(x):.4g}"
 
 
 def _fit_rows(R, e0, E, kappa, Fn):
@@ -74,7 +84,7 @@ def _creep_rows():
             u_ref, d_ref = float(mp.tanh(x)), float(2 / (1 + mp.exp(2 * x)))
         u, d = float(depth_fraction(s)), float(depth_deficit(s))
         err = max(abs(u - u_ref) / u_ref, abs(d - d_ref) / d_ref if d_ref > 0 else abs(d))
-        rows.append(dict(case=f"creep inversion, t/τ = {s:g}", value=f"u = {u:.17g}, 1 − u = {d:.6g}",
+        rows.append(dict(case=f"creep inversion, t/τ = {s:g}", value=f"u = {_shown(u)}, 1 − u = {d:.6g}",
                          estimated_error=err, success=bool(np.isfinite(u) and d >= 0),
                          outcome="relative error against mpmath (50 digits)"))
     return rows
