@@ -105,3 +105,26 @@ def test_the_images_have_the_crescent_gap_they_are_given():
     with pytest.raises(ValueError, match="crescent_gap"):
         synthetic.friction_dataset(gel, [Fn], [v], noise_Ft_rel=0.0, seed=1, radii="scenes", camera=camera,
                                    crescent_gap=0.0)
+
+
+def test_a_measurement_that_did_not_converge_is_reported(monkeypatch):
+    """friction_dataset acts on each image's `converged` flag: a fit of the radii stopped by its
+    iteration cap (here one iteration) gives a DegradedResultWarning naming the image's load and
+    velocity; with the library's cap, none."""
+    import warnings
+
+    from poroslide import scenes
+    from poroslide.errors import DegradedResultWarning
+
+    gel = Material(R=10e-3, e0=5e-6, E_tilde=20e6, kappa=2e-17)
+    camera = Camera(size=300, pixel=2e-6)
+    Fn = 0.1
+    v = [0.5 * float(gel.scales(Fn).v_c), 30 * float(gel.scales(Fn).v_c)]
+    args = dict(noise_Ft_rel=0.0, seed=1, radii="scenes", camera=camera)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", DegradedResultWarning)
+        synthetic.friction_dataset(gel, [Fn], v, **args)
+    monkeypatch.setattr(scenes, "MAX_ITER", 1)
+    with pytest.warns(DegradedResultWarning, match=r"the image at 100 mN, .* mm/s: the fit of its "
+                                                   r"radii stopped unconverged after 1 iterations"):
+        synthetic.friction_dataset(gel, [Fn], v, **args)

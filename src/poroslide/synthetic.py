@@ -18,12 +18,14 @@ differ, the model does not).
 
 from __future__ import annotations
 
+import warnings
 from functools import lru_cache
 
 import numpy as np
 
 from . import _checks
 from .contact import contact_at_velocity
+from .errors import DegradedResultWarning
 from .friction import Closure, alpha_zero, friction_ratio
 from .indentation import contact_radius
 from .material import Material
@@ -287,6 +289,11 @@ def _radii_from_images(scenes, camera: Camera, R: float) -> None:
     for row, image, m in scenes:
         if not m.b_resolved and grey is not None:
             m = measure(image, camera.pixel, R, crescent_grey=grey, start=m)
+        if not m.converged:
+            warnings.warn(DegradedResultWarning(
+                f"friction_dataset: the image at {row['load_mN']:g} mN, {row['v_mm_s']:g} mm/s: the fit of "
+                f"its radii stopped unconverged after {m.nit} iterations; its a and b are where it stopped"),
+                stacklevel=3)
         row.update(a_um=m.a * 1e6, b_um=m.b * 1e6, a_se_um=float(np.hypot(m.a_se, sys_m)) * 1e6,
                    b_se_um=float(np.hypot(m.b_se, sys_m)) * 1e6, ab_corr=m.ab_corr)
 
