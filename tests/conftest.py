@@ -125,7 +125,7 @@ def built_once(tmp_path_factory, name: str, build) -> Path:
 def small_config_of() -> dict:
     """The small build's config: the set-up `setups.SMALL_BUILD` (``synthetic-across-3loads``) with the
     run-size settings of tests/configs/small.yaml over it."""
-    return setups._merge(setups.SMALL_BUILD.config(), yaml.safe_load(SMALL_CONFIG.read_text()))
+    return setups.merge(setups.SMALL_BUILD.config(), yaml.safe_load(SMALL_CONFIG.read_text()))
 
 
 @pytest.fixture(scope="session")

@@ -358,7 +358,7 @@ class Run:
     def of_build(cls, setup: SetUp, path, config: dict) -> Run:
         """The record of a finished synthetic build of `setup` made elsewhere with `config` (the config
         file it ran with): tests/conftest.py's ``small_build``."""
-        merged = _merge(yaml.safe_load((Path(path) / "workflow" / "config.yaml").read_text()), config)
+        merged = merge(yaml.safe_load((Path(path) / "workflow" / "config.yaml").read_text()), config)
         return cls(setup=setup, path=Path(path), config=config, merged=merged)
 
     def friction_csv(self) -> Path:
@@ -406,11 +406,13 @@ def benchmarks_key_of(source: Path) -> str:
     return "run" if "run" in props else "enabled"
 
 
-def _merge(base: dict, over: dict) -> dict:
+def merge(base: dict, over: dict) -> dict:
+    """`over` merged into a copy of `base`, nested blocks key by key (as ``snakemake --configfile``
+    merges a config file over workflow/config.yaml)."""
     out = copy.deepcopy(base)
     for k, v in over.items():
         both = isinstance(v, dict) and isinstance(out.get(k), dict)
-        out[k] = _merge(out[k], v) if both else copy.deepcopy(v)
+        out[k] = merge(out[k], v) if both else copy.deepcopy(v)
     return out
 
 
@@ -444,7 +446,7 @@ def run(setup: SetUp, cwd: Path, *, source: Path = ROOT, jobs: int = 2) -> Run:
         config = setup.real_data_config(inputs, key)
         (cwd / "setup_real.yaml").write_text(yaml.safe_dump(config, allow_unicode=True))
     configfile = "setup_real.yaml" if setup.mode == "real" else "setup.yaml"
-    merged = _merge(yaml.safe_load((cwd / "workflow" / "config.yaml").read_text()), config)
+    merged = merge(yaml.safe_load((cwd / "workflow" / "config.yaml").read_text()), config)
     # --keep-going: a failed rule leaves the pages that do not need it built (and checked)
     p = _snakemake(cwd, f"-j{jobs}", "--keep-going", "--configfile", configfile)
     out = Run(setup, cwd, config, p.returncode, merged=merged)
