@@ -209,6 +209,12 @@ def friction_dataset(material: Material, loads_N, velocities_m_s, *, noise_Ft_re
     RuntimeError
         If a contact solve fails.
 
+    Warns
+    -----
+    DegradedResultWarning
+        With ``radii="scenes"``, for an image whose radii's fit stopped unconverged
+        (`poroslide.scenes.Measurement.converged`): its a and b are used as they stopped.
+
     See Also
     --------
     indentation_dataset : The indentation data of the same gel.
