@@ -1,9 +1,10 @@
-"""Shared fixtures: the paper's set-up and material (SI units), from `poroslide.paper`, and the one
-small workflow build that every end-to-end test reads, the HTML checks included: the set-up
-``synthetic-across-3loads`` of tests/setups.py (another sphere, film and gel, three other loads than
-the paper's) with the run-size settings of tests/configs/small.yaml. Under pytest-xdist (`-n 2`, as
-`.ci/run` runs), each build is made once for all workers: the first worker to need it builds it
-under a lock, the others wait and read it."""
+"""Shared fixtures: the paper's set-up and material (SI units), from `poroslide.paper`, and the two
+workflow builds that the end-to-end tests read. The small build (the HTML checks read it too): the
+set-up ``synthetic-across-3loads`` of tests/setups.py (another sphere, film and gel, three other
+loads than the paper's) with the run-size settings of tests/configs/small.yaml. The real-data build:
+the set-up ``real-above-5loads`` analysed as real data under input names a shell would mangle. Under
+pytest-xdist (`-n 2`, as `.ci/run` runs), each build is made once for all workers: the first worker
+to need it builds it under a lock, the others wait and read it."""
 
 import contextlib
 import fcntl
@@ -160,30 +161,25 @@ def _snakemake(cwd, *args):
 
 
 @pytest.fixture(scope="session")
-def other_run(tmp_path_factory):
-    """A real-data build on another set-up than the paper's (tests/configs/other_setup.yaml): its
-    dataset made with the synthetic generator, then analysed as real data, every figure and the
-    report, under input names that a shell would mangle (tests/configs/other_setup_real.yaml).
-    Shared by test_figures_follow_data and test_bad_input. Returns (folder, merged config)."""
-    configs = ["tests/configs/other_setup.yaml", "other_setup_real.yaml"]
-    config = yaml.safe_load((ROOT / "tests/configs/other_setup.yaml").read_text())
-    config.update(yaml.safe_load((ROOT / "tests/configs/other_setup_real.yaml").read_text()))
-    return built_once(tmp_path_factory, "other", lambda cwd: _build_other(cwd, config, configs)), config
+def real_build(tmp_path_factory) -> Path:
+    """The folder of the real-data build of the set-up `setups.REAL_BUILD` (``real-above-5loads``:
+    another sphere, film and gel, five loads other than the paper's, velocities across Pe = 1), made
+    once by `setups.run`: its dataset drawn by the synthetic generator, then analysed in real-data mode
+    under input names a shell would mangle (`setups.REAL_INPUTS`), every figure and page, then its
+    Snakemake report (report.html). tests/test_setups.py checks it as that set-up, however it ended
+    (its record: `setups.Run.load`)."""
+    def build(folder: Path) -> None:
+        if setups.run(setups.REAL_BUILD, folder).rc == 0:
+            _snakemake(folder, "--report", "report.html", "--configfile", "setup_real.yaml")
+
+    return built_once(tmp_path_factory, "real_build", build)
 
 
-def _build_other(cwd: Path, config: dict, configs: list[str]) -> None:
-    for name in ("Snakefile", "workflow", "src", "benchmarks", "notebooks", "tests"):
-        (shutil.copytree if (ROOT / name).is_dir() else shutil.copy)(ROOT / name, cwd / name)
-    (cwd / "data_synthetic").mkdir()
-    generate = ["tests/configs/other_setup.yaml"]
-    _snakemake(cwd, "-j2", "data_synthetic/indentation.csv", "data_synthetic/friction.csv",
-               "--configfile", *generate)
-    for kind in ("indentation", "friction"):
-        target = cwd / config["inputs"][kind]
-        target.parent.mkdir(parents=True, exist_ok=True)
-        shutil.move(cwd / "data_synthetic" / f"{kind}.csv", target)
-    (cwd / "data_synthetic" / "truth.json").unlink()
-    # a copy in the run's folder: relative inputs are read from the folder of the config file that names them
-    shutil.copy(ROOT / "tests/configs/other_setup_real.yaml", cwd / "other_setup_real.yaml")
-    _snakemake(cwd, "-j2", "--configfile", *configs)
-    _snakemake(cwd, "--report", "report.html", "--configfile", *configs)
+@pytest.fixture(scope="session")
+def other_run(real_build):
+    """`real_build`, which must have finished: (its folder, its config merged over
+    workflow/config.yaml). Read by test_figures_follow_data, test_bad_input, test_explorer and
+    test_workflow."""
+    run = setups.Run.load(real_build)
+    assert run.rc == 0, f"the real-data build failed at {run.failed_step}: {run.log}"
+    return real_build, run.merged

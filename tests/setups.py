@@ -17,8 +17,8 @@ moderate strain), a0 ≥ 5 e0 and a0 ≥ 40 µm (20 pixels of the 2 µm camera),
 0.5 s and 2000 s with t_min = τ_min/50, t_max = 40 τ_max, and every velocity in 1e-5..20 mm/s.
 
 Modes: ``synthetic`` (the workflow draws the data and analyses them) and ``real`` (the data are drawn
-with synthetic: true, moved to inputs/, truth.json deleted, then analysed with synthetic: false as
-tests/conftest.py's ``other_run`` does). A real-data config is what a user would write: the set-up
+with synthetic: true, moved to inputs/ under names a shell would mangle (`REAL_INPUTS`), truth.json
+deleted, then analysed with synthetic: false). A real-data config is what a user would write: the set-up
 (R_m, e0_m), the inputs and the quick settings; with ``real_config="minimal"`` it leaves loads,
 velocities, cavitation loads and the material's Ẽ, κ to the workflow's defaults (the paper's), so that
 a page quoting them shows up as a leak.
@@ -289,6 +289,12 @@ def _regime_holds(s: SetUp) -> bool:
     return bool((pe > 1).mean() >= 0.7 and pe.max() >= 10)
 
 
+#: The names of a real-data run's input files: names a shell would mangle (spaces, quotes, $(...),
+#: backticks, ;, &, ( and non-ASCII). tests/test_bad_input.py checks that they reach every figure
+#: intact and that no injected command ran (no QA_INJECTED file appears).
+REAL_INPUTS = {"indentation": "inputs/my data 'v1' \"final\"; (copy) $(touch QA_INJECTED) ü.csv",
+               "friction": "inputs/fric tion `touch QA_INJECTED2` & ; ( é.csv"}
+
 #: The set-ups every slow run checks: synthetic across the peak on three loads other than the paper's;
 #: real data all below Pe = 1 with a user's minimal config; real data mostly above Pe = 1 on five loads;
 #: synthetic on one load.
@@ -303,6 +309,11 @@ FIXED = [
 #: The set-up of tests/conftest.py's ``small_build`` (with the run-size settings of tests/configs/small.yaml):
 #: test_setups checks that build instead of making its own.
 SMALL_BUILD = FIXED[0]
+
+#: The set-up of tests/conftest.py's ``other_run`` (a real-data build, its Snakemake report too, read by
+#: test_figures_follow_data, test_bad_input and test_explorer): test_setups checks that build instead of
+#: making its own.
+REAL_BUILD = FIXED[2]
 
 
 def commit_seeds(n: int = 2) -> list[int]:
@@ -357,7 +368,8 @@ class Run:
     @classmethod
     def of_build(cls, setup: SetUp, path, config: dict) -> Run:
         """The record of a finished synthetic build of `setup` made elsewhere with `config` (the config
-        file it ran with): tests/conftest.py's ``small_build``."""
+        file it ran with): tests/conftest.py's ``small_build``. (A build made by `run`, such as
+        conftest's ``other_run``, has its record: `load`.)"""
         merged = merge(yaml.safe_load((Path(path) / "workflow" / "config.yaml").read_text()), config)
         return cls(setup=setup, path=Path(path), config=config, merged=merged)
 
@@ -438,7 +450,7 @@ def run(setup: SetUp, cwd: Path, *, source: Path = ROOT, jobs: int = 2) -> Run:
             out = Run(setup, cwd, synth, p.returncode, f"generate: {step}", err, time.monotonic() - t0)
             out.save()
             return out
-        inputs = {"indentation": "inputs/indentation data.csv", "friction": "inputs/friction data.csv"}
+        inputs = dict(REAL_INPUTS)
         (cwd / "inputs").mkdir()
         for kind in ("indentation", "friction"):
             shutil.move(cwd / "data_synthetic" / f"{kind}.csv", cwd / inputs[kind])

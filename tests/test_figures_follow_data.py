@@ -1,5 +1,6 @@
 """Figures follow the data: colours over the data's loads, axes that contain the data, scenes chosen
-from the data; end to end, a real-data run on another set-up (tests/configs/other_setup.yaml)."""
+from the data; end to end, a real-data run on another set-up (conftest's `other_run`: the set-up
+``real-above-5loads`` of tests/setups.py)."""
 
 import json
 from pathlib import Path
@@ -20,7 +21,6 @@ from poroslide.pipeline import figures  # noqa: E402
 from poroslide.pipeline.derived.scene_choice import choose_scenes, trailing_min_pressure  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
-CONFIGS = ROOT / "tests" / "configs"
 loads = st.lists(st.floats(0.1, 5000.0, allow_nan=False), min_size=1, max_size=15, unique=True)
 
 
@@ -176,15 +176,19 @@ def _parameters(cwd, name):
 
 
 @pytest.mark.slow
-def test_other_setup_is_what_the_issue_asks_for(other_run):
+def test_the_real_data_run_is_on_another_set_up_and_both_sides_of_pe_1(other_run):
+    """Real-data mode (no truth file) on a sphere, film, gel and loads that are not the paper's, with
+    friction data on both sides of Pe = 1, so that the contact solver's branch is drawn from real
+    data; the gel's modulus is fitted back within 4 of the fit's own standard errors."""
     cwd, config = other_run
     assert not config["synthetic"]
     m = config["material"]
-    assert (m["R_m"], m["e0_m"], m["E_tilde_Pa"]) != (paper.R, paper.E0, paper.E_TILDE)
-    assert m["E_tilde_Pa"] < paper.E_TILDE and not set(config["loads_mN"]) & {1e3 * F for F in paper.LOADS}
-    assert pd.read_csv(cwd / "results/peclet.csv").Pe.max() < 1.0
+    assert m["R_m"] != paper.R and m["e0_m"] != paper.E0 and m["E_tilde_Pa"] != paper.E_TILDE
+    assert len(config["loads_mN"]) == 5 and not set(config["loads_mN"]) & {1e3 * F for F in paper.LOADS}
+    pe = pd.read_csv(cwd / "results/peclet.csv").Pe
+    assert pe.min() < 1.0 < pe.max()
     fit = json.loads((cwd / "results/fit/material.json").read_text())
-    assert abs(fit["E_tilde_Pa"] / m["E_tilde_Pa"] - 1) < 2e-3
+    assert abs(fit["E_tilde_Pa"] - m["E_tilde_Pa"]) < 4 * fit["E_tilde_se_Pa"]
     assert not (cwd / "data_synthetic/truth.json").exists()
 
 
@@ -238,7 +242,7 @@ def test_scenes_and_captions_follow_the_run(other_run):
     paper_loads = [f"{1e3 * F:g}" for F in paper.LOADS]
     assert not any(f"{L} (red)" in report or f"{L} mN (black)" in report for L in paper_loads)
     assert f"{paper.E_TILDE / 1e6:g} MPa" not in report
-    assert f"= {config['material']['R_m'] * 1000} mm" in report
+    assert f"= {config['material']['R_m'] * 1000:g} mm" in report
     # Fig. 3 says, in its caption and on its page, whether its scene's load is one of the data's
     scene_load = float(np.load(cwd / "results/scenes/cavitation.npz")["load_mN"])
     said = ("is one of the data's loads" if scene_load in set(friction.load_mN)

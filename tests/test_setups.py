@@ -55,6 +55,8 @@ def test_setup(setup, tmp_path, request):
     if setup is setups.SMALL_BUILD:  # built once, as conftest's small_build, which other modules read too
         build = request.getfixturevalue("small_build")
         run = setups.Run.of_build(setup, build.path, request.getfixturevalue("small_config"))
+    elif setup is setups.REAL_BUILD:  # built once, as conftest's other_run, which other modules read too
+        run = setups.Run.load(request.getfixturevalue("real_build"))
     else:
         run = setups.run(setup, tmp_path / setup.id)
     found, unchecked = setups.problems(run)

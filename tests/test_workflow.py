@@ -69,8 +69,7 @@ def test_every_output_is_a_target_or_read_by_another_job(small_build, other_run)
 
     real, _ = other_run
     runs = [(small_build.path, small_build.command("-n", "--forceall")[3:]),
-            (real, ["-n", "--forceall", "--configfile", "tests/configs/other_setup.yaml",
-                    "other_setup_real.yaml"])]
+            (real, ["-n", "--forceall", "--configfile", "setup_real.yaml"])]
     for folder, args in runs:
         p = subprocess.run(Workflow.SNAKEMAKE + args, cwd=folder, capture_output=True, text=True, timeout=600,
                            env=dict(os.environ, OPENBLAS_NUM_THREADS="1"))
