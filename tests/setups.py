@@ -310,9 +310,9 @@ FIXED = [
 #: test_setups checks that build instead of making its own.
 SMALL_BUILD = FIXED[0]
 
-#: The set-up of tests/conftest.py's ``other_run`` (a real-data build, its Snakemake report too, read by
-#: test_figures_follow_data, test_bad_input and test_explorer): test_setups checks that build instead of
-#: making its own.
+#: The set-up of tests/conftest.py's ``real_build`` and ``other_run`` (a real-data build, its Snakemake
+#: report too, read by test_figures_follow_data, test_bad_input, test_explorer and test_workflow):
+#: test_setups checks that build instead of making its own.
 REAL_BUILD = FIXED[2]
 
 
