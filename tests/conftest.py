@@ -152,14 +152,6 @@ def html_build(request) -> Path:
     return request.getfixturevalue("small_build").path
 
 
-def _snakemake(cwd, *args):
-    env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
-    p = subprocess.run([sys.executable, "-m",
-                        "snakemake", *args], cwd=cwd, env=env, capture_output=True, text=True,
-                       timeout=1800)
-    assert p.returncode == 0, f"snakemake {' '.join(args)} failed:\n{p.stdout[-3000:]}\n{p.stderr[-3000:]}"
-
-
 @pytest.fixture(scope="session")
 def real_build(tmp_path_factory) -> Path:
     """The folder of the real-data build of the set-up `setups.REAL_BUILD` (``real-above-5loads``:
@@ -170,7 +162,8 @@ def real_build(tmp_path_factory) -> Path:
     (its record: `setups.Run.load`)."""
     def build(folder: Path) -> None:
         if setups.run(setups.REAL_BUILD, folder).rc == 0:
-            _snakemake(folder, "--report", "report.html", "--configfile", "setup_real.yaml")
+            p = setups._snakemake(folder, "--report", "report.html", "--configfile", "setup_real.yaml")
+            assert p.returncode == 0, f"snakemake --report failed:\n{p.stdout[-3000:]}\n{p.stderr[-3000:]}"
 
     return built_once(tmp_path_factory, "real_build", build)
 
