@@ -117,6 +117,44 @@ def test_pixel_areas_are_exact():
     assert np.abs(A[k] - inside.mean(axis=(1, 2))).max() < 0.02
 
 
+@pytest.mark.parametrize("a, b", [(30.3, 22.7), (20.0, 5.5), (80.0, 79.5), (120.3, 119.9), (50.0, 50.0)])
+def test_crescent_area_gradient_is_the_areas_derivative(a, b):
+    """`crescent_area_grad`'s closed-form derivatives in X, Y, a, b against finite differences of
+    `crescent_area` over every pixel the crescent can touch: central ones, and at b = a (a disk: no
+    crescent) one-sided ones inside the fit's domain b ≤ a. Each difference within its own error:
+    rounding (the areas are differences of disk segments of area ~a²: ≲ 200 a² ε / step) and
+    truncation, estimated pixel by pixel from the same difference at twice the step (central: the error
+    at step h is a third of the change from 2h; one-sided: equal to it)."""
+    from poroslide.scenes import crescent_area, crescent_area_grad
+
+    rng = np.random.default_rng(int(10 * a + b))
+    X, Y = np.meshgrid(np.arange(-a - 3, 3), np.arange(-a - 3, a + 3), indexing="ij")
+    X, Y = X.ravel() + rng.uniform(-0.5, 0.5), Y.ravel() + rng.uniform(-0.5, 0.5)
+    A, dX, dY, da, db = crescent_area_grad(X, Y, a, b)
+    assert np.array_equal(A, crescent_area(X, Y, a, b))
+
+    def area(dx=0.0, dy=0.0, d_a=0.0, d_b=0.0):
+        return crescent_area(X + dx, Y + dy, a + d_a, b + d_b)
+
+    def central(h):
+        return [(area(dx=h) - area(dx=-h)) / (2 * h), (area(dy=h) - area(dy=-h)) / (2 * h),
+                (area(d_a=h) - area(d_a=-h)) / (2 * h), (area(d_b=h) - area(d_b=-h)) / (2 * h)]
+
+    def one_sided(h):  # a up and b down: b ≤ a
+        return [np.zeros_like(X), np.zeros_like(X), (area(d_a=h) - A) / h, (A - area(d_b=-h)) / h]
+
+    h = 1e-4
+    diff, share = (central, 1 / 3) if b < a else (one_sided, 1.0)
+    fine, coarse = diff(h), diff(2 * h)
+    rounding = 200 * a * a * np.finfo(float).eps / h
+    for name, got, ref, ref2 in zip("XYab", (dX, dY, da, db), fine, coarse, strict=True):
+        bound = rounding + 1.5 * share * np.abs(ref2 - ref)
+        assert np.all(np.abs(got - ref) <= bound), (name, float(np.max(np.abs(got - ref) - bound)))
+        assert np.median(bound) < 1e-5  # tight: the derivatives are of order 1 where an edge crosses
+    if b == a:
+        assert np.abs(da).max() > 0.1 and np.allclose(da, -db, atol=1e-6)  # only a − b matters at b = a
+
+
 def test_fringe_quadrature_is_converged():
     """`fringe_orders` gives the fringes' pixel means to 5e-5 of the far-field grey against 40 × 40
     Gauss points, at the contact edge (the kink of the gap) and away from it, for pixels of 0.5-2 µm

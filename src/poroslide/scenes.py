@@ -353,6 +353,58 @@ def _disk_in_rect(x0, x1, y0, y1, rho):
             - _disk_below(x1, y0, rho) + _disk_below(x0, y0, rho))
 
 
+def _disk_below_grad(u, v, rho):
+    """`_disk_below` and its derivatives in u and v: the lengths of the disk's chords on the lines x = u
+    (below v) and y = v (left of u)."""
+    wu = np.sqrt(np.maximum(rho * rho - u * u, 0.0))
+    wv = np.sqrt(np.maximum(rho * rho - v * v, 0.0))
+    return (_disk_below(u, v, rho), np.minimum(np.maximum(v, -wu), wu) + wu,
+            np.minimum(np.maximum(u, -wv), wv) + wv)
+
+
+def _disk_in_rect_grad(x0, x1, y0, y1, rho):
+    """`_disk_in_rect` and its derivatives in x0, x1, y0, y1 and ρ. The area is homogeneous of degree
+    2 in (x0, x1, y0, y1, ρ), so ρ ∂/∂ρ = 2 area − Σ x ∂/∂x − Σ y ∂/∂y (Euler's theorem)."""
+    P11, u11, v11 = _disk_below_grad(x1, y1, rho)
+    P01, u01, v01 = _disk_below_grad(x0, y1, rho)
+    P10, u10, v10 = _disk_below_grad(x1, y0, rho)
+    P00, u00, v00 = _disk_below_grad(x0, y0, rho)
+    area = P11 - P01 - P10 + P00
+    dx0, dx1, dy0, dy1 = u00 - u01, u11 - u10, v00 - v10, v11 - v01
+    drho = (2 * area - x0 * dx0 - x1 * dx1 - y0 * dy0 - y1 * dy1) / rho
+    return area, dx0, dx1, dy0, dy1, drho
+
+
+def crescent_area_grad(X, Y, a: float, b: float):
+    """`crescent_area` (a, b scalars) and its derivatives in X, Y, a and b (closed form: the disk's chords
+    on the pixel's edges, `_disk_in_rect_grad`); at b = a the one-sided derivative in b, from below (the
+    fit's bound b ≤ a). Returns (area, ∂/∂X, ∂/∂Y, ∂/∂a, ∂/∂b)."""
+    X, Y = np.asarray(X, float), np.asarray(Y, float)
+    x1 = np.minimum(X + 0.5, 0.0)
+    x0 = np.minimum(X - 0.5, x1)
+    y0, y1 = Y - 0.5, Y + 0.5
+    dx1 = (X + 0.5 < 0.0).astype(float)  # d x1 / dX (0 where the pixel's far edge is clipped at x = 0)
+    dx0 = np.where(X - 0.5 < x1, 1.0, dx1)
+    s = a / b
+    # the circle and the ellipse (x scaled by a/b: the same circle) in one evaluation
+    n = X.size
+    two = np.concatenate
+    A, Ax0, Ax1, Ay0, Ay1, Arho = _disk_in_rect_grad(two([x0.ravel(), s * x0.ravel()]),
+                                                     two([x1.ravel(), s * x1.ravel()]),
+                                                     two([y0.ravel(), y0.ravel()]),
+                                                     two([y1.ravel(), y1.ravel()]), a)
+    disk, ell = slice(0, n), slice(n, 2 * n)
+    # the ellipse's area in the pixel is E(s x0, s x1, y0, y1; a) / s
+    E = A[ell]
+    dE_ds = (Ax0[ell] * x0.ravel() + Ax1[ell] * x1.ravel()) / s - E / (s * s)
+    dX = (Ax0[disk] - Ax0[ell]) * dx0.ravel() + (Ax1[disk] - Ax1[ell]) * dx1.ravel()
+    dY = Ay0[disk] + Ay1[disk] - (Ay0[ell] + Ay1[ell]) / s
+    da = Arho[disk] - (Arho[ell] / s + dE_ds / b)
+    db = dE_ds * a / (b * b)
+    area = np.clip(A[disk] - E / s, 0.0, 1.0)
+    return tuple(v.reshape(X.shape) for v in (area, dX, dY, da, db))
+
+
 def crescent_area(X, Y, a, b):
     """Area of the lost-contact crescent (inside the circle of radius a, x < 0, outside the half-ellipse
     of semi-axes b along x and a along y) in the unit pixels centred at (X, Y); all in pixels
@@ -815,7 +867,7 @@ def _fit(img, front, rear, rough: _Rough, q, crescent_grey=None, p0=None):
     n_front = front[0].size
     r0 = np.hypot(rows - rough.xc, cols - rough.yc)
     order = fringe_orders(r0, rough.a, q)
-    levels = np.unique(order)
+    groups = [(int(n), np.flatnonzero(order == n)) for n in np.unique(order)]  # the pixels of each order
     S0 = max(rough.G - rough.D, 1.0)
     b0 = min(rough.rb, rough.a - 0.05)
     g_fixed = crescent_grey is not None
@@ -835,25 +887,18 @@ def _fit(img, front, rear, rough: _Rough, q, crescent_grey=None, p0=None):
         X, Y = rows - xc, cols - yc
         m = np.zeros(len(data))
         J = np.zeros((len(data), 7))
-        for n in levels:
-            k = order == n
-            F = _fringe_mean(X[k], Y[k], a, q, int(n), grad=True)
+        for n, k in groups:
+            F = _fringe_mean(X[k], Y[k], a, q, n, grad=True)
             m[k] = F[0]
             J[k, 0], J[k, 1], J[k, 2] = -S * F[1], -S * F[2], S * F[3]
         if b <= a:
-            # the area and its central differences in (xc, yc, a, b) in one evaluation (one-sided in b at b =
-            # a)
-            eps = 1e-4
-            e = np.zeros((9, 4))
-            for k in range(4):
-                e[1 + 2 * k, k], e[2 + 2 * k, k] = eps, -eps
-            e[7, 3] = min(eps, a - b)  # b + ε ≤ a
-            A9 = crescent_area(X[rr][None, :] - e[:, :1], Y[rr][None, :] - e[:, 1:2], a + e[:, 2:3],
-                               b + e[:, 3:4])
-            A = A9[0]
+            A, dX, dY, da, db = crescent_area_grad(X[rr], Y[rr], a, b)
             m[rr] += g * A
-            for col, k in ((0, 0), (1, 1), (2, 2), (5, 3)):
-                J[rr, col] += S * g * (A9[1 + 2 * k] - A9[2 + 2 * k]) / (e[1 + 2 * k, k] - e[2 + 2 * k, k])
+            Sg = S * g
+            J[rr, 0] -= Sg * dX
+            J[rr, 1] -= Sg * dY
+            J[rr, 2] += Sg * da
+            J[rr, 5] = Sg * db
             if not g_fixed:
                 J[rr, 6] = S * A
         J[:, 3] = 1.0
