@@ -6,6 +6,7 @@ the set-up ``real-above-5loads`` analysed as real data under input names a shell
 pytest-xdist (`-n 2`, as `.ci/run` runs), each build is made once for all workers: the first worker
 to need it builds it under a lock, the others wait and read it."""
 
+import collections
 import contextlib
 import fcntl
 import os
@@ -73,7 +74,9 @@ class Workflow:
 
 
 #: Modules whose slow tests share no build, queued first (in this order): under xdist a worker starts
-#: on them while another builds the workflow that most other modules share, instead of waiting for it.
+#: on them while another builds the workflow that most other modules share, instead of waiting for it;
+#: the set-ups (one whole build each, the two shared builds among them) so start at once, and the
+#: run does not end on one worker's last build while the other has nothing left to do.
 FIRST = ("tests/test_setups.py", "tests/test_fem_oracle.py", "tests/test_slurm.py")
 
 
@@ -83,18 +86,31 @@ FIRST = ("tests/test_setups.py", "tests/test_fem_oracle.py", "tests/test_slurm.p
 SPREAD = ("tests/test_setups.py",)
 
 
+def _module(item) -> str:
+    return item.nodeid.split("::", 1)[0]
+
+
+@pytest.hookimpl(trylast=True)  # after -m and -k have deselected: the sizes are of the tests that run
 def pytest_collection_modifyitems(items):
+    """`FIRST` first, in its order, then the other modules by their number of tests, largest first
+    (xdist's own order for ``--dist loadscope``, which `pytest_xdist_make_scheduler` keeps from
+    reordering this one); a stable sort, so each module's tests keep their order."""
     rank = {m: k for k, m in enumerate(FIRST)}
-    # a stable sort: the other modules stay in the order they were collected
-    items.sort(key=lambda item: rank.get(item.nodeid.split("::", 1)[0], len(FIRST)))
+    size = collections.Counter(_module(item) for item in items)
+    items.sort(key=lambda item: (rank.get(_module(item), len(FIRST)),
+                                 0 if _module(item) in rank else -size[_module(item)]))
 
 
 @pytest.hookimpl(optionalhook=True)  # an xdist hook: pytest -p no:xdist still runs
 def pytest_xdist_make_scheduler(config, log):
-    """``--dist loadscope`` with the tests of `SPREAD` each a scope of its own."""
+    """``--dist loadscope`` with the tests of `SPREAD` each a scope of its own, in the order of
+    `pytest_collection_modifyitems` (xdist would otherwise sort the scopes by their number of tests,
+    and the set-ups, one test each, would run last)."""
     if config.getoption("dist") != "loadscope":
         return None
     from xdist.scheduler import LoadScopeScheduling
+
+    config.option.loadscopereorder = False
 
     class Scheduling(LoadScopeScheduling):
         def _split_scope(self, nodeid):

@@ -55,7 +55,7 @@ sliding:                  # permeability from sliding: v_c per load, Ẽ and κ 
   friction: none           # none (a, b only) | circular (+ paper's Ft/Fn at v <= v_c) | extension (+ this project's Pe > 1 friction)
   noise_ab_um: [0.5, 2.0]  # noise levels on a and b of the calibration replicates (replicates.n each)
   images:                  # the same calibration on radii measured on rendered contact images (scenes.pixel_um)
-    n: 40                  # replicate datasets per camera (~2.4 s each)
+    n: 40                  # replicate datasets per camera (~2.6 CPU-s each)
     cameras:               # camera noise: photons at full scale (shot noise) and read noise (grey levels of 4095)
       - {photons_full_scale: 2.0e+4, read_noise: 4.0}    # the default camera of the synthetic data
       - {photons_full_scale: 2.0e+3, read_noise: 12.0}   # ten times fewer photons: a dim image
