@@ -86,8 +86,8 @@ FIRST = ("tests/test_setups.py", "tests/test_fem_oracle.py", "tests/test_slurm.p
 SPREAD = ("tests/test_setups.py",)
 
 
-def _module(item) -> str:
-    return item.nodeid.split("::", 1)[0]
+def _module(nodeid: str) -> str:
+    return nodeid.split("::", 1)[0]
 
 
 @pytest.hookimpl(trylast=True)  # after -m and -k have deselected: the sizes are of the tests that run
@@ -96,9 +96,8 @@ def pytest_collection_modifyitems(items):
     (xdist's own order for ``--dist loadscope``, which `pytest_xdist_make_scheduler` keeps from
     reordering this one); a stable sort, so each module's tests keep their order."""
     rank = {m: k for k, m in enumerate(FIRST)}
-    size = collections.Counter(_module(item) for item in items)
-    items.sort(key=lambda item: (rank.get(_module(item), len(FIRST)),
-                                 0 if _module(item) in rank else -size[_module(item)]))
+    size = collections.Counter(_module(item.nodeid) for item in items)
+    items.sort(key=lambda item: (rank.get(_module(item.nodeid), len(FIRST)), -size[_module(item.nodeid)]))
 
 
 @pytest.hookimpl(optionalhook=True)  # an xdist hook: pytest -p no:xdist still runs
@@ -114,8 +113,7 @@ def pytest_xdist_make_scheduler(config, log):
 
     class Scheduling(LoadScopeScheduling):
         def _split_scope(self, nodeid):
-            module = nodeid.split("::", 1)[0]
-            return nodeid if module in SPREAD else super()._split_scope(nodeid)
+            return nodeid if _module(nodeid) in SPREAD else super()._split_scope(nodeid)
 
     return Scheduling(config, log)
 

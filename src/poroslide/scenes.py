@@ -353,6 +353,18 @@ def _disk_in_rect(x0, x1, y0, y1, rho):
             - _disk_below(x1, y0, rho) + _disk_below(x0, y0, rho))
 
 
+def _crescent_rect(X, Y):
+    """The part x < 0 (the crescent's half) of the unit pixels centred at (X, Y): (x0, x1, y0, y1), an
+    empty rectangle (x0 = x1 = 0) for a pixel wholly at x ≥ 0."""
+    x1 = np.minimum(X + 0.5, 0.0)
+    return np.minimum(X - 0.5, x1), x1, Y - 0.5, Y + 0.5
+
+
+def _two(u, v):
+    """u and v flattened end to end: the circle's and the ellipse's rectangles in one evaluation."""
+    return np.concatenate([np.ravel(u), np.ravel(v)])
+
+
 def _disk_below_grad(u, v, rho):
     """`_disk_below` and its derivatives in u and v: the lengths of the disk's chords on the lines x = u
     (below v) and y = v (left of u)."""
@@ -380,19 +392,14 @@ def crescent_area_grad(X, Y, a: float, b: float):
     on the pixel's edges, `_disk_in_rect_grad`); at b = a the one-sided derivative in b, from below (the
     fit's bound b ≤ a). Returns (area, ∂/∂X, ∂/∂Y, ∂/∂a, ∂/∂b)."""
     X, Y = np.asarray(X, float), np.asarray(Y, float)
-    x1 = np.minimum(X + 0.5, 0.0)
-    x0 = np.minimum(X - 0.5, x1)
-    y0, y1 = Y - 0.5, Y + 0.5
+    x0, x1, y0, y1 = _crescent_rect(X, Y)
     dx1 = (X + 0.5 < 0.0).astype(float)  # d x1 / dX (0 where the pixel's far edge is clipped at x = 0)
     dx0 = np.where(X - 0.5 < x1, 1.0, dx1)
     s = a / b
     # the circle and the ellipse (x scaled by a/b: the same circle) in one evaluation
     n = X.size
-    two = np.concatenate
-    A, Ax0, Ax1, Ay0, Ay1, Arho = _disk_in_rect_grad(two([x0.ravel(), s * x0.ravel()]),
-                                                     two([x1.ravel(), s * x1.ravel()]),
-                                                     two([y0.ravel(), y0.ravel()]),
-                                                     two([y1.ravel(), y1.ravel()]), a)
+    A, Ax0, Ax1, Ay0, Ay1, Arho = _disk_in_rect_grad(_two(x0, s * x0), _two(x1, s * x1), _two(y0, y0),
+                                                     _two(y1, y1), a)
     disk, ell = slice(0, n), slice(n, 2 * n)
     # the ellipse's area in the pixel is E(s x0, s x1, y0, y1; a) / s
     E = A[ell]
@@ -410,15 +417,10 @@ def crescent_area(X, Y, a, b):
     of semi-axes b along x and a along y) in the unit pixels centred at (X, Y); all in pixels
     (a, b may be arrays broadcasting with X, Y)."""
     X, Y, a, b = np.broadcast_arrays(*(np.asarray(v, float) for v in (X, Y, a, b)))
-    x0, x1 = X - 0.5, np.minimum(X + 0.5, 0.0)
-    x0 = np.minimum(x0, x1)
-    y0, y1 = Y - 0.5, Y + 0.5
+    x0, x1, y0, y1 = _crescent_rect(X, Y)
     s = a / b
     # the circle and the ellipse (x scaled by a/b: the same circle) in one evaluation
-    def two(u, v):
-        return np.concatenate([u.ravel(), v.ravel()])
-
-    both = _disk_in_rect(two(x0, x0 * s), two(x1, x1 * s), two(y0, y0), two(y1, y1), two(a, a))
+    both = _disk_in_rect(_two(x0, x0 * s), _two(x1, x1 * s), _two(y0, y0), _two(y1, y1), _two(a, a))
     n = X.size
     disk, ellipse = both[:n].reshape(X.shape), both[n:].reshape(X.shape) / s
     return np.clip(disk - ellipse, 0.0, 1.0)
